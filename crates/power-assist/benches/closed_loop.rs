@@ -1,0 +1,24 @@
+//! Closed-loop speed: simulated seconds per wall second at the paper's 0.26 ms period.
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use power_assist::closed_loop::{ClosedLoop, Hand};
+use power_assist::experiments;
+
+fn closed_loop(c: &mut Criterion) {
+    let sc = experiments::fig7('d').expect("fig7d");
+    let mut g = c.benchmark_group("closed_loop");
+    // One simulated second per iteration: throughput in "elements" = simulated seconds.
+    g.throughput(Throughput::Elements(1));
+    g.bench_function("fig7d_one_simulated_second", |b| {
+        let mut lp = ClosedLoop::new(sc.params).expect("valid preset");
+        b.iter(|| {
+            lp.reset();
+            lp.step(Hand::Free, 1.0);
+            lp.sample().omega_rad_s
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, closed_loop);
+criterion_main!(benches);

@@ -1,0 +1,147 @@
+//! The assist laws of Sec. 3: what motor torque the computer asks for (Figs. 3, 4 and 5).
+//!
+//! Every law produces a torque command T_cmd; the closed loop turns it into the amplifier
+//! input V_in = T_cmd / (K̂_t K̂_a) (eq. 11), so the laws read as the paper's torque equations.
+
+use crate::detector::{Identified, Measurement};
+use crate::error::{check_range, ParamError};
+
+/// Valid range of α: up to 1.2 so that students can pass the stability limit (Sec. 4.4).
+pub const ALPHA_RANGE: (f64, f64) = (0.0, 1.2);
+/// Valid range of β: up to 1.2 (β > 1 is negative damping, bounded by the travel limits).
+pub const BETA_RANGE: (f64, f64) = (0.0, 1.2);
+/// Valid range of γ and δ.
+pub const GAMMA_DELTA_RANGE: (f64, f64) = (0.0, 1.5);
+/// Valid range of the constant gain G (G = 1 is no assistance).
+pub const GAIN_RANGE: (f64, f64) = (1.0, 50.0);
+
+/// The independent compensation gains of eq. (16), with the weak "home" potential of Sec. 3.2.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compensation {
+    /// Inertia compensation α.
+    pub alpha: f64,
+    /// Viscous friction compensation β.
+    pub beta: f64,
+    /// Coulomb friction compensation γ.
+    pub gamma: f64,
+    /// Gravity compensation δ.
+    pub delta: f64,
+    /// Stiffness of the weak home potential, 0 for none (Sec. 3.2).
+    pub home_stiffness_nm_per_rad: f64,
+    /// Angle the home potential pulls towards.
+    pub home_theta_rad: f64,
+}
+
+impl Compensation {
+    /// Gains α, β, γ, δ with no home potential.
+    pub fn new(alpha: f64, beta: f64, gamma: f64, delta: f64) -> Self {
+        Self {
+            alpha,
+            beta,
+            gamma,
+            delta,
+            home_stiffness_nm_per_rad: 0.0,
+            home_theta_rad: 0.0,
+        }
+    }
+
+    /// Validates each gain against its range.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_range("alpha", self.alpha, ALPHA_RANGE.0, ALPHA_RANGE.1)?;
+        check_range("beta", self.beta, BETA_RANGE.0, BETA_RANGE.1)?;
+        check_range(
+            "gamma",
+            self.gamma,
+            GAMMA_DELTA_RANGE.0,
+            GAMMA_DELTA_RANGE.1,
+        )?;
+        check_range(
+            "delta",
+            self.delta,
+            GAMMA_DELTA_RANGE.0,
+            GAMMA_DELTA_RANGE.1,
+        )?;
+        check_range(
+            "home_stiffness_nm_per_rad",
+            self.home_stiffness_nm_per_rad,
+            0.0,
+            1.0e-2,
+        )?;
+        check_range("home_theta_rad", self.home_theta_rad, 0.0, 1.0e4)?;
+        Ok(())
+    }
+}
+
+/// Which assist law runs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AssistLaw {
+    /// No assistance: the motor is unpowered (the weight falls to the floor).
+    Off,
+    /// Constant gain with current detection, eqs. (7) and (11), Fig. 3.
+    GainCurrent {
+        /// G.
+        gain: f64,
+    },
+    /// Constant gain without current detection, eq. (13), Fig. 4.
+    GainVoltage {
+        /// G.
+        gain: f64,
+    },
+    /// Independent compensation of each term, eq. (16), Fig. 5.
+    Variable(Compensation),
+}
+
+impl AssistLaw {
+    /// Validates the law's gains.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        match self {
+            Self::Off => Ok(()),
+            Self::GainCurrent { gain } | Self::GainVoltage { gain } => {
+                check_range("gain", *gain, GAIN_RANGE.0, GAIN_RANGE.1)
+            }
+            Self::Variable(c) => c.validate(),
+        }
+    }
+
+    /// The short name used by the CLI and the page.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Off => "off",
+            Self::GainCurrent { .. } => "gain-current",
+            Self::GainVoltage { .. } => "gain-voltage",
+            Self::Variable(_) => "variable",
+        }
+    }
+
+    /// The torque command for one sample, from the measurement, the hats and the detector's
+    /// T̂_o (used only by [`AssistLaw::GainCurrent`]).
+    pub fn torque_command(&self, m: &Measurement, h: &Identified, detected_nm: f64) -> f64 {
+        match *self {
+            Self::Off => 0.0,
+            // Eq. (7): T_m = (G − 1) T̂_o + ĝ(θ)
+            Self::GainCurrent { gain } => (gain - 1.0) * detected_nm + h.gravity_torque_nm,
+            // Eq. (13): T_m = (1 − 1/G)(Ĵ θ̈ + F̂_b θ̇ + F̂_c) + ĝ(θ)
+            Self::GainVoltage { gain } => {
+                (1.0 - 1.0 / gain)
+                    * (h.inertia_kg_m2 * m.accel_rad_s2
+                        + h.viscous_nm_s_per_rad * m.omega_rad_s
+                        + h.coulomb_dynamic_nm * m.direction)
+                    + h.gravity_torque_nm
+            }
+            // Eq. (16): T_m = α Ĵ θ̈ + β F̂_b θ̇ + γ F̂_c + δ ĝ(θ), plus the home potential.
+            Self::Variable(c) => {
+                c.alpha * h.inertia_kg_m2 * m.accel_rad_s2
+                    + c.beta * h.viscous_nm_s_per_rad * m.omega_rad_s
+                    + c.gamma * h.coulomb_dynamic_nm * m.direction
+                    + c.delta * h.gravity_torque_nm
+                    - c.home_stiffness_nm_per_rad * (m.theta_rad - c.home_theta_rad)
+            }
+        }
+    }
+
+    /// The eq. (16) gains that eq. (13) with gain G equals: α = β = γ = 1 − 1/G, δ = 1.
+    pub fn equivalent_compensation(gain: f64) -> Compensation {
+        let k = 1.0 - 1.0 / gain;
+        Compensation::new(k, k, k, 1.0)
+    }
+}

@@ -1,0 +1,467 @@
+//! The closed loop of Fig. 5 (and Figs. 3, 4 with the constant-gain laws): plant, internal
+//! sensors, A/D, low-pass, detector, assist law, D/A, servo amplifier, motor.
+//!
+//! One control period, as the arrows of the block diagram run:
+//! tacho and differentiator → A/D → low-pass → detector (eq. 5) → assist law (eqs. 7/13/16)
+//! → V_in (eq. 11) → D/A → servo amplifier → K_t I (eq. 2) → winch (eq. 1), the last held for
+//! the period while the plant is integrated in `substeps` finer steps.
+
+use crate::assist::AssistLaw;
+use crate::detector::{Detector, HatErrors, Identified, Measurement, TorqueSource};
+use crate::error::{check_range, ParamError};
+use crate::plant::{Contact, PlantInput, Winch, WinchParams};
+use crate::sensors::{
+    Converter, Differentiator, LowPass, Noise, SensorParams, ServoAmplifier, Tacho,
+};
+
+/// Largest hand force the spring coupling passes on (a strong pull, N).
+pub const HAND_FORCE_LIMIT_N: f64 = 50.0;
+/// Longest time one `step` call advances; more is clamped (a stalled page must not freeze).
+pub const MAX_STEP_S: f64 = 10.0;
+
+/// Everything that defines a run. `Default`: Sec. 4.1's rig, no auxiliary weight, law off.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopParams {
+    /// The plant.
+    pub winch: WinchParams,
+    /// The sensor and actuator chain.
+    pub sensors: SensorParams,
+    /// The assist law.
+    pub law: AssistLaw,
+    /// Identification errors of the hats.
+    pub hat_errors: HatErrors,
+    /// Where the detector's T̂_m comes from.
+    pub torque_source: TorqueSource,
+    /// Filtered speeds below this count as rest for the Coulomb terms (3 A/D steps).
+    pub rest_band_rad_s: f64,
+    /// Coulomb compensation direction before any motion: +1 lowering, −1 raising.
+    ///
+    /// A deliberate choice (shared/MODEL-NOTES.md): the controller keeps the sign of the last
+    /// motion, and starts with +1, as a C test `omega >= 0` would. With γ = 1 this is what lets
+    /// the weight start in Fig. 7; alone (no auxiliary weight) it stays below the static level.
+    pub rest_direction: f64,
+    /// Initial angle (from the top stop).
+    pub initial_theta_rad: f64,
+    /// Initial velocity; the loop starts in the steady state that holds it (Sec. 4.3).
+    pub initial_omega_rad_s: f64,
+}
+
+impl Default for LoopParams {
+    fn default() -> Self {
+        Self {
+            winch: WinchParams::default(),
+            sensors: SensorParams::default(),
+            law: AssistLaw::Off,
+            hat_errors: HatErrors::default(),
+            torque_source: TorqueSource::Current,
+            rest_band_rad_s: 0.1,
+            rest_direction: 1.0,
+            initial_theta_rad: 5.0,
+            initial_omega_rad_s: 0.0,
+        }
+    }
+}
+
+impl LoopParams {
+    /// Validates every part.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.winch.validate()?;
+        self.sensors.validate()?;
+        self.law.validate()?;
+        self.hat_errors.validate()?;
+        check_range("rest_band_rad_s", self.rest_band_rad_s, 0.0, 5.0)?;
+        if self.rest_direction != 1.0 && self.rest_direction != -1.0 {
+            return Err(ParamError::OutOfRange {
+                name: "rest_direction",
+                min: -1.0,
+                max: 1.0,
+                got: self.rest_direction,
+            });
+        }
+        check_range(
+            "initial_theta_rad",
+            self.initial_theta_rad,
+            0.0,
+            self.winch.floor_angle_rad(),
+        )?;
+        check_range(
+            "initial_omega_rad_s",
+            self.initial_omega_rad_s,
+            -200.0,
+            200.0,
+        )?;
+        Ok(())
+    }
+}
+
+/// The operator's hand: the manual force besides the auxiliary weight.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Hand {
+    /// No hand on the weight.
+    #[default]
+    Free,
+    /// A constant torque on the drum (positive pulls the weight down).
+    Torque {
+        /// The torque.
+        torque_nm: f64,
+    },
+    /// A spring and damper from an anchor (the pointer, or the hand's target) to the weight.
+    Spring {
+        /// Anchor depth below the top stop (positive down, like the weight).
+        anchor_depth_m: f64,
+        /// Anchor velocity (positive down).
+        anchor_velocity_m_s: f64,
+        /// Spring stiffness.
+        stiffness_n_per_m: f64,
+        /// Damping.
+        damping_n_s_per_m: f64,
+    },
+}
+
+impl Hand {
+    /// The hand's torque on the drum for a weight at `depth_m` moving at `velocity_m_s`.
+    /// Non-finite settings give zero; the force is limited to ±[`HAND_FORCE_LIMIT_N`].
+    pub fn torque_nm(&self, depth_m: f64, velocity_m_s: f64, drum_radius_m: f64) -> f64 {
+        let t = match *self {
+            Self::Free => 0.0,
+            Self::Torque { torque_nm } => torque_nm.clamp(
+                -HAND_FORCE_LIMIT_N * drum_radius_m,
+                HAND_FORCE_LIMIT_N * drum_radius_m,
+            ),
+            Self::Spring {
+                anchor_depth_m,
+                anchor_velocity_m_s,
+                stiffness_n_per_m,
+                damping_n_s_per_m,
+            } => {
+                let f = stiffness_n_per_m * (anchor_depth_m - depth_m)
+                    + damping_n_s_per_m * (anchor_velocity_m_s - velocity_m_s);
+                f.clamp(-HAND_FORCE_LIMIT_N, HAND_FORCE_LIMIT_N) * drum_radius_m
+            }
+        };
+        if t.is_finite() {
+            t
+        } else {
+            0.0
+        }
+    }
+}
+
+/// One recorded control sample.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sample {
+    /// Time of the sample.
+    pub t_s: f64,
+    /// True angle θ.
+    pub theta_rad: f64,
+    /// True velocity θ̇.
+    pub omega_rad_s: f64,
+    /// Recorded velocity: the tacho through the A/D converter (saturates at 66 rad/s).
+    pub omega_meas_rad_s: f64,
+    /// Recorded acceleration: the differentiator through the A/D converter.
+    pub accel_meas_rad_s2: f64,
+    /// Velocity after the low-pass, as the law uses it.
+    pub omega_filtered_rad_s: f64,
+    /// Acceleration after the low-pass, as the law uses it.
+    pub accel_filtered_rad_s2: f64,
+    /// True motor torque K_t I applied from this sample on.
+    pub motor_torque_nm: f64,
+    /// True manual torque T_o at the sample (hand plus auxiliary weight).
+    pub manual_torque_nm: f64,
+    /// The detector's T̂_o (eq. 5).
+    pub detected_manual_torque_nm: f64,
+    /// Motor current.
+    pub current_a: f64,
+    /// The servo amplifier is at its current limit.
+    pub current_saturated: bool,
+    /// The velocity A/D channel is saturated.
+    pub velocity_saturated: bool,
+}
+
+/// The closed loop. Build with [`ClosedLoop::new`], advance with [`ClosedLoop::step`].
+#[derive(Debug, Clone)]
+pub struct ClosedLoop {
+    params: LoopParams,
+    plant: Winch,
+    tacho: Tacho,
+    differentiator: Differentiator,
+    velocity_ad: Converter,
+    accel_ad: Converter,
+    current_ad: Converter,
+    dac: Converter,
+    velocity_filter: LowPass,
+    accel_filter: LowPass,
+    torque_filter: LowPass,
+    amplifier: ServoAmplifier,
+    detector: Detector,
+    noise: Noise,
+    direction: f64,
+    current_a: f64,
+    v_in: f64,
+    periods: u64,
+    pending_s: f64,
+    sample: Sample,
+}
+
+impl ClosedLoop {
+    /// Validates `params` and builds the loop in its initial steady state.
+    pub fn new(params: LoopParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let s = &params.sensors;
+        let mut plant = Winch::new(params.winch, params.initial_theta_rad)?;
+        plant.set_initial(params.initial_theta_rad, params.initial_omega_rad_s)?;
+        plant.reset();
+        let bits = if s.ideal { 0 } else { s.converter_bits };
+        let conv = |limit: f64| {
+            if s.ideal {
+                Converter::ideal()
+            } else {
+                Converter::new(limit, bits)
+            }
+        };
+        let period = s.control_period_s;
+        let hats = Identified::from_truth(&params.winch, s, &params.hat_errors);
+        let mut lp = Self {
+            plant,
+            tacho: Tacho::new(s),
+            differentiator: Differentiator::new(s),
+            velocity_ad: conv(s.velocity_limit_rad_s),
+            accel_ad: conv(s.accel_limit_rad_s2),
+            current_ad: conv(s.current_limit_a * 1.02),
+            dac: conv(s.dac_limit_v),
+            velocity_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
+            accel_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
+            torque_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
+            amplifier: ServoAmplifier::new(s),
+            detector: Detector::new(hats),
+            noise: Noise::new(s.noise_seed),
+            direction: params.rest_direction,
+            current_a: 0.0,
+            v_in: 0.0,
+            periods: 0,
+            pending_s: 0.0,
+            sample: Sample::default(),
+            params,
+        };
+        lp.reset();
+        Ok(lp)
+    }
+
+    /// Restores the initial state: the weight at its initial angle and velocity, held there in
+    /// steady state by the motor (gravity, friction and viscous drag balanced), filters settled.
+    pub fn reset(&mut self) {
+        self.plant.reset();
+        self.noise.reset();
+        let st = self.plant.state();
+        let w = &self.params.winch;
+        let dir = if st.omega_rad_s == 0.0 {
+            0.0
+        } else {
+            st.omega_rad_s.signum()
+        };
+        self.direction = if dir == 0.0 {
+            self.params.rest_direction
+        } else {
+            dir
+        };
+        // Eq. (1) in steady state without manual force: T_m = F_b θ̇ + F_c + g(θ).
+        let hold_nm = w.viscous_nm_s_per_rad * st.omega_rad_s
+            + dir * w.coulomb_dynamic_nm
+            + w.gravity_torque_nm();
+        let s = &self.params.sensors;
+        self.current_a =
+            (hold_nm / s.torque_constant_nm_per_a).clamp(-s.current_limit_a, s.current_limit_a);
+        self.v_in = self.current_a / s.amplifier_gain_a_per_v;
+        let v = self.tacho.output(st.theta_rad, st.omega_rad_s);
+        self.differentiator.reset_to(v);
+        self.velocity_filter.reset_to(v);
+        self.accel_filter.reset_to(0.0);
+        let hats = self.detector.hats();
+        let measured_torque = match self.params.torque_source {
+            TorqueSource::Current => hats.torque_constant_nm_per_a * self.current_a,
+            TorqueSource::Voltage => hats.torque_per_volt() * self.v_in,
+        };
+        self.torque_filter.reset_to(measured_torque);
+        self.periods = 0;
+        self.pending_s = 0.0;
+        self.sample = Sample {
+            theta_rad: st.theta_rad,
+            omega_rad_s: st.omega_rad_s,
+            omega_meas_rad_s: self.velocity_ad.convert(v),
+            omega_filtered_rad_s: v,
+            motor_torque_nm: s.torque_constant_nm_per_a * self.current_a,
+            manual_torque_nm: w.aux_weight_torque_nm(),
+            current_a: self.current_a,
+            ..Sample::default()
+        };
+    }
+
+    /// The parameters of this run.
+    pub fn params(&self) -> &LoopParams {
+        &self.params
+    }
+
+    /// Replaces the parameters without resetting the run: the weight keeps its angle and
+    /// velocity, the filters restart settled at the present readings. On error nothing changes.
+    pub fn reconfigure(&mut self, params: LoopParams) -> Result<(), ParamError> {
+        params.validate()?;
+        let st = self.plant.state();
+        let keep = LoopParams {
+            initial_theta_rad: st.theta_rad.clamp(0.0, params.winch.floor_angle_rad()),
+            initial_omega_rad_s: st.omega_rad_s.clamp(-200.0, 200.0),
+            ..params
+        };
+        let mut next = Self::new(keep)?;
+        next.params.initial_theta_rad = params.initial_theta_rad;
+        next.params.initial_omega_rad_s = params.initial_omega_rad_s;
+        next.plant
+            .set_initial(params.initial_theta_rad, params.initial_omega_rad_s)?;
+        next.periods = self.periods;
+        next.sample.t_s = self.sample.t_s;
+        *self = next;
+        Ok(())
+    }
+
+    /// The latest sample.
+    pub fn sample(&self) -> &Sample {
+        &self.sample
+    }
+
+    /// The plant (for energy and contact queries).
+    pub fn plant(&self) -> &Winch {
+        &self.plant
+    }
+
+    /// Simulated time.
+    pub fn time_s(&self) -> f64 {
+        self.periods as f64 * self.params.sensors.control_period_s
+    }
+
+    /// The weight's contact state.
+    pub fn contact(&self) -> Contact {
+        self.plant.state().contact
+    }
+
+    /// Advances by `dt_s` (clamped to [0, [`MAX_STEP_S`]]; non-finite counts as 0), running
+    /// every control period that falls in it; a remainder carries to the next call. Calls
+    /// `record` once per control period with that period's sample. Never fails or panics.
+    pub fn step_recording(&mut self, hand: Hand, dt_s: f64, mut record: impl FnMut(&Sample)) {
+        let dt = if dt_s.is_finite() {
+            dt_s.clamp(0.0, MAX_STEP_S)
+        } else {
+            0.0
+        };
+        let period = self.params.sensors.control_period_s;
+        self.pending_s += dt;
+        // Half a nanosecond of slack so that step(period) runs exactly one period.
+        while self.pending_s >= period - 5e-10 {
+            self.pending_s -= period;
+            self.control_period(hand);
+            record(&self.sample);
+        }
+        self.pending_s = self.pending_s.max(0.0);
+    }
+
+    /// Advances by `dt_s`, as [`ClosedLoop::step_recording`] without the recording.
+    pub fn step(&mut self, hand: Hand, dt_s: f64) {
+        self.step_recording(hand, dt_s, |_| {});
+    }
+
+    /// One control period: sample, compute, output, then integrate the plant.
+    fn control_period(&mut self, hand: Hand) {
+        let s = self.params.sensors;
+        let w = self.params.winch;
+        let st = self.plant.state();
+        let r = w.drum_radius_m;
+        let manual_nm =
+            w.aux_weight_torque_nm() + hand.torque_nm(st.theta_rad * r, st.omega_rad_s * r, r);
+
+        // Internal sensors and A/D (Sec. 4.1).
+        let tacho_v = self.tacho.output(st.theta_rad, st.omega_rad_s);
+        let (omega_ad, accel_ad, current_ad) = if s.ideal {
+            (
+                st.omega_rad_s,
+                self.plant.acceleration_rad_s2(),
+                self.current_a,
+            )
+        } else {
+            let (vn, an) = if s.velocity_noise_rad_s > 0.0 || s.accel_noise_rad_s2 > 0.0 {
+                (
+                    s.velocity_noise_rad_s * self.noise.gaussian(),
+                    s.accel_noise_rad_s2 * self.noise.gaussian(),
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            (
+                self.velocity_ad.convert(tacho_v + vn),
+                self.accel_ad
+                    .convert(self.differentiator.output(tacho_v) + an),
+                self.current_ad.convert(self.current_a),
+            )
+        };
+        // The 10 Hz low-pass on every channel the computer uses.
+        let omega_f = self.velocity_filter.step(omega_ad);
+        let accel_f = self.accel_filter.step(accel_ad);
+        let hats = *self.detector.hats();
+        let torque_raw = match self.params.torque_source {
+            TorqueSource::Current => hats.torque_constant_nm_per_a * current_ad,
+            TorqueSource::Voltage => hats.torque_per_volt() * self.v_in,
+        };
+        let torque_f = self.torque_filter.step(torque_raw);
+        let at_rest = omega_f.abs() < self.params.rest_band_rad_s;
+        if !at_rest {
+            self.direction = omega_f.signum();
+        }
+        let m = Measurement {
+            theta_rad: st.theta_rad,
+            omega_rad_s: omega_f,
+            accel_rad_s2: accel_f,
+            motor_torque_nm: torque_f,
+            direction: self.direction,
+            at_rest,
+        };
+        // Detector, eq. (5), then the assist law, then eq. (11): V_in = T_cmd / (K̂_t K̂_a).
+        let detected = self.detector.detect(&m);
+        let command_nm = self.params.law.torque_command(&m, &hats, detected);
+        self.v_in = self.dac.convert(command_nm / hats.torque_per_volt());
+        // Servo amplifier and motor, eqs. (2) and (10).
+        self.current_a = self.amplifier.current_a(self.v_in);
+        let motor_nm = s.torque_constant_nm_per_a * self.current_a;
+
+        self.sample = Sample {
+            t_s: self.time_s(),
+            theta_rad: st.theta_rad,
+            omega_rad_s: st.omega_rad_s,
+            omega_meas_rad_s: omega_ad,
+            accel_meas_rad_s2: accel_ad,
+            omega_filtered_rad_s: omega_f,
+            accel_filtered_rad_s2: accel_f,
+            motor_torque_nm: motor_nm,
+            manual_torque_nm: manual_nm,
+            detected_manual_torque_nm: detected,
+            current_a: self.current_a,
+            current_saturated: self.current_a.abs() >= s.current_limit_a,
+            velocity_saturated: !s.ideal && self.velocity_ad.saturates(tacho_v),
+        };
+
+        // The plant under the held motor torque, in finer steps (eq. 1).
+        let h = s.control_period_s / f64::from(s.substeps);
+        for _ in 0..s.substeps {
+            let st = self.plant.state();
+            let manual =
+                w.aux_weight_torque_nm() + hand.torque_nm(st.theta_rad * r, st.omega_rad_s * r, r);
+            self.plant.step(
+                PlantInput {
+                    motor_torque_nm: motor_nm,
+                    manual_torque_nm: manual,
+                },
+                h,
+            );
+            let st = self.plant.state();
+            self.differentiator
+                .step(self.tacho.output(st.theta_rad, st.omega_rad_s), h);
+        }
+        self.periods += 1;
+    }
+}

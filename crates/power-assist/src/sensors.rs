@@ -1,0 +1,458 @@
+//! The internal sensors and the I/O of Sec. 2.4 and Sec. 4.1 (Fig. 6): tacho-generator,
+//! analogue differentiator, A/D converter, the 10 Hz 2nd-order Butterworth low-pass, D/A
+//! converter and the current-controlled servo amplifier.
+//!
+//! The analogue parts (tacho, differentiator) run at the plant's fine step; the converters
+//! and the digital filter run once per control period.
+
+use crate::error::{check_positive, check_range, ParamError};
+use crate::paper;
+
+/// Parameters of the whole sensor and actuator chain. `Default` is Sec. 4.1's rig.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SensorParams {
+    /// Ideal sensors: no filter, no quantisation, no saturation, exact θ̈ from the plant.
+    pub ideal: bool,
+    /// Low-pass cut-off (Sec. 4.1: 10 Hz).
+    pub cutoff_hz: f64,
+    /// Tacho-generator ripple amplitude as a fraction of the velocity (0 = none).
+    pub tacho_ripple_fraction: f64,
+    /// Ripple cycles per drum revolution (hardware assumption: 32, a commutator tacho).
+    pub tacho_ripple_cycles_per_rev: f64,
+    /// Standard deviation of the electrical noise on the velocity A/D channel.
+    pub velocity_noise_rad_s: f64,
+    /// Standard deviation of the electrical noise on the acceleration A/D channel.
+    pub accel_noise_rad_s2: f64,
+    /// Seed of the noise generator: the same seed gives the same run, native or wasm.
+    pub noise_seed: u64,
+    /// Time constant of the analogue differentiator's roll-off (hardware assumption: 1 ms,
+    /// a bandwidth of 160 Hz, well above the 10 Hz filter).
+    pub differentiator_time_constant_s: f64,
+    /// Gain of the analogue differentiator relative to nominal (1 = exact; a documented
+    /// mismatch knob, shared/MODEL-NOTES.md on Fig. 9).
+    pub differentiator_gain: f64,
+    /// A/D velocity range ±limit (Sec. 4.2: saturates at 66 rad/s).
+    pub velocity_limit_rad_s: f64,
+    /// A/D acceleration range ± (hardware assumption: 1000 rad/s², about 10× Fig. 7(d)'s rate).
+    pub accel_limit_rad_s2: f64,
+    /// A/D and D/A resolution (hardware assumption: 12 bits, typical of a PC9801 converter board).
+    pub converter_bits: u32,
+    /// D/A output range ±10 V (hardware assumption).
+    pub dac_limit_v: f64,
+    /// Servo amplifier transconductance K_a (hardware assumption: 1 A/V, so 9.8 V gives 9.8 A).
+    pub amplifier_gain_a_per_v: f64,
+    /// Servo amplifier current limit (Table 1: peak current 9.8 A).
+    pub current_limit_a: f64,
+    /// Motor torque constant K_t (Table 1: 0.113 N m/A).
+    pub torque_constant_nm_per_a: f64,
+    /// Control (sampling) period (Sec. 4.1: about 0.26 ms).
+    pub control_period_s: f64,
+    /// Plant sub-steps per control period (the plant is integrated at this finer step).
+    pub substeps: u32,
+}
+
+impl Default for SensorParams {
+    fn default() -> Self {
+        Self {
+            ideal: false,
+            cutoff_hz: paper::FILTER_CUTOFF_HZ,
+            tacho_ripple_fraction: 0.0,
+            tacho_ripple_cycles_per_rev: 32.0,
+            velocity_noise_rad_s: 0.0,
+            accel_noise_rad_s2: 0.0,
+            noise_seed: 1,
+            differentiator_time_constant_s: 1.0e-3,
+            differentiator_gain: 1.0,
+            velocity_limit_rad_s: paper::AD_VELOCITY_LIMIT_RAD_S,
+            accel_limit_rad_s2: 1000.0,
+            converter_bits: 12,
+            dac_limit_v: 10.0,
+            amplifier_gain_a_per_v: 1.0,
+            current_limit_a: paper::PEAK_CURRENT_A,
+            torque_constant_nm_per_a: paper::TORQUE_CONSTANT_NM_PER_A,
+            control_period_s: paper::CONTROL_PERIOD_S,
+            substeps: 4,
+        }
+    }
+}
+
+impl SensorParams {
+    /// Ideal sensors, everything else as `Default`.
+    pub fn ideal() -> Self {
+        Self {
+            ideal: true,
+            ..Self::default()
+        }
+    }
+
+    /// Validates every field once.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_range("cutoff_hz", self.cutoff_hz, 0.5, 200.0)?;
+        check_range(
+            "tacho_ripple_fraction",
+            self.tacho_ripple_fraction,
+            0.0,
+            0.5,
+        )?;
+        check_range(
+            "tacho_ripple_cycles_per_rev",
+            self.tacho_ripple_cycles_per_rev,
+            1.0,
+            1000.0,
+        )?;
+        check_range("velocity_noise_rad_s", self.velocity_noise_rad_s, 0.0, 10.0)?;
+        check_range("accel_noise_rad_s2", self.accel_noise_rad_s2, 0.0, 1000.0)?;
+        check_range(
+            "differentiator_time_constant_s",
+            self.differentiator_time_constant_s,
+            1e-5,
+            0.1,
+        )?;
+        check_range("differentiator_gain", self.differentiator_gain, 0.5, 1.5)?;
+        check_positive("velocity_limit_rad_s", self.velocity_limit_rad_s)?;
+        check_positive("accel_limit_rad_s2", self.accel_limit_rad_s2)?;
+        if !(4..=24).contains(&self.converter_bits) {
+            return Err(ParamError::OutOfRange {
+                name: "converter_bits",
+                min: 4.0,
+                max: 24.0,
+                got: f64::from(self.converter_bits),
+            });
+        }
+        check_positive("dac_limit_v", self.dac_limit_v)?;
+        check_range(
+            "amplifier_gain_a_per_v",
+            self.amplifier_gain_a_per_v,
+            0.01,
+            100.0,
+        )?;
+        check_range("current_limit_a", self.current_limit_a, 0.01, 100.0)?;
+        check_range(
+            "torque_constant_nm_per_a",
+            self.torque_constant_nm_per_a,
+            1e-3,
+            10.0,
+        )?;
+        check_range("control_period_s", self.control_period_s, 1e-5, 0.01)?;
+        if !(1..=64).contains(&self.substeps) {
+            return Err(ParamError::OutOfRange {
+                name: "substeps",
+                min: 1.0,
+                max: 64.0,
+                got: f64::from(self.substeps),
+            });
+        }
+        if 2.0 * self.cutoff_hz * self.control_period_s >= 0.5 {
+            return Err(ParamError::Inconsistent {
+                rule: "cutoff_hz must stay below a quarter of the sampling rate",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Tacho-generator: a voltage proportional to θ̇ (scaled here to rad/s), with optional ripple.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tacho {
+    ripple_fraction: f64,
+    cycles_per_rad: f64,
+}
+
+impl Tacho {
+    /// A tacho with the chain's ripple settings.
+    pub fn new(p: &SensorParams) -> Self {
+        Self {
+            ripple_fraction: p.tacho_ripple_fraction,
+            cycles_per_rad: p.tacho_ripple_cycles_per_rev / std::f64::consts::TAU,
+        }
+    }
+
+    /// Output at angle θ and velocity θ̇ (memoryless, so no state and no `step`).
+    pub fn output(&self, theta_rad: f64, omega_rad_s: f64) -> f64 {
+        if self.ripple_fraction == 0.0 {
+            return omega_rad_s;
+        }
+        let phase = std::f64::consts::TAU * self.cycles_per_rad * theta_rad;
+        omega_rad_s * (1.0 + self.ripple_fraction * phase.sin())
+    }
+}
+
+/// Analogue differentiator of Sec. 4.1: s·k / (τ s + 1), fed by the tacho.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Differentiator {
+    time_constant_s: f64,
+    gain: f64,
+    lagged: f64,
+    last_input: f64,
+    /// (dt, e^(−dt/τ)) of the last step: the fine step is constant, so the exponential is cached.
+    decay_cache: (f64, f64),
+}
+
+impl Differentiator {
+    /// A differentiator with the chain's time constant and gain.
+    pub fn new(p: &SensorParams) -> Self {
+        Self {
+            time_constant_s: p.differentiator_time_constant_s,
+            gain: p.differentiator_gain,
+            lagged: 0.0,
+            last_input: 0.0,
+            decay_cache: (0.0, 1.0),
+        }
+    }
+
+    /// Sets the internal state as if the input had been `input` for ever.
+    pub fn reset_to(&mut self, input: f64) {
+        self.lagged = input;
+        self.last_input = input;
+    }
+
+    /// Advances by `dt_s` with the input moving linearly from the last one to `input` (exact
+    /// for a ramp, so a constant slope comes out at exactly k × slope); returns k (u − x) / τ.
+    pub fn step(&mut self, input: f64, dt_s: f64) -> f64 {
+        if dt_s > 0.0 {
+            let tau = self.time_constant_s;
+            let slope_tau = (input - self.last_input) / dt_s * tau;
+            if self.decay_cache.0 != dt_s {
+                self.decay_cache = (dt_s, (-dt_s / tau).exp());
+            }
+            let decay = self.decay_cache.1;
+            // e = u − x obeys e' = du/dt − e/τ: e(h) = s τ + (e(0) − s τ) e^(−h/τ).
+            let e0 = self.last_input - self.lagged;
+            self.lagged = input - (slope_tau + (e0 - slope_tau) * decay);
+        }
+        self.last_input = input;
+        self.output(input)
+    }
+
+    /// Output for `input` without advancing time.
+    pub fn output(&self, input: f64) -> f64 {
+        self.gain * (input - self.lagged) / self.time_constant_s
+    }
+}
+
+/// Converter (A/D or D/A): saturates at ±limit, then rounds to the nearest of 2^bits levels.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Converter {
+    limit: f64,
+    lsb: f64,
+}
+
+impl Converter {
+    /// A converter spanning ±`limit` with `bits` bits (`bits = 0` means no quantisation).
+    pub fn new(limit: f64, bits: u32) -> Self {
+        let lsb = if bits == 0 {
+            0.0
+        } else {
+            2.0 * limit / f64::from(1u32 << bits.min(31))
+        };
+        Self { limit, lsb }
+    }
+
+    /// An ideal converter: no saturation, no quantisation.
+    pub fn ideal() -> Self {
+        Self {
+            limit: f64::INFINITY,
+            lsb: 0.0,
+        }
+    }
+
+    /// The converted value. NaN converts to 0.
+    pub fn convert(&self, x: f64) -> f64 {
+        if x.is_nan() {
+            return 0.0;
+        }
+        let clamped = x.clamp(-self.limit, self.limit);
+        if self.lsb > 0.0 {
+            (clamped / self.lsb).round() * self.lsb
+        } else {
+            clamped
+        }
+    }
+
+    /// Whether `x` is at or beyond the saturation limit.
+    pub fn saturates(&self, x: f64) -> bool {
+        x.abs() >= self.limit
+    }
+}
+
+/// 2nd-order Butterworth low-pass (Sec. 4.1), discretised by Tustin without prewarping,
+/// in transposed direct form II.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LowPass {
+    b: [f64; 3],
+    a: [f64; 2],
+    s: [f64; 2],
+    bypass: bool,
+}
+
+impl LowPass {
+    /// A filter with cut-off `cutoff_hz` sampled every `period_s`; `bypass` passes the input.
+    pub fn new(cutoff_hz: f64, period_s: f64, bypass: bool) -> Self {
+        let wc = std::f64::consts::TAU * cutoff_hz;
+        let c = 2.0 / period_s;
+        let k = std::f64::consts::SQRT_2 * wc * c;
+        let a0 = c * c + k + wc * wc;
+        let b0 = wc * wc / a0;
+        Self {
+            b: [b0, 2.0 * b0, b0],
+            a: [
+                (2.0 * wc * wc - 2.0 * c * c) / a0,
+                (c * c - k + wc * wc) / a0,
+            ],
+            s: [0.0; 2],
+            bypass,
+        }
+    }
+
+    /// Sets the state as if the input had been `input` for ever (output = input).
+    pub fn reset_to(&mut self, input: f64) {
+        self.s = [(1.0 - self.b[0]) * input, (self.b[2] - self.a[1]) * input];
+    }
+
+    /// Advances one sample.
+    pub fn step(&mut self, input: f64) -> f64 {
+        if self.bypass {
+            return input;
+        }
+        let y = self.b[0] * input + self.s[0];
+        self.s[0] = self.b[1] * input - self.a[0] * y + self.s[1];
+        self.s[1] = self.b[2] * input - self.a[1] * y;
+        y
+    }
+}
+
+/// Current-controlled servo amplifier (Sec. 2.4, eq. 10): I = K_a V_in, limited to ±I_peak.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ServoAmplifier {
+    gain_a_per_v: f64,
+    limit_a: f64,
+}
+
+impl ServoAmplifier {
+    /// An amplifier with the chain's gain and limit.
+    pub fn new(p: &SensorParams) -> Self {
+        Self {
+            gain_a_per_v: p.amplifier_gain_a_per_v,
+            limit_a: p.current_limit_a,
+        }
+    }
+
+    /// Output current for input voltage `v_in` (saturates at the current limit).
+    pub fn current_a(&self, v_in: f64) -> f64 {
+        (self.gain_a_per_v * v_in).clamp(-self.limit_a, self.limit_a)
+    }
+}
+
+/// A small seeded Gaussian generator (SplitMix64 + Box-Muller): the same on every platform.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Noise {
+    seed: u64,
+    state: u64,
+    spare: Option<f64>,
+}
+
+impl Noise {
+    /// A generator with this seed.
+    pub fn new(seed: u64) -> Self {
+        Self {
+            seed,
+            state: seed,
+            spare: None,
+        }
+    }
+
+    /// Restarts the sequence.
+    pub fn reset(&mut self) {
+        *self = Self::new(self.seed);
+    }
+
+    fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    fn uniform(&mut self) -> f64 {
+        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+
+    /// A standard normal sample.
+    pub fn gaussian(&mut self) -> f64 {
+        if let Some(s) = self.spare.take() {
+            return s;
+        }
+        let r = (-2.0 * self.uniform().ln()).sqrt();
+        let phi = std::f64::consts::TAU * self.uniform();
+        self.spare = Some(r * phi.sin());
+        r * phi.cos()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn butterworth_has_unit_dc_gain_and_minus_3db_at_cutoff() {
+        let period = paper::CONTROL_PERIOD_S;
+        let mut f = LowPass::new(10.0, period, false);
+        let mut y = 0.0;
+        for _ in 0..20_000 {
+            y = f.step(1.0);
+        }
+        assert!((y - 1.0).abs() < 1e-9);
+        let mut f = LowPass::new(10.0, period, false);
+        let mut peak: f64 = 0.0;
+        for k in 0..60_000 {
+            let t = k as f64 * period;
+            let y = f.step((std::f64::consts::TAU * 10.0 * t).sin());
+            if t > 3.0 {
+                peak = peak.max(y.abs());
+            }
+        }
+        // Tustin without prewarping shifts the cut-off by (π fc T)²/3 ≈ 0.002 %: negligible.
+        assert!(
+            (peak - std::f64::consts::FRAC_1_SQRT_2).abs() < 2e-3,
+            "{peak}"
+        );
+    }
+
+    #[test]
+    fn reset_to_gives_steady_state() {
+        let mut f = LowPass::new(10.0, 2.6e-4, false);
+        f.reset_to(60.0);
+        assert!((f.step(60.0) - 60.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn converter_saturates_and_quantises() {
+        let c = Converter::new(66.0, 12);
+        assert_eq!(c.convert(100.0), 66.0);
+        assert!((c.convert(1.0) - 1.0).abs() <= 66.0 / 4096.0);
+        assert_eq!(c.convert(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn differentiator_tracks_a_ramp() {
+        let p = SensorParams::default();
+        let mut d = Differentiator::new(&p);
+        let mut a = 0.0;
+        for k in 1..=1000 {
+            a = d.step(50.0 * k as f64 * 1e-4, 1e-4);
+        }
+        assert!((a - 50.0).abs() < 1e-6, "{a}");
+    }
+
+    #[test]
+    fn noise_is_seeded_and_standard() {
+        let mut n = Noise::new(7);
+        let xs: Vec<f64> = (0..20_000).map(|_| n.gaussian()).collect();
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
+        assert!(mean.abs() < 0.03 && (var - 1.0).abs() < 0.05);
+        n.reset();
+        assert_eq!(n.gaussian(), xs[0]);
+    }
+}
