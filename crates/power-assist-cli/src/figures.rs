@@ -54,7 +54,7 @@ pub fn figure(rep: &Reproduction, prefix: &str, title: &str) -> Chart {
         x_label: "time t (s)".into(),
         y_label: "angular velocity (rad/s)".into(),
         x_range: Some((0.0, x_max)),
-        y_range: Some((-10.0, 100.0)),
+        y_range: Some((-25.0, 100.0)),
         series,
     }
 }

@@ -131,14 +131,16 @@ pub fn draw<DB: DrawingBackend>(
             Style::Theory => (BLACK.to_rgba(), 1),
         };
         let style = ShapeStyle::from(&color).stroke_width(width);
-        let pts: Vec<(f64, f64)> = decimate(&s.points)
-            .into_iter()
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .map(|(x, y)| (x, y.clamp(y0, y1)))
-            .collect();
-        ctx.draw_series(LineSeries::new(pts, style))?
-            .label(s.label.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        // A curve breaks where it leaves the plot (a theory ramp past the top), not clamped.
+        let inside = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite() && p.1 >= y0 && p.1 <= y1;
+        let pts = decimate(&s.points);
+        let runs = pts.split(|p| !inside(p)).filter(|r| !r.is_empty());
+        let drawn = ctx.draw_series(runs.map(|r| PathElement::new(r.to_vec(), style)))?;
+        if !s.label.is_empty() {
+            drawn
+                .label(s.label.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+        }
     }
     if chart.series.iter().any(|s| !s.label.is_empty()) {
         ctx.configure_series_labels()

@@ -1,6 +1,6 @@
 //! Closed-loop speed: simulated seconds per wall second at the paper's 0.26 ms period.
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::{criterion_main, Criterion, Throughput};
 use power_assist::closed_loop::{ClosedLoop, Hand};
 use power_assist::experiments;
 
@@ -20,5 +20,25 @@ fn closed_loop(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, closed_loop);
+fn reproduce(c: &mut Criterion) {
+    let mut g = c.benchmark_group("reproduce");
+    g.sample_size(10);
+    // The whole Sec. 4 table, including the three α sweeps.
+    g.bench_function("all_experiments", |b| {
+        b.iter(|| {
+            power_assist::report::reproduce()
+                .expect("presets are valid")
+                .rows
+                .len()
+        })
+    });
+    g.finish();
+}
+
+// criterion's macro defines an undocumented function.
+#[allow(missing_docs)]
+mod group {
+    criterion::criterion_group!(benches, super::closed_loop, super::reproduce);
+}
+use group::benches;
 criterion_main!(benches);

@@ -178,6 +178,14 @@ pub struct Sample {
     pub velocity_saturated: bool,
 }
 
+/// What one sample's computation outputs.
+#[derive(Debug, Clone, Copy)]
+struct Command {
+    detected_nm: f64,
+    v_in: f64,
+    current_a: f64,
+}
+
 /// The closed loop. Build with [`ClosedLoop::new`], advance with [`ClosedLoop::step`].
 #[derive(Debug, Clone)]
 pub struct ClosedLoop {
@@ -367,6 +375,19 @@ impl ClosedLoop {
         self.step_recording(hand, dt_s, |_| {});
     }
 
+    /// Detector, eq. (5), then the assist law, then eq. (11): V_in = T_cmd / (K̂_t K̂_a),
+    /// the D/A and the servo amplifier (eqs. 2, 10). No state changes.
+    fn command(&self, m: &Measurement, hats: &Identified) -> Command {
+        let detected_nm = self.detector.detect(m);
+        let command_nm = self.params.law.torque_command(m, hats, detected_nm);
+        let v_in = self.dac.convert(command_nm / hats.torque_per_volt());
+        Command {
+            detected_nm,
+            v_in,
+            current_a: self.amplifier.current_a(v_in),
+        }
+    }
+
     /// One control period: sample, compute, output, then integrate the plant.
     fn control_period(&mut self, hand: Hand) {
         let s = self.params.sensors;
@@ -413,7 +434,7 @@ impl ClosedLoop {
         if !at_rest {
             self.direction = omega_f.signum();
         }
-        let m = Measurement {
+        let mut m = Measurement {
             theta_rad: st.theta_rad,
             omega_rad_s: omega_f,
             accel_rad_s2: accel_f,
@@ -421,12 +442,38 @@ impl ClosedLoop {
             direction: self.direction,
             at_rest,
         };
-        // Detector, eq. (5), then the assist law, then eq. (11): V_in = T_cmd / (K̂_t K̂_a).
-        let detected = self.detector.detect(&m);
-        let command_nm = self.params.law.torque_command(&m, &hats, detected);
-        self.v_in = self.dac.convert(command_nm / hats.torque_per_volt());
-        // Servo amplifier and motor, eqs. (2) and (10).
-        self.current_a = self.amplifier.current_a(self.v_in);
+        let mut out = self.command(&m, &hats);
+        if s.ideal {
+            // An exact, instantaneous derivative closes the algebraic loop of α Ĵ θ̈ within
+            // the sample: solve θ̈ = plant(T_m(θ̈)) by the secant method (exact where affine).
+            let residual = |a: f64, m: &mut Measurement, lp: &Self| {
+                m.accel_rad_s2 = a;
+                let o = lp.command(m, &hats);
+                let motor = PlantInput {
+                    motor_torque_nm: s.torque_constant_nm_per_a * o.current_a,
+                    manual_torque_nm: manual_nm,
+                };
+                (lp.plant.acceleration_with(motor) - a, o)
+            };
+            let (mut a0, mut a1) = (accel_f, accel_f + 1.0);
+            let (mut f0, _) = residual(a0, &mut m, self);
+            for _ in 0..8 {
+                let (f1, o) = residual(a1, &mut m, self);
+                out = o;
+                if f1 == 0.0 || f1 == f0 {
+                    break;
+                }
+                let a2 = a1 - f1 * (a1 - a0) / (f1 - f0);
+                (a0, f0, a1) = (a1, f1, a2);
+            }
+            if !out.current_a.is_finite() {
+                out = self.command(&m, &hats);
+            }
+        }
+        let detected = out.detected_nm;
+        self.v_in = out.v_in;
+        self.current_a = out.current_a;
+        let accel_f = m.accel_rad_s2;
         let motor_nm = s.torque_constant_nm_per_a * self.current_a;
 
         self.sample = Sample {
@@ -434,7 +481,7 @@ impl ClosedLoop {
             theta_rad: st.theta_rad,
             omega_rad_s: st.omega_rad_s,
             omega_meas_rad_s: omega_ad,
-            accel_meas_rad_s2: accel_ad,
+            accel_meas_rad_s2: if s.ideal { accel_f } else { accel_ad },
             omega_filtered_rad_s: omega_f,
             accel_filtered_rad_s2: accel_f,
             motor_torque_nm: motor_nm,

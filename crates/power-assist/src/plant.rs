@@ -177,6 +177,11 @@ pub struct PlantInput {
 pub struct Winch {
     params: WinchParams,
     inertia: f64,
+    tau_s: f64,
+    inv_viscous: f64,
+    inv_inertia: f64,
+    /// (h, e^(−h/τ)) of the last full step: the fine step is constant, so this is cached.
+    decay_cache: (f64, f64),
     initial: WinchState,
     state: WinchState,
     last_accel: f64,
@@ -203,6 +208,10 @@ impl Winch {
         Ok(Self {
             params,
             inertia: params.inertia_kg_m2(),
+            tau_s: params.inertia_kg_m2() / params.viscous_nm_s_per_rad,
+            inv_viscous: 1.0 / params.viscous_nm_s_per_rad,
+            inv_inertia: 1.0 / params.inertia_kg_m2(),
+            decay_cache: (0.0, 1.0),
             initial,
             state: initial,
             last_accel: 0.0,
@@ -274,19 +283,37 @@ impl Winch {
         let p = &self.params;
         // Eq. (1): J θ̈ = T_m + T_o − F_b θ̇ − F_c − g(θ), with F_c from eq. (3).
         (drive_nm - p.viscous_nm_s_per_rad * omega_rad_s - direction * p.coulomb_dynamic_nm)
-            / self.inertia
+            * self.inv_inertia
+    }
+
+    /// θ̈ at this instant if `input` were applied now (no time passes): eq. (1) while sliding,
+    /// 0 while static friction or a travel limit holds, the breakaway acceleration otherwise.
+    pub fn acceleration_with(&self, input: PlantInput) -> f64 {
+        let p = &self.params;
+        let drive = input.motor_torque_nm + input.manual_torque_nm - p.gravity_torque_nm();
+        if !drive.is_finite() {
+            return 0.0;
+        }
+        let direction = match self.state.contact {
+            Contact::Sliding { direction } if self.state.omega_rad_s != 0.0 => f64::from(direction),
+            Contact::AtTop if drive <= p.coulomb_static_nm => return 0.0,
+            Contact::AtFloor if drive >= -p.coulomb_static_nm => return 0.0,
+            _ if drive.abs() <= p.coulomb_static_nm => return 0.0,
+            _ => drive.signum(),
+        };
+        self.derivatives(self.state.omega_rad_s, drive, direction)
     }
 
     /// Advances the plant by `dt_s` with the torques held. Never fails: non-finite torques are
     /// treated as zero, and the travel limits stop the weight.
     pub fn step(&mut self, input: PlantInput, dt_s: f64) {
-        let p = self.params;
+        let p = &self.params;
         let mut drive = input.motor_torque_nm + input.manual_torque_nm - p.gravity_torque_nm();
         if !drive.is_finite() {
             drive = 0.0;
         }
         let mut left = if dt_s.is_finite() { dt_s.max(0.0) } else { 0.0 };
-        let tau = self.inertia / p.viscous_nm_s_per_rad;
+        let tau = self.tau_s;
         let floor = p.floor_angle_rad();
         self.last_accel = 0.0;
         for _ in 0..MAX_EVENTS_PER_STEP {
@@ -318,11 +345,14 @@ impl Winch {
                 direction: direction as i8,
             };
             let w0 = self.state.omega_rad_s;
-            let w_inf = (drive - direction * p.coulomb_dynamic_nm) / p.viscous_nm_s_per_rad;
+            let w_inf = (drive - direction * p.coulomb_dynamic_nm) * self.inv_viscous;
             // Exact solution of eq. (1) with constant torque: ω(t) = ω∞ + (ω0 − ω∞) e^(−t/τ).
             let mut t = left;
             let mut reversal = false;
-            let mut decay = (-t / tau).exp();
+            if self.decay_cache.0 != t {
+                self.decay_cache = (t, (-t / tau).exp());
+            }
+            let mut decay = self.decay_cache.1;
             let w_end = w_inf + (w0 - w_inf) * decay;
             if w_end * direction <= 0.0 {
                 // The velocity reaches zero within the step: find when.

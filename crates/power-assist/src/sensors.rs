@@ -235,7 +235,12 @@ impl Differentiator {
 pub struct Converter {
     limit: f64,
     lsb: f64,
+    inv_lsb: f64,
 }
+
+/// 1.5 × 2^52: adding and subtracting it rounds an f64 below 2^51 to the nearest integer
+/// (ties to even) without a libm call.
+const ROUNDING_MAGIC: f64 = 6_755_399_441_055_744.0;
 
 impl Converter {
     /// A converter spanning ±`limit` with `bits` bits (`bits = 0` means no quantisation).
@@ -245,7 +250,11 @@ impl Converter {
         } else {
             2.0 * limit / f64::from(1u32 << bits.min(31))
         };
-        Self { limit, lsb }
+        Self {
+            limit,
+            lsb,
+            inv_lsb: if lsb > 0.0 { 1.0 / lsb } else { 0.0 },
+        }
     }
 
     /// An ideal converter: no saturation, no quantisation.
@@ -253,6 +262,7 @@ impl Converter {
         Self {
             limit: f64::INFINITY,
             lsb: 0.0,
+            inv_lsb: 0.0,
         }
     }
 
@@ -263,7 +273,8 @@ impl Converter {
         }
         let clamped = x.clamp(-self.limit, self.limit);
         if self.lsb > 0.0 {
-            (clamped / self.lsb).round() * self.lsb
+            // |clamped / lsb| ≤ 2^(bits−1) ≤ 2^23, far below the 2^51 the trick needs.
+            ((clamped * self.inv_lsb + ROUNDING_MAGIC) - ROUNDING_MAGIC) * self.lsb
         } else {
             clamped
         }

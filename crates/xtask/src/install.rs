@@ -1,0 +1,109 @@
+//! Idempotent installation of what the project needs: the wasm32 target, the pinned
+//! wasm-bindgen CLI and wasm-pack, Debian's Chromium, and the browser tests' npm packages.
+
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+
+use crate::{root, run, run_in, WASM_BINDGEN_VERSION, WASM_PACK_VERSION};
+
+/// `rustup target add wasm32-unknown-unknown` (0.1 s when present).
+pub fn rust_target() -> Result<(), String> {
+    run("rustup", &["target", "add", "wasm32-unknown-unknown"])
+}
+
+fn version_of(program: &str) -> Option<String> {
+    let out = Command::new(program).arg("--version").output().ok()?;
+    out.status
+        .success()
+        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// Installs `krate` at `version` with `cargo install` unless `program --version` reports it.
+fn cargo_tool(program: &str, krate: &str, version: &str, extra: &[&str]) -> Result<(), String> {
+    if version_of(program).is_some_and(|v| v.contains(version)) {
+        return Ok(());
+    }
+    let mut args = vec!["install", krate, "--version", version];
+    args.extend_from_slice(extra);
+    run("cargo", &args)
+}
+
+/// The pinned wasm-bindgen CLI (no `--locked`: its lockfile pins a crate the registry lacks)
+/// and wasm-pack.
+pub fn web_tools() -> Result<(), String> {
+    rust_target()?;
+    cargo_tool(
+        "wasm-bindgen",
+        "wasm-bindgen-cli",
+        WASM_BINDGEN_VERSION,
+        &[
+            "--no-default-features",
+            "--bin",
+            "wasm-bindgen",
+            "--bin",
+            "wasm-bindgen-test-runner",
+        ],
+    )?;
+    if version_of("wasm-bindgen-test-runner").is_none() {
+        run(
+            "cargo",
+            &[
+                "install",
+                "wasm-bindgen-cli",
+                "--version",
+                WASM_BINDGEN_VERSION,
+                "--force",
+                "--no-default-features",
+                "--bin",
+                "wasm-bindgen",
+                "--bin",
+                "wasm-bindgen-test-runner",
+            ],
+        )?;
+    }
+    cargo_tool("wasm-pack", "wasm-pack", WASM_PACK_VERSION, &["--locked"])
+}
+
+/// Starts `apt-get install chromium` in the background if Chromium is missing, so that it
+/// overlaps the compiles. `None` when nothing needs installing.
+pub fn chromium_in_background() -> Option<Child> {
+    if Path::new("/usr/bin/chromium").exists() {
+        return None;
+    }
+    eprintln!("$ apt-get update && apt-get install -y chromium (in the background)");
+    Command::new("sh")
+        .args([
+            "-c",
+            "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver",
+        ])
+        .stdout(Stdio::null())
+        .spawn()
+        .ok()
+}
+
+/// Waits for [`chromium_in_background`] and checks that Chromium is there.
+pub fn chromium_wait(child: Option<Option<Child>>) -> Result<(), String> {
+    if let Some(Some(mut c)) = child {
+        let status = c.wait().map_err(|e| format!("apt-get: {e}"))?;
+        if !status.success() {
+            return Err(format!("apt-get install chromium failed ({status})"));
+        }
+    }
+    Ok(())
+}
+
+/// `npm ci` in tests/browser unless node_modules matches package-lock.json already.
+pub fn npm_packages() -> Result<(), String> {
+    let dir = root().join("tests/browser");
+    let lock = std::fs::read(dir.join("package-lock.json")).ok();
+    let stamp = std::fs::read(dir.join("node_modules/.installed-lock.json")).ok();
+    if lock.is_some() && lock == stamp {
+        return Ok(());
+    }
+    run_in(&dir, "npm", &["ci", "--no-audit", "--no-fund"])?;
+    if let Some(lock) = lock {
+        std::fs::write(dir.join("node_modules/.installed-lock.json"), lock)
+            .map_err(|e| format!("writing the npm stamp: {e}"))?;
+    }
+    Ok(())
+}

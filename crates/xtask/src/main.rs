@@ -1,0 +1,145 @@
+//! `cargo xtask`: the project's automation, written in Rust with no dependencies.
+//!
+//! - `cargo xtask test`: installs what is missing, then runs every check: format, clippy,
+//!   native tests, the model's wasm32 build, the web crate's wasm tests and the browser tests.
+//! - `cargo xtask serve [--port N]`: installs what is missing, builds the page and serves
+//!   `web/` on 127.0.0.1.
+//! - `cargo xtask build-web`: only builds `web/pkg/`.
+//!
+//! Every install step is idempotent: a tool already present at the pinned version is used.
+
+mod install;
+mod serve;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, ExitCode};
+
+/// The pinned wasm-bindgen version: the crate (`=` in Cargo.toml) and the CLI must match.
+pub const WASM_BINDGEN_VERSION: &str = "0.2.130";
+/// The pinned wasm-pack version.
+pub const WASM_PACK_VERSION: &str = "0.15.1";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let result = match args.first().map(String::as_str) {
+        Some("test") => test(&args[1..]),
+        Some("serve") => serve::serve(&args[1..]),
+        Some("build-web") => install::web_tools().and_then(|()| build_web()),
+        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] | build-web".into()),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+/// The workspace root (two levels above this crate).
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .ancestors()
+        .nth(2)
+        .expect("xtask lives in crates/xtask")
+        .to_path_buf()
+}
+
+/// Runs a command in the workspace root, echoing it; fails on a non-zero exit.
+pub fn run(program: &str, args: &[&str]) -> Result<(), String> {
+    run_in(&root(), program, args)
+}
+
+/// Runs a command in `dir`, echoing it; fails on a non-zero exit.
+pub fn run_in(dir: &Path, program: &str, args: &[&str]) -> Result<(), String> {
+    eprintln!("$ {program} {}", args.join(" "));
+    let status = Command::new(program)
+        .args(args)
+        .current_dir(dir)
+        .status()
+        .map_err(|e| format!("cannot start {program}: {e}"))?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("{program} {} failed ({status})", args.join(" ")))
+    }
+}
+
+/// Builds the web crate into `web/pkg/` with wasm-pack (`--target web`, wasm-opt off).
+pub fn build_web() -> Result<(), String> {
+    run(
+        "wasm-pack",
+        &[
+            "build",
+            "crates/power-assist-web",
+            "--release",
+            "--target",
+            "web",
+            "--mode",
+            "no-install",
+            "--no-typescript",
+            "--no-pack",
+            "--out-dir",
+            "../../web/pkg",
+        ],
+    )
+}
+
+fn test(args: &[String]) -> Result<(), String> {
+    let browser = !args.iter().any(|a| a == "--no-browser");
+    install::rust_target()?;
+    let web = root().join("crates/power-assist-web").exists();
+    if web {
+        install::web_tools()?;
+    }
+    let browser = browser && web && root().join("tests/browser/package.json").exists();
+    let apt = if browser {
+        Some(install::chromium_in_background())
+    } else {
+        None
+    };
+    run("cargo", &["fmt", "--all", "--", "--check"])?;
+    run(
+        "cargo",
+        &[
+            "clippy",
+            "--workspace",
+            "--all-targets",
+            "--release",
+            "--",
+            "-D",
+            "warnings",
+        ],
+    )?;
+    run("cargo", &["test", "--workspace", "--release"])?;
+    run(
+        "cargo",
+        &[
+            "build",
+            "-p",
+            "power-assist",
+            "--target",
+            "wasm32-unknown-unknown",
+            "--release",
+        ],
+    )?;
+    if web {
+        build_web()?;
+        install::chromium_wait(apt)?;
+        run_in(
+            &root().join("crates/power-assist-web"),
+            "wasm-pack",
+            &["test", "--node", "--release", "--mode", "no-install"],
+        )?;
+    }
+    if browser {
+        install::npm_packages()?;
+        run_in(
+            &root().join("tests/browser"),
+            "node",
+            &["--test", "--test-concurrency=1"],
+        )?;
+    }
+    eprintln!("xtask: all checks passed");
+    Ok(())
+}

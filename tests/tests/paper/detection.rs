@@ -1,0 +1,77 @@
+//! Sec. 2.2, eq. (5): the detector recovers the manual torque from the motor current and the
+//! internal sensors, without a force sensor, once the 10 Hz filter has settled. Breaks if a
+//! term of eq. (5) is dropped or carries a different lag from the others.
+
+use paper_tests::assert_rel;
+use power_assist::assist::{AssistLaw, Compensation};
+use power_assist::closed_loop::{ClosedLoop, Hand, LoopParams};
+use power_assist::detector::TorqueSource;
+use power_assist::experiments::START_THETA_RAD;
+use power_assist::sensors::SensorParams;
+
+fn detected_mean(params: LoopParams, hand_nm: f64) -> (f64, f64) {
+    let mut lp = ClosedLoop::new(params).unwrap();
+    let hand = Hand::Torque { torque_nm: hand_nm };
+    lp.step(hand, 2.0); // settle: 4 time constants of the 10 Hz filter many times over
+    let (mut sum_d, mut sum_t, mut n) = (0.0, 0.0, 0.0);
+    lp.step_recording(hand, 1.0, |s| {
+        sum_d += s.detected_manual_torque_nm;
+        sum_t += s.manual_torque_nm;
+        n += 1.0;
+    });
+    (sum_d / n, sum_t / n)
+}
+
+fn params(law: AssistLaw, source: TorqueSource, sensors: SensorParams) -> LoopParams {
+    LoopParams {
+        law,
+        torque_source: source,
+        sensors,
+        initial_theta_rad: START_THETA_RAD,
+        ..LoopParams::default()
+    }
+}
+
+#[test]
+fn detector_recovers_a_constant_hand_torque() {
+    // 4 mN m pull (0.4 N at the cord) under Coulomb and gravity compensation: the weight
+    // runs at a steady 11 rad/s, so every term of eq. (5) is at work.
+    let law = AssistLaw::Variable(Compensation::new(0.0, 0.0, 1.0, 1.0));
+    for source in [TorqueSource::Current, TorqueSource::Voltage] {
+        let (d, t) = detected_mean(params(law, source, SensorParams::default()), 4.0e-3);
+        // 2 %: the A/D and D/A steps (0.55 mN m on the torque) average out to this.
+        assert_rel(&format!("detected torque, {source:?}"), d, t, 0.02);
+    }
+}
+
+#[test]
+fn detector_sees_through_ripple_and_noise() {
+    let sensors = SensorParams {
+        tacho_ripple_fraction: 0.05,
+        velocity_noise_rad_s: 0.2,
+        accel_noise_rad_s2: 5.0,
+        ..SensorParams::default()
+    };
+    let law = AssistLaw::Variable(Compensation::new(0.5, 0.5, 1.0, 1.0));
+    let (d, t) = detected_mean(params(law, TorqueSource::Current, sensors), 2.0e-3);
+    // 5 %: 5 % tacho ripple at 32 cycles/rev is filtered, not removed.
+    assert_rel("detected torque with ripple and noise", d, t, 0.05);
+}
+
+#[test]
+fn detector_follows_the_auxiliary_weight_in_fig_7a() {
+    let sc = power_assist::experiments::fig7('a').unwrap();
+    let s = sc.run().unwrap();
+    let tail: Vec<_> = s.iter().filter(|x| x.t_s > 2.0).collect();
+    let d = tail
+        .iter()
+        .map(|x| x.detected_manual_torque_nm)
+        .sum::<f64>()
+        / tail.len() as f64;
+    assert_rel(
+        "detected m g r",
+        d,
+        sc.params.winch.aux_weight_torque_nm(),
+        0.02,
+    );
+}

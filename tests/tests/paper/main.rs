@@ -1,0 +1,17 @@
+//! Power Assist Lab's results section: the paper's Sec. 4 claims, one module per figure or
+//! claim, each asserting the paper's numbers against the model (or, where the model honestly
+//! does not reach them, the model's own value with the deviation named).
+
+mod bad_input;
+mod detection;
+mod energy;
+mod fig7_step_response;
+mod fig8_damping;
+mod fig9_hunting;
+mod gain_laws;
+mod gravity_only;
+mod ideal_sensors;
+mod manual_handling;
+
+/// Reading tolerance for the paper's numbers: a line width on the printed figures, about 5 %.
+pub const READING: f64 = power_assist::report::READING_TOLERANCE;
