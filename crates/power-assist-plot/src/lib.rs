@@ -114,8 +114,8 @@ pub fn draw<DB: DrawingBackend>(
     let mut ctx = ChartBuilder::on(area)
         .caption(&chart.title, font.clone())
         .margin(font_px / 2)
-        .x_label_area_size(font_px * 2 + 4)
-        .y_label_area_size(font_px * 3 + 8)
+        .x_label_area_size(font_px * 3)
+        .y_label_area_size(font_px * 5)
         .build_cartesian_2d(x0..x1, y0..y1)?;
     ctx.configure_mesh()
         .x_desc(&chart.x_label)

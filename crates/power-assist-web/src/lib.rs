@@ -1,0 +1,735 @@
+//! The browser page's handle over the model crate: one exported type, [`Lab`], wrapping the
+//! closed loop. Only numbers, strings and canvases cross the boundary. Every exported method
+//! returns `Result<_, JsError>` where input can be bad, converts errors in one place, and
+//! never panics; a panic would still be reported on the page by the hook [`start`] installs.
+
+mod equations;
+mod scene;
+pub mod settings;
+
+use std::collections::VecDeque;
+
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use power_assist::closed_loop::{ClosedLoop, Hand, Sample};
+use power_assist::detector::Identified;
+use power_assist::experiments::{self as ex, Protocol, Scenario};
+use power_assist::paper;
+use power_assist_plot::{Chart, Series, Style};
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+use scene::{Camera, SceneState};
+use settings::Settings;
+
+/// Seconds of every control period kept for the CSV export (60 s is 230,000 rows, 15 MB).
+pub const RECORD_S: f64 = 60.0;
+/// Seconds shown by the scrolling plots.
+pub const PLOT_WINDOW_S: f64 = 5.0;
+/// Plot history keeps every n-th control period (13 × 0.26 ms ≈ 3.4 ms, 1,470 points in 5 s).
+pub const PLOT_DECIMATION: u64 = 13;
+/// The pointer's spring: stiff enough to feel direct, soft enough to stay stable at α = 0.85.
+pub const POINTER_STIFFNESS_N_PER_M: f64 = 300.0;
+/// The pointer spring's damping.
+pub const POINTER_DAMPING_N_S_PER_M: f64 = 20.0;
+/// Time constant of the smoothing of the pointer's velocity.
+pub const ANCHOR_SMOOTHING_S: f64 = 0.05;
+/// Longest simulated time one `advance` accepts (a frame of a stalled tab is capped by the page).
+pub const MAX_ADVANCE_S: f64 = 1.0;
+
+/// The one place errors become JavaScript errors.
+fn js(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// Installs a panic hook that shows the message on the page (`#panic`) as well as the console.
+#[wasm_bindgen(start)]
+pub fn start() {
+    std::panic::set_hook(Box::new(|info| {
+        let msg = format!("The simulator stopped on an internal error (a bug): {info}. Reload the page; your settings are kept in the address.");
+        web_sys::console::error_1(&msg.clone().into());
+        if let Some(el) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("panic"))
+        {
+            el.set_text_content(Some(&msg));
+            let _ = el.remove_attribute("hidden");
+        }
+    }));
+}
+
+/// How the hand is on the weight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Grip {
+    Free,
+    Pointer { anchor_depth_m: f64 },
+    Key { force_n: f64 },
+}
+
+/// The simulator behind the page.
+#[wasm_bindgen]
+pub struct Lab {
+    lp: ClosedLoop,
+    settings: Settings,
+    scenario: Option<Scenario>,
+    run_start_s: f64,
+    recording: VecDeque<Sample>,
+    dropped: bool,
+    history: VecDeque<Sample>,
+    grip: Grip,
+    anchor_prev: Option<(f64, f64)>,
+    grab_offset_m: f64,
+    camera: Camera,
+}
+
+fn scenario_for(id: &str) -> Option<Scenario> {
+    ex::preset(id)
+}
+
+#[wasm_bindgen]
+impl Lab {
+    /// A simulator with these settings (JSON, as [`Lab::settings_json`] gives), or the defaults
+    /// when `settings_json` is empty.
+    #[wasm_bindgen(constructor)]
+    pub fn new(settings_json: &str) -> Result<Lab, JsError> {
+        let settings = if settings_json.trim().is_empty() {
+            Settings::default()
+        } else {
+            Settings::from_json(settings_json).map_err(js)?
+        };
+        Self::build(settings).map_err(js)
+    }
+
+    /// The settings in force, as JSON.
+    pub fn settings_json(&self) -> String {
+        self.settings.to_json()
+    }
+
+    /// Applies new settings without resetting the run. On error nothing changes.
+    pub fn apply_settings(&mut self, settings_json: &str) -> Result<(), JsError> {
+        let s = Settings::from_json(settings_json).map_err(js)?;
+        let mut params = s.loop_params();
+        params.initial_omega_rad_s = self.lp.params().initial_omega_rad_s;
+        self.lp.reconfigure(params).map_err(js)?;
+        self.scenario = scenario_for(&s.preset);
+        self.settings = s;
+        Ok(())
+    }
+
+    /// Loads a preset (the paper's protocol, gains and rig) and restarts the run from its
+    /// initial state. Unknown ids are refused.
+    pub fn load_preset(&mut self, id: &str) -> Result<(), JsError> {
+        if !settings::PRESETS.contains(&id) || id == "custom" {
+            return Err(js(format!(
+                "unknown preset '{id}'; valid: {}",
+                settings::PRESETS[..14].join(", ")
+            )));
+        }
+        let sc = scenario_for(id);
+        let s = Settings::preset(id, sc.as_ref()).map_err(js)?;
+        let mut next = Self::build(s).map_err(js)?;
+        next.camera = self.camera;
+        *self = next;
+        Ok(())
+    }
+
+    /// Restarts the run from the initial state of the settings (or of the active preset).
+    pub fn reset(&mut self) {
+        self.lp.reset();
+        self.clear_records();
+    }
+
+    /// Advances the simulation by `dt_s` of simulated time (0 to 1 s) at the 0.26 ms period.
+    pub fn advance(&mut self, dt_s: f64) -> Result<(), JsError> {
+        if !dt_s.is_finite() || !(0.0..=MAX_ADVANCE_S).contains(&dt_s) {
+            return Err(js(format!(
+                "dt_s must be a number in [0, {MAX_ADVANCE_S}], got {dt_s}"
+            )));
+        }
+        let hand = self.hand(dt_s);
+        let start = self.run_start_s;
+        let (rec, hist, dropped) = (&mut self.recording, &mut self.history, &mut self.dropped);
+        let period = self.lp.params().sensors.control_period_s;
+        let cap = (RECORD_S / period) as usize;
+        let window = (PLOT_WINDOW_S / period) as u64;
+        self.lp.step_recording(hand, dt_s, |s| {
+            let mut s = *s;
+            s.t_s -= start;
+            if rec.len() >= cap {
+                rec.pop_front();
+                *dropped = true;
+            }
+            rec.push_back(s);
+            let k = (s.t_s / period).round() as u64;
+            if k.is_multiple_of(PLOT_DECIMATION) {
+                hist.push_back(s);
+                while hist.len() as u64 > window / PLOT_DECIMATION {
+                    hist.pop_front();
+                }
+            }
+        });
+        Ok(())
+    }
+
+    /// Grabs the weight with the pointer: a spring from `anchor_depth_m` (metres below the top
+    /// stop) to the weight. Refuses non-finite depths.
+    pub fn grab(&mut self, anchor_depth_m: f64) -> Result<(), JsError> {
+        if !anchor_depth_m.is_finite() {
+            return Err(js("anchor_depth_m must be a finite number of metres"));
+        }
+        self.grip = Grip::Pointer { anchor_depth_m };
+        self.grab_offset_m = 0.0;
+        Ok(())
+    }
+
+    /// Grabs or drags at a canvas position (CSS px from the scene's top), as the pointer does.
+    /// The point grabbed keeps its offset from the cord's end, so grabbing does not pull.
+    pub fn grab_at(&mut self, y_px: f64) -> Result<(), JsError> {
+        if !y_px.is_finite() {
+            return Err(js("y_px must be a finite number"));
+        }
+        let at = self.camera.depth_at(y_px);
+        if !matches!(self.grip, Grip::Pointer { .. }) {
+            self.grab_offset_m = at - self.lp.plant().depth_m();
+        }
+        self.grip = Grip::Pointer {
+            anchor_depth_m: at - self.grab_offset_m,
+        };
+        Ok(())
+    }
+
+    /// Pushes with the keyboard force: `direction` +1 down, −1 up.
+    pub fn push_key(&mut self, direction: f64) -> Result<(), JsError> {
+        if direction != 1.0 && direction != -1.0 {
+            return Err(js(format!(
+                "direction must be 1 (down) or -1 (up), got {direction}"
+            )));
+        }
+        self.grip = Grip::Key {
+            force_n: direction * self.settings.number("key_force_n"),
+        };
+        Ok(())
+    }
+
+    /// Lets go.
+    pub fn release(&mut self) {
+        self.grip = Grip::Free;
+        self.anchor_prev = None;
+    }
+
+    /// Whether the hand holds the weight.
+    pub fn holding(&self) -> bool {
+        self.grip != Grip::Free
+    }
+
+    /// Simulated time since the run started.
+    pub fn time_s(&self) -> f64 {
+        self.lp.time_s() - self.run_start_s
+    }
+
+    /// Recorded (A/D) velocity, positive down.
+    pub fn velocity_rad_s(&self) -> f64 {
+        self.lp.sample().omega_meas_rad_s
+    }
+
+    /// True velocity.
+    pub fn true_velocity_rad_s(&self) -> f64 {
+        self.lp.sample().omega_rad_s
+    }
+
+    /// True manual torque T_o (hand plus auxiliary weight), positive down.
+    pub fn true_manual_torque_nm(&self) -> f64 {
+        self.lp.sample().manual_torque_nm
+    }
+
+    /// Detected manual torque T̂_o (eq. 5).
+    pub fn detected_manual_torque_nm(&self) -> f64 {
+        self.lp.sample().detected_manual_torque_nm
+    }
+
+    /// Motor torque K_t I.
+    pub fn motor_torque_nm(&self) -> f64 {
+        self.lp.sample().motor_torque_nm
+    }
+
+    /// Weight depth below the top stop.
+    pub fn depth_m(&self) -> f64 {
+        self.lp.plant().depth_m()
+    }
+
+    /// A line on saturations and limits, empty when none applies.
+    pub fn status(&self) -> String {
+        let s = self.lp.sample();
+        let mut parts = Vec::new();
+        if s.current_saturated {
+            parts.push("servo amplifier at its 9.8 A limit");
+        }
+        if s.velocity_saturated {
+            parts.push("velocity A/D saturated at 66 rad/s");
+        }
+        match self.lp.contact() {
+            power_assist::plant::Contact::AtFloor => parts.push("weight on the floor"),
+            power_assist::plant::Contact::AtTop => parts.push("weight at the top stop"),
+            power_assist::plant::Contact::Stuck => parts.push("held by static friction"),
+            power_assist::plant::Contact::Sliding { .. } => {}
+        }
+        if self.dropped {
+            parts.push("recording keeps the last 60 s");
+        }
+        parts.join("; ")
+    }
+
+    /// Draws the winch; sets `data-weight-x` / `data-weight-y` (CSS px) on the canvas.
+    pub fn draw_scene(&mut self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
+        let dpr = if dpr.is_finite() && dpr > 0.0 {
+            dpr
+        } else {
+            1.0
+        };
+        let (w, h) = (
+            f64::from(canvas.width()) / dpr,
+            f64::from(canvas.height()) / dpr,
+        );
+        if self.camera.width_px != w || self.camera.height_px != h {
+            let top = self.camera.top_m;
+            self.camera = Camera {
+                top_m: top,
+                ..Camera::new(w, h)
+            };
+        }
+        let p = self.lp.params().winch;
+        let depth = self.lp.plant().depth_m();
+        // The view holds still while the pointer holds the weight: the pointer's depth is read
+        // through the camera, and a camera that followed would drag the anchor along with it.
+        if !matches!(self.grip, Grip::Pointer { .. }) {
+            self.camera.follow(depth, p.travel_m);
+        }
+        let s = self.lp.sample();
+        let r = p.drum_radius_m;
+        let state = SceneState {
+            depth_m: depth,
+            theta_rad: self.lp.plant().state().theta_rad,
+            travel_m: p.travel_m,
+            aux: p.aux_mass_kg > 0.0,
+            manual_force_n: s.manual_torque_nm / r,
+            detected_force_n: s.detected_manual_torque_nm / r,
+            anchor_depth_m: match self.grip {
+                Grip::Pointer { anchor_depth_m } => Some(anchor_depth_m),
+                _ => None,
+            },
+        };
+        scene::draw(canvas, &self.camera, &state, dpr).map_err(js)?;
+        let (x, y) = self.camera.weight_centre(depth);
+        canvas
+            .set_attribute("data-weight-x", &format!("{x:.1}"))
+            .map_err(|_| js("cannot set data-weight-x"))?;
+        canvas
+            .set_attribute("data-weight-y", &format!("{y:.1}"))
+            .map_err(|_| js("cannot set data-weight-y"))?;
+        Ok(())
+    }
+
+    /// Draws the four live plots (velocity, acceleration, manual torque, motor torque).
+    pub fn draw_plots(
+        &self,
+        velocity: &HtmlCanvasElement,
+        acceleration: &HtmlCanvasElement,
+        manual: &HtmlCanvasElement,
+        motor: &HtmlCanvasElement,
+        dpr: f64,
+    ) -> Result<(), JsError> {
+        let dpr = if dpr.is_finite() && dpr > 0.0 {
+            dpr
+        } else {
+            1.0
+        };
+        for (canvas, chart) in [
+            (velocity, self.velocity_chart()),
+            (
+                acceleration,
+                self.simple_chart(
+                    "Angular acceleration (filtered)",
+                    "θ̈ (rad/s²)",
+                    |s| s.accel_filtered_rad_s2,
+                    2,
+                ),
+            ),
+            (manual, self.manual_chart()),
+            (
+                motor,
+                self.simple_chart("Motor torque K_t I", "T_m (N·m)", |s| s.motor_torque_nm, 3),
+            ),
+        ] {
+            let backend = CanvasBackend::with_canvas_object(canvas.clone())
+                .ok_or_else(|| js("plot canvas is not usable"))?;
+            let root = backend.into_drawing_area();
+            power_assist_plot::draw(&root, &chart, (14.0 * dpr).round() as u32).map_err(js)?;
+        }
+        Ok(())
+    }
+
+    /// The active law and the detector as MathML with the live numbers.
+    pub fn equations_mathml(&self) -> String {
+        let h = Identified::from_truth(
+            &self.lp.params().winch,
+            &self.lp.params().sensors,
+            &self.lp.params().hat_errors,
+        );
+        let s = self.lp.sample();
+        let at_rest = s.omega_filtered_rad_s.abs() < self.lp.params().rest_band_rad_s;
+        let dir = if s.omega_filtered_rad_s < 0.0 && !at_rest {
+            -1.0
+        } else {
+            1.0
+        };
+        format!(
+            "{}{}",
+            equations::law_mathml(&self.lp.params().law, &h, s, dir),
+            equations::detector_mathml(&h, s, dir, at_rest)
+        )
+    }
+
+    /// The active preset's paper numbers beside the live measured ones, as JSON rows
+    /// `[{"quantity", "unit", "paper", "live", "theory"}]` (null where there is none yet).
+    pub fn preset_report(&self) -> String {
+        let rows = self.report_rows();
+        let items: Vec<serde_json::Value> = rows
+            .into_iter()
+            .map(|(q, unit, paper, live, theory)| {
+                serde_json::json!({"quantity": q, "unit": unit, "paper": paper, "live": live, "theory": theory})
+            })
+            .collect();
+        serde_json::Value::Array(items).to_string()
+    }
+
+    /// The recorded run as CSV, the columns of `power-assist simulate`.
+    pub fn csv(&self) -> String {
+        let mut out = String::with_capacity(self.recording.len() * 90 + 200);
+        out.push_str("t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm\n");
+        for s in &self.recording {
+            out.push_str(&format!(
+                "{:.6},{:.6},{:.6},{:.6},{:.6},{:.8},{:.8},{:.8}\n",
+                s.t_s,
+                s.theta_rad,
+                s.omega_rad_s,
+                s.omega_meas_rad_s,
+                s.accel_meas_rad_s2,
+                s.motor_torque_nm,
+                s.manual_torque_nm,
+                s.detected_manual_torque_nm
+            ));
+        }
+        out
+    }
+
+    /// Number of recorded control periods.
+    pub fn recorded_samples(&self) -> usize {
+        self.recording.len()
+    }
+
+    /// Runs the Fig. 7(d) closed loop for `seconds` of simulated time off-screen (for the page's
+    /// speed measurement; the page times it). Returns the final velocity.
+    pub fn benchmark(seconds: f64) -> Result<f64, JsError> {
+        if !seconds.is_finite() || !(0.0..=60.0).contains(&seconds) {
+            return Err(js(format!(
+                "seconds must be a number in [0, 60], got {seconds}"
+            )));
+        }
+        let sc = ex::fig7('d').ok_or_else(|| js("fig7d preset missing"))?;
+        let mut lp = ClosedLoop::new(sc.params).map_err(js)?;
+        lp.step(Hand::Free, seconds);
+        Ok(lp.sample().omega_rad_s)
+    }
+}
+
+type ReportRow = (
+    &'static str,
+    &'static str,
+    Option<f64>,
+    Option<f64>,
+    Option<f64>,
+);
+
+impl Lab {
+    fn build(settings: Settings) -> Result<Self, String> {
+        let scenario = scenario_for(&settings.preset);
+        let mut params = settings.loop_params();
+        if let Some(sc) = &scenario {
+            params.initial_omega_rad_s = sc.params.initial_omega_rad_s;
+        }
+        let lp = ClosedLoop::new(params).map_err(|e| e.to_string())?;
+        let mut lab = Self {
+            lp,
+            settings,
+            scenario,
+            run_start_s: 0.0,
+            recording: VecDeque::new(),
+            dropped: false,
+            history: VecDeque::new(),
+            grip: Grip::Free,
+            anchor_prev: None,
+            grab_offset_m: 0.0,
+            camera: Camera::new(360.0, 520.0),
+        };
+        lab.clear_records();
+        Ok(lab)
+    }
+
+    fn clear_records(&mut self) {
+        self.run_start_s = self.lp.time_s();
+        self.recording.clear();
+        self.history.clear();
+        self.dropped = false;
+        let mut s = *self.lp.sample();
+        s.t_s = 0.0;
+        self.recording.push_back(s);
+        self.history.push_back(s);
+    }
+
+    fn hand(&mut self, dt_s: f64) -> Hand {
+        let r = self.lp.params().winch.drum_radius_m;
+        match self.grip {
+            Grip::Free => Hand::Free,
+            Grip::Key { force_n } => Hand::Torque {
+                torque_nm: force_n * r,
+            },
+            Grip::Pointer { anchor_depth_m } => {
+                // Pointer events arrive unevenly and in whole pixels: the anchor follows the
+                // pointer through a first-order lag of ANCHOR_SMOOTHING_S, as a hand would, so
+                // that each event does not kick the spring and its damper.
+                let (pos, v) = match self.anchor_prev {
+                    Some((prev, _)) if dt_s > 0.0 => {
+                        let pos = prev
+                            + (anchor_depth_m - prev) * (1.0 - (-dt_s / ANCHOR_SMOOTHING_S).exp());
+                        (pos, (pos - prev) / dt_s)
+                    }
+                    Some(p) => p,
+                    None => (anchor_depth_m, 0.0),
+                };
+                self.anchor_prev = Some((pos, v));
+                let anchor_depth_m = pos;
+                Hand::Spring {
+                    anchor_depth_m,
+                    anchor_velocity_m_s: v.clamp(-5.0, 5.0),
+                    stiffness_n_per_m: POINTER_STIFFNESS_N_PER_M,
+                    damping_n_s_per_m: POINTER_DAMPING_N_S_PER_M,
+                }
+            }
+        }
+    }
+
+    fn window(&self) -> (f64, f64) {
+        let t = self.time_s();
+        ((t - PLOT_WINDOW_S).max(0.0), t.max(PLOT_WINDOW_S))
+    }
+
+    fn series(&self, label: &str, f: impl Fn(&Sample) -> f64, style: Style) -> Series {
+        Series {
+            label: label.into(),
+            points: self.history.iter().map(|s| (s.t_s, f(s))).collect(),
+            style,
+        }
+    }
+
+    fn velocity_chart(&self) -> Chart {
+        let mut series = vec![
+            self.series("recorded (A/D)", |s| s.omega_meas_rad_s, Style::Recorded(0)),
+            self.series("true", |s| s.omega_rad_s, Style::Truth(1)),
+        ];
+        if let Some(sc) = &self.scenario {
+            let (t0, t1) = self.window();
+            let pts: Vec<(f64, f64)> = (0..=200)
+                .map(|i| t0 + (t1 - t0) * f64::from(i) / 200.0)
+                .filter(|t| *t <= self.time_s())
+                .filter_map(|t| sc.theory_velocity(t).map(|v| (t, v)))
+                .collect();
+            series.push(Series {
+                label: "theory (eq. 23/26)".into(),
+                points: pts,
+                style: Style::Theory,
+            });
+        }
+        Chart {
+            title: "Angular velocity".into(),
+            x_label: "t (s)".into(),
+            y_label: "θ̇ (rad/s)".into(),
+            x_range: Some(self.window()),
+            y_range: None,
+            series,
+        }
+    }
+
+    fn manual_chart(&self) -> Chart {
+        Chart {
+            title: "Manual torque: true and detected".into(),
+            x_label: "t (s)".into(),
+            y_label: "T_o (N·m)".into(),
+            x_range: Some(self.window()),
+            y_range: None,
+            series: vec![
+                self.series("true T_o", |s| s.manual_torque_nm, Style::Recorded(0)),
+                self.series(
+                    "detected T̂_o",
+                    |s| s.detected_manual_torque_nm,
+                    Style::Recorded(2),
+                ),
+            ],
+        }
+    }
+
+    fn simple_chart(
+        &self,
+        title: &str,
+        y: &str,
+        f: impl Fn(&Sample) -> f64,
+        colour: usize,
+    ) -> Chart {
+        Chart {
+            title: title.into(),
+            x_label: "t (s)".into(),
+            y_label: y.into(),
+            x_range: Some(self.window()),
+            y_range: None,
+            series: vec![self.series("", f, Style::Recorded(colour))],
+        }
+    }
+
+    fn report_rows(&self) -> Vec<ReportRow> {
+        let rec: Vec<Sample> = self.recording.iter().copied().collect();
+        let Some(sc) = &self.scenario else {
+            return self.effort_rows(&rec);
+        };
+        let done = self.time_s() >= sc.duration_s;
+        let live = |v: Option<f64>| {
+            if done {
+                v.filter(|x| x.is_finite())
+            } else {
+                None
+            }
+        };
+        let th = sc.theory();
+        let to = sc.params.winch.aux_weight_torque_nm();
+        let fs = paper::AD_VELOCITY_LIMIT_RAD_S;
+        let id = sc.id;
+        match id {
+            "gravity-only" => vec![(
+                "final velocity",
+                "rad/s",
+                Some(paper::GRAVITY_ONLY_FINAL_VELOCITY_RAD_S),
+                live(Some(ex::final_velocity(&rec, 0.5))),
+                Some(0.0),
+            )],
+            "fig7a" | "fig7b" => {
+                let (pr, pf) = if id == "fig7a" {
+                    (
+                        paper::FIG7A_INITIAL_RATE_RAD_S2,
+                        paper::FIG7A_FINAL_VELOCITY_RAD_S,
+                    )
+                } else {
+                    (
+                        paper::FIG7B_INITIAL_RATE_RAD_S2,
+                        paper::FIG7B_FINAL_VELOCITY_RAD_S,
+                    )
+                };
+                vec![
+                    (
+                        "initial rate",
+                        "rad/s²",
+                        Some(pr),
+                        live(ex::first_order_initial_rate(&rec)),
+                        th.map(|t| t.initial_rate(to)),
+                    ),
+                    (
+                        "final velocity",
+                        "rad/s",
+                        Some(pf),
+                        live(Some(ex::final_velocity(&rec, 0.5))),
+                        th.map(|t| t.final_velocity(to)),
+                    ),
+                ]
+            }
+            "fig7c" => vec![
+                (
+                    "constant acceleration",
+                    "rad/s²",
+                    Some(paper::FIG7C_RATE_RAD_S2),
+                    live(ex::ramp_rate(&rec, fs)),
+                    th.map(|t| t.initial_rate(to)),
+                ),
+                (
+                    "recorded velocity limit",
+                    "rad/s",
+                    Some(paper::FIG7C_SATURATION_VELOCITY_RAD_S),
+                    live(Some(ex::peak_velocity(&rec))),
+                    None,
+                ),
+            ],
+            "fig7d" => vec![(
+                "initial rate",
+                "rad/s²",
+                Some(paper::FIG7D_INITIAL_RATE_RAD_S2),
+                live(ex::ramp_rate(&rec, fs)),
+                th.map(|t| t.initial_rate(to)),
+            )],
+            "fig8a" | "fig8b" | "fig8c" => vec![(
+                "decay time constant",
+                "s",
+                None,
+                live(ex::decay_time_constant(&rec)),
+                th.map(|t| t.time_constant_s()),
+            )],
+            "fig8-beta1" => vec![(
+                "velocity change",
+                "rad/s",
+                Some(paper::FIG8_BETA1_VELOCITY_CHANGE_RAD_S),
+                live(ex::velocity_change(&rec)),
+                Some(0.0),
+            )],
+            _ if sc.protocol == Protocol::Step => vec![(
+                "overshoot",
+                "1",
+                None,
+                live(Some(ex::overshoot(&rec))),
+                None,
+            )],
+            _ => vec![(
+                "swing below zero",
+                "rad/s",
+                None,
+                live(Some(ex::undershoot(&rec))),
+                None,
+            )],
+        }
+    }
+
+    fn effort_rows(&self, rec: &[Sample]) -> Vec<ReportRow> {
+        let r = self.lp.params().winch.drum_radius_m;
+        let aux = self.lp.params().winch.aux_weight_torque_nm();
+        let forces: Vec<f64> = rec.iter().map(|s| (s.manual_torque_nm - aux) / r).collect();
+        if forces.is_empty() {
+            return Vec::new();
+        }
+        let peak = forces.iter().fold(0.0f64, |m, f| m.max(f.abs()));
+        let rms = (forces.iter().map(|f| f * f).sum::<f64>() / forces.len() as f64).sqrt();
+        vec![
+            ("your peak hand force", "N", None, Some(peak), None),
+            ("your RMS hand force", "N", None, Some(rms), None),
+        ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_build_and_run() {
+        for id in &settings::PRESETS[..14] {
+            let sc = scenario_for(id);
+            let s = Settings::preset(id, sc.as_ref()).unwrap();
+            let mut lab = Lab::build(s).unwrap();
+            lab.advance(0.5).map_err(|_| ()).unwrap();
+            assert!(lab.velocity_rad_s().is_finite());
+        }
+    }
+}

@@ -1,0 +1,279 @@
+//! The winch scene of Sec. 4.1 (Fig. 6) drawn to scale on a 2D canvas: drum, cord, main and
+//! auxiliary weights, a depth ruler, the floor, the manual-force arrow, and a magnified drum.
+//! The view follows the weight when it leaves the middle of the canvas.
+
+use std::f64::consts::TAU;
+
+use wasm_bindgen::JsCast;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+/// Pixels per metre at 1 CSS px: the canvas shows about 1.2 m of cord.
+pub const VIEW_HEIGHT_M: f64 = 1.2;
+/// Main weight: a 1 kg steel cylinder, Ø 50 mm × 65 mm (7.8 t/m³ gives 1.0 kg).
+pub const MAIN_WEIGHT_SIZE_M: (f64, f64) = (0.05, 0.065);
+/// Auxiliary weight: a 0.1 kg steel block, 30 × 15 × 28 mm, hung below the main weight.
+pub const AUX_WEIGHT_SIZE_M: (f64, f64) = (0.03, 0.028);
+/// Arrow length per newton of manual force.
+pub const ARROW_PX_PER_N: f64 = 25.0;
+
+/// What the scene needs from the model each frame.
+#[derive(Debug, Clone, Copy)]
+pub struct SceneState {
+    /// Weight depth below the top stop.
+    pub depth_m: f64,
+    /// Drum angle.
+    pub theta_rad: f64,
+    /// Cord travel (floor depth).
+    pub travel_m: f64,
+    /// Auxiliary weight hung.
+    pub aux: bool,
+    /// True manual force on the weight (positive down).
+    pub manual_force_n: f64,
+    /// Detected manual force (positive down).
+    pub detected_force_n: f64,
+    /// Where the hand's spring is anchored, if grabbed.
+    pub anchor_depth_m: Option<f64>,
+}
+
+/// The view: which depth is at the top of the canvas and the scale.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    /// Depth at the canvas top (m); the drum sits at depth 0.
+    pub top_m: f64,
+    /// CSS pixels per metre.
+    pub px_per_m: f64,
+    /// Canvas width in CSS px.
+    pub width_px: f64,
+    /// Canvas height in CSS px.
+    pub height_px: f64,
+}
+
+impl Camera {
+    /// A camera for a canvas of this CSS size, with the drum near the top.
+    pub fn new(width_px: f64, height_px: f64) -> Self {
+        Self {
+            top_m: -0.1,
+            px_per_m: height_px / VIEW_HEIGHT_M,
+            width_px,
+            height_px,
+        }
+    }
+
+    /// Moves the view so that `depth_m` stays in the middle 50 % of the canvas.
+    pub fn follow(&mut self, depth_m: f64, travel_m: f64) {
+        let view = self.height_px / self.px_per_m;
+        let lo = self.top_m + 0.25 * view;
+        let hi = self.top_m + 0.75 * view;
+        if depth_m < lo {
+            self.top_m -= lo - depth_m;
+        } else if depth_m > hi {
+            self.top_m += depth_m - hi;
+        }
+        self.top_m = self.top_m.clamp(-0.1, travel_m + 0.15 - view);
+    }
+
+    /// CSS y of a depth.
+    pub fn y(&self, depth_m: f64) -> f64 {
+        (depth_m - self.top_m) * self.px_per_m
+    }
+
+    /// Depth at a CSS y.
+    pub fn depth_at(&self, y_px: f64) -> f64 {
+        self.top_m + y_px / self.px_per_m
+    }
+
+    /// CSS x of the cord.
+    pub fn cord_x(&self) -> f64 {
+        0.5 * self.width_px
+    }
+
+    /// CSS position of the main weight's centre.
+    pub fn weight_centre(&self, depth_m: f64) -> (f64, f64) {
+        (self.cord_x(), self.y(depth_m + 0.5 * MAIN_WEIGHT_SIZE_M.1))
+    }
+}
+
+/// The 2D context of a canvas.
+pub fn context(canvas: &HtmlCanvasElement) -> Result<CanvasRenderingContext2d, String> {
+    canvas
+        .get_context("2d")
+        .map_err(|_| "canvas has no 2d context".to_string())?
+        .ok_or("canvas has no 2d context")?
+        .dyn_into::<CanvasRenderingContext2d>()
+        .map_err(|_| "canvas context is not 2d".to_string())
+}
+
+fn line(ctx: &CanvasRenderingContext2d, x0: f64, y0: f64, x1: f64, y1: f64) {
+    ctx.begin_path();
+    ctx.move_to(x0, y0);
+    ctx.line_to(x1, y1);
+    ctx.stroke();
+}
+
+fn arrow(ctx: &CanvasRenderingContext2d, x: f64, y0: f64, y1: f64, colour: &str) {
+    ctx.set_stroke_style_str(colour);
+    ctx.set_fill_style_str(colour);
+    ctx.set_line_width(4.0);
+    line(ctx, x, y0, x, y1);
+    let dir = if y1 >= y0 { 1.0 } else { -1.0 };
+    ctx.begin_path();
+    ctx.move_to(x, y1 + 10.0 * dir);
+    ctx.line_to(x - 7.0, y1);
+    ctx.line_to(x + 7.0, y1);
+    ctx.close_path();
+    ctx.fill();
+}
+
+/// Draws the scene; `dpr` is the device pixel ratio the canvas was sized with.
+pub fn draw(
+    canvas: &HtmlCanvasElement,
+    cam: &Camera,
+    s: &SceneState,
+    dpr: f64,
+) -> Result<(), String> {
+    let ctx = context(canvas)?;
+    let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
+    ctx.set_fill_style_str("#fbfaf7");
+    ctx.fill_rect(0.0, 0.0, cam.width_px, cam.height_px);
+    let x = cam.cord_x();
+    let k = cam.px_per_m;
+
+    // Depth ruler: a tick every 0.1 m, a label every 0.5 m.
+    ctx.set_stroke_style_str("#888");
+    ctx.set_fill_style_str("#444");
+    ctx.set_line_width(1.0);
+    ctx.set_font("14px sans-serif");
+    let first = (cam.top_m * 10.0).floor() as i64;
+    let last = (cam.depth_at(cam.height_px) * 10.0).ceil() as i64;
+    for i in first..=last {
+        let d = i as f64 / 10.0;
+        if d < 0.0 || d > s.travel_m {
+            continue;
+        }
+        let y = cam.y(d);
+        let len = if i % 5 == 0 { 18.0 } else { 9.0 };
+        line(&ctx, 0.0, y, len, y);
+        if i % 5 == 0 {
+            let _ = ctx.fill_text(&format!("{d:.1} m"), 22.0, y + 5.0);
+        }
+    }
+
+    // Top stop, drum (to scale: r = 10 mm) and the floor.
+    let drum_y = cam.y(0.0);
+    let r = 0.01 * k;
+    ctx.set_fill_style_str("#555");
+    ctx.fill_rect(x - 40.0, drum_y - r - 8.0, 80.0, 6.0);
+    ctx.begin_path();
+    let _ = ctx.arc(x - r, drum_y, r, 0.0, TAU);
+    ctx.fill();
+    let floor_y =
+        cam.y(s.travel_m + MAIN_WEIGHT_SIZE_M.1 + if s.aux { AUX_WEIGHT_SIZE_M.1 } else { 0.0 });
+    if floor_y < cam.height_px {
+        ctx.set_fill_style_str("#c9c2b5");
+        ctx.fill_rect(0.0, floor_y, cam.width_px, cam.height_px - floor_y);
+        ctx.set_fill_style_str("#444");
+        let _ = ctx.fill_text("floor (6 m of cord)", 60.0, floor_y + 20.0);
+    }
+
+    // Cord from the drum's side down to the weight.
+    let top = cam.y(s.depth_m);
+    ctx.set_stroke_style_str("#333");
+    ctx.set_line_width(1.5);
+    line(&ctx, x, drum_y, x, top);
+
+    // Main weight, then the auxiliary weight on a short link.
+    let (w, h) = (MAIN_WEIGHT_SIZE_M.0 * k, MAIN_WEIGHT_SIZE_M.1 * k);
+    ctx.set_fill_style_str("#3b5b7a");
+    ctx.fill_rect(x - 0.5 * w, top, w, h);
+    ctx.set_fill_style_str("#fff");
+    ctx.set_font("bold 12px sans-serif");
+    ctx.set_text_align("center");
+    let _ = ctx.fill_text("1 kg", x, top + 0.5 * h + 4.0);
+    if s.aux {
+        let (aw, ah) = (AUX_WEIGHT_SIZE_M.0 * k, AUX_WEIGHT_SIZE_M.1 * k);
+        ctx.set_fill_style_str("#a0522d");
+        ctx.fill_rect(x - 0.5 * aw, top + h + 2.0, aw, ah);
+        ctx.set_fill_style_str("#fff");
+        ctx.set_font("10px sans-serif");
+        let _ = ctx.fill_text("0.1", x, top + h + 2.0 + 0.5 * ah + 4.0);
+    }
+    ctx.set_text_align("start");
+
+    // The hand's spring to the pointer.
+    if let Some(a) = s.anchor_depth_m {
+        let ya = cam.y(a);
+        let yc = top + 0.5 * h;
+        ctx.set_stroke_style_str("#d55e00");
+        ctx.set_line_width(2.0);
+        ctx.begin_path();
+        ctx.move_to(x + 0.5 * w + 6.0, yc);
+        let n = 10;
+        for i in 1..=n {
+            let f = i as f64 / n as f64;
+            let zig = if i == n {
+                0.0
+            } else if i % 2 == 0 {
+                -6.0
+            } else {
+                6.0
+            };
+            ctx.line_to(x + 0.5 * w + 18.0 + zig, yc + f * (ya - yc));
+        }
+        ctx.stroke();
+        ctx.begin_path();
+        let _ = ctx.arc(x + 0.5 * w + 18.0, ya, 6.0, 0.0, TAU);
+        ctx.stroke();
+    }
+
+    // Manual force arrows: true (left, blue) and detected (right, green), 25 px per newton.
+    let yc = top + 0.5 * h;
+    let len = |f: f64| (f * ARROW_PX_PER_N).clamp(-0.45 * cam.height_px, 0.45 * cam.height_px);
+    if s.manual_force_n.abs() > 1e-3 {
+        arrow(
+            &ctx,
+            x - 0.5 * w - 16.0,
+            yc,
+            yc + len(s.manual_force_n),
+            "#0072b2",
+        );
+    }
+    if s.detected_force_n.abs() > 1e-3 {
+        arrow(
+            &ctx,
+            x - 0.5 * w - 30.0,
+            yc,
+            yc + len(s.detected_force_n),
+            "#009e73",
+        );
+    }
+    ctx.set_font("13px sans-serif");
+    ctx.set_fill_style_str("#0072b2");
+    let _ = ctx.fill_text("T_o true", cam.width_px - 100.0, 20.0);
+    ctx.set_fill_style_str("#009e73");
+    let _ = ctx.fill_text("T̂_o detected", cam.width_px - 100.0, 38.0);
+
+    // Magnified drum (×8) with a spoke showing θ.
+    let (cx, cy, rr) = (
+        cam.width_px - 50.0,
+        cam.height_px - 55.0,
+        0.01 * k * 8.0_f64.max(40.0 / (0.01 * k)),
+    );
+    ctx.set_stroke_style_str("#555");
+    ctx.set_line_width(2.0);
+    ctx.begin_path();
+    let _ = ctx.arc(cx, cy, rr, 0.0, TAU);
+    ctx.stroke();
+    line(
+        &ctx,
+        cx,
+        cy,
+        cx + rr * s.theta_rad.cos(),
+        cy + rr * s.theta_rad.sin(),
+    );
+    ctx.set_fill_style_str("#444");
+    ctx.set_font("12px sans-serif");
+    ctx.set_text_align("center");
+    let _ = ctx.fill_text("drum, magnified", cx, cy + rr + 16.0);
+    ctx.set_text_align("start");
+    Ok(())
+}

@@ -1,0 +1,93 @@
+//! The exported handle, tested in WebAssembly (node): bad input is refused with a message and
+//! leaves the run as it was; presets reproduce the native numbers; the CSV holds the run.
+#![cfg(target_arch = "wasm32")]
+
+use power_assist_web::Lab;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+fn report_value(lab: &Lab, quantity: &str) -> f64 {
+    let rows: serde_json::Value = serde_json::from_str(&lab.preset_report()).unwrap();
+    rows.as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["quantity"] == quantity)
+        .and_then(|r| r["live"].as_f64())
+        .unwrap_or(f64::NAN)
+}
+
+#[wasm_bindgen_test]
+fn fig7a_preset_reproduces_the_native_rates() {
+    let mut lab = Lab::new("").unwrap();
+    lab.load_preset("fig7a").unwrap();
+    for _ in 0..250 {
+        lab.advance(1.0 / 60.0).unwrap();
+    }
+    // The same 5 % reading tolerance as the native tests of Fig. 7(a).
+    let rate = report_value(&lab, "initial rate");
+    assert!((rate - 61.0).abs() < 0.05 * 61.0, "initial rate {rate}");
+    let w = report_value(&lab, "final velocity");
+    assert!((w - 28.0).abs() < 0.05 * 28.0, "final velocity {w}");
+}
+
+#[wasm_bindgen_test]
+fn bad_settings_are_refused_and_change_nothing() {
+    let mut lab = Lab::new("").unwrap();
+    let before = lab.settings_json();
+    let mut v: serde_json::Value = serde_json::from_str(&before).unwrap();
+    v["alpha"] = serde_json::Value::from(7.0);
+    assert!(lab.apply_settings(&v.to_string()).is_err());
+    v["alpha"] = serde_json::Value::from("NaN");
+    assert!(lab.apply_settings(&v.to_string()).is_err());
+    v.as_object_mut().unwrap().remove("alpha");
+    assert!(lab.apply_settings(&v.to_string()).is_err());
+    assert!(lab.apply_settings("not json").is_err());
+    assert_eq!(lab.settings_json(), before);
+    assert!(Lab::new("{\"alpha\": 1}").is_err());
+}
+
+#[wasm_bindgen_test]
+fn bad_calls_are_refused_and_the_run_goes_on() {
+    let mut lab = Lab::new("").unwrap();
+    lab.advance(0.5).unwrap();
+    let t = lab.time_s();
+    assert!(lab.advance(f64::NAN).is_err());
+    assert!(lab.advance(f64::INFINITY).is_err());
+    assert!(lab.advance(-1.0).is_err());
+    assert!(lab.grab(f64::NAN).is_err());
+    assert!(lab.push_key(0.5).is_err());
+    assert!(lab.load_preset("fig99").is_err());
+    assert_eq!(lab.time_s(), t);
+    lab.advance(0.1).unwrap();
+    assert!(lab.velocity_rad_s().is_finite());
+}
+
+#[wasm_bindgen_test]
+fn a_pull_down_is_detected_and_exported() {
+    let mut lab = Lab::new("").unwrap();
+    // Keep the pointer 1 cm below the weight (300 N/m: about 3 N, 0.03 N m) for 1.5 s.
+    for _ in 0..90 {
+        let d = lab.depth_m();
+        lab.grab(d + 0.01).unwrap();
+        lab.advance(1.0 / 60.0).unwrap();
+    }
+    let csv = lab.csv();
+    // Mean true and detected torque over the last 0.5 s of the CSV: the pointer's force is a
+    // sawtooth at the 60 Hz frame rate, which the 10 Hz filter averages.
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .filter(|r: &Vec<f64>| r[0] > 1.0)
+        .collect();
+    let mean = |i: usize| rows.iter().map(|r| r[i]).sum::<f64>() / rows.len() as f64;
+    let (t, d) = (mean(6), mean(7));
+    assert!(t > 2e-3, "the pull keeps the weight moving: true {t}");
+    // Once the filter has settled the detector follows within 10 % on average.
+    assert!((d - t).abs() < 0.1 * t, "detected {d} vs true {t}");
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm"
+    );
+    assert_eq!(lines.count(), lab.recorded_samples());
+}

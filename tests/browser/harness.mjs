@@ -1,0 +1,69 @@
+// Shared set-up of the end-to-end tests: the project's own server (`cargo xtask serve`) and
+// Debian's headless Chromium driven by playwright-core. Screenshots go to artifacts/browser/.
+import { spawn } from 'node:child_process';
+import { mkdirSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import path from 'node:path';
+import { chromium } from 'playwright-core';
+
+export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+export const ARTIFACTS = path.join(ROOT, 'artifacts', 'browser');
+mkdirSync(ARTIFACTS, { recursive: true });
+
+export async function startServer() {
+  const port = 18000 + (process.pid % 2000);
+  const proc = spawn('cargo', ['run', '-q', '-p', 'xtask', '--', 'serve', '--no-build', '--port', String(port)], {
+    cwd: ROOT, stdio: ['ignore', 'pipe', 'inherit'],
+  });
+  const url = await new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error('server did not start in 120 s')), 120_000);
+    proc.stdout.on('data', (d) => {
+      const m = String(d).match(/http:\/\/127\.0\.0\.1:\d+\//);
+      if (m) { clearTimeout(timer); resolve(m[0]); }
+    });
+    proc.on('exit', (code) => reject(new Error(`server exited with ${code}`)));
+  });
+  return { url, stop: () => proc.kill() };
+}
+
+export async function launch() {
+  return chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+      '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+  });
+}
+
+// A page with its console errors collected; resolves once the wasm module is running.
+export async function openPage(browser, url, { viewport = { width: 1600, height: 1000 } } = {}) {
+  const context = await browser.newContext({ viewport, acceptDownloads: true });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  return { page, errors, context };
+}
+
+export async function shot(page, name) {
+  await page.screenshot({ path: path.join(ARTIFACTS, `${name}.png`), fullPage: true });
+}
+
+export const simTime = (page) => page.evaluate(() => window.__lab.time_s());
+
+// Waits until the simulation has run `seconds` of simulated time since now.
+export async function runFor(page, seconds) {
+  const t0 = await simTime(page);
+  await page.waitForFunction((t) => window.__lab.time_s() >= t, t0 + seconds, { timeout: 60_000, polling: 100 });
+}
+
+// Mean of true and detected manual torque over the last `seconds` of the recorded run.
+export const meanTorques = (page, seconds) => page.evaluate((w) => {
+  const rows = window.__lab.csv().trim().split('\n').slice(1).map((l) => l.split(',').map(Number));
+  const end = rows[rows.length - 1][0];
+  const tail = rows.filter((r) => r[0] >= end - w);
+  const mean = (i) => tail.reduce((s, r) => s + r[i], 0) / tail.length;
+  return { true: mean(6), detected: mean(7), n: tail.length };
+}, seconds);

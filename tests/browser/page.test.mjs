@@ -1,0 +1,195 @@
+// The page as a student uses it, in real headless Chromium: load, drag, keys, toggles,
+// presets, sharing, export, bad input, keyboard reach. Screenshots: artifacts/browser/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { startServer, launch, openPage, shot, runFor, meanTorques, ARTIFACTS } from './harness.mjs';
+
+let server;
+let browser;
+before(async () => { server = await startServer(); browser = await launch(); });
+after(async () => { await browser?.close(); server?.stop(); });
+
+test('the page loads with no console errors and shows scene, plots and equations', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  await runFor(page, 1.0);
+  for (const id of ['scene', 'velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot']) {
+    const box = await page.locator(`#${id}`).boundingBox();
+    assert.ok(box.width > 100 && box.height > 100, `${id} is visible`);
+  }
+  assert.match(await page.innerHTML('#equations'), /<math/);
+  await shot(page, '01-loaded');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('dragging the weight down gives a positive manual torque that the detector follows', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  const scene = page.locator('#scene');
+  const box = await scene.boundingBox();
+  const wx = Number(await scene.getAttribute('data-weight-x'));
+  const wy = Number(await scene.getAttribute('data-weight-y'));
+  await page.mouse.move(box.x + wx, box.y + wy);
+  await page.mouse.down();
+  // Pull steadily, as a hand does: 2 px every 20 ms (at least 0.1 m/s at 430 px/m), 2.5 s.
+  for (let i = 1; i <= 125; i += 1) {
+    await page.mouse.move(box.x + wx, box.y + wy + 2 * i);
+    await page.waitForTimeout(20);
+  }
+  const m = await meanTorques(page, 1.5);
+  await shot(page, '02-drag');
+  await page.mouse.up();
+  assert.ok(m.true > 1e-3, `positive manual torque, got ${m.true}`);
+  // Once the 10 Hz filter has settled the detector's mean is within 15 % of the truth: the
+  // pointer's force steps with each mouse event, and the filter lags those steps.
+  assert.ok(Math.abs(m.detected - m.true) < 0.15 * m.true, `detected ${m.detected} vs true ${m.true}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+async function steadyVelocityWithKey(page) {
+  await page.focus('#scene');
+  await page.keyboard.down('ArrowDown');
+  await runFor(page, 3.0);
+  const v = await page.evaluate(() => window.__lab.velocity_rad_s());
+  await page.keyboard.up('ArrowDown');
+  return v;
+}
+
+test('viscous compensation: a constant push reaches a higher steady velocity with β on', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  // Default: α = 0, β = 0, γ = δ = 1; the key pushes 1 N (0.01 N m): θ̇ = 0.01/F_b = 28.5 rad/s.
+  await page.click('#reset');
+  const off = await steadyVelocityWithKey(page);
+  await page.fill('#beta', '0.5');
+  await page.dispatchEvent('#beta', 'input');
+  await page.click('#reset');
+  const on = await steadyVelocityWithKey(page);
+  await shot(page, '03-beta-on');
+  // Eq. (25): halving (1 − β) F_b doubles the velocity; within 10 % (filter lag, D/A steps).
+  assert.ok(Math.abs(off - 28.5) < 0.1 * 28.5, `β off: ${off}`);
+  assert.ok(Math.abs(on / off - 2) < 0.2, `β on: ${on} vs ${off}`);
+  await context.close();
+});
+
+test('Coulomb compensation: without γ a 1 N push cannot break the static friction', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  await page.uncheck('#gamma-on');
+  await page.click('#reset');
+  const v = await steadyVelocityWithKey(page);
+  assert.ok(Math.abs(v) < 0.05, `weight stays: ${v}`);
+  await page.check('#gamma-on');
+  await page.click('#reset');
+  const moving = await steadyVelocityWithKey(page);
+  assert.ok(moving > 20, `with γ the push moves it: ${moving}`);
+  await context.close();
+});
+
+test('the Fig. 7(a) preset shows 61 rad/s² and 28 rad/s within the native tolerance', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  await page.selectOption('#preset', 'fig7a');
+  await runFor(page, 4.2);
+  await page.waitForTimeout(600); // the report refreshes every 30 frames
+  const rows = await page.evaluate(() => JSON.parse(window.__lab.preset_report()));
+  await shot(page, '04-fig7a');
+  const rate = rows.find((r) => r.quantity === 'initial rate');
+  const vel = rows.find((r) => r.quantity === 'final velocity');
+  assert.equal(rate.paper, 61);
+  assert.ok(Math.abs(rate.live - 61) < 0.05 * 61, `initial rate ${rate.live}`);
+  assert.ok(Math.abs(vel.live - 28) < 0.05 * 28, `final velocity ${vel.live}`);
+  const cells = await page.locator('#preset-report tbody tr').first().locator('td').allTextContents();
+  assert.match(cells[1], /^61/);
+  await context.close();
+});
+
+test('every preset loads and runs with no error', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  const ids = await page.$$eval('#preset option', (os) => os.map((o) => o.value).filter((v) => v !== 'custom'));
+  assert.equal(ids.length, 14);
+  for (const id of ids) {
+    await page.selectOption('#preset', id);
+    await runFor(page, 0.3);
+    if (id === 'fig9c' || id === 'free-handling') await shot(page, `05-preset-${id}`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a copied link restores the settings, and a reload keeps them', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  await page.focus('#alpha');
+  for (let i = 0; i < 30; i += 1) await page.keyboard.press('ArrowRight');
+  await page.uncheck('#delta-on');
+  const link = await page.inputValue('#share-url');
+  assert.match(link, /alpha=0\.3/);
+  const other = await openPage(browser, link);
+  assert.equal(await other.page.inputValue('#alpha'), '0.3');
+  assert.equal(await other.page.isChecked('#delta-on'), false);
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.inputValue('#alpha'), '0.3');
+  await other.context.close();
+  await context.close();
+});
+
+test('CSV export contains the run with the CLI columns', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  await runFor(page, 0.5);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-csv')]);
+  const file = path.join(ARTIFACTS, 'run.csv');
+  await download.saveAs(file);
+  const lines = readFileSync(file, 'utf8').trim().split('\n');
+  assert.equal(lines[0], 't_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm');
+  // At least 0.5 s of 0.26 ms control periods.
+  assert.ok(lines.length > 1900, `${lines.length} lines`);
+  await context.close();
+});
+
+test('invalid input shows a message naming the value and keeps the last good settings', async () => {
+  const { page, context } = await openPage(browser, `${server.url}?alpha=abc`);
+  assert.match(await page.textContent('#message'), /alpha must be a number in \[0, 1\.1\]/);
+  const bad = JSON.parse(await page.evaluate(() => window.__lab.settings_json()));
+  bad.beta = 5;
+  const file = path.join(ARTIFACTS, 'bad-settings.json');
+  writeFileSync(file, JSON.stringify(bad));
+  await page.setInputFiles('#import-json', file);
+  await page.waitForFunction(() => /beta must be/.test(document.getElementById('message').textContent));
+  assert.notEqual(await page.inputValue('#beta'), '5');
+  await shot(page, '06-invalid-input');
+  await context.close();
+});
+
+test('every control is reachable by keyboard', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  await page.click('summary'); // open "Sensors and identification"
+  const seen = new Set();
+  await page.focus('body');
+  for (let i = 0; i < 80; i += 1) {
+    await page.keyboard.press('Tab');
+    seen.add(await page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName));
+  }
+  for (const id of ['scene', 'preset', 'law', 'alpha', 'beta', 'gamma', 'delta', 'alpha-on', 'gain', 'aux-weight',
+    'play', 'pause', 'step', 'reset', 'speed', 'export-csv', 'export-json', 'import-json', 'ideal-sensors', 'cutoff-hz']) {
+    assert.ok(seen.has(id), `#${id} reachable by Tab`);
+  }
+  await context.close();
+});
+
+test('performance: frame work, wasm speed and transfer size (reported, not asserted as timings)', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  await page.selectOption('#preset', 'fig9c');
+  await page.waitForTimeout(3000);
+  const perf = await page.evaluate(() => {
+    const p = window.__perf;
+    const sorted = [...p.samples].sort((a, b) => a - b);
+    const t0 = performance.now();
+    window.__lab.constructor.benchmark(20);
+    const wasmMs = performance.now() - t0;
+    return { frames: p.frames, meanMs: p.workMs / p.frames, p95Ms: sorted[Math.floor(0.95 * sorted.length)], wasmSimSecondsPerWallSecond: 20 / (wasmMs / 1000) };
+  });
+  const sizes = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => ({ name: r.name, bytes: r.encodedBodySize })));
+  writeFileSync(path.join(ARTIFACTS, 'perf.json'), JSON.stringify({ ...perf, resources: sizes }, null, 2));
+  assert.ok(perf.frames > 10);
+  await context.close();
+});

@@ -1,0 +1,254 @@
+// Power Assist Lab page: HTML owns the controls, the Rust crate (web/pkg) owns the model and
+// the drawing. This module only wires events, the animation clock, the URL and files.
+import init, { Lab } from './pkg/power_assist_web.js';
+
+const $ = (id) => document.getElementById(id);
+const STORE = 'power-assist-lab.settings';
+const MAX_FRAME_S = 0.05;      // a slow or throttled frame only slows the clock
+const GRAB_RADIUS_PX = 45;
+const controls = [...document.querySelectorAll('[data-key]')];
+
+let lab;
+let playing = true;
+let speed = 1;
+let last = null;
+let dragging = false;
+let keyDir = 0;
+let frame = 0;
+const perf = { frames: 0, workMs: 0, maxMs: 0, samples: [] };
+window.__perf = perf;
+
+function showMessage(text) { $('message').textContent = text; }
+
+function readControls() {
+  const s = {};
+  for (const c of controls) {
+    const k = c.dataset.key;
+    if (c.type === 'checkbox') s[k] = c.checked;
+    else if (c.type === 'range') s[k] = Number(c.value);
+    else s[k] = c.value;
+  }
+  return s;
+}
+
+function writeControls(s) {
+  for (const c of controls) {
+    const v = s[c.dataset.key];
+    if (v === undefined) continue;
+    if (c.type === 'checkbox') c.checked = Boolean(v);
+    else c.value = String(v);
+  }
+  for (const o of document.querySelectorAll('output')) {
+    const input = $(o.htmlFor.value);
+    if (input) o.textContent = Number(input.value).toPrecision(3).replace(/\.?0+$/, '');
+  }
+}
+
+function persist() {
+  const json = lab.settings_json();
+  const s = JSON.parse(json);
+  const q = new URLSearchParams();
+  for (const [k, v] of Object.entries(s)) q.set(k, String(v));
+  history.replaceState(null, '', `${location.pathname}?${q}`);
+  $('share-url').value = location.href;
+  try { localStorage.setItem(STORE, json); } catch (_) { /* private mode: the URL still holds them */ }
+}
+
+// Applies a settings object; on refusal shows the message and keeps the last good settings.
+function apply(s, source) {
+  try {
+    lab.apply_settings(JSON.stringify(s));
+    showMessage('');
+  } catch (e) {
+    showMessage(`${source} refused: ${e.message}. The last good settings are kept.`);
+  }
+  writeControls(JSON.parse(lab.settings_json()));
+  persist();
+}
+
+// The link's values laid over `base` (a link may name only the settings it changes); every
+// value is then validated by the model, so a bad or unknown one is refused by name.
+function settingsFromUrl(base) {
+  const q = new URLSearchParams(location.search);
+  if ([...q.keys()].length === 0) return null;
+  const s = { ...base };
+  for (const [k, v] of q) s[k] = v;
+  return s;
+}
+
+function boot() {
+  let stored = null;
+  try { stored = localStorage.getItem(STORE); } catch (_) { stored = null; }
+  let base = JSON.parse(new Lab('').settings_json());
+  if (stored) { try { base = JSON.parse(new Lab(stored).settings_json()); } catch (_) { stored = null; } }
+  const fromUrl = settingsFromUrl(base);
+  if (fromUrl) {
+    try {
+      lab = new Lab(JSON.stringify(fromUrl));
+    } catch (e) {
+      showMessage(`Link settings refused: ${e.message}. Your last good settings are used instead.`);
+    }
+  }
+  if (!lab && stored) {
+    try { lab = new Lab(stored); } catch (_) { lab = null; }
+  }
+  if (!lab) lab = new Lab('');
+  writeControls(JSON.parse(lab.settings_json()));
+  persist();
+}
+
+function download(name, type, text) {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+function sizeCanvas(c) {
+  const dpr = window.devicePixelRatio || 1;
+  const r = c.getBoundingClientRect();
+  const w = Math.max(1, Math.round(r.width * dpr));
+  const h = Math.max(1, Math.round(r.height * dpr));
+  if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+  return dpr;
+}
+
+function fmt(x, digits = 4) {
+  if (!Number.isFinite(x)) return '—';
+  return Math.abs(x) < 1e-12 ? '0' : x.toPrecision(digits);
+}
+
+function updateReport() {
+  const rows = JSON.parse(lab.preset_report());
+  const body = $('preset-report').tBodies[0];
+  body.replaceChildren(...rows.map((r) => {
+    const tr = document.createElement('tr');
+    const unit = r.unit === '1' ? '' : ` ${r.unit}`;
+    for (const v of [r.quantity, r.paper, r.live, r.theory]) {
+      const td = document.createElement('td');
+      td.textContent = typeof v === 'string' ? v : v === null ? '—' : `${fmt(v, 3)}${unit}`;
+      tr.append(td);
+    }
+    return tr;
+  }));
+}
+
+function render() {
+  const dpr = sizeCanvas($('scene'));
+  lab.draw_scene($('scene'), dpr);
+  const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($);
+  plots.forEach(sizeCanvas);
+  if (frame % 2 === 0) lab.draw_plots(...plots, window.devicePixelRatio || 1);
+  if (frame % 6 === 0) {
+    $('time').textContent = lab.time_s().toFixed(2);
+    $('velocity').textContent = lab.velocity_rad_s().toFixed(1);
+    $('true-manual-torque').textContent = fmt(lab.true_manual_torque_nm());
+    $('detected-manual-torque').textContent = fmt(lab.detected_manual_torque_nm());
+    $('motor-torque').textContent = fmt(lab.motor_torque_nm());
+    $('status').textContent = lab.status();
+  }
+  if (frame % 15 === 0) $('equations').innerHTML = lab.equations_mathml();
+  if (frame % 30 === 0) updateReport();
+}
+
+function tick(now) {
+  try {
+    const t0 = performance.now();
+    if (last !== null && playing) {
+      const dt = Math.min((now - last) / 1000, MAX_FRAME_S) * speed;
+      lab.advance(dt);
+    }
+    last = now;
+    render();
+    frame += 1;
+    const ms = performance.now() - t0;
+    perf.frames += 1; perf.workMs += ms; perf.maxMs = Math.max(perf.maxMs, ms);
+    if (perf.samples.length < 600) perf.samples.push(ms);
+    requestAnimationFrame(tick);
+  } catch (e) {
+    $('panic').hidden = false;
+    if (!$('panic').textContent) $('panic').textContent = `The simulator stopped: ${e.message || e}. Reload the page; your settings are kept in the address.`;
+  }
+}
+
+function weightPos() {
+  const c = $('scene');
+  return { x: Number(c.dataset.weightX), y: Number(c.dataset.weightY) };
+}
+
+function wire() {
+  for (const c of controls) {
+    if (c.id === 'preset') continue;
+    c.addEventListener('input', () => {
+      const s = readControls();
+      s.preset = 'custom';
+      apply(s, 'Setting');
+    });
+  }
+  $('preset').addEventListener('change', () => {
+    const id = $('preset').value;
+    if (id === 'custom') { apply(readControls(), 'Setting'); return; }
+    try { lab.load_preset(id); showMessage(''); } catch (e) { showMessage(`Preset refused: ${e.message}`); }
+    writeControls(JSON.parse(lab.settings_json()));
+    persist();
+    updateReport();
+  });
+  $('play').addEventListener('click', () => { playing = true; });
+  $('pause').addEventListener('click', () => { playing = false; });
+  $('step').addEventListener('click', () => { playing = false; lab.advance(1 / 60); render(); });
+  $('reset').addEventListener('click', () => { lab.reset(); render(); updateReport(); });
+  $('speed').addEventListener('change', () => { speed = Number($('speed').value); });
+  $('export-csv').addEventListener('click', () => download('power-assist-run.csv', 'text/csv', lab.csv()));
+  $('export-json').addEventListener('click', () => download('power-assist-settings.json', 'application/json', lab.settings_json()));
+  $('import-json').addEventListener('change', async (ev) => {
+    const f = ev.target.files[0];
+    if (!f) return;
+    const text = await f.text();
+    let s;
+    try { s = JSON.parse(text); } catch (e) { showMessage(`Imported file refused: not JSON (${e.message}). The last good settings are kept.`); return; }
+    apply(s, 'Imported file');
+    ev.target.value = '';
+  });
+
+  const scene = $('scene');
+  scene.addEventListener('pointerdown', (ev) => {
+    const r = scene.getBoundingClientRect();
+    const x = ev.clientX - r.left, y = ev.clientY - r.top;
+    const w = weightPos();
+    if (Math.hypot(x - w.x, y - w.y) > GRAB_RADIUS_PX) return;
+    dragging = true;
+    scene.setPointerCapture(ev.pointerId);
+    lab.grab_at(y);
+    ev.preventDefault();
+  });
+  scene.addEventListener('pointermove', (ev) => {
+    if (!dragging) return;
+    const r = scene.getBoundingClientRect();
+    lab.grab_at(ev.clientY - r.top);
+  });
+  const letGo = () => { if (dragging) { dragging = false; lab.release(); } };
+  scene.addEventListener('pointerup', letGo);
+  scene.addEventListener('pointercancel', letGo);
+  scene.addEventListener('keydown', (ev) => {
+    const dir = ev.key === 'ArrowDown' ? 1 : ev.key === 'ArrowUp' ? -1 : 0;
+    if (!dir) return;
+    ev.preventDefault();
+    if (dir !== keyDir) { keyDir = dir; lab.push_key(dir); }
+  });
+  scene.addEventListener('keyup', (ev) => {
+    if (ev.key === 'ArrowDown' || ev.key === 'ArrowUp') { keyDir = 0; lab.release(); }
+  });
+  scene.addEventListener('blur', () => { if (keyDir) { keyDir = 0; lab.release(); } });
+}
+
+await init();
+boot();
+wire();
+updateReport();
+requestAnimationFrame(tick);
+window.__lab = lab; // for the end-to-end tests' measurements
+document.body.dataset.ready = 'true';
