@@ -123,6 +123,7 @@ pub fn draw<DB: DrawingBackend>(
         .label_style(font.clone())
         .axis_desc_style(font.clone())
         .light_line_style(RGBColor(235, 235, 235))
+        .max_light_lines(4)
         .draw()?;
     for s in &chart.series {
         let (color, width) = match s.style {

@@ -26,8 +26,9 @@ use settings::Settings;
 pub const RECORD_S: f64 = 60.0;
 /// Seconds shown by the scrolling plots.
 pub const PLOT_WINDOW_S: f64 = 5.0;
-/// Plot history keeps every n-th control period (13 × 0.26 ms ≈ 3.4 ms, 1,470 points in 5 s).
-pub const PLOT_DECIMATION: u64 = 13;
+/// Plot history keeps every n-th control period (26 × 0.26 ms ≈ 6.8 ms, 740 points in 5 s,
+/// more than one per pixel column of a plot; the CSV keeps every period).
+pub const PLOT_DECIMATION: u64 = 26;
 /// The pointer's spring: stiff enough to feel direct, soft enough to stay stable at α = 0.85.
 pub const POINTER_STIFFNESS_N_PER_M: f64 = 300.0;
 /// The pointer spring's damping.

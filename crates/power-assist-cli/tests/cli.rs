@@ -1,0 +1,115 @@
+//! The CLI's promises: `reproduce --json` has every required id; `simulate` writes the CSV
+//! header; bad flags print one line naming the flag and its range, exit 2, and write nothing.
+
+use std::process::Command;
+
+fn cli(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_power-assist"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+#[test]
+fn reproduce_json_has_every_required_id() {
+    let out = cli(&["reproduce", "--json"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.starts_with("{\"rows\":["));
+    for id in [
+        "gravity_only.final_velocity",
+        "fig7a.initial_rate",
+        "fig7a.final_velocity",
+        "fig7b.initial_rate",
+        "fig7b.final_velocity",
+        "fig7c.rate",
+        "fig7c.saturation_velocity",
+        "fig7d.initial_rate",
+        "fig8a.time_constant",
+        "fig8b.time_constant",
+        "fig8c.time_constant",
+        "fig8_beta1.velocity_change",
+        "fig9.hunting_alpha",
+        "fig9.hunting_frequency",
+    ] {
+        assert!(text.contains(&format!("\"id\":\"{id}\"")), "missing {id}");
+    }
+    // Null where the paper reports nothing.
+    assert!(text.contains("\"id\":\"fig8a.time_constant\",\"quantity\":\"decay to 1/e of 60 rad/s (eq. 26)\",\"unit\":\"s\",\"paper\":null"));
+}
+
+#[test]
+fn reproduce_writes_the_three_figures() {
+    let dir = std::env::temp_dir().join(format!("power-assist-svg-{}", std::process::id()));
+    let out = cli(&["reproduce", "--svg", dir.to_str().unwrap()]);
+    assert!(out.status.success());
+    for f in ["fig7.svg", "fig8.svg", "fig9.svg"] {
+        let svg = std::fs::read_to_string(dir.join(f)).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("theory"), "{f}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn simulate_writes_the_documented_csv() {
+    let out = cli(&[
+        "simulate",
+        "--law",
+        "variable",
+        "--alpha",
+        "0.5",
+        "--beta",
+        "1",
+        "--duration-s",
+        "0.1",
+        "--hat-error",
+        "J=0.05",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm"
+    );
+    // The initial sample plus the 384 whole 0.26 ms periods in 0.1 s.
+    assert_eq!(lines.count(), 385);
+}
+
+#[test]
+fn bad_flags_name_the_flag_and_range_and_write_nothing() {
+    for (args, expect) in [
+        (
+            vec!["simulate", "--alpha", "2"],
+            "--alpha must be a number in [0, 1.2], got 2",
+        ),
+        (
+            vec!["simulate", "--beta", "abc"],
+            "--beta must be a number in [0, 1.2], got 'abc'",
+        ),
+        (
+            vec!["simulate", "--law", "magic"],
+            "--law must be one of off, gain-current, gain-voltage, variable",
+        ),
+        (
+            vec!["simulate", "--hat-error", "Q=0.1"],
+            "--hat-error: hat error name must be one of J, Fb, Fc, g, Kt, Ka",
+        ),
+        (
+            vec!["simulate", "--duration-s", "NaN"],
+            "--duration-s must be a number in [0, 60]",
+        ),
+        (
+            vec!["simulate", "--frobnicate"],
+            "unknown flag '--frobnicate'",
+        ),
+        (vec!["reproduce", "--svg"], "--svg needs a directory"),
+    ] {
+        let out = cli(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?} wrote to stdout");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(expect), "{args:?}: {err}");
+    }
+}
