@@ -10,6 +10,7 @@ mod fig8_damping;
 mod fig9_hunting;
 mod gain_laws;
 mod gravity_only;
+mod home_potential;
 mod ideal_sensors;
 mod manual_handling;
 
