@@ -3,11 +3,14 @@
 //! - `power-assist reproduce [--json] [--svg DIR]`: the paper-versus-model table of Sec. 4,
 //!   and SVG figures in the manner of Figs. 7, 8 and 9.
 //! - `power-assist simulate [flags]`: one configuration, CSV on standard output.
+//! - `power-assist inverse-dynamics --arm ARM.json --q … --qd … --qdd …`: the n-link arm's
+//!   rigid-body terms of eq. (6) as JSON, to check against another library.
 //!
 //! Bad flags print one line naming the flag and its valid range, exit with code 2, and write
 //! nothing else.
 
 mod figures;
+mod inverse_dynamics;
 mod simulate;
 
 use std::process::ExitCode;
@@ -22,6 +25,7 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("reproduce") => reproduce(&args[1..]),
         Some("simulate") => simulate::main(&args[1..]),
+        Some("inverse-dynamics") => inverse_dynamics::main(&args[1..]),
         Some("--help" | "-h" | "help") => {
             println!("{USAGE}");
             Ok(())

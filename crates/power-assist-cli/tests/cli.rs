@@ -113,3 +113,100 @@ fn bad_flags_name_the_flag_and_range_and_write_nothing() {
         assert!(err.contains(expect), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn inverse_dynamics_answers_for_the_shipped_arm() {
+    let arm = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../power-assist/arms/two-link.json"
+    );
+    let out = cli(&[
+        "inverse-dynamics",
+        "--arm",
+        arm,
+        "--q",
+        "0.3,-1.1",
+        "--qd",
+        "0.5,1",
+        "--qdd",
+        "0,0",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for k in ["tau", "mass_matrix", "coriolis", "gravity"] {
+        assert!(v.get(k).is_some(), "{k}");
+    }
+    // With θ̈ = 0, τ = Coriolis + gravity.
+    for i in 0..2 {
+        let sum = v["coriolis"][i].as_f64().unwrap() + v["gravity"][i].as_f64().unwrap();
+        assert!((v["tau"][i].as_f64().unwrap() - sum).abs() < 1e-12);
+    }
+    // The shipped file is the page's arm.
+    let file: power_assist::arm::ArmParams =
+        serde_json::from_str(&std::fs::read_to_string(arm).unwrap()).unwrap();
+    assert_eq!(file, power_assist::arm::ArmParams::two_link());
+}
+
+#[test]
+fn inverse_dynamics_refuses_bad_input_by_name() {
+    let arm = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../power-assist/arms/two-link.json"
+    );
+    let out = cli(&[
+        "inverse-dynamics",
+        "--arm",
+        arm,
+        "--q",
+        "0.3",
+        "--qd",
+        "0,0",
+        "--qdd",
+        "0,0",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("--q must be 2 comma-separated finite numbers"));
+    let bad = std::env::temp_dir().join(format!("bad-arm-{}.json", std::process::id()));
+    std::fs::write(&bad, r#"{"gravity_m_s2": 9.81, "links": [{"length_m": 0.4, "mass_kg": -1, "com_m": 0.2, "inertia_kg_m2": 0.01, "viscous_nm_s_per_rad": 0, "coulomb_nm": 0}]}"#).unwrap();
+    let out = cli(&[
+        "inverse-dynamics",
+        "--arm",
+        bad.to_str().unwrap(),
+        "--q",
+        "0",
+        "--qd",
+        "0",
+        "--qdd",
+        "0",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("link 1: mass_kg must be > 0, got -1"));
+    std::fs::write(
+        &bad,
+        r#"{"gravity_m_s2": 9.81, "links": [{"length_m": 0.4}]}"#,
+    )
+    .unwrap();
+    let out = cli(&[
+        "inverse-dynamics",
+        "--arm",
+        bad.to_str().unwrap(),
+        "--q",
+        "0",
+        "--qd",
+        "0",
+        "--qdd",
+        "0",
+    ]);
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("missing field `mass_kg`"));
+    let _ = std::fs::remove_file(bad);
+}

@@ -33,6 +33,13 @@ pub enum ParamError {
         /// What must hold.
         rule: &'static str,
     },
+    /// A field of one link of an arm description.
+    Link {
+        /// Link index, from 1 (the base link) as on the page.
+        link: usize,
+        /// The inner error, naming the field and its range.
+        error: Box<ParamError>,
+    },
 }
 
 impl fmt::Display for ParamError {
@@ -47,6 +54,7 @@ impl fmt::Display for ParamError {
             } => write!(f, "{name} must be in [{min}, {max}], got {got}"),
             Self::NotPositive { name, got } => write!(f, "{name} must be > 0, got {got}"),
             Self::Inconsistent { rule } => write!(f, "{rule}"),
+            Self::Link { link, error } => write!(f, "link {link}: {error}"),
         }
     }
 }

@@ -9,10 +9,14 @@
 //! - [`closed_loop`]: everything wired as in Fig. 5.
 //! - [`theory`]: eqs. (21)-(26) and the linearised loop with its filters.
 //! - [`experiments`]: Sec. 4's protocols and metrics; [`report`]: the paper-versus-model table.
+//! - [`arm`]: the n-link arm of eqs. (6), (19) and its plant; [`arm_loop`]: per-joint detection
+//!   (eq. 6), constant gain per joint (eq. 14) and the virtual manipulator (eqs. 18-20).
 //!
 //! The crate has no I/O, no clock and no OS randomness; it builds for wasm32 unchanged.
 //! Equations are the corrected forms of shared/paper/ERRATA.md.
 
+pub mod arm;
+pub mod arm_loop;
 pub mod assist;
 pub mod closed_loop;
 pub mod detector;

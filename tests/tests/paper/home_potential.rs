@@ -25,7 +25,10 @@ fn a_weak_home_potential_brings_the_released_weight_back() {
         // Static friction (1.2 × m g r) stops it where k|Δθ| no longer breaks away: within
         // F_s/k ≈ 12 rad of home (plus the resting Coulomb compensation's push), well inside
         // the 40 rad it started from.
-        assert!(end.abs() < 0.5 * offset.abs(), "offset {offset}: ended {end} rad from home");
+        assert!(
+            end.abs() < 0.5 * offset.abs(),
+            "offset {offset}: ended {end} rad from home"
+        );
         // Returned, not overshot beyond the start on the other side.
         assert!(end * offset > -offset * offset * 0.5);
     }

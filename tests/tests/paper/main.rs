@@ -2,6 +2,8 @@
 //! claim, each asserting the paper's numbers against the model (or, where the model honestly
 //! does not reach them, the model's own value with the deviation named).
 
+mod arm_assistance;
+mod arm_dynamics;
 mod bad_input;
 mod detection;
 mod energy;

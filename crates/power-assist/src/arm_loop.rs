@@ -1,0 +1,680 @@
+//! The multi-link arm under power assistance: each joint has the 1-DOF rig's sensor chain
+//! (tacho, differentiator, A/D, 10 Hz low-pass, current monitor), the detector of eq. (6)
+//! estimates each joint's manual torque, and the motors apply a constant gain per joint
+//! (eq. 14) or the difference to a virtual manipulator with other link masses (eqs. 18-20).
+
+// Index loops mirror the equations' subscripts i, j, k, l; iterators would hide them.
+#![allow(clippy::needless_range_loop)]
+
+use nalgebra::Vector2;
+
+use crate::arm::{Arm, ArmInput, ArmParams, ArmPlant, JointMatrix, JointVector, MAX_LINKS};
+use crate::error::{check_range, ParamError};
+use crate::sensors::{Converter, Differentiator, LowPass, SensorParams};
+
+/// The virtual manipulator of Sec. 3.2: per link, the fraction of its mass the motors take
+/// away for inertia (α_l = (M_l − M'_l)/M_l) and for gravity (δ_l); per joint, β_i and γ_i.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VirtualArm {
+    /// α_l per link.
+    pub alpha: [f64; MAX_LINKS],
+    /// δ_l per link.
+    pub delta: [f64; MAX_LINKS],
+    /// β_i per joint.
+    pub beta: [f64; MAX_LINKS],
+    /// γ_i per joint.
+    pub gamma: [f64; MAX_LINKS],
+    /// Compensate the coupling (Coriolis, centrifugal) terms; Sec. 3.2 allows omitting them
+    /// for slow handling.
+    pub coupling: bool,
+}
+
+impl VirtualArm {
+    /// The same α, β, γ, δ for every link and joint, coupling compensated.
+    pub fn uniform(alpha: f64, beta: f64, gamma: f64, delta: f64) -> Self {
+        Self {
+            alpha: [alpha; MAX_LINKS],
+            delta: [delta; MAX_LINKS],
+            beta: [beta; MAX_LINKS],
+            gamma: [gamma; MAX_LINKS],
+            coupling: true,
+        }
+    }
+}
+
+/// The arm's assist law.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ArmLaw {
+    /// Motors unpowered.
+    Off,
+    /// Gravity compensation only, T_mi = ĝ_i(θ).
+    GravityOnly,
+    /// Eq. (14): T_mi = (G_i − 1) T̂_oi + ĝ_i(θ).
+    Gain {
+        /// G_i per joint.
+        gains: [f64; MAX_LINKS],
+    },
+    /// Eq. (18): the motors supply the identified arm minus the virtual one.
+    Virtual(VirtualArm),
+}
+
+/// Relative identification errors of the hat arm (every link alike).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ArmHatErrors {
+    /// Error of every link's mass and inertia.
+    pub mass: f64,
+    /// Error of every joint's F̂_b.
+    pub viscous: f64,
+    /// Error of every joint's F̂_c.
+    pub coulomb: f64,
+}
+
+/// Everything that defines an arm run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmLoopParams {
+    /// The arm.
+    pub arm: ArmParams,
+    /// Each joint's sensor chain (as the winch's; velocity range 66 rad/s, etc.).
+    pub sensors: SensorParams,
+    /// The law.
+    pub law: ArmLaw,
+    /// Identification errors.
+    pub hat_errors: ArmHatErrors,
+    /// Initial joint angles.
+    pub q0: [f64; MAX_LINKS],
+    /// Initial joint velocities.
+    pub qd0: [f64; MAX_LINKS],
+    /// Filtered joint speeds below this count as rest for the Coulomb terms.
+    pub rest_band_rad_s: f64,
+}
+
+impl ArmLoopParams {
+    /// The page's 2-link arm, link 1 69° below the horizontal, elbow bent 92°, with `law`.
+    pub fn two_link(law: ArmLaw) -> Self {
+        Self {
+            arm: ArmParams::two_link(),
+            sensors: SensorParams::default(),
+            law,
+            hat_errors: ArmHatErrors::default(),
+            q0: [-1.2, 1.6, 0.0, 0.0, 0.0, 0.0],
+            qd0: [0.0; MAX_LINKS],
+            rest_band_rad_s: 0.01,
+        }
+    }
+
+    /// Validates every part.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.arm.validate()?;
+        self.sensors.validate()?;
+        check_range("hat error mass", self.hat_errors.mass, -0.5, 0.5)?;
+        check_range("hat error viscous", self.hat_errors.viscous, -0.5, 0.5)?;
+        check_range("hat error coulomb", self.hat_errors.coulomb, -0.5, 0.5)?;
+        check_range("rest_band_rad_s", self.rest_band_rad_s, 0.0, 5.0)?;
+        let n = self.arm.links.len();
+        for i in 0..n {
+            check_range("q0", self.q0[i], -10.0, 10.0)?;
+            check_range("qd0", self.qd0[i], -50.0, 50.0)?;
+            match &self.law {
+                ArmLaw::Gain { gains } => check_range("gain", gains[i], 1.0, 50.0)?,
+                ArmLaw::Virtual(v) => {
+                    check_range("alpha", v.alpha[i], 0.0, 1.2)?;
+                    check_range("beta", v.beta[i], 0.0, 1.2)?;
+                    check_range("gamma", v.gamma[i], 0.0, 1.5)?;
+                    check_range("delta", v.delta[i], 0.0, 1.5)?;
+                }
+                ArmLaw::Off | ArmLaw::GravityOnly => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A force on the arm from outside, evaluated at every plant step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Load {
+    /// A spring-damper from an anchor to the point `s` along link `link` (the hand).
+    Spring {
+        /// Link (0-based).
+        link: usize,
+        /// Distance along the link from its joint.
+        s_m: f64,
+        /// Anchor position.
+        anchor: Vector2<f64>,
+        /// Anchor velocity.
+        anchor_velocity: Vector2<f64>,
+        /// Stiffness.
+        stiffness_n_per_m: f64,
+        /// Damping.
+        damping_n_s_per_m: f64,
+    },
+    /// A round obstacle (a post seen end-on): any link that enters it is pushed out with a
+    /// stiff spring and a damper along the contact normal (pushing only, never pulling).
+    Obstacle {
+        /// Centre.
+        centre: Vector2<f64>,
+        /// Radius.
+        radius_m: f64,
+        /// Contact stiffness.
+        stiffness_n_per_m: f64,
+        /// Contact damping.
+        damping_n_s_per_m: f64,
+    },
+}
+
+/// Largest force one load passes on.
+pub const LOAD_FORCE_LIMIT_N: f64 = 200.0;
+
+/// One load's force and where it acts: (link, s, force).
+fn load_forces(
+    arm: &Arm,
+    q: &JointVector,
+    qd: &JointVector,
+    load: &Load,
+    out: &mut Vec<(usize, f64, Vector2<f64>)>,
+) {
+    let n = arm.joints();
+    match *load {
+        Load::Spring {
+            link,
+            s_m,
+            anchor,
+            anchor_velocity,
+            stiffness_n_per_m,
+            damping_n_s_per_m,
+        } => {
+            if link >= n {
+                return;
+            }
+            let s = s_m.clamp(0.0, arm.params().links[link].length_m);
+            let p = arm.point(q, link, s);
+            let v = arm.point_jacobian(q, link, s) * qd;
+            let f = stiffness_n_per_m * (anchor - p) + damping_n_s_per_m * (anchor_velocity - v);
+            out.push((link, s, clamp_force(f)));
+        }
+        Load::Obstacle {
+            centre,
+            radius_m,
+            stiffness_n_per_m,
+            damping_n_s_per_m,
+        } => {
+            let pts = arm.joint_positions(q);
+            for l in 0..n {
+                let (a, b) = (pts[l], pts[l + 1]);
+                let ab = b - a;
+                let len2 = ab.norm_squared();
+                let t = if len2 > 0.0 {
+                    ((centre - a).dot(&ab) / len2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let closest = a + t * ab;
+                let d = closest - centre;
+                let dist = d.norm();
+                if dist < radius_m && dist > 1e-12 {
+                    let normal = d / dist;
+                    let s = t * ab.norm();
+                    let v = (arm.point_jacobian(q, l, s) * qd).dot(&normal);
+                    let push =
+                        (stiffness_n_per_m * (radius_m - dist) - damping_n_s_per_m * v).max(0.0);
+                    out.push((l, s, clamp_force(push * normal)));
+                }
+            }
+        }
+    }
+}
+
+fn clamp_force(f: Vector2<f64>) -> Vector2<f64> {
+    let n = f.norm();
+    if !n.is_finite() {
+        Vector2::zeros()
+    } else if n > LOAD_FORCE_LIMIT_N {
+        f * (LOAD_FORCE_LIMIT_N / n)
+    } else {
+        f
+    }
+}
+
+/// One recorded control sample of the arm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmSample {
+    /// Time.
+    pub t_s: f64,
+    /// Joint angles.
+    pub q: JointVector,
+    /// Joint velocities.
+    pub qd: JointVector,
+    /// Motor torques.
+    pub motor: JointVector,
+    /// True external torque at each joint (Jᵀ F of every load).
+    pub external: JointVector,
+    /// The detector's T̂_oi (eq. 6).
+    pub detected: JointVector,
+    /// What a force sensor at the tip would read (the loads applied at the tip only).
+    pub tip_sensor_n: Vector2<f64>,
+}
+
+#[derive(Debug, Clone)]
+struct Channel {
+    differentiator: Differentiator,
+    velocity_filter: LowPass,
+    accel_filter: LowPass,
+    torque_filter: LowPass,
+    velocity_ad: Converter,
+    accel_ad: Converter,
+    direction: f64,
+}
+
+/// The arm's closed loop.
+#[derive(Debug, Clone)]
+pub struct ArmLoop {
+    params: ArmLoopParams,
+    plant: ArmPlant,
+    hat: Arm,
+    channels: Vec<Channel>,
+    current: JointVector,
+    periods: u64,
+    pending_s: f64,
+    sample: ArmSample,
+}
+
+impl ArmLoop {
+    /// Validates and builds the loop at rest (or at `qd0`) with gravity held.
+    pub fn new(params: ArmLoopParams) -> Result<Self, ParamError> {
+        params.validate()?;
+        let arm = Arm::new(params.arm.clone())?;
+        let e = params.hat_errors;
+        let mut hat_params = params.arm.clone();
+        for l in &mut hat_params.links {
+            *l = l.scaled(1.0 + e.mass);
+            l.viscous_nm_s_per_rad *= 1.0 + e.viscous;
+            l.coulomb_nm *= 1.0 + e.coulomb;
+            l.static_coulomb_nm = l.static_coulomb_nm.map(|s| s * (1.0 + e.coulomb));
+        }
+        let hat = Arm::new(hat_params)?;
+        let s = &params.sensors;
+        let conv = |limit: f64| {
+            if s.ideal {
+                Converter::ideal()
+            } else {
+                Converter::new(limit, s.converter_bits)
+            }
+        };
+        let period = s.control_period_s;
+        let channels = (0..arm.joints())
+            .map(|_| Channel {
+                differentiator: Differentiator::new(s),
+                velocity_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
+                accel_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
+                torque_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
+                velocity_ad: conv(s.velocity_limit_rad_s),
+                accel_ad: conv(s.accel_limit_rad_s2),
+                direction: 1.0,
+            })
+            .collect();
+        let plant = ArmPlant::new(arm, JointVector::from_row_slice(&params.q0));
+        let mut lp = Self {
+            params,
+            plant,
+            hat,
+            channels,
+            current: JointVector::zeros(),
+            periods: 0,
+            pending_s: 0.0,
+            sample: ArmSample {
+                t_s: 0.0,
+                q: JointVector::zeros(),
+                qd: JointVector::zeros(),
+                motor: JointVector::zeros(),
+                external: JointVector::zeros(),
+                detected: JointVector::zeros(),
+                tip_sensor_n: Vector2::zeros(),
+            },
+        };
+        lp.reset();
+        Ok(lp)
+    }
+
+    /// Back to the initial state, gravity held by the motors, filters settled.
+    pub fn reset(&mut self) {
+        self.plant
+            .set_initial_velocity(JointVector::from_row_slice(&self.params.qd0));
+        let st = *self.plant.state();
+        let d = self.plant.arm().dynamics(&st.q, &st.qd);
+        let links = &self.params.arm.links;
+        for (i, ch) in self.channels.iter_mut().enumerate() {
+            let v = st.qd[i];
+            ch.differentiator.reset_to(v);
+            ch.velocity_filter.reset_to(v);
+            ch.accel_filter.reset_to(0.0);
+            let hold = d.gravity[i] + d.coriolis[i] + links[i].viscous_nm_s_per_rad * v;
+            self.current[i] = (hold / links[i].torque_constant_nm_per_a)
+                .clamp(-links[i].current_limit_a, links[i].current_limit_a);
+            ch.torque_filter
+                .reset_to(self.hat.params().links[i].torque_constant_nm_per_a * self.current[i]);
+            ch.direction = if v < 0.0 { -1.0 } else { 1.0 };
+        }
+        self.periods = 0;
+        self.pending_s = 0.0;
+        self.sample.t_s = 0.0;
+        self.sample.q = st.q;
+        self.sample.qd = st.qd;
+    }
+
+    /// The parameters.
+    pub fn params(&self) -> &ArmLoopParams {
+        &self.params
+    }
+
+    /// The plant.
+    pub fn plant(&self) -> &ArmPlant {
+        &self.plant
+    }
+
+    /// The latest sample.
+    pub fn sample(&self) -> &ArmSample {
+        &self.sample
+    }
+
+    /// Simulated time.
+    pub fn time_s(&self) -> f64 {
+        self.periods as f64 * self.params.sensors.control_period_s
+    }
+
+    /// Advances by `dt_s` (clamped to [0, 10] s) under `loads`, one control period at a time;
+    /// `record` sees each period's sample. Never fails.
+    pub fn step_recording(
+        &mut self,
+        loads: &[Load],
+        dt_s: f64,
+        mut record: impl FnMut(&ArmSample),
+    ) {
+        let dt = if dt_s.is_finite() {
+            dt_s.clamp(0.0, 10.0)
+        } else {
+            0.0
+        };
+        let period = self.params.sensors.control_period_s;
+        self.pending_s += dt;
+        while self.pending_s >= period - 5e-10 {
+            self.pending_s -= period;
+            self.control_period(loads);
+            record(&self.sample);
+        }
+        self.pending_s = self.pending_s.max(0.0);
+    }
+
+    /// Advances by `dt_s`, as [`ArmLoop::step_recording`] without recording.
+    pub fn step(&mut self, loads: &[Load], dt_s: f64) {
+        self.step_recording(loads, dt_s, |_| {});
+    }
+
+    /// The torque command for a measured state: (detected T̂_o, command). Eq. (6) for the
+    /// detector; eq. (14) or (18) for the command.
+    fn command(
+        &self,
+        q: &JointVector,
+        qd: &JointVector,
+        qdd: &JointVector,
+        tm: &JointVector,
+        at_rest: &[bool],
+    ) -> (JointVector, JointVector) {
+        let n = self.plant.arm().joints();
+        let hat = self.hat.params();
+        let (alpha, delta, coupling) = match &self.params.law {
+            ArmLaw::Virtual(v) => (v.alpha, v.delta, v.coupling),
+            _ => ([0.0; MAX_LINKS], [0.0; MAX_LINKS], false),
+        };
+        let ones = [1.0; MAX_LINKS];
+        // One pass: the identified arm, α's arm (inertia, coupling) and δ's arm (gravity).
+        let [d, da] = self
+            .hat
+            .dynamics_weighted(q, qd, [(ones, ones), (alpha, delta)]);
+        // Eq. (6): T̂_oi = Σ Ĵ_ij θ̈_j + Σ D̂_ijk θ̇_j θ̇_k + F̂_bi θ̇_i + F̂_ci + ĝ_i − T̂_mi
+        let mut detected = d.mass_matrix * qdd + d.coriolis + d.gravity - tm;
+        for i in n..MAX_LINKS {
+            detected[i] = 0.0;
+        }
+        for i in 0..n {
+            let l = &hat.links[i];
+            detected[i] += l.viscous_nm_s_per_rad * qd[i];
+            if at_rest[i] {
+                // Static friction unknown within ±F̂_s: the smallest consistent T̂_oi.
+                let x = detected[i];
+                detected[i] = x.signum() * (x.abs() - l.static_friction_nm()).max(0.0);
+            } else {
+                detected[i] += self.channels[i].direction * l.coulomb_nm;
+            }
+        }
+        let mut cmd = JointVector::zeros();
+        match &self.params.law {
+            ArmLaw::Off => {}
+            ArmLaw::GravityOnly => cmd = d.gravity,
+            // Eq. (14): T_mi = (G_i − 1) T̂_oi + ĝ_i(θ)
+            ArmLaw::Gain { gains } => {
+                for i in 0..n {
+                    cmd[i] = (gains[i] - 1.0) * detected[i] + d.gravity[i];
+                }
+            }
+            // Eq. (18): T_m = (Ĵ − J')θ̈ + (D̂ − D')θ̇θ̇ + (ĝ − g') + β F̂_b θ̇ + γ F̂_c, with
+            // Ĵ − J' etc. the identified terms with M_l replaced by M_l − M'_l = α_l M_l (δ_l M_l).
+            ArmLaw::Virtual(v) => {
+                cmd = da.mass_matrix * qdd + da.gravity;
+                if coupling {
+                    cmd += da.coriolis;
+                }
+                for i in 0..n {
+                    let l = &hat.links[i];
+                    cmd[i] += v.beta[i] * l.viscous_nm_s_per_rad * qd[i]
+                        + v.gamma[i] * l.coulomb_nm * self.channels[i].direction;
+                }
+            }
+        }
+        for i in n..MAX_LINKS {
+            cmd[i] = 0.0;
+        }
+        (detected, cmd)
+    }
+
+    fn control_period(&mut self, loads: &[Load]) {
+        let s = self.params.sensors;
+        let n = self.plant.arm().joints();
+        let st = *self.plant.state();
+        let links = self.params.arm.links.clone();
+        let hat_links = &self.hat.params().links;
+        // Sensors, A/D and filters per joint; the encoder angle is exact.
+        let mut qd_m = JointVector::zeros();
+        let mut qdd_m = JointVector::zeros();
+        let mut tm_m = JointVector::zeros();
+        let mut at_rest = [false; MAX_LINKS];
+        let exact_qdd = self.plant.acceleration();
+        for i in 0..n {
+            let ch = &mut self.channels[i];
+            let (v_ad, a_ad) = if s.ideal {
+                (st.qd[i], exact_qdd[i])
+            } else {
+                (
+                    ch.velocity_ad.convert(st.qd[i]),
+                    ch.accel_ad.convert(ch.differentiator.output(st.qd[i])),
+                )
+            };
+            qd_m[i] = ch.velocity_filter.step(v_ad);
+            qdd_m[i] = ch.accel_filter.step(a_ad);
+            tm_m[i] = ch
+                .torque_filter
+                .step(hat_links[i].torque_constant_nm_per_a * self.current[i]);
+            at_rest[i] = qd_m[i].abs() < self.params.rest_band_rad_s;
+            if !at_rest[i] {
+                ch.direction = qd_m[i].signum();
+            }
+        }
+        let (detected, cmd) = self.command(&st.q, &qd_m, &qdd_m, &tm_m, &at_rest);
+        // Ideal sensors: the command's θ̈ part acts instantly (T = A θ̈ + b), solved in the plant.
+        let mut per_accel = JointMatrix::zeros();
+        let mut bias = cmd;
+        if s.ideal {
+            let zero = JointVector::zeros();
+            let (_, c0) = self.command(&st.q, &qd_m, &zero, &tm_m, &at_rest);
+            for j in 0..n {
+                let mut e = JointVector::zeros();
+                e[j] = 1.0;
+                let (_, cj) = self.command(&st.q, &qd_m, &e, &tm_m, &at_rest);
+                per_accel.set_column(j, &(cj - c0));
+            }
+            bias = c0;
+        }
+        // D/A, servo amplifiers (current limits), motors.
+        let mut motor = JointVector::zeros();
+        for i in 0..n {
+            let (kt, lim) = (links[i].torque_constant_nm_per_a, links[i].current_limit_a);
+            let hat_kt = hat_links[i].torque_constant_nm_per_a;
+            self.current[i] = if s.ideal {
+                bias[i] / hat_kt
+            } else {
+                (bias[i] / hat_kt).clamp(-lim, lim)
+            };
+            motor[i] = kt * self.current[i];
+        }
+        let mut forces = Vec::new();
+        let mut external = JointVector::zeros();
+        let mut tip = Vector2::zeros();
+        {
+            let arm = self.plant.arm();
+            for load in loads {
+                load_forces(arm, &st.q, &st.qd, load, &mut forces);
+            }
+            let last = n - 1;
+            let tip_s = links[last].length_m;
+            for (l, sp, f) in &forces {
+                external += arm.external_torques(&st.q, *l, *sp, *f);
+                if *l == last && (*sp - tip_s).abs() < 1e-9 {
+                    tip += f;
+                }
+            }
+        }
+        self.sample = ArmSample {
+            t_s: self.time_s(),
+            q: st.q,
+            qd: st.qd,
+            motor: motor + per_accel * exact_qdd,
+            external,
+            detected,
+            tip_sensor_n: tip,
+        };
+        // The plant in finer steps; loads re-evaluated at each.
+        let h = s.control_period_s / f64::from(s.substeps);
+        for _ in 0..s.substeps {
+            let st = *self.plant.state();
+            forces.clear();
+            for load in loads {
+                load_forces(self.plant.arm(), &st.q, &st.qd, load, &mut forces);
+            }
+            let mut ext = JointVector::zeros();
+            for (l, sp, f) in &forces {
+                ext += self.plant.arm().external_torques(&st.q, *l, *sp, *f);
+            }
+            self.plant.step(
+                &ArmInput {
+                    motor,
+                    motor_per_accel: per_accel,
+                    external: ext,
+                },
+                h,
+            );
+            let st = self.plant.state();
+            for i in 0..n {
+                self.channels[i].differentiator.step(st.qd[i], h);
+            }
+        }
+        self.periods += 1;
+    }
+}
+
+/// Runs an arm loop for `duration_s` with loads from `loads_at(t, sample)`, recording every
+/// control period.
+pub fn run_arm(
+    params: ArmLoopParams,
+    duration_s: f64,
+    mut loads_at: impl FnMut(f64) -> Vec<Load>,
+) -> Result<Vec<ArmSample>, ParamError> {
+    let mut lp = ArmLoop::new(params)?;
+    let period = lp.params().sensors.control_period_s;
+    let steps = (duration_s / period).round() as usize;
+    let mut out = Vec::with_capacity(steps + 1);
+    out.push(*lp.sample());
+    for k in 0..steps {
+        let loads = loads_at(k as f64 * period);
+        lp.step(&loads, period);
+        out.push(*lp.sample());
+    }
+    Ok(out)
+}
+
+/// Scenario (a): the hand guides the 2-link arm's tip 0.2 m towards the base and back along a
+/// minimum-jerk path (1 s each way, 0.5 s pauses), through the winch's hand model
+/// (300 N/m, 20 N s/m). Returns the peak and RMS hand force and the record.
+pub fn hand_guiding(law: ArmLaw) -> Result<(f64, f64, Vec<ArmSample>), ParamError> {
+    let params = ArmLoopParams::two_link(law);
+    let arm = Arm::new(params.arm.clone())?;
+    let start = arm.tip(&JointVector::from_row_slice(&params.q0));
+    let hand = crate::experiments::HandModel {
+        stroke_m: 0.2,
+        ..crate::experiments::HandModel::default()
+    };
+    let n = arm.joints();
+    let tip_s = params.arm.links[n - 1].length_m;
+    let (mut peak, mut sum, mut count) = (0.0f64, 0.0, 0usize);
+    let samples = run_arm(params, hand.duration_s(), |t| {
+        let (p, v) = hand.target(t);
+        vec![Load::Spring {
+            link: n - 1,
+            s_m: tip_s,
+            anchor: start - Vector2::new(p, 0.0),
+            anchor_velocity: -Vector2::new(v, 0.0),
+            stiffness_n_per_m: hand.stiffness_n_per_m,
+            damping_n_s_per_m: hand.damping_n_s_per_m,
+        }]
+    })?;
+    for s in &samples {
+        let f = s.tip_sensor_n.norm();
+        peak = peak.max(f);
+        sum += f * f;
+        count += 1;
+    }
+    Ok((peak, (sum / count.max(1) as f64).sqrt(), samples))
+}
+
+/// Scenario (b)'s virtual manipulator: link 1 keeps half its weight (δ₁ = 0.5), everything
+/// else compensated (δ₂ = 1, γ = 1), so that released, link 1 swings down onto the post.
+pub fn collision_law() -> ArmLaw {
+    let mut v = VirtualArm::uniform(0.0, 0.0, 1.0, 1.0);
+    v.delta[0] = 0.5;
+    ArmLaw::Virtual(v)
+}
+
+/// Where scenario (b)'s post stands: just below the middle of link 1, 0.15 rad down its swing
+/// (a post of 2 cm radius).
+pub fn collision_post(params: &ArmLoopParams) -> Result<(Vector2<f64>, f64), ParamError> {
+    let arm = Arm::new(params.arm.clone())?;
+    let mut q = JointVector::from_row_slice(&params.q0);
+    q[0] -= 0.15;
+    let mid = arm.point(&q, 0, 0.5 * params.arm.links[0].length_m);
+    let radius = 0.02;
+    // Below the link: the side a clockwise swing moves towards.
+    let normal = Vector2::new(q[0].sin(), -q[0].cos());
+    Ok((mid + normal * radius, radius))
+}
+
+/// Scenario (b): released from rest, link 1 falls onto a post at its middle and comes to
+/// rest on it. Nothing touches the tip.
+pub fn collision() -> Result<Vec<ArmSample>, ParamError> {
+    let params = ArmLoopParams::two_link(collision_law());
+    let (centre, radius) = collision_post(&params)?;
+    run_arm(params, 2.0, |_| {
+        vec![Load::Obstacle {
+            centre,
+            radius_m: radius,
+            stiffness_n_per_m: 2.0e4,
+            damping_n_s_per_m: 100.0,
+        }]
+    })
+}
