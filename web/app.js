@@ -1,6 +1,6 @@
 // Power Assist Lab page: HTML owns the controls, the Rust crate (web/pkg) owns the model and
 // the drawing. This module only wires events, the animation clock, the URL and files.
-import init, { Lab } from './pkg/power_assist_web.js';
+import init, { Lab, ArmLab } from './pkg/power_assist_web.js';
 
 const $ = (id) => document.getElementById(id);
 const STORE = 'power-assist-lab.settings';
@@ -9,6 +9,10 @@ const GRAB_RADIUS_PX = 45;
 const controls = [...document.querySelectorAll('[data-key]')];
 
 let lab;
+let armLab;
+let scene = 'winch';
+let armDragging = false;
+const armKeys = new Set();
 let playing = true;
 let speed = 1;
 let last = null;
@@ -137,7 +141,23 @@ function updateReport() {
   }));
 }
 
+function renderArm() {
+  const dpr = sizeCanvas($('arm-scene'));
+  armLab.draw_scene($('arm-scene'), dpr);
+  const plots = ['joint1-plot', 'joint2-plot'].map($);
+  plots.forEach(sizeCanvas);
+  if (frame % 2 === 0) armLab.draw_plots(...plots, window.devicePixelRatio || 1);
+  if (frame % 6 === 0 || !playing) {
+    $('joint1-true').textContent = fmt(armLab.external_nm(0));
+    $('joint1-detected').textContent = fmt(armLab.detected_nm(0));
+    $('joint2-true').textContent = fmt(armLab.external_nm(1));
+    $('joint2-detected').textContent = fmt(armLab.detected_nm(1));
+    $('apparent-mass').textContent = armLab.apparent_mass_text();
+  }
+}
+
 function render() {
+  if (scene === 'arm') { renderArm(); return; }
   const dpr = sizeCanvas($('scene'));
   lab.draw_scene($('scene'), dpr);
   const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($);
@@ -160,7 +180,7 @@ function tick(now) {
     const t0 = performance.now();
     if (last !== null && playing) {
       const dt = Math.min((now - last) / 1000, MAX_FRAME_S) * speed;
-      lab.advance(dt);
+      (scene === 'arm' ? armLab : lab).advance(dt);
     }
     last = now;
     render();
@@ -199,8 +219,11 @@ function wire() {
   });
   $('play').addEventListener('click', () => { playing = true; });
   $('pause').addEventListener('click', () => { playing = false; });
-  $('step').addEventListener('click', () => { playing = false; lab.advance(1 / 60); render(); });
-  $('reset').addEventListener('click', () => { lab.reset(); render(); updateReport(); });
+  $('step').addEventListener('click', () => { playing = false; (scene === 'arm' ? armLab : lab).advance(1 / 60); render(); });
+  $('reset').addEventListener('click', () => {
+    if (scene === 'arm') { armLab.reset(); } else { lab.reset(); updateReport(); }
+    render();
+  });
   $('speed').addEventListener('change', () => { speed = Number($('speed').value); });
   $('export-csv').addEventListener('click', () => download('power-assist-run.csv', 'text/csv', lab.csv()));
   $('export-json').addEventListener('click', () => download('power-assist-settings.json', 'application/json', lab.settings_json()));
@@ -245,9 +268,91 @@ function wire() {
   scene.addEventListener('blur', () => { if (keyDir) { keyDir = 0; lab.release(); } });
 }
 
+// The arm scene: its controls go through ArmLab.set_law, which refuses bad values by name.
+const armControls = [...document.querySelectorAll('[data-arm]')];
+
+function writeArmControls() {
+  const s = JSON.parse(armLab.settings_json());
+  for (const c of armControls) {
+    const v = s[c.dataset.arm];
+    if (c.type === 'checkbox') c.checked = Boolean(v); else c.value = String(v);
+  }
+  for (const o of document.querySelectorAll('#arm-panel output')) {
+    const input = $(o.htmlFor.value);
+    if (input) o.textContent = Number(input.value).toPrecision(3).replace(/\.?0+$/, '');
+  }
+}
+
+function applyArm() {
+  const v = (id) => Number($(id).value);
+  try {
+    armLab.set_law($('arm-law').value, v('arm-alpha1'), v('arm-alpha2'), v('arm-delta1'), v('arm-delta2'),
+      v('arm-beta'), v('arm-gamma'), v('arm-gain'), $('arm-coupling').checked);
+    showMessage('');
+  } catch (e) {
+    showMessage(`Arm setting refused: ${e.message}. The last good settings are kept.`);
+  }
+  writeArmControls();
+}
+
+function showScene(name) {
+  scene = name;
+  $('winch-panel').hidden = name !== 'winch';
+  $('arm-panel').hidden = name !== 'arm';
+  $('tab-winch').setAttribute('aria-pressed', String(name === 'winch'));
+  $('tab-arm').setAttribute('aria-pressed', String(name === 'arm'));
+  last = null;
+}
+
+function wireArm() {
+  for (const c of armControls) c.addEventListener('input', applyArm);
+  $('arm-key-force').addEventListener('input', () => writeArmControls());
+  $('arm-preset').addEventListener('change', () => {
+    try { armLab.load_preset($('arm-preset').value); showMessage(''); } catch (e) { showMessage(`Arm preset refused: ${e.message}`); }
+    writeArmControls();
+  });
+  $('arm-reset').addEventListener('click', () => { armLab.reset(); renderArm(); });
+  $('arm-place-post').addEventListener('click', () => armLab.place_post());
+  $('arm-remove-post').addEventListener('click', () => armLab.remove_post());
+  $('tab-winch').addEventListener('click', () => showScene('winch'));
+  $('tab-arm').addEventListener('click', () => showScene('arm'));
+  const c = $('arm-scene');
+  c.addEventListener('pointerdown', (ev) => {
+    const r = c.getBoundingClientRect();
+    if (!armLab.grab_at(ev.clientX - r.left, ev.clientY - r.top)) return;
+    armDragging = true;
+    c.setPointerCapture(ev.pointerId);
+    ev.preventDefault();
+  });
+  c.addEventListener('pointermove', (ev) => {
+    if (!armDragging) return;
+    const r = c.getBoundingClientRect();
+    armLab.grab_at(ev.clientX - r.left, ev.clientY - r.top);
+  });
+  const letGo = () => { if (armDragging) { armDragging = false; armLab.release(); } };
+  c.addEventListener('pointerup', letGo);
+  c.addEventListener('pointercancel', letGo);
+  const keyPush = () => {
+    const dx = (armKeys.has('ArrowRight') ? 1 : 0) - (armKeys.has('ArrowLeft') ? 1 : 0);
+    const dy = (armKeys.has('ArrowUp') ? 1 : 0) - (armKeys.has('ArrowDown') ? 1 : 0);
+    if (dx === 0 && dy === 0) armLab.release(); else armLab.push_key(dx, dy, Number($('arm-key-force').value));
+  };
+  c.addEventListener('keydown', (ev) => {
+    if (!ev.key.startsWith('Arrow')) return;
+    ev.preventDefault();
+    if (!armKeys.has(ev.key)) { armKeys.add(ev.key); keyPush(); }
+  });
+  c.addEventListener('keyup', (ev) => { if (armKeys.delete(ev.key)) keyPush(); });
+  c.addEventListener('blur', () => { if (armKeys.size) { armKeys.clear(); armLab.release(); } });
+}
+
 await init();
 boot();
+armLab = new ArmLab();
+window.__armLab = armLab;
+writeArmControls();
 wire();
+wireArm();
 updateReport();
 requestAnimationFrame(tick);
 window.__lab = lab; // for the end-to-end tests' measurements

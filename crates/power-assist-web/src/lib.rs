@@ -3,6 +3,7 @@
 //! returns `Result<_, JsError>` where input can be bad, converts errors in one place, and
 //! never panics; a panic would still be reported on the page by the hook [`start`] installs.
 
+pub mod arm;
 mod equations;
 mod scene;
 pub mod settings;
@@ -33,8 +34,10 @@ pub const PLOT_DECIMATION: u64 = 26;
 pub const POINTER_STIFFNESS_N_PER_M: f64 = 300.0;
 /// The pointer spring's damping.
 pub const POINTER_DAMPING_N_S_PER_M: f64 = 20.0;
-/// Time constant of the smoothing of the pointer's velocity.
+/// Time constant of the smoothing of the pointer's anchor.
 pub const ANCHOR_SMOOTHING_S: f64 = 0.05;
+/// The anchor is re-smoothed every slice of this length within a frame (2 ms, 8 periods).
+pub const ANCHOR_SLICE_S: f64 = 0.002;
 /// Longest simulated time one `advance` accepts (a frame of a stalled tab is capped by the page).
 pub const MAX_ADVANCE_S: f64 = 1.0;
 
@@ -57,6 +60,24 @@ pub fn start() {
             let _ = el.remove_attribute("hidden");
         }
     }));
+}
+
+/// The pointer's anchor as the hand moves it: pointer events arrive unevenly and in whole
+/// pixels, so the anchor follows the pointer through a first-order lag of
+/// [`ANCHOR_SMOOTHING_S`], as a hand would, and each event does not kick the spring and its
+/// damper. Takes the last (position, velocity) and returns the new ones.
+pub fn smooth_anchor<V>(prev: Option<(V, V)>, target: V, dt_s: f64) -> (V, V)
+where
+    V: Copy + std::ops::Add<Output = V> + std::ops::Sub<Output = V> + std::ops::Mul<f64, Output = V>,
+{
+    match prev {
+        Some((p, _)) if dt_s > 0.0 => {
+            let pos = p + (target - p) * (1.0 - (-dt_s / ANCHOR_SMOOTHING_S).exp());
+            (pos, (pos - p) * (1.0 / dt_s))
+        }
+        Some(p) => p,
+        None => (target, target * 0.0),
+    }
 }
 
 /// How the hand is on the weight.
@@ -147,28 +168,35 @@ impl Lab {
                 "dt_s must be a number in [0, {MAX_ADVANCE_S}], got {dt_s}"
             )));
         }
-        let hand = self.hand(dt_s);
         let start = self.run_start_s;
-        let (rec, hist, dropped) = (&mut self.recording, &mut self.history, &mut self.dropped);
         let period = self.lp.params().sensors.control_period_s;
         let cap = (RECORD_S / period) as usize;
         let window = (PLOT_WINDOW_S / period) as u64;
-        self.lp.step_recording(hand, dt_s, |s| {
-            let mut s = *s;
-            s.t_s -= start;
-            if rec.len() >= cap {
-                rec.pop_front();
-                *dropped = true;
-            }
-            rec.push_back(s);
-            let k = (s.t_s / period).round() as u64;
-            if k.is_multiple_of(PLOT_DECIMATION) {
-                hist.push_back(s);
-                while hist.len() as u64 > window / PLOT_DECIMATION {
-                    hist.pop_front();
+        // The pointer's anchor is smoothed in slices of ANCHOR_SLICE_S so that it ramps
+        // within a frame instead of stepping once per frame.
+        let mut left = dt_s;
+        while left > 0.0 {
+            let h = left.min(ANCHOR_SLICE_S);
+            left -= h;
+            let hand = self.hand(h);
+            let (rec, hist, dropped) = (&mut self.recording, &mut self.history, &mut self.dropped);
+            self.lp.step_recording(hand, h, |s| {
+                let mut s = *s;
+                s.t_s -= start;
+                if rec.len() >= cap {
+                    rec.pop_front();
+                    *dropped = true;
                 }
-            }
-        });
+                rec.push_back(s);
+                let k = (s.t_s / period).round() as u64;
+                if k.is_multiple_of(PLOT_DECIMATION) {
+                    hist.push_back(s);
+                    while hist.len() as u64 > window / PLOT_DECIMATION {
+                        hist.pop_front();
+                    }
+                }
+            });
+        }
         Ok(())
     }
 
@@ -495,18 +523,7 @@ impl Lab {
                 torque_nm: force_n * r,
             },
             Grip::Pointer { anchor_depth_m } => {
-                // Pointer events arrive unevenly and in whole pixels: the anchor follows the
-                // pointer through a first-order lag of ANCHOR_SMOOTHING_S, as a hand would, so
-                // that each event does not kick the spring and its damper.
-                let (pos, v) = match self.anchor_prev {
-                    Some((prev, _)) if dt_s > 0.0 => {
-                        let pos = prev
-                            + (anchor_depth_m - prev) * (1.0 - (-dt_s / ANCHOR_SMOOTHING_S).exp());
-                        (pos, (pos - prev) / dt_s)
-                    }
-                    Some(p) => p,
-                    None => (anchor_depth_m, 0.0),
-                };
+                let (pos, v) = smooth_anchor(self.anchor_prev, anchor_depth_m, dt_s);
                 self.anchor_prev = Some((pos, v));
                 let anchor_depth_m = pos;
                 Hand::Spring {

@@ -147,6 +147,15 @@ pub enum Load {
         /// Damping.
         damping_n_s_per_m: f64,
     },
+    /// A constant force on the point `s` along link `link` (the keyboard's push).
+    Force {
+        /// Link (0-based).
+        link: usize,
+        /// Distance along the link from its joint.
+        s_m: f64,
+        /// The force.
+        force_n: Vector2<f64>,
+    },
     /// A round obstacle (a post seen end-on): any link that enters it is pushed out with a
     /// stiff spring and a damper along the contact normal (pushing only, never pulling).
     Obstacle {
@@ -190,6 +199,11 @@ fn load_forces(
             let v = arm.point_jacobian(q, link, s) * qd;
             let f = stiffness_n_per_m * (anchor - p) + damping_n_s_per_m * (anchor_velocity - v);
             out.push((link, s, clamp_force(f)));
+        }
+        Load::Force { link, s_m, force_n } => {
+            if link < n {
+                out.push((link, s_m.clamp(0.0, arm.params().links[link].length_m), clamp_force(force_n)));
+            }
         }
         Load::Obstacle {
             centre,
@@ -332,6 +346,17 @@ impl ArmLoop {
         };
         lp.reset();
         Ok(lp)
+    }
+
+    /// Replaces the law (and its gains) without resetting the run. On error nothing changes.
+    pub fn set_law(&mut self, law: ArmLaw) -> Result<(), ParamError> {
+        let next = ArmLoopParams {
+            law,
+            ..self.params.clone()
+        };
+        next.validate()?;
+        self.params = next;
+        Ok(())
     }
 
     /// Back to the initial state, gravity held by the motors, filters settled.

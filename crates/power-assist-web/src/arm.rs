@@ -1,0 +1,487 @@
+//! The page's second scene: the 2-link arm of Sec. 2.2 and 3.2 in a vertical plane. The
+//! student grabs any point of either link (the same spring coupling as the winch), sets the
+//! virtual link masses per link, places a post to collide with, and watches true and detected
+//! torques per joint and the tip's apparent-mass ellipse for the real and the assisted arm.
+
+use std::collections::VecDeque;
+
+use nalgebra::Vector2;
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use power_assist::arm::{ApparentMass, Arm, ArmParams, JointVector, MAX_LINKS};
+use power_assist::arm_loop::{self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSample, Load, VirtualArm};
+use power_assist_plot::{Chart, Series, Style};
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+use crate::scene::context;
+use crate::{js, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M};
+
+/// The shipped arm description, the same file `power-assist inverse-dynamics` is tested on.
+pub const TWO_LINK_JSON: &str = include_str!("../../power-assist/arms/two-link.json");
+/// Metres shown across the arm canvas.
+const VIEW_M: f64 = 1.7;
+/// Grab radius around a link, CSS px.
+const GRAB_PX: f64 = 30.0;
+/// Plot window.
+const WINDOW_S: f64 = 5.0;
+/// Plot history keeps every n-th control period.
+const DECIMATION: u64 = 26;
+/// Arm presets.
+pub const ARM_PRESETS: [&str; 4] = ["guiding", "guiding-virtual", "collision", "apparent-mass"];
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Grip {
+    Free,
+    Pointer { link: usize, s_m: f64, anchor: Vector2<f64>, offset: Vector2<f64> },
+    Key { force: Vector2<f64> },
+}
+
+/// The arm simulator behind the page's second scene.
+#[wasm_bindgen]
+pub struct ArmLab {
+    lp: ArmLoop,
+    arm: Arm,
+    law_name: String,
+    alpha: [f64; 2],
+    delta: [f64; 2],
+    beta: f64,
+    gamma: f64,
+    gain: f64,
+    coupling: bool,
+    post: Option<(Vector2<f64>, f64)>,
+    grip: Grip,
+    anchor_prev: Option<(Vector2<f64>, Vector2<f64>)>,
+    history: VecDeque<ArmSample>,
+    key_force_n: f64,
+    scale: (f64, f64, f64),
+}
+
+fn law_of(name: &str, alpha: [f64; 2], delta: [f64; 2], beta: f64, gamma: f64, gain: f64, coupling: bool) -> Result<ArmLaw, String> {
+    Ok(match name {
+        "off" => ArmLaw::Off,
+        "gravity" => ArmLaw::GravityOnly,
+        "gain" => ArmLaw::Gain { gains: [gain; MAX_LINKS] },
+        "virtual" => {
+            let mut v = VirtualArm::uniform(0.0, beta, gamma, 1.0);
+            v.alpha[..2].copy_from_slice(&alpha);
+            v.delta[..2].copy_from_slice(&delta);
+            v.coupling = coupling;
+            ArmLaw::Virtual(v)
+        }
+        other => return Err(format!("arm law must be one of off, gravity, gain, virtual, got '{other}'")),
+    })
+}
+
+fn check(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, String> {
+    if v.is_finite() && v >= lo && v <= hi {
+        Ok(v)
+    } else {
+        Err(format!("{name} must be a number in [{lo}, {hi}], got {v}"))
+    }
+}
+
+#[wasm_bindgen]
+impl ArmLab {
+    /// The shipped 2-link arm, gravity compensated, at rest.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Result<ArmLab, JsError> {
+        Self::build().map_err(js)
+    }
+
+    /// Sets the law and its gains without resetting the run: `law` is off, gravity, gain or
+    /// virtual; α and δ per link; β and γ for both joints; G for both joints.
+    #[allow(clippy::too_many_arguments)]
+    pub fn set_law(&mut self, law: &str, alpha1: f64, alpha2: f64, delta1: f64, delta2: f64, beta: f64, gamma: f64, gain: f64, coupling: bool) -> Result<(), JsError> {
+        let alpha = [check("alpha 1", alpha1, 0.0, 1.1).map_err(js)?, check("alpha 2", alpha2, 0.0, 1.1).map_err(js)?];
+        let delta = [check("delta 1", delta1, 0.0, 1.5).map_err(js)?, check("delta 2", delta2, 0.0, 1.5).map_err(js)?];
+        let beta = check("beta", beta, 0.0, 1.2).map_err(js)?;
+        let gamma = check("gamma", gamma, 0.0, 1.5).map_err(js)?;
+        let gain = check("gain", gain, 1.0, 20.0).map_err(js)?;
+        let l = law_of(law, alpha, delta, beta, gamma, gain, coupling).map_err(js)?;
+        self.lp.set_law(l).map_err(js)?;
+        (self.law_name, self.alpha, self.delta, self.beta, self.gamma, self.gain, self.coupling) =
+            (law.to_string(), alpha, delta, beta, gamma, gain, coupling);
+        Ok(())
+    }
+
+    /// Loads a preset: guiding (gravity only), guiding-virtual, collision (link 1 falls onto a
+    /// post), apparent-mass. Restarts the run.
+    pub fn load_preset(&mut self, id: &str) -> Result<(), JsError> {
+        let (law, post) = match id {
+            "guiding" => ("gravity", false),
+            "guiding-virtual" | "apparent-mass" => ("virtual", false),
+            "collision" => ("virtual", true),
+            other => return Err(js(format!("unknown arm preset '{other}'; valid: {}", ARM_PRESETS.join(", ")))),
+        };
+        let (alpha, delta) = match id {
+            "collision" => ([0.0, 0.0], [0.5, 1.0]),
+            _ => ([0.7, 0.7], [1.0, 1.0]),
+        };
+        let (beta, gamma) = if id == "collision" { (0.0, 1.0) } else { (0.8, 1.0) };
+        self.set_law(law, alpha[0], alpha[1], delta[0], delta[1], beta, gamma, 2.0, true)?;
+        self.post = if post {
+            Some(al::collision_post(self.lp.params()).map_err(js)?)
+        } else {
+            None
+        };
+        self.reset();
+        Ok(())
+    }
+
+    /// The law's settings as JSON, for the page's controls.
+    pub fn settings_json(&self) -> String {
+        serde_json::json!({
+            "law": self.law_name, "alpha1": self.alpha[0], "alpha2": self.alpha[1],
+            "delta1": self.delta[0], "delta2": self.delta[1], "beta": self.beta,
+            "gamma": self.gamma, "gain": self.gain, "coupling": self.coupling,
+        })
+        .to_string()
+    }
+
+    /// Back to the initial pose.
+    pub fn reset(&mut self) {
+        self.lp.reset();
+        self.history.clear();
+        self.release();
+    }
+
+    /// Places the post just below the middle of link 1 at the current pose.
+    pub fn place_post(&mut self) {
+        let q = self.lp.plant().state().q;
+        let l1 = self.arm.params().links[0].length_m;
+        let mid = self.arm.point(&q, 0, 0.5 * l1);
+        let normal = Vector2::new(q[0].sin(), -q[0].cos());
+        self.post = Some((mid + normal * 0.06, 0.02));
+    }
+
+    /// Removes the post.
+    pub fn remove_post(&mut self) {
+        self.post = None;
+    }
+
+    /// Whether a post stands.
+    pub fn has_post(&self) -> bool {
+        self.post.is_some()
+    }
+
+    /// Advances by `dt_s` (0 to 1 s).
+    pub fn advance(&mut self, dt_s: f64) -> Result<(), JsError> {
+        if !dt_s.is_finite() || !(0.0..=1.0).contains(&dt_s) {
+            return Err(js(format!("dt_s must be a number in [0, 1], got {dt_s}")));
+        }
+        // The pointer's anchor is smoothed in slices of ANCHOR_SLICE_S so that it ramps
+        // within a frame instead of stepping once per frame.
+        let mut left = dt_s;
+        while left > 0.0 {
+            let h = left.min(ANCHOR_SLICE_S);
+            left -= h;
+            let loads = self.loads(h);
+            let hist = &mut self.history;
+            let period = self.lp.params().sensors.control_period_s;
+            let keep = (WINDOW_S / period) as u64 / DECIMATION;
+            self.lp.step_recording(&loads, h, |s| {
+                if ((s.t_s / period).round() as u64).is_multiple_of(DECIMATION) {
+                    hist.push_back(*s);
+                    while hist.len() as u64 > keep {
+                        hist.pop_front();
+                    }
+                }
+            });
+        }
+        Ok(())
+    }
+
+    /// Grabs (or drags) at a canvas position in CSS px. Returns whether a link was within
+    /// reach: a grab far from every link is refused (false), a drag moves the anchor.
+    pub fn grab_at(&mut self, x_px: f64, y_px: f64) -> Result<bool, JsError> {
+        if !x_px.is_finite() || !y_px.is_finite() {
+            return Err(js("x_px and y_px must be finite numbers"));
+        }
+        let w = self.to_world(x_px, y_px);
+        if let Grip::Pointer { link, s_m, offset, .. } = self.grip {
+            self.grip = Grip::Pointer { link, s_m, anchor: w - offset, offset };
+            return Ok(true);
+        }
+        let q = self.lp.plant().state().q;
+        let pts = self.arm.joint_positions(&q);
+        let mut best: Option<(f64, usize, f64, Vector2<f64>)> = None;
+        for l in 0..self.arm.joints() {
+            let (a, b) = (pts[l], pts[l + 1]);
+            let ab = b - a;
+            let t = ((w - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+            let p = a + t * ab;
+            let d = (p - w).norm();
+            if best.is_none_or(|(bd, ..)| d < bd) {
+                best = Some((d, l, t * ab.norm(), p));
+            }
+        }
+        match best {
+            Some((d, link, s_m, p)) if d * self.scale.0 <= GRAB_PX => {
+                self.grip = Grip::Pointer { link, s_m, anchor: p, offset: w - p };
+                self.anchor_prev = None;
+                Ok(true)
+            }
+            _ => Ok(false),
+        }
+    }
+
+    /// Pushes the tip with the keyboard force (N) along (dx, dy), each −1, 0 or 1.
+    pub fn push_key(&mut self, dx: f64, dy: f64, force_n: f64) -> Result<(), JsError> {
+        if ![dx, dy].iter().all(|v| [-1.0, 0.0, 1.0].contains(v)) {
+            return Err(js(format!("dx and dy must each be -1, 0 or 1, got {dx}, {dy}")));
+        }
+        let f = check("key force", force_n, 0.1, 20.0).map_err(js)?;
+        self.key_force_n = f;
+        self.grip = Grip::Key { force: Vector2::new(dx, dy) * f };
+        Ok(())
+    }
+
+    /// Lets go.
+    pub fn release(&mut self) {
+        self.grip = Grip::Free;
+        self.anchor_prev = None;
+    }
+
+    /// True external torque at joint `i` (0 or 1).
+    pub fn external_nm(&self, i: usize) -> f64 {
+        self.lp.sample().external.get(i).copied().unwrap_or(0.0)
+    }
+
+    /// Detected manual torque T̂_oi at joint `i` (eq. 6).
+    pub fn detected_nm(&self, i: usize) -> f64 {
+        self.lp.sample().detected.get(i).copied().unwrap_or(0.0)
+    }
+
+    /// Mean true and detected torques per joint over the last `seconds` of the plot history,
+    /// as JSON `{"external":[..],"detected":[..]}`.
+    pub fn recent_means(&self, seconds: f64) -> String {
+        let end = self.history.back().map_or(0.0, |s| s.t_s);
+        let tail: Vec<&ArmSample> = self.history.iter().filter(|s| s.t_s >= end - seconds).collect();
+        let n = tail.len().max(1) as f64;
+        let mean = |f: &dyn Fn(&ArmSample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / n;
+        serde_json::json!({
+            "external": [mean(&|s| s.external[0]), mean(&|s| s.external[1])],
+            "detected": [mean(&|s| s.detected[0]), mean(&|s| s.detected[1])],
+        })
+        .to_string()
+    }
+
+    /// Simulated time.
+    pub fn time_s(&self) -> f64 {
+        self.lp.time_s()
+    }
+
+    /// The tip's apparent mass, real and assisted, as a sentence.
+    pub fn apparent_mass_text(&self) -> String {
+        let (real, virt) = self.apparent_masses();
+        let f = |m: ApparentMass| match m {
+            ApparentMass::Ellipse { major_kg, minor_kg, .. } => format!("{major_kg:.2} kg × {minor_kg:.2} kg"),
+            ApparentMass::Singular => "singular (the arm cannot move its tip in some direction)".into(),
+        };
+        format!("tip apparent mass: real {}; assisted {}", f(real), f(virt))
+    }
+
+    /// Draws the arm, the post, the hand's spring and the apparent-mass ellipses; sets
+    /// `data-link1-x/y` (middle of link 1) and `data-tip-x/y` in CSS px on the canvas.
+    pub fn draw_scene(&mut self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
+        let dpr = if dpr.is_finite() && dpr > 0.0 { dpr } else { 1.0 };
+        let (w, h) = (f64::from(canvas.width()) / dpr, f64::from(canvas.height()) / dpr);
+        let k = w.min(h) / VIEW_M;
+        self.scale = (k, 0.5 * w, 0.3 * h);
+        let ctx = context(canvas).map_err(js)?;
+        let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
+        ctx.set_fill_style_str("#fbfaf7");
+        ctx.fill_rect(0.0, 0.0, w, h);
+        let px = |p: Vector2<f64>| (self.scale.1 + k * p.x, self.scale.2 - k * p.y);
+        let q = self.lp.plant().state().q;
+        let pts = self.arm.joint_positions(&q);
+        // Base.
+        let (bx, by) = px(pts[0]);
+        ctx.set_fill_style_str("#555");
+        ctx.fill_rect(bx - 30.0, by - 6.0, 60.0, 8.0);
+        // Apparent-mass ellipses at the tip: real (grey) and assisted (green), 0.1 m per kg.
+        let (real, virt) = self.apparent_masses();
+        let tip = px(pts[pts.len() - 1]);
+        for (m, colour) in [(real, "rgba(90,90,90,0.8)"), (virt, "rgba(0,158,115,0.9)")] {
+            if let ApparentMass::Ellipse { major_kg, minor_kg, angle_rad } = m {
+                ctx.set_stroke_style_str(colour);
+                ctx.set_line_width(2.0);
+                ctx.begin_path();
+                let _ = ctx.ellipse(tip.0, tip.1, (0.1 * k * major_kg).min(0.4 * w), (0.1 * k * minor_kg).max(1.0), -angle_rad, 0.0, std::f64::consts::TAU);
+                ctx.stroke();
+            }
+        }
+        // Post.
+        if let Some((c, r)) = self.post {
+            let (cx, cy) = px(c);
+            ctx.set_fill_style_str("#a0522d");
+            ctx.begin_path();
+            let _ = ctx.arc(cx, cy, r * k, 0.0, std::f64::consts::TAU);
+            ctx.fill();
+        }
+        // Links and joints.
+        ctx.set_line_cap("round");
+        for (l, colour) in ["#3b5b7a", "#5a86b0"].iter().enumerate().take(self.arm.joints()) {
+            let (a, b) = (px(pts[l]), px(pts[l + 1]));
+            ctx.set_stroke_style_str(colour);
+            ctx.set_line_width(14.0);
+            ctx.begin_path();
+            ctx.move_to(a.0, a.1);
+            ctx.line_to(b.0, b.1);
+            ctx.stroke();
+        }
+        ctx.set_fill_style_str("#222");
+        for p in &pts[..pts.len() - 1] {
+            let (x, y) = px(*p);
+            ctx.begin_path();
+            let _ = ctx.arc(x, y, 6.0, 0.0, std::f64::consts::TAU);
+            ctx.fill();
+        }
+        // The hand's spring.
+        if let Grip::Pointer { link, s_m, anchor, .. } = self.grip {
+            let shown = self.anchor_prev.map_or(anchor, |a| a.0);
+            let (a, b) = (px(self.arm.point(&q, link, s_m)), px(shown));
+            ctx.set_stroke_style_str("#d55e00");
+            ctx.set_line_width(2.0);
+            ctx.begin_path();
+            ctx.move_to(a.0, a.1);
+            ctx.line_to(b.0, b.1);
+            ctx.stroke();
+            ctx.begin_path();
+            let _ = ctx.arc(b.0, b.1, 6.0, 0.0, std::f64::consts::TAU);
+            ctx.stroke();
+        }
+        ctx.set_fill_style_str("#333");
+        ctx.set_font("14px sans-serif");
+        let _ = ctx.fill_text("grey: real arm's apparent mass at the tip; green: assisted (0.1 m per kg)", 8.0, h - 10.0);
+        let mid = px(self.arm.point(&q, 0, 0.5 * self.arm.params().links[0].length_m));
+        for (name, v) in [("data-link1-x", mid.0), ("data-link1-y", mid.1), ("data-tip-x", tip.0), ("data-tip-y", tip.1)] {
+            canvas.set_attribute(name, &format!("{v:.1}")).map_err(|_| js("cannot set the scene's data attributes"))?;
+        }
+        Ok(())
+    }
+
+    /// Draws the per-joint plots: true external torque and detected T̂_oi.
+    pub fn draw_plots(&self, joint1: &HtmlCanvasElement, joint2: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
+        let dpr = if dpr.is_finite() && dpr > 0.0 { dpr } else { 1.0 };
+        let t = self.lp.time_s();
+        let window = ((t - WINDOW_S).max(0.0), t.max(WINDOW_S));
+        for (i, canvas) in [joint1, joint2].into_iter().enumerate() {
+            let series = |label: &str, det: bool, colour: usize| Series {
+                label: label.into(),
+                points: self.history.iter().map(|s| (s.t_s, if det { s.detected[i] } else { s.external[i] })).collect(),
+                style: Style::Recorded(colour),
+            };
+            let chart = Chart {
+                title: format!("Joint {}: external torque, true and detected (eq. 6)", i + 1),
+                x_label: "t (s)".into(),
+                y_label: "torque (N·m)".into(),
+                x_range: Some(window),
+                y_range: None,
+                series: vec![series("true (Jᵀ F)", false, 0), series("detected T̂_o", true, 2)],
+            };
+            let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or_else(|| js("plot canvas is not usable"))?;
+            power_assist_plot::draw(&backend.into_drawing_area(), &chart, (14.0 * dpr).round() as u32).map_err(js)?;
+        }
+        Ok(())
+    }
+}
+
+impl ArmLab {
+    /// The loads for the next `dt_s`: the hand (pointer spring or key force) and the post.
+    fn loads(&mut self, dt_s: f64) -> Vec<Load> {
+        let mut loads = Vec::with_capacity(2);
+        match self.grip {
+            Grip::Free => {}
+            Grip::Pointer { link, s_m, anchor, .. } => {
+                let (anchor, v) = smooth_anchor(self.anchor_prev, anchor, dt_s);
+                self.anchor_prev = Some((anchor, v));
+                loads.push(Load::Spring {
+                    link,
+                    s_m,
+                    anchor,
+                    anchor_velocity: Vector2::new(v.x.clamp(-5.0, 5.0), v.y.clamp(-5.0, 5.0)),
+                    stiffness_n_per_m: POINTER_STIFFNESS_N_PER_M,
+                    damping_n_s_per_m: POINTER_DAMPING_N_S_PER_M,
+                });
+            }
+            Grip::Key { force } => loads.push(Load::Force {
+                link: 1,
+                s_m: self.arm.params().links[1].length_m,
+                force_n: force,
+            }),
+        }
+        if let Some((centre, radius)) = self.post {
+            loads.push(Load::Obstacle {
+                centre,
+                radius_m: radius,
+                stiffness_n_per_m: 2.0e4,
+                damping_n_s_per_m: 100.0,
+            });
+        }
+        loads
+    }
+
+    fn build() -> Result<Self, String> {
+        let params: ArmParams = serde_json::from_str(TWO_LINK_JSON).map_err(|e| format!("shipped arm: {e}"))?;
+        let arm = Arm::new(params.clone()).map_err(|e| e.to_string())?;
+        let lp = ArmLoop::new(ArmLoopParams { arm: params, ..ArmLoopParams::two_link(ArmLaw::GravityOnly) }).map_err(|e| e.to_string())?;
+        Ok(Self {
+            lp,
+            arm,
+            law_name: "gravity".into(),
+            alpha: [0.0; 2],
+            delta: [1.0; 2],
+            beta: 0.0,
+            gamma: 0.0,
+            gain: 2.0,
+            coupling: true,
+            post: None,
+            grip: Grip::Free,
+            anchor_prev: None,
+            history: VecDeque::new(),
+            key_force_n: 2.0,
+            scale: (520.0 / VIEW_M, 260.0, 156.0),
+        })
+    }
+
+    fn to_world(&self, x_px: f64, y_px: f64) -> Vector2<f64> {
+        let (k, ox, oy) = self.scale;
+        Vector2::new((x_px - ox) / k, (oy - y_px) / k)
+    }
+
+    fn apparent_masses(&self) -> (ApparentMass, ApparentMass) {
+        let q: JointVector = self.lp.plant().state().q;
+        let zero = JointVector::zeros();
+        let m = self.arm.dynamics(&q, &zero).mass_matrix;
+        let alpha = match self.lp.params().law {
+            ArmLaw::Virtual(v) => v.alpha,
+            _ => [0.0; MAX_LINKS],
+        };
+        let keep: Vec<f64> = alpha.iter().map(|a| 1.0 - a).collect();
+        let mv = self.arm.with_scaled_links(&keep).dynamics(&q, &zero).mass_matrix;
+        (self.arm.apparent_mass(&q, &m), self.arm.apparent_mass(&q, &mv))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_arm_is_the_models_two_link_arm() {
+        let p: ArmParams = serde_json::from_str(TWO_LINK_JSON).unwrap();
+        assert_eq!(p, ArmParams::two_link());
+    }
+
+    #[test]
+    fn presets_load_and_run() {
+        let mut lab = ArmLab::build().unwrap();
+        for id in ARM_PRESETS {
+            lab.load_preset(id).map_err(|_| ()).unwrap();
+            lab.advance(0.2).map_err(|_| ()).unwrap();
+            assert!(lab.detected_nm(0).is_finite());
+        }
+    }
+}

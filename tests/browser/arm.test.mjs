@@ -1,0 +1,108 @@
+// The two-link arm scene (issue: multi-link manipulator), in real headless Chromium: a drag on
+// link 1 is detected at joint 1 and not at joint 2; a drag at the tip at both; the keyboard
+// pushes the tip; presets load; screenshots in artifacts/browser/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, launch, openPage, shot } from './harness.mjs';
+
+let server;
+let browser;
+before(async () => { server = await startServer(); browser = await launch(); });
+after(async () => { await browser?.close(); server?.stop(); });
+
+async function armPage() {
+  const o = await openPage(browser, server.url);
+  await o.page.click('#tab-arm');
+  await o.page.selectOption('#arm-preset', 'guiding');
+  await o.page.waitForTimeout(300);
+  return o;
+}
+
+// Drags from the canvas point named by data-<name>-x/y along (dx, dy) px per step.
+async function drag(page, name, dx, dy, steps) {
+  const c = page.locator('#arm-scene');
+  const box = await c.boundingBox();
+  const x = Number(await c.getAttribute(`data-${name}-x`));
+  const y = Number(await c.getAttribute(`data-${name}-y`));
+  await page.mouse.move(box.x + x, box.y + y);
+  await page.mouse.down();
+  const t0 = await page.evaluate(() => window.__armLab.time_s());
+  for (let i = 1; i <= steps; i += 1) {
+    await page.mouse.move(box.x + x + dx * i, box.y + y + dy * i);
+    await page.waitForTimeout(20);
+  }
+  // Measured while the hand still moves: once it stops, the arm catches up and the force
+  // falls to the friction level.
+  // Means over the whole drag, from its first 0.1 s on (the grab itself).
+  const m = JSON.parse(await page.evaluate((t) => window.__armLab.recent_means(window.__armLab.time_s() - t - 0.1), t0));
+  return m;
+}
+
+test('a drag on link 1 is detected at joint 1 and not at joint 2', async () => {
+  const { page, errors, context } = await armPage();
+  // Link 1 hangs down-right: pull its middle sideways to the right.
+  const m = await drag(page, 'link1', 2, 0, 50);
+  await shot(page, '10-arm-drag-link1');
+  await page.mouse.up();
+  assert.ok(Math.abs(m.external[1]) < 1e-9, `a force on link 1 has no joint-2 torque: ${m.external[1]}`);
+  assert.ok(Math.abs(m.detected[0]) > 0.02, `joint 1 detects the pull: ${m.detected[0]}`);
+  // "Beyond noise": joint 2's detection stays under a quarter of joint 1's (the filtered
+  // accelerations of the coupled links lag, which the detector's inertia terms see).
+  assert.ok(Math.abs(m.detected[1]) < 0.25 * Math.abs(m.detected[0]), `joint 2 ${m.detected[1]} vs joint 1 ${m.detected[0]}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a drag at the tip is detected at both joints', async () => {
+  const { page, context } = await armPage();
+  // Perpendicular to the line from the base to the tip (left and down on screen).
+  const m = await drag(page, 'tip', -1, 2, 50);
+  await shot(page, '11-arm-drag-tip');
+  await page.mouse.up();
+  for (const i of [0, 1]) {
+    assert.ok(Math.abs(m.detected[i]) > 0.02, `joint ${i + 1} detects the tip pull: ${m.detected[i]}`);
+    // Same sign as the true torque.
+    assert.ok(Math.sign(m.detected[i]) === Math.sign(m.external[i]), `joint ${i + 1}: ${m.detected[i]} vs ${m.external[i]}`);
+  }
+  await context.close();
+});
+
+test('the keyboard pushes the tip and every arm preset runs, with the ellipse text', async () => {
+  const { page, errors, context } = await armPage();
+  await page.focus('#arm-scene');
+  await page.keyboard.down('ArrowLeft');
+  await page.waitForTimeout(600);
+  const ext = await page.evaluate(() => [window.__armLab.external_nm(0), window.__armLab.external_nm(1)]);
+  await page.keyboard.up('ArrowLeft');
+  assert.ok(Math.abs(ext[0]) > 0.1, `the key force loads joint 1: ${ext}`);
+  for (const id of ['guiding-virtual', 'collision', 'apparent-mass']) {
+    await page.selectOption('#arm-preset', id);
+    await page.waitForTimeout(id === 'collision' ? 2500 : 500);
+    await shot(page, `12-arm-${id}`);
+    if (id === 'collision') {
+      // Link 1 rests on the post: joint 1 carries the post's torque (about 0.4 N m), joint 2 none.
+      const post = await page.evaluate(() => [window.__armLab.external_nm(0), window.__armLab.external_nm(1)]);
+      assert.ok(Math.abs(post[0]) > 0.3 && post[1] === 0, `post torques: ${post}`);
+    }
+  }
+  assert.match(await page.textContent('#apparent-mass'), /real .* kg × .* kg; assisted .* kg/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('arm controls refuse nothing valid and are reachable by keyboard', async () => {
+  const { page, context } = await armPage();
+  const seen = new Set();
+  await page.focus('body');
+  for (let i = 0; i < 60; i += 1) {
+    await page.keyboard.press('Tab');
+    seen.add(await page.evaluate(() => document.activeElement?.id));
+  }
+  for (const id of ['tab-winch', 'tab-arm', 'arm-scene', 'arm-preset', 'arm-law', 'arm-alpha1', 'arm-alpha2', 'arm-delta1', 'arm-delta2', 'arm-place-post']) {
+    assert.ok(seen.has(id), `#${id} reachable by Tab`);
+  }
+  await page.fill('#arm-alpha1', '0.5');
+  await page.dispatchEvent('#arm-alpha1', 'input');
+  assert.equal(await page.textContent('#message'), '');
+  await context.close();
+});
