@@ -9,13 +9,17 @@ use nalgebra::Vector2;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use power_assist::arm::{ApparentMass, Arm, ArmParams, JointVector, MAX_LINKS};
-use power_assist::arm_loop::{self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSample, Load, VirtualArm};
+use power_assist::arm_loop::{
+    self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSample, Load, VirtualArm,
+};
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
 use crate::scene::context;
-use crate::{js, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M};
+use crate::{
+    js, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
+};
 
 /// The shipped arm description, the same file `power-assist inverse-dynamics` is tested on.
 pub const TWO_LINK_JSON: &str = include_str!("../../power-assist/arms/two-link.json");
@@ -33,8 +37,15 @@ pub const ARM_PRESETS: [&str; 4] = ["guiding", "guiding-virtual", "collision", "
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Grip {
     Free,
-    Pointer { link: usize, s_m: f64, anchor: Vector2<f64>, offset: Vector2<f64> },
-    Key { force: Vector2<f64> },
+    Pointer {
+        link: usize,
+        s_m: f64,
+        anchor: Vector2<f64>,
+        offset: Vector2<f64>,
+    },
+    Key {
+        force: Vector2<f64>,
+    },
 }
 
 /// The arm simulator behind the page's second scene.
@@ -57,11 +68,21 @@ pub struct ArmLab {
     scale: (f64, f64, f64),
 }
 
-fn law_of(name: &str, alpha: [f64; 2], delta: [f64; 2], beta: f64, gamma: f64, gain: f64, coupling: bool) -> Result<ArmLaw, String> {
+fn law_of(
+    name: &str,
+    alpha: [f64; 2],
+    delta: [f64; 2],
+    beta: f64,
+    gamma: f64,
+    gain: f64,
+    coupling: bool,
+) -> Result<ArmLaw, String> {
     Ok(match name {
         "off" => ArmLaw::Off,
         "gravity" => ArmLaw::GravityOnly,
-        "gain" => ArmLaw::Gain { gains: [gain; MAX_LINKS] },
+        "gain" => ArmLaw::Gain {
+            gains: [gain; MAX_LINKS],
+        },
         "virtual" => {
             let mut v = VirtualArm::uniform(0.0, beta, gamma, 1.0);
             v.alpha[..2].copy_from_slice(&alpha);
@@ -69,7 +90,11 @@ fn law_of(name: &str, alpha: [f64; 2], delta: [f64; 2], beta: f64, gamma: f64, g
             v.coupling = coupling;
             ArmLaw::Virtual(v)
         }
-        other => return Err(format!("arm law must be one of off, gravity, gain, virtual, got '{other}'")),
+        other => {
+            return Err(format!(
+                "arm law must be one of off, gravity, gain, virtual, got '{other}'"
+            ))
+        }
     })
 }
 
@@ -92,16 +117,40 @@ impl ArmLab {
     /// Sets the law and its gains without resetting the run: `law` is off, gravity, gain or
     /// virtual; α and δ per link; β and γ for both joints; G for both joints.
     #[allow(clippy::too_many_arguments)]
-    pub fn set_law(&mut self, law: &str, alpha1: f64, alpha2: f64, delta1: f64, delta2: f64, beta: f64, gamma: f64, gain: f64, coupling: bool) -> Result<(), JsError> {
-        let alpha = [check("alpha 1", alpha1, 0.0, 1.1).map_err(js)?, check("alpha 2", alpha2, 0.0, 1.1).map_err(js)?];
-        let delta = [check("delta 1", delta1, 0.0, 1.5).map_err(js)?, check("delta 2", delta2, 0.0, 1.5).map_err(js)?];
+    pub fn set_law(
+        &mut self,
+        law: &str,
+        alpha1: f64,
+        alpha2: f64,
+        delta1: f64,
+        delta2: f64,
+        beta: f64,
+        gamma: f64,
+        gain: f64,
+        coupling: bool,
+    ) -> Result<(), JsError> {
+        let alpha = [
+            check("alpha 1", alpha1, 0.0, 1.1).map_err(js)?,
+            check("alpha 2", alpha2, 0.0, 1.1).map_err(js)?,
+        ];
+        let delta = [
+            check("delta 1", delta1, 0.0, 1.5).map_err(js)?,
+            check("delta 2", delta2, 0.0, 1.5).map_err(js)?,
+        ];
         let beta = check("beta", beta, 0.0, 1.2).map_err(js)?;
         let gamma = check("gamma", gamma, 0.0, 1.5).map_err(js)?;
         let gain = check("gain", gain, 1.0, 20.0).map_err(js)?;
         let l = law_of(law, alpha, delta, beta, gamma, gain, coupling).map_err(js)?;
         self.lp.set_law(l).map_err(js)?;
-        (self.law_name, self.alpha, self.delta, self.beta, self.gamma, self.gain, self.coupling) =
-            (law.to_string(), alpha, delta, beta, gamma, gain, coupling);
+        (
+            self.law_name,
+            self.alpha,
+            self.delta,
+            self.beta,
+            self.gamma,
+            self.gain,
+            self.coupling,
+        ) = (law.to_string(), alpha, delta, beta, gamma, gain, coupling);
         Ok(())
     }
 
@@ -112,14 +161,25 @@ impl ArmLab {
             "guiding" => ("gravity", false),
             "guiding-virtual" | "apparent-mass" => ("virtual", false),
             "collision" => ("virtual", true),
-            other => return Err(js(format!("unknown arm preset '{other}'; valid: {}", ARM_PRESETS.join(", ")))),
+            other => {
+                return Err(js(format!(
+                    "unknown arm preset '{other}'; valid: {}",
+                    ARM_PRESETS.join(", ")
+                )))
+            }
         };
         let (alpha, delta) = match id {
             "collision" => ([0.0, 0.0], [0.5, 1.0]),
             _ => ([0.7, 0.7], [1.0, 1.0]),
         };
-        let (beta, gamma) = if id == "collision" { (0.0, 1.0) } else { (0.8, 1.0) };
-        self.set_law(law, alpha[0], alpha[1], delta[0], delta[1], beta, gamma, 2.0, true)?;
+        let (beta, gamma) = if id == "collision" {
+            (0.0, 1.0)
+        } else {
+            (0.8, 1.0)
+        };
+        self.set_law(
+            law, alpha[0], alpha[1], delta[0], delta[1], beta, gamma, 2.0, true,
+        )?;
         self.post = if post {
             Some(al::collision_post(self.lp.params()).map_err(js)?)
         } else {
@@ -199,8 +259,16 @@ impl ArmLab {
             return Err(js("x_px and y_px must be finite numbers"));
         }
         let w = self.to_world(x_px, y_px);
-        if let Grip::Pointer { link, s_m, offset, .. } = self.grip {
-            self.grip = Grip::Pointer { link, s_m, anchor: w - offset, offset };
+        if let Grip::Pointer {
+            link, s_m, offset, ..
+        } = self.grip
+        {
+            self.grip = Grip::Pointer {
+                link,
+                s_m,
+                anchor: w - offset,
+                offset,
+            };
             return Ok(true);
         }
         let q = self.lp.plant().state().q;
@@ -218,7 +286,12 @@ impl ArmLab {
         }
         match best {
             Some((d, link, s_m, p)) if d * self.scale.0 <= GRAB_PX => {
-                self.grip = Grip::Pointer { link, s_m, anchor: p, offset: w - p };
+                self.grip = Grip::Pointer {
+                    link,
+                    s_m,
+                    anchor: p,
+                    offset: w - p,
+                };
                 self.anchor_prev = None;
                 Ok(true)
             }
@@ -229,11 +302,15 @@ impl ArmLab {
     /// Pushes the tip with the keyboard force (N) along (dx, dy), each −1, 0 or 1.
     pub fn push_key(&mut self, dx: f64, dy: f64, force_n: f64) -> Result<(), JsError> {
         if ![dx, dy].iter().all(|v| [-1.0, 0.0, 1.0].contains(v)) {
-            return Err(js(format!("dx and dy must each be -1, 0 or 1, got {dx}, {dy}")));
+            return Err(js(format!(
+                "dx and dy must each be -1, 0 or 1, got {dx}, {dy}"
+            )));
         }
         let f = check("key force", force_n, 0.1, 20.0).map_err(js)?;
         self.key_force_n = f;
-        self.grip = Grip::Key { force: Vector2::new(dx, dy) * f };
+        self.grip = Grip::Key {
+            force: Vector2::new(dx, dy) * f,
+        };
         Ok(())
     }
 
@@ -257,7 +334,11 @@ impl ArmLab {
     /// as JSON `{"external":[..],"detected":[..]}`.
     pub fn recent_means(&self, seconds: f64) -> String {
         let end = self.history.back().map_or(0.0, |s| s.t_s);
-        let tail: Vec<&ArmSample> = self.history.iter().filter(|s| s.t_s >= end - seconds).collect();
+        let tail: Vec<&ArmSample> = self
+            .history
+            .iter()
+            .filter(|s| s.t_s >= end - seconds)
+            .collect();
         let n = tail.len().max(1) as f64;
         let mean = |f: &dyn Fn(&ArmSample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / n;
         serde_json::json!({
@@ -276,8 +357,12 @@ impl ArmLab {
     pub fn apparent_mass_text(&self) -> String {
         let (real, virt) = self.apparent_masses();
         let f = |m: ApparentMass| match m {
-            ApparentMass::Ellipse { major_kg, minor_kg, .. } => format!("{major_kg:.2} kg × {minor_kg:.2} kg"),
-            ApparentMass::Singular => "singular (the arm cannot move its tip in some direction)".into(),
+            ApparentMass::Ellipse {
+                major_kg, minor_kg, ..
+            } => format!("{major_kg:.2} kg × {minor_kg:.2} kg"),
+            ApparentMass::Singular => {
+                "singular (the arm cannot move its tip in some direction)".into()
+            }
         };
         format!("tip apparent mass: real {}; assisted {}", f(real), f(virt))
     }
@@ -285,8 +370,15 @@ impl ArmLab {
     /// Draws the arm, the post, the hand's spring and the apparent-mass ellipses; sets
     /// `data-link1-x/y` (middle of link 1) and `data-tip-x/y` in CSS px on the canvas.
     pub fn draw_scene(&mut self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
-        let dpr = if dpr.is_finite() && dpr > 0.0 { dpr } else { 1.0 };
-        let (w, h) = (f64::from(canvas.width()) / dpr, f64::from(canvas.height()) / dpr);
+        let dpr = if dpr.is_finite() && dpr > 0.0 {
+            dpr
+        } else {
+            1.0
+        };
+        let (w, h) = (
+            f64::from(canvas.width()) / dpr,
+            f64::from(canvas.height()) / dpr,
+        );
         let k = w.min(h) / VIEW_M;
         self.scale = (k, 0.5 * w, 0.3 * h);
         let ctx = context(canvas).map_err(js)?;
@@ -304,11 +396,24 @@ impl ArmLab {
         let (real, virt) = self.apparent_masses();
         let tip = px(pts[pts.len() - 1]);
         for (m, colour) in [(real, "rgba(90,90,90,0.8)"), (virt, "rgba(0,158,115,0.9)")] {
-            if let ApparentMass::Ellipse { major_kg, minor_kg, angle_rad } = m {
+            if let ApparentMass::Ellipse {
+                major_kg,
+                minor_kg,
+                angle_rad,
+            } = m
+            {
                 ctx.set_stroke_style_str(colour);
                 ctx.set_line_width(2.0);
                 ctx.begin_path();
-                let _ = ctx.ellipse(tip.0, tip.1, (0.1 * k * major_kg).min(0.4 * w), (0.1 * k * minor_kg).max(1.0), -angle_rad, 0.0, std::f64::consts::TAU);
+                let _ = ctx.ellipse(
+                    tip.0,
+                    tip.1,
+                    (0.1 * k * major_kg).min(0.4 * w),
+                    (0.1 * k * minor_kg).max(1.0),
+                    -angle_rad,
+                    0.0,
+                    std::f64::consts::TAU,
+                );
                 ctx.stroke();
             }
         }
@@ -322,7 +427,11 @@ impl ArmLab {
         }
         // Links and joints.
         ctx.set_line_cap("round");
-        for (l, colour) in ["#3b5b7a", "#5a86b0"].iter().enumerate().take(self.arm.joints()) {
+        for (l, colour) in ["#3b5b7a", "#5a86b0"]
+            .iter()
+            .enumerate()
+            .take(self.arm.joints())
+        {
             let (a, b) = (px(pts[l]), px(pts[l + 1]));
             ctx.set_stroke_style_str(colour);
             ctx.set_line_width(14.0);
@@ -339,7 +448,10 @@ impl ArmLab {
             ctx.fill();
         }
         // The hand's spring.
-        if let Grip::Pointer { link, s_m, anchor, .. } = self.grip {
+        if let Grip::Pointer {
+            link, s_m, anchor, ..
+        } = self.grip
+        {
             let shown = self.anchor_prev.map_or(anchor, |a| a.0);
             let (a, b) = (px(self.arm.point(&q, link, s_m)), px(shown));
             ctx.set_stroke_style_str("#d55e00");
@@ -354,35 +466,73 @@ impl ArmLab {
         }
         ctx.set_fill_style_str("#333");
         ctx.set_font("14px sans-serif");
-        let _ = ctx.fill_text("grey: real arm's apparent mass at the tip; green: assisted (0.1 m per kg)", 8.0, h - 10.0);
-        let mid = px(self.arm.point(&q, 0, 0.5 * self.arm.params().links[0].length_m));
-        for (name, v) in [("data-link1-x", mid.0), ("data-link1-y", mid.1), ("data-tip-x", tip.0), ("data-tip-y", tip.1)] {
-            canvas.set_attribute(name, &format!("{v:.1}")).map_err(|_| js("cannot set the scene's data attributes"))?;
+        let _ = ctx.fill_text(
+            "grey: real arm's apparent mass at the tip; green: assisted (0.1 m per kg)",
+            8.0,
+            h - 10.0,
+        );
+        let mid = px(self
+            .arm
+            .point(&q, 0, 0.5 * self.arm.params().links[0].length_m));
+        for (name, v) in [
+            ("data-link1-x", mid.0),
+            ("data-link1-y", mid.1),
+            ("data-tip-x", tip.0),
+            ("data-tip-y", tip.1),
+        ] {
+            canvas
+                .set_attribute(name, &format!("{v:.1}"))
+                .map_err(|_| js("cannot set the scene's data attributes"))?;
         }
         Ok(())
     }
 
     /// Draws the per-joint plots: true external torque and detected T̂_oi.
-    pub fn draw_plots(&self, joint1: &HtmlCanvasElement, joint2: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
-        let dpr = if dpr.is_finite() && dpr > 0.0 { dpr } else { 1.0 };
+    pub fn draw_plots(
+        &self,
+        joint1: &HtmlCanvasElement,
+        joint2: &HtmlCanvasElement,
+        dpr: f64,
+    ) -> Result<(), JsError> {
+        let dpr = if dpr.is_finite() && dpr > 0.0 {
+            dpr
+        } else {
+            1.0
+        };
         let t = self.lp.time_s();
         let window = ((t - WINDOW_S).max(0.0), t.max(WINDOW_S));
         for (i, canvas) in [joint1, joint2].into_iter().enumerate() {
             let series = |label: &str, det: bool, colour: usize| Series {
                 label: label.into(),
-                points: self.history.iter().map(|s| (s.t_s, if det { s.detected[i] } else { s.external[i] })).collect(),
+                points: self
+                    .history
+                    .iter()
+                    .map(|s| (s.t_s, if det { s.detected[i] } else { s.external[i] }))
+                    .collect(),
                 style: Style::Recorded(colour),
             };
             let chart = Chart {
-                title: format!("Joint {}: external torque, true and detected (eq. 6)", i + 1),
+                title: format!(
+                    "Joint {}: external torque, true and detected (eq. 6)",
+                    i + 1
+                ),
                 x_label: "t (s)".into(),
                 y_label: "torque (N·m)".into(),
                 x_range: Some(window),
                 y_range: None,
-                series: vec![series("true (Jᵀ F)", false, 0), series("detected T̂_o", true, 2)],
+                series: vec![
+                    series("true (Jᵀ F)", false, 0),
+                    series("detected T̂_o", true, 2),
+                ],
             };
-            let backend = CanvasBackend::with_canvas_object(canvas.clone()).ok_or_else(|| js("plot canvas is not usable"))?;
-            power_assist_plot::draw(&backend.into_drawing_area(), &chart, (14.0 * dpr).round() as u32).map_err(js)?;
+            let backend = CanvasBackend::with_canvas_object(canvas.clone())
+                .ok_or_else(|| js("plot canvas is not usable"))?;
+            power_assist_plot::draw(
+                &backend.into_drawing_area(),
+                &chart,
+                (14.0 * dpr).round() as u32,
+            )
+            .map_err(js)?;
         }
         Ok(())
     }
@@ -394,7 +544,9 @@ impl ArmLab {
         let mut loads = Vec::with_capacity(2);
         match self.grip {
             Grip::Free => {}
-            Grip::Pointer { link, s_m, anchor, .. } => {
+            Grip::Pointer {
+                link, s_m, anchor, ..
+            } => {
                 let (anchor, v) = smooth_anchor(self.anchor_prev, anchor, dt_s);
                 self.anchor_prev = Some((anchor, v));
                 loads.push(Load::Spring {
@@ -424,9 +576,14 @@ impl ArmLab {
     }
 
     fn build() -> Result<Self, String> {
-        let params: ArmParams = serde_json::from_str(TWO_LINK_JSON).map_err(|e| format!("shipped arm: {e}"))?;
+        let params: ArmParams =
+            serde_json::from_str(TWO_LINK_JSON).map_err(|e| format!("shipped arm: {e}"))?;
         let arm = Arm::new(params.clone()).map_err(|e| e.to_string())?;
-        let lp = ArmLoop::new(ArmLoopParams { arm: params, ..ArmLoopParams::two_link(ArmLaw::GravityOnly) }).map_err(|e| e.to_string())?;
+        let lp = ArmLoop::new(ArmLoopParams {
+            arm: params,
+            ..ArmLoopParams::two_link(ArmLaw::GravityOnly)
+        })
+        .map_err(|e| e.to_string())?;
         Ok(Self {
             lp,
             arm,
@@ -460,8 +617,15 @@ impl ArmLab {
             _ => [0.0; MAX_LINKS],
         };
         let keep: Vec<f64> = alpha.iter().map(|a| 1.0 - a).collect();
-        let mv = self.arm.with_scaled_links(&keep).dynamics(&q, &zero).mass_matrix;
-        (self.arm.apparent_mass(&q, &m), self.arm.apparent_mass(&q, &mv))
+        let mv = self
+            .arm
+            .with_scaled_links(&keep)
+            .dynamics(&q, &zero)
+            .mass_matrix;
+        (
+            self.arm.apparent_mass(&q, &m),
+            self.arm.apparent_mass(&q, &mv),
+        )
     }
 }
 

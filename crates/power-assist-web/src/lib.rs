@@ -68,7 +68,10 @@ pub fn start() {
 /// damper. Takes the last (position, velocity) and returns the new ones.
 pub fn smooth_anchor<V>(prev: Option<(V, V)>, target: V, dt_s: f64) -> (V, V)
 where
-    V: Copy + std::ops::Add<Output = V> + std::ops::Sub<Output = V> + std::ops::Mul<f64, Output = V>,
+    V: Copy
+        + std::ops::Add<Output = V>
+        + std::ops::Sub<Output = V>
+        + std::ops::Mul<f64, Output = V>,
 {
     match prev {
         Some((p, _)) if dt_s > 0.0 => {

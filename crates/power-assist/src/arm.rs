@@ -340,8 +340,10 @@ impl Arm {
         let g = self.params.gravity_m_s2;
         let mut m = [JointMatrix::zeros(); K];
         let mut grav = [JointVector::zeros(); K];
-        // dm[s][k] = ∂M_s/∂θ_k.
-        let mut dm = [[JointMatrix::zeros(); MAX_LINKS]; K];
+        // Christoffel form of the coupling torques, accumulated without storing ∂M/∂θ:
+        // c_i = Σ_jk D_ijk θ̇_j θ̇_k = Σ_jk ∂M_ij/∂θ_k θ̇_j θ̇_k − ½ Σ_jk ∂M_jk/∂θ_i θ̇_j θ̇_k,
+        // D_ijk = ½(∂M_ij/∂θ_k + ∂M_ik/∂θ_j − ∂M_jk/∂θ_i).
+        let mut cor = [JointVector::zeros(); K];
         let perp = self.perps(&phi);
         for (l, link) in self.params.links.iter().enumerate() {
             let a = self.jacobian_cols_from(&perp, l, link.com_m);
@@ -368,34 +370,25 @@ impl Arm {
                     for k in 0..=l {
                         let dai = -radial[i.max(k)];
                         let daj = -radial[j.max(k)];
+                        // d = this link's ∂M_ij/∂θ_k.
                         let d = link.mass_kg * (dai.dot(&a[j]) + a[i].dot(&daj));
+                        let (to_i, to_k) = (d * qd[k] * qd[j], 0.5 * d * qd[i] * qd[j]);
                         for (s, set) in sets.iter().enumerate() {
-                            dm[s][k][(i, j)] += set.0[l] * d;
+                            cor[s][i] += set.0[l] * to_i;
+                            cor[s][k] -= set.0[l] * to_k;
                         }
                     }
                 }
             }
         }
         std::array::from_fn(|s| {
-            // Christoffel symbols: D_ijk = ½(∂M_ij/∂θ_k + ∂M_ik/∂θ_j − ∂M_jk/∂θ_i).
-            let mut cor = JointVector::zeros();
-            for i in 0..n {
-                let mut c = 0.0;
-                for j in 0..n {
-                    for k in 0..n {
-                        let d = 0.5 * (dm[s][k][(i, j)] + dm[s][j][(i, k)] - dm[s][i][(j, k)]);
-                        c += d * qd[j] * qd[k];
-                    }
-                }
-                cor[i] = c;
-            }
             let mut mass_matrix = m[s];
             for i in n..MAX_LINKS {
                 mass_matrix[(i, i)] = 1.0;
             }
             Dynamics {
                 mass_matrix,
-                coriolis: cor,
+                coriolis: cor[s],
                 gravity: grav[s],
             }
         })
@@ -451,7 +444,9 @@ impl Arm {
         tau: &JointVector,
     ) -> JointVector {
         let d = self.dynamics(q, qd);
-        solve(&d.mass_matrix, &(tau - d.coriolis - d.gravity))
+        Factor::new(&d.mass_matrix, self.n).map_or(JointVector::zeros(), |f| {
+            f.solve(&(tau - d.coriolis - d.gravity))
+        })
     }
 
     /// Kinetic energy ½ θ̇ᵀ J θ̇.
@@ -520,10 +515,65 @@ impl ApparentMass {
     }
 }
 
+/// The Cholesky factor L (A = L Lᵀ) of the leading n × n block of a symmetric matrix, or
+/// `None` if that block is not positive definite. Only the block is touched: the padding of
+/// joints beyond n costs nothing.
+#[derive(Debug, Clone, Copy)]
+pub struct Factor {
+    l: [[f64; MAX_LINKS]; MAX_LINKS],
+    n: usize,
+}
+
+impl Factor {
+    /// Factors the leading `n` × `n` block of `a`.
+    pub fn new(a: &JointMatrix, n: usize) -> Option<Self> {
+        let mut l = [[0.0; MAX_LINKS]; MAX_LINKS];
+        for i in 0..n {
+            for j in 0..=i {
+                let mut sum = a[(i, j)];
+                for k in 0..j {
+                    sum -= l[i][k] * l[j][k];
+                }
+                if i == j {
+                    if sum.is_nan() || sum <= 0.0 || !sum.is_finite() {
+                        return None;
+                    }
+                    l[i][i] = sum.sqrt();
+                } else {
+                    l[i][j] = sum / l[j][j];
+                }
+            }
+        }
+        Some(Self { l, n })
+    }
+
+    /// Solves A x = b (entries beyond n are zero).
+    pub fn solve(&self, b: &JointVector) -> JointVector {
+        let (l, n) = (&self.l, self.n);
+        let mut y = JointVector::zeros();
+        for i in 0..n {
+            let mut s = b[i];
+            for k in 0..i {
+                s -= l[i][k] * y[k];
+            }
+            y[i] = s / l[i][i];
+        }
+        let mut x = JointVector::zeros();
+        for i in (0..n).rev() {
+            let mut s = y[i];
+            for k in i + 1..n {
+                s -= l[k][i] * x[k];
+            }
+            x[i] = s / l[i][i];
+        }
+        x
+    }
+}
+
 /// Solves A x = b for symmetric positive definite A (padded identities included); returns
 /// zero where A is not positive definite (never NaN).
 pub fn solve(a: &JointMatrix, b: &JointVector) -> JointVector {
-    match a.cholesky() {
+    match Factor::new(a, MAX_LINKS) {
         Some(c) => c.solve(b),
         None => JointVector::zeros(),
     }
@@ -660,12 +710,12 @@ impl ArmPlant {
         for i in n..MAX_LINKS {
             m_eff[(i, i)] = 1.0;
         }
-        let chol = match m_eff.cholesky() {
+        let chol = match Factor::new(&m_eff, n) {
             Some(c) => c,
             None => {
                 // α ≥ 1: the instantaneous loop has no solution; the motor then acts as held.
                 m_eff = d.mass_matrix;
-                match m_eff.cholesky() {
+                match Factor::new(&m_eff, n) {
                     Some(c) => c,
                     None => return,
                 }
@@ -704,7 +754,7 @@ impl ArmPlant {
                     }
                 }
                 // Free rows see the stuck joints' q̈ = 0, so the coupling columns drop out.
-                qdd = solve(&a, &rhs);
+                qdd = Factor::new(&a, n).map_or(JointVector::zeros(), |f| f.solve(&rhs));
                 // What static friction must supply at each stuck joint: λ = (M q̈ − b)_i.
                 let need = m_eff * qdd - b;
                 let mut worst: Option<(usize, f64)> = None;

@@ -202,7 +202,11 @@ fn load_forces(
         }
         Load::Force { link, s_m, force_n } => {
             if link < n {
-                out.push((link, s_m.clamp(0.0, arm.params().links[link].length_m), clamp_force(force_n)));
+                out.push((
+                    link,
+                    s_m.clamp(0.0, arm.params().links[link].length_m),
+                    clamp_force(force_n),
+                ));
             }
         }
         Load::Obstacle {
@@ -504,7 +508,7 @@ impl ArmLoop {
         let s = self.params.sensors;
         let n = self.plant.arm().joints();
         let st = *self.plant.state();
-        let links = self.params.arm.links.clone();
+        let links = &self.params.arm.links;
         let hat_links = &self.hat.params().links;
         // Sensors, A/D and filters per joint; the encoder angle is exact.
         let mut qd_m = JointVector::zeros();
