@@ -6,7 +6,7 @@
 use power_assist::assist::{
     AssistLaw, Compensation, ALPHA_RANGE, BETA_RANGE, GAIN_RANGE, GAMMA_DELTA_RANGE,
 };
-use power_assist::closed_loop::{Hand, LoopParams};
+use power_assist::closed_loop::{Hand, LoopParams, CSV_HEADER};
 use power_assist::detector::{HatErrors, TorqueSource};
 use power_assist::experiments::{self, START_THETA_RAD};
 use power_assist::paper;
@@ -27,9 +27,6 @@ const HELP: &str = "power-assist simulate: one run, CSV on stdout
   --torque-source current|voltage   detector's motor torque (default current)
 Columns: t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm
 Signs: theta and torques positive downwards (the weight falling); the motor holds the weight with a negative torque.";
-
-/// The CSV header, as the page's export uses too.
-pub const HEADER: &str = "t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm";
 
 fn value(flag: &str, v: Option<&String>, lo: f64, hi: f64) -> Result<f64, String> {
     let range = format!("a number in [{lo}, {hi}]");
@@ -140,20 +137,10 @@ pub fn main(args: &[String]) -> Result<(), String> {
     let samples = experiments::run(params, Hand::Torque { torque_nm: hand }, duration)
         .map_err(|e| e.to_string())?;
     let mut out = String::with_capacity(samples.len() * 100);
-    out.push_str(HEADER);
+    out.push_str(CSV_HEADER);
     out.push('\n');
     for s in &samples {
-        out.push_str(&format!(
-            "{:.6},{:.6},{:.6},{:.6},{:.6},{:.8},{:.8},{:.8}\n",
-            s.t_s,
-            s.theta_rad,
-            s.omega_rad_s,
-            s.omega_meas_rad_s,
-            s.accel_meas_rad_s2,
-            s.motor_torque_nm,
-            s.manual_torque_nm,
-            s.detected_manual_torque_nm
-        ));
+        out.push_str(&s.csv_row());
     }
     use std::io::Write;
     std::io::stdout()

@@ -6,8 +6,6 @@
 use std::collections::VecDeque;
 
 use nalgebra::Vector2;
-use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use power_assist::arm::{ApparentMass, Arm, ArmParams, JointVector, MAX_LINKS};
 use power_assist::arm_loop::{
     self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSample, Load, VirtualArm,
@@ -18,7 +16,8 @@ use web_sys::HtmlCanvasElement;
 
 use crate::scene::context;
 use crate::{
-    js, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
+    draw_chart, js, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M,
+    POINTER_STIFFNESS_N_PER_M,
 };
 
 /// The shipped arm description, the same file `power-assist inverse-dynamics` is tested on.
@@ -525,14 +524,7 @@ impl ArmLab {
                     series("detected T̂_o", true, 2),
                 ],
             };
-            let backend = CanvasBackend::with_canvas_object(canvas.clone())
-                .ok_or_else(|| js("plot canvas is not usable"))?;
-            power_assist_plot::draw(
-                &backend.into_drawing_area(),
-                &chart,
-                (14.0 * dpr).round() as u32,
-            )
-            .map_err(js)?;
+            draw_chart(canvas, &chart, dpr)?;
         }
         Ok(())
     }

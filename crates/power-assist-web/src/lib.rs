@@ -12,7 +12,7 @@ use std::collections::VecDeque;
 
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
-use power_assist::closed_loop::{ClosedLoop, Hand, Sample};
+use power_assist::closed_loop::{ClosedLoop, Hand, Sample, CSV_HEADER};
 use power_assist::detector::Identified;
 use power_assist::experiments::{self as ex, Protocol, Scenario};
 use power_assist::paper;
@@ -44,6 +44,18 @@ pub const MAX_ADVANCE_S: f64 = 1.0;
 /// The one place errors become JavaScript errors.
 fn js(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
+}
+
+/// Draws a chart on a canvas with the shared chart code, text at 14 CSS px.
+fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
+    let backend = CanvasBackend::with_canvas_object(canvas.clone())
+        .ok_or_else(|| js("plot canvas is not usable"))?;
+    power_assist_plot::draw(
+        &backend.into_drawing_area(),
+        chart,
+        (14.0 * dpr).round() as u32,
+    )
+    .map_err(js)
 }
 
 /// Installs a panic hook that shows the message on the page (`#panic`) as well as the console.
@@ -437,19 +449,10 @@ impl Lab {
     /// The recorded run as CSV, the columns of `power-assist simulate`.
     pub fn csv(&self) -> String {
         let mut out = String::with_capacity(self.recording.len() * 90 + 200);
-        out.push_str("t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm\n");
+        out.push_str(CSV_HEADER);
+        out.push('\n');
         for s in &self.recording {
-            out.push_str(&format!(
-                "{:.6},{:.6},{:.6},{:.6},{:.6},{:.8},{:.8},{:.8}\n",
-                s.t_s,
-                s.theta_rad,
-                s.omega_rad_s,
-                s.omega_meas_rad_s,
-                s.accel_meas_rad_s2,
-                s.motor_torque_nm,
-                s.manual_torque_nm,
-                s.detected_manual_torque_nm
-            ));
+            out.push_str(&s.csv_row());
         }
         out
     }

@@ -9,6 +9,7 @@
 use nalgebra::Vector2;
 
 use crate::arm::{Arm, ArmInput, ArmParams, ArmPlant, JointMatrix, JointVector, MAX_LINKS};
+use crate::closed_loop::PeriodClock;
 use crate::error::{check_range, ParamError};
 use crate::sensors::{Converter, Differentiator, LowPass, SensorParams};
 
@@ -291,7 +292,7 @@ pub struct ArmLoop {
     channels: Vec<Channel>,
     current: JointVector,
     periods: u64,
-    pending_s: f64,
+    clock: PeriodClock,
     sample: ArmSample,
 }
 
@@ -337,7 +338,7 @@ impl ArmLoop {
             channels,
             current: JointVector::zeros(),
             periods: 0,
-            pending_s: 0.0,
+            clock: PeriodClock::default(),
             sample: ArmSample {
                 t_s: 0.0,
                 q: JointVector::zeros(),
@@ -383,7 +384,7 @@ impl ArmLoop {
             ch.direction = if v < 0.0 { -1.0 } else { 1.0 };
         }
         self.periods = 0;
-        self.pending_s = 0.0;
+        self.clock.reset();
         self.sample.t_s = 0.0;
         self.sample.q = st.q;
         self.sample.qd = st.qd;
@@ -417,19 +418,11 @@ impl ArmLoop {
         dt_s: f64,
         mut record: impl FnMut(&ArmSample),
     ) {
-        let dt = if dt_s.is_finite() {
-            dt_s.clamp(0.0, 10.0)
-        } else {
-            0.0
-        };
         let period = self.params.sensors.control_period_s;
-        self.pending_s += dt;
-        while self.pending_s >= period - 5e-10 {
-            self.pending_s -= period;
+        for _ in 0..self.clock.due(dt_s, period, 10.0) {
             self.control_period(loads);
             record(&self.sample);
         }
-        self.pending_s = self.pending_s.max(0.0);
     }
 
     /// Advances by `dt_s`, as [`ArmLoop::step_recording`] without recording.

@@ -147,6 +147,41 @@ impl Hand {
     }
 }
 
+/// Counts the whole control periods in a stream of time steps; a remainder carries over to
+/// the next call, so that any frame rate gives the same physics.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PeriodClock {
+    pending_s: f64,
+}
+
+impl PeriodClock {
+    /// Adds `dt_s` (clamped to [0, `max_s`]; non-finite counts as 0) and returns how many
+    /// periods of `period_s` are now due. Half a nanosecond of slack makes `dt = period` one.
+    pub fn due(&mut self, dt_s: f64, period_s: f64, max_s: f64) -> u64 {
+        let dt = if dt_s.is_finite() {
+            dt_s.clamp(0.0, max_s)
+        } else {
+            0.0
+        };
+        self.pending_s += dt;
+        let mut n = 0;
+        while self.pending_s >= period_s - 5e-10 {
+            self.pending_s -= period_s;
+            n += 1;
+        }
+        self.pending_s = self.pending_s.max(0.0);
+        n
+    }
+
+    /// Forgets the remainder.
+    pub fn reset(&mut self) {
+        self.pending_s = 0.0;
+    }
+}
+
+/// Header of the run CSV (`power-assist simulate`, the page's export): SI units, positive down.
+pub const CSV_HEADER: &str = "t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm";
+
 /// One recorded control sample.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
@@ -186,6 +221,23 @@ struct Command {
     current_a: f64,
 }
 
+impl Sample {
+    /// The sample as one line of the run CSV (columns of [`CSV_HEADER`]), with a newline.
+    pub fn csv_row(&self) -> String {
+        format!(
+            "{:.6},{:.6},{:.6},{:.6},{:.6},{:.8},{:.8},{:.8}\n",
+            self.t_s,
+            self.theta_rad,
+            self.omega_rad_s,
+            self.omega_meas_rad_s,
+            self.accel_meas_rad_s2,
+            self.motor_torque_nm,
+            self.manual_torque_nm,
+            self.detected_manual_torque_nm
+        )
+    }
+}
+
 /// The closed loop. Build with [`ClosedLoop::new`], advance with [`ClosedLoop::step`].
 #[derive(Debug, Clone)]
 pub struct ClosedLoop {
@@ -207,7 +259,7 @@ pub struct ClosedLoop {
     current_a: f64,
     v_in: f64,
     periods: u64,
-    pending_s: f64,
+    clock: PeriodClock,
     sample: Sample,
 }
 
@@ -247,7 +299,7 @@ impl ClosedLoop {
             current_a: 0.0,
             v_in: 0.0,
             periods: 0,
-            pending_s: 0.0,
+            clock: PeriodClock::default(),
             sample: Sample::default(),
             params,
         };
@@ -291,7 +343,7 @@ impl ClosedLoop {
         };
         self.torque_filter.reset_to(measured_torque);
         self.periods = 0;
-        self.pending_s = 0.0;
+        self.clock.reset();
         self.sample = Sample {
             theta_rad: st.theta_rad,
             omega_rad_s: st.omega_rad_s,
@@ -354,20 +406,11 @@ impl ClosedLoop {
     /// every control period that falls in it; a remainder carries to the next call. Calls
     /// `record` once per control period with that period's sample. Never fails or panics.
     pub fn step_recording(&mut self, hand: Hand, dt_s: f64, mut record: impl FnMut(&Sample)) {
-        let dt = if dt_s.is_finite() {
-            dt_s.clamp(0.0, MAX_STEP_S)
-        } else {
-            0.0
-        };
         let period = self.params.sensors.control_period_s;
-        self.pending_s += dt;
-        // Half a nanosecond of slack so that step(period) runs exactly one period.
-        while self.pending_s >= period - 5e-10 {
-            self.pending_s -= period;
+        for _ in 0..self.clock.due(dt_s, period, MAX_STEP_S) {
             self.control_period(hand);
             record(&self.sample);
         }
-        self.pending_s = self.pending_s.max(0.0);
     }
 
     /// Advances by `dt_s`, as [`ClosedLoop::step_recording`] without the recording.

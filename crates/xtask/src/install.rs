@@ -18,12 +18,16 @@ fn version_of(program: &str) -> Option<String> {
         .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// Installs `krate` at `version` with `cargo install` unless `program --version` reports it.
-fn cargo_tool(program: &str, krate: &str, version: &str, extra: &[&str]) -> Result<(), String> {
-    if version_of(program).is_some_and(|v| v.contains(version)) {
+/// Installs `krate` at `version` with `cargo install --force` unless every one of `programs`
+/// reports that version already.
+fn cargo_tool(programs: &[&str], krate: &str, version: &str, extra: &[&str]) -> Result<(), String> {
+    if programs
+        .iter()
+        .all(|p| version_of(p).is_some_and(|v| v.contains(version)))
+    {
         return Ok(());
     }
-    let mut args = vec!["install", krate, "--version", version];
+    let mut args = vec!["install", krate, "--version", version, "--force"];
     args.extend_from_slice(extra);
     run("cargo", &args)
 }
@@ -33,7 +37,7 @@ fn cargo_tool(program: &str, krate: &str, version: &str, extra: &[&str]) -> Resu
 pub fn web_tools() -> Result<(), String> {
     rust_target()?;
     cargo_tool(
-        "wasm-bindgen",
+        &["wasm-bindgen", "wasm-bindgen-test-runner"],
         "wasm-bindgen-cli",
         WASM_BINDGEN_VERSION,
         &[
@@ -44,24 +48,12 @@ pub fn web_tools() -> Result<(), String> {
             "wasm-bindgen-test-runner",
         ],
     )?;
-    if version_of("wasm-bindgen-test-runner").is_none() {
-        run(
-            "cargo",
-            &[
-                "install",
-                "wasm-bindgen-cli",
-                "--version",
-                WASM_BINDGEN_VERSION,
-                "--force",
-                "--no-default-features",
-                "--bin",
-                "wasm-bindgen",
-                "--bin",
-                "wasm-bindgen-test-runner",
-            ],
-        )?;
-    }
-    cargo_tool("wasm-pack", "wasm-pack", WASM_PACK_VERSION, &["--locked"])
+    cargo_tool(
+        &["wasm-pack"],
+        "wasm-pack",
+        WASM_PACK_VERSION,
+        &["--locked"],
+    )
 }
 
 /// Starts `apt-get install chromium` in the background if Chromium is missing, so that it
