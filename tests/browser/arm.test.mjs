@@ -106,3 +106,20 @@ test('arm controls refuse nothing valid and are reachable by keyboard', async ()
   assert.equal(await page.textContent('#message'), '');
   await context.close();
 });
+
+test('performance of the arm scene (reported, not asserted as timings)', async () => {
+  const { page, context } = await armPage();
+  await page.selectOption('#arm-preset', 'guiding-virtual');
+  await page.evaluate(() => { Object.assign(window.__perf, { frames: 0, workMs: 0, maxMs: 0, samples: [] }); });
+  await page.waitForTimeout(3000);
+  const perf = await page.evaluate(() => {
+    const p = window.__perf;
+    const sorted = [...p.samples].sort((a, b) => a - b);
+    return { frames: p.frames, fps: p.frames / 3, meanMs: p.workMs / p.frames, p95Ms: sorted[Math.floor(0.95 * sorted.length)] };
+  });
+  const { writeFileSync } = await import('node:fs');
+  const { ARTIFACTS } = await import('./harness.mjs');
+  writeFileSync(`${ARTIFACTS}/perf-arm.json`, JSON.stringify(perf, null, 2));
+  assert.ok(perf.frames > 10);
+  await context.close();
+});
