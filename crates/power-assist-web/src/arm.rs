@@ -16,8 +16,8 @@ use web_sys::HtmlCanvasElement;
 
 use crate::scene::context;
 use crate::{
-    draw_chart, js, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M,
-    POINTER_STIFFNESS_N_PER_M,
+    css_size, draw_chart, js, pixel_ratio, smooth_anchor, ANCHOR_SLICE_S,
+    POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
 };
 
 /// The shipped arm description, the same file `power-assist inverse-dynamics` is tested on.
@@ -369,15 +369,8 @@ impl ArmLab {
     /// Draws the arm, the post, the hand's spring and the apparent-mass ellipses; sets
     /// `data-link1-x/y` (middle of link 1) and `data-tip-x/y` in CSS px on the canvas.
     pub fn draw_scene(&mut self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
-        let dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr
-        } else {
-            1.0
-        };
-        let (w, h) = (
-            f64::from(canvas.width()) / dpr,
-            f64::from(canvas.height()) / dpr,
-        );
+        let dpr = pixel_ratio(dpr)?;
+        let (w, h) = css_size(canvas, dpr);
         let k = w.min(h) / VIEW_M;
         self.scale = (k, 0.5 * w, 0.3 * h);
         let ctx = context(canvas).map_err(js)?;
@@ -493,11 +486,7 @@ impl ArmLab {
         joint2: &HtmlCanvasElement,
         dpr: f64,
     ) -> Result<(), JsError> {
-        let dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr
-        } else {
-            1.0
-        };
+        let dpr = pixel_ratio(dpr)?;
         let t = self.lp.time_s();
         let window = ((t - WINDOW_S).max(0.0), t.max(WINDOW_S));
         for (i, canvas) in [joint1, joint2].into_iter().enumerate() {

@@ -46,6 +46,23 @@ fn js(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
 
+/// The device pixel ratio the page sized its canvases with; refused unless finite and > 0.
+fn pixel_ratio(dpr: f64) -> Result<f64, JsError> {
+    if dpr.is_finite() && dpr > 0.0 && dpr <= 16.0 {
+        Ok(dpr)
+    } else {
+        Err(js(format!("dpr must be a number in (0, 16], got {dpr}")))
+    }
+}
+
+/// A canvas's size in CSS pixels.
+fn css_size(canvas: &HtmlCanvasElement, dpr: f64) -> (f64, f64) {
+    (
+        f64::from(canvas.width()) / dpr,
+        f64::from(canvas.height()) / dpr,
+    )
+}
+
 /// Draws a chart on a canvas with the shared chart code, text at 14 CSS px.
 fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
     let backend = CanvasBackend::with_canvas_object(canvas.clone())
@@ -325,15 +342,8 @@ impl Lab {
 
     /// Draws the winch; sets `data-weight-x` / `data-weight-y` (CSS px) on the canvas.
     pub fn draw_scene(&mut self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
-        let dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr
-        } else {
-            1.0
-        };
-        let (w, h) = (
-            f64::from(canvas.width()) / dpr,
-            f64::from(canvas.height()) / dpr,
-        );
+        let dpr = pixel_ratio(dpr)?;
+        let (w, h) = css_size(canvas, dpr);
         if self.camera.width_px != w || self.camera.height_px != h {
             let top = self.camera.top_m;
             self.camera = Camera {
@@ -382,11 +392,7 @@ impl Lab {
         motor: &HtmlCanvasElement,
         dpr: f64,
     ) -> Result<(), JsError> {
-        let dpr = if dpr.is_finite() && dpr > 0.0 {
-            dpr
-        } else {
-            1.0
-        };
+        let dpr = pixel_ratio(dpr)?;
         for (canvas, chart) in [
             (velocity, self.velocity_chart()),
             (
