@@ -131,7 +131,7 @@ function updateReport() {
   const body = $('preset-report').tBodies[0];
   body.replaceChildren(...rows.map((r) => {
     const tr = document.createElement('tr');
-    const unit = r.unit === '1' ? '' : ` ${r.unit}`;
+    const unit = r.unit === '1' ? '' : ` ${r.unit.replace('^2', '²')}`;
     for (const v of [r.quantity, r.paper, r.live, r.theory]) {
       const td = document.createElement('td');
       td.textContent = typeof v === 'string' ? v : v === null ? '—' : `${fmt(v, 3)}${unit}`;

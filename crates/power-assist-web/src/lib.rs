@@ -14,8 +14,7 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use power_assist::closed_loop::{ClosedLoop, Hand, Sample, CSV_HEADER};
 use power_assist::detector::Identified;
-use power_assist::experiments::{self as ex, Protocol, Scenario};
-use power_assist::paper;
+use power_assist::experiments::{self as ex, Scenario};
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
@@ -629,107 +628,15 @@ impl Lab {
         let Some(sc) = &self.scenario else {
             return self.effort_rows(&rec);
         };
+        // The paper's numbers are read from a whole record: shown once the preset's run is over.
         let done = self.time_s() >= sc.duration_s;
-        let live = |v: Option<f64>| {
-            if done {
-                v.filter(|x| x.is_finite())
-            } else {
-                None
-            }
-        };
-        let th = sc.theory();
-        let to = sc.params.winch.aux_weight_torque_nm();
-        let fs = paper::AD_VELOCITY_LIMIT_RAD_S;
-        let id = sc.id;
-        match id {
-            "gravity-only" => vec![(
-                "final velocity",
-                "rad/s",
-                Some(paper::GRAVITY_ONLY_FINAL_VELOCITY_RAD_S),
-                live(Some(ex::final_velocity(&rec, 0.5))),
-                Some(0.0),
-            )],
-            "fig7a" | "fig7b" => {
-                let (pr, pf) = if id == "fig7a" {
-                    (
-                        paper::FIG7A_INITIAL_RATE_RAD_S2,
-                        paper::FIG7A_FINAL_VELOCITY_RAD_S,
-                    )
-                } else {
-                    (
-                        paper::FIG7B_INITIAL_RATE_RAD_S2,
-                        paper::FIG7B_FINAL_VELOCITY_RAD_S,
-                    )
-                };
-                vec![
-                    (
-                        "initial rate",
-                        "rad/s²",
-                        Some(pr),
-                        live(ex::first_order_initial_rate(&rec)),
-                        th.map(|t| t.initial_rate(to)),
-                    ),
-                    (
-                        "final velocity",
-                        "rad/s",
-                        Some(pf),
-                        live(Some(ex::final_velocity(&rec, 0.5))),
-                        th.map(|t| t.final_velocity(to)),
-                    ),
-                ]
-            }
-            "fig7c" => vec![
-                (
-                    "constant acceleration",
-                    "rad/s²",
-                    Some(paper::FIG7C_RATE_RAD_S2),
-                    live(ex::ramp_rate(&rec, fs)),
-                    th.map(|t| t.initial_rate(to)),
-                ),
-                (
-                    "recorded velocity limit",
-                    "rad/s",
-                    Some(paper::FIG7C_SATURATION_VELOCITY_RAD_S),
-                    live(Some(ex::peak_velocity(&rec))),
-                    None,
-                ),
-            ],
-            "fig7d" => vec![(
-                "initial rate",
-                "rad/s²",
-                Some(paper::FIG7D_INITIAL_RATE_RAD_S2),
-                live(ex::ramp_rate(&rec, fs)),
-                th.map(|t| t.initial_rate(to)),
-            )],
-            "fig8a" | "fig8b" | "fig8c" => vec![(
-                "decay time constant",
-                "s",
-                None,
-                live(ex::decay_time_constant(&rec)),
-                th.map(|t| t.time_constant_s()),
-            )],
-            "fig8-beta1" => vec![(
-                "velocity change",
-                "rad/s",
-                Some(paper::FIG8_BETA1_VELOCITY_CHANGE_RAD_S),
-                live(ex::velocity_change(&rec)),
-                Some(0.0),
-            )],
-            _ if sc.protocol == Protocol::Step => vec![(
-                "overshoot",
-                "1",
-                None,
-                live(Some(ex::overshoot(&rec))),
-                None,
-            )],
-            _ => vec![(
-                "swing below zero",
-                "rad/s",
-                None,
-                live(Some(ex::undershoot(&rec))),
-                None,
-            )],
-        }
+        ex::metrics(sc, &rec)
+            .into_iter()
+            .map(|m| {
+                let live = m.model.filter(|x| done && x.is_finite());
+                (m.label, m.unit, m.paper, live, m.theory)
+            })
+            .collect()
     }
 
     fn effort_rows(&self, rec: &[Sample]) -> Vec<ReportRow> {

@@ -591,3 +591,81 @@ pub fn handling_cases() -> [(&'static str, &'static str, Compensation); 5] {
         ),
     ]
 }
+
+/// One metric of a scenario: the paper's value, the model's (measured from the record by the
+/// method its function states) and the theory's (eqs. 23-26), where each exists.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Metric {
+    /// Stable key, `initial_rate`, …
+    pub key: &'static str,
+    /// What is measured, in words.
+    pub label: &'static str,
+    /// Where the theory's value comes from (`eq. 24`), or empty.
+    pub source: &'static str,
+    /// SI unit.
+    pub unit: &'static str,
+    /// The paper's value.
+    pub paper: Option<f64>,
+    /// The model's value, from the recorded samples.
+    pub model: Option<f64>,
+    /// The theory's value.
+    pub theory: Option<f64>,
+    /// Why model and paper differ, where they do beyond the reading tolerance.
+    pub note: &'static str,
+}
+
+/// The metrics the paper reports for a preset scenario, measured on `samples` (its record).
+/// Empty for a scenario the paper reports nothing on.
+pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
+    let th = sc.theory();
+    let to = sc.params.winch.aux_weight_torque_nm();
+    let fs = paper::AD_VELOCITY_LIMIT_RAD_S;
+    let m = |key, label, source, unit, paper, model, theory: Option<f64>, note| Metric {
+        key,
+        label,
+        source,
+        unit,
+        paper,
+        model,
+        theory,
+        note,
+    };
+    let rate = th.map(|t| t.initial_rate(to));
+    let fin = th.map(|t| t.final_velocity(to));
+    match sc.id {
+        "gravity-only" => vec![m("final_velocity", "final velocity", "", "rad/s",
+            Some(paper::GRAVITY_ONLY_FINAL_VELOCITY_RAD_S), Some(final_velocity(samples, 0.5)),
+            fin.map(|v| v.max(0.0)), "")],
+        "fig7a" => vec![
+            m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7A_INITIAL_RATE_RAD_S2),
+                first_order_initial_rate(samples), rate, ""),
+            m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7A_FINAL_VELOCITY_RAD_S),
+                Some(final_velocity(samples, 0.5)), fin, ""),
+        ],
+        "fig7b" => vec![
+            m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7B_INITIAL_RATE_RAD_S2),
+                first_order_initial_rate(samples), rate,
+                "the 10 Hz filter delays the viscous compensation: an added inertia F_b*sqrt(2)/w_c"),
+            m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7B_FINAL_VELOCITY_RAD_S),
+                Some(final_velocity(samples, 0.5)), fin,
+                "a linear viscous model doubles 28 to 56 exactly (58 is beyond it); the model's D/A step (4.9 mV, 0.55 mN m) lowers it further"),
+        ],
+        "fig7c" => vec![
+            m("rate", "constant acceleration", "eq. 24", "rad/s^2", Some(paper::FIG7C_RATE_RAD_S2),
+                ramp_rate(samples, fs), rate, ""),
+            m("saturation_velocity", "recorded velocity limit", "A/D", "rad/s",
+                Some(paper::FIG7C_SATURATION_VELOCITY_RAD_S), Some(peak_velocity(samples)), None, ""),
+        ],
+        "fig7d" => vec![m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7D_INITIAL_RATE_RAD_S2),
+            ramp_rate(samples, fs), rate, "filter lag of the viscous and inertia terms lowers the theory's 122")],
+        "fig8a" | "fig8b" | "fig8c" => vec![m("time_constant", "decay to 1/e of 60 rad/s", "eq. 26", "s", None,
+            decay_time_constant(samples), th.map(|t| t.time_constant_s()), "")],
+        "fig8-beta1" => vec![m("velocity_change", "velocity change over 5 s", "beta = 1", "rad/s",
+            Some(paper::FIG8_BETA1_VELOCITY_CHANGE_RAD_S), velocity_change(samples), Some(0.0), "")],
+        _ if sc.id.starts_with("fig9") && sc.protocol == Protocol::Step => vec![m("overshoot",
+            "overshoot of the step response", "", "1", None, Some(overshoot(samples)), None, "")],
+        _ if sc.id.starts_with("fig9") => vec![m("undershoot", "swing below zero after release", "", "rad/s",
+            None, Some(undershoot(samples)), None, "")],
+        _ => Vec::new(),
+    }
+}

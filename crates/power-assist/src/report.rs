@@ -96,160 +96,44 @@ fn row(
 pub fn reproduce() -> Result<Reproduction, ParamError> {
     let mut rows = Vec::new();
     let mut records = Vec::new();
-    let to = WinchParams::with_aux_weight().aux_weight_torque_nm();
 
-    let g = Record::new(ex::gravity_only())?;
-    rows.push(row(
-        "gravity_only.final_velocity",
-        "final velocity, gravity only",
-        "rad/s",
-        Some(paper::GRAVITY_ONLY_FINAL_VELOCITY_RAD_S),
-        Some(ex::final_velocity(&g.samples, 0.5)),
-        g.scenario.theory().map(|t| t.final_velocity(to).max(0.0)),
-        "",
-    ));
-    records.push(g);
-
-    let [a, b, c, d] = ['a', 'b', 'c', 'd'].map(|l| ex::fig7(l).map(Record::new));
-    let (a, b, c, d) = (
-        a.expect("fig7a")?,
-        b.expect("fig7b")?,
-        c.expect("fig7c")?,
-        d.expect("fig7d")?,
-    );
-    let th = |r: &Record| r.scenario.theory().expect("variable law");
-    let fs = paper::AD_VELOCITY_LIMIT_RAD_S;
-    rows.push(row(
-        "fig7a.initial_rate",
-        "initial rate (eq. 24)",
-        "rad/s^2",
-        Some(paper::FIG7A_INITIAL_RATE_RAD_S2),
-        ex::first_order_initial_rate(&a.samples),
-        Some(th(&a).initial_rate(to)),
-        "",
-    ));
-    rows.push(row(
-        "fig7a.final_velocity",
-        "final velocity (eq. 25)",
-        "rad/s",
-        Some(paper::FIG7A_FINAL_VELOCITY_RAD_S),
-        Some(ex::final_velocity(&a.samples, 0.5)),
-        Some(th(&a).final_velocity(to)),
-        "",
-    ));
-    rows.push(row(
-        "fig7b.initial_rate",
-        "initial rate (eq. 24)",
-        "rad/s^2",
-        Some(paper::FIG7B_INITIAL_RATE_RAD_S2),
-        ex::first_order_initial_rate(&b.samples),
-        Some(th(&b).initial_rate(to)),
-        "the 10 Hz filter delays the viscous compensation: an added inertia F_b*sqrt(2)/w_c",
-    ));
-    rows.push(row("fig7b.final_velocity", "final velocity (eq. 25)", "rad/s",
-        Some(paper::FIG7B_FINAL_VELOCITY_RAD_S), Some(ex::final_velocity(&b.samples, 0.5)),
-        Some(th(&b).final_velocity(to)),
-        "a linear viscous model doubles 28 to 56 exactly (58 is beyond it); the model's D/A step (4.9 mV, 0.55 mN m) lowers it further"));
-    rows.push(row(
-        "fig7c.rate",
-        "constant acceleration (eq. 24)",
-        "rad/s^2",
-        Some(paper::FIG7C_RATE_RAD_S2),
-        ex::ramp_rate(&c.samples, fs),
-        Some(th(&c).initial_rate(to)),
-        "",
-    ));
-    rows.push(row(
-        "fig7c.saturation_velocity",
-        "recorded velocity limit (A/D)",
-        "rad/s",
-        Some(paper::FIG7C_SATURATION_VELOCITY_RAD_S),
-        Some(ex::peak_velocity(&c.samples)),
-        None,
-        "",
-    ));
-    rows.push(row(
-        "fig7d.initial_rate",
-        "rate with inertia compensation (eq. 24)",
-        "rad/s^2",
-        Some(paper::FIG7D_INITIAL_RATE_RAD_S2),
-        ex::ramp_rate(&d.samples, fs),
-        Some(th(&d).initial_rate(to)),
-        "filter lag of the viscous and inertia terms lowers the theory's 122",
-    ));
-    records.extend([a, b, c, d]);
-
-    let [a, b, c] = ['a', 'b', 'c'].map(|l| ex::fig8(l).map(Record::new));
-    let (a, b, c) = (a.expect("fig8a")?, b.expect("fig8b")?, c.expect("fig8c")?);
-    for (r, id) in [(&a, "fig8a"), (&b, "fig8b"), (&c, "fig8c")] {
-        rows.push(row(
-            &format!("{id}.time_constant"),
-            "decay to 1/e of 60 rad/s (eq. 26)",
-            "s",
-            None,
-            ex::decay_time_constant(&r.samples),
-            Some(th(r).time_constant_s()),
-            "",
-        ));
-    }
-    let beta1 = Record::new(ex::fig8_beta1(0.0))?;
-    rows.push(row(
-        "fig8_beta1.velocity_change",
-        "velocity change over 5 s with beta = 1",
-        "rad/s",
-        Some(paper::FIG8_BETA1_VELOCITY_CHANGE_RAD_S),
-        ex::velocity_change(&beta1.samples),
-        Some(0.0),
-        "",
-    ));
-    records.extend([a, b, c, beta1]);
-
-    for l in ['a', 'b', 'c', 'd'] {
-        let r = Record::new(ex::fig9(l).expect("fig9"))?;
-        let (q, unit, v) = match r.scenario.protocol {
-            ex::Protocol::Step => (
-                "overshoot of the step response",
+    for sc in ex::presets() {
+        let r = Record::new(sc)?;
+        let prefix = sc.id.replace('-', "_");
+        for m in ex::metrics(&sc, &r.samples) {
+            let quantity = if m.source.is_empty() {
+                m.label.to_string()
+            } else {
+                format!("{} ({})", m.label, m.source)
+            };
+            rows.push(row(
+                &format!("{prefix}.{}", m.key),
+                &quantity,
+                m.unit,
+                m.paper,
+                m.model,
+                m.theory,
+                m.note,
+            ));
+        }
+        if let Some(g) = sc.gains().filter(|_| sc.id.starts_with("fig9")) {
+            let mode = theory::dominant_mode(
+                &sc.params.winch,
+                &sc.params.sensors,
+                g.alpha,
+                0.0,
+                &LinearMismatch::default(),
+            );
+            rows.push(row(
+                &format!("{prefix}.damping_ratio"),
+                "damping ratio of the filter mode (linear loop)",
                 "1",
-                ex::overshoot(&r.samples),
-            ),
-            ex::Protocol::Damping => (
-                "swing below zero after release",
-                "rad/s",
-                ex::undershoot(&r.samples),
-            ),
-        };
-        let mode = theory::dominant_mode(
-            &r.scenario.params.winch,
-            &r.scenario.params.sensors,
-            r.scenario.gains().expect("gains").alpha,
-            0.0,
-            &LinearMismatch::default(),
-        );
-        rows.push(row(
-            &format!(
-                "fig9{l}.{}",
-                if unit == "1" {
-                    "overshoot"
-                } else {
-                    "undershoot"
-                }
-            ),
-            q,
-            unit,
-            None,
-            Some(v),
-            None,
-            "",
-        ));
-        rows.push(row(
-            &format!("fig9{l}.damping_ratio"),
-            "damping ratio of the filter mode (linear loop)",
-            "1",
-            None,
-            None,
-            Some(mode.damping_ratio),
-            "",
-        ));
+                None,
+                None,
+                Some(mode.damping_ratio),
+                "",
+            ));
+        }
         records.push(r);
     }
 
