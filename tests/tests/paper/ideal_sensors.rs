@@ -42,37 +42,29 @@ fn worst_error(protocol: Protocol, g: Compensation) -> f64 {
     }
 }
 
+/// Every (α, β, γ, δ) of the grid: α, β ∈ {0, 0.45, 0.9}, γ, δ ∈ {0, 0.5, 1}.
+fn grid() -> impl Iterator<Item = Compensation> {
+    GRID.into_iter().flat_map(|a| {
+        GRID.into_iter().flat_map(move |b| {
+            UNIT.into_iter()
+                .flat_map(move |c| UNIT.into_iter().map(move |d| Compensation::new(a, b, c, d)))
+        })
+    })
+}
+
 #[test]
 fn step_response_matches_eqs_23_to_25_within_one_percent() {
-    for a in GRID {
-        for b in GRID {
-            for c in UNIT {
-                for d in UNIT {
-                    let g = Compensation::new(a, b, c, d);
-                    let e = worst_error(Protocol::Step, g);
-                    assert!(e < 0.01, "step α={a} β={b} γ={c} δ={d}: {:.3} %", 100.0 * e);
-                }
-            }
-        }
+    for g in grid() {
+        let e = worst_error(Protocol::Step, g);
+        assert!(e < 0.01, "step {g:?}: {:.3} %", 100.0 * e);
     }
 }
 
 #[test]
 fn damping_matches_eq_26_within_one_percent() {
-    for a in GRID {
-        for b in GRID {
-            for c in UNIT {
-                for d in UNIT {
-                    let g = Compensation::new(a, b, c, d);
-                    let e = worst_error(Protocol::Damping, g);
-                    assert!(
-                        e < 0.01,
-                        "damping α={a} β={b} γ={c} δ={d}: {:.3} %",
-                        100.0 * e
-                    );
-                }
-            }
-        }
+    for g in grid() {
+        let e = worst_error(Protocol::Damping, g);
+        assert!(e < 0.01, "damping {g:?}: {:.3} %", 100.0 * e);
     }
 }
 
