@@ -51,7 +51,6 @@ enum Grip {
 #[wasm_bindgen]
 pub struct ArmLab {
     lp: ArmLoop,
-    arm: Arm,
     law_name: String,
     alpha: [f64; 2],
     delta: [f64; 2],
@@ -63,7 +62,6 @@ pub struct ArmLab {
     grip: Grip,
     anchor_prev: Option<(Vector2<f64>, Vector2<f64>)>,
     history: VecDeque<ArmSample>,
-    key_force_n: f64,
     scale: (f64, f64, f64),
 }
 
@@ -208,8 +206,8 @@ impl ArmLab {
     /// Places the post just below the middle of link 1 at the current pose.
     pub fn place_post(&mut self) {
         let q = self.lp.plant().state().q;
-        let l1 = self.arm.params().links[0].length_m;
-        let mid = self.arm.point(&q, 0, 0.5 * l1);
+        let l1 = self.arm().params().links[0].length_m;
+        let mid = self.arm().point(&q, 0, 0.5 * l1);
         let normal = Vector2::new(q[0].sin(), -q[0].cos());
         self.post = Some((mid + normal * 0.06, 0.02));
     }
@@ -271,9 +269,9 @@ impl ArmLab {
             return Ok(true);
         }
         let q = self.lp.plant().state().q;
-        let pts = self.arm.joint_positions(&q);
+        let pts = self.arm().joint_positions(&q);
         let mut best: Option<(f64, usize, f64, Vector2<f64>)> = None;
-        for l in 0..self.arm.joints() {
+        for l in 0..self.arm().joints() {
             let (a, b) = (pts[l], pts[l + 1]);
             let ab = b - a;
             let t = ((w - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
@@ -306,7 +304,6 @@ impl ArmLab {
             )));
         }
         let f = check("key force", force_n, 0.1, 20.0).map_err(js)?;
-        self.key_force_n = f;
         self.grip = Grip::Key {
             force: Vector2::new(dx, dy) * f,
         };
@@ -379,7 +376,7 @@ impl ArmLab {
         ctx.fill_rect(0.0, 0.0, w, h);
         let px = |p: Vector2<f64>| (self.scale.1 + k * p.x, self.scale.2 - k * p.y);
         let q = self.lp.plant().state().q;
-        let pts = self.arm.joint_positions(&q);
+        let pts = self.arm().joint_positions(&q);
         // Base.
         let (bx, by) = px(pts[0]);
         ctx.set_fill_style_str("#555");
@@ -422,7 +419,7 @@ impl ArmLab {
         for (l, colour) in ["#3b5b7a", "#5a86b0"]
             .iter()
             .enumerate()
-            .take(self.arm.joints())
+            .take(self.arm().joints())
         {
             let (a, b) = (px(pts[l]), px(pts[l + 1]));
             ctx.set_stroke_style_str(colour);
@@ -445,7 +442,7 @@ impl ArmLab {
         } = self.grip
         {
             let shown = self.anchor_prev.map_or(anchor, |a| a.0);
-            let (a, b) = (px(self.arm.point(&q, link, s_m)), px(shown));
+            let (a, b) = (px(self.arm().point(&q, link, s_m)), px(shown));
             ctx.set_stroke_style_str("#d55e00");
             ctx.set_line_width(2.0);
             ctx.begin_path();
@@ -464,8 +461,8 @@ impl ArmLab {
             h - 10.0,
         );
         let mid = px(self
-            .arm
-            .point(&q, 0, 0.5 * self.arm.params().links[0].length_m));
+            .arm()
+            .point(&q, 0, 0.5 * self.arm().params().links[0].length_m));
         for (name, v) in [
             ("data-link1-x", mid.0),
             ("data-link1-y", mid.1),
@@ -520,6 +517,11 @@ impl ArmLab {
 }
 
 impl ArmLab {
+    /// The arm (owned by the loop's plant).
+    fn arm(&self) -> &Arm {
+        self.lp.plant().arm()
+    }
+
     /// The loads for the next `dt_s`: the hand (pointer spring or key force) and the post.
     fn loads(&mut self, dt_s: f64) -> Vec<Load> {
         let mut loads = Vec::with_capacity(2);
@@ -541,7 +543,7 @@ impl ArmLab {
             }
             Grip::Key { force } => loads.push(Load::Force {
                 link: 1,
-                s_m: self.arm.params().links[1].length_m,
+                s_m: self.arm().params().links[1].length_m,
                 force_n: force,
             }),
         }
@@ -559,7 +561,6 @@ impl ArmLab {
     fn build() -> Result<Self, String> {
         let params: ArmParams =
             serde_json::from_str(TWO_LINK_JSON).map_err(|e| format!("shipped arm: {e}"))?;
-        let arm = Arm::new(params.clone()).map_err(|e| e.to_string())?;
         let lp = ArmLoop::new(ArmLoopParams {
             arm: params,
             ..ArmLoopParams::two_link(ArmLaw::GravityOnly)
@@ -567,7 +568,6 @@ impl ArmLab {
         .map_err(|e| e.to_string())?;
         Ok(Self {
             lp,
-            arm,
             law_name: "gravity".into(),
             alpha: [0.0; 2],
             delta: [1.0; 2],
@@ -579,7 +579,6 @@ impl ArmLab {
             grip: Grip::Free,
             anchor_prev: None,
             history: VecDeque::new(),
-            key_force_n: 2.0,
             scale: (520.0 / VIEW_M, 260.0, 156.0),
         })
     }
@@ -592,20 +591,20 @@ impl ArmLab {
     fn apparent_masses(&self) -> (ApparentMass, ApparentMass) {
         let q: JointVector = self.lp.plant().state().q;
         let zero = JointVector::zeros();
-        let m = self.arm.dynamics(&q, &zero).mass_matrix;
+        let m = self.arm().dynamics(&q, &zero).mass_matrix;
         let alpha = match self.lp.params().law {
             ArmLaw::Virtual(v) => v.alpha,
             _ => [0.0; MAX_LINKS],
         };
         let keep: Vec<f64> = alpha.iter().map(|a| 1.0 - a).collect();
         let mv = self
-            .arm
+            .arm()
             .with_scaled_links(&keep)
             .dynamics(&q, &zero)
             .mass_matrix;
         (
-            self.arm.apparent_mass(&q, &m),
-            self.arm.apparent_mass(&q, &mv),
+            self.arm().apparent_mass(&q, &m),
+            self.arm().apparent_mass(&q, &mv),
         )
     }
 }

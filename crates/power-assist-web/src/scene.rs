@@ -7,7 +7,7 @@ use std::f64::consts::TAU;
 use wasm_bindgen::JsCast;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
-/// Pixels per metre at 1 CSS px: the canvas shows about 1.2 m of cord.
+/// Metres of cord the canvas shows top to bottom (sets the scale: CSS height / 1.2 m).
 pub const VIEW_HEIGHT_M: f64 = 1.2;
 /// Main weight: a 1 kg steel cylinder, Ø 50 mm × 65 mm (7.8 t/m³ gives 1.0 kg).
 pub const MAIN_WEIGHT_SIZE_M: (f64, f64) = (0.05, 0.065);

@@ -497,6 +497,32 @@ impl ArmLoop {
         (detected, cmd)
     }
 
+    /// The joint torques Jᵀ F of every load at a state, and what a tip force sensor reads
+    /// (the loads applied at the tip only).
+    fn load_torques(
+        &self,
+        loads: &[Load],
+        q: &JointVector,
+        qd: &JointVector,
+    ) -> (JointVector, Vector2<f64>) {
+        let arm = self.plant.arm();
+        let mut forces = Vec::new();
+        for load in loads {
+            load_forces(arm, q, qd, load, &mut forces);
+        }
+        let last = arm.joints() - 1;
+        let tip_s = arm.params().links[last].length_m;
+        let mut external = JointVector::zeros();
+        let mut tip = Vector2::zeros();
+        for (l, sp, f) in &forces {
+            external += arm.external_torques(q, *l, *sp, *f);
+            if *l == last && (*sp - tip_s).abs() < 1e-9 {
+                tip += f;
+            }
+        }
+        (external, tip)
+    }
+
     fn control_period(&mut self, loads: &[Load]) {
         let s = self.params.sensors;
         let n = self.plant.arm().joints();
@@ -556,23 +582,7 @@ impl ArmLoop {
             };
             motor[i] = kt * self.current[i];
         }
-        let mut forces = Vec::new();
-        let mut external = JointVector::zeros();
-        let mut tip = Vector2::zeros();
-        {
-            let arm = self.plant.arm();
-            for load in loads {
-                load_forces(arm, &st.q, &st.qd, load, &mut forces);
-            }
-            let last = n - 1;
-            let tip_s = links[last].length_m;
-            for (l, sp, f) in &forces {
-                external += arm.external_torques(&st.q, *l, *sp, *f);
-                if *l == last && (*sp - tip_s).abs() < 1e-9 {
-                    tip += f;
-                }
-            }
-        }
+        let (external, tip) = self.load_torques(loads, &st.q, &st.qd);
         self.sample = ArmSample {
             t_s: self.time_s(),
             q: st.q,
@@ -582,17 +592,13 @@ impl ArmLoop {
             detected,
             tip_sensor_n: tip,
         };
-        // The plant in finer steps; loads re-evaluated at each.
+        // The plant in finer steps; loads re-evaluated at each (the first uses the sample's).
         let h = s.control_period_s / f64::from(s.substeps);
-        for _ in 0..s.substeps {
-            let st = *self.plant.state();
-            forces.clear();
-            for load in loads {
-                load_forces(self.plant.arm(), &st.q, &st.qd, load, &mut forces);
-            }
-            let mut ext = JointVector::zeros();
-            for (l, sp, f) in &forces {
-                ext += self.plant.arm().external_torques(&st.q, *l, *sp, *f);
+        let mut ext = external;
+        for k in 0..s.substeps {
+            if k > 0 {
+                let st = *self.plant.state();
+                ext = self.load_torques(loads, &st.q, &st.qd).0;
             }
             self.plant.step(
                 &ArmInput {

@@ -535,12 +535,16 @@ impl ClosedLoop {
             velocity_saturated: !s.ideal && self.velocity_ad.saturates(tacho_v),
         };
 
-        // The plant under the held motor torque, in finer steps (eq. 1).
+        // The plant under the held motor torque, in finer steps (eq. 1); the hand is
+        // re-evaluated at each (the first uses the sample's).
         let h = s.control_period_s / f64::from(s.substeps);
-        for _ in 0..s.substeps {
-            let st = self.plant.state();
-            let manual =
-                w.aux_weight_torque_nm() + hand.torque_nm(st.theta_rad * r, st.omega_rad_s * r, r);
+        let mut manual = manual_nm;
+        for k in 0..s.substeps {
+            if k > 0 {
+                let st = self.plant.state();
+                manual = w.aux_weight_torque_nm()
+                    + hand.torque_nm(st.theta_rad * r, st.omega_rad_s * r, r);
+            }
             self.plant.step(
                 PlantInput {
                     motor_torque_nm: motor_nm,
