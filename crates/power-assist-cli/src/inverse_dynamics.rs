@@ -4,6 +4,7 @@
 //! gravity along −y; positive torques counter-clockwise. Friction is not included.
 
 use power_assist::arm::{Arm, ArmParams, JointVector};
+use power_assist::error::echo;
 use serde_json::{json, Value};
 
 fn numbers(flag: &str, v: Option<&String>, n: usize) -> Result<JointVector, String> {
@@ -13,9 +14,12 @@ fn numbers(flag: &str, v: Option<&String>, n: usize) -> Result<JointVector, Stri
         .split(',')
         .map(|x| x.trim().parse::<f64>())
         .collect::<Result<_, _>>()
-        .map_err(|_| format!("{flag} must be {what}, got '{s}'"))?;
+        .map_err(|_| format!("{flag} must be {what}, got '{}'", echo(s)))?;
     if xs.len() != n || xs.iter().any(|x| !x.is_finite() || x.abs() > 1e6) {
-        return Err(format!("{flag} must be {what} within ±1e6, got '{s}'"));
+        return Err(format!(
+            "{flag} must be {what} within ±1e6, got '{}'",
+            echo(s)
+        ));
     }
     let mut out = JointVector::zeros();
     for (i, x) in xs.into_iter().enumerate() {
@@ -33,8 +37,8 @@ pub fn read_arm(path: &str) -> Result<Arm, String> {
     Arm::new(params).map_err(|e| format!("--arm {path}: {e}"))
 }
 
-/// Parses the flags and prints the JSON.
-pub fn main(args: &[String]) -> Result<(), String> {
+/// Parses the flags and returns the JSON.
+pub fn main(args: &[String]) -> Result<String, String> {
     let mut arm_path = None;
     let (mut q, mut qd, mut qdd) = (None, None, None);
     let mut it = args.iter();
@@ -46,7 +50,8 @@ pub fn main(args: &[String]) -> Result<(), String> {
             "--qdd" => &mut qdd,
             other => {
                 return Err(format!(
-                    "inverse-dynamics: unknown flag '{other}'; valid: --arm, --q, --qd, --qdd"
+                    "inverse-dynamics: unknown flag '{}'; valid: --arm, --q, --qd, --qdd",
+                    echo(other)
                 ))
             }
         };
@@ -73,6 +78,5 @@ pub fn main(args: &[String]) -> Result<(), String> {
         "coriolis": vecn(&d.coriolis),
         "gravity": vecn(&d.gravity),
     });
-    println!("{out}");
-    Ok(())
+    Ok(format!("{out}\n"))
 }

@@ -15,34 +15,68 @@ mod simulate;
 
 use std::process::ExitCode;
 
+use power_assist::error::echo;
 use power_assist::report::{self, Row};
 
 const USAGE: &str =
     "usage: power-assist reproduce [--json] [--svg DIR] | power-assist simulate [--help]";
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let args = match arguments() {
+        Ok(a) => a,
+        Err(msg) => return fail(&msg, 2),
+    };
     let result = match args.first().map(String::as_str) {
         Some("reproduce") => reproduce(&args[1..]),
         Some("simulate") => simulate::main(&args[1..]),
         Some("inverse-dynamics") => inverse_dynamics::main(&args[1..]),
-        Some("--help" | "-h" | "help") => {
-            println!("{USAGE}");
-            Ok(())
-        }
-        Some(other) => Err(format!("unknown command '{other}'; {USAGE}")),
+        Some("--help" | "-h" | "help") => Ok(format!("{USAGE}\n")),
+        Some(other) => Err(format!("unknown command '{}'; {USAGE}", echo(other))),
         None => Err(USAGE.to_string()),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(msg) => {
-            eprintln!("power-assist: {msg}");
-            ExitCode::from(2)
-        }
+        Ok(text) => write_stdout(&text),
+        Err(msg) => fail(&msg, 2),
     }
 }
 
-fn reproduce(args: &[String]) -> Result<(), String> {
+/// The arguments as UTF-8 text; a non-UTF-8 argument is refused by its position.
+fn arguments() -> Result<Vec<String>, String> {
+    std::env::args_os()
+        .skip(1)
+        .enumerate()
+        .map(|(i, a)| {
+            a.into_string().map_err(|a| {
+                format!(
+                    "argument {} is not valid UTF-8: '{}'",
+                    i + 1,
+                    echo(&a.to_string_lossy())
+                )
+            })
+        })
+        .collect()
+}
+
+/// Writes the whole output. A closed pipe (`| head`) ends quietly; any other write error
+/// (a full disk) is an error: exit 1 with a message.
+fn write_stdout(text: &str) -> ExitCode {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => fail(&format!("cannot write the output: {e}"), 1),
+    }
+}
+
+fn fail(msg: &str, code: u8) -> ExitCode {
+    use std::io::Write;
+    // Standard error may be closed too: there is nowhere left to say so.
+    let _ = writeln!(std::io::stderr(), "power-assist: {msg}");
+    ExitCode::from(code)
+}
+
+fn reproduce(args: &[String]) -> Result<String, String> {
     let mut json = false;
     let mut svg_dir = None;
     let mut it = args.iter();
@@ -56,20 +90,18 @@ fn reproduce(args: &[String]) -> Result<(), String> {
                         .clone(),
                 )
             }
-            other => return Err(format!("reproduce: unknown flag '{other}'; valid: --json, --svg DIR")),
+            other => return Err(format!("reproduce: unknown flag '{}'; valid: --json, --svg DIR", echo(other))),
         }
     }
     let rep = report::reproduce().map_err(|e| e.to_string())?;
     if let Some(dir) = &svg_dir {
         figures::write_svgs(&rep, std::path::Path::new(dir))?;
     }
-    let out = if json {
+    Ok(if json {
         to_json(&rep.rows)
     } else {
         to_table(&rep.rows)
-    };
-    print!("{out}");
-    Ok(())
+    })
 }
 
 fn num(v: Option<f64>) -> String {
@@ -94,18 +126,25 @@ fn json_str(s: &str) -> String {
     out
 }
 
-/// `{"rows":[{"id":…,"quantity":…,"unit":…,"paper":…,"model":…,"theory":…,"note":…}]}`.
+/// `{"rows":[{"id":…,"quantity":…,"unit":…,"role":"input"|"output","paper":…,"paper_min":…,
+/// "paper_max":…,"model":…,"model_min":…,"model_max":…,"theory":…,"note":…}]}`.
 fn to_json(rows: &[Row]) -> String {
     let items: Vec<String> = rows
         .iter()
         .map(|r| {
+            let range = |i: usize| r.paper_range.map(|p| if i == 0 { p.0 } else { p.1 });
             format!(
-                "{{\"id\":{},\"quantity\":{},\"unit\":{},\"paper\":{},\"model\":{},\"theory\":{},\"note\":{}}}",
+                "{{\"id\":{},\"quantity\":{},\"unit\":{},\"role\":{},\"paper\":{},\"paper_min\":{},\"paper_max\":{},\"model\":{},\"model_min\":{},\"model_max\":{},\"theory\":{},\"note\":{}}}",
                 json_str(&r.id),
                 json_str(&r.quantity),
                 json_str(r.unit),
+                json_str(r.role.name()),
                 num(r.paper),
+                num(range(0)),
+                num(range(1)),
                 num(r.model),
+                num(r.model_min),
+                num(r.model_max),
                 num(r.theory),
                 json_str(r.note)
             )
@@ -118,24 +157,53 @@ fn cell(v: Option<f64>) -> String {
     v.map_or_else(|| "-".to_string(), |x| format!("{x:.3}"))
 }
 
+fn paper_cell(r: &Row) -> String {
+    match r.paper_range {
+        Some((lo, hi)) => format!("{lo}-{hi}"),
+        None => cell(r.paper),
+    }
+}
+
+fn band_cell(r: &Row) -> String {
+    match (r.model_min, r.model_max) {
+        (Some(lo), Some(hi)) if hi > lo => format!("{lo:.3}..{hi:.3}"),
+        _ => "-".to_string(),
+    }
+}
+
 fn to_table(rows: &[Row]) -> String {
-    let mut out = format!(
-        "{:<36} {:<52} {:>9} {:>9} {:>9} {:<8} {:>9}\n",
-        "experiment", "quantity", "paper", "model", "theory", "unit", "deviation"
+    let line =
+        |id: &str, q: &str, role: &str, p: &str, m: &str, band: &str, t: &str, u: &str, d: &str| {
+            format!("{id:<62} {role:<6} {p:>10} {m:>9} {band:>16} {t:>9} {u:<8} {d:>9}  {q}\n")
+        };
+    let mut out = line(
+        "experiment",
+        "quantity",
+        "role",
+        "paper",
+        "model",
+        "D/A band",
+        "theory",
+        "unit",
+        "deviation",
     );
     for r in rows {
-        let dev = r
-            .relative_deviation()
-            .map_or_else(|| "-".to_string(), |d| format!("{:+.1}%", 100.0 * d));
-        out.push_str(&format!(
-            "{:<36} {:<52} {:>9} {:>9} {:>9} {:<8} {:>9}\n",
-            r.id,
-            r.quantity,
-            cell(r.paper),
-            cell(r.model),
-            cell(r.theory),
+        let dev = match r.role {
+            power_assist::experiments::Role::Input => "input".to_string(),
+            _ => r
+                .relative_deviation()
+                .map_or_else(|| "-".to_string(), |d| format!("{:+.1}%", 100.0 * d)),
+        };
+        out.push_str(&line(
+            &r.id,
+            &r.quantity,
+            r.role.name(),
+            &paper_cell(r),
+            &cell(r.model),
+            &band_cell(r),
+            &cell(r.theory),
             r.unit,
-            dev
+            &dev,
         ));
     }
     let notes: Vec<&Row> = rows.iter().filter(|r| !r.note.is_empty()).collect();

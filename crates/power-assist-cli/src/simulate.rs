@@ -8,6 +8,7 @@ use power_assist::assist::{
 };
 use power_assist::closed_loop::{Hand, LoopParams, CSV_HEADER};
 use power_assist::detector::{HatErrors, TorqueSource};
+use power_assist::error::echo;
 use power_assist::experiments::{self, START_THETA_RAD};
 use power_assist::paper;
 use power_assist::plant::WinchParams;
@@ -33,15 +34,15 @@ fn value(flag: &str, v: Option<&String>, lo: f64, hi: f64) -> Result<f64, String
     let s = v.ok_or_else(|| format!("{flag} needs a value: {range}"))?;
     let x: f64 = s
         .parse()
-        .map_err(|_| format!("{flag} must be {range}, got '{s}'"))?;
+        .map_err(|_| format!("{flag} must be {range}, got '{}'", echo(s)))?;
     if !x.is_finite() || x < lo || x > hi {
-        return Err(format!("{flag} must be {range}, got {s}"));
+        return Err(format!("{flag} must be {range}, got {}", echo(s)));
     }
     Ok(x)
 }
 
 /// Parses the flags, runs, prints. Everything is validated before anything is printed.
-pub fn main(args: &[String]) -> Result<(), String> {
+pub fn main(args: &[String]) -> Result<String, String> {
     let mut law = "variable".to_string();
     let mut g = Compensation::new(0.0, 0.0, 1.0, 1.0);
     let mut gain = 2.0;
@@ -55,17 +56,15 @@ pub fn main(args: &[String]) -> Result<(), String> {
     let mut it = args.iter();
     while let Some(flag) = it.next() {
         match flag.as_str() {
-            "--help" | "-h" => {
-                println!("{HELP}");
-                return Ok(());
-            }
+            "--help" | "-h" => return Ok(format!("{HELP}\n")),
             "--law" => {
                 let v = it
                     .next()
                     .ok_or("--law needs one of off, gain-current, gain-voltage, variable")?;
                 if !["off", "gain-current", "gain-voltage", "variable"].contains(&v.as_str()) {
                     return Err(format!(
-                        "--law must be one of off, gain-current, gain-voltage, variable, got '{v}'"
+                        "--law must be one of off, gain-current, gain-voltage, variable, got '{}'",
+                        echo(v)
                     ));
                 }
                 law = v.clone();
@@ -94,7 +93,10 @@ pub fn main(args: &[String]) -> Result<(), String> {
                     "--hat-error needs NAME=REL, NAME in J, Fb, Fc, g, Kt, Ka, REL in [-0.5, 0.5]",
                 )?;
                 let (name, rel) = v.split_once('=').ok_or_else(|| {
-                    format!("--hat-error must be NAME=REL (e.g. J=0.05), got '{v}'")
+                    format!(
+                        "--hat-error must be NAME=REL (e.g. J=0.05), got '{}'",
+                        echo(v)
+                    )
                 })?;
                 let rel = value("--hat-error", Some(&rel.to_string()), -0.5, 0.5)?;
                 hats.set(name, rel)
@@ -107,12 +109,17 @@ pub fn main(args: &[String]) -> Result<(), String> {
                     other => {
                         return Err(format!(
                             "--torque-source must be current or voltage, got '{}'",
-                            other.unwrap_or("")
+                            echo(other.unwrap_or(""))
                         ))
                     }
                 }
             }
-            other => return Err(format!("simulate: unknown flag '{other}' (see --help)")),
+            other => {
+                return Err(format!(
+                    "simulate: unknown flag '{}' (see --help)",
+                    echo(other)
+                ))
+            }
         }
     }
     let law = match law.as_str() {
@@ -142,9 +149,5 @@ pub fn main(args: &[String]) -> Result<(), String> {
     for s in &samples {
         out.push_str(&s.csv_row());
     }
-    use std::io::Write;
-    std::io::stdout()
-        .lock()
-        .write_all(out.as_bytes())
-        .map_err(|e| format!("writing CSV: {e}"))
+    Ok(out)
 }

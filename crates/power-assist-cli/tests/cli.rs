@@ -31,11 +31,52 @@ fn reproduce_json_has_every_required_id() {
         "fig8_beta1.velocity_change",
         "fig9.hunting_alpha",
         "fig9.hunting_frequency",
+        "fig9.ringing_alpha",
+        "fig9.ringing_frequency",
+        "fig9.ringing_alpha_beta05",
+        "fig9.ringing_frequency_beta05",
+        "fig9.hunting_alpha_beta05",
+        "fig9.hunting_alpha_jhat_with_aux",
+        "gain_current.max_stable_gain",
     ] {
         assert!(text.contains(&format!("\"id\":\"{id}\"")), "missing {id}");
     }
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let row = |id: &str| {
+        v["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|r| r["id"] == id)
+            .unwrap()
+            .clone()
+    };
     // Null where the paper reports nothing.
-    assert!(text.contains("\"id\":\"fig8a.time_constant\",\"quantity\":\"decay to 1/e of 60 rad/s (eq. 26)\",\"unit\":\"s\",\"paper\":null"));
+    assert!(row("fig8a.time_constant")["paper"].is_null());
+    // Calibration inputs say so.
+    for id in [
+        "fig7a.initial_rate",
+        "fig7a.final_velocity",
+        "fig7c.saturation_velocity",
+        "gravity_only.final_velocity",
+    ] {
+        assert_eq!(row(id)["role"], "input", "{id}");
+    }
+    assert_eq!(row("fig7b.final_velocity")["role"], "output");
+    // Fig. 7(b)'s quantisation band holds 56 and stays below 58.
+    let b = row("fig7b.final_velocity");
+    let (lo, hi) = (
+        b["model_min"].as_f64().unwrap(),
+        b["model_max"].as_f64().unwrap(),
+    );
+    assert!(lo <= 56.0 && 56.0 <= hi && hi < 58.0, "{lo}..{hi}");
+    // A reported range, not a midpoint.
+    let r = row("fig9.ringing_alpha");
+    assert_eq!(
+        (r["paper_min"].as_f64(), r["paper_max"].as_f64()),
+        (Some(0.9), Some(0.95))
+    );
+    assert!(row("fig9.ringing_frequency_beta05")["paper_min"].is_null());
 }
 
 #[test]
@@ -72,8 +113,94 @@ fn simulate_writes_the_documented_csv() {
         lines.next().unwrap(),
         "t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm"
     );
-    // The initial sample plus the 384 whole 0.26 ms periods in 0.1 s.
-    assert_eq!(lines.count(), 385);
+    // One sample per whole 0.26 ms period in 0.1 s, the first at t = 0 (once, not twice).
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 384);
+    assert_eq!(
+        rows.iter().filter(|r| r.starts_with("0.000000,")).count(),
+        1
+    );
+}
+
+#[test]
+fn simulate_runs_as_long_as_asked_up_to_a_minute() {
+    // Before: anything over 10 s stopped silently at 10 s.
+    let out = cli(&["simulate", "--duration-s", "30"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let last: f64 = text
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((last - 30.0).abs() < 1e-3, "last sample at {last} s");
+}
+
+#[test]
+fn output_errors_are_errors_and_a_closed_pipe_is_quiet() {
+    use std::process::Stdio;
+    // A full device: exit 1 with one line.
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_power-assist"))
+        .args(["simulate", "--duration-s", "1"])
+        .stdout(full)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.starts_with("power-assist: cannot write the output"),
+        "{err}"
+    );
+    // A reader that goes away: no panic (exit 101 before), no message.
+    let mut child = Command::new(env!("CARGO_BIN_EXE_power-assist"))
+        .args(["simulate", "--duration-s", "20"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn non_utf8_arguments_are_refused_by_position() {
+    use std::os::unix::ffi::OsStrExt;
+    let bad = std::ffi::OsStr::from_bytes(b"--alpha\xff");
+    let out = Command::new(env!("CARGO_BIN_EXE_power-assist"))
+        .arg("simulate")
+        .arg(bad)
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("argument 2 is not valid UTF-8"), "{err}");
+}
+
+#[test]
+fn long_values_are_cut_in_messages() {
+    let long = format!("1{}", "0".repeat(300));
+    let out = cli(&["simulate", "--alpha", &long]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.lines().count(), 1);
+    assert!(err.len() < 120, "{err}");
+    let out = cli(&["simulate", "--law", "a\nb"]);
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(err.lines().count(), 1, "{err}");
 }
 
 #[test]

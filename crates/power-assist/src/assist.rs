@@ -72,6 +72,24 @@ impl Compensation {
     }
 }
 
+/// One sample's torque command, as the computer and the analogue offset deliver it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TorqueCommand {
+    /// What the computer computes and sends through the D/A converter.
+    pub digital_nm: f64,
+    /// The gravity term, fed as an analogue offset at the amplifier input (Sec. 4.1: "gravity
+    /// compensated by an offset"). Stated assumption: a trimmed offset, continuous (no
+    /// quantisation) and without drift over the few seconds of a record.
+    pub gravity_offset_nm: f64,
+}
+
+impl TorqueCommand {
+    /// The whole command, digital plus offset.
+    pub fn total_nm(&self) -> f64 {
+        self.digital_nm + self.gravity_offset_nm
+    }
+}
+
 /// Which assist law runs.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum AssistLaw {
@@ -114,28 +132,49 @@ impl AssistLaw {
     }
 
     /// The torque command for one sample, from the measurement, the hats and the detector's
-    /// T̂_o (used only by [`AssistLaw::GainCurrent`]).
-    pub fn torque_command(&self, m: &Measurement, h: &Identified, detected_nm: f64) -> f64 {
-        match *self {
-            Self::Off => 0.0,
+    /// T̂_o (used only by [`AssistLaw::GainCurrent`]), split into the part the computer sends
+    /// through the D/A and the gravity term, which Sec. 4.1 feeds as an analogue offset at the
+    /// amplifier input.
+    pub fn torque_command(
+        &self,
+        m: &Measurement,
+        h: &Identified,
+        detected_nm: f64,
+    ) -> TorqueCommand {
+        let (digital_nm, gravity_offset_nm) = match *self {
+            Self::Off => (0.0, 0.0),
             // Eq. (7): T_m = (G − 1) T̂_o + ĝ(θ)
-            Self::GainCurrent { gain } => (gain - 1.0) * detected_nm + h.gravity_torque_nm,
+            Self::GainCurrent { gain } => ((gain - 1.0) * detected_nm, h.gravity_torque_nm),
             // Eq. (13): T_m = (1 − 1/G)(Ĵ θ̈ + F̂_b θ̇ + F̂_c) + ĝ(θ)
-            Self::GainVoltage { gain } => {
+            Self::GainVoltage { gain } => (
                 (1.0 - 1.0 / gain)
                     * (h.inertia_kg_m2 * m.accel_rad_s2
                         + h.viscous_nm_s_per_rad * m.omega_rad_s
-                        + h.coulomb_dynamic_nm * m.direction)
-                    + h.gravity_torque_nm
-            }
+                        + h.coulomb_dynamic_nm * m.direction),
+                h.gravity_torque_nm,
+            ),
             // Eq. (16): T_m = α Ĵ θ̈ + β F̂_b θ̇ + γ F̂_c + δ ĝ(θ), plus the home potential.
-            Self::Variable(c) => {
+            Self::Variable(c) => (
                 c.alpha * h.inertia_kg_m2 * m.accel_rad_s2
                     + c.beta * h.viscous_nm_s_per_rad * m.omega_rad_s
                     + c.gamma * h.coulomb_dynamic_nm * m.direction
-                    + c.delta * h.gravity_torque_nm
-                    - c.home_stiffness_nm_per_rad * (m.theta_rad - c.home_theta_rad)
+                    - c.home_stiffness_nm_per_rad * (m.theta_rad - c.home_theta_rad),
+                c.delta * h.gravity_torque_nm,
+            ),
+        };
+        TorqueCommand {
+            digital_nm,
+            gravity_offset_nm,
+        }
+    }
+
+    /// The home potential's stiffness and angle, where the law has one.
+    pub fn home(&self) -> Option<(f64, f64)> {
+        match self {
+            Self::Variable(c) if c.home_stiffness_nm_per_rad > 0.0 => {
+                Some((c.home_stiffness_nm_per_rad, c.home_theta_rad))
             }
+            _ => None,
         }
     }
 

@@ -6,12 +6,12 @@
 //! → V_in (eq. 11) → D/A → servo amplifier → K_t I (eq. 2) → winch (eq. 1), the last held for
 //! the period while the plant is integrated in `substeps` finer steps.
 
-use crate::assist::AssistLaw;
+use crate::assist::{AssistLaw, TorqueCommand};
 use crate::detector::{Detector, HatErrors, Identified, Measurement, TorqueSource};
 use crate::error::{check_range, ParamError};
 use crate::plant::{Contact, PlantInput, Winch, WinchParams};
 use crate::sensors::{
-    Converter, Differentiator, LowPass, Noise, SensorParams, ServoAmplifier, Tacho,
+    Converter, CurrentMonitor, Differentiator, LowPass, Noise, SensorParams, ServoAmplifier, Tacho,
 };
 
 /// Largest hand force the spring coupling passes on (a strong pull, N).
@@ -205,6 +205,16 @@ pub struct Sample {
     pub manual_torque_nm: f64,
     /// The detector's T̂_o (eq. 5).
     pub detected_manual_torque_nm: f64,
+    /// The motor torque T̂_m the detector used: K̂_t I from the current monitor, or
+    /// K̂_t K̂_a V_in, through the low-pass.
+    pub measured_motor_torque_nm: f64,
+    /// The torque the law commanded (D/A part plus the analogue gravity offset), before the D/A
+    /// step and the amplifier's limit.
+    pub command_nm: f64,
+    /// Direction the Coulomb terms used, ±1 (+1 lowering).
+    pub direction: f64,
+    /// The controller took the weight to be at rest (static friction, the detector's band).
+    pub at_rest: bool,
     /// Motor current.
     pub current_a: f64,
     /// The servo amplifier is at its current limit.
@@ -217,8 +227,18 @@ pub struct Sample {
 #[derive(Debug, Clone, Copy)]
 struct Command {
     detected_nm: f64,
+    command: TorqueCommand,
     v_in: f64,
     current_a: f64,
+}
+
+/// What the converters deliver at one sample, before the low-pass.
+#[derive(Debug, Clone, Copy)]
+struct Readings {
+    tacho_v: f64,
+    omega_ad: f64,
+    accel_ad: f64,
+    current_ad: f64,
 }
 
 impl Sample {
@@ -249,10 +269,12 @@ pub struct ClosedLoop {
     accel_ad: Converter,
     current_ad: Converter,
     dac: Converter,
+    dac_offset_v: f64,
     velocity_filter: LowPass,
     accel_filter: LowPass,
     torque_filter: LowPass,
     amplifier: ServoAmplifier,
+    current_monitor: CurrentMonitor,
     detector: Detector,
     noise: Noise,
     direction: f64,
@@ -271,14 +293,14 @@ impl ClosedLoop {
         let mut plant = Winch::new(params.winch, params.initial_theta_rad)?;
         plant.set_initial(params.initial_theta_rad, params.initial_omega_rad_s)?;
         plant.reset();
-        let bits = if s.ideal { 0 } else { s.converter_bits };
         let conv = |limit: f64| {
             if s.ideal {
                 Converter::ideal()
             } else {
-                Converter::new(limit, bits)
+                Converter::new(limit, s.converter_bits)
             }
         };
+        let dac = conv(s.dac_limit_v);
         let period = s.control_period_s;
         let hats = Identified::from_truth(&params.winch, s, &params.hat_errors);
         let mut lp = Self {
@@ -288,11 +310,13 @@ impl ClosedLoop {
             velocity_ad: conv(s.velocity_limit_rad_s),
             accel_ad: conv(s.accel_limit_rad_s2),
             current_ad: conv(s.current_limit_a * 1.02),
-            dac: conv(s.dac_limit_v),
+            dac_offset_v: s.dac_offset_lsb * dac.lsb(),
+            dac,
             velocity_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
             accel_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
             torque_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
             amplifier: ServoAmplifier::new(s),
+            current_monitor: CurrentMonitor::new(s),
             detector: Detector::new(hats),
             noise: Noise::new(s.noise_seed),
             direction: params.rest_direction,
@@ -312,6 +336,7 @@ impl ClosedLoop {
     pub fn reset(&mut self) {
         self.plant.reset();
         self.noise.reset();
+        self.current_monitor.reset();
         let st = self.plant.state();
         let w = &self.params.winch;
         let dir = if st.omega_rad_s == 0.0 {
@@ -351,6 +376,10 @@ impl ClosedLoop {
             omega_filtered_rad_s: v,
             motor_torque_nm: s.torque_constant_nm_per_a * self.current_a,
             manual_torque_nm: w.aux_weight_torque_nm(),
+            measured_motor_torque_nm: measured_torque,
+            command_nm: hold_nm,
+            direction: self.direction,
+            at_rest: st.omega_rad_s.abs() < self.params.rest_band_rad_s,
             current_a: self.current_a,
             ..Sample::default()
         };
@@ -419,131 +448,214 @@ impl ClosedLoop {
     }
 
     /// Detector, eq. (5), then the assist law, then eq. (11): V_in = T_cmd / (K̂_t K̂_a),
-    /// the D/A and the servo amplifier (eqs. 2, 10). No state changes.
-    fn command(&self, m: &Measurement, hats: &Identified) -> Command {
+    /// the digital part through the D/A and the gravity term as an analogue offset (Sec. 4.1),
+    /// then the servo amplifier (eqs. 2, 10). No state changes.
+    fn command(&self, m: &Measurement) -> Command {
+        let hats = self.detector.hats();
         let detected_nm = self.detector.detect(m);
-        let command_nm = self.params.law.torque_command(m, hats, detected_nm);
-        let v_in = self.dac.convert(command_nm / hats.torque_per_volt());
+        let command = self.params.law.torque_command(m, hats, detected_nm);
+        let per_volt = hats.torque_per_volt();
+        let dac_v = self.dac.convert(command.digital_nm / per_volt) + self.dac_offset_v;
+        let v_in = dac_v + command.gravity_offset_nm / per_volt;
         Command {
             detected_nm,
+            command,
             v_in,
             current_a: self.amplifier.current_a(v_in),
         }
     }
 
-    /// One control period: sample, compute, output, then integrate the plant.
-    fn control_period(&mut self, hand: Hand) {
-        let s = self.params.sensors;
-        let w = self.params.winch;
+    /// The manual torque T_o on the drum: the auxiliary weight and the hand.
+    fn manual_torque(&self, hand: Hand) -> f64 {
+        let w = &self.params.winch;
         let st = self.plant.state();
         let r = w.drum_radius_m;
-        let manual_nm =
-            w.aux_weight_torque_nm() + hand.torque_nm(st.theta_rad * r, st.omega_rad_s * r, r);
+        w.aux_weight_torque_nm() + hand.torque_nm(st.theta_rad * r, st.omega_rad_s * r, r)
+    }
 
-        // Internal sensors and A/D (Sec. 4.1).
+    /// Internal sensors and A/D (Sec. 4.1): tacho, differentiator, current monitor, each with
+    /// its noise, through its converter. Ideal sensors read the plant exactly.
+    fn sample_sensors(&mut self) -> Readings {
+        let s = self.params.sensors;
+        let st = self.plant.state();
         let tacho_v = self.tacho.output(st.theta_rad, st.omega_rad_s);
-        let (omega_ad, accel_ad, current_ad) = if s.ideal {
+        if s.ideal {
+            return Readings {
+                tacho_v,
+                omega_ad: st.omega_rad_s,
+                accel_ad: self.plant.acceleration_rad_s2(),
+                current_ad: self.current_a,
+            };
+        }
+        let (vn, an) = if s.velocity_noise_rad_s > 0.0 || s.accel_noise_rad_s2 > 0.0 {
             (
-                st.omega_rad_s,
-                self.plant.acceleration_rad_s2(),
-                self.current_a,
+                s.velocity_noise_rad_s * self.noise.gaussian(),
+                s.accel_noise_rad_s2 * self.noise.gaussian(),
             )
         } else {
-            let (vn, an) = if s.velocity_noise_rad_s > 0.0 || s.accel_noise_rad_s2 > 0.0 {
-                (
-                    s.velocity_noise_rad_s * self.noise.gaussian(),
-                    s.accel_noise_rad_s2 * self.noise.gaussian(),
-                )
-            } else {
-                (0.0, 0.0)
-            };
-            (
-                self.velocity_ad.convert(tacho_v + vn),
-                self.accel_ad
-                    .convert(self.differentiator.output(tacho_v) + an),
-                self.current_ad.convert(self.current_a),
-            )
+            (0.0, 0.0)
         };
-        // The 10 Hz low-pass on every channel the computer uses.
-        let omega_f = self.velocity_filter.step(omega_ad);
-        let accel_f = self.accel_filter.step(accel_ad);
-        let hats = *self.detector.hats();
+        let monitor = self.current_monitor.read(self.current_a, self.time_s());
+        Readings {
+            tacho_v,
+            omega_ad: self.velocity_ad.convert(tacho_v + vn),
+            accel_ad: self
+                .accel_ad
+                .convert(self.differentiator.output(tacho_v) + an),
+            current_ad: self.current_ad.convert(monitor),
+        }
+    }
+
+    /// The 10 Hz low-pass on every channel the computer uses, and the Coulomb direction.
+    fn measure(&mut self, r: &Readings) -> Measurement {
+        let omega_f = self.velocity_filter.step(r.omega_ad);
+        let accel_f = self.accel_filter.step(r.accel_ad);
+        let hats = self.detector.hats();
         let torque_raw = match self.params.torque_source {
-            TorqueSource::Current => hats.torque_constant_nm_per_a * current_ad,
+            TorqueSource::Current => hats.torque_constant_nm_per_a * r.current_ad,
             TorqueSource::Voltage => hats.torque_per_volt() * self.v_in,
         };
         let torque_f = self.torque_filter.step(torque_raw);
+        let theta = self.plant.state().theta_rad;
         let at_rest = omega_f.abs() < self.params.rest_band_rad_s;
         if !at_rest {
             self.direction = omega_f.signum();
+        } else if let Some((_, home)) = self.params.law.home() {
+            // At rest a home potential decides the direction: the Coulomb compensation then
+            // helps the weak spring break away towards home instead of fighting it (Sec. 3.2).
+            if theta != home {
+                self.direction = (home - theta).signum();
+            }
         }
-        let mut m = Measurement {
-            theta_rad: st.theta_rad,
+        Measurement {
+            theta_rad: theta,
             omega_rad_s: omega_f,
             accel_rad_s2: accel_f,
             motor_torque_nm: torque_f,
             direction: self.direction,
             at_rest,
-        };
-        let mut out = self.command(&m, &hats);
-        if s.ideal {
-            // An exact, instantaneous derivative closes the algebraic loop of α Ĵ θ̈ within
-            // the sample: solve θ̈ = plant(T_m(θ̈)) by the secant method (exact where affine).
-            let residual = |a: f64, m: &mut Measurement, lp: &Self| {
-                m.accel_rad_s2 = a;
-                let o = lp.command(m, &hats);
-                let motor = PlantInput {
-                    motor_torque_nm: s.torque_constant_nm_per_a * o.current_a,
-                    manual_torque_nm: manual_nm,
-                };
-                (lp.plant.acceleration_with(motor) - a, o)
+        }
+    }
+
+    /// Ideal sensors: an exact, instantaneous derivative and an exact, undelayed current (or
+    /// V_in) close two algebraic loops within the sample: α Ĵ θ̈ (θ̈ depends on this sample's
+    /// torque) and eq. (7)'s T̂_m (the current being commanded is the one measured).
+    fn solve_ideal(&self, m: &mut Measurement, manual_nm: f64) -> Command {
+        let s = self.params.sensors;
+        // Outer loop: θ̈ = plant(T_m(θ̈)), affine away from the current limit: secant method.
+        let residual = |a: f64, m: &mut Measurement| {
+            m.accel_rad_s2 = a;
+            let o = self.solve_measured_torque(m);
+            let motor = PlantInput {
+                motor_torque_nm: s.torque_constant_nm_per_a * o.current_a,
+                manual_torque_nm: manual_nm,
             };
-            let (mut a0, mut a1) = (accel_f, accel_f + 1.0);
-            let (mut f0, _) = residual(a0, &mut m, self);
-            for _ in 0..8 {
-                let (f1, o) = residual(a1, &mut m, self);
-                out = o;
-                if f1 == 0.0 || f1 == f0 {
-                    break;
-                }
-                let a2 = a1 - f1 * (a1 - a0) / (f1 - f0);
-                (a0, f0, a1) = (a1, f1, a2);
+            (self.plant.acceleration_with(motor) - a, o)
+        };
+        let (mut a0, mut a1) = (m.accel_rad_s2, m.accel_rad_s2 + 1.0);
+        let (mut f0, mut out) = residual(a0, m);
+        for _ in 0..8 {
+            let (f1, o) = residual(a1, m);
+            out = o;
+            if f1 == 0.0 || f1 == f0 {
+                break;
             }
-            if !out.current_a.is_finite() {
-                out = self.command(&m, &hats);
+            let a2 = a1 - f1 * (a1 - a0) / (f1 - f0);
+            (a0, f0, a1) = (a1, f1, a2);
+        }
+        out
+    }
+
+    /// The motor torque T̂_m the ideal detector measures is the one this sample commands:
+    /// T̂_m = measured(command(T̂_m)). Only eq. (7) feeds T̂_m back into the command; there
+    /// measured − T̂_m is strictly decreasing (slope −G), so bisection over a bracket that holds
+    /// every reachable torque finds the one fixed point, through the current limit and the
+    /// detector's static band alike.
+    fn solve_measured_torque(&self, m: &mut Measurement) -> Command {
+        let hats = *self.detector.hats();
+        let measured = |c: &Command| match self.params.torque_source {
+            TorqueSource::Current => hats.torque_constant_nm_per_a * c.current_a,
+            TorqueSource::Voltage => hats.torque_per_volt() * c.v_in,
+        };
+        if !matches!(self.params.law, AssistLaw::GainCurrent { .. }) {
+            m.motor_torque_nm = measured(&self.command(m));
+            return self.command(m);
+        }
+        let s = &self.params.sensors;
+        let bound = 2.0
+            * (hats.torque_constant_nm_per_a * s.current_limit_a
+                + hats.torque_per_volt() * s.dac_limit_v)
+            + hats.gravity_torque_nm.abs();
+        let (mut lo, mut hi) = (-bound, bound);
+        for _ in 0..80 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            m.motor_torque_nm = mid;
+            if measured(&self.command(m)) > mid {
+                lo = mid;
+            } else {
+                hi = mid;
             }
         }
-        let detected = out.detected_nm;
+        m.motor_torque_nm = 0.5 * (lo + hi);
+        self.command(m)
+    }
+
+    /// One control period, in the order of Fig. 5's arrows: sample the sensors, filter,
+    /// detect and command, actuate, record, then integrate the plant under the held torque.
+    fn control_period(&mut self, hand: Hand) {
+        let s = self.params.sensors;
+        let st = self.plant.state();
+        let manual_nm = self.manual_torque(hand);
+        let readings = self.sample_sensors();
+        let mut m = self.measure(&readings);
+        let out = if s.ideal {
+            self.solve_ideal(&mut m, manual_nm)
+        } else {
+            self.command(&m)
+        };
         self.v_in = out.v_in;
         self.current_a = out.current_a;
-        let accel_f = m.accel_rad_s2;
         let motor_nm = s.torque_constant_nm_per_a * self.current_a;
-
         self.sample = Sample {
             t_s: self.time_s(),
             theta_rad: st.theta_rad,
             omega_rad_s: st.omega_rad_s,
-            omega_meas_rad_s: omega_ad,
-            accel_meas_rad_s2: if s.ideal { accel_f } else { accel_ad },
-            omega_filtered_rad_s: omega_f,
-            accel_filtered_rad_s2: accel_f,
+            omega_meas_rad_s: readings.omega_ad,
+            accel_meas_rad_s2: if s.ideal {
+                m.accel_rad_s2
+            } else {
+                readings.accel_ad
+            },
+            omega_filtered_rad_s: m.omega_rad_s,
+            accel_filtered_rad_s2: m.accel_rad_s2,
             motor_torque_nm: motor_nm,
             manual_torque_nm: manual_nm,
-            detected_manual_torque_nm: detected,
+            detected_manual_torque_nm: out.detected_nm,
+            measured_motor_torque_nm: m.motor_torque_nm,
+            command_nm: out.command.total_nm(),
+            direction: m.direction,
+            at_rest: m.at_rest,
             current_a: self.current_a,
             current_saturated: self.current_a.abs() >= s.current_limit_a,
-            velocity_saturated: !s.ideal && self.velocity_ad.saturates(tacho_v),
+            velocity_saturated: !s.ideal && self.velocity_ad.saturates(readings.tacho_v),
         };
+        self.integrate(hand, manual_nm, motor_nm);
+        self.periods += 1;
+    }
 
-        // The plant under the held motor torque, in finer steps (eq. 1); the hand is
-        // re-evaluated at each (the first uses the sample's).
+    /// The plant under the held motor torque, in finer steps (eq. 1), with the analogue
+    /// differentiator following the tacho; the hand is re-evaluated at each sub-step (the
+    /// first uses the sample's).
+    fn integrate(&mut self, hand: Hand, manual_nm: f64, motor_nm: f64) {
+        let s = self.params.sensors;
         let h = s.control_period_s / f64::from(s.substeps);
         let mut manual = manual_nm;
         for k in 0..s.substeps {
             if k > 0 {
-                let st = self.plant.state();
-                manual = w.aux_weight_torque_nm()
-                    + hand.torque_nm(st.theta_rad * r, st.omega_rad_s * r, r);
+                manual = self.manual_torque(hand);
             }
             self.plant.step(
                 PlantInput {
@@ -556,6 +668,5 @@ impl ClosedLoop {
             self.differentiator
                 .step(self.tacho.output(st.theta_rad, st.omega_rad_s), h);
         }
-        self.periods += 1;
     }
 }

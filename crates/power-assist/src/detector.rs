@@ -81,10 +81,11 @@ pub struct Identified {
 }
 
 impl Identified {
-    /// Hats from the true plant and chain, with relative `errors`.
+    /// Hats from the true plant and chain, with relative `errors`. Ĵ is the rig's identified
+    /// inertia: an operator's hand on the weight is not part of it.
     pub fn from_truth(w: &WinchParams, s: &SensorParams, errors: &HatErrors) -> Self {
         Self {
-            inertia_kg_m2: w.inertia_kg_m2() * (1.0 + errors.inertia),
+            inertia_kg_m2: w.rig_inertia_kg_m2() * (1.0 + errors.inertia),
             viscous_nm_s_per_rad: w.viscous_nm_s_per_rad * (1.0 + errors.viscous),
             coulomb_dynamic_nm: w.coulomb_dynamic_nm * (1.0 + errors.coulomb),
             coulomb_static_nm: w.coulomb_static_nm * (1.0 + errors.coulomb),

@@ -51,8 +51,16 @@ impl fmt::Display for ParamError {
                 min,
                 max,
                 got,
-            } => write!(f, "{name} must be in [{min}, {max}], got {got}"),
-            Self::NotPositive { name, got } => write!(f, "{name} must be > 0, got {got}"),
+            } => write!(
+                f,
+                "{name} must be in [{}, {}], got {}",
+                number(*min),
+                number(*max),
+                number(*got)
+            ),
+            Self::NotPositive { name, got } => {
+                write!(f, "{name} must be > 0, got {}", number(*got))
+            }
             Self::Inconsistent { rule } => write!(f, "{rule}"),
             Self::Link { link, error } => write!(f, "link {link}: {error}"),
         }
@@ -60,6 +68,44 @@ impl fmt::Display for ParamError {
 }
 
 impl std::error::Error for ParamError {}
+
+/// Longest piece of a user's value that a message repeats.
+pub const ECHO_MAX_CHARS: usize = 40;
+
+/// A number for a message: as typed for ordinary magnitudes, in exponent form beyond them, so
+/// that 1e300 never prints as 301 digits.
+pub fn number(x: f64) -> String {
+    let a = x.abs();
+    if x == 0.0 || (1e-4..1e6).contains(&a) {
+        let s = format!("{x}");
+        if s.len() <= 12 {
+            return s;
+        }
+        return format!("{x:.6}")
+            .trim_end_matches('0')
+            .trim_end_matches('.')
+            .to_string();
+    }
+    format!("{x:e}")
+}
+
+/// A user's text for a message: control characters (newlines among them) escaped, cut to
+/// [`ECHO_MAX_CHARS`] characters with an ellipsis, so one bad value is one short line.
+pub fn echo(text: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in text.chars().enumerate() {
+        if i == ECHO_MAX_CHARS {
+            out.push('…');
+            break;
+        }
+        if c.is_control() {
+            out.extend(c.escape_default());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
 
 /// Checks that `value` is finite and within `[min, max]`.
 pub fn check_range(name: &'static str, value: f64, min: f64, max: f64) -> Result<(), ParamError> {
@@ -100,5 +146,20 @@ mod tests {
         assert_eq!(e.to_string(), "drum_radius_m must be > 0, got 0");
         let e = check_range("beta", f64::NAN, 0.0, 1.0).unwrap_err();
         assert_eq!(e.to_string(), "beta must be a finite number");
+    }
+
+    #[test]
+    fn messages_stay_one_short_line() {
+        let e = check_range("alpha", 1e300, 0.0, 1.2).unwrap_err();
+        assert_eq!(e.to_string(), "alpha must be in [0, 1.2], got 1e300");
+        assert_eq!(number(0.1 + 0.2), "0.3");
+        assert_eq!(number(1.2000000000000002), "1.2");
+        let long = format!("12{}\n3", "9".repeat(300));
+        let e = echo(&long);
+        assert!(
+            e.chars().count() <= ECHO_MAX_CHARS + 1 && !e.contains('\n'),
+            "{e}"
+        );
+        assert_eq!(echo("a\nb"), "a\\nb");
     }
 }

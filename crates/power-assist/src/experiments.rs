@@ -99,15 +99,48 @@ impl Scenario {
     pub fn run(&self) -> Result<Vec<Sample>, ParamError> {
         run(self.params, Hand::Free, self.duration_s)
     }
+
+    /// The quantisation band of a metric: its range over the nominal run and the runs with the
+    /// D/A offset at each of [`BAND_OFFSETS_LSB`]. `None` where a run has no value.
+    pub fn quantisation_band(
+        &self,
+        metric: impl Fn(&[Sample]) -> Option<f64>,
+    ) -> Result<Option<(f64, f64)>, ParamError> {
+        let mut range: Option<(f64, f64)> = None;
+        for offset in std::iter::once(0.0).chain(BAND_OFFSETS_LSB) {
+            let mut sc = *self;
+            sc.params.sensors.dac_offset_lsb = offset;
+            let Some(v) = metric(&sc.run()?) else {
+                return Ok(None);
+            };
+            range = Some(range.map_or((v, v), |(lo, hi)| (lo.min(v), hi.max(v))));
+        }
+        Ok(range)
+    }
 }
 
-/// Runs a loop for `duration_s`, recording every control period.
+/// The D/A offsets (in LSB) over which a quantisation band is taken, besides the nominal 0: a
+/// trimmed converter's offset lies within ±½ LSB, which shifts every D/A level by as much, so a
+/// steady state that sits on one D/A level moves across its whole band.
+pub const BAND_OFFSETS_LSB: [f64; 4] = [-0.5, -0.25, 0.25, 0.5];
+
+/// Longest record [`run`] makes (a minute of samples is 230,000 rows).
+pub const MAX_RUN_S: f64 = 600.0;
+
+/// Runs a loop for `duration_s` (in [0, [`MAX_RUN_S`]]), recording every control period: one
+/// sample per period, the first at t = 0.
 pub fn run(params: LoopParams, hand: Hand, duration_s: f64) -> Result<Vec<Sample>, ParamError> {
+    crate::error::check_range("duration_s", duration_s, 0.0, MAX_RUN_S)?;
     let mut lp = ClosedLoop::new(params)?;
     let n = (duration_s / params.sensors.control_period_s).ceil() as usize;
     let mut out = Vec::with_capacity(n + 1);
-    out.push(*lp.sample());
-    lp.step_recording(hand, duration_s, |s| out.push(*s));
+    // `step` advances at most MAX_STEP_S a call (a stalled page must not freeze): go in chunks.
+    let mut left = duration_s;
+    while left > 0.0 {
+        let dt = left.min(crate::closed_loop::MAX_STEP_S);
+        lp.step_recording(hand, dt, |s| out.push(*s));
+        left -= dt;
+    }
     Ok(out)
 }
 
@@ -369,9 +402,63 @@ pub fn oscillation_frequency(samples: &[Sample], t0: f64, t1: f64) -> f64 {
     }
 }
 
-/// The hunting criterion: in the last 4 s of an 8 s step record, an oscillation of more than
+/// Times of the velocity reversals of a record: the turning points of the recorded velocity
+/// that differ from the previous turning point (or the start) by more than `hysteresis_rad_s`.
+pub fn reversals(samples: &[Sample], hysteresis_rad_s: f64) -> Vec<f64> {
+    let mut out = Vec::new();
+    let Some(first) = samples.first() else {
+        return out;
+    };
+    // dir: +1 rising (tracking a maximum), −1 falling (tracking a minimum), 0 not yet known.
+    let (mut dir, mut ext, mut t_ext) = (0.0, first.omega_meas_rad_s, first.t_s);
+    let (mut lo, mut hi) = (ext, ext);
+    for (t, v) in velocities(samples) {
+        if dir == 0.0 {
+            lo = lo.min(v);
+            hi = hi.max(v);
+            if v - lo > hysteresis_rad_s {
+                (dir, ext, t_ext) = (1.0, v, t);
+            } else if hi - v > hysteresis_rad_s {
+                (dir, ext, t_ext) = (-1.0, v, t);
+            }
+        } else if (v - ext) * dir > 0.0 {
+            (ext, t_ext) = (v, t);
+        } else if (ext - v) * dir > hysteresis_rad_s {
+            out.push(t_ext);
+            (dir, ext, t_ext) = (-dir, v, t);
+        }
+    }
+    out
+}
+
+/// Frequency of a train of reversals: two reversals a period.
+pub fn reversal_frequency(times: &[f64]) -> f64 {
+    match (times.first(), times.last()) {
+        (Some(a), Some(b)) if times.len() >= 2 && b > a => {
+            (times.len() - 1) as f64 / (2.0 * (b - a))
+        }
+        _ => 0.0,
+    }
+}
+
+/// Visible ringing (what the paper's records show as hunting): at least
+/// [`RINGING_MIN_REVERSALS`] velocity reversals larger than [`RINGING_MIN_SWING_RAD_S`] within
+/// the record. Returns the ringing frequency.
+pub fn ringing(samples: &[Sample]) -> Option<f64> {
+    let r = reversals(samples, RINGING_MIN_SWING_RAD_S);
+    (r.len() >= RINGING_MIN_REVERSALS).then(|| reversal_frequency(&r))
+}
+
+/// Visible ringing needs this many reversals: two whole cycles, more than one overshoot and
+/// its rebound.
+pub const RINGING_MIN_REVERSALS: usize = 4;
+/// A reversal counts when the swing exceeds 2 rad/s (7 % of Fig. 7(a)'s 28 rad/s, 124 A/D
+/// steps: a line width and more on a record of the paper's scale).
+pub const RINGING_MIN_SWING_RAD_S: f64 = 2.0;
+
+/// Sustained instability: in the last 4 s of an 8 s record, an oscillation of more than
 /// [`HUNTING_MIN_AMPLITUDE_RAD_S`] that does not decay by more than 20 % from one 2 s window
-/// to the next. Returns its frequency when hunting.
+/// to the next. Returns its frequency.
 pub fn hunting(samples: &[Sample]) -> Option<f64> {
     let a1 = oscillation_amplitude(samples, 4.0, 6.0);
     let a2 = oscillation_amplitude(samples, 6.0, 8.0);
@@ -383,25 +470,47 @@ pub fn hunting(samples: &[Sample]) -> Option<f64> {
 pub const HUNTING_MIN_AMPLITUDE_RAD_S: f64 = 1.0;
 /// Length of each run of the α sweep.
 pub const SWEEP_RUN_S: f64 = 8.0;
+/// The α sweep's grid: from 0.60 to 1.20 in steps of 0.02; an onset is then refined between
+/// its grid point and the one below by bisection to [`SWEEP_RESOLUTION`].
+pub const SWEEP_GRID: (f64, f64, f64) = (0.60, 1.20, 0.02);
+/// Resolution of a refined onset.
+pub const SWEEP_RESOLUTION: f64 = 1e-3;
 
-/// The onset of hunting found by a sweep.
+/// The onset of one criterion found by the sweep.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct HuntingOnset {
-    /// Smallest α (to 0.001) whose step response hunts.
+pub struct Onset {
+    /// Smallest α (to [`SWEEP_RESOLUTION`]) that meets the criterion.
     pub alpha: f64,
-    /// Frequency of the hunting there.
+    /// Frequency of the oscillation there.
     pub frequency_hz: f64,
 }
 
-/// The α sweep of Sec. 4.4: bisection over α ∈ [0.5, 1.2] on the [`hunting`] criterion, for the
-/// Fig. 9 step protocol with this β (γ = δ = 1) and these base parameters (sensors, hats).
-/// `None` when α = 1.2 does not hunt.
-pub fn hunting_onset(beta: f64, base: &LoopParams) -> Result<Option<HuntingOnset>, ParamError> {
-    let run_at = |alpha: f64| -> Result<Option<f64>, ParamError> {
+/// Both onsets of one sweep; `None` where the grid's largest α does not meet the criterion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Onsets {
+    /// Visible ringing ([`ringing`]).
+    pub ringing: Option<Onset>,
+    /// Sustained instability ([`hunting`]).
+    pub hunting: Option<Onset>,
+}
+
+/// Which criterion a sweep refines.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Criterion {
+    Ringing,
+    Hunting,
+}
+
+/// The α sweep of Sec. 4.4 for one protocol (Fig. 9's step or damping), this β (γ = δ = 1)
+/// and these base parameters (sensors, hats, torque source). The sweep is not monotonic (the
+/// weight can reverse and stick between hunting bands), so each onset is found by a scan on
+/// [`SWEEP_GRID`] and refined only between the first grid point that meets it and the one below.
+pub fn alpha_sweep(protocol: Protocol, beta: f64, base: &LoopParams) -> Result<Onsets, ParamError> {
+    let run_at = |alpha: f64| -> Result<Vec<Sample>, ParamError> {
         let sc = Scenario::variable(
             "sweep",
             "α sweep",
-            Protocol::Step,
+            protocol,
             Compensation::new(alpha, beta, 1.0, 1.0),
             SWEEP_RUN_S,
         );
@@ -411,36 +520,64 @@ pub fn hunting_onset(beta: f64, base: &LoopParams) -> Result<Option<HuntingOnset
             torque_source: base.torque_source,
             ..sc.params
         };
-        Ok(hunting(&run(params, Hand::Free, SWEEP_RUN_S)?))
+        run(params, Hand::Free, SWEEP_RUN_S)
     };
-    let (mut lo, mut hi) = (0.5, 1.2);
-    let Some(mut f_hi) = run_at(hi)? else {
-        return Ok(None);
+    let test = |c: Criterion, s: &[Sample]| match c {
+        Criterion::Ringing => ringing(s),
+        Criterion::Hunting => hunting(s),
     };
-    if run_at(lo)?.is_some() {
-        return Ok(Some(HuntingOnset {
-            alpha: lo,
-            frequency_hz: f_hi,
-        }));
-    }
-    while hi - lo > 1e-3 {
-        let mid = 0.5 * (lo + hi);
-        match run_at(mid)? {
-            Some(f) => {
-                hi = mid;
-                f_hi = f;
+    let (lo, hi, step) = SWEEP_GRID;
+    let n = ((hi - lo) / step).round() as usize;
+    let mut first: [Option<(f64, f64)>; 2] = [None, None];
+    for k in 0..=n {
+        let alpha = (lo + step * k as f64).min(hi);
+        let s = run_at(alpha)?;
+        for (slot, c) in first
+            .iter_mut()
+            .zip([Criterion::Ringing, Criterion::Hunting])
+        {
+            if slot.is_none() {
+                if let Some(f) = test(c, &s) {
+                    *slot = Some((alpha, f));
+                }
             }
-            None => lo = mid,
+        }
+        if first.iter().all(Option::is_some) {
+            break;
         }
     }
-    Ok(Some(HuntingOnset {
-        alpha: hi,
-        frequency_hz: f_hi,
-    }))
+    let refine = |c: Criterion, found: Option<(f64, f64)>| -> Result<Option<Onset>, ParamError> {
+        let Some((mut top, mut f_top)) = found else {
+            return Ok(None);
+        };
+        if top <= lo {
+            return Ok(Some(Onset {
+                alpha: top,
+                frequency_hz: f_top,
+            }));
+        }
+        let mut bottom = top - step;
+        while top - bottom > SWEEP_RESOLUTION {
+            let mid = 0.5 * (bottom + top);
+            match test(c, &run_at(mid)?) {
+                Some(f) => (top, f_top) = (mid, f),
+                None => bottom = mid,
+            }
+        }
+        Ok(Some(Onset {
+            alpha: top,
+            frequency_hz: f_top,
+        }))
+    };
+    Ok(Onsets {
+        ringing: refine(Criterion::Ringing, first[0])?,
+        hunting: refine(Criterion::Hunting, first[1])?,
+    })
 }
 
 /// The operator's hand in Sec. 4.5's manual handling: a mass carried with the weight and a
-/// spring-damper pulling it towards a target motion.
+/// spring-damper pulling it towards a target motion. The controller does not know the hand:
+/// its Ĵ is the rig's identified inertia, so the hand's mass lowers the effective α.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HandModel {
     /// Hand and forearm mass moving with the weight (assumption: 1.0 kg; human hand
@@ -455,11 +592,20 @@ pub struct HandModel {
     pub stroke_m: f64,
     /// Duration of each move (1 s, minimum jerk).
     pub move_s: f64,
-    /// Pause after each move.
+    /// Pause after each move: the operator holds the weight still at the end (2 s, long
+    /// enough to see ringing on stopping at the filter mode's 1-1.5 Hz).
     pub hold_s: f64,
     /// Down-and-up cycles.
     pub cycles: u32,
 }
+
+/// The stated range of human hand impedance the handling results are shown over (the same
+/// studies): mass, stiffness and damping, low and high.
+pub const HAND_MASS_RANGE_KG: (f64, f64) = (0.5, 2.0);
+/// Endpoint stiffness range.
+pub const HAND_STIFFNESS_RANGE_N_PER_M: (f64, f64) = (200.0, 800.0);
+/// Endpoint damping range.
+pub const HAND_DAMPING_RANGE_N_S_PER_M: (f64, f64) = (10.0, 30.0);
 
 impl Default for HandModel {
     fn default() -> Self {
@@ -469,7 +615,7 @@ impl Default for HandModel {
             damping_n_s_per_m: 20.0,
             stroke_m: 0.2,
             move_s: 1.0,
-            hold_s: 0.5,
+            hold_s: 2.0,
             cycles: 2,
         }
     }
@@ -497,6 +643,11 @@ impl HandModel {
         (p * self.stroke_m, v * self.stroke_m)
     }
 
+    /// Whether the target is moving at `t_s` (inside a move, not a hold).
+    pub fn moving(&self, t_s: f64) -> bool {
+        t_s.rem_euclid(self.move_s + self.hold_s) < self.move_s
+    }
+
     /// Total duration of the handling task.
     pub fn duration_s(&self) -> f64 {
         f64::from(self.cycles) * 2.0 * (self.move_s + self.hold_s)
@@ -506,12 +657,24 @@ impl HandModel {
 /// The operator's effort in a handling run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Effort {
-    /// Largest hand force.
+    /// Largest hand force while the target moves.
     pub peak_n: f64,
-    /// Root-mean-square hand force.
+    /// Root-mean-square hand force while the target moves (the holds are not effort of moving).
     pub rms_n: f64,
     /// Largest distance between the weight and the hand's target.
     pub max_tracking_error_m: f64,
+    /// RMS distance between the weight and the target during the holds: how well it stops.
+    pub hold_error_rms_m: f64,
+    /// Most velocity reversals in one hold by the visible-ringing criterion of Fig. 9
+    /// ([`RINGING_MIN_SWING_RAD_S`]): ringing on stopping when ≥ [`RINGING_MIN_REVERSALS`].
+    pub stop_reversals: usize,
+}
+
+impl Effort {
+    /// The weight rings when the operator stops it (Sec. 4.5 on α = 0.9).
+    pub fn rings_on_stopping(&self) -> bool {
+        self.stop_reversals >= RINGING_MIN_REVERSALS
+    }
 }
 
 /// Sec. 4.5: the hand moves the weight up and down with these gains (no auxiliary weight).
@@ -534,9 +697,11 @@ pub fn manual_handling(
     let period = params.sensors.control_period_s;
     let steps = (hand.duration_s() / period).round() as usize;
     let mut samples = Vec::with_capacity(steps);
-    let (mut peak, mut sum_sq, mut err) = (0.0f64, 0.0, 0.0f64);
+    let (mut peak, mut sum_sq, mut n_move, mut err) = (0.0f64, 0.0, 0usize, 0.0f64);
+    let (mut hold_sq, mut n_hold) = (0.0, 0usize);
     for k in 0..steps {
-        let (p, v) = hand.target(k as f64 * period);
+        let t = k as f64 * period;
+        let (p, v) = hand.target(t);
         let h = Hand::Spring {
             anchor_depth_m: start_depth + p,
             anchor_velocity_m_s: v,
@@ -546,16 +711,37 @@ pub fn manual_handling(
         lp.step(h, period);
         let s = *lp.sample();
         let force = s.manual_torque_nm / r;
-        peak = peak.max(force.abs());
-        sum_sq += force * force;
-        err = err.max((s.theta_rad * r - start_depth - p).abs());
+        let e = s.theta_rad * r - start_depth - p;
+        if hand.moving(t) {
+            peak = peak.max(force.abs());
+            sum_sq += force * force;
+            n_move += 1;
+        } else {
+            hold_sq += e * e;
+            n_hold += 1;
+        }
+        err = err.max(e.abs());
         samples.push(s);
     }
+    let stop_reversals = (0..2 * hand.cycles as usize)
+        .map(|i| {
+            let t0 = i as f64 * (hand.move_s + hand.hold_s) + hand.move_s;
+            let hold: Vec<Sample> = samples
+                .iter()
+                .filter(|s| s.t_s >= t0 && s.t_s < t0 + hand.hold_s)
+                .copied()
+                .collect();
+            reversals(&hold, RINGING_MIN_SWING_RAD_S).len()
+        })
+        .max()
+        .unwrap_or(0);
     Ok((
         Effort {
             peak_n: peak,
-            rms_n: (sum_sq / steps.max(1) as f64).sqrt(),
+            rms_n: (sum_sq / n_move.max(1) as f64).sqrt(),
             max_tracking_error_m: err,
+            hold_error_rms_m: (hold_sq / n_hold.max(1) as f64).sqrt(),
+            stop_reversals,
         },
         samples,
     ))
@@ -612,6 +798,38 @@ pub struct Metric {
     pub theory: Option<f64>,
     /// Why model and paper differ, where they do beyond the reading tolerance.
     pub note: &'static str,
+    /// Whether the paper's number is a calibration input of the model or an output.
+    pub role: Role,
+}
+
+/// What a paper number is to the model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// The model's parameters were derived from it (or it holds by construction): agreement
+    /// is no evidence.
+    Input,
+    /// The model computes it from physics: agreement is a test.
+    Output,
+}
+
+impl Role {
+    /// `input` or `output`, as the JSON report writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Input => "input",
+            Self::Output => "output",
+        }
+    }
+}
+
+impl Metric {
+    fn input(self, why: &'static str) -> Self {
+        Self {
+            role: Role::Input,
+            note: why,
+            ..self
+        }
+    }
 }
 
 /// The metrics the paper reports for a preset scenario, measured on `samples` (its record).
@@ -629,18 +847,19 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
         model,
         theory,
         note,
+        role: Role::Output,
     };
     let rate = th.map(|t| t.initial_rate(to));
     let fin = th.map(|t| t.final_velocity(to));
     match sc.id {
         "gravity-only" => vec![m("final_velocity", "final velocity", "", "rad/s",
             Some(paper::GRAVITY_ONLY_FINAL_VELOCITY_RAD_S), Some(final_velocity(samples, 0.5)),
-            fin.map(|v| v.max(0.0)), "")],
+            fin.map(|v| v.max(0.0)), "").input("calibration: zero by construction (the static friction 1.2 m g r exceeds the auxiliary weight's m g r)")],
         "fig7a" => vec![
             m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7A_INITIAL_RATE_RAD_S2),
-                first_order_initial_rate(samples), rate, ""),
+                first_order_initial_rate(samples), rate, "").input("calibration: J = m g r / 61 (WinchParams::rotor_inertia_kg_m2)"),
             m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7A_FINAL_VELOCITY_RAD_S),
-                Some(final_velocity(samples, 0.5)), fin, ""),
+                Some(final_velocity(samples, 0.5)), fin, "").input("calibration: F_b = m g r / 28 (WinchParams::viscous_nm_s_per_rad)"),
         ],
         "fig7b" => vec![
             m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7B_INITIAL_RATE_RAD_S2),
@@ -654,7 +873,8 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
             m("rate", "constant acceleration", "eq. 24", "rad/s^2", Some(paper::FIG7C_RATE_RAD_S2),
                 ramp_rate(samples, fs), rate, ""),
             m("saturation_velocity", "recorded velocity limit", "A/D", "rad/s",
-                Some(paper::FIG7C_SATURATION_VELOCITY_RAD_S), Some(peak_velocity(samples)), None, ""),
+                Some(paper::FIG7C_SATURATION_VELOCITY_RAD_S), Some(peak_velocity(samples)), None, "")
+                .input("calibration: the A/D range is set to the reported 66 rad/s"),
         ],
         "fig7d" => vec![m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7D_INITIAL_RATE_RAD_S2),
             ramp_rate(samples, fs), rate, "filter lag of the viscous and inertia terms lowers the theory's 122")],
@@ -668,4 +888,76 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
             None, Some(undershoot(samples)), None, "")],
         _ => Vec::new(),
     }
+}
+
+/// The grid of the eq. (7) gain scan: G from 1.5 to 50 in steps of 0.5.
+pub const GAIN_GRID: (f64, f64, f64) = (1.5, 50.0, 0.5);
+
+/// The largest constant gain G of eq. (7) (current detection, Fig. 3) that runs without
+/// visible ringing: the damping protocol of Sec. 4.3 (60 rad/s, no auxiliary weight) at each G
+/// of [`GAIN_GRID`], judged by [`ringing`]; the G just below the first that rings. `None` if
+/// the grid's first G rings; the grid's end if none does.
+pub fn max_stable_gain(base: &LoopParams) -> Result<Option<f64>, ParamError> {
+    let (lo, hi, step) = GAIN_GRID;
+    let n = ((hi - lo) / step).round() as usize;
+    let mut last_quiet = None;
+    for k in 0..=n {
+        let gain = (lo + step * k as f64).min(hi);
+        let params = LoopParams {
+            winch: WinchParams::default(),
+            law: AssistLaw::GainCurrent { gain },
+            initial_theta_rad: START_THETA_RAD,
+            initial_omega_rad_s: paper::FIG8_INITIAL_VELOCITY_RAD_S,
+            ..*base
+        };
+        if ringing(&run(params, Hand::Free, 3.0)?).is_some() {
+            return Ok(last_quiet);
+        }
+        last_quiet = Some(gain);
+    }
+    Ok(last_quiet)
+}
+
+/// α grid on which [`stop_ringing_alpha`] looks for ringing on stopping.
+pub const HANDLING_ALPHA_GRID: (f64, f64, f64) = (0.80, 1.20, 0.05);
+
+/// The smallest α of [`HANDLING_ALPHA_GRID`] (β = 0.8, γ = δ = 1) at which this hand, moving
+/// the weight as [`HandModel`] does, makes it ring on stopping; `None` if none does.
+pub fn stop_ringing_alpha(hand: &HandModel) -> Result<Option<f64>, ParamError> {
+    let (lo, hi, step) = HANDLING_ALPHA_GRID;
+    let n = ((hi - lo) / step).round() as usize;
+    for k in 0..=n {
+        let alpha = (lo + step * k as f64).min(hi);
+        let gains = Compensation::new(alpha, paper::HANDLING_BETA, 1.0, 1.0);
+        if manual_handling(gains, hand)?.0.rings_on_stopping() {
+            return Ok(Some(alpha));
+        }
+    }
+    Ok(None)
+}
+
+/// The hands the handling results are shown over: the default, then every corner of the stated
+/// ranges of mass, stiffness and damping.
+pub fn hand_range() -> Vec<HandModel> {
+    let d = HandModel::default();
+    let mut v = vec![d];
+    for m in [HAND_MASS_RANGE_KG.0, HAND_MASS_RANGE_KG.1] {
+        for k in [
+            HAND_STIFFNESS_RANGE_N_PER_M.0,
+            HAND_STIFFNESS_RANGE_N_PER_M.1,
+        ] {
+            for b in [
+                HAND_DAMPING_RANGE_N_S_PER_M.0,
+                HAND_DAMPING_RANGE_N_S_PER_M.1,
+            ] {
+                v.push(HandModel {
+                    mass_kg: m,
+                    stiffness_n_per_m: k,
+                    damping_n_s_per_m: b,
+                    ..d
+                });
+            }
+        }
+    }
+    v
 }

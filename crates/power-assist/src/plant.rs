@@ -120,6 +120,13 @@ impl WinchParams {
             + (self.main_mass_kg + self.aux_mass_kg + self.hand_mass_kg) * r * r
     }
 
+    /// The inertia the rig's identification measures: J without the operator's hand, which no
+    /// identification run sees (Sec. 4.5: the hand's mass lowers the effective α).
+    pub fn rig_inertia_kg_m2(&self) -> f64 {
+        let r = self.drum_radius_m;
+        self.rotor_inertia_kg_m2 + (self.main_mass_kg + self.aux_mass_kg) * r * r
+    }
+
     /// g(θ) of eq. (1) for the main weight: −M g r (the weight pulls θ positive).
     pub fn gravity_torque_nm(&self) -> f64 {
         -self.main_mass_kg * self.gravity_m_s2 * self.drum_radius_m

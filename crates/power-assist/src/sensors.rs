@@ -39,6 +39,24 @@ pub struct SensorParams {
     pub converter_bits: u32,
     /// D/A output range ±10 V (hardware assumption).
     pub dac_limit_v: f64,
+    /// Offset of the D/A output, in steps of its resolution (LSB). A converter is trimmed to
+    /// within ±½ LSB; the report runs ±½ to give a steady state that sits on one D/A level
+    /// its quantisation band (default 0).
+    pub dac_offset_lsb: f64,
+    /// Peak current ripple of the PWM servo amplifier, as its current monitor sees it.
+    ///
+    /// Hardware assumption (Sec. 2.4: "it is necessary to cut high frequency when the current is
+    /// controlled in a PWM method"): ΔI ≈ V_bus / (4 L f_pwm) ≈ 24 V / (4 · 2 mH · 20 kHz)
+    /// = 0.15 A peak-to-peak, so 0.075 A peak. The motor itself averages it (its mechanical
+    /// time constant is seconds), so only the monitor reading carries it.
+    pub pwm_ripple_a: f64,
+    /// PWM switching frequency (hardware assumption: 20 kHz, above hearing).
+    pub pwm_frequency_hz: f64,
+    /// Standard deviation of the switching noise on the current monitor.
+    ///
+    /// Hardware assumption: 0.05 A RMS (0.5 % of the 9.8 A range), spikes at the switching
+    /// edges picked up by the monitor's shunt amplifier.
+    pub current_noise_a: f64,
     /// Servo amplifier transconductance K_a (hardware assumption: 1 A/V, so 9.8 V gives 9.8 A).
     pub amplifier_gain_a_per_v: f64,
     /// Servo amplifier current limit (Table 1: peak current 9.8 A).
@@ -67,6 +85,10 @@ impl Default for SensorParams {
             accel_limit_rad_s2: 1000.0,
             converter_bits: 12,
             dac_limit_v: 10.0,
+            dac_offset_lsb: 0.0,
+            pwm_ripple_a: 0.075,
+            pwm_frequency_hz: 20.0e3,
+            current_noise_a: 0.05,
             amplifier_gain_a_per_v: 1.0,
             current_limit_a: paper::PEAK_CURRENT_A,
             torque_constant_nm_per_a: paper::TORQUE_CONSTANT_NM_PER_A,
@@ -120,6 +142,10 @@ impl SensorParams {
             });
         }
         check_positive("dac_limit_v", self.dac_limit_v)?;
+        check_range("dac_offset_lsb", self.dac_offset_lsb, -0.5, 0.5)?;
+        check_range("pwm_ripple_a", self.pwm_ripple_a, 0.0, 2.0)?;
+        check_range("pwm_frequency_hz", self.pwm_frequency_hz, 1.0e3, 200.0e3)?;
+        check_range("current_noise_a", self.current_noise_a, 0.0, 1.0)?;
         check_range(
             "amplifier_gain_a_per_v",
             self.amplifier_gain_a_per_v,
@@ -243,18 +269,19 @@ pub struct Converter {
 const ROUNDING_MAGIC: f64 = 6_755_399_441_055_744.0;
 
 impl Converter {
-    /// A converter spanning ±`limit` with `bits` bits (`bits = 0` means no quantisation).
+    /// A converter spanning ±`limit` with `bits` bits (validated: 4 to 24).
     pub fn new(limit: f64, bits: u32) -> Self {
-        let lsb = if bits == 0 {
-            0.0
-        } else {
-            2.0 * limit / f64::from(1u32 << bits.min(31))
-        };
+        let lsb = 2.0 * limit / f64::from(1u32 << bits.min(31));
         Self {
             limit,
             lsb,
-            inv_lsb: if lsb > 0.0 { 1.0 / lsb } else { 0.0 },
+            inv_lsb: 1.0 / lsb,
         }
+    }
+
+    /// One step of the converter's resolution (0 for an ideal converter).
+    pub fn lsb(&self) -> f64 {
+        self.lsb
     }
 
     /// An ideal converter: no saturation, no quantisation.
@@ -351,6 +378,57 @@ impl ServoAmplifier {
     /// Output current for input voltage `v_in` (saturates at the current limit).
     pub fn current_a(&self, v_in: f64) -> f64 {
         (self.gain_a_per_v * v_in).clamp(-self.limit_a, self.limit_a)
+    }
+}
+
+/// The servo amplifier's current monitor (Sec. 2.4): the motor current plus the PWM ripple,
+/// seen at the sampling instants (asynchronous to the PWM, so the ripple aliases), and the
+/// switching noise. The amplifier input V_in carries neither, which is why eq. (13) uses it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CurrentMonitor {
+    ripple_a: f64,
+    pwm_frequency_hz: f64,
+    noise_a: f64,
+    noise: Noise,
+}
+
+/// Seed offset of the current monitor's noise stream, so that switching the monitor's noise on
+/// or off leaves the velocity and acceleration noise sequences as they were.
+const CURRENT_NOISE_STREAM: u64 = 0x5EED_C0DE_0000_0001;
+
+impl CurrentMonitor {
+    /// A monitor with the chain's ripple and noise; none for ideal sensors.
+    pub fn new(p: &SensorParams) -> Self {
+        let (ripple_a, noise_a) = if p.ideal {
+            (0.0, 0.0)
+        } else {
+            (p.pwm_ripple_a, p.current_noise_a)
+        };
+        Self {
+            ripple_a,
+            pwm_frequency_hz: p.pwm_frequency_hz,
+            noise_a,
+            noise: Noise::new(p.noise_seed ^ CURRENT_NOISE_STREAM),
+        }
+    }
+
+    /// Restarts the noise sequence.
+    pub fn reset(&mut self) {
+        self.noise.reset();
+    }
+
+    /// The monitor's reading of `current_a` at time `t_s`.
+    pub fn read(&mut self, current_a: f64, t_s: f64) -> f64 {
+        let mut i = current_a;
+        if self.ripple_a > 0.0 {
+            // The PWM triangle's phase at the sample; a sine of the same peak stands for it.
+            let cycles = (self.pwm_frequency_hz * t_s).fract();
+            i += self.ripple_a * (std::f64::consts::TAU * cycles).sin();
+        }
+        if self.noise_a > 0.0 {
+            i += self.noise_a * self.noise.gaussian();
+        }
+        i
     }
 }
 

@@ -25,8 +25,8 @@ fn the_assisted_arm_moves_as_the_virtual_arm() {
     // viscous friction. The same spring pulls both tips towards the same point.
     let (alpha, beta) = (0.6, 0.5);
     let arm_params = frictionless_coulomb();
-    let mut law = VirtualArm::uniform(alpha, beta, 0.0, alpha);
-    law.coupling = true;
+    // `uniform` compensates the coupling terms too, as the directly simulated virtual arm has them.
+    let law = VirtualArm::uniform(alpha, beta, 0.0, alpha);
     let params = ArmLoopParams {
         arm: arm_params.clone(),
         sensors: SensorParams::ideal(),

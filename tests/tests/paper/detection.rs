@@ -75,3 +75,32 @@ fn detector_follows_the_auxiliary_weight_in_fig_7a() {
         0.02,
     );
 }
+
+/// Sec. 2.4: "use of the input voltage instead of the motor current will eliminate the
+/// influence of high-frequency noise due to switching in the PWM control". With the PWM
+/// ripple and switching noise of the current monitor (stated in `SensorParams`), T̂_o from
+/// V_in is quieter than from the current, while both stay unbiased.
+#[test]
+fn the_amplifier_input_gives_a_quieter_detection_than_the_pwm_current() {
+    let law = AssistLaw::Variable(Compensation::new(0.0, 0.0, 1.0, 1.0));
+    let spread = |source| {
+        let mut lp = ClosedLoop::new(params(law, source, SensorParams::default())).unwrap();
+        let hand = Hand::Torque { torque_nm: 4.0e-3 };
+        lp.step(hand, 2.0);
+        let mut xs = Vec::new();
+        lp.step_recording(hand, 1.0, |s| xs.push(s.detected_manual_torque_nm));
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64).sqrt()
+    };
+    let (current, voltage) = (spread(TorqueSource::Current), spread(TorqueSource::Voltage));
+    // 0.05 A RMS of switching noise through the 10 Hz filter leaves about 0.4 mN m; V_in only
+    // the velocity channel's A/D steps.
+    assert!(
+        current > 2.0 * voltage,
+        "current {current:e} vs V_in {voltage:e} N m RMS"
+    );
+    assert!(
+        current > 1.0e-4,
+        "the PWM noise reaches the detection: {current:e}"
+    );
+}

@@ -8,7 +8,7 @@
 //! inertia or viscous coefficient derived from Fig. 7(a) is changed, or if the 10 Hz filter
 //! is removed from the velocity channel (then c and d come out at the theory's 61 and 122).
 
-use paper_tests::{assert_abs, assert_rel};
+use paper_tests::{assert_abs, assert_rel, assert_within};
 use power_assist::experiments as ex;
 use power_assist::paper::{self, AD_VELOCITY_LIMIT_RAD_S as FS};
 
@@ -18,20 +18,42 @@ fn record(letter: char) -> Vec<power_assist::closed_loop::Sample> {
     ex::fig7(letter).unwrap().run().unwrap()
 }
 
+/// Fig. 7(a)'s two numbers are the calibration of J and F_b; with the D/A rounding γF̂_c to
+/// its 4.9 mV grid the nominal run sits 1.2 % above them, and the quantisation band (D/A
+/// offsets of ±½ LSB) holds both.
 #[test]
 fn coulomb_compensation_gives_61_rad_s2_and_28_rad_s() {
+    let sc = ex::fig7('a').unwrap();
+    let (lo, hi) = sc
+        .quantisation_band(ex::first_order_initial_rate)
+        .unwrap()
+        .unwrap();
+    assert_within(
+        "61 rad/s² inside the rate's band",
+        paper::FIG7A_INITIAL_RATE_RAD_S2,
+        lo,
+        hi,
+    );
+    let (lo, hi) = sc
+        .quantisation_band(|s| Some(ex::final_velocity(s, 0.5)))
+        .unwrap()
+        .unwrap();
+    assert_within(
+        "28 rad/s inside the final velocity's band",
+        paper::FIG7A_FINAL_VELOCITY_RAD_S,
+        lo,
+        hi,
+    );
     let s = record('a');
-    let rate = ex::first_order_initial_rate(&s).unwrap();
     assert_rel(
         "Fig. 7(a) initial rate",
-        rate,
+        ex::first_order_initial_rate(&s).unwrap(),
         paper::FIG7A_INITIAL_RATE_RAD_S2,
         READING,
     );
-    let w = ex::final_velocity(&s, 0.5);
     assert_rel(
         "Fig. 7(a) final velocity",
-        w,
+        ex::final_velocity(&s, 0.5),
         paper::FIG7A_FINAL_VELOCITY_RAD_S,
         READING,
     );
@@ -49,29 +71,41 @@ fn viscous_compensation_keeps_the_rate() {
 }
 
 /// Fig. 7(b)'s 58 rad/s is a named deviation: a linear viscous model doubles 28 to 56 exactly
-/// (eq. 25), so 58 cannot come from it; the model sits a further 1.2 rad/s below 56 because a
-/// 12-bit D/A over ±10 V rounds the torque command to 0.55 mN m steps (5.6 % of m g r).
+/// (eq. 25), so 58 cannot come from it. Where the model settles is a quantisation accident:
+/// the steady state sits on one D/A level, and levels are one D/A step (0.55 mN m) apart,
+/// which at (1 − β) F_b = 1.75e-4 N m s/rad is 3.2 rad/s of final velocity. So the claim is
+/// the band over D/A offsets of ±½ LSB, not one level: it holds 56 and stops below 58.
 #[test]
 fn viscous_compensation_doubles_final_velocity_to_56_not_58() {
-    let s = record('b');
-    let w = ex::final_velocity(&s, 0.5);
-    let theory = ex::fig7('b').unwrap().theory().unwrap();
-    let to = power_assist::plant::WinchParams::with_aux_weight().aux_weight_torque_nm();
+    let sc = ex::fig7('b').unwrap();
+    let theory = sc.theory().unwrap();
+    let w = power_assist::plant::WinchParams::with_aux_weight();
+    let to = w.aux_weight_torque_nm();
     assert_rel(
         "eq. (25) doubles Fig. 7(a)'s 28",
         theory.final_velocity(to),
         56.0,
         1e-9,
     );
-    // The model's own value, ±0.3 rad/s (ten A/D steps).
-    assert_abs("Fig. 7(b) model final velocity", w, 54.8, 0.3);
-    assert!(w < paper::FIG7B_FINAL_VELOCITY_RAD_S);
-    // Still "resembles" the paper: within 6 % of 58.
+    let (lo, hi) = sc
+        .quantisation_band(|s| Some(ex::final_velocity(s, 0.5)))
+        .unwrap()
+        .unwrap();
+    assert_within("56 rad/s inside the band", 56.0, lo, hi);
+    assert!(
+        hi < paper::FIG7B_FINAL_VELOCITY_RAD_S,
+        "58 lies above the band: {lo}..{hi}"
+    );
+    // The band is one D/A level wide: 20 V / 2^12 · K̂_t K̂_a / ((1 − β) F_b), within 5 %.
+    let lsb_nm = 20.0 / 4096.0 * power_assist::paper::TORQUE_CONSTANT_NM_PER_A;
+    let level = lsb_nm / (0.5 * w.viscous_nm_s_per_rad);
+    assert_rel("band width = one D/A level", hi - lo, level, 0.05);
+    // Still "resembles" the paper: the band's top within 1 % of 58.
     assert_rel(
-        "Fig. 7(b) vs paper",
-        w,
+        "band top vs paper",
+        hi,
         paper::FIG7B_FINAL_VELOCITY_RAD_S,
-        0.06,
+        0.01,
     );
 }
 

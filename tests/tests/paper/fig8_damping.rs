@@ -20,8 +20,16 @@ fn tau(letter: char) -> (f64, f64) {
 #[test]
 fn coulomb_compensation_decays_with_the_plants_time_constant() {
     let (model, theory) = tau('a');
-    // β = 0, α = 0: no filtered signal in the loop, so eq. (26) holds to the 1/e reading (1 %).
-    assert_rel("Fig. 8(a) time constant", model, theory, 0.01);
+    // β = 0, α = 0: no filtered signal in the loop, so eq. (26) holds to the 1/e reading, up to
+    // the D/A's rounding of γF̂_c: eq. (26)'s τ lies inside the quantisation band ...
+    let (lo, hi) = ex::fig8('a')
+        .unwrap()
+        .quantisation_band(ex::decay_time_constant)
+        .unwrap()
+        .unwrap();
+    paper_tests::assert_within("eq. (26) τ inside the D/A band", theory, lo, hi);
+    // ... and the nominal run within 2 % of it (1 % reading, 1 % from γF̂_c's 0.22 LSB rounding).
+    assert_rel("Fig. 8(a) time constant", model, theory, 0.02);
 }
 
 #[test]
