@@ -10,7 +10,7 @@ const controls = [...document.querySelectorAll('[data-key]')];
 
 let lab;
 let armLab;
-let scene = 'winch';
+let activeScene = 'winch';
 let armDragging = false;
 const armKeys = new Set();
 let playing = true;
@@ -157,7 +157,7 @@ function renderArm() {
 }
 
 function render() {
-  if (scene === 'arm') { renderArm(); return; }
+  if (activeScene === 'arm') { renderArm(); return; }
   const dpr = sizeCanvas($('scene'));
   lab.draw_scene($('scene'), dpr);
   const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($);
@@ -180,7 +180,7 @@ function tick(now) {
     const t0 = performance.now();
     if (last !== null && playing) {
       const dt = Math.min((now - last) / 1000, MAX_FRAME_S) * speed;
-      (scene === 'arm' ? armLab : lab).advance(dt);
+      (activeScene === 'arm' ? armLab : lab).advance(dt);
     }
     last = now;
     render();
@@ -219,9 +219,9 @@ function wire() {
   });
   $('play').addEventListener('click', () => { playing = true; });
   $('pause').addEventListener('click', () => { playing = false; });
-  $('step').addEventListener('click', () => { playing = false; (scene === 'arm' ? armLab : lab).advance(1 / 60); render(); });
+  $('step').addEventListener('click', () => { playing = false; (activeScene === 'arm' ? armLab : lab).advance(1 / 60); render(); });
   $('reset').addEventListener('click', () => {
-    if (scene === 'arm') { armLab.reset(); } else { lab.reset(); updateReport(); }
+    if (activeScene === 'arm') { armLab.reset(); } else { lab.reset(); updateReport(); }
     render();
   });
   $('speed').addEventListener('change', () => { speed = Number($('speed').value); });
@@ -237,35 +237,35 @@ function wire() {
     ev.target.value = '';
   });
 
-  const scene = $('scene');
-  scene.addEventListener('pointerdown', (ev) => {
-    const r = scene.getBoundingClientRect();
+  const winchCanvas = $('scene');
+  winchCanvas.addEventListener('pointerdown', (ev) => {
+    const r = winchCanvas.getBoundingClientRect();
     const x = ev.clientX - r.left, y = ev.clientY - r.top;
     const w = weightPos();
     if (Math.hypot(x - w.x, y - w.y) > GRAB_RADIUS_PX) return;
     dragging = true;
-    scene.setPointerCapture(ev.pointerId);
+    winchCanvas.setPointerCapture(ev.pointerId);
     lab.grab_at(y);
     ev.preventDefault();
   });
-  scene.addEventListener('pointermove', (ev) => {
+  winchCanvas.addEventListener('pointermove', (ev) => {
     if (!dragging) return;
-    const r = scene.getBoundingClientRect();
+    const r = winchCanvas.getBoundingClientRect();
     lab.grab_at(ev.clientY - r.top);
   });
   const letGo = () => { if (dragging) { dragging = false; lab.release(); } };
-  scene.addEventListener('pointerup', letGo);
-  scene.addEventListener('pointercancel', letGo);
-  scene.addEventListener('keydown', (ev) => {
+  winchCanvas.addEventListener('pointerup', letGo);
+  winchCanvas.addEventListener('pointercancel', letGo);
+  winchCanvas.addEventListener('keydown', (ev) => {
     const dir = ev.key === 'ArrowDown' ? 1 : ev.key === 'ArrowUp' ? -1 : 0;
     if (!dir) return;
     ev.preventDefault();
     if (dir !== keyDir) { keyDir = dir; lab.push_key(dir); }
   });
-  scene.addEventListener('keyup', (ev) => {
+  winchCanvas.addEventListener('keyup', (ev) => {
     if (ev.key === 'ArrowDown' || ev.key === 'ArrowUp') { keyDir = 0; lab.release(); }
   });
-  scene.addEventListener('blur', () => { if (keyDir) { keyDir = 0; lab.release(); } });
+  winchCanvas.addEventListener('blur', () => { if (keyDir) { keyDir = 0; lab.release(); } });
 }
 
 // The arm scene: its controls go through ArmLab.set_law, which refuses bad values by name.
@@ -296,7 +296,7 @@ function applyArm() {
 }
 
 function showScene(name) {
-  scene = name;
+  activeScene = name;
   $('winch-panel').hidden = name !== 'winch';
   $('arm-panel').hidden = name !== 'arm';
   $('tab-winch').setAttribute('aria-pressed', String(name === 'winch'));

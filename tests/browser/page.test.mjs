@@ -197,3 +197,65 @@ test('performance: frame work, wasm speed and transfer size (reported, not asser
   assert.ok(perf.frames > 10);
   await context.close();
 });
+
+// The defect: a local `const scene` shadowed the tab's name, so on the arm tab Step advanced the
+// hidden winch and Reset wiped the student's winch record.
+test('Step and Reset act on the tab that is shown, and leave the other alone', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  await runFor(page, 0.5);
+  await page.click('#pause');
+  const winchT = await page.evaluate(() => window.__lab.time_s());
+  const winchRows = await page.evaluate(() => window.__lab.recorded_samples());
+  await page.click('#tab-arm');
+  const armT0 = await page.evaluate(() => window.__armLab.time_s());
+  await page.click('#step');
+  const armT1 = await page.evaluate(() => window.__armLab.time_s());
+  assert.ok(armT1 > armT0, `Step on the arm tab advances the arm: ${armT0} → ${armT1}`);
+  assert.equal(await page.evaluate(() => window.__lab.time_s()), winchT, 'the winch did not move');
+  await page.click('#reset');
+  assert.equal(await page.evaluate(() => window.__armLab.time_s()), 0, 'Reset on the arm tab resets the arm');
+  assert.equal(await page.evaluate(() => window.__lab.recorded_samples()), winchRows, 'the winch record is kept');
+  await page.click('#tab-winch');
+  await page.click('#step');
+  assert.ok(await page.evaluate(() => window.__lab.time_s()) > winchT, 'Step on the winch tab advances the winch');
+  const armT2 = await page.evaluate(() => window.__armLab.time_s());
+  await page.click('#reset');
+  assert.equal(await page.evaluate(() => window.__lab.time_s()), 0, 'Reset on the winch tab resets the winch');
+  assert.equal(await page.evaluate(() => window.__armLab.time_s()), armT2, 'the arm did not move');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('drawing on a zero-height canvas or on something that is not a canvas is refused by name', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  const msgs = await page.evaluate(() => {
+    const tryIt = (f) => { try { f(); return 'no error'; } catch (e) { return e.message; } };
+    const flat = document.createElement('canvas');
+    flat.width = 300; flat.height = 0;
+    return [
+      tryIt(() => window.__lab.draw_scene(flat, 1)),
+      tryIt(() => window.__lab.draw_scene({}, 1)),
+      tryIt(() => window.__armLab.draw_scene(flat, 1)),
+      tryIt(() => window.__lab.draw_plots(flat, flat, flat, flat, 1)),
+    ];
+  });
+  assert.match(msgs[0], /canvas must be at least 1 × 1 CSS px, got 300 × 0/);
+  assert.match(msgs[1], /canvas must be a <canvas> element/);
+  assert.match(msgs[2], /canvas must be at least 1 × 1 CSS px/);
+  assert.match(msgs[3], /plot canvas must be at least 1 × 1 CSS px/);
+  await runFor(page, 0.2); // the page goes on
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a preset link with a changed setting runs as custom, without the paper table', async () => {
+  const { page, context } = await openPage(browser, `${server.url}?preset=fig7a&alpha=1.1`);
+  const s = JSON.parse(await page.evaluate(() => window.__lab.settings_json()));
+  assert.equal(s.preset, 'custom');
+  assert.equal(s.alpha, 1.1);
+  assert.equal(await page.inputValue('#preset'), 'custom');
+  // Free play shows the student's own effort, never the paper's numbers.
+  const rows = await page.evaluate(() => JSON.parse(window.__lab.preset_report()));
+  assert.ok(rows.every((r) => r.paper === null), JSON.stringify(rows));
+  await context.close();
+});

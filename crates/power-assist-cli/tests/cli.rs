@@ -69,7 +69,8 @@ fn reproduce_json_has_every_required_id() {
         b["model_min"].as_f64().unwrap(),
         b["model_max"].as_f64().unwrap(),
     );
-    assert!(lo <= 56.0 && 56.0 <= hi && hi < 58.0, "{lo}..{hi}");
+    assert!((lo..=hi).contains(&56.0), "{lo}..{hi}");
+    assert!(hi < 58.0, "{lo}..{hi}");
     // A reported range, not a midpoint.
     let r = row("fig9.ringing_alpha");
     assert_eq!(

@@ -12,11 +12,10 @@ use power_assist::arm_loop::{
 };
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
 
 use crate::scene::context;
 use crate::{
-    css_size, draw_chart, js, pixel_ratio, smooth_anchor, ANCHOR_SLICE_S,
+    canvas_arg, css_size, draw_chart, js, pixel_ratio, smooth_anchor, ANCHOR_SLICE_S,
     POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
 };
 
@@ -99,7 +98,10 @@ fn check(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, String> {
     if v.is_finite() && v >= lo && v <= hi {
         Ok(v)
     } else {
-        Err(format!("{name} must be a number in [{lo}, {hi}], got {v}"))
+        Err(format!(
+            "{name} must be a number in [{lo}, {hi}], got {}",
+            power_assist::error::number(v)
+        ))
     }
 }
 
@@ -225,7 +227,10 @@ impl ArmLab {
     /// Advances by `dt_s` (0 to 1 s).
     pub fn advance(&mut self, dt_s: f64) -> Result<(), JsError> {
         if !dt_s.is_finite() || !(0.0..=1.0).contains(&dt_s) {
-            return Err(js(format!("dt_s must be a number in [0, 1], got {dt_s}")));
+            return Err(js(format!(
+                "dt_s must be a number in [0, 1], got {}",
+                power_assist::error::number(dt_s)
+            )));
         }
         // The pointer's anchor is smoothed in slices of ANCHOR_SLICE_S so that it ramps
         // within a frame instead of stepping once per frame.
@@ -300,7 +305,9 @@ impl ArmLab {
     pub fn push_key(&mut self, dx: f64, dy: f64, force_n: f64) -> Result<(), JsError> {
         if ![dx, dy].iter().all(|v| [-1.0, 0.0, 1.0].contains(v)) {
             return Err(js(format!(
-                "dx and dy must each be -1, 0 or 1, got {dx}, {dy}"
+                "dx and dy must each be -1, 0 or 1, got {}, {}",
+                power_assist::error::number(dx),
+                power_assist::error::number(dy)
             )));
         }
         let f = check("key force", force_n, 0.1, 20.0).map_err(js)?;
@@ -365,9 +372,10 @@ impl ArmLab {
 
     /// Draws the arm, the post, the hand's spring and the apparent-mass ellipses; sets
     /// `data-link1-x/y` (middle of link 1) and `data-tip-x/y` in CSS px on the canvas.
-    pub fn draw_scene(&mut self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
+    pub fn draw_scene(&mut self, canvas: &JsValue, dpr: f64) -> Result<(), JsError> {
         let dpr = pixel_ratio(dpr)?;
-        let (w, h) = css_size(canvas, dpr);
+        let canvas = &canvas_arg(canvas, "canvas")?;
+        let (w, h) = css_size(canvas, dpr, "canvas")?;
         let k = w.min(h) / VIEW_M;
         self.scale = (k, 0.5 * w, 0.3 * h);
         let ctx = context(canvas).map_err(js)?;
@@ -477,13 +485,10 @@ impl ArmLab {
     }
 
     /// Draws the per-joint plots: true external torque and detected T̂_oi.
-    pub fn draw_plots(
-        &self,
-        joint1: &HtmlCanvasElement,
-        joint2: &HtmlCanvasElement,
-        dpr: f64,
-    ) -> Result<(), JsError> {
+    pub fn draw_plots(&self, joint1: &JsValue, joint2: &JsValue, dpr: f64) -> Result<(), JsError> {
         let dpr = pixel_ratio(dpr)?;
+        let joint1 = &canvas_arg(joint1, "joint1")?;
+        let joint2 = &canvas_arg(joint2, "joint2")?;
         let t = self.lp.time_s();
         let window = ((t - WINDOW_S).max(0.0), t.max(WINDOW_S));
         for (i, canvas) in [joint1, joint2].into_iter().enumerate() {

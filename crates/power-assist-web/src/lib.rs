@@ -13,7 +13,6 @@ use std::collections::VecDeque;
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use power_assist::closed_loop::{ClosedLoop, Hand, Sample, CSV_HEADER};
-use power_assist::detector::Identified;
 use power_assist::experiments::{self as ex, Scenario};
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
@@ -50,20 +49,42 @@ fn pixel_ratio(dpr: f64) -> Result<f64, JsError> {
     if dpr.is_finite() && dpr > 0.0 && dpr <= 16.0 {
         Ok(dpr)
     } else {
-        Err(js(format!("dpr must be a number in (0, 16], got {dpr}")))
+        Err(js(format!(
+            "dpr must be a number in (0, 16], got {}",
+            power_assist::error::number(dpr)
+        )))
     }
 }
 
-/// A canvas's size in CSS pixels.
-fn css_size(canvas: &HtmlCanvasElement, dpr: f64) -> (f64, f64) {
-    (
+/// The canvas a page passed, refused by name unless it is a `<canvas>` element.
+fn canvas_arg(value: &JsValue, name: &str) -> Result<HtmlCanvasElement, JsError> {
+    value
+        .dyn_ref::<HtmlCanvasElement>()
+        .cloned()
+        .ok_or_else(|| js(format!("{name} must be a <canvas> element")))
+}
+
+/// A canvas's size in CSS pixels; refused unless at least 1 × 1 (a zero-height canvas has no
+/// scale to draw the scene at).
+fn css_size(canvas: &HtmlCanvasElement, dpr: f64, name: &str) -> Result<(f64, f64), JsError> {
+    let (w, h) = (
         f64::from(canvas.width()) / dpr,
         f64::from(canvas.height()) / dpr,
-    )
+    );
+    if w >= 1.0 && h >= 1.0 {
+        Ok((w, h))
+    } else {
+        Err(js(format!(
+            "{name} must be at least 1 × 1 CSS px, got {} × {}",
+            power_assist::error::number(w),
+            power_assist::error::number(h)
+        )))
+    }
 }
 
 /// Draws a chart on a canvas with the shared chart code, text at 14 CSS px.
 fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
+    css_size(canvas, dpr, "plot canvas")?;
     let backend = CanvasBackend::with_canvas_object(canvas.clone())
         .ok_or_else(|| js("plot canvas is not usable"))?;
     power_assist_plot::draw(
@@ -196,7 +217,8 @@ impl Lab {
     pub fn advance(&mut self, dt_s: f64) -> Result<(), JsError> {
         if !dt_s.is_finite() || !(0.0..=MAX_ADVANCE_S).contains(&dt_s) {
             return Err(js(format!(
-                "dt_s must be a number in [0, {MAX_ADVANCE_S}], got {dt_s}"
+                "dt_s must be a number in [0, {MAX_ADVANCE_S}], got {}",
+                power_assist::error::number(dt_s)
             )));
         }
         let start = self.run_start_s;
@@ -262,7 +284,8 @@ impl Lab {
     pub fn push_key(&mut self, direction: f64) -> Result<(), JsError> {
         if direction != 1.0 && direction != -1.0 {
             return Err(js(format!(
-                "direction must be 1 (down) or -1 (up), got {direction}"
+                "direction must be 1 (down) or -1 (up), got {}",
+                power_assist::error::number(direction)
             )));
         }
         self.grip = Grip::Key {
@@ -340,9 +363,10 @@ impl Lab {
     }
 
     /// Draws the winch; sets `data-weight-x` / `data-weight-y` (CSS px) on the canvas.
-    pub fn draw_scene(&mut self, canvas: &HtmlCanvasElement, dpr: f64) -> Result<(), JsError> {
+    pub fn draw_scene(&mut self, canvas: &JsValue, dpr: f64) -> Result<(), JsError> {
         let dpr = pixel_ratio(dpr)?;
-        let (w, h) = css_size(canvas, dpr);
+        let canvas = &canvas_arg(canvas, "canvas")?;
+        let (w, h) = css_size(canvas, dpr, "canvas")?;
         if self.camera.width_px != w || self.camera.height_px != h {
             let top = self.camera.top_m;
             self.camera = Camera {
@@ -385,13 +409,17 @@ impl Lab {
     /// Draws the four live plots (velocity, acceleration, manual torque, motor torque).
     pub fn draw_plots(
         &self,
-        velocity: &HtmlCanvasElement,
-        acceleration: &HtmlCanvasElement,
-        manual: &HtmlCanvasElement,
-        motor: &HtmlCanvasElement,
+        velocity: &JsValue,
+        acceleration: &JsValue,
+        manual: &JsValue,
+        motor: &JsValue,
         dpr: f64,
     ) -> Result<(), JsError> {
         let dpr = pixel_ratio(dpr)?;
+        let velocity = &canvas_arg(velocity, "velocity")?;
+        let acceleration = &canvas_arg(acceleration, "acceleration")?;
+        let manual = &canvas_arg(manual, "manual")?;
+        let motor = &canvas_arg(motor, "motor")?;
         for (canvas, chart) in [
             (velocity, self.velocity_chart()),
             (
@@ -409,32 +437,18 @@ impl Lab {
                 self.simple_chart("Motor torque K_t I", "T_m (N·m)", |s| s.motor_torque_nm, 3),
             ),
         ] {
-            let backend = CanvasBackend::with_canvas_object(canvas.clone())
-                .ok_or_else(|| js("plot canvas is not usable"))?;
-            let root = backend.into_drawing_area();
-            power_assist_plot::draw(&root, &chart, (14.0 * dpr).round() as u32).map_err(js)?;
+            draw_chart(canvas, &chart, dpr)?;
         }
         Ok(())
     }
 
     /// The active law and the detector as MathML with the live numbers.
     pub fn equations_mathml(&self) -> String {
-        let h = Identified::from_truth(
-            &self.lp.params().winch,
-            &self.lp.params().sensors,
-            &self.lp.params().hat_errors,
-        );
-        let s = self.lp.sample();
-        let at_rest = s.omega_filtered_rad_s.abs() < self.lp.params().rest_band_rad_s;
-        let dir = if s.omega_filtered_rad_s < 0.0 && !at_rest {
-            -1.0
-        } else {
-            1.0
-        };
+        let (h, s) = (self.lp.hats(), self.lp.sample());
         format!(
             "{}{}",
-            equations::law_mathml(&self.lp.params().law, &h, s, dir),
-            equations::detector_mathml(&h, s, dir, at_rest)
+            equations::law_mathml(&self.lp.params().law, h, s),
+            equations::detector_mathml(h, s)
         )
     }
 
@@ -472,7 +486,8 @@ impl Lab {
     pub fn benchmark(seconds: f64) -> Result<f64, JsError> {
         if !seconds.is_finite() || !(0.0..=60.0).contains(&seconds) {
             return Err(js(format!(
-                "seconds must be a number in [0, 60], got {seconds}"
+                "seconds must be a number in [0, 60], got {}",
+                power_assist::error::number(seconds)
             )));
         }
         let sc = ex::fig7('d').ok_or_else(|| js("fig7d preset missing"))?;
@@ -520,10 +535,6 @@ impl Lab {
         self.recording.clear();
         self.history.clear();
         self.dropped = false;
-        let mut s = *self.lp.sample();
-        s.t_s = 0.0;
-        self.recording.push_back(s);
-        self.history.push_back(s);
     }
 
     fn hand(&mut self, dt_s: f64) -> Hand {

@@ -5,6 +5,7 @@
 use power_assist::assist::{AssistLaw, Compensation, BETA_RANGE, GAMMA_DELTA_RANGE};
 use power_assist::closed_loop::LoopParams;
 use power_assist::detector::{HatErrors, TorqueSource};
+use power_assist::error::echo;
 use power_assist::experiments::{Protocol, Scenario, START_THETA_RAD};
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
@@ -181,7 +182,10 @@ fn number_of(key: &str, v: &Value, s: &NumberSetting) -> Result<f64, String> {
     };
     match x {
         Some(x) if x.is_finite() && x >= s.min && x <= s.max => Ok(x),
-        _ => Err(format!("{key} must be {range}, got {v}")),
+        _ => Err(format!(
+            "{key} must be {range}, got {}",
+            echo(&v.to_string())
+        )),
     }
 }
 
@@ -192,7 +196,10 @@ fn flag_of(key: &str, v: &Value) -> Result<bool, String> {
         Value::String(t) if t == "false" || t == "0" => Ok(false),
         Value::Number(n) if n.as_f64() == Some(1.0) => Ok(true),
         Value::Number(n) if n.as_f64() == Some(0.0) => Ok(false),
-        _ => Err(format!("{key} must be true or false, got {v}")),
+        _ => Err(format!(
+            "{key} must be true or false, got {}",
+            echo(&v.to_string())
+        )),
     }
 }
 
@@ -200,8 +207,9 @@ fn choice_of(key: &str, v: &Value, choices: &[&str]) -> Result<String, String> {
     match v {
         Value::String(t) if choices.contains(&t.as_str()) => Ok(t.clone()),
         _ => Err(format!(
-            "{key} must be one of {}, got {v}",
-            choices.join(", ")
+            "{key} must be one of {}, got {}",
+            choices.join(", "),
+            echo(&v.to_string())
         )),
     }
 }
@@ -225,7 +233,7 @@ impl Settings {
                 || NUMBERS.iter().any(|n| n.key == key)
                 || FLAGS.contains(&key.as_str());
             if !known {
-                return Err(format!("unknown setting '{key}'"));
+                return Err(format!("unknown setting '{}'", echo(key)));
             }
         }
         let get = |key: &str, what: &str| {
@@ -255,6 +263,17 @@ impl Settings {
         }
         // The whole run must be buildable too (cross-parameter rules).
         power_assist::closed_loop::ClosedLoop::new(s.loop_params()).map_err(|e| e.to_string())?;
+        // A preset with changed settings is no longer the paper's experiment: it is custom,
+        // so that the paper's table is never shown beside a run it does not describe.
+        if s.preset != "custom" {
+            let own = Self::preset(
+                &s.preset,
+                power_assist::experiments::preset(&s.preset).as_ref(),
+            )?;
+            if own.loop_params() != s.loop_params() {
+                s.preset = "custom".into();
+            }
+        }
         Ok(s)
     }
 
@@ -396,6 +415,33 @@ impl Settings {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The defect this guards against: `?preset=fig7a&alpha=1.1` ran α = 1.1 beside Fig. 7(a)'s
+    /// paper table.
+    #[test]
+    fn a_preset_with_changed_settings_is_custom() {
+        let own =
+            Settings::preset("fig7a", power_assist::experiments::preset("fig7a").as_ref()).unwrap();
+        let mut v: Value = serde_json::from_str(&own.to_json()).unwrap();
+        assert_eq!(Settings::from_json(&v.to_string()).unwrap().preset, "fig7a");
+        v["alpha"] = Value::from(1.1);
+        assert_eq!(
+            Settings::from_json(&v.to_string()).unwrap().preset,
+            "custom"
+        );
+        // A setting that does not touch the physics keeps the preset.
+        let mut v: Value = serde_json::from_str(&own.to_json()).unwrap();
+        v["key_force_n"] = Value::from(3.0);
+        assert_eq!(Settings::from_json(&v.to_string()).unwrap().preset, "fig7a");
+    }
+
+    #[test]
+    fn long_values_are_cut_in_messages() {
+        let mut v: Value = serde_json::from_str(&Settings::default().to_json()).unwrap();
+        v["alpha"] = Value::from(format!("1{}\n", "0".repeat(300)));
+        let e = Settings::from_json(&v.to_string()).unwrap_err();
+        assert!(e.len() < 120 && !e.contains('\n'), "{e}");
+    }
 
     #[test]
     fn round_trip_through_json() {

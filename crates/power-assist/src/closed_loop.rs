@@ -36,7 +36,7 @@ pub struct LoopParams {
     pub rest_band_rad_s: f64,
     /// Coulomb compensation direction before any motion: +1 lowering, −1 raising.
     ///
-    /// A deliberate choice (shared/MODEL-NOTES.md): the controller keeps the sign of the last
+    /// A deliberate choice (docs/modelling.md): the controller keeps the sign of the last
     /// motion, and starts with +1, as a C test `omega >= 0` would. With γ = 1 this is what lets
     /// the weight start in Fig. 7; alone (no auxiliary weight) it stays below the static level.
     pub rest_direction: f64,
@@ -414,6 +414,11 @@ impl ClosedLoop {
     /// The latest sample.
     pub fn sample(&self) -> &Sample {
         &self.sample
+    }
+
+    /// The identified parameters the detector and the law use.
+    pub fn hats(&self) -> &Identified {
+        self.detector.hats()
     }
 
     /// The plant (for energy and contact queries).

@@ -772,7 +772,7 @@ pub fn handling_cases() -> [(&'static str, &'static str, Compensation); 5] {
         ),
         (
             "alpha090",
-            "α = 0.9, β = 0.8 (Sec. 4.5: oscillates on stopping)",
+            "α = 0.9, β = 0.8 (Sec. 4.5 felt it oscillate on stopping)",
             Compensation::new(0.9, paper::HANDLING_BETA, 1.0, 1.0),
         ),
     ]
@@ -867,7 +867,7 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
                 "the 10 Hz filter delays the viscous compensation: an added inertia F_b*sqrt(2)/w_c"),
             m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7B_FINAL_VELOCITY_RAD_S),
                 Some(final_velocity(samples, 0.5)), fin,
-                "a linear viscous model doubles 28 to 56 exactly (58 is beyond it); the model's D/A step (4.9 mV, 0.55 mN m) lowers it further"),
+                "a linear viscous model doubles 28 to 56 exactly; the steady state sits on one D/A level (0.55 mN m, 3.2 rad/s apart here): the band over D/A offsets of +-1/2 LSB holds 56 and stops 0.9 % below 58"),
         ],
         "fig7c" => vec![
             m("rate", "constant acceleration", "eq. 24", "rad/s^2", Some(paper::FIG7C_RATE_RAD_S2),

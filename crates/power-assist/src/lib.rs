@@ -13,7 +13,8 @@
 //!   (eq. 6), constant gain per joint (eq. 14) and the virtual manipulator (eqs. 18-20).
 //!
 //! The crate has no I/O, no clock and no OS randomness; it builds for wasm32 unchanged.
-//! Equations are the corrected forms of shared/paper/ERRATA.md.
+//! Equations are the corrected forms listed in docs/equations.md (the recovered text of the
+//! paper lost the dots over θ̈).
 
 pub mod arm;
 pub mod arm_loop;

@@ -2,7 +2,7 @@
 //!
 //! Sec. 4.1 and Table 1 describe the 1-DOF direct-drive winch; Sec. 4.2-4.5 report the
 //! rates that the tests and the `reproduce` report compare against. The paper's text lost
-//! dots in recovery (shared/paper/ERRATA.md): the velocity and acceleration names below use
+//! dots in recovery (docs/equations.md): the velocity and acceleration names below use
 //! the corrected reading (eq. 24 is a rate θ̈, eq. 25 a velocity θ̇).
 
 /// Sec. 4.1: winch drum radius r.

@@ -29,7 +29,7 @@ pub struct SensorParams {
     /// a bandwidth of 160 Hz, well above the 10 Hz filter).
     pub differentiator_time_constant_s: f64,
     /// Gain of the analogue differentiator relative to nominal (1 = exact; a documented
-    /// mismatch knob, shared/MODEL-NOTES.md on Fig. 9).
+    /// mismatch knob for Fig. 9's hunting, docs/modelling.md).
     pub differentiator_gain: f64,
     /// A/D velocity range ±limit (Sec. 4.2: saturates at 66 rad/s).
     pub velocity_limit_rad_s: f64,

@@ -1,9 +1,14 @@
 //! A small static file server for `web/`, bound to 127.0.0.1 only, with the MIME types the
-//! page needs (`.wasm` as `application/wasm`, `.js` as a module script).
+//! page needs (`.wasm` as `application/wasm`, `.js` as a module script) and `nosniff`. It is
+//! bounded: a request head of at most 8 KiB, a 10 s read timeout, 64 connections at once, and
+//! no file outside `web/` (symlinks resolved).
 
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
 use std::path::{Component, Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
+use std::time::Duration;
 
 use crate::{build_web, install, root};
 
@@ -34,33 +39,154 @@ pub fn resolve(dir: &Path, request_path: &str) -> Option<PathBuf> {
     Some(dir.join(rel))
 }
 
-fn respond(mut stream: TcpStream, dir: &Path) {
-    let mut line = String::new();
-    if BufReader::new(&stream).read_line(&mut line).is_err() {
-        return;
+/// What the server bounds: it serves one page to one machine, and nothing a client sends can
+/// make it hold more than this.
+#[derive(Debug, Clone, Copy)]
+pub struct Limits {
+    /// Longest request head read (the request line and headers); longer is refused with 431.
+    pub max_request_bytes: u64,
+    /// How long a connection may stay silent before it is closed.
+    pub read_timeout: Duration,
+    /// Connections served at once; more are refused with 503 at once, without a thread.
+    pub max_connections: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Self {
+        Self {
+            max_request_bytes: 8 * 1024,
+            read_timeout: Duration::from_secs(10),
+            max_connections: 64,
+        }
     }
-    let mut parts = line.split_whitespace();
-    let (method, path) = (parts.next().unwrap_or(""), parts.next().unwrap_or("/"));
-    let file = resolve(dir, path).filter(|p| p.is_file());
-    let (status, body, kind) = match (method, file) {
-        ("GET" | "HEAD", Some(f)) => match std::fs::read(&f) {
-            Ok(b) => ("200 OK", b, mime(&f)),
-            Err(_) => (
-                "500 Internal Server Error",
-                b"read error".to_vec(),
-                "text/plain",
-            ),
-        },
-        ("GET" | "HEAD", None) => ("404 Not Found", b"not found".to_vec(), "text/plain"),
-        _ => ("405 Method Not Allowed", Vec::new(), "text/plain"),
-    };
+}
+
+/// The file for a request, if it lies inside `dir` once every symlink is resolved.
+fn file_inside(dir: &Path, request_path: &str) -> Option<PathBuf> {
+    let f = resolve(dir, request_path)?;
+    let real = f.canonicalize().ok()?;
+    let root = dir.canonicalize().ok()?;
+    (real.starts_with(&root) && real.is_file()).then_some(real)
+}
+
+fn write_response(stream: &mut TcpStream, status: &str, kind: &str, body: &[u8], head_only: bool) {
     let head = format!(
-        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n",
+        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nX-Content-Type-Options: nosniff\r\nConnection: close\r\n\r\n",
         body.len()
     );
     let _ = stream.write_all(head.as_bytes());
-    if method != "HEAD" {
-        let _ = stream.write_all(&body);
+    if !head_only {
+        let _ = stream.write_all(body);
+    }
+}
+
+/// Reads the request head, at most `limit` bytes; `None` if it is longer or incomplete.
+fn read_head(stream: &TcpStream, limit: u64) -> Result<Option<String>, std::io::Error> {
+    let mut reader = BufReader::new(stream.take(limit));
+    let mut line = String::new();
+    if reader.read_line(&mut line)? == 0 || !line.ends_with('\n') {
+        return Ok(None);
+    }
+    // Headers: read and drop, within the same budget, up to the empty line.
+    let mut header = String::new();
+    loop {
+        header.clear();
+        if reader.read_line(&mut header)? == 0 || !header.ends_with('\n') {
+            return Ok(None);
+        }
+        if header.trim().is_empty() {
+            return Ok(Some(line));
+        }
+    }
+}
+
+/// Closes gently after refusing a request that was not read whole: stops writing, then reads
+/// and drops what is still arriving (at most 1 MiB, through a fixed 8 KiB buffer), so the
+/// client reads the answer instead of a connection reset.
+fn linger(stream: &mut TcpStream) {
+    let _ = stream.shutdown(std::net::Shutdown::Write);
+    let _ = stream.set_read_timeout(Some(Duration::from_secs(1)));
+    let mut buf = [0u8; 8192];
+    let mut left: usize = 1 << 20;
+    while left > 0 {
+        match stream.read(&mut buf) {
+            Ok(0) | Err(_) => break,
+            Ok(n) => left = left.saturating_sub(n),
+        }
+    }
+}
+
+fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
+    let _ = stream.set_read_timeout(Some(limits.read_timeout));
+    let _ = stream.set_write_timeout(Some(limits.read_timeout));
+    let line = match read_head(&stream, limits.max_request_bytes) {
+        Ok(Some(line)) => line,
+        Ok(None) => {
+            let msg = b"request head too large or incomplete";
+            write_response(
+                &mut stream,
+                "431 Request Header Fields Too Large",
+                "text/plain",
+                msg,
+                false,
+            );
+            linger(&mut stream);
+            return;
+        }
+        Err(_) => return, // silent past the timeout, or gone
+    };
+    let mut parts = line.split_whitespace();
+    let (method, path) = (parts.next().unwrap_or(""), parts.next().unwrap_or("/"));
+    let head_only = method == "HEAD";
+    match (method, file_inside(dir, path)) {
+        ("GET" | "HEAD", Some(f)) => match std::fs::read(&f) {
+            Ok(b) => write_response(&mut stream, "200 OK", mime(&f), &b, head_only),
+            Err(_) => write_response(
+                &mut stream,
+                "500 Internal Server Error",
+                "text/plain",
+                b"read error",
+                head_only,
+            ),
+        },
+        ("GET" | "HEAD", None) => write_response(
+            &mut stream,
+            "404 Not Found",
+            "text/plain",
+            b"not found",
+            head_only,
+        ),
+        _ => write_response(
+            &mut stream,
+            "405 Method Not Allowed",
+            "text/plain",
+            b"",
+            false,
+        ),
+    }
+}
+
+/// Serves `dir` on `listener` until the process ends, within `limits`.
+pub fn run_server(listener: TcpListener, dir: PathBuf, limits: Limits) {
+    let active = Arc::new(AtomicUsize::new(0));
+    for mut stream in listener.incoming().flatten() {
+        if active.load(Ordering::SeqCst) >= limits.max_connections {
+            let _ = stream.set_write_timeout(Some(limits.read_timeout));
+            write_response(
+                &mut stream,
+                "503 Service Unavailable",
+                "text/plain",
+                b"too many connections",
+                false,
+            );
+            continue;
+        }
+        active.fetch_add(1, Ordering::SeqCst);
+        let (dir, active) = (dir.clone(), Arc::clone(&active));
+        std::thread::spawn(move || {
+            respond(stream, &dir, limits);
+            active.fetch_sub(1, Ordering::SeqCst);
+        });
     }
 }
 
@@ -94,10 +220,7 @@ pub fn serve(args: &[String]) -> Result<(), String> {
     let listener = TcpListener::bind(("127.0.0.1", port))
         .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
     println!("Power Assist Lab: http://127.0.0.1:{port}/");
-    for stream in listener.incoming().flatten() {
-        let dir = dir.clone();
-        std::thread::spawn(move || respond(stream, &dir));
-    }
+    run_server(listener, dir, Limits::default());
     Ok(())
 }
 
@@ -112,5 +235,93 @@ mod tests {
         assert_eq!(resolve(d, "/pkg/a.wasm?x=1"), Some(d.join("pkg/a.wasm")));
         assert_eq!(resolve(d, "/../etc/passwd"), None);
         assert_eq!(mime(Path::new("x.wasm")), "application/wasm");
+    }
+
+    /// A server on an ephemeral loopback port over a fresh folder with `index.html`, and a
+    /// symlink in it to a file outside.
+    fn server(limits: Limits) -> (std::net::SocketAddr, PathBuf) {
+        let base = std::env::temp_dir().join(format!(
+            "xtask-serve-{}-{:?}",
+            std::process::id(),
+            std::thread::current().id()
+        ));
+        let web = base.join("web");
+        std::fs::create_dir_all(&web).unwrap();
+        std::fs::write(web.join("index.html"), "<p>hi</p>").unwrap();
+        std::fs::write(base.join("secret.txt"), "secret").unwrap();
+        let _ = std::fs::remove_file(web.join("link.txt"));
+        std::os::unix::fs::symlink(base.join("secret.txt"), web.join("link.txt")).unwrap();
+        let listener = TcpListener::bind("127.0.0.1:0").unwrap();
+        let addr = listener.local_addr().unwrap();
+        std::thread::spawn(move || run_server(listener, web, limits));
+        (addr, base)
+    }
+
+    fn request(addr: std::net::SocketAddr, raw: &[u8]) -> String {
+        let mut s = TcpStream::connect(addr).unwrap();
+        s.set_read_timeout(Some(Duration::from_secs(5))).unwrap();
+        let _ = s.write_all(raw);
+        let mut out = Vec::new();
+        let _ = s.read_to_end(&mut out);
+        String::from_utf8_lossy(&out).into_owned()
+    }
+
+    #[test]
+    fn serves_the_page_with_nosniff_and_nothing_outside_web() {
+        let (addr, base) = server(Limits::default());
+        let ok = request(addr, b"GET / HTTP/1.1\r\nHost: x\r\n\r\n");
+        assert!(ok.starts_with("HTTP/1.1 200 OK"), "{ok}");
+        assert!(ok.contains("X-Content-Type-Options: nosniff"));
+        let link = request(addr, b"GET /link.txt HTTP/1.1\r\n\r\n");
+        assert!(
+            link.starts_with("HTTP/1.1 404"),
+            "a symlink out of web/ is served: {link}"
+        );
+        assert!(!link.contains("secret"));
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    #[test]
+    fn a_huge_request_line_is_refused_after_the_limit() {
+        let (addr, base) = server(Limits::default());
+        let mut raw = b"GET /".to_vec();
+        raw.extend(std::iter::repeat_n(b'a', 256 << 10));
+        let r = request(addr, &raw);
+        assert!(r.starts_with("HTTP/1.1 431"), "{}", &r[..r.len().min(80)]);
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    #[test]
+    fn a_silent_connection_is_closed_after_the_timeout() {
+        let limits = Limits {
+            read_timeout: Duration::from_millis(200),
+            ..Limits::default()
+        };
+        let (addr, base) = server(limits);
+        let mut s = TcpStream::connect(addr).unwrap();
+        s.set_read_timeout(Some(Duration::from_secs(5))).unwrap();
+        let t0 = std::time::Instant::now();
+        let mut buf = [0u8; 64];
+        // The server closes without an answer: read returns 0 (or a reset), well before 5 s.
+        let n = s.read(&mut buf).unwrap_or(0);
+        assert_eq!(n, 0);
+        assert!(t0.elapsed() < Duration::from_secs(3), "{:?}", t0.elapsed());
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    #[test]
+    fn connections_beyond_the_cap_are_refused_without_a_thread() {
+        let limits = Limits {
+            max_connections: 3,
+            read_timeout: Duration::from_secs(5),
+            ..Limits::default()
+        };
+        let (addr, base) = server(limits);
+        let idle: Vec<TcpStream> = (0..3).map(|_| TcpStream::connect(addr).unwrap()).collect();
+        std::thread::sleep(Duration::from_millis(200));
+        let r = request(addr, b"GET / HTTP/1.1\r\n\r\n");
+        assert!(r.starts_with("HTTP/1.1 503"), "{r}");
+        drop(idle);
+        let _ = std::fs::remove_dir_all(base);
     }
 }

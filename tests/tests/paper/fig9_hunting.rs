@@ -41,7 +41,7 @@ fn the_filter_mode_loses_damping_as_alpha_rises() {
     let z85 = theory::dominant_mode(&w, &s, 0.85, 0.0, &m);
     let z92 = theory::dominant_mode(&w, &s, 0.92, 0.0, &m);
     assert!(z92.damping_ratio < z85.damping_ratio);
-    // Near 1.5 Hz for β = 0 (shared/MODEL-NOTES.md), ±20 %.
+    // Near 1.5 Hz for β = 0 (the filter mode, docs/modelling.md), ±20 %.
     assert_rel(
         "filter mode frequency at α = 0.92",
         z92.frequency_hz,
