@@ -132,7 +132,9 @@ function updateReport() {
   body.replaceChildren(...rows.map((r) => {
     const tr = document.createElement('tr');
     const unit = r.unit === '1' ? '' : ` ${r.unit.replace('^2', '²')}`;
-    for (const v of [r.quantity, r.paper, r.live, r.theory]) {
+    const band = r.band && r.band[1] > r.band[0] ? `${fmt(r.band[0], 3)} to ${fmt(r.band[1], 3)}` : '—';
+    const paper = r.paper === null ? '—' : `${fmt(r.paper, 3)}${unit}${r.role === 'input' ? ' (calibration)' : ''}`;
+    for (const v of [r.quantity, paper, r.live, band, r.theory]) {
       const td = document.createElement('td');
       td.textContent = typeof v === 'string' ? v : v === null ? '—' : `${fmt(v, 3)}${unit}`;
       tr.append(td);

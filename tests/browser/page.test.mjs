@@ -99,7 +99,11 @@ test('the Fig. 7(a) preset shows 61 rad/s² and 28 rad/s within the native toler
   assert.ok(Math.abs(rate.live - 61) < 0.05 * 61, `initial rate ${rate.live}`);
   assert.ok(Math.abs(vel.live - 28) < 0.05 * 28, `final velocity ${vel.live}`);
   const cells = await page.locator('#preset-report tbody tr').first().locator('td').allTextContents();
-  assert.match(cells[1], /^61/);
+  assert.match(cells[1], /^61.*\(calibration\)/);
+  // Fig. 7(a) calibrates J and F_b; its D/A band holds the paper's numbers, as reproduce's does.
+  assert.equal(rate.role, 'input');
+  assert.ok(rate.band[0] <= 61 && 61 <= rate.band[1], `band ${rate.band}`);
+  assert.ok(vel.band[0] <= 28 && 28 <= vel.band[1], `band ${vel.band}`);
   await context.close();
 });
 

@@ -22,8 +22,16 @@ pub fn figure(rep: &Reproduction, prefix: &str, title: &str) -> Chart {
             .map(|s| (s.t_s, s.omega_meas_rad_s))
             .collect();
         let short = r.scenario.title.split(':').next().unwrap_or(r.scenario.id);
+        let calibration = power_assist::experiments::metrics(&r.scenario, &r.samples)
+            .iter()
+            .any(|m| m.role == power_assist::experiments::Role::Input);
+        let role = if calibration {
+            ", calibration input"
+        } else {
+            ""
+        };
         series.push(Series {
-            label: format!("{short} ({})", r.scenario.id),
+            label: format!("{short} ({}{role})", r.scenario.id),
             points: pts,
             style: Style::Recorded(n),
         });

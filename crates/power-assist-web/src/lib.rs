@@ -146,6 +146,7 @@ pub struct Lab {
     lp: ClosedLoop,
     settings: Settings,
     scenario: Option<Scenario>,
+    bands: Vec<Option<(f64, f64)>>,
     run_start_s: f64,
     recording: VecDeque<Sample>,
     dropped: bool,
@@ -186,6 +187,7 @@ impl Lab {
         params.initial_omega_rad_s = self.lp.params().initial_omega_rad_s;
         self.lp.reconfigure(params).map_err(js)?;
         self.scenario = scenario_for(&s.preset);
+        self.bands = self.scenario.as_ref().map(preset_bands).unwrap_or_default();
         self.settings = s;
         Ok(())
     }
@@ -453,13 +455,16 @@ impl Lab {
     }
 
     /// The active preset's paper numbers beside the live measured ones, as JSON rows
-    /// `[{"quantity", "unit", "paper", "live", "theory"}]` (null where there is none yet).
+    /// `[{"quantity", "unit", "paper", "live", "theory", "band": [min, max], "role"}]` (null
+    /// where there is none yet); `role` is `input` for a calibration number.
     pub fn preset_report(&self) -> String {
         let rows = self.report_rows();
         let items: Vec<serde_json::Value> = rows
             .into_iter()
-            .map(|(q, unit, paper, live, theory)| {
-                serde_json::json!({"quantity": q, "unit": unit, "paper": paper, "live": live, "theory": theory})
+            .map(|r| {
+                serde_json::json!({"quantity": r.quantity, "unit": r.unit, "paper": r.paper, "live": r.live,
+                    "theory": r.theory, "band": r.band.map(|b| [b.0, b.1]),
+                    "role": if r.input { "input" } else { "output" }})
             })
             .collect();
         serde_json::Value::Array(items).to_string()
@@ -497,13 +502,39 @@ impl Lab {
     }
 }
 
-type ReportRow = (
-    &'static str,
-    &'static str,
-    Option<f64>,
-    Option<f64>,
-    Option<f64>,
-);
+/// One row of the page's paper-versus-live table.
+struct ReportRow {
+    quantity: &'static str,
+    unit: &'static str,
+    paper: Option<f64>,
+    live: Option<f64>,
+    theory: Option<f64>,
+    /// The quantisation band of the preset's metric (D/A offsets of ±½ LSB), as the report's.
+    band: Option<(f64, f64)>,
+    /// The paper's number is a calibration input of the model.
+    input: bool,
+}
+
+/// Each metric's quantisation band for a preset, as `reproduce` reports it.
+fn preset_bands(sc: &Scenario) -> Vec<Option<(f64, f64)>> {
+    let runs: Vec<Vec<ex::Metric>> = std::iter::once(0.0)
+        .chain(ex::BAND_OFFSETS_LSB)
+        .filter_map(|offset| {
+            let mut shifted = *sc;
+            shifted.params.sensors.dac_offset_lsb = offset;
+            shifted.run().ok().map(|s| ex::metrics(&shifted, &s))
+        })
+        .collect();
+    let n = runs.first().map_or(0, Vec::len);
+    (0..n)
+        .map(|i| {
+            let values: Vec<f64> = runs.iter().filter_map(|r| r.get(i)?.model).collect();
+            let lo = values.iter().copied().reduce(f64::min)?;
+            let hi = values.iter().copied().reduce(f64::max)?;
+            Some((lo, hi))
+        })
+        .collect()
+}
 
 impl Lab {
     fn build(settings: Settings) -> Result<Self, String> {
@@ -513,10 +544,12 @@ impl Lab {
             params.initial_omega_rad_s = sc.params.initial_omega_rad_s;
         }
         let lp = ClosedLoop::new(params).map_err(|e| e.to_string())?;
+        let bands = scenario.as_ref().map(preset_bands).unwrap_or_default();
         let mut lab = Self {
             lp,
             settings,
             scenario,
+            bands,
             run_start_s: 0.0,
             recording: VecDeque::new(),
             dropped: false,
@@ -643,9 +676,15 @@ impl Lab {
         let done = self.time_s() >= sc.duration_s;
         ex::metrics(sc, &rec)
             .into_iter()
-            .map(|m| {
-                let live = m.model.filter(|x| done && x.is_finite());
-                (m.label, m.unit, m.paper, live, m.theory)
+            .enumerate()
+            .map(|(i, m)| ReportRow {
+                quantity: m.label,
+                unit: m.unit,
+                paper: m.paper,
+                live: m.model.filter(|x| done && x.is_finite()),
+                theory: m.theory,
+                band: self.bands.get(i).copied().flatten(),
+                input: m.role == ex::Role::Input,
             })
             .collect()
     }
@@ -659,9 +698,18 @@ impl Lab {
         }
         let peak = forces.iter().fold(0.0f64, |m, f| m.max(f.abs()));
         let rms = (forces.iter().map(|f| f * f).sum::<f64>() / forces.len() as f64).sqrt();
+        let row = |quantity, live| ReportRow {
+            quantity,
+            unit: "N",
+            paper: None,
+            live: Some(live),
+            theory: None,
+            band: None,
+            input: false,
+        };
         vec![
-            ("your peak hand force", "N", None, Some(peak), None),
-            ("your RMS hand force", "N", None, Some(rms), None),
+            row("your peak hand force", peak),
+            row("your RMS hand force", rms),
         ]
     }
 }
