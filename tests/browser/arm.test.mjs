@@ -55,8 +55,14 @@ test('a drag on link 1 is detected at joint 1 and not at joint 2', async () => {
 
 test('a drag at the tip is detected at both joints', async () => {
   const { page, context } = await armPage();
-  // Perpendicular to the line from the base to the tip (left and down on screen).
-  const m = await drag(page, 'tip', -1, 2, 50);
+  // Perpendicular to the line from the base to the tip, whichever way the arm hangs now, so
+  // that joint 1 always feels the pull's full lever arm (a fixed screen direction was flaky:
+  // nearly radial for some poses).
+  const c = page.locator('#arm-scene');
+  const at = async (n) => Number(await c.getAttribute(`data-${n}`));
+  const [bx, by, tx, ty] = [await at('base-x'), await at('base-y'), await at('tip-x'), await at('tip-y')];
+  const len = Math.hypot(tx - bx, ty - by);
+  const m = await drag(page, 'tip', (2 * (ty - by)) / len, (-2 * (tx - bx)) / len, 50);
   await shot(page, '11-arm-drag-tip');
   await page.mouse.up();
   for (const i of [0, 1]) {

@@ -472,6 +472,8 @@ impl ArmLab {
             .arm()
             .point(&q, 0, 0.5 * self.arm().params().links[0].length_m));
         for (name, v) in [
+            ("data-base-x", bx),
+            ("data-base-y", by),
             ("data-link1-x", mid.0),
             ("data-link1-y", mid.1),
             ("data-tip-x", tip.0),
