@@ -9,7 +9,6 @@ const GRAB_RADIUS_PX = 45;
 const controls = [...document.querySelectorAll('[data-key]')];
 
 let lab;
-let armLab;
 let activeScene = 'winch';
 let armDragging = false;
 const armKeys = new Set();
@@ -318,39 +317,39 @@ function wireArm() {
   $('arm-remove-post').addEventListener('click', () => armLab.remove_post());
   $('tab-winch').addEventListener('click', () => showScene('winch'));
   $('tab-arm').addEventListener('click', () => showScene('arm'));
-  const c = $('arm-scene');
-  c.addEventListener('pointerdown', (ev) => {
-    const r = c.getBoundingClientRect();
+  const armCanvas = $('arm-scene');
+  armCanvas.addEventListener('pointerdown', (ev) => {
+    const r = armCanvas.getBoundingClientRect();
     if (!armLab.grab_at(ev.clientX - r.left, ev.clientY - r.top)) return;
     armDragging = true;
-    c.setPointerCapture(ev.pointerId);
+    armCanvas.setPointerCapture(ev.pointerId);
     ev.preventDefault();
   });
-  c.addEventListener('pointermove', (ev) => {
+  armCanvas.addEventListener('pointermove', (ev) => {
     if (!armDragging) return;
-    const r = c.getBoundingClientRect();
+    const r = armCanvas.getBoundingClientRect();
     armLab.grab_at(ev.clientX - r.left, ev.clientY - r.top);
   });
   const letGo = () => { if (armDragging) { armDragging = false; armLab.release(); } };
-  c.addEventListener('pointerup', letGo);
-  c.addEventListener('pointercancel', letGo);
+  armCanvas.addEventListener('pointerup', letGo);
+  armCanvas.addEventListener('pointercancel', letGo);
   const keyPush = () => {
     const dx = (armKeys.has('ArrowRight') ? 1 : 0) - (armKeys.has('ArrowLeft') ? 1 : 0);
     const dy = (armKeys.has('ArrowUp') ? 1 : 0) - (armKeys.has('ArrowDown') ? 1 : 0);
     if (dx === 0 && dy === 0) armLab.release(); else armLab.push_key(dx, dy, Number($('arm-key-force').value));
   };
-  c.addEventListener('keydown', (ev) => {
+  armCanvas.addEventListener('keydown', (ev) => {
     if (!ev.key.startsWith('Arrow')) return;
     ev.preventDefault();
     if (!armKeys.has(ev.key)) { armKeys.add(ev.key); keyPush(); }
   });
-  c.addEventListener('keyup', (ev) => { if (armKeys.delete(ev.key)) keyPush(); });
-  c.addEventListener('blur', () => { if (armKeys.size) { armKeys.clear(); armLab.release(); } });
+  armCanvas.addEventListener('keyup', (ev) => { if (armKeys.delete(ev.key)) keyPush(); });
+  armCanvas.addEventListener('blur', () => { if (armKeys.size) { armKeys.clear(); armLab.release(); } });
 }
 
 await init();
 boot();
-armLab = new ArmLab();
+const armLab = new ArmLab();
 window.__armLab = armLab;
 writeArmControls();
 wire();

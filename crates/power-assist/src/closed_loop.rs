@@ -287,6 +287,23 @@ pub struct ClosedLoop {
 
 impl ClosedLoop {
     /// Validates `params` and builds the loop in its initial steady state.
+    ///
+    /// ```
+    /// use power_assist::assist::{AssistLaw, Compensation};
+    /// use power_assist::closed_loop::{ClosedLoop, Hand, LoopParams};
+    /// // Eq. (16) with β = 0.5: a steady 1 N pull on the cord (0.01 N m at the drum).
+    /// let mut lp = ClosedLoop::new(LoopParams {
+    ///     law: AssistLaw::Variable(Compensation::new(0.0, 0.5, 1.0, 1.0)),
+    ///     ..LoopParams::default()
+    /// })?;
+    /// lp.step(Hand::Torque { torque_nm: 0.01 }, 6.0); // seven time constants of 0.86 s
+    /// // Eq. (25): T_o / ((1 − β) F_b) = 0.01 / 1.75e-4 = 57 rad/s, within the D/A's band.
+    /// assert!((lp.sample().omega_rad_s - 57.1).abs() < 0.03 * 57.1);
+    /// // A bad parameter is refused by name with its range.
+    /// let bad = LoopParams { law: AssistLaw::Variable(Compensation::new(3.0, 0.0, 1.0, 1.0)), ..LoopParams::default() };
+    /// assert_eq!(ClosedLoop::new(bad).unwrap_err().to_string(), "alpha must be in [0, 1.2], got 3");
+    /// # Ok::<(), power_assist::error::ParamError>(())
+    /// ```
     pub fn new(params: LoopParams) -> Result<Self, ParamError> {
         params.validate()?;
         let s = &params.sensors;

@@ -13,6 +13,21 @@
 //!   (eq. 6), constant gain per joint (eq. 14) and the virtual manipulator (eqs. 18-20).
 //!
 //! The crate has no I/O, no clock and no OS randomness; it builds for wasm32 unchanged.
+//!
+//! Fig. 7(a) in four lines: the auxiliary weight hung at rest under Coulomb and gravity
+//! compensation, read as the paper read its record (eq. 24's initial rate, eq. 25's velocity):
+//!
+//! ```
+//! use power_assist::experiments as ex;
+//! let sc = ex::fig7('a').unwrap();
+//! let record = sc.run().unwrap();
+//! let rate = ex::first_order_initial_rate(&record).unwrap();
+//! assert!((rate - 61.0).abs() < 0.05 * 61.0); // the paper's 61 rad/s², within reading
+//! assert!((ex::final_velocity(&record, 0.5) - 28.0).abs() < 0.05 * 28.0);
+//! ```
+//!
+//! Start with `cargo run --example fig7a`; the architecture is in ARCHITECTURE.md and the
+//! equations as implemented, with their sources, in docs/.
 //! Equations are the corrected forms listed in docs/equations.md (the recovered text of the
 //! paper lost the dots over θ̈).
 

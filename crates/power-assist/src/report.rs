@@ -111,7 +111,14 @@ pub const READING_TOLERANCE: f64 = 0.05;
 /// Note for the sustained-instability rows.
 pub const HUNTING_NOTE: &str = "sustained instability: with exact hats lags of gain <= 1 cannot destabilise below alpha = J/J_hat = 1 (small-gain); the paper's 0.9-0.95 is visible ringing, see fig9.ringing_alpha";
 
-/// Runs every experiment and builds the table.
+/// Runs every experiment and builds the table (about 2 s natively).
+///
+/// ```no_run
+/// let rep = power_assist::report::reproduce().unwrap();
+/// let row = rep.rows.iter().find(|r| r.id == "fig7b.final_velocity").unwrap();
+/// // The paper's 58 rad/s lies just above the model's quantisation band.
+/// assert!(row.model_max.unwrap() < 58.0);
+/// ```
 pub fn reproduce() -> Result<Reproduction, ParamError> {
     let (mut rows, records) = preset_rows()?;
     rows.extend(sweep_rows()?);

@@ -50,11 +50,21 @@ pub fn run(program: &str, args: &[&str]) -> Result<(), String> {
     run_in(&root(), program, args)
 }
 
+/// Runs a command in the workspace root with extra environment variables, echoing it.
+pub fn run_env(program: &str, args: &[&str], env: &[(&str, &str)]) -> Result<(), String> {
+    run_with(&root(), program, args, env)
+}
+
 /// Runs a command in `dir`, echoing it; fails on a non-zero exit.
 pub fn run_in(dir: &Path, program: &str, args: &[&str]) -> Result<(), String> {
+    run_with(dir, program, args, &[])
+}
+
+fn run_with(dir: &Path, program: &str, args: &[&str], env: &[(&str, &str)]) -> Result<(), String> {
     eprintln!("$ {program} {}", args.join(" "));
     let status = Command::new(program)
         .args(args)
+        .envs(env.iter().copied())
         .current_dir(dir)
         .status()
         .map_err(|e| format!("cannot start {program}: {e}"))?;
@@ -112,6 +122,12 @@ fn test(args: &[String]) -> Result<(), String> {
         ],
     )?;
     run("cargo", &["test", "--workspace", "--release"])?;
+    // The docs must build without a warning: intra-doc links stay honest.
+    run_env(
+        "cargo",
+        &["doc", "--workspace", "--no-deps", "--release"],
+        &[("RUSTDOCFLAGS", "-D warnings")],
+    )?;
     run(
         "cargo",
         &[
@@ -132,8 +148,22 @@ fn test(args: &[String]) -> Result<(), String> {
             &["test", "--node", "--release", "--mode", "no-install"],
         )?;
     }
-    if browser {
+    if root().join("tests/browser/package.json").exists() {
+        // The page's JavaScript is linted (ESLint, config in tests/browser/).
         install::npm_packages()?;
+        run(
+            "tests/browser/node_modules/.bin/eslint",
+            &[
+                "-c",
+                "tests/browser/eslint.config.mjs",
+                "--max-warnings",
+                "0",
+                "web",
+                "tests/browser",
+            ],
+        )?;
+    }
+    if browser {
         run_in(
             &root().join("tests/browser"),
             "node",
