@@ -79,7 +79,20 @@ function settingsFromUrl(base) {
   return s;
 }
 
+// The preset menu is the model's registry (the CLI's report reads the same table).
+function fillPresetMenu() {
+  const menu = $('preset');
+  for (const p of JSON.parse(Lab.presets_json())) {
+    const o = document.createElement('option');
+    o.value = p.id;
+    o.textContent = p.menu;
+    o.title = p.title;
+    menu.append(o);
+  }
+}
+
 function boot() {
+  fillPresetMenu();
   let stored = null;
   try { stored = localStorage.getItem(STORE); } catch (_) { stored = null; }
   let base = JSON.parse(new Lab('').settings_json());
@@ -285,10 +298,13 @@ function writeArmControls() {
 }
 
 function applyArm() {
-  const v = (id) => Number($(id).value);
+  const s = {};
+  for (const c of armControls) {
+    const k = c.dataset.arm;
+    s[k] = c.type === 'checkbox' ? c.checked : c.type === 'range' ? Number(c.value) : c.value;
+  }
   try {
-    armLab.set_law($('arm-law').value, v('arm-alpha1'), v('arm-alpha2'), v('arm-delta1'), v('arm-delta2'),
-      v('arm-beta'), v('arm-gamma'), v('arm-gain'), $('arm-coupling').checked);
+    armLab.apply_settings(JSON.stringify(s));
     showMessage('');
   } catch (e) {
     showMessage(`Arm setting refused: ${e.message}. The last good settings are kept.`);

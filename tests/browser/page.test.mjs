@@ -152,7 +152,7 @@ test('CSV export contains the run with the CLI columns', async () => {
 
 test('invalid input shows a message naming the value and keeps the last good settings', async () => {
   const { page, context } = await openPage(browser, `${server.url}?alpha=abc`);
-  assert.match(await page.textContent('#message'), /alpha must be a number in \[0, 1\.1\]/);
+  assert.match(await page.textContent('#message'), /alpha must be a number in \[0, 1\.2\]/);
   const bad = JSON.parse(await page.evaluate(() => window.__lab.settings_json()));
   bad.beta = 5;
   const file = path.join(ARTIFACTS, 'bad-settings.json');

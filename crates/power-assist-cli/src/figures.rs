@@ -4,16 +4,18 @@
 use std::path::Path;
 
 use plotters::prelude::*;
+use power_assist::experiments::Figure;
 use power_assist::report::{Record, Reproduction};
 use power_assist_plot::{draw, Chart, Series, Style};
 
-/// The chart of one figure: the records whose id starts with `prefix`.
-pub fn figure(rep: &Reproduction, prefix: &str, title: &str) -> Chart {
+/// The chart of one figure: the records the registry places in it.
+pub fn figure(rep: &Reproduction, fig: Figure) -> Chart {
+    let title = fig.name_and_title().1;
     let mut series = Vec::new();
     let records: Vec<&Record> = rep
         .records
         .iter()
-        .filter(|r| r.scenario.id.starts_with(prefix))
+        .filter(|r| r.scenario.figure == Some(fig))
         .collect();
     for (n, r) in records.iter().enumerate() {
         let pts = r
@@ -71,13 +73,9 @@ pub fn figure(rep: &Reproduction, prefix: &str, title: &str) -> Chart {
 pub fn write_svgs(rep: &Reproduction, dir: &Path) -> Result<(), String> {
     std::fs::create_dir_all(dir)
         .map_err(|e| format!("--svg: cannot create {}: {e}", dir.display()))?;
-    let figs = [
-        ("fig7", "Fig. 7: step response (auxiliary weight 0.1 kg)"),
-        ("fig8", "Fig. 8: damping from 60 rad/s"),
-        ("fig9", "Fig. 9: overshoot and hunting (beta = 0)"),
-    ];
-    for (prefix, title) in figs {
-        let chart = figure(rep, prefix, title);
+    for fig in [Figure::Fig7, Figure::Fig8, Figure::Fig9] {
+        let chart = figure(rep, fig);
+        let prefix = fig.name_and_title().0;
         let path = dir.join(format!("{prefix}.svg"));
         let root = SVGBackend::new(&path, (960, 600)).into_drawing_area();
         draw(&root, &chart, 16).map_err(|e| format!("--svg: drawing {}: {e}", path.display()))?;

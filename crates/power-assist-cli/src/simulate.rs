@@ -3,91 +3,153 @@
 //! Sign convention: θ and θ̇ are positive when the weight goes down; a positive torque drives
 //! it down; the motor holds the weight with a negative torque (g(θ) = −M g r).
 
-use power_assist::assist::{
-    AssistLaw, Compensation, ALPHA_RANGE, BETA_RANGE, GAIN_RANGE, GAMMA_DELTA_RANGE,
-};
+use power_assist::assist::{AssistLaw, Compensation};
 use power_assist::closed_loop::{Hand, LoopParams, CSV_HEADER};
 use power_assist::detector::{HatErrors, TorqueSource};
-use power_assist::error::echo;
+use power_assist::error::{echo, number};
 use power_assist::experiments::{self, START_THETA_RAD};
-use power_assist::paper;
+use power_assist::params::{self, Spec};
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
 
-const HELP: &str = "power-assist simulate: one run, CSV on stdout
-  --law off|gain-current|gain-voltage|variable   (default variable)
-  --alpha A --beta B          eq. (16), each in [0, 1.2]   (default 0, 0)
-  --gamma C --delta D         eq. (16), each in [0, 1.5]   (default 1, 1)
-  --gain G                    eqs. (7)/(13), in [1, 50]    (default 2)
-  --aux-mass-kg M             in [0, 10], 0 removes it; hung at t = 0 (default 0.1)
-  --initial-velocity-rad-s W  in [-200, 200]               (default 0)
-  --duration-s T              in (0, 60]                   (default 5)
-  --hand-torque-nm T          constant hand torque from t = 0, in [-0.5, 0.5] (default 0)
-  --ideal-sensors             no filter, no quantisation or saturation, exact derivative
-  --hat-error NAME=REL        NAME in J, Fb, Fc, g, Kt, Ka; REL in [-0.5, 0.5]; repeatable
-  --torque-source current|voltage   detector's motor torque (default current)
-Columns: t_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm
-Signs: theta and torques positive downwards (the weight falling); the motor holds the weight with a negative torque.";
+/// The number flags: each with the one definition of its range and default.
+const NUMBER_FLAGS: [(&str, &Spec); 10] = [
+    ("--alpha", &params::ALPHA),
+    ("--beta", &params::BETA),
+    ("--gamma", &params::GAMMA),
+    ("--delta", &params::DELTA),
+    ("--gain", &params::GAIN),
+    ("--aux-mass-kg", &params::AUX_MASS),
+    ("--initial-velocity-rad-s", &params::INITIAL_VELOCITY),
+    ("--duration-s", &params::DURATION),
+    ("--hand-torque-nm", &params::HAND_TORQUE),
+    ("--home-stiffness-nm-per-rad", &params::HOME_STIFFNESS),
+];
 
-fn value(flag: &str, v: Option<&String>, lo: f64, hi: f64) -> Result<f64, String> {
-    let range = format!("a number in [{lo}, {hi}]");
+const LAWS: [&str; 4] = ["off", "gain-current", "gain-voltage", "variable"];
+
+/// The help text, its ranges and defaults read from the one table.
+pub fn help() -> String {
+    let mut out = String::from("power-assist simulate: one run, CSV on stdout\n");
+    out.push_str("  --law off|gain-current|gain-voltage|variable   (default variable)\n");
+    for (flag, s) in NUMBER_FLAGS {
+        let unit = if s.unit == "1" {
+            String::new()
+        } else {
+            format!(" {}", s.unit)
+        };
+        out.push_str(&format!(
+            "  {flag:<28} {}, in [{}, {}]{unit} (default {})\n",
+            s.doc,
+            number(s.min),
+            number(s.max),
+            number(s.default)
+        ));
+    }
+    out.push_str(&format!(
+        "  --ideal-sensors              no filter, no quantisation or saturation, exact derivative\n  --hat-error NAME=REL         NAME in J, Fb, Fc, g, Kt, Ka; REL in [{}, {}]; repeatable\n  --torque-source current|voltage   detector's motor torque (default current)\nColumns: {CSV_HEADER}\nSigns: theta and torques positive downwards (the weight falling); the motor holds the weight with a negative torque.\n",
+        number(params::HAT_J.min),
+        number(params::HAT_J.max)
+    ));
+    out
+}
+
+/// A flag's number, refused with the flag and its range unless valid.
+fn value(flag: &str, v: Option<&String>, spec: &Spec) -> Result<f64, String> {
+    let range = format!("a number in [{}, {}]", number(spec.min), number(spec.max));
     let s = v.ok_or_else(|| format!("{flag} needs a value: {range}"))?;
     let x: f64 = s
         .parse()
         .map_err(|_| format!("{flag} must be {range}, got '{}'", echo(s)))?;
-    if !x.is_finite() || x < lo || x > hi {
+    if !spec.contains(x) {
         return Err(format!("{flag} must be {range}, got {}", echo(s)));
     }
     Ok(x)
 }
 
-/// Parses the flags, runs, prints. Everything is validated before anything is printed.
-pub fn main(args: &[String]) -> Result<String, String> {
-    let mut law = "variable".to_string();
-    let mut g = Compensation::new(0.0, 0.0, 1.0, 1.0);
-    let mut gain = 2.0;
-    let mut aux = paper::AUX_MASS_KG;
-    let mut omega0 = 0.0;
-    let mut duration = 5.0;
-    let mut hand = 0.0;
-    let mut sensors = SensorParams::default();
-    let mut hats = HatErrors::default();
-    let mut source = TorqueSource::Current;
+/// What the flags ask for.
+struct Request {
+    law: &'static str,
+    numbers: [f64; NUMBER_FLAGS.len()],
+    ideal: bool,
+    hats: HatErrors,
+    source: TorqueSource,
+}
+
+impl Request {
+    fn number(&self, spec: &Spec) -> f64 {
+        NUMBER_FLAGS
+            .iter()
+            .position(|(_, s)| std::ptr::eq(*s, spec))
+            .map_or(spec.default, |i| self.numbers[i])
+    }
+
+    /// The loop's parameters.
+    fn loop_params(&self) -> LoopParams {
+        let n = |s| self.number(s);
+        let gain = n(&params::GAIN);
+        let gains = Compensation {
+            home_stiffness_nm_per_rad: n(&params::HOME_STIFFNESS),
+            home_theta_rad: START_THETA_RAD,
+            ..Compensation::new(
+                n(&params::ALPHA),
+                n(&params::BETA),
+                n(&params::GAMMA),
+                n(&params::DELTA),
+            )
+        };
+        LoopParams {
+            winch: WinchParams {
+                aux_mass_kg: n(&params::AUX_MASS),
+                ..WinchParams::default()
+            },
+            sensors: SensorParams {
+                ideal: self.ideal,
+                ..SensorParams::default()
+            },
+            law: match self.law {
+                "off" => AssistLaw::Off,
+                "gain-current" => AssistLaw::GainCurrent { gain },
+                "gain-voltage" => AssistLaw::GainVoltage { gain },
+                _ => AssistLaw::Variable(gains),
+            },
+            hat_errors: self.hats,
+            torque_source: self.source,
+            initial_theta_rad: START_THETA_RAD,
+            initial_omega_rad_s: n(&params::INITIAL_VELOCITY),
+            ..LoopParams::default()
+        }
+    }
+}
+
+/// Parses the flags; `Ok(None)` asks for the help text.
+fn parse(args: &[String]) -> Result<Option<Request>, String> {
+    let mut r = Request {
+        law: "variable",
+        numbers: NUMBER_FLAGS.map(|(_, s)| s.default),
+        ideal: false,
+        hats: HatErrors::default(),
+        source: TorqueSource::Current,
+    };
     let mut it = args.iter();
     while let Some(flag) = it.next() {
+        if let Some(i) = NUMBER_FLAGS.iter().position(|(f, _)| f == flag) {
+            r.numbers[i] = value(flag, it.next(), NUMBER_FLAGS[i].1)?;
+            continue;
+        }
         match flag.as_str() {
-            "--help" | "-h" => return Ok(format!("{HELP}\n")),
+            "--help" | "-h" => return Ok(None),
             "--law" => {
-                let v = it
-                    .next()
-                    .ok_or("--law needs one of off, gain-current, gain-voltage, variable")?;
-                if !["off", "gain-current", "gain-voltage", "variable"].contains(&v.as_str()) {
-                    return Err(format!(
-                        "--law must be one of off, gain-current, gain-voltage, variable, got '{}'",
+                let v = it.next().map(String::as_str).unwrap_or("");
+                r.law = LAWS.into_iter().find(|l| *l == v).ok_or_else(|| {
+                    format!(
+                        "--law must be one of {}, got '{}'",
+                        LAWS.join(", "),
                         echo(v)
-                    ));
-                }
-                law = v.clone();
+                    )
+                })?;
             }
-            "--alpha" => g.alpha = value(flag, it.next(), ALPHA_RANGE.0, ALPHA_RANGE.1)?,
-            "--beta" => g.beta = value(flag, it.next(), BETA_RANGE.0, BETA_RANGE.1)?,
-            "--gamma" => {
-                g.gamma = value(flag, it.next(), GAMMA_DELTA_RANGE.0, GAMMA_DELTA_RANGE.1)?
-            }
-            "--delta" => {
-                g.delta = value(flag, it.next(), GAMMA_DELTA_RANGE.0, GAMMA_DELTA_RANGE.1)?
-            }
-            "--gain" => gain = value(flag, it.next(), GAIN_RANGE.0, GAIN_RANGE.1)?,
-            "--aux-mass-kg" => aux = value(flag, it.next(), 0.0, 10.0)?,
-            "--initial-velocity-rad-s" => omega0 = value(flag, it.next(), -200.0, 200.0)?,
-            "--duration-s" => {
-                duration = value(flag, it.next(), 0.0, 60.0)?;
-                if duration == 0.0 {
-                    return Err("--duration-s must be a number in (0, 60], got 0".into());
-                }
-            }
-            "--hand-torque-nm" => hand = value(flag, it.next(), -0.5, 0.5)?,
-            "--ideal-sensors" => sensors.ideal = true,
+            "--ideal-sensors" => r.ideal = true,
             "--hat-error" => {
                 let v = it.next().ok_or(
                     "--hat-error needs NAME=REL, NAME in J, Fb, Fc, g, Kt, Ka, REL in [-0.5, 0.5]",
@@ -98,12 +160,13 @@ pub fn main(args: &[String]) -> Result<String, String> {
                         echo(v)
                     )
                 })?;
-                let rel = value("--hat-error", Some(&rel.to_string()), -0.5, 0.5)?;
-                hats.set(name, rel)
+                let rel = value("--hat-error", Some(&rel.to_string()), &params::HAT_J)?;
+                r.hats
+                    .set(name, rel)
                     .map_err(|e| format!("--hat-error: {e}"))?;
             }
             "--torque-source" => {
-                source = match it.next().map(String::as_str) {
+                r.source = match it.next().map(String::as_str) {
                     Some("current") => TorqueSource::Current,
                     Some("voltage") => TorqueSource::Voltage,
                     other => {
@@ -122,26 +185,21 @@ pub fn main(args: &[String]) -> Result<String, String> {
             }
         }
     }
-    let law = match law.as_str() {
-        "off" => AssistLaw::Off,
-        "gain-current" => AssistLaw::GainCurrent { gain },
-        "gain-voltage" => AssistLaw::GainVoltage { gain },
-        _ => AssistLaw::Variable(g),
+    if r.number(&params::DURATION) == 0.0 {
+        return Err("--duration-s must be a number in (0, 60], got 0".into());
+    }
+    Ok(Some(r))
+}
+
+/// Parses the flags, runs, and returns the CSV. Everything is validated before anything runs.
+pub fn main(args: &[String]) -> Result<String, String> {
+    let Some(r) = parse(args)? else {
+        return Ok(help());
     };
-    let params = LoopParams {
-        winch: WinchParams {
-            aux_mass_kg: aux,
-            ..WinchParams::default()
-        },
-        sensors,
-        law,
-        hat_errors: hats,
-        torque_source: source,
-        initial_theta_rad: START_THETA_RAD,
-        initial_omega_rad_s: omega0,
-        ..LoopParams::default()
+    let hand = Hand::Torque {
+        torque_nm: r.number(&params::HAND_TORQUE),
     };
-    let samples = experiments::run(params, Hand::Torque { torque_nm: hand }, duration)
+    let samples = experiments::run(r.loop_params(), hand, r.number(&params::DURATION))
         .map_err(|e| e.to_string())?;
     let mut out = String::with_capacity(samples.len() * 100);
     out.push_str(CSV_HEADER);

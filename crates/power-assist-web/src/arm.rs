@@ -7,13 +7,12 @@ use std::collections::VecDeque;
 
 use nalgebra::Vector2;
 use power_assist::arm::{ApparentMass, Arm, ArmParams, JointVector, MAX_LINKS};
-use power_assist::arm_loop::{
-    self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSample, Load, VirtualArm,
-};
+use power_assist::arm_loop::{self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSample, Load};
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 
 use crate::scene::context;
+use crate::settings::ArmSettings;
 use crate::{
     canvas_arg, css_size, draw_chart, js, pixel_ratio, smooth_anchor, ANCHOR_SLICE_S,
     POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
@@ -50,59 +49,12 @@ enum Grip {
 #[wasm_bindgen]
 pub struct ArmLab {
     lp: ArmLoop,
-    law_name: String,
-    alpha: [f64; 2],
-    delta: [f64; 2],
-    beta: f64,
-    gamma: f64,
-    gain: f64,
-    coupling: bool,
+    settings: ArmSettings,
     post: Option<(Vector2<f64>, f64)>,
     grip: Grip,
     anchor_prev: Option<(Vector2<f64>, Vector2<f64>)>,
     history: VecDeque<ArmSample>,
     scale: (f64, f64, f64),
-}
-
-fn law_of(
-    name: &str,
-    alpha: [f64; 2],
-    delta: [f64; 2],
-    beta: f64,
-    gamma: f64,
-    gain: f64,
-    coupling: bool,
-) -> Result<ArmLaw, String> {
-    Ok(match name {
-        "off" => ArmLaw::Off,
-        "gravity" => ArmLaw::GravityOnly,
-        "gain" => ArmLaw::Gain {
-            gains: [gain; MAX_LINKS],
-        },
-        "virtual" => {
-            let mut v = VirtualArm::uniform(0.0, beta, gamma, 1.0);
-            v.alpha[..2].copy_from_slice(&alpha);
-            v.delta[..2].copy_from_slice(&delta);
-            v.coupling = coupling;
-            ArmLaw::Virtual(v)
-        }
-        other => {
-            return Err(format!(
-                "arm law must be one of off, gravity, gain, virtual, got '{other}'"
-            ))
-        }
-    })
-}
-
-fn check(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64, String> {
-    if v.is_finite() && v >= lo && v <= hi {
-        Ok(v)
-    } else {
-        Err(format!(
-            "{name} must be a number in [{lo}, {hi}], got {}",
-            power_assist::error::number(v)
-        ))
-    }
 }
 
 #[wasm_bindgen]
@@ -113,43 +65,13 @@ impl ArmLab {
         Self::build().map_err(js)
     }
 
-    /// Sets the law and its gains without resetting the run: `law` is off, gravity, gain or
-    /// virtual; α and δ per link; β and γ for both joints; G for both joints.
-    #[allow(clippy::too_many_arguments)]
-    pub fn set_law(
-        &mut self,
-        law: &str,
-        alpha1: f64,
-        alpha2: f64,
-        delta1: f64,
-        delta2: f64,
-        beta: f64,
-        gamma: f64,
-        gain: f64,
-        coupling: bool,
-    ) -> Result<(), JsError> {
-        let alpha = [
-            check("alpha 1", alpha1, 0.0, 1.1).map_err(js)?,
-            check("alpha 2", alpha2, 0.0, 1.1).map_err(js)?,
-        ];
-        let delta = [
-            check("delta 1", delta1, 0.0, 1.5).map_err(js)?,
-            check("delta 2", delta2, 0.0, 1.5).map_err(js)?,
-        ];
-        let beta = check("beta", beta, 0.0, 1.2).map_err(js)?;
-        let gamma = check("gamma", gamma, 0.0, 1.5).map_err(js)?;
-        let gain = check("gain", gain, 1.0, 20.0).map_err(js)?;
-        let l = law_of(law, alpha, delta, beta, gamma, gain, coupling).map_err(js)?;
-        self.lp.set_law(l).map_err(js)?;
-        (
-            self.law_name,
-            self.alpha,
-            self.delta,
-            self.beta,
-            self.gamma,
-            self.gain,
-            self.coupling,
-        ) = (law.to_string(), alpha, delta, beta, gamma, gain, coupling);
+    /// Applies the arm's settings (JSON, as [`ArmLab::settings_json`] gives: the law, α and δ
+    /// per link, β, γ and G for both joints, coupling) without resetting the run. On error
+    /// nothing changes.
+    pub fn apply_settings(&mut self, settings_json: &str) -> Result<(), JsError> {
+        let s = ArmSettings::from_json(settings_json).map_err(js)?;
+        self.lp.set_law(s.law()).map_err(js)?;
+        self.settings = s;
         Ok(())
     }
 
@@ -171,14 +93,20 @@ impl ArmLab {
             "collision" => ([0.0, 0.0], [0.5, 1.0]),
             _ => ([0.7, 0.7], [1.0, 1.0]),
         };
-        let (beta, gamma) = if id == "collision" {
-            (0.0, 1.0)
-        } else {
-            (0.8, 1.0)
+        let beta = if id == "collision" { 0.0 } else { 0.8 };
+        let s = ArmSettings {
+            law: law.into(),
+            alpha1: alpha[0],
+            alpha2: alpha[1],
+            delta1: delta[0],
+            delta2: delta[1],
+            beta,
+            gamma: 1.0,
+            gain: 2.0,
+            coupling: true,
         };
-        self.set_law(
-            law, alpha[0], alpha[1], delta[0], delta[1], beta, gamma, 2.0, true,
-        )?;
+        self.lp.set_law(s.law()).map_err(js)?;
+        self.settings = s;
         self.post = if post {
             Some(al::collision_post(self.lp.params()).map_err(js)?)
         } else {
@@ -190,12 +118,7 @@ impl ArmLab {
 
     /// The law's settings as JSON, for the page's controls.
     pub fn settings_json(&self) -> String {
-        serde_json::json!({
-            "law": self.law_name, "alpha1": self.alpha[0], "alpha2": self.alpha[1],
-            "delta1": self.delta[0], "delta2": self.delta[1], "beta": self.beta,
-            "gamma": self.gamma, "gain": self.gain, "coupling": self.coupling,
-        })
-        .to_string()
+        self.settings.to_json()
     }
 
     /// Back to the initial pose.
@@ -310,7 +233,10 @@ impl ArmLab {
                 power_assist::error::number(dy)
             )));
         }
-        let f = check("key force", force_n, 0.1, 20.0).map_err(js)?;
+        power_assist::params::ARM_KEY_FORCE
+            .check(force_n)
+            .map_err(js)?;
+        let f = force_n;
         self.grip = Grip::Key {
             force: Vector2::new(dx, dy) * f,
         };
@@ -575,13 +501,7 @@ impl ArmLab {
         .map_err(|e| e.to_string())?;
         Ok(Self {
             lp,
-            law_name: "gravity".into(),
-            alpha: [0.0; 2],
-            delta: [1.0; 2],
-            beta: 0.0,
-            gamma: 0.0,
-            gain: 2.0,
-            coupling: true,
+            settings: ArmSettings::default(),
             post: None,
             grip: Grip::Free,
             anchor_prev: None,

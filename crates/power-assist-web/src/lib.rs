@@ -195,18 +195,21 @@ impl Lab {
     /// Loads a preset (the paper's protocol, gains and rig) and restarts the run from its
     /// initial state. Unknown ids are refused.
     pub fn load_preset(&mut self, id: &str) -> Result<(), JsError> {
-        if !settings::PRESETS.contains(&id) || id == "custom" {
-            return Err(js(format!(
-                "unknown preset '{id}'; valid: {}",
-                settings::PRESETS[..14].join(", ")
-            )));
-        }
-        let sc = scenario_for(id);
-        let s = Settings::preset(id, sc.as_ref()).map_err(js)?;
+        let s = Settings::preset(id).map_err(js)?;
         let mut next = Self::build(s).map_err(js)?;
         next.camera = self.camera;
         *self = next;
         Ok(())
+    }
+
+    /// The presets of the model's registry for the page's menu, as JSON
+    /// `[{"id", "menu", "title"}]` in the paper's order.
+    pub fn presets_json() -> String {
+        let items: Vec<serde_json::Value> = ex::PRESETS
+            .iter()
+            .map(|p| serde_json::json!({"id": p.id, "menu": p.menu, "title": p.title}))
+            .collect();
+        serde_json::Value::Array(items).to_string()
     }
 
     /// Restarts the run from the initial state of the settings (or of the active preset).
@@ -291,7 +294,7 @@ impl Lab {
             )));
         }
         self.grip = Grip::Key {
-            force_n: direction * self.settings.number("key_force_n"),
+            force_n: direction * self.settings.key_force_n,
         };
         Ok(())
     }
@@ -669,9 +672,10 @@ impl Lab {
 
     fn report_rows(&self) -> Vec<ReportRow> {
         let rec: Vec<Sample> = self.recording.iter().copied().collect();
-        let Some(sc) = &self.scenario else {
+        let Some(sc) = self.scenario.filter(|s| s.readout != ex::Readout::None) else {
             return self.effort_rows(&rec);
         };
+        let sc = &sc;
         // The paper's numbers are read from a whole record: shown once the preset's run is over.
         let done = self.time_s() >= sc.duration_s;
         ex::metrics(sc, &rec)
@@ -720,9 +724,9 @@ mod tests {
 
     #[test]
     fn presets_build_and_run() {
-        for id in &settings::PRESETS[..14] {
-            let sc = scenario_for(id);
-            let s = Settings::preset(id, sc.as_ref()).unwrap();
+        for p in &ex::PRESETS {
+            let id = &p.id;
+            let s = Settings::preset(id).unwrap();
             let mut lab = Lab::build(s).unwrap();
             lab.advance(0.5).map_err(|_| ()).unwrap();
             assert!(lab.velocity_rad_s().is_finite());

@@ -1,101 +1,146 @@
-//! The page's settings: what the controls, the URL and an imported JSON file hold. Parsed
-//! strictly: every value must be present, of the right kind and within its range; a message
-//! names the first one that is not, and nothing is applied.
+//! The page's settings, one typed struct per scene: what the controls, the URL and an imported
+//! JSON file hold. JSON in, JSON out (serde). Parsed strictly: every value must be present, of
+//! the right kind and within its range (the model's one table, `power_assist::params`); a
+//! message names the first one that is not, and nothing is applied. Numbers may come as
+//! numeric strings and flags as `true`/`false`/`1`/`0`, as a URL gives them.
 
-use power_assist::assist::{AssistLaw, Compensation, BETA_RANGE, GAMMA_DELTA_RANGE};
+use power_assist::arm::MAX_LINKS;
+use power_assist::arm_loop::{ArmLaw, VirtualArm};
+use power_assist::assist::{AssistLaw, Compensation};
 use power_assist::closed_loop::LoopParams;
 use power_assist::detector::{HatErrors, TorqueSource};
-use power_assist::error::echo;
-use power_assist::experiments::{Protocol, Scenario, START_THETA_RAD};
+use power_assist::error::{echo, number};
+use power_assist::experiments::{self as ex, Protocol, START_THETA_RAD};
+use power_assist::params::{self, Spec};
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
+use serde::Serialize;
 use serde_json::{Map, Value};
 
-/// A number setting: its key, range and slider step, shared with the page's controls.
-pub struct NumberSetting {
-    /// JSON / URL key, and the id of the page's range input.
-    pub key: &'static str,
-    /// Lowest valid value.
-    pub min: f64,
-    /// Highest valid value.
-    pub max: f64,
+/// The laws by their page names.
+pub const LAWS: [&str; 4] = ["off", "gain-current", "gain-voltage", "variable"];
+
+/// The winch scene's settings.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Settings {
+    /// Assist law: one of [`LAWS`].
+    pub law: String,
+    /// The detector's motor-torque source: `current` or `voltage`.
+    pub torque_source: String,
+    /// The preset these settings came from (an id of the model's registry), or `custom`.
+    pub preset: String,
+    /// α of eq. (16).
+    pub alpha: f64,
+    /// β of eq. (16).
+    pub beta: f64,
+    /// γ of eq. (16).
+    pub gamma: f64,
+    /// δ of eq. (16).
+    pub delta: f64,
+    /// G of eqs. (7), (13).
+    pub gain: f64,
+    /// Low-pass cut-off.
+    pub cutoff_hz: f64,
+    /// Tacho ripple fraction.
+    pub tacho_ripple: f64,
+    /// Velocity-channel noise (the acceleration channel gets ten times as much, in rad/s²).
+    pub noise_rad_s: f64,
+    /// Relative error of Ĵ.
+    pub hat_j: f64,
+    /// Relative error of F̂_b.
+    pub hat_fb: f64,
+    /// Relative error of F̂_c.
+    pub hat_fc: f64,
+    /// Relative error of K̂_t.
+    pub hat_kt: f64,
+    /// Stiffness of the home potential.
+    pub home_stiffness: f64,
+    /// Force of the arrow keys.
+    pub key_force_n: f64,
+    /// α switched on.
+    pub alpha_on: bool,
+    /// β switched on.
+    pub beta_on: bool,
+    /// γ switched on.
+    pub gamma_on: bool,
+    /// δ switched on.
+    pub delta_on: bool,
+    /// The 0.1 kg auxiliary weight hangs.
+    pub aux_weight: bool,
+    /// Ideal sensors.
+    pub ideal_sensors: bool,
 }
 
-/// α's range on the page: up to 1.1, past the stability limit (Sec. 4.4).
+/// A number setting of the page: its key (JSON, URL and the slider's `data-key`) and the one
+/// definition of its range.
+pub struct NumberSetting {
+    /// JSON / URL key.
+    pub key: &'static str,
+    /// Its range and default.
+    pub spec: &'static Spec,
+}
+
+/// The winch scene's number settings.
 pub const NUMBERS: [NumberSetting; 14] = [
     NumberSetting {
         key: "alpha",
-        min: 0.0,
-        max: 1.1,
+        spec: &params::ALPHA,
     },
     NumberSetting {
         key: "beta",
-        min: BETA_RANGE.0,
-        max: BETA_RANGE.1,
+        spec: &params::BETA,
     },
     NumberSetting {
         key: "gamma",
-        min: GAMMA_DELTA_RANGE.0,
-        max: GAMMA_DELTA_RANGE.1,
+        spec: &params::GAMMA,
     },
     NumberSetting {
         key: "delta",
-        min: GAMMA_DELTA_RANGE.0,
-        max: GAMMA_DELTA_RANGE.1,
+        spec: &params::DELTA,
     },
     NumberSetting {
         key: "gain",
-        min: 1.0,
-        max: 20.0,
+        spec: &params::GAIN,
     },
     NumberSetting {
         key: "cutoff_hz",
-        min: 1.0,
-        max: 100.0,
+        spec: &params::CUTOFF_HZ,
     },
     NumberSetting {
         key: "tacho_ripple",
-        min: 0.0,
-        max: 0.2,
+        spec: &params::TACHO_RIPPLE,
     },
     NumberSetting {
         key: "noise_rad_s",
-        min: 0.0,
-        max: 2.0,
+        spec: &params::VELOCITY_NOISE,
     },
     NumberSetting {
         key: "hat_j",
-        min: -0.5,
-        max: 0.5,
+        spec: &params::HAT_J,
     },
     NumberSetting {
         key: "hat_fb",
-        min: -0.5,
-        max: 0.5,
+        spec: &params::HAT_FB,
     },
     NumberSetting {
         key: "hat_fc",
-        min: -0.5,
-        max: 0.5,
+        spec: &params::HAT_FC,
     },
     NumberSetting {
         key: "hat_kt",
-        min: -0.5,
-        max: 0.5,
+        spec: &params::HAT_KT,
     },
     NumberSetting {
         key: "home_stiffness",
-        min: 0.0,
-        max: 1.0e-3,
+        spec: &params::HOME_STIFFNESS,
     },
     NumberSetting {
         key: "key_force_n",
-        min: 0.1,
-        max: 10.0,
+        spec: &params::KEY_FORCE,
     },
 ];
 
-/// Boolean settings.
+/// The winch scene's flags.
 pub const FLAGS: [&str; 6] = [
     "alpha_on",
     "beta_on",
@@ -105,85 +150,56 @@ pub const FLAGS: [&str; 6] = [
     "ideal_sensors",
 ];
 
-/// The laws by their page names.
-pub const LAWS: [&str; 4] = ["off", "gain-current", "gain-voltage", "variable"];
-
-/// Every setting of the page.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Settings {
-    /// Assist law: one of [`LAWS`].
-    pub law: String,
-    /// Number settings, in [`NUMBERS`] order.
-    pub numbers: [f64; 14],
-    /// Boolean settings, in [`FLAGS`] order.
-    pub flags: [bool; 6],
-    /// The detector's motor-torque source: `current` or `voltage`.
-    pub torque_source: String,
-    /// The preset these settings came from, or `custom`.
-    pub preset: String,
-}
-
-fn index(key: &str) -> usize {
-    NUMBERS
-        .iter()
-        .position(|n| n.key == key)
-        .expect("known number key")
-}
-
-fn flag_index(key: &str) -> usize {
-    FLAGS
-        .iter()
-        .position(|f| *f == key)
-        .expect("known flag key")
-}
-
-impl Default for Settings {
-    /// Fig. 7(a)'s gains without the auxiliary weight: a light weight to drag by hand.
-    fn default() -> Self {
-        let mut s = Self {
-            law: "variable".into(),
-            numbers: [
-                0.0, 0.0, 1.0, 1.0, 2.0, 10.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-            ],
-            flags: [true, true, true, true, false, false],
-            torque_source: "current".into(),
-            preset: "custom".into(),
-        };
-        s.numbers[index("cutoff_hz")] = power_assist::paper::FILTER_CUTOFF_HZ;
-        s
-    }
-}
-
-/// Preset ids of the page: the paper's scenarios plus free handling (Sec. 4.5).
-pub const PRESETS: [&str; 15] = [
-    "gravity-only",
-    "fig7a",
-    "fig7b",
-    "fig7c",
-    "fig7d",
-    "fig8a",
-    "fig8b",
-    "fig8c",
-    "fig8-beta1",
-    "fig9a",
-    "fig9b",
-    "fig9c",
-    "fig9d",
-    "free-handling",
-    "custom",
+/// The arm scene's number settings (α and δ per link, β and γ and G for both joints).
+pub const ARM_NUMBERS: [NumberSetting; 7] = [
+    NumberSetting {
+        key: "alpha1",
+        spec: &params::ALPHA,
+    },
+    NumberSetting {
+        key: "alpha2",
+        spec: &params::ALPHA,
+    },
+    NumberSetting {
+        key: "delta1",
+        spec: &params::DELTA,
+    },
+    NumberSetting {
+        key: "delta2",
+        spec: &params::DELTA,
+    },
+    NumberSetting {
+        key: "beta",
+        spec: &params::BETA,
+    },
+    NumberSetting {
+        key: "gamma",
+        spec: &params::GAMMA,
+    },
+    NumberSetting {
+        key: "gain",
+        spec: &params::GAIN,
+    },
 ];
 
-fn number_of(key: &str, v: &Value, s: &NumberSetting) -> Result<f64, String> {
-    let range = format!("a number in [{}, {}]", s.min, s.max);
+/// The arm's laws by their page names.
+pub const ARM_LAWS: [&str; 4] = ["off", "gravity", "gain", "virtual"];
+
+fn range_text(s: &Spec) -> String {
+    format!("a number in [{}, {}]", number(s.min), number(s.max))
+}
+
+fn number_of(key: &str, v: &Value, s: &Spec) -> Result<f64, String> {
     let x = match v {
         Value::Number(n) => n.as_f64(),
         Value::String(t) => t.trim().parse::<f64>().ok(),
         _ => None,
     };
     match x {
-        Some(x) if x.is_finite() && x >= s.min && x <= s.max => Ok(x),
+        Some(x) if s.contains(x) => Ok(x),
         _ => Err(format!(
-            "{key} must be {range}, got {}",
+            "{key} must be {}, got {}",
+            range_text(s),
             echo(&v.to_string())
         )),
     }
@@ -214,155 +230,199 @@ fn choice_of(key: &str, v: &Value, choices: &[&str]) -> Result<String, String> {
     }
 }
 
-impl Settings {
-    /// Parses a JSON object holding every setting (numbers may be numeric strings, flags
-    /// `true`/`false`/`1`/`0`, as a URL gives them). Unknown or missing keys are errors.
-    pub fn from_json(text: &str) -> Result<Self, String> {
-        let v: Value =
-            serde_json::from_str(text).map_err(|e| format!("settings are not valid JSON: {e}"))?;
-        let obj = v.as_object().ok_or("settings must be a JSON object")?;
-        Self::from_map(obj)
+/// A strict reader of one JSON object: every key known, every key present.
+struct Reader<'a> {
+    obj: &'a Map<String, Value>,
+}
+
+impl<'a> Reader<'a> {
+    fn new(text: &str, known: &[&str]) -> Result<Map<String, Value>, String> {
+        let v: Value = serde_json::from_str(text)
+            .map_err(|e| format!("settings are not valid JSON: {}", echo(&e.to_string())))?;
+        let Value::Object(obj) = v else {
+            return Err("settings must be a JSON object".into());
+        };
+        if let Some(key) = obj.keys().find(|k| !known.contains(&k.as_str())) {
+            return Err(format!("unknown setting '{}'", echo(key)));
+        }
+        Ok(obj)
     }
 
-    /// As [`Settings::from_json`], from a parsed object.
-    pub fn from_map(obj: &Map<String, Value>) -> Result<Self, String> {
-        for key in obj.keys() {
-            let known = key == "law"
-                || key == "torque_source"
-                || key == "preset"
-                || NUMBERS.iter().any(|n| n.key == key)
-                || FLAGS.contains(&key.as_str());
-            if !known {
-                return Err(format!("unknown setting '{}'", echo(key)));
-            }
+    fn get(&self, key: &str, what: &str) -> Result<&'a Value, String> {
+        self.obj
+            .get(key)
+            .ok_or_else(|| format!("missing setting '{key}' ({what})"))
+    }
+
+    fn number(&self, n: &NumberSetting) -> Result<f64, String> {
+        number_of(n.key, self.get(n.key, &range_text(n.spec))?, n.spec)
+    }
+
+    fn flag(&self, key: &str) -> Result<bool, String> {
+        flag_of(key, self.get(key, "true or false")?)
+    }
+
+    fn choice(&self, key: &str, choices: &[&str]) -> Result<String, String> {
+        let what = format!("one of {}", choices.join(", "));
+        choice_of(key, self.get(key, &what)?, choices)
+    }
+}
+
+/// The page's preset ids: the model's registry, then `custom`.
+pub fn preset_ids() -> Vec<&'static str> {
+    ex::PRESETS.iter().map(|p| p.id).chain(["custom"]).collect()
+}
+
+impl Default for Settings {
+    /// Fig. 7(a)'s gains without the auxiliary weight: a light weight to drag by hand.
+    fn default() -> Self {
+        Self {
+            law: "variable".into(),
+            torque_source: "current".into(),
+            preset: "custom".into(),
+            alpha: 0.0,
+            beta: 0.0,
+            gamma: 1.0,
+            delta: 1.0,
+            gain: params::GAIN.default,
+            cutoff_hz: params::CUTOFF_HZ.default,
+            tacho_ripple: 0.0,
+            noise_rad_s: 0.0,
+            hat_j: 0.0,
+            hat_fb: 0.0,
+            hat_fc: 0.0,
+            hat_kt: 0.0,
+            home_stiffness: 0.0,
+            key_force_n: params::KEY_FORCE.default,
+            alpha_on: true,
+            beta_on: true,
+            gamma_on: true,
+            delta_on: true,
+            aux_weight: false,
+            ideal_sensors: false,
         }
-        let get = |key: &str, what: &str| {
-            obj.get(key)
-                .ok_or_else(|| format!("missing setting '{key}' ({what})"))
-        };
+    }
+}
+
+impl Settings {
+    fn number_mut(&mut self, key: &str) -> Option<&mut f64> {
+        Some(match key {
+            "alpha" => &mut self.alpha,
+            "beta" => &mut self.beta,
+            "gamma" => &mut self.gamma,
+            "delta" => &mut self.delta,
+            "gain" => &mut self.gain,
+            "cutoff_hz" => &mut self.cutoff_hz,
+            "tacho_ripple" => &mut self.tacho_ripple,
+            "noise_rad_s" => &mut self.noise_rad_s,
+            "hat_j" => &mut self.hat_j,
+            "hat_fb" => &mut self.hat_fb,
+            "hat_fc" => &mut self.hat_fc,
+            "hat_kt" => &mut self.hat_kt,
+            "home_stiffness" => &mut self.home_stiffness,
+            "key_force_n" => &mut self.key_force_n,
+            _ => return None,
+        })
+    }
+
+    fn flag_mut(&mut self, key: &str) -> Option<&mut bool> {
+        Some(match key {
+            "alpha_on" => &mut self.alpha_on,
+            "beta_on" => &mut self.beta_on,
+            "gamma_on" => &mut self.gamma_on,
+            "delta_on" => &mut self.delta_on,
+            "aux_weight" => &mut self.aux_weight,
+            "ideal_sensors" => &mut self.ideal_sensors,
+            _ => return None,
+        })
+    }
+
+    /// Parses a JSON object holding every setting. Unknown or missing keys are errors.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let known: Vec<&str> = ["law", "torque_source", "preset"]
+            .into_iter()
+            .chain(NUMBERS.iter().map(|n| n.key))
+            .chain(FLAGS)
+            .collect();
+        let obj = Reader::new(text, &known)?;
+        let r = Reader { obj: &obj };
         let mut s = Self {
-            law: choice_of(
-                "law",
-                get("law", "one of off, gain-current, gain-voltage, variable")?,
-                &LAWS,
-            )?,
-            torque_source: choice_of(
-                "torque_source",
-                get("torque_source", "current or voltage")?,
-                &["current", "voltage"],
-            )?,
-            preset: choice_of("preset", get("preset", "a preset id or custom")?, &PRESETS)?,
+            law: r.choice("law", &LAWS)?,
+            torque_source: r.choice("torque_source", &["current", "voltage"])?,
+            preset: r.choice("preset", &preset_ids())?,
             ..Self::default()
         };
-        for (i, n) in NUMBERS.iter().enumerate() {
-            let what = format!("a number in [{}, {}]", n.min, n.max);
-            s.numbers[i] = number_of(n.key, get(n.key, &what)?, n)?;
+        for n in &NUMBERS {
+            let v = r.number(n)?;
+            *s.number_mut(n.key)
+                .ok_or("internal: a number setting without a field")? = v;
         }
-        for (i, f) in FLAGS.iter().enumerate() {
-            s.flags[i] = flag_of(f, get(f, "true or false")?)?;
+        for f in FLAGS {
+            let v = r.flag(f)?;
+            *s.flag_mut(f).ok_or("internal: a flag without a field")? = v;
         }
         // The whole run must be buildable too (cross-parameter rules).
         power_assist::closed_loop::ClosedLoop::new(s.loop_params()).map_err(|e| e.to_string())?;
         // A preset with changed settings is no longer the paper's experiment: it is custom,
         // so that the paper's table is never shown beside a run it does not describe.
-        if s.preset != "custom" {
-            let own = Self::preset(
-                &s.preset,
-                power_assist::experiments::preset(&s.preset).as_ref(),
-            )?;
-            if own.loop_params() != s.loop_params() {
-                s.preset = "custom".into();
-            }
+        if s.preset != "custom" && Self::preset(&s.preset)?.loop_params() != s.loop_params() {
+            s.preset = "custom".into();
         }
         Ok(s)
     }
 
     /// The settings as a JSON object (numbers as numbers, flags as booleans).
     pub fn to_json(&self) -> String {
-        let mut m = Map::new();
-        m.insert("law".into(), Value::from(self.law.clone()));
-        m.insert(
-            "torque_source".into(),
-            Value::from(self.torque_source.clone()),
-        );
-        m.insert("preset".into(), Value::from(self.preset.clone()));
-        for (i, n) in NUMBERS.iter().enumerate() {
-            m.insert(n.key.into(), Value::from(self.numbers[i]));
-        }
-        for (i, f) in FLAGS.iter().enumerate() {
-            m.insert((*f).into(), Value::from(self.flags[i]));
-        }
-        Value::Object(m).to_string()
-    }
-
-    /// A number by key.
-    pub fn number(&self, key: &str) -> f64 {
-        self.numbers[index(key)]
-    }
-
-    /// A flag by key.
-    pub fn flag(&self, key: &str) -> bool {
-        self.flags[flag_index(key)]
-    }
-
-    fn set_number(&mut self, key: &str, v: f64) {
-        self.numbers[index(key)] = v;
-    }
-
-    fn set_flag(&mut self, key: &str, v: bool) {
-        self.flags[flag_index(key)] = v;
+        serde_json::to_string(self).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
     }
 
     /// The compensation gains in force: a term switched off counts as 0.
     pub fn compensation(&self) -> Compensation {
-        let term = |k: &str| {
-            if self.flag(&format!("{k}_on")) {
-                self.number(k)
-            } else {
-                0.0
-            }
-        };
+        let on = |x: f64, on: bool| if on { x } else { 0.0 };
         Compensation {
-            home_stiffness_nm_per_rad: self.number("home_stiffness"),
+            home_stiffness_nm_per_rad: self.home_stiffness,
             home_theta_rad: START_THETA_RAD,
-            ..Compensation::new(term("alpha"), term("beta"), term("gamma"), term("delta"))
+            ..Compensation::new(
+                on(self.alpha, self.alpha_on),
+                on(self.beta, self.beta_on),
+                on(self.gamma, self.gamma_on),
+                on(self.delta, self.delta_on),
+            )
         }
     }
 
     /// The assist law in force.
     pub fn law(&self) -> AssistLaw {
-        let gain = self.number("gain");
         match self.law.as_str() {
             "off" => AssistLaw::Off,
-            "gain-current" => AssistLaw::GainCurrent { gain },
-            "gain-voltage" => AssistLaw::GainVoltage { gain },
+            "gain-current" => AssistLaw::GainCurrent { gain: self.gain },
+            "gain-voltage" => AssistLaw::GainVoltage { gain: self.gain },
             _ => AssistLaw::Variable(self.compensation()),
         }
     }
 
     /// The model's parameters for these settings (initial state: at rest at the start depth).
     pub fn loop_params(&self) -> LoopParams {
-        let winch = if self.flag("aux_weight") {
-            WinchParams::with_aux_weight()
-        } else {
-            WinchParams::default()
-        };
         LoopParams {
-            winch,
+            winch: if self.aux_weight {
+                WinchParams::with_aux_weight()
+            } else {
+                WinchParams::default()
+            },
             sensors: SensorParams {
-                ideal: self.flag("ideal_sensors"),
-                cutoff_hz: self.number("cutoff_hz"),
-                tacho_ripple_fraction: self.number("tacho_ripple"),
-                velocity_noise_rad_s: self.number("noise_rad_s"),
-                accel_noise_rad_s2: 10.0 * self.number("noise_rad_s"),
+                ideal: self.ideal_sensors,
+                cutoff_hz: self.cutoff_hz,
+                tacho_ripple_fraction: self.tacho_ripple,
+                velocity_noise_rad_s: self.noise_rad_s,
+                accel_noise_rad_s2: 10.0 * self.noise_rad_s,
                 ..SensorParams::default()
             },
             law: self.law(),
             hat_errors: HatErrors {
-                inertia: self.number("hat_j"),
-                viscous: self.number("hat_fb"),
-                coulomb: self.number("hat_fc"),
-                torque_constant: self.number("hat_kt"),
+                inertia: self.hat_j,
+                viscous: self.hat_fb,
+                coulomb: self.hat_fc,
+                torque_constant: self.hat_kt,
                 ..HatErrors::default()
             },
             torque_source: if self.torque_source == "voltage" {
@@ -375,40 +435,113 @@ impl Settings {
         }
     }
 
-    /// The settings of a preset: the paper's gains and rig, realistic sensors, exact hats.
-    pub fn preset(id: &str, scenario: Option<&Scenario>) -> Result<Self, String> {
-        let mut s = Self {
-            preset: id.to_string(),
-            law: "variable".into(),
+    /// The settings of a preset of the registry: its gains and rig, realistic sensors, exact
+    /// hats, every term on.
+    pub fn preset(id: &str) -> Result<Self, String> {
+        let p = ex::PRESETS.iter().find(|p| p.id == id).ok_or_else(|| {
+            format!(
+                "unknown preset '{}'; valid: {}",
+                echo(id),
+                preset_ids().join(", ")
+            )
+        })?;
+        let (alpha, beta, gamma, delta) = p.gains;
+        Ok(Self {
+            preset: p.id.to_string(),
+            alpha,
+            beta,
+            gamma,
+            delta,
+            aux_weight: p.protocol == Protocol::Step,
             ..Self::default()
-        };
-        if id == "free-handling" {
-            // Sec. 4.5: α = 0.85, β = 0.8, γ = δ = 1, no auxiliary weight.
-            for (k, v) in [
-                ("alpha", 0.85),
-                ("beta", 0.8),
-                ("gamma", 1.0),
-                ("delta", 1.0),
-            ] {
-                s.set_number(k, v);
+        })
+    }
+}
+
+/// The arm scene's settings.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ArmSettings {
+    /// One of [`ARM_LAWS`].
+    pub law: String,
+    /// α of link 1 (eq. 18).
+    pub alpha1: f64,
+    /// α of link 2.
+    pub alpha2: f64,
+    /// δ of link 1.
+    pub delta1: f64,
+    /// δ of link 2.
+    pub delta2: f64,
+    /// β of both joints.
+    pub beta: f64,
+    /// γ of both joints.
+    pub gamma: f64,
+    /// G of both joints (eq. 14).
+    pub gain: f64,
+    /// Compensate the coupling terms (Sec. 3.2).
+    pub coupling: bool,
+}
+
+impl Default for ArmSettings {
+    /// Gravity compensated, nothing else.
+    fn default() -> Self {
+        Self {
+            law: "gravity".into(),
+            alpha1: 0.0,
+            alpha2: 0.0,
+            delta1: 1.0,
+            delta2: 1.0,
+            beta: 0.0,
+            gamma: 0.0,
+            gain: params::GAIN.default,
+            coupling: true,
+        }
+    }
+}
+
+impl ArmSettings {
+    /// Parses a JSON object holding every arm setting, strictly.
+    pub fn from_json(text: &str) -> Result<Self, String> {
+        let known: Vec<&str> = ["law", "coupling"]
+            .into_iter()
+            .chain(ARM_NUMBERS.iter().map(|n| n.key))
+            .collect();
+        let obj = Reader::new(text, &known)?;
+        let r = Reader { obj: &obj };
+        let n = |i: usize| r.number(&ARM_NUMBERS[i]);
+        Ok(Self {
+            law: r.choice("law", &ARM_LAWS)?,
+            alpha1: n(0)?,
+            alpha2: n(1)?,
+            delta1: n(2)?,
+            delta2: n(3)?,
+            beta: n(4)?,
+            gamma: n(5)?,
+            gain: n(6)?,
+            coupling: r.flag("coupling")?,
+        })
+    }
+
+    /// The settings as JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).unwrap_or_else(|e| format!("{{\"error\":\"{e}\"}}"))
+    }
+
+    /// The arm's law for these settings.
+    pub fn law(&self) -> ArmLaw {
+        match self.law.as_str() {
+            "off" => ArmLaw::Off,
+            "gain" => ArmLaw::Gain {
+                gains: [self.gain; MAX_LINKS],
+            },
+            "virtual" => {
+                let mut v = VirtualArm::uniform(0.0, self.beta, self.gamma, 1.0);
+                v.alpha[..2].copy_from_slice(&[self.alpha1, self.alpha2]);
+                v.delta[..2].copy_from_slice(&[self.delta1, self.delta2]);
+                v.coupling = self.coupling;
+                ArmLaw::Virtual(v)
             }
-            return Ok(s);
+            _ => ArmLaw::GravityOnly,
         }
-        let sc = scenario.ok_or_else(|| format!("unknown preset '{id}'"))?;
-        let g = sc
-            .gains()
-            .ok_or_else(|| format!("preset '{id}' has no gains"))?;
-        for (k, v) in [
-            ("alpha", g.alpha),
-            ("beta", g.beta),
-            ("gamma", g.gamma),
-            ("delta", g.delta),
-        ] {
-            s.set_number(k, v);
-            s.set_flag(&format!("{k}_on"), true);
-        }
-        s.set_flag("aux_weight", sc.protocol == Protocol::Step);
-        Ok(s)
     }
 }
 
@@ -420,8 +553,7 @@ mod tests {
     /// paper table.
     #[test]
     fn a_preset_with_changed_settings_is_custom() {
-        let own =
-            Settings::preset("fig7a", power_assist::experiments::preset("fig7a").as_ref()).unwrap();
+        let own = Settings::preset("fig7a").unwrap();
         let mut v: Value = serde_json::from_str(&own.to_json()).unwrap();
         assert_eq!(Settings::from_json(&v.to_string()).unwrap().preset, "fig7a");
         v["alpha"] = Value::from(1.1);
@@ -447,6 +579,8 @@ mod tests {
     fn round_trip_through_json() {
         let s = Settings::default();
         assert_eq!(Settings::from_json(&s.to_json()).unwrap(), s);
+        let a = ArmSettings::default();
+        assert_eq!(ArmSettings::from_json(&a.to_json()).unwrap(), a);
     }
 
     #[test]
@@ -454,7 +588,7 @@ mod tests {
         let mut v: Value = serde_json::from_str(&Settings::default().to_json()).unwrap();
         v["alpha"] = Value::from("abc");
         let e = Settings::from_json(&v.to_string()).unwrap_err();
-        assert_eq!(e, "alpha must be a number in [0, 1.1], got \"abc\"");
+        assert_eq!(e, "alpha must be a number in [0, 1.2], got \"abc\"");
         v["alpha"] = Value::from(2.0);
         assert!(Settings::from_json(&v.to_string())
             .unwrap_err()
@@ -469,13 +603,61 @@ mod tests {
             .unwrap_err()
             .contains("nope"));
         assert!(Settings::from_json("[1]").unwrap_err().contains("object"));
+        let mut a: Value = serde_json::from_str(&ArmSettings::default().to_json()).unwrap();
+        a["alpha2"] = Value::from(9.0);
+        assert_eq!(
+            ArmSettings::from_json(&a.to_string()).unwrap_err(),
+            "alpha2 must be a number in [0, 1.2], got 9.0"
+        );
     }
 
     #[test]
     fn presets_carry_the_papers_gains() {
-        let sc = power_assist::experiments::preset("fig7d").unwrap();
-        let s = Settings::preset("fig7d", Some(&sc)).unwrap();
+        let s = Settings::preset("fig7d").unwrap();
         assert_eq!(s.compensation().alpha, 0.5);
-        assert!(s.flag("aux_weight"));
+        assert!(s.aux_weight);
+        assert!(Settings::preset("fig99")
+            .unwrap_err()
+            .contains("unknown preset"));
+    }
+
+    /// Every slider of the page takes its bounds from the one table: index.html's `min`/`max`
+    /// for each `data-key` (winch) and `data-arm` (arm) slider equal the model's range.
+    #[test]
+    fn the_html_sliders_match_the_one_table_of_ranges() {
+        let html = include_str!("../../../web/index.html");
+        let attr = |tag: &str, name: &str| -> Option<f64> {
+            let start = tag.find(&format!(" {name}=\""))? + name.len() + 3;
+            tag[start..].split('"').next()?.parse().ok()
+        };
+        let mut checked = 0;
+        for tag in html
+            .split('<')
+            .filter(|t| t.starts_with("input") && t.contains("type=\"range\""))
+        {
+            let key = |a: &str| {
+                let k = format!(" {a}=\"");
+                tag.find(&k)
+                    .map(|i| tag[i + k.len()..].split('"').next().unwrap_or(""))
+            };
+            let spec = if let Some(k) = key("data-key") {
+                NUMBERS.iter().find(|n| n.key == k).map(|n| n.spec)
+            } else if let Some(k) = key("data-arm") {
+                ARM_NUMBERS.iter().find(|n| n.key == k).map(|n| n.spec)
+            } else if key("id") == Some("arm-key-force") {
+                Some(&params::ARM_KEY_FORCE)
+            } else {
+                continue;
+            };
+            let spec = spec.unwrap_or_else(|| panic!("a slider with no setting: <{tag}"));
+            assert_eq!(attr(tag, "min"), Some(spec.min), "min of <{tag}");
+            assert_eq!(attr(tag, "max"), Some(spec.max), "max of <{tag}");
+            checked += 1;
+        }
+        assert_eq!(
+            checked,
+            NUMBERS.len() + ARM_NUMBERS.len() + 1,
+            "every setting has its slider"
+        );
     }
 }

@@ -5,15 +5,7 @@
 
 use crate::detector::{Identified, Measurement};
 use crate::error::{check_range, ParamError};
-
-/// Valid range of α: up to 1.2 so that students can pass the stability limit (Sec. 4.4).
-pub const ALPHA_RANGE: (f64, f64) = (0.0, 1.2);
-/// Valid range of β: up to 1.2 (β > 1 is negative damping, bounded by the travel limits).
-pub const BETA_RANGE: (f64, f64) = (0.0, 1.2);
-/// Valid range of γ and δ.
-pub const GAMMA_DELTA_RANGE: (f64, f64) = (0.0, 1.5);
-/// Valid range of the constant gain G (G = 1 is no assistance).
-pub const GAIN_RANGE: (f64, f64) = (1.0, 50.0);
+use crate::params;
 
 /// The independent compensation gains of eq. (16), with the weak "home" potential of Sec. 3.2.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,26 +39,11 @@ impl Compensation {
 
     /// Validates each gain against its range.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check_range("alpha", self.alpha, ALPHA_RANGE.0, ALPHA_RANGE.1)?;
-        check_range("beta", self.beta, BETA_RANGE.0, BETA_RANGE.1)?;
-        check_range(
-            "gamma",
-            self.gamma,
-            GAMMA_DELTA_RANGE.0,
-            GAMMA_DELTA_RANGE.1,
-        )?;
-        check_range(
-            "delta",
-            self.delta,
-            GAMMA_DELTA_RANGE.0,
-            GAMMA_DELTA_RANGE.1,
-        )?;
-        check_range(
-            "home_stiffness_nm_per_rad",
-            self.home_stiffness_nm_per_rad,
-            0.0,
-            1.0e-2,
-        )?;
+        params::ALPHA.check(self.alpha)?;
+        params::BETA.check(self.beta)?;
+        params::GAMMA.check(self.gamma)?;
+        params::DELTA.check(self.delta)?;
+        params::HOME_STIFFNESS.check(self.home_stiffness_nm_per_rad)?;
         check_range("home_theta_rad", self.home_theta_rad, 0.0, 1.0e4)?;
         Ok(())
     }
@@ -114,9 +91,7 @@ impl AssistLaw {
     pub fn validate(&self) -> Result<(), ParamError> {
         match self {
             Self::Off => Ok(()),
-            Self::GainCurrent { gain } | Self::GainVoltage { gain } => {
-                check_range("gain", *gain, GAIN_RANGE.0, GAIN_RANGE.1)
-            }
+            Self::GainCurrent { gain } | Self::GainVoltage { gain } => params::GAIN.check(*gain),
             Self::Variable(c) => c.validate(),
         }
     }

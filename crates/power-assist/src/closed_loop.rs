@@ -84,12 +84,7 @@ impl LoopParams {
             0.0,
             self.winch.floor_angle_rad(),
         )?;
-        check_range(
-            "initial_omega_rad_s",
-            self.initial_omega_rad_s,
-            -200.0,
-            200.0,
-        )?;
+        crate::params::INITIAL_VELOCITY.check(self.initial_omega_rad_s)?;
         Ok(())
     }
 }

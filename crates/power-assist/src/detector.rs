@@ -5,7 +5,8 @@
 //! ([`HatErrors`]), which is eq. (15)'s mismatch. The motor torque is taken from the measured
 //! current (Fig. 3) or from the amplifier input V_in (Sec. 2.4, eq. 12).
 
-use crate::error::{check_range, ParamError};
+use crate::error::ParamError;
+use crate::params;
 use crate::plant::WinchParams;
 use crate::sensors::SensorParams;
 
@@ -29,12 +30,12 @@ pub struct HatErrors {
 impl HatErrors {
     /// Validates each error (each within ±50 %).
     pub fn validate(&self) -> Result<(), ParamError> {
-        check_range("hat error J", self.inertia, -0.5, 0.5)?;
-        check_range("hat error Fb", self.viscous, -0.5, 0.5)?;
-        check_range("hat error Fc", self.coulomb, -0.5, 0.5)?;
-        check_range("hat error g", self.gravity, -0.5, 0.5)?;
-        check_range("hat error Kt", self.torque_constant, -0.5, 0.5)?;
-        check_range("hat error Ka", self.amplifier_gain, -0.5, 0.5)?;
+        params::HAT_J.check(self.inertia)?;
+        params::HAT_FB.check(self.viscous)?;
+        params::HAT_FC.check(self.coulomb)?;
+        params::HAT_G.check(self.gravity)?;
+        params::HAT_KT.check(self.torque_constant)?;
+        params::HAT_KA.check(self.amplifier_gain)?;
         Ok(())
     }
 

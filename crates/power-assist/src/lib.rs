@@ -9,6 +9,7 @@
 //! - [`closed_loop`]: everything wired as in Fig. 5.
 //! - [`theory`]: eqs. (21)-(26) and the linearised loop with its filters.
 //! - [`experiments`]: Sec. 4's protocols and metrics; [`report`]: the paper-versus-model table.
+//! - [`params`]: one definition (name, unit, range, default) per user-settable parameter.
 //! - [`arm`]: the n-link arm of eqs. (6), (19) and its plant; [`arm_loop`]: per-joint detection
 //!   (eq. 6), constant gain per joint (eq. 14) and the virtual manipulator (eqs. 18-20).
 //!
@@ -39,6 +40,7 @@ pub mod detector;
 pub mod error;
 pub mod experiments;
 pub mod paper;
+pub mod params;
 pub mod plant;
 pub mod report;
 pub mod sensors;

@@ -91,7 +91,7 @@ impl WinchParams {
     pub fn validate(&self) -> Result<(), ParamError> {
         check_range("drum_radius_m", self.drum_radius_m, 1e-4, 1.0)?;
         check_range("main_mass_kg", self.main_mass_kg, 0.0, 100.0)?;
-        check_range("aux_mass_kg", self.aux_mass_kg, 0.0, 10.0)?;
+        crate::params::AUX_MASS.check(self.aux_mass_kg)?;
         check_range("hand_mass_kg", self.hand_mass_kg, 0.0, 10.0)?;
         check_range("rotor_inertia_kg_m2", self.rotor_inertia_kg_m2, 0.0, 1.0)?;
         check_positive("viscous_nm_s_per_rad", self.viscous_nm_s_per_rad)?;

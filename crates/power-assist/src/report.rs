@@ -159,7 +159,7 @@ fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
                 ..Row::new(&format!("{prefix}.{}", m.key), &quantity, m.unit)
             });
         }
-        if let Some(g) = sc.gains().filter(|_| sc.id.starts_with("fig9")) {
+        if let Some(g) = sc.gains().filter(|_| sc.figure == Some(ex::Figure::Fig9)) {
             let mode = theory::dominant_mode(
                 &sc.params.winch,
                 &sc.params.sensors,

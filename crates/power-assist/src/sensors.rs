@@ -7,6 +7,7 @@
 
 use crate::error::{check_positive, check_range, ParamError};
 use crate::paper;
+use crate::params;
 
 /// Parameters of the whole sensor and actuator chain. `Default` is Sec. 4.1's rig.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -109,21 +110,16 @@ impl SensorParams {
 
     /// Validates every field once.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check_range("cutoff_hz", self.cutoff_hz, 0.5, 200.0)?;
-        check_range(
-            "tacho_ripple_fraction",
-            self.tacho_ripple_fraction,
-            0.0,
-            0.5,
-        )?;
+        params::CUTOFF_HZ.check(self.cutoff_hz)?;
+        params::TACHO_RIPPLE.check(self.tacho_ripple_fraction)?;
         check_range(
             "tacho_ripple_cycles_per_rev",
             self.tacho_ripple_cycles_per_rev,
             1.0,
             1000.0,
         )?;
-        check_range("velocity_noise_rad_s", self.velocity_noise_rad_s, 0.0, 10.0)?;
-        check_range("accel_noise_rad_s2", self.accel_noise_rad_s2, 0.0, 1000.0)?;
+        params::VELOCITY_NOISE.check(self.velocity_noise_rad_s)?;
+        params::ACCEL_NOISE.check(self.accel_noise_rad_s2)?;
         check_range(
             "differentiator_time_constant_s",
             self.differentiator_time_constant_s,

@@ -1,0 +1,257 @@
+//! Sec. 4.5's manual handling: a hand model moving the weight, the effort it takes, and how
+//! the outcome depends on the hand over a stated range of human hands.
+
+use super::sweep::{reversals, RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S};
+use super::START_THETA_RAD;
+use crate::assist::{AssistLaw, Compensation};
+use crate::closed_loop::{ClosedLoop, Hand, LoopParams, Sample};
+use crate::error::ParamError;
+use crate::paper;
+use crate::plant::WinchParams;
+
+/// The operator's hand in Sec. 4.5's manual handling: a mass carried with the weight and a
+/// spring-damper pulling it towards a target motion. The controller does not know the hand:
+/// its Ĵ is the rig's identified inertia, so the hand's mass lowers the effective α.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandModel {
+    /// Hand and forearm mass moving with the weight (assumption: 1.0 kg; human hand
+    /// impedance studies, e.g. Tsuji et al. 1995, report endpoint inertia of 0.5-2 kg).
+    pub mass_kg: f64,
+    /// Arm endpoint stiffness (assumption: 300 N/m, mid-range of the 200-800 N/m reported for
+    /// maintained posture in the same studies).
+    pub stiffness_n_per_m: f64,
+    /// Arm endpoint damping (assumption: 20 N s/m, mid-range of the 10-30 N s/m reported).
+    pub damping_n_s_per_m: f64,
+    /// Stroke of each move (0.2 m, keeping the speed under the A/D's 66 rad/s).
+    pub stroke_m: f64,
+    /// Duration of each move (1 s, minimum jerk).
+    pub move_s: f64,
+    /// Pause after each move: the operator holds the weight still at the end (2 s, long
+    /// enough to see ringing on stopping at the filter mode's 1-1.5 Hz).
+    pub hold_s: f64,
+    /// Down-and-up cycles.
+    pub cycles: u32,
+}
+
+/// The stated range of human hand impedance the handling results are shown over (the same
+/// studies): mass, stiffness and damping, low and high.
+pub const HAND_MASS_RANGE_KG: (f64, f64) = (0.5, 2.0);
+/// Endpoint stiffness range.
+pub const HAND_STIFFNESS_RANGE_N_PER_M: (f64, f64) = (200.0, 800.0);
+/// Endpoint damping range.
+pub const HAND_DAMPING_RANGE_N_S_PER_M: (f64, f64) = (10.0, 30.0);
+
+impl Default for HandModel {
+    fn default() -> Self {
+        Self {
+            mass_kg: 1.0,
+            stiffness_n_per_m: 300.0,
+            damping_n_s_per_m: 20.0,
+            stroke_m: 0.2,
+            move_s: 1.0,
+            hold_s: 2.0,
+            cycles: 2,
+        }
+    }
+}
+
+impl HandModel {
+    /// Target depth offset and velocity at `t_s`: minimum-jerk moves down, hold, up, hold.
+    pub fn target(&self, t_s: f64) -> (f64, f64) {
+        let cycle = 2.0 * (self.move_s + self.hold_s);
+        let tc = t_s.rem_euclid(cycle);
+        let mj = |u: f64| {
+            let u = u.clamp(0.0, 1.0);
+            (
+                10.0 * u.powi(3) - 15.0 * u.powi(4) + 6.0 * u.powi(5),
+                (30.0 * u.powi(2) - 60.0 * u.powi(3) + 30.0 * u.powi(4)) / self.move_s,
+            )
+        };
+        let half = self.move_s + self.hold_s;
+        let (p, v) = if tc < half {
+            mj(tc / self.move_s)
+        } else {
+            let (p, v) = mj((tc - half) / self.move_s);
+            (1.0 - p, -v)
+        };
+        (p * self.stroke_m, v * self.stroke_m)
+    }
+
+    /// Whether the target is moving at `t_s` (inside a move, not a hold).
+    pub fn moving(&self, t_s: f64) -> bool {
+        t_s.rem_euclid(self.move_s + self.hold_s) < self.move_s
+    }
+
+    /// Total duration of the handling task.
+    pub fn duration_s(&self) -> f64 {
+        f64::from(self.cycles) * 2.0 * (self.move_s + self.hold_s)
+    }
+}
+
+/// The operator's effort in a handling run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Effort {
+    /// Largest hand force while the target moves.
+    pub peak_n: f64,
+    /// Root-mean-square hand force while the target moves (the holds are not effort of moving).
+    pub rms_n: f64,
+    /// Largest distance between the weight and the hand's target.
+    pub max_tracking_error_m: f64,
+    /// RMS distance between the weight and the target during the holds: how well it stops.
+    pub hold_error_rms_m: f64,
+    /// Most velocity reversals in one hold by the visible-ringing criterion of Fig. 9
+    /// ([`RINGING_MIN_SWING_RAD_S`]): ringing on stopping when ≥ [`RINGING_MIN_REVERSALS`].
+    pub stop_reversals: usize,
+}
+
+impl Effort {
+    /// The weight rings when the operator stops it (Sec. 4.5 on α = 0.9).
+    pub fn rings_on_stopping(&self) -> bool {
+        self.stop_reversals >= RINGING_MIN_REVERSALS
+    }
+}
+
+/// Sec. 4.5: the hand moves the weight up and down with these gains (no auxiliary weight).
+pub fn manual_handling(
+    gains: Compensation,
+    hand: &HandModel,
+) -> Result<(Effort, Vec<Sample>), ParamError> {
+    let params = LoopParams {
+        winch: WinchParams {
+            hand_mass_kg: hand.mass_kg,
+            ..WinchParams::default()
+        },
+        law: AssistLaw::Variable(gains),
+        initial_theta_rad: START_THETA_RAD,
+        ..LoopParams::default()
+    };
+    let r = params.winch.drum_radius_m;
+    let start_depth = START_THETA_RAD * r;
+    let mut lp = ClosedLoop::new(params)?;
+    let period = params.sensors.control_period_s;
+    let steps = (hand.duration_s() / period).round() as usize;
+    let mut samples = Vec::with_capacity(steps);
+    let (mut peak, mut sum_sq, mut n_move, mut err) = (0.0f64, 0.0, 0usize, 0.0f64);
+    let (mut hold_sq, mut n_hold) = (0.0, 0usize);
+    for k in 0..steps {
+        let t = k as f64 * period;
+        let (p, v) = hand.target(t);
+        let h = Hand::Spring {
+            anchor_depth_m: start_depth + p,
+            anchor_velocity_m_s: v,
+            stiffness_n_per_m: hand.stiffness_n_per_m,
+            damping_n_s_per_m: hand.damping_n_s_per_m,
+        };
+        lp.step(h, period);
+        let s = *lp.sample();
+        let force = s.manual_torque_nm / r;
+        let e = s.theta_rad * r - start_depth - p;
+        if hand.moving(t) {
+            peak = peak.max(force.abs());
+            sum_sq += force * force;
+            n_move += 1;
+        } else {
+            hold_sq += e * e;
+            n_hold += 1;
+        }
+        err = err.max(e.abs());
+        samples.push(s);
+    }
+    let stop_reversals = (0..2 * hand.cycles as usize)
+        .map(|i| {
+            let t0 = i as f64 * (hand.move_s + hand.hold_s) + hand.move_s;
+            let hold: Vec<Sample> = samples
+                .iter()
+                .filter(|s| s.t_s >= t0 && s.t_s < t0 + hand.hold_s)
+                .copied()
+                .collect();
+            reversals(&hold, RINGING_MIN_SWING_RAD_S).len()
+        })
+        .max()
+        .unwrap_or(0);
+    Ok((
+        Effort {
+            peak_n: peak,
+            rms_n: (sum_sq / n_move.max(1) as f64).sqrt(),
+            max_tracking_error_m: err,
+            hold_error_rms_m: (hold_sq / n_hold.max(1) as f64).sqrt(),
+            stop_reversals,
+        },
+        samples,
+    ))
+}
+
+/// The handling cases of Sec. 4.5, from gravity only to every term compensated.
+pub fn handling_cases() -> [(&'static str, &'static str, Compensation); 5] {
+    [
+        (
+            "gravity",
+            "gravity only",
+            Compensation::new(0.0, 0.0, 0.0, 1.0),
+        ),
+        (
+            "coulomb",
+            "+ Coulomb (γ = 1)",
+            Compensation::new(0.0, 0.0, 1.0, 1.0),
+        ),
+        (
+            "viscous",
+            "+ viscous (β = 0.8)",
+            Compensation::new(0.0, paper::HANDLING_BETA, 1.0, 1.0),
+        ),
+        (
+            "inertia",
+            "+ inertia (α = 0.85)",
+            Compensation::new(paper::HANDLING_ALPHA, paper::HANDLING_BETA, 1.0, 1.0),
+        ),
+        (
+            "alpha090",
+            "α = 0.9, β = 0.8 (Sec. 4.5 felt it oscillate on stopping)",
+            Compensation::new(0.9, paper::HANDLING_BETA, 1.0, 1.0),
+        ),
+    ]
+}
+
+/// α grid on which [`stop_ringing_alpha`] looks for ringing on stopping.
+pub const HANDLING_ALPHA_GRID: (f64, f64, f64) = (0.80, 1.20, 0.05);
+
+/// The smallest α of [`HANDLING_ALPHA_GRID`] (β = 0.8, γ = δ = 1) at which this hand, moving
+/// the weight as [`HandModel`] does, makes it ring on stopping; `None` if none does.
+pub fn stop_ringing_alpha(hand: &HandModel) -> Result<Option<f64>, ParamError> {
+    let (lo, hi, step) = HANDLING_ALPHA_GRID;
+    let n = ((hi - lo) / step).round() as usize;
+    for k in 0..=n {
+        let alpha = (lo + step * k as f64).min(hi);
+        let gains = Compensation::new(alpha, paper::HANDLING_BETA, 1.0, 1.0);
+        if manual_handling(gains, hand)?.0.rings_on_stopping() {
+            return Ok(Some(alpha));
+        }
+    }
+    Ok(None)
+}
+
+/// The hands the handling results are shown over: the default, then every corner of the stated
+/// ranges of mass, stiffness and damping.
+pub fn hand_range() -> Vec<HandModel> {
+    let d = HandModel::default();
+    let mut v = vec![d];
+    for m in [HAND_MASS_RANGE_KG.0, HAND_MASS_RANGE_KG.1] {
+        for k in [
+            HAND_STIFFNESS_RANGE_N_PER_M.0,
+            HAND_STIFFNESS_RANGE_N_PER_M.1,
+        ] {
+            for b in [
+                HAND_DAMPING_RANGE_N_S_PER_M.0,
+                HAND_DAMPING_RANGE_N_S_PER_M.1,
+            ] {
+                v.push(HandModel {
+                    mass_kg: m,
+                    stiffness_n_per_m: k,
+                    damping_n_s_per_m: b,
+                    ..d
+                });
+            }
+        }
+    }
+    v
+}

@@ -1,0 +1,256 @@
+//! Reading a record as the paper read its figures: rates, final velocities, decay times,
+//! overshoot, and each preset's metrics beside the paper's and the theory's values.
+
+use super::{Readout, Scenario};
+use crate::closed_loop::Sample;
+use crate::paper;
+
+pub(crate) fn velocities(samples: &[Sample]) -> impl Iterator<Item = (f64, f64)> + '_ {
+    samples.iter().map(|s| (s.t_s, s.omega_meas_rad_s))
+}
+
+/// Mean recorded velocity over the last `window_s` of the record.
+pub fn final_velocity(samples: &[Sample], window_s: f64) -> f64 {
+    let end = samples.last().map_or(0.0, |s| s.t_s);
+    mean(
+        velocities(samples)
+            .filter(|(t, _)| *t >= end - window_s)
+            .map(|(_, v)| v),
+    )
+}
+
+fn mean(xs: impl Iterator<Item = f64>) -> f64 {
+    let (sum, n) = xs.fold((0.0, 0usize), |(s, n), x| (s + x, n + 1));
+    if n == 0 {
+        0.0
+    } else {
+        sum / n as f64
+    }
+}
+
+/// First time the recorded velocity reaches `level` (rising), if it does.
+pub fn first_time_at_or_above(samples: &[Sample], level: f64) -> Option<f64> {
+    velocities(samples)
+        .find(|(_, v)| *v >= level)
+        .map(|(t, _)| t)
+}
+
+/// First time the recorded velocity falls to `level` or below, if it does.
+pub fn first_time_at_or_below(samples: &[Sample], level: f64) -> Option<f64> {
+    velocities(samples)
+        .find(|(_, v)| *v <= level)
+        .map(|(t, _)| t)
+}
+
+/// Initial rate of a first-order rise, read as a first-order record is read by hand:
+/// θ̇(∞) / t₆₃, with θ̇(∞) the mean of the last 0.5 s and t₆₃ the time the recorded velocity
+/// first reaches 63.2 % of it (for eq. 23, θ̇(∞)/τ is exactly eq. 24).
+pub fn first_order_initial_rate(samples: &[Sample]) -> Option<f64> {
+    let w_inf = final_velocity(samples, 0.5);
+    let t63 = first_time_at_or_above(samples, (1.0 - (-1.0f64).exp()) * w_inf)?;
+    (t63 > 0.0).then(|| w_inf / t63)
+}
+
+/// Rate of a rise that does not settle (β = 1): least-squares slope of the recorded velocity
+/// between its first passages of 10 % and 90 % of the A/D range, the "nearly linear increase"
+/// up to the saturation that Sec. 4.2 describes.
+pub fn ramp_rate(samples: &[Sample], full_scale_rad_s: f64) -> Option<f64> {
+    let t_lo = first_time_at_or_above(samples, 0.1 * full_scale_rad_s)?;
+    let t_hi = first_time_at_or_above(samples, 0.9 * full_scale_rad_s)?;
+    let pts: Vec<(f64, f64)> = velocities(samples)
+        .filter(|(t, _)| *t >= t_lo && *t <= t_hi)
+        .collect();
+    slope(&pts)
+}
+
+/// Least-squares slope of (x, y) points.
+pub fn slope(pts: &[(f64, f64)]) -> Option<f64> {
+    if pts.len() < 2 {
+        return None;
+    }
+    let n = pts.len() as f64;
+    let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
+    let my = pts.iter().map(|p| p.1).sum::<f64>() / n;
+    let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
+    let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+    (sxx > 0.0).then(|| sxy / sxx)
+}
+
+/// Largest recorded velocity.
+pub fn peak_velocity(samples: &[Sample]) -> f64 {
+    velocities(samples)
+        .map(|(_, v)| v)
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// Decay time constant: the time the recorded velocity first falls to 1/e of its start.
+pub fn decay_time_constant(samples: &[Sample]) -> Option<f64> {
+    let w0 = samples.first()?.omega_meas_rad_s;
+    first_time_at_or_below(samples, w0 * (-1.0f64).exp())
+}
+
+/// Change of the recorded velocity over the record: mean of the last 0.1 s minus the start.
+pub fn velocity_change(samples: &[Sample]) -> Option<f64> {
+    let w0 = samples.first()?.omega_meas_rad_s;
+    Some(final_velocity(samples, 0.1) - w0)
+}
+
+/// Overshoot of a step response: (peak − final) / final, final over the last 0.5 s.
+pub fn overshoot(samples: &[Sample]) -> f64 {
+    let f = final_velocity(samples, 0.5);
+    if f.abs() < 1e-9 {
+        0.0
+    } else {
+        (peak_velocity(samples) - f) / f
+    }
+}
+
+/// Undershoot of a damping record: how far the velocity swings below zero, in rad/s.
+pub fn undershoot(samples: &[Sample]) -> f64 {
+    -velocities(samples).map(|(_, v)| v).fold(0.0, f64::min)
+}
+
+/// Half the peak-to-peak recorded velocity within `[t0, t1)`.
+pub fn oscillation_amplitude(samples: &[Sample], t0: f64, t1: f64) -> f64 {
+    let (lo, hi) = velocities(samples)
+        .filter(|(t, _)| *t >= t0 && *t < t1)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, v)| {
+            (lo.min(v), hi.max(v))
+        });
+    if hi >= lo {
+        0.5 * (hi - lo)
+    } else {
+        0.0
+    }
+}
+
+/// Frequency of the oscillation about its mean within `[t0, t1)`: (n − 1) periods between
+/// the first and the last of n upward mean crossings, each interpolated linearly. 0 if fewer
+/// than two crossings.
+pub fn oscillation_frequency(samples: &[Sample], t0: f64, t1: f64) -> f64 {
+    let pts: Vec<(f64, f64)> = velocities(samples)
+        .filter(|(t, _)| *t >= t0 && *t < t1)
+        .collect();
+    let m = mean(pts.iter().map(|p| p.1));
+    let ups: Vec<f64> = pts
+        .windows(2)
+        .filter(|w| w[0].1 < m && w[1].1 >= m)
+        .map(|w| w[0].0 + (m - w[0].1) / (w[1].1 - w[0].1) * (w[1].0 - w[0].0))
+        .collect();
+    match (ups.first(), ups.last()) {
+        (Some(a), Some(b)) if ups.len() >= 2 && b > a => (ups.len() - 1) as f64 / (b - a),
+        _ => 0.0,
+    }
+}
+
+/// One metric of a scenario: the paper's value, the model's (measured from the record by the
+/// method its function states) and the theory's (eqs. 23-26), where each exists.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Metric {
+    /// Stable key, `initial_rate`, …
+    pub key: &'static str,
+    /// What is measured, in words.
+    pub label: &'static str,
+    /// Where the theory's value comes from (`eq. 24`), or empty.
+    pub source: &'static str,
+    /// SI unit.
+    pub unit: &'static str,
+    /// The paper's value.
+    pub paper: Option<f64>,
+    /// The model's value, from the recorded samples.
+    pub model: Option<f64>,
+    /// The theory's value.
+    pub theory: Option<f64>,
+    /// Why model and paper differ, where they do beyond the reading tolerance.
+    pub note: &'static str,
+    /// Whether the paper's number is a calibration input of the model or an output.
+    pub role: Role,
+}
+
+/// What a paper number is to the model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// The model's parameters were derived from it (or it holds by construction): agreement
+    /// is no evidence.
+    Input,
+    /// The model computes it from physics: agreement is a test.
+    Output,
+}
+
+impl Role {
+    /// `input` or `output`, as the JSON report writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Input => "input",
+            Self::Output => "output",
+        }
+    }
+}
+
+impl Metric {
+    fn input(self, why: &'static str) -> Self {
+        Self {
+            role: Role::Input,
+            note: why,
+            ..self
+        }
+    }
+}
+
+/// The metrics the paper reports for a preset scenario (by its typed [`Readout`]), measured on `samples` (its record).
+/// Empty for a scenario the paper reports nothing on.
+pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
+    let th = sc.theory();
+    let to = sc.params.winch.aux_weight_torque_nm();
+    let fs = paper::AD_VELOCITY_LIMIT_RAD_S;
+    let m = |key, label, source, unit, paper, model, theory: Option<f64>, note| Metric {
+        key,
+        label,
+        source,
+        unit,
+        paper,
+        model,
+        theory,
+        note,
+        role: Role::Output,
+    };
+    let rate = th.map(|t| t.initial_rate(to));
+    let fin = th.map(|t| t.final_velocity(to));
+    match sc.readout {
+        Readout::GravityOnly => vec![m("final_velocity", "final velocity", "", "rad/s",
+            Some(paper::GRAVITY_ONLY_FINAL_VELOCITY_RAD_S), Some(final_velocity(samples, 0.5)),
+            fin.map(|v| v.max(0.0)), "").input("calibration: zero by construction (the static friction 1.2 m g r exceeds the auxiliary weight's m g r)")],
+        Readout::Fig7a => vec![
+            m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7A_INITIAL_RATE_RAD_S2),
+                first_order_initial_rate(samples), rate, "").input("calibration: J = m g r / 61 (WinchParams::rotor_inertia_kg_m2)"),
+            m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7A_FINAL_VELOCITY_RAD_S),
+                Some(final_velocity(samples, 0.5)), fin, "").input("calibration: F_b = m g r / 28 (WinchParams::viscous_nm_s_per_rad)"),
+        ],
+        Readout::Fig7b => vec![
+            m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7B_INITIAL_RATE_RAD_S2),
+                first_order_initial_rate(samples), rate,
+                "the 10 Hz filter delays the viscous compensation: an added inertia F_b*sqrt(2)/w_c"),
+            m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7B_FINAL_VELOCITY_RAD_S),
+                Some(final_velocity(samples, 0.5)), fin,
+                "a linear viscous model doubles 28 to 56 exactly; the steady state sits on one D/A level (0.55 mN m, 3.2 rad/s apart here): the band over D/A offsets of +-1/2 LSB holds 56 and stops 0.9 % below 58"),
+        ],
+        Readout::Fig7c => vec![
+            m("rate", "constant acceleration", "eq. 24", "rad/s^2", Some(paper::FIG7C_RATE_RAD_S2),
+                ramp_rate(samples, fs), rate, ""),
+            m("saturation_velocity", "recorded velocity limit", "A/D", "rad/s",
+                Some(paper::FIG7C_SATURATION_VELOCITY_RAD_S), Some(peak_velocity(samples)), None, "")
+                .input("calibration: the A/D range is set to the reported 66 rad/s"),
+        ],
+        Readout::Fig7d => vec![m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7D_INITIAL_RATE_RAD_S2),
+            ramp_rate(samples, fs), rate, "filter lag of the viscous and inertia terms lowers the theory's 122")],
+        Readout::Fig8 => vec![m("time_constant", "decay to 1/e of 60 rad/s", "eq. 26", "s", None,
+            decay_time_constant(samples), th.map(|t| t.time_constant_s()), "")],
+        Readout::Fig8Beta1 => vec![m("velocity_change", "velocity change over 5 s", "beta = 1", "rad/s",
+            Some(paper::FIG8_BETA1_VELOCITY_CHANGE_RAD_S), velocity_change(samples), Some(0.0), "")],
+        Readout::Fig9Step => vec![m("overshoot",
+            "overshoot of the step response", "", "1", None, Some(overshoot(samples)), None, "")],
+        Readout::Fig9Damping => vec![m("undershoot", "swing below zero after release", "", "rad/s",
+            None, Some(undershoot(samples)), None, "")],
+        Readout::None => Vec::new(),
+    }
+}
