@@ -236,7 +236,7 @@ struct Reader<'a> {
 }
 
 impl<'a> Reader<'a> {
-    fn new(text: &str, known: &[&str]) -> Result<Map<String, Value>, String> {
+    fn parse(text: &str, known: &[&str]) -> Result<Map<String, Value>, String> {
         let v: Value = serde_json::from_str(text)
             .map_err(|e| format!("settings are not valid JSON: {}", echo(&e.to_string())))?;
         let Value::Object(obj) = v else {
@@ -344,7 +344,7 @@ impl Settings {
             .chain(NUMBERS.iter().map(|n| n.key))
             .chain(FLAGS)
             .collect();
-        let obj = Reader::new(text, &known)?;
+        let obj = Reader::parse(text, &known)?;
         let r = Reader { obj: &obj };
         let mut s = Self {
             law: r.choice("law", &LAWS)?,
@@ -505,7 +505,7 @@ impl ArmSettings {
             .into_iter()
             .chain(ARM_NUMBERS.iter().map(|n| n.key))
             .collect();
-        let obj = Reader::new(text, &known)?;
+        let obj = Reader::parse(text, &known)?;
         let r = Reader { obj: &obj };
         let n = |i: usize| r.number(&ARM_NUMBERS[i]);
         Ok(Self {
