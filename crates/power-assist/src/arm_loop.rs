@@ -11,7 +11,8 @@ use nalgebra::Vector2;
 use crate::arm::{Arm, ArmInput, ArmParams, ArmPlant, JointMatrix, JointVector, MAX_LINKS};
 use crate::closed_loop::PeriodClock;
 use crate::error::{check_range, ParamError};
-use crate::sensors::{Converter, Differentiator, LowPass, SensorParams};
+use crate::params;
+use crate::sensors::{Actuator, SensorChain, SensorParams};
 
 /// The virtual manipulator of Sec. 3.2: per link, the fraction of its mass the motors take
 /// away for inertia (α_l = (M_l − M'_l)/M_l) and for gravity (δ_l); per joint, β_i and γ_i.
@@ -107,6 +108,14 @@ impl ArmLoopParams {
     pub fn validate(&self) -> Result<(), ParamError> {
         self.arm.validate()?;
         self.sensors.validate()?;
+        let chain = SensorParams::default();
+        if self.sensors.torque_constant_nm_per_a != chain.torque_constant_nm_per_a
+            || self.sensors.current_limit_a != chain.current_limit_a
+        {
+            return Err(ParamError::Inconsistent {
+                rule: "an arm's torque constants and current limits are set per link (ArmParams); leave the sensor chain's torque_constant_nm_per_a and current_limit_a at their defaults",
+            });
+        }
         check_range("hat error mass", self.hat_errors.mass, -0.5, 0.5)?;
         check_range("hat error viscous", self.hat_errors.viscous, -0.5, 0.5)?;
         check_range("hat error coulomb", self.hat_errors.coulomb, -0.5, 0.5)?;
@@ -116,12 +125,12 @@ impl ArmLoopParams {
             check_range("q0", self.q0[i], -10.0, 10.0)?;
             check_range("qd0", self.qd0[i], -50.0, 50.0)?;
             match &self.law {
-                ArmLaw::Gain { gains } => check_range("gain", gains[i], 1.0, 50.0)?,
+                ArmLaw::Gain { gains } => params::GAIN.check(gains[i])?,
                 ArmLaw::Virtual(v) => {
-                    check_range("alpha", v.alpha[i], 0.0, 1.2)?;
-                    check_range("beta", v.beta[i], 0.0, 1.2)?;
-                    check_range("gamma", v.gamma[i], 0.0, 1.5)?;
-                    check_range("delta", v.delta[i], 0.0, 1.5)?;
+                    params::ALPHA.check(v.alpha[i])?;
+                    params::BETA.check(v.beta[i])?;
+                    params::GAMMA.check(v.gamma[i])?;
+                    params::DELTA.check(v.delta[i])?;
                 }
                 ArmLaw::Off | ArmLaw::GravityOnly => {}
             }
@@ -272,14 +281,10 @@ pub struct ArmSample {
     pub tip_sensor_n: Vector2<f64>,
 }
 
+/// One joint's chain (the winch's, block for block) and the direction its Coulomb terms use.
 #[derive(Debug, Clone)]
 struct Channel {
-    differentiator: Differentiator,
-    velocity_filter: LowPass,
-    accel_filter: LowPass,
-    torque_filter: LowPass,
-    velocity_ad: Converter,
-    accel_ad: Converter,
+    chain: SensorChain,
     direction: f64,
 }
 
@@ -310,23 +315,18 @@ impl ArmLoop {
             l.static_coulomb_nm = l.static_coulomb_nm.map(|s| s * (1.0 + e.coulomb));
         }
         let hat = Arm::new(hat_params)?;
-        let s = &params.sensors;
-        let conv = |limit: f64| {
-            if s.ideal {
-                Converter::ideal()
-            } else {
-                Converter::new(limit, s.converter_bits)
-            }
-        };
-        let period = s.control_period_s;
-        let channels = (0..arm.joints())
-            .map(|_| Channel {
-                differentiator: Differentiator::new(s),
-                velocity_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
-                accel_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
-                torque_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
-                velocity_ad: conv(s.velocity_limit_rad_s),
-                accel_ad: conv(s.accel_limit_rad_s2),
+        let channels = params.arm.links[..arm.joints()]
+            .iter()
+            .enumerate()
+            .map(|(i, l)| Channel {
+                chain: SensorChain::new(
+                    &params.sensors,
+                    Actuator {
+                        torque_constant_nm_per_a: l.torque_constant_nm_per_a,
+                        current_limit_a: l.current_limit_a,
+                    },
+                    i as u64,
+                ),
                 direction: 1.0,
             })
             .collect();
@@ -373,14 +373,11 @@ impl ArmLoop {
         let links = &self.params.arm.links;
         for (i, ch) in self.channels.iter_mut().enumerate() {
             let v = st.qd[i];
-            ch.differentiator.reset_to(v);
-            ch.velocity_filter.reset_to(v);
-            ch.accel_filter.reset_to(0.0);
             let hold = d.gravity[i] + d.coriolis[i] + links[i].viscous_nm_s_per_rad * v;
             self.current[i] = (hold / links[i].torque_constant_nm_per_a)
                 .clamp(-links[i].current_limit_a, links[i].current_limit_a);
-            ch.torque_filter
-                .reset_to(self.hat.params().links[i].torque_constant_nm_per_a * self.current[i]);
+            let measured = self.hat.params().links[i].torque_constant_nm_per_a * self.current[i];
+            ch.chain.reset(st.q[i], v, measured);
             ch.direction = if v < 0.0 { -1.0 } else { 1.0 };
         }
         self.periods = 0;
@@ -535,21 +532,16 @@ impl ArmLoop {
         let mut tm_m = JointVector::zeros();
         let mut at_rest = [false; MAX_LINKS];
         let exact_qdd = self.plant.acceleration();
+        let t = self.time_s();
         for i in 0..n {
             let ch = &mut self.channels[i];
-            let (v_ad, a_ad) = if s.ideal {
-                (st.qd[i], exact_qdd[i])
-            } else {
-                (
-                    ch.velocity_ad.convert(st.qd[i]),
-                    ch.accel_ad.convert(ch.differentiator.output(st.qd[i])),
-                )
-            };
-            qd_m[i] = ch.velocity_filter.step(v_ad);
-            qdd_m[i] = ch.accel_filter.step(a_ad);
-            tm_m[i] = ch
-                .torque_filter
-                .step(hat_links[i].torque_constant_nm_per_a * self.current[i]);
+            let r = ch
+                .chain
+                .sample(st.q[i], st.qd[i], exact_qdd[i], self.current[i], t);
+            let f = ch
+                .chain
+                .filter(&r, hat_links[i].torque_constant_nm_per_a * r.current_ad);
+            (qd_m[i], qdd_m[i], tm_m[i]) = (f.omega_rad_s, f.accel_rad_s2, f.motor_torque_nm);
             at_rest[i] = qd_m[i].abs() < self.params.rest_band_rad_s;
             if !at_rest[i] {
                 ch.direction = qd_m[i].signum();
@@ -570,17 +562,12 @@ impl ArmLoop {
             }
             bias = c0;
         }
-        // D/A, servo amplifiers (current limits), motors.
+        // D/A, servo amplifiers (current limits), motors: V_in = T_cmd / (K̂_t K̂_a) (eq. 11).
         let mut motor = JointVector::zeros();
         for i in 0..n {
-            let (kt, lim) = (links[i].torque_constant_nm_per_a, links[i].current_limit_a);
-            let hat_kt = hat_links[i].torque_constant_nm_per_a;
-            self.current[i] = if s.ideal {
-                bias[i] / hat_kt
-            } else {
-                (bias[i] / hat_kt).clamp(-lim, lim)
-            };
-            motor[i] = kt * self.current[i];
+            let per_volt = hat_links[i].torque_constant_nm_per_a * s.amplifier_gain_a_per_v;
+            (_, self.current[i]) = self.channels[i].chain.output(bias[i] / per_volt, 0.0);
+            motor[i] = links[i].torque_constant_nm_per_a * self.current[i];
         }
         let (external, tip) = self.load_torques(loads, &st.q, &st.qd);
         self.sample = ArmSample {
@@ -610,7 +597,7 @@ impl ArmLoop {
             );
             let st = self.plant.state();
             for i in 0..n {
-                self.channels[i].differentiator.step(st.qd[i], h);
+                self.channels[i].chain.follow(st.q[i], st.qd[i], h);
             }
         }
         self.periods += 1;

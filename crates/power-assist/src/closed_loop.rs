@@ -10,9 +10,7 @@ use crate::assist::{AssistLaw, TorqueCommand};
 use crate::detector::{Detector, HatErrors, Identified, Measurement, TorqueSource};
 use crate::error::{check_range, ParamError};
 use crate::plant::{Contact, PlantInput, Winch, WinchParams};
-use crate::sensors::{
-    Converter, CurrentMonitor, Differentiator, LowPass, Noise, SensorParams, ServoAmplifier, Tacho,
-};
+use crate::sensors::{Actuator, Readings, SensorChain, SensorParams};
 
 /// Largest hand force the spring coupling passes on (a strong pull, N).
 pub const HAND_FORCE_LIMIT_N: f64 = 50.0;
@@ -227,15 +225,6 @@ struct Command {
     current_a: f64,
 }
 
-/// What the converters deliver at one sample, before the low-pass.
-#[derive(Debug, Clone, Copy)]
-struct Readings {
-    tacho_v: f64,
-    omega_ad: f64,
-    accel_ad: f64,
-    current_ad: f64,
-}
-
 impl Sample {
     /// The sample as one line of the run CSV (columns of [`CSV_HEADER`]), with a newline.
     pub fn csv_row(&self) -> String {
@@ -258,20 +247,8 @@ impl Sample {
 pub struct ClosedLoop {
     params: LoopParams,
     plant: Winch,
-    tacho: Tacho,
-    differentiator: Differentiator,
-    velocity_ad: Converter,
-    accel_ad: Converter,
-    current_ad: Converter,
-    dac: Converter,
-    dac_offset_v: f64,
-    velocity_filter: LowPass,
-    accel_filter: LowPass,
-    torque_filter: LowPass,
-    amplifier: ServoAmplifier,
-    current_monitor: CurrentMonitor,
+    chain: SensorChain,
     detector: Detector,
-    noise: Noise,
     direction: f64,
     current_a: f64,
     v_in: f64,
@@ -305,32 +282,11 @@ impl ClosedLoop {
         let mut plant = Winch::new(params.winch, params.initial_theta_rad)?;
         plant.set_initial(params.initial_theta_rad, params.initial_omega_rad_s)?;
         plant.reset();
-        let conv = |limit: f64| {
-            if s.ideal {
-                Converter::ideal()
-            } else {
-                Converter::new(limit, s.converter_bits)
-            }
-        };
-        let dac = conv(s.dac_limit_v);
-        let period = s.control_period_s;
         let hats = Identified::from_truth(&params.winch, s, &params.hat_errors);
         let mut lp = Self {
             plant,
-            tacho: Tacho::new(s),
-            differentiator: Differentiator::new(s),
-            velocity_ad: conv(s.velocity_limit_rad_s),
-            accel_ad: conv(s.accel_limit_rad_s2),
-            current_ad: conv(s.current_limit_a * 1.02),
-            dac_offset_v: s.dac_offset_lsb * dac.lsb(),
-            dac,
-            velocity_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
-            accel_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
-            torque_filter: LowPass::new(s.cutoff_hz, period, s.ideal),
-            amplifier: ServoAmplifier::new(s),
-            current_monitor: CurrentMonitor::new(s),
+            chain: SensorChain::new(s, Actuator::of(s), 0),
             detector: Detector::new(hats),
-            noise: Noise::new(s.noise_seed),
             direction: params.rest_direction,
             current_a: 0.0,
             v_in: 0.0,
@@ -347,8 +303,6 @@ impl ClosedLoop {
     /// steady state by the motor (gravity, friction and viscous drag balanced), filters settled.
     pub fn reset(&mut self) {
         self.plant.reset();
-        self.noise.reset();
-        self.current_monitor.reset();
         let st = self.plant.state();
         let w = &self.params.winch;
         let dir = if st.omega_rad_s == 0.0 {
@@ -369,22 +323,20 @@ impl ClosedLoop {
         self.current_a =
             (hold_nm / s.torque_constant_nm_per_a).clamp(-s.current_limit_a, s.current_limit_a);
         self.v_in = self.current_a / s.amplifier_gain_a_per_v;
-        let v = self.tacho.output(st.theta_rad, st.omega_rad_s);
-        self.differentiator.reset_to(v);
-        self.velocity_filter.reset_to(v);
-        self.accel_filter.reset_to(0.0);
         let hats = self.detector.hats();
         let measured_torque = match self.params.torque_source {
             TorqueSource::Current => hats.torque_constant_nm_per_a * self.current_a,
             TorqueSource::Voltage => hats.torque_per_volt() * self.v_in,
         };
-        self.torque_filter.reset_to(measured_torque);
+        let v = self
+            .chain
+            .reset(st.theta_rad, st.omega_rad_s, measured_torque);
         self.periods = 0;
         self.clock.reset();
         self.sample = Sample {
             theta_rad: st.theta_rad,
             omega_rad_s: st.omega_rad_s,
-            omega_meas_rad_s: self.velocity_ad.convert(v),
+            omega_meas_rad_s: self.chain.converts_velocity(v),
             omega_filtered_rad_s: v,
             motor_torque_nm: s.torque_constant_nm_per_a * self.current_a,
             manual_torque_nm: w.aux_weight_torque_nm(),
@@ -472,13 +424,15 @@ impl ClosedLoop {
         let detected_nm = self.detector.detect(m);
         let command = self.params.law.torque_command(m, hats, detected_nm);
         let per_volt = hats.torque_per_volt();
-        let dac_v = self.dac.convert(command.digital_nm / per_volt) + self.dac_offset_v;
-        let v_in = dac_v + command.gravity_offset_nm / per_volt;
+        let (v_in, current_a) = self.chain.output(
+            command.digital_nm / per_volt,
+            command.gravity_offset_nm / per_volt,
+        );
         Command {
             detected_nm,
             command,
             v_in,
-            current_a: self.amplifier.current_a(v_in),
+            current_a,
         }
     }
 
@@ -490,49 +444,24 @@ impl ClosedLoop {
         w.aux_weight_torque_nm() + hand.torque_nm(st.theta_rad * r, st.omega_rad_s * r, r)
     }
 
-    /// Internal sensors and A/D (Sec. 4.1): tacho, differentiator, current monitor, each with
-    /// its noise, through its converter. Ideal sensors read the plant exactly.
+    /// Internal sensors and A/D (Sec. 4.1), through the chain.
     fn sample_sensors(&mut self) -> Readings {
-        let s = self.params.sensors;
         let st = self.plant.state();
-        let tacho_v = self.tacho.output(st.theta_rad, st.omega_rad_s);
-        if s.ideal {
-            return Readings {
-                tacho_v,
-                omega_ad: st.omega_rad_s,
-                accel_ad: self.plant.acceleration_rad_s2(),
-                current_ad: self.current_a,
-            };
-        }
-        let (vn, an) = if s.velocity_noise_rad_s > 0.0 || s.accel_noise_rad_s2 > 0.0 {
-            (
-                s.velocity_noise_rad_s * self.noise.gaussian(),
-                s.accel_noise_rad_s2 * self.noise.gaussian(),
-            )
-        } else {
-            (0.0, 0.0)
-        };
-        let monitor = self.current_monitor.read(self.current_a, self.time_s());
-        Readings {
-            tacho_v,
-            omega_ad: self.velocity_ad.convert(tacho_v + vn),
-            accel_ad: self
-                .accel_ad
-                .convert(self.differentiator.output(tacho_v) + an),
-            current_ad: self.current_ad.convert(monitor),
-        }
+        let exact_accel = self.plant.acceleration_rad_s2();
+        let t = self.time_s();
+        self.chain
+            .sample(st.theta_rad, st.omega_rad_s, exact_accel, self.current_a, t)
     }
 
     /// The 10 Hz low-pass on every channel the computer uses, and the Coulomb direction.
     fn measure(&mut self, r: &Readings) -> Measurement {
-        let omega_f = self.velocity_filter.step(r.omega_ad);
-        let accel_f = self.accel_filter.step(r.accel_ad);
         let hats = self.detector.hats();
         let torque_raw = match self.params.torque_source {
             TorqueSource::Current => hats.torque_constant_nm_per_a * r.current_ad,
             TorqueSource::Voltage => hats.torque_per_volt() * self.v_in,
         };
-        let torque_f = self.torque_filter.step(torque_raw);
+        let f = self.chain.filter(r, torque_raw);
+        let (omega_f, accel_f, torque_f) = (f.omega_rad_s, f.accel_rad_s2, f.motor_torque_nm);
         let theta = self.plant.state().theta_rad;
         let at_rest = omega_f.abs() < self.params.rest_band_rad_s;
         if !at_rest {
@@ -657,7 +586,7 @@ impl ClosedLoop {
             at_rest: m.at_rest,
             current_a: self.current_a,
             current_saturated: self.current_a.abs() >= s.current_limit_a,
-            velocity_saturated: !s.ideal && self.velocity_ad.saturates(readings.tacho_v),
+            velocity_saturated: self.chain.velocity_saturated(readings.tacho_v),
         };
         self.integrate(hand, manual_nm, motor_nm);
         self.periods += 1;
@@ -682,8 +611,7 @@ impl ClosedLoop {
                 h,
             );
             let st = self.plant.state();
-            self.differentiator
-                .step(self.tacho.output(st.theta_rad, st.omega_rad_s), h);
+            self.chain.follow(st.theta_rad, st.omega_rad_s, h);
         }
     }
 }

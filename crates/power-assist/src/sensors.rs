@@ -363,17 +363,216 @@ pub struct ServoAmplifier {
 }
 
 impl ServoAmplifier {
-    /// An amplifier with the chain's gain and limit.
-    pub fn new(p: &SensorParams) -> Self {
+    /// An amplifier of transconductance `gain_a_per_v` limited at ±`limit_a` (infinite: none).
+    pub fn new(gain_a_per_v: f64, limit_a: f64) -> Self {
         Self {
-            gain_a_per_v: p.amplifier_gain_a_per_v,
-            limit_a: p.current_limit_a,
+            gain_a_per_v,
+            limit_a,
         }
     }
 
     /// Output current for input voltage `v_in` (saturates at the current limit).
     pub fn current_a(&self, v_in: f64) -> f64 {
         (self.gain_a_per_v * v_in).clamp(-self.limit_a, self.limit_a)
+    }
+}
+
+/// The motor and amplifier limit one chain drives: the winch's from [`SensorParams`], each
+/// arm joint's from its link.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Actuator {
+    /// Motor torque constant K_t.
+    pub torque_constant_nm_per_a: f64,
+    /// Servo amplifier current limit.
+    pub current_limit_a: f64,
+}
+
+impl Actuator {
+    /// The winch's motor and amplifier (Table 1).
+    pub fn of(p: &SensorParams) -> Self {
+        Self {
+            torque_constant_nm_per_a: p.torque_constant_nm_per_a,
+            current_limit_a: p.current_limit_a,
+        }
+    }
+}
+
+/// What the A/D converters deliver at one sample, before the low-pass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Readings {
+    /// The tacho's output (rad/s), before the converter.
+    pub tacho_v: f64,
+    /// Velocity through its A/D.
+    pub omega_ad: f64,
+    /// The differentiator's acceleration through its A/D.
+    pub accel_ad: f64,
+    /// The current monitor through its A/D.
+    pub current_ad: f64,
+}
+
+/// What the computer uses after the 10 Hz low-pass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Filtered {
+    /// Filtered θ̇.
+    pub omega_rad_s: f64,
+    /// Filtered θ̈.
+    pub accel_rad_s2: f64,
+    /// Filtered motor torque T̂_m.
+    pub motor_torque_nm: f64,
+}
+
+/// One joint's sensor and actuator chain, a stage per block of Fig. 5: tacho → analogue
+/// differentiator → A/D converters (with their noise) → the 10 Hz low-pass on every channel
+/// the computer uses; on the way out the D/A (with its offset) → the current-controlled servo
+/// amplifier, whose PWM current monitor is read back through its own A/D. The winch has one;
+/// the arm one per joint. Every field of [`SensorParams`] is honoured here, except the motor
+/// and current limit, which come from the [`Actuator`].
+#[derive(Debug, Clone)]
+pub struct SensorChain {
+    ideal: bool,
+    tacho: Tacho,
+    differentiator: Differentiator,
+    velocity_ad: Converter,
+    accel_ad: Converter,
+    current_ad: Converter,
+    dac: Converter,
+    dac_offset_v: f64,
+    velocity_filter: LowPass,
+    accel_filter: LowPass,
+    torque_filter: LowPass,
+    monitor: CurrentMonitor,
+    amplifier: ServoAmplifier,
+    noise: Noise,
+    velocity_noise_rad_s: f64,
+    accel_noise_rad_s2: f64,
+}
+
+impl SensorChain {
+    /// The chain of `p` driving `actuator`; `channel` numbers the joint (0 for the winch) so
+    /// that each joint draws its own noise.
+    pub fn new(p: &SensorParams, actuator: Actuator, channel: u64) -> Self {
+        let conv = |limit: f64| {
+            if p.ideal {
+                Converter::ideal()
+            } else {
+                Converter::new(limit, p.converter_bits)
+            }
+        };
+        let dac = conv(p.dac_limit_v);
+        let lp = || LowPass::new(p.cutoff_hz, p.control_period_s, p.ideal);
+        let seeded = SensorParams {
+            noise_seed: p.noise_seed.wrapping_add(channel),
+            ..*p
+        };
+        // Ideal sensors: no saturation anywhere, the amplifier's included.
+        let limit = if p.ideal {
+            f64::INFINITY
+        } else {
+            actuator.current_limit_a
+        };
+        Self {
+            ideal: p.ideal,
+            tacho: Tacho::new(p),
+            differentiator: Differentiator::new(p),
+            velocity_ad: conv(p.velocity_limit_rad_s),
+            accel_ad: conv(p.accel_limit_rad_s2),
+            current_ad: conv(actuator.current_limit_a * 1.02),
+            dac_offset_v: p.dac_offset_lsb * dac.lsb(),
+            dac,
+            velocity_filter: lp(),
+            accel_filter: lp(),
+            torque_filter: lp(),
+            monitor: CurrentMonitor::new(&seeded),
+            amplifier: ServoAmplifier::new(p.amplifier_gain_a_per_v, limit),
+            noise: Noise::new(seeded.noise_seed),
+            velocity_noise_rad_s: p.velocity_noise_rad_s,
+            accel_noise_rad_s2: p.accel_noise_rad_s2,
+        }
+    }
+
+    /// Restarts at rest or at a steady velocity: the noise sequences restart, the analogue
+    /// differentiator and the filters settle at the present readings. Returns the tacho's output.
+    pub fn reset(&mut self, theta_rad: f64, omega_rad_s: f64, measured_torque_nm: f64) -> f64 {
+        self.noise.reset();
+        self.monitor.reset();
+        let v = self.tacho.output(theta_rad, omega_rad_s);
+        self.differentiator.reset_to(v);
+        self.velocity_filter.reset_to(v);
+        self.accel_filter.reset_to(0.0);
+        self.torque_filter.reset_to(measured_torque_nm);
+        v
+    }
+
+    /// Samples the internal sensors at time `t_s` (Sec. 4.1): each channel with its noise
+    /// through its converter. Ideal sensors read the plant exactly (`exact_accel_rad_s2`, the
+    /// current as commanded).
+    pub fn sample(
+        &mut self,
+        theta_rad: f64,
+        omega_rad_s: f64,
+        exact_accel_rad_s2: f64,
+        current_a: f64,
+        t_s: f64,
+    ) -> Readings {
+        let tacho_v = self.tacho.output(theta_rad, omega_rad_s);
+        if self.ideal {
+            return Readings {
+                tacho_v,
+                omega_ad: omega_rad_s,
+                accel_ad: exact_accel_rad_s2,
+                current_ad: current_a,
+            };
+        }
+        let (vn, an) = if self.velocity_noise_rad_s > 0.0 || self.accel_noise_rad_s2 > 0.0 {
+            (
+                self.velocity_noise_rad_s * self.noise.gaussian(),
+                self.accel_noise_rad_s2 * self.noise.gaussian(),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let monitor = self.monitor.read(current_a, t_s);
+        Readings {
+            tacho_v,
+            omega_ad: self.velocity_ad.convert(tacho_v + vn),
+            accel_ad: self
+                .accel_ad
+                .convert(self.differentiator.output(tacho_v) + an),
+            current_ad: self.current_ad.convert(monitor),
+        }
+    }
+
+    /// The 10 Hz low-pass on the velocity, the acceleration and the motor torque
+    /// (`motor_torque_nm`: K̂_t times the monitored current, or K̂_t K̂_a V_in).
+    pub fn filter(&mut self, r: &Readings, motor_torque_nm: f64) -> Filtered {
+        Filtered {
+            omega_rad_s: self.velocity_filter.step(r.omega_ad),
+            accel_rad_s2: self.accel_filter.step(r.accel_ad),
+            motor_torque_nm: self.torque_filter.step(motor_torque_nm),
+        }
+    }
+
+    /// The amplifier input for a digital command of `digital_v` through the D/A plus an
+    /// analogue offset of `offset_v` (Sec. 4.1's gravity), and the current it drives. No state.
+    pub fn output(&self, digital_v: f64, offset_v: f64) -> (f64, f64) {
+        let v_in = self.dac.convert(digital_v) + self.dac_offset_v + offset_v;
+        (v_in, self.amplifier.current_a(v_in))
+    }
+
+    /// The analogue differentiator follows the tacho over a plant sub-step of `dt_s`.
+    pub fn follow(&mut self, theta_rad: f64, omega_rad_s: f64, dt_s: f64) {
+        let v = self.tacho.output(theta_rad, omega_rad_s);
+        self.differentiator.step(v, dt_s);
+    }
+
+    /// The velocity A/D converts `x` without saturating it.
+    pub fn converts_velocity(&self, x: f64) -> f64 {
+        self.velocity_ad.convert(x)
+    }
+
+    /// Whether the velocity A/D saturates at this tacho output.
+    pub fn velocity_saturated(&self, tacho_v: f64) -> bool {
+        !self.ideal && self.velocity_ad.saturates(tacho_v)
     }
 }
 

@@ -90,6 +90,7 @@ fn the_virtual_manipulator_lightens_hand_guiding() {
         al::hand_guiding(ArmLaw::Virtual(VirtualArm::uniform(0.7, 0.8, 1.0, 1.0))).unwrap();
     // Removing 70 % of the link masses, 80 % of viscous and all Coulomb friction: at least
     // halves the hand's effort.
+    eprintln!("hand guiding RMS: gravity only {rms_g:.3} N, virtual {rms_v:.3} N");
     assert!(rms_v < 0.5 * rms_g, "RMS {rms_v} vs {rms_g}");
     assert!(peak_v < 0.7 * peak_g, "peak {peak_v} vs {peak_g}");
     assert!(s.iter().all(|x| x.q.iter().all(|v| v.is_finite())));
@@ -194,3 +195,191 @@ fn constant_gain_per_joint_multiplies_the_hands_torque() {
         "G = 2 moved {gained} rad vs {base} rad"
     );
 }
+
+/// One sensor chain serves the winch and every arm joint: each field of `SensorParams` either
+/// changes the arm's run (it is honoured) or is refused by name (the motor's K_t and current
+/// limit, which an arm sets per link). Before, the arm ignored 9 of the chain's fields.
+#[test]
+fn every_sensor_field_is_honoured_or_refused_by_the_arm() {
+    // Ripple and noise on, so that the fields that shape them matter too.
+    let base_sensors = SensorParams {
+        tacho_ripple_fraction: 0.05,
+        velocity_noise_rad_s: 0.05,
+        accel_noise_rad_s2: 1.0,
+        ..SensorParams::default()
+    };
+    let run = |sensors: SensorParams| -> Result<ArmSampleDigest, String> {
+        let params = ArmLoopParams {
+            sensors,
+            q0: [-1.2, 1.6, 0.0, 0.0, 0.0, 0.0],
+            qd0: [0.5, -0.3, 0.0, 0.0, 0.0, 0.0],
+            ..ArmLoopParams::two_link(ArmLaw::Virtual(VirtualArm::uniform(0.5, 0.5, 1.0, 0.8)))
+        };
+        let s = al::run_arm(params, 0.3, |_| Vec::new()).map_err(|e| e.to_string())?;
+        let last = s.last().unwrap();
+        Ok([
+            last.q[0],
+            last.q[1],
+            last.detected[0],
+            last.detected[1],
+            last.motor[0],
+        ])
+    };
+    let base = run(base_sensors).unwrap();
+    let b = base_sensors;
+    let variants: Vec<(&str, SensorParams)> = vec![
+        ("ideal", SensorParams { ideal: true, ..b }),
+        (
+            "cutoff_hz",
+            SensorParams {
+                cutoff_hz: 5.0,
+                ..b
+            },
+        ),
+        (
+            "tacho_ripple_fraction",
+            SensorParams {
+                tacho_ripple_fraction: 0.1,
+                ..b
+            },
+        ),
+        (
+            "tacho_ripple_cycles_per_rev",
+            SensorParams {
+                tacho_ripple_cycles_per_rev: 7.0,
+                ..b
+            },
+        ),
+        (
+            "velocity_noise_rad_s",
+            SensorParams {
+                velocity_noise_rad_s: 0.5,
+                ..b
+            },
+        ),
+        (
+            "accel_noise_rad_s2",
+            SensorParams {
+                accel_noise_rad_s2: 10.0,
+                ..b
+            },
+        ),
+        (
+            "noise_seed",
+            SensorParams {
+                noise_seed: 99,
+                ..b
+            },
+        ),
+        (
+            "differentiator_time_constant_s",
+            SensorParams {
+                differentiator_time_constant_s: 0.01,
+                ..b
+            },
+        ),
+        (
+            "differentiator_gain",
+            SensorParams {
+                differentiator_gain: 1.1,
+                ..b
+            },
+        ),
+        (
+            "velocity_limit_rad_s",
+            SensorParams {
+                velocity_limit_rad_s: 0.2,
+                ..b
+            },
+        ),
+        (
+            "accel_limit_rad_s2",
+            SensorParams {
+                accel_limit_rad_s2: 1.0,
+                ..b
+            },
+        ),
+        (
+            "converter_bits",
+            SensorParams {
+                converter_bits: 8,
+                ..b
+            },
+        ),
+        (
+            "dac_limit_v",
+            SensorParams {
+                dac_limit_v: 1.0,
+                ..b
+            },
+        ),
+        (
+            "dac_offset_lsb",
+            SensorParams {
+                dac_offset_lsb: 0.5,
+                ..b
+            },
+        ),
+        (
+            "pwm_ripple_a",
+            SensorParams {
+                pwm_ripple_a: 0.5,
+                ..b
+            },
+        ),
+        (
+            "pwm_frequency_hz",
+            SensorParams {
+                pwm_frequency_hz: 17.0e3,
+                ..b
+            },
+        ),
+        (
+            "current_noise_a",
+            SensorParams {
+                current_noise_a: 0.5,
+                ..b
+            },
+        ),
+        (
+            "amplifier_gain_a_per_v",
+            SensorParams {
+                amplifier_gain_a_per_v: 2.0,
+                ..b
+            },
+        ),
+        (
+            "control_period_s",
+            SensorParams {
+                control_period_s: 0.5e-3,
+                ..b
+            },
+        ),
+        ("substeps", SensorParams { substeps: 2, ..b }),
+    ];
+    for (name, sensors) in variants {
+        let got = run(sensors).unwrap_or_else(|e| panic!("{name} refused: {e}"));
+        assert!(got != base, "{name} changes nothing in the arm's run");
+    }
+    for (name, sensors) in [
+        (
+            "torque_constant_nm_per_a",
+            SensorParams {
+                torque_constant_nm_per_a: 0.2,
+                ..b
+            },
+        ),
+        (
+            "current_limit_a",
+            SensorParams {
+                current_limit_a: 5.0,
+                ..b
+            },
+        ),
+    ] {
+        let e = run(sensors).unwrap_err();
+        assert!(e.contains("set per link"), "{name}: {e}");
+    }
+}
+
+type ArmSampleDigest = [f64; 5];
