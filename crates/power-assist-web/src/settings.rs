@@ -80,64 +80,26 @@ pub struct NumberSetting {
     pub spec: &'static Spec,
 }
 
+const fn num(key: &'static str, spec: &'static Spec) -> NumberSetting {
+    NumberSetting { key, spec }
+}
+
 /// The winch scene's number settings.
 pub const NUMBERS: [NumberSetting; 14] = [
-    NumberSetting {
-        key: "alpha",
-        spec: &params::ALPHA,
-    },
-    NumberSetting {
-        key: "beta",
-        spec: &params::BETA,
-    },
-    NumberSetting {
-        key: "gamma",
-        spec: &params::GAMMA,
-    },
-    NumberSetting {
-        key: "delta",
-        spec: &params::DELTA,
-    },
-    NumberSetting {
-        key: "gain",
-        spec: &params::GAIN,
-    },
-    NumberSetting {
-        key: "cutoff_hz",
-        spec: &params::CUTOFF_HZ,
-    },
-    NumberSetting {
-        key: "tacho_ripple",
-        spec: &params::TACHO_RIPPLE,
-    },
-    NumberSetting {
-        key: "noise_rad_s",
-        spec: &params::VELOCITY_NOISE,
-    },
-    NumberSetting {
-        key: "hat_j",
-        spec: &params::HAT_J,
-    },
-    NumberSetting {
-        key: "hat_fb",
-        spec: &params::HAT_FB,
-    },
-    NumberSetting {
-        key: "hat_fc",
-        spec: &params::HAT_FC,
-    },
-    NumberSetting {
-        key: "hat_kt",
-        spec: &params::HAT_KT,
-    },
-    NumberSetting {
-        key: "home_stiffness",
-        spec: &params::HOME_STIFFNESS,
-    },
-    NumberSetting {
-        key: "key_force_n",
-        spec: &params::KEY_FORCE,
-    },
+    num("alpha", &params::ALPHA),
+    num("beta", &params::BETA),
+    num("gamma", &params::GAMMA),
+    num("delta", &params::DELTA),
+    num("gain", &params::GAIN),
+    num("cutoff_hz", &params::CUTOFF_HZ),
+    num("tacho_ripple", &params::TACHO_RIPPLE),
+    num("noise_rad_s", &params::VELOCITY_NOISE),
+    num("hat_j", &params::HAT_J),
+    num("hat_fb", &params::HAT_FB),
+    num("hat_fc", &params::HAT_FC),
+    num("hat_kt", &params::HAT_KT),
+    num("home_stiffness", &params::HOME_STIFFNESS),
+    num("key_force_n", &params::KEY_FORCE),
 ];
 
 /// The winch scene's flags.
@@ -152,34 +114,13 @@ pub const FLAGS: [&str; 6] = [
 
 /// The arm scene's number settings (α and δ per link, β and γ and G for both joints).
 pub const ARM_NUMBERS: [NumberSetting; 7] = [
-    NumberSetting {
-        key: "alpha1",
-        spec: &params::ALPHA,
-    },
-    NumberSetting {
-        key: "alpha2",
-        spec: &params::ALPHA,
-    },
-    NumberSetting {
-        key: "delta1",
-        spec: &params::DELTA,
-    },
-    NumberSetting {
-        key: "delta2",
-        spec: &params::DELTA,
-    },
-    NumberSetting {
-        key: "beta",
-        spec: &params::BETA,
-    },
-    NumberSetting {
-        key: "gamma",
-        spec: &params::GAMMA,
-    },
-    NumberSetting {
-        key: "gain",
-        spec: &params::GAIN,
-    },
+    num("alpha1", &params::ALPHA),
+    num("alpha2", &params::ALPHA),
+    num("delta1", &params::DELTA),
+    num("delta2", &params::DELTA),
+    num("beta", &params::BETA),
+    num("gamma", &params::GAMMA),
+    num("gain", &params::GAIN),
 ];
 
 /// The arm's laws by their page names.

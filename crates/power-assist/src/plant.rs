@@ -320,93 +320,95 @@ impl Winch {
             drive = 0.0;
         }
         let mut left = if dt_s.is_finite() { dt_s.max(0.0) } else { 0.0 };
-        let tau = self.tau_s;
-        let floor = p.floor_angle_rad();
         self.last_accel = 0.0;
         for _ in 0..MAX_EVENTS_PER_STEP {
             if left <= 0.0 {
                 return;
             }
-            let direction = match self.state.contact {
-                Contact::Stuck => {
-                    if drive.abs() <= p.coulomb_static_nm {
-                        return;
-                    }
-                    drive.signum()
-                }
-                Contact::AtTop => {
-                    if drive <= p.coulomb_static_nm {
-                        return;
-                    }
-                    1.0
-                }
-                Contact::AtFloor => {
-                    if drive >= -p.coulomb_static_nm {
-                        return;
-                    }
-                    -1.0
-                }
-                Contact::Sliding { direction } => f64::from(direction),
+            let Some(direction) = self.breakaway(drive) else {
+                return;
             };
-            self.state.contact = Contact::Sliding {
-                direction: direction as i8,
-            };
-            let w0 = self.state.omega_rad_s;
-            let w_inf = (drive - direction * p.coulomb_dynamic_nm) * self.inv_viscous;
-            // Exact solution of eq. (1) with constant torque: ω(t) = ω∞ + (ω0 − ω∞) e^(−t/τ).
-            let mut t = left;
-            let mut reversal = false;
-            if self.decay_cache.0 != t {
-                self.decay_cache = (t, (-t / tau).exp());
-            }
-            let mut decay = self.decay_cache.1;
-            let w_end = w_inf + (w0 - w_inf) * decay;
-            if w_end * direction <= 0.0 {
-                // The velocity reaches zero within the step: find when.
-                let ratio = (w0 - w_inf) / (-w_inf);
-                t = if ratio > 1.0 { tau * ratio.ln() } else { 0.0 }.min(left);
-                reversal = true;
-                decay = (-t / tau).exp();
-            }
-            let theta_end = self.state.theta_rad + w_inf * t + (w0 - w_inf) * tau * (1.0 - decay);
-            if theta_end > floor || theta_end < 0.0 {
-                let limit = if theta_end > floor { floor } else { 0.0 };
-                let t_hit = self.time_to_reach(limit, w0, w_inf, tau, t);
-                self.state.theta_rad = limit;
-                self.state.omega_rad_s = 0.0;
-                self.state.contact = if limit > 0.0 {
-                    Contact::AtFloor
-                } else {
-                    Contact::AtTop
-                };
-                left -= t_hit;
-                continue;
-            }
-            self.state.theta_rad = theta_end;
-            self.state.omega_rad_s = if reversal {
-                0.0
-            } else {
-                w_inf + (w0 - w_inf) * decay
-            };
-            self.last_accel = self.derivatives(self.state.omega_rad_s, drive, direction);
-            left -= t;
-            if reversal {
-                // Eq. (3)'s exception: at θ̇ = 0 static friction holds up to its maximum.
-                self.state.contact = if drive.abs() <= p.coulomb_static_nm {
-                    self.last_accel = 0.0;
-                    Contact::Stuck
-                } else {
-                    Contact::Sliding {
-                        direction: drive.signum() as i8,
-                    }
-                };
-            }
+            left -= self.slide(drive, direction, left);
         }
         // Too many events in one step (a chattering reversal): spend the rest at rest.
         if self.state.contact != Contact::AtFloor && self.state.contact != Contact::AtTop {
             self.state.omega_rad_s = 0.0;
             self.state.contact = Contact::Stuck;
         }
+    }
+
+    /// The direction the weight slides in under `drive`, or `None` while friction or a travel
+    /// limit holds it (eq. 3's static friction, the stops at the top and the floor).
+    fn breakaway(&self, drive: f64) -> Option<f64> {
+        let fs = self.params.coulomb_static_nm;
+        match self.state.contact {
+            Contact::Stuck => (drive.abs() > fs).then(|| drive.signum()),
+            Contact::AtTop => (drive > fs).then_some(1.0),
+            Contact::AtFloor => (drive < -fs).then_some(-1.0),
+            Contact::Sliding { direction } => Some(f64::from(direction)),
+        }
+    }
+
+    /// One exact segment of sliding in `direction` under constant `drive`, for at most
+    /// `left` seconds: up to the step's end, a velocity reversal, or a travel limit, whichever
+    /// comes first. Returns the time it took.
+    fn slide(&mut self, drive: f64, direction: f64, left: f64) -> f64 {
+        let p = &self.params;
+        let tau = self.tau_s;
+        self.state.contact = Contact::Sliding {
+            direction: direction as i8,
+        };
+        let w0 = self.state.omega_rad_s;
+        let w_inf = (drive - direction * p.coulomb_dynamic_nm) * self.inv_viscous;
+        // Exact solution of eq. (1) with constant torque: ω(t) = ω∞ + (ω0 − ω∞) e^(−t/τ).
+        let mut t = left;
+        let mut reversal = false;
+        if self.decay_cache.0 != t {
+            self.decay_cache = (t, (-t / tau).exp());
+        }
+        let mut decay = self.decay_cache.1;
+        let w_end = w_inf + (w0 - w_inf) * decay;
+        if w_end * direction <= 0.0 {
+            // The velocity reaches zero within the step: find when.
+            let ratio = (w0 - w_inf) / (-w_inf);
+            t = if ratio > 1.0 { tau * ratio.ln() } else { 0.0 }.min(left);
+            reversal = true;
+            decay = (-t / tau).exp();
+        }
+        let floor = p.floor_angle_rad();
+        let theta_end = self.state.theta_rad + w_inf * t + (w0 - w_inf) * tau * (1.0 - decay);
+        if theta_end > floor || theta_end < 0.0 {
+            let limit = if theta_end > floor { floor } else { 0.0 };
+            let t_hit = self.time_to_reach(limit, w0, w_inf, tau, t);
+            self.state.theta_rad = limit;
+            self.state.omega_rad_s = 0.0;
+            self.state.contact = if limit > 0.0 {
+                Contact::AtFloor
+            } else {
+                Contact::AtTop
+            };
+            return t_hit;
+        }
+        self.state.theta_rad = theta_end;
+        self.state.omega_rad_s = if reversal {
+            0.0
+        } else {
+            w_inf + (w0 - w_inf) * decay
+        };
+        self.last_accel = self.derivatives(self.state.omega_rad_s, drive, direction);
+        if reversal {
+            // Eq. (3)'s exception: at θ̇ = 0 static friction holds up to its maximum.
+            let fs = self.params.coulomb_static_nm;
+            self.state.contact = if drive.abs() <= fs {
+                self.last_accel = 0.0;
+                Contact::Stuck
+            } else {
+                Contact::Sliding {
+                    direction: drive.signum() as i8,
+                }
+            };
+        }
+        t
     }
 
     /// Time within `[0, t_max]` when θ(t) first reaches `limit`, by bisection on the exact θ(t).

@@ -199,50 +199,56 @@ fn onset_rows(
     } else {
         "the paper reports its frequency for Fig. 9's beta = 0 only"
     };
-    vec![
-        Row {
-            paper_range: alpha_range,
-            model: onsets.ringing.map(|o| o.alpha),
-            note: "visible ringing: >= 4 velocity reversals larger than 2 rad/s in the 8 s record",
-            ..Row::new(
-                &format!("fig9.ringing_alpha{suffix}"),
-                &format!("onset of visible ringing, {what}"),
-                "1",
-            )
-        },
-        Row {
-            paper_range: f_range,
-            model: onsets.ringing.map(|o| o.frequency_hz),
-            note: f_note,
-            ..Row::new(
-                &format!("fig9.ringing_frequency{suffix}"),
-                &format!("ringing frequency at onset, {what}"),
-                "Hz",
-            )
-        },
-        Row {
-            paper_range: alpha_range,
-            model: onsets.hunting.map(|o| o.alpha),
-            theory: linear.map(|l| l.0),
-            note: HUNTING_NOTE,
-            ..Row::new(
-                &format!("fig9.hunting_alpha{suffix}"),
-                &format!("onset of sustained instability, {what}"),
-                "1",
-            )
-        },
-        Row {
-            paper_range: f_range,
-            model: onsets.hunting.map(|o| o.frequency_hz),
-            theory: linear.map(|l| l.1),
-            note: f_note,
-            ..Row::new(
-                &format!("fig9.hunting_frequency{suffix}"),
-                &format!("frequency at the instability, {what}"),
-                "Hz",
-            )
-        },
+    let ringing_note =
+        "visible ringing: >= 4 velocity reversals larger than 2 rad/s in the 8 s record";
+    let (r, h) = (onsets.ringing, onsets.hunting);
+    [
+        (
+            "ringing_alpha",
+            "onset of visible ringing",
+            alpha_range,
+            r.map(|o| o.alpha),
+            None,
+            ringing_note,
+        ),
+        (
+            "ringing_frequency",
+            "ringing frequency at onset",
+            f_range,
+            r.map(|o| o.frequency_hz),
+            None,
+            f_note,
+        ),
+        (
+            "hunting_alpha",
+            "onset of sustained instability",
+            alpha_range,
+            h.map(|o| o.alpha),
+            linear.map(|l| l.0),
+            HUNTING_NOTE,
+        ),
+        (
+            "hunting_frequency",
+            "frequency at the instability",
+            f_range,
+            h.map(|o| o.frequency_hz),
+            linear.map(|l| l.1),
+            f_note,
+        ),
     ]
+    .into_iter()
+    .map(|(key, quantity, paper_range, model, theory, note)| Row {
+        paper_range,
+        model,
+        theory,
+        note,
+        ..Row::new(
+            &format!("fig9.{key}{suffix}"),
+            &format!("{quantity}, {what}"),
+            if key.ends_with("alpha") { "1" } else { "Hz" },
+        )
+    })
+    .collect()
 }
 
 /// Sec. 4.4's α sweeps: the step protocol at β = 0 and 0.5 with exact hats, and the damping

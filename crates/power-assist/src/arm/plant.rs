@@ -1,0 +1,250 @@
+//! The arm plant: rigid body plus per-joint friction with stick (eq. 3 at each joint).
+
+// Index loops mirror the equations' subscripts i, j, k, l; iterators would hide them.
+#![allow(clippy::needless_range_loop)]
+
+use super::{Arm, Factor, JointMatrix, JointVector, MAX_LINKS};
+
+/// Joint-space state of the arm plant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmState {
+    /// Joint angles.
+    pub q: JointVector,
+    /// Joint velocities.
+    pub qd: JointVector,
+    /// Joints held by static friction.
+    pub stuck: [bool; MAX_LINKS],
+    /// Sliding direction of each joint's dynamic friction (±1).
+    pub direction: [f64; MAX_LINKS],
+}
+
+/// The arm plant: rigid body plus per-joint friction with stick (eq. 3 at each joint),
+/// integrated by semi-implicit Euler at the step it is given.
+#[derive(Debug, Clone)]
+pub struct ArmPlant {
+    arm: Arm,
+    initial: ArmState,
+    state: ArmState,
+    last_qdd: JointVector,
+}
+
+/// Torques on the joints over one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmInput {
+    /// Motor torques held over the step.
+    pub motor: JointVector,
+    /// A motor torque that follows the acceleration instantly, T = `motor_per_accel` θ̈ +
+    /// `motor` (ideal sensors: the algebraic loop of α Ĵ θ̈ solved exactly), or zero.
+    pub motor_per_accel: JointMatrix,
+    /// External torques (hand, obstacle) through Jᵀ F.
+    pub external: JointVector,
+}
+
+impl ArmPlant {
+    /// A plant at rest at `q0` (all joints stuck).
+    pub fn new(arm: Arm, q0: JointVector) -> Self {
+        let mut q = q0;
+        for i in arm.joints()..MAX_LINKS {
+            q[i] = 0.0;
+        }
+        let initial = ArmState {
+            q,
+            qd: JointVector::zeros(),
+            stuck: [true; MAX_LINKS],
+            direction: [1.0; MAX_LINKS],
+        };
+        Self {
+            arm,
+            initial,
+            state: initial,
+            last_qdd: JointVector::zeros(),
+        }
+    }
+
+    /// Restores the initial state.
+    pub fn reset(&mut self) {
+        self.state = self.initial;
+        self.last_qdd = JointVector::zeros();
+    }
+
+    /// Sets the initial velocities (the next `reset` uses them) and resets.
+    pub fn set_initial_velocity(&mut self, qd0: JointVector) {
+        for i in 0..self.arm.joints() {
+            let v = if qd0[i].is_finite() {
+                qd0[i].clamp(-100.0, 100.0)
+            } else {
+                0.0
+            };
+            self.initial.qd[i] = v;
+            self.initial.stuck[i] = v == 0.0;
+            self.initial.direction[i] = if v < 0.0 { -1.0 } else { 1.0 };
+        }
+        self.reset();
+    }
+
+    /// The arm.
+    pub fn arm(&self) -> &Arm {
+        &self.arm
+    }
+
+    /// The state.
+    pub fn state(&self) -> &ArmState {
+        &self.state
+    }
+
+    /// θ̈ of the last step.
+    pub fn acceleration(&self) -> JointVector {
+        self.last_qdd
+    }
+
+    /// Total mechanical energy (kinetic + potential).
+    pub fn energy(&self) -> f64 {
+        self.arm.kinetic_energy(&self.state.q, &self.state.qd)
+            + self.arm.potential_energy(&self.state.q)
+    }
+
+    /// Advances by `dt_s`. Stuck joints stay stuck while the torque static friction must supply
+    /// stays within its level; a sliding joint whose velocity would change sign stops and sticks
+    /// (the event is resolved to the step). Non-finite inputs count as zero; never panics.
+    pub fn step(&mut self, input: &ArmInput, dt_s: f64) {
+        let h = if dt_s.is_finite() {
+            dt_s.clamp(0.0, 0.1)
+        } else {
+            0.0
+        };
+        if h == 0.0 {
+            return;
+        }
+        let clean = |v: &JointVector| v.map(|x| if x.is_finite() { x } else { 0.0 });
+        let (motor, external) = (clean(&input.motor), clean(&input.external));
+        let a_motor = if input.motor_per_accel.iter().all(|x| x.is_finite()) {
+            input.motor_per_accel
+        } else {
+            JointMatrix::zeros()
+        };
+        let st = &self.state;
+        let d = self.arm.dynamics(&st.q, &st.qd);
+        let Some((m_eff, chol)) = self.effective_mass(&d.mass_matrix, &a_motor) else {
+            return;
+        };
+        // Torques other than Coulomb friction: motor, external, viscous, rigid-body bias.
+        let links = &self.arm.params.links;
+        let mut b = motor + external - d.coriolis - d.gravity;
+        for i in 0..self.arm.joints() {
+            b[i] -= links[i].viscous_nm_s_per_rad * st.qd[i];
+        }
+        let qdd = self.accelerations(&m_eff, &chol, &b);
+        self.integrate(&qdd, h);
+    }
+
+    /// The inertia the step solves with, M − ∂T_motor/∂θ̈, and its factor; the rigid body's
+    /// own M where α ≥ 1 leaves the instantaneous loop without a solution (the motor then acts
+    /// as held). `None` if even M is singular.
+    fn effective_mass(
+        &self,
+        m: &JointMatrix,
+        a_motor: &JointMatrix,
+    ) -> Option<(JointMatrix, Factor)> {
+        let n = self.arm.joints();
+        let mut m_eff = m - a_motor;
+        for i in n..MAX_LINKS {
+            m_eff[(i, i)] = 1.0;
+        }
+        match Factor::new(&m_eff, n) {
+            Some(c) => Some((m_eff, c)),
+            None => Factor::new(m, n).map(|c| (*m, c)),
+        }
+    }
+
+    /// θ̈ with eq. (3) at every joint: one solve if all slide; otherwise the stuck set
+    /// consistent with static friction, releasing the worst-loaded stuck joint at a time.
+    fn accelerations(
+        &mut self,
+        m_eff: &JointMatrix,
+        chol: &Factor,
+        b: &JointVector,
+    ) -> JointVector {
+        let n = self.arm.joints();
+        let links = &self.arm.params.links;
+        let st = &mut self.state;
+        let mut qdd;
+        if st.stuck[..n].iter().all(|s| !s) {
+            // Every joint sliding: one solve with the factor already at hand.
+            let mut rhs = *b;
+            for i in 0..n {
+                rhs[i] -= st.direction[i] * links[i].coulomb_nm;
+            }
+            qdd = chol.solve(&rhs);
+        } else {
+            qdd = JointVector::zeros();
+            for _ in 0..=n {
+                let mut a = *m_eff;
+                let mut rhs = *b;
+                for i in 0..n {
+                    if st.stuck[i] {
+                        for k in 0..MAX_LINKS {
+                            a[(i, k)] = 0.0;
+                            a[(k, i)] = 0.0;
+                        }
+                        a[(i, i)] = 1.0;
+                        rhs[i] = 0.0;
+                    } else {
+                        rhs[i] -= st.direction[i] * links[i].coulomb_nm;
+                    }
+                }
+                // Free rows see the stuck joints' q̈ = 0, so the coupling columns drop out.
+                qdd = Factor::new(&a, n).map_or(JointVector::zeros(), |f| f.solve(&rhs));
+                // What static friction must supply at each stuck joint: λ = (M q̈ − b)_i.
+                let need = m_eff * qdd - b;
+                let mut worst: Option<(usize, f64)> = None;
+                for i in 0..n {
+                    if st.stuck[i] {
+                        let excess = need[i].abs() - links[i].static_friction_nm();
+                        if excess > 0.0 && worst.is_none_or(|(_, e)| excess > e) {
+                            worst = Some((i, excess));
+                        }
+                    }
+                }
+                match worst {
+                    Some((i, _)) => {
+                        st.stuck[i] = false;
+                        // It moves the way the unbalanced torque pushes: against λ.
+                        st.direction[i] = -need[i].signum();
+                    }
+                    None => break,
+                }
+            }
+        }
+        for i in n..MAX_LINKS {
+            qdd[i] = 0.0;
+        }
+        qdd
+    }
+
+    /// Semi-implicit Euler: velocities first (a reversal stops and sticks the joint), then
+    /// angles with the new velocities.
+    fn integrate(&mut self, qdd: &JointVector, h: f64) {
+        let n = self.arm.joints();
+        let links = &self.arm.params.links;
+        let st = &mut self.state;
+        for i in 0..n {
+            if st.stuck[i] {
+                st.qd[i] = 0.0;
+                continue;
+            }
+            let v = st.qd[i] + h * qdd[i];
+            let sticky = links[i].coulomb_nm > 0.0 || links[i].static_friction_nm() > 0.0;
+            if sticky && (v * st.direction[i] < 0.0 || (v == 0.0 && st.qd[i] != 0.0)) {
+                // Velocity reversal: stop here; the next step decides stick or slip.
+                st.qd[i] = 0.0;
+                st.stuck[i] = true;
+            } else {
+                st.qd[i] = v;
+            }
+        }
+        for i in 0..n {
+            st.q[i] += h * st.qd[i];
+        }
+        self.last_qdd = *qdd;
+    }
+}
