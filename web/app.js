@@ -5,7 +5,6 @@ import init, { Lab, ArmLab } from './pkg/power_assist_web.js';
 const $ = (id) => document.getElementById(id);
 const STORE = 'power-assist-lab.settings';
 const MAX_FRAME_S = 0.05;      // a slow or throttled frame only slows the clock
-const GRAB_RADIUS_PX = 45;
 const controls = [...document.querySelectorAll('[data-key]')];
 
 let lab;
@@ -162,11 +161,12 @@ function renderArm() {
   plots.forEach(sizeCanvas);
   if (frame % 2 === 0) armLab.draw_plots(...plots, window.devicePixelRatio || 1);
   if (frame % 6 === 0 || !playing) {
-    $('joint1-true').textContent = fmt(armLab.external_nm(0));
-    $('joint1-detected').textContent = fmt(armLab.detected_nm(0));
-    $('joint2-true').textContent = fmt(armLab.external_nm(1));
-    $('joint2-detected').textContent = fmt(armLab.detected_nm(1));
-    $('apparent-mass').textContent = armLab.apparent_mass_text();
+    const r = JSON.parse(armLab.readouts());
+    $('joint1-true').textContent = fmt(r.external[0]);
+    $('joint1-detected').textContent = fmt(r.detected[0]);
+    $('joint2-true').textContent = fmt(r.external[1]);
+    $('joint2-detected').textContent = fmt(r.detected[1]);
+    $('apparent-mass').textContent = r.apparent_mass;
   }
 }
 
@@ -178,12 +178,13 @@ function render() {
   plots.forEach(sizeCanvas);
   if (frame % 2 === 0) lab.draw_plots(...plots, window.devicePixelRatio || 1);
   if (frame % 6 === 0) {
-    $('time').textContent = lab.time_s().toFixed(2);
-    $('velocity').textContent = lab.velocity_rad_s().toFixed(1);
-    $('true-manual-torque').textContent = fmt(lab.true_manual_torque_nm());
-    $('detected-manual-torque').textContent = fmt(lab.detected_manual_torque_nm());
-    $('motor-torque').textContent = fmt(lab.motor_torque_nm());
-    $('status').textContent = lab.status();
+    const r = JSON.parse(lab.readouts());
+    $('time').textContent = r.time_s.toFixed(2);
+    $('velocity').textContent = r.velocity_rad_s.toFixed(1);
+    $('true-manual-torque').textContent = fmt(r.manual_torque_nm);
+    $('detected-manual-torque').textContent = fmt(r.detected_torque_nm);
+    $('motor-torque').textContent = fmt(r.motor_torque_nm);
+    $('status').textContent = r.status;
   }
   if (frame % 15 === 0) $('equations').innerHTML = lab.equations_mathml();
   if (frame % 30 === 0) updateReport();
@@ -207,11 +208,6 @@ function tick(now) {
     $('panic').hidden = false;
     if (!$('panic').textContent) $('panic').textContent = `The simulator stopped: ${e.message || e}. Reload the page; your settings are kept in the address.`;
   }
-}
-
-function weightPos() {
-  const c = $('scene');
-  return { x: Number(c.dataset.weightX), y: Number(c.dataset.weightY) };
 }
 
 function wire() {
@@ -255,17 +251,15 @@ function wire() {
   winchCanvas.addEventListener('pointerdown', (ev) => {
     const r = winchCanvas.getBoundingClientRect();
     const x = ev.clientX - r.left, y = ev.clientY - r.top;
-    const w = weightPos();
-    if (Math.hypot(x - w.x, y - w.y) > GRAB_RADIUS_PX) return;
+    if (!lab.grab_at(x, y)) return; // the model hit-tests, as it does for the arm
     dragging = true;
     winchCanvas.setPointerCapture(ev.pointerId);
-    lab.grab_at(y);
     ev.preventDefault();
   });
   winchCanvas.addEventListener('pointermove', (ev) => {
     if (!dragging) return;
     const r = winchCanvas.getBoundingClientRect();
-    lab.grab_at(ev.clientY - r.top);
+    lab.grab_at(ev.clientX - r.left, ev.clientY - r.top);
   });
   const letGo = () => { if (dragging) { dragging = false; lab.release(); } };
   winchCanvas.addEventListener('pointerup', letGo);

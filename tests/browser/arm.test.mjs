@@ -78,7 +78,7 @@ test('the keyboard pushes the tip and every arm preset runs, with the ellipse te
   await page.focus('#arm-scene');
   await page.keyboard.down('ArrowLeft');
   await page.waitForTimeout(600);
-  const ext = await page.evaluate(() => [window.__armLab.external_nm(0), window.__armLab.external_nm(1)]);
+  const ext = await page.evaluate(() => [...JSON.parse(window.__armLab.readouts()).external]);
   await page.keyboard.up('ArrowLeft');
   assert.ok(Math.abs(ext[0]) > 0.1, `the key force loads joint 1: ${ext}`);
   for (const id of ['guiding-virtual', 'collision', 'apparent-mass']) {
@@ -87,7 +87,7 @@ test('the keyboard pushes the tip and every arm preset runs, with the ellipse te
     await shot(page, `12-arm-${id}`);
     if (id === 'collision') {
       // Link 1 rests on the post: joint 1 carries the post's torque (about 0.4 N m), joint 2 none.
-      const post = await page.evaluate(() => [window.__armLab.external_nm(0), window.__armLab.external_nm(1)]);
+      const post = await page.evaluate(() => [...JSON.parse(window.__armLab.readouts()).external]);
       assert.ok(Math.abs(post[0]) > 0.3 && post[1] === 0, `post torques: ${post}`);
     }
   }

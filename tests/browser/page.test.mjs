@@ -52,7 +52,7 @@ async function steadyVelocityWithKey(page) {
   await page.focus('#scene');
   await page.keyboard.down('ArrowDown');
   await runFor(page, 3.0);
-  const v = await page.evaluate(() => window.__lab.velocity_rad_s());
+  const v = await page.evaluate(() => JSON.parse(window.__lab.readouts()).velocity_rad_s);
   await page.keyboard.up('ArrowDown');
   return v;
 }

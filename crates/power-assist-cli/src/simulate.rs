@@ -137,58 +137,70 @@ fn parse(args: &[String]) -> Result<Option<Request>, String> {
             r.numbers[i] = value(flag, it.next(), NUMBER_FLAGS[i].1)?;
             continue;
         }
-        match flag.as_str() {
-            "--help" | "-h" => return Ok(None),
-            "--law" => {
-                let v = it.next().map(String::as_str).unwrap_or("");
-                r.law = LAWS.into_iter().find(|l| *l == v).ok_or_else(|| {
-                    format!(
-                        "--law must be one of {}, got '{}'",
-                        LAWS.join(", "),
-                        echo(v)
-                    )
-                })?;
-            }
-            "--ideal-sensors" => r.ideal = true,
-            "--hat-error" => {
-                let v = it.next().ok_or(
-                    "--hat-error needs NAME=REL, NAME in J, Fb, Fc, g, Kt, Ka, REL in [-0.5, 0.5]",
-                )?;
-                let (name, rel) = v.split_once('=').ok_or_else(|| {
-                    format!(
-                        "--hat-error must be NAME=REL (e.g. J=0.05), got '{}'",
-                        echo(v)
-                    )
-                })?;
-                let rel = value("--hat-error", Some(&rel.to_string()), &params::HAT_J)?;
-                r.hats
-                    .set(name, rel)
-                    .map_err(|e| format!("--hat-error: {e}"))?;
-            }
-            "--torque-source" => {
-                r.source = match it.next().map(String::as_str) {
-                    Some("current") => TorqueSource::Current,
-                    Some("voltage") => TorqueSource::Voltage,
-                    other => {
-                        return Err(format!(
-                            "--torque-source must be current or voltage, got '{}'",
-                            echo(other.unwrap_or(""))
-                        ))
-                    }
-                }
-            }
-            other => {
-                return Err(format!(
-                    "simulate: unknown flag '{}' (see --help)",
-                    echo(other)
-                ))
-            }
+        if !other_flag(flag, &mut it, &mut r)? {
+            return Ok(None);
         }
     }
     if r.number(&params::DURATION) == 0.0 {
         return Err("--duration-s must be a number in (0, 60], got 0".into());
     }
     Ok(Some(r))
+}
+
+/// A flag that is not a number; `Ok(false)` asks for the help text.
+fn other_flag<'a>(
+    flag: &str,
+    it: &mut impl Iterator<Item = &'a String>,
+    r: &mut Request,
+) -> Result<bool, String> {
+    match flag {
+        "--help" | "-h" => return Ok(false),
+        "--law" => {
+            let v = it.next().map(String::as_str).unwrap_or("");
+            r.law = LAWS.into_iter().find(|l| *l == v).ok_or_else(|| {
+                format!(
+                    "--law must be one of {}, got '{}'",
+                    LAWS.join(", "),
+                    echo(v)
+                )
+            })?;
+        }
+        "--ideal-sensors" => r.ideal = true,
+        "--hat-error" => {
+            let v = it.next().ok_or(
+                "--hat-error needs NAME=REL, NAME in J, Fb, Fc, g, Kt, Ka, REL in [-0.5, 0.5]",
+            )?;
+            let (name, rel) = v.split_once('=').ok_or_else(|| {
+                format!(
+                    "--hat-error must be NAME=REL (e.g. J=0.05), got '{}'",
+                    echo(v)
+                )
+            })?;
+            let rel = value("--hat-error", Some(&rel.to_string()), &params::HAT_J)?;
+            r.hats
+                .set(name, rel)
+                .map_err(|e| format!("--hat-error: {e}"))?;
+        }
+        "--torque-source" => {
+            r.source = match it.next().map(String::as_str) {
+                Some("current") => TorqueSource::Current,
+                Some("voltage") => TorqueSource::Voltage,
+                other => {
+                    return Err(format!(
+                        "--torque-source must be current or voltage, got '{}'",
+                        echo(other.unwrap_or(""))
+                    ))
+                }
+            }
+        }
+        other => {
+            return Err(format!(
+                "simulate: unknown flag '{}' (see --help)",
+                echo(other)
+            ))
+        }
+    }
+    Ok(true)
 }
 
 /// Parses the flags, runs, and returns the CSV. Everything is validated before anything runs.

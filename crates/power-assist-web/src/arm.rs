@@ -11,19 +11,19 @@ use power_assist::arm_loop::{self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSamp
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 
+use crate::hit;
 use crate::scene::context;
 use crate::settings::ArmSettings;
 use crate::{
     canvas_arg, css_size, draw_chart, js, pixel_ratio, smooth_anchor, ANCHOR_SLICE_S,
     POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
 };
+use web_sys::CanvasRenderingContext2d;
 
 /// The shipped arm description, the same file `power-assist inverse-dynamics` is tested on.
 pub const TWO_LINK_JSON: &str = include_str!("../../power-assist/arms/two-link.json");
 /// Metres shown across the arm canvas.
 const VIEW_M: f64 = 1.7;
-/// Grab radius around a link, CSS px.
-const GRAB_PX: f64 = 30.0;
 /// Plot window.
 const WINDOW_S: f64 = 5.0;
 /// Plot history keeps every n-th control period.
@@ -142,11 +142,6 @@ impl ArmLab {
         self.post = None;
     }
 
-    /// Whether a post stands.
-    pub fn has_post(&self) -> bool {
-        self.post.is_some()
-    }
-
     /// Advances by `dt_s` (0 to 1 s).
     pub fn advance(&mut self, dt_s: f64) -> Result<(), JsError> {
         if !dt_s.is_finite() || !(0.0..=1.0).contains(&dt_s) {
@@ -198,19 +193,18 @@ impl ArmLab {
         }
         let q = self.lp.plant().state().q;
         let pts = self.arm().joint_positions(&q);
-        let mut best: Option<(f64, usize, f64, Vector2<f64>)> = None;
+        let mut best: Option<(f64, usize, f64)> = None;
         for l in 0..self.arm().joints() {
-            let (a, b) = (pts[l], pts[l + 1]);
-            let ab = b - a;
-            let t = ((w - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
-            let p = a + t * ab;
-            let d = (p - w).norm();
+            let (a, b) = (self.px(pts[l]), self.px(pts[l + 1]));
+            let (t, d) = hit::nearest_on_segment((x_px, y_px), a, b);
             if best.is_none_or(|(bd, ..)| d < bd) {
-                best = Some((d, l, t * ab.norm(), p));
+                best = Some((d, l, t));
             }
         }
         match best {
-            Some((d, link, s_m, p)) if d * self.scale.0 <= GRAB_PX => {
+            Some((d, link, t)) if d <= hit::GRAB_RADIUS_PX => {
+                let s_m = t * self.arm().params().links[link].length_m;
+                let p = self.arm().point(&q, link, s_m);
                 self.grip = Grip::Pointer {
                     link,
                     s_m,
@@ -249,14 +243,20 @@ impl ArmLab {
         self.anchor_prev = None;
     }
 
-    /// True external torque at joint `i` (0 or 1).
-    pub fn external_nm(&self, i: usize) -> f64 {
-        self.lp.sample().external.get(i).copied().unwrap_or(0.0)
-    }
-
-    /// Detected manual torque T̂_oi at joint `i` (eq. 6).
-    pub fn detected_nm(&self, i: usize) -> f64 {
-        self.lp.sample().detected.get(i).copied().unwrap_or(0.0)
+    /// What the page shows as numbers, as JSON: per joint the true external torque
+    /// (`external`, Jᵀ F) and the detected T̂_oi (`detected`, eq. 6), `time_s`, `has_post`,
+    /// and the tip's apparent mass in words (`apparent_mass`).
+    pub fn readouts(&self) -> String {
+        let s = self.lp.sample();
+        let n = self.arm().joints();
+        serde_json::json!({
+            "time_s": self.time_s(),
+            "external": s.external.as_slice()[..n].to_vec(),
+            "detected": s.detected.as_slice()[..n].to_vec(),
+            "has_post": self.post.is_some(),
+            "apparent_mass": self.apparent_mass_text(),
+        })
+        .to_string()
     }
 
     /// Mean true and detected torques per joint over the last `seconds` of the plot history,
@@ -282,20 +282,6 @@ impl ArmLab {
         self.lp.time_s()
     }
 
-    /// The tip's apparent mass, real and assisted, as a sentence.
-    pub fn apparent_mass_text(&self) -> String {
-        let (real, virt) = self.apparent_masses();
-        let f = |m: ApparentMass| match m {
-            ApparentMass::Ellipse {
-                major_kg, minor_kg, ..
-            } => format!("{major_kg:.2} kg × {minor_kg:.2} kg"),
-            ApparentMass::Singular => {
-                "singular (the arm cannot move its tip in some direction)".into()
-            }
-        };
-        format!("tip apparent mass: real {}; assisted {}", f(real), f(virt))
-    }
-
     /// Draws the arm, the post, the hand's spring and the apparent-mass ellipses; sets
     /// `data-link1-x/y` (middle of link 1) and `data-tip-x/y` in CSS px on the canvas.
     pub fn draw_scene(&mut self, canvas: &JsValue, dpr: f64) -> Result<(), JsError> {
@@ -308,85 +294,20 @@ impl ArmLab {
         let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
         ctx.set_fill_style_str("#fbfaf7");
         ctx.fill_rect(0.0, 0.0, w, h);
-        let px = |p: Vector2<f64>| (self.scale.1 + k * p.x, self.scale.2 - k * p.y);
         let q = self.lp.plant().state().q;
-        let pts = self.arm().joint_positions(&q);
-        // Base.
-        let (bx, by) = px(pts[0]);
+        let pts: Vec<(f64, f64)> = self
+            .arm()
+            .joint_positions(&q)
+            .into_iter()
+            .map(|p| self.px(p))
+            .collect();
+        let (base, tip) = (pts[0], pts[pts.len() - 1]);
         ctx.set_fill_style_str("#555");
-        ctx.fill_rect(bx - 30.0, by - 6.0, 60.0, 8.0);
-        // Apparent-mass ellipses at the tip: real (grey) and assisted (green), 0.1 m per kg.
-        let (real, virt) = self.apparent_masses();
-        let tip = px(pts[pts.len() - 1]);
-        for (m, colour) in [(real, "rgba(90,90,90,0.8)"), (virt, "rgba(0,158,115,0.9)")] {
-            if let ApparentMass::Ellipse {
-                major_kg,
-                minor_kg,
-                angle_rad,
-            } = m
-            {
-                ctx.set_stroke_style_str(colour);
-                ctx.set_line_width(2.0);
-                ctx.begin_path();
-                let _ = ctx.ellipse(
-                    tip.0,
-                    tip.1,
-                    (0.1 * k * major_kg).min(0.4 * w),
-                    (0.1 * k * minor_kg).max(1.0),
-                    -angle_rad,
-                    0.0,
-                    std::f64::consts::TAU,
-                );
-                ctx.stroke();
-            }
-        }
-        // Post.
-        if let Some((c, r)) = self.post {
-            let (cx, cy) = px(c);
-            ctx.set_fill_style_str("#a0522d");
-            ctx.begin_path();
-            let _ = ctx.arc(cx, cy, r * k, 0.0, std::f64::consts::TAU);
-            ctx.fill();
-        }
-        // Links and joints.
-        ctx.set_line_cap("round");
-        for (l, colour) in ["#3b5b7a", "#5a86b0"]
-            .iter()
-            .enumerate()
-            .take(self.arm().joints())
-        {
-            let (a, b) = (px(pts[l]), px(pts[l + 1]));
-            ctx.set_stroke_style_str(colour);
-            ctx.set_line_width(14.0);
-            ctx.begin_path();
-            ctx.move_to(a.0, a.1);
-            ctx.line_to(b.0, b.1);
-            ctx.stroke();
-        }
-        ctx.set_fill_style_str("#222");
-        for p in &pts[..pts.len() - 1] {
-            let (x, y) = px(*p);
-            ctx.begin_path();
-            let _ = ctx.arc(x, y, 6.0, 0.0, std::f64::consts::TAU);
-            ctx.fill();
-        }
-        // The hand's spring.
-        if let Grip::Pointer {
-            link, s_m, anchor, ..
-        } = self.grip
-        {
-            let shown = self.anchor_prev.map_or(anchor, |a| a.0);
-            let (a, b) = (px(self.arm().point(&q, link, s_m)), px(shown));
-            ctx.set_stroke_style_str("#d55e00");
-            ctx.set_line_width(2.0);
-            ctx.begin_path();
-            ctx.move_to(a.0, a.1);
-            ctx.line_to(b.0, b.1);
-            ctx.stroke();
-            ctx.begin_path();
-            let _ = ctx.arc(b.0, b.1, 6.0, 0.0, std::f64::consts::TAU);
-            ctx.stroke();
-        }
+        ctx.fill_rect(base.0 - 30.0, base.1 - 6.0, 60.0, 8.0);
+        self.draw_ellipses(&ctx, tip, w);
+        self.draw_post(&ctx);
+        draw_links(&ctx, &pts);
+        self.draw_hand_spring(&ctx, &q);
         ctx.set_fill_style_str("#333");
         ctx.set_font("14px sans-serif");
         let _ = ctx.fill_text(
@@ -394,12 +315,12 @@ impl ArmLab {
             8.0,
             h - 10.0,
         );
-        let mid = px(self
+        let mid = self.px(self
             .arm()
             .point(&q, 0, 0.5 * self.arm().params().links[0].length_m));
         for (name, v) in [
-            ("data-base-x", bx),
-            ("data-base-y", by),
+            ("data-base-x", base.0),
+            ("data-base-y", base.1),
             ("data-link1-x", mid.0),
             ("data-link1-y", mid.1),
             ("data-tip-x", tip.0),
@@ -510,6 +431,85 @@ impl ArmLab {
         })
     }
 
+    /// The tip's apparent mass, real and assisted, as a sentence.
+    fn apparent_mass_text(&self) -> String {
+        let (real, virt) = self.apparent_masses();
+        let f = |m: ApparentMass| match m {
+            ApparentMass::Ellipse {
+                major_kg, minor_kg, ..
+            } => format!("{major_kg:.2} kg × {minor_kg:.2} kg"),
+            ApparentMass::Singular => {
+                "singular (the arm cannot move its tip in some direction)".into()
+            }
+        };
+        format!("tip apparent mass: real {}; assisted {}", f(real), f(virt))
+    }
+
+    /// A point of the arm's plane on the canvas (CSS px).
+    fn px(&self, p: Vector2<f64>) -> (f64, f64) {
+        let (k, ox, oy) = self.scale;
+        (ox + k * p.x, oy - k * p.y)
+    }
+
+    /// Apparent-mass ellipses at the tip: real (grey) and assisted (green), 0.1 m per kg.
+    fn draw_ellipses(&self, ctx: &CanvasRenderingContext2d, tip: (f64, f64), width_px: f64) {
+        let k = self.scale.0;
+        let (real, virt) = self.apparent_masses();
+        for (m, colour) in [(real, "rgba(90,90,90,0.8)"), (virt, "rgba(0,158,115,0.9)")] {
+            if let ApparentMass::Ellipse {
+                major_kg,
+                minor_kg,
+                angle_rad,
+            } = m
+            {
+                ctx.set_stroke_style_str(colour);
+                ctx.set_line_width(2.0);
+                ctx.begin_path();
+                let _ = ctx.ellipse(
+                    tip.0,
+                    tip.1,
+                    (0.1 * k * major_kg).min(0.4 * width_px),
+                    (0.1 * k * minor_kg).max(1.0),
+                    -angle_rad,
+                    0.0,
+                    std::f64::consts::TAU,
+                );
+                ctx.stroke();
+            }
+        }
+    }
+
+    /// The post, where one is placed.
+    fn draw_post(&self, ctx: &CanvasRenderingContext2d) {
+        if let Some((c, r)) = self.post {
+            let (cx, cy) = self.px(c);
+            ctx.set_fill_style_str("#a0522d");
+            ctx.begin_path();
+            let _ = ctx.arc(cx, cy, r * self.scale.0, 0.0, std::f64::consts::TAU);
+            ctx.fill();
+        }
+    }
+
+    /// The hand's spring from the point grabbed to the pointer's smoothed anchor.
+    fn draw_hand_spring(&self, ctx: &CanvasRenderingContext2d, q: &JointVector) {
+        if let Grip::Pointer {
+            link, s_m, anchor, ..
+        } = self.grip
+        {
+            let shown = self.anchor_prev.map_or(anchor, |a| a.0);
+            let (a, b) = (self.px(self.arm().point(q, link, s_m)), self.px(shown));
+            ctx.set_stroke_style_str("#d55e00");
+            ctx.set_line_width(2.0);
+            ctx.begin_path();
+            ctx.move_to(a.0, a.1);
+            ctx.line_to(b.0, b.1);
+            ctx.stroke();
+            ctx.begin_path();
+            let _ = ctx.arc(b.0, b.1, 6.0, 0.0, std::f64::consts::TAU);
+            ctx.stroke();
+        }
+    }
+
     fn to_world(&self, x_px: f64, y_px: f64) -> Vector2<f64> {
         let (k, ox, oy) = self.scale;
         Vector2::new((x_px - ox) / k, (oy - y_px) / k)
@@ -536,6 +536,30 @@ impl ArmLab {
     }
 }
 
+/// The links as thick strokes and the joints as dots, through the canvas points `pts`.
+fn draw_links(ctx: &CanvasRenderingContext2d, pts: &[(f64, f64)]) {
+    ctx.set_line_cap("round");
+    for (l, colour) in ["#3b5b7a", "#5a86b0"]
+        .iter()
+        .enumerate()
+        .take(pts.len() - 1)
+    {
+        let (a, b) = (pts[l], pts[l + 1]);
+        ctx.set_stroke_style_str(colour);
+        ctx.set_line_width(14.0);
+        ctx.begin_path();
+        ctx.move_to(a.0, a.1);
+        ctx.line_to(b.0, b.1);
+        ctx.stroke();
+    }
+    ctx.set_fill_style_str("#222");
+    for &(x, y) in &pts[..pts.len() - 1] {
+        ctx.begin_path();
+        let _ = ctx.arc(x, y, 6.0, 0.0, std::f64::consts::TAU);
+        ctx.fill();
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -552,7 +576,8 @@ mod tests {
         for id in ARM_PRESETS {
             lab.load_preset(id).map_err(|_| ()).unwrap();
             lab.advance(0.2).map_err(|_| ()).unwrap();
-            assert!(lab.detected_nm(0).is_finite());
+            let r: serde_json::Value = serde_json::from_str(&lab.readouts()).unwrap();
+            assert!(r["detected"][0].as_f64().is_some_and(f64::is_finite));
         }
     }
 }

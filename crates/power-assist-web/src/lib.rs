@@ -5,6 +5,7 @@
 
 pub mod arm;
 mod equations;
+mod hit;
 mod scene;
 pub mod settings;
 
@@ -258,31 +259,26 @@ impl Lab {
         Ok(())
     }
 
-    /// Grabs the weight with the pointer: a spring from `anchor_depth_m` (metres below the top
-    /// stop) to the weight. Refuses non-finite depths.
-    pub fn grab(&mut self, anchor_depth_m: f64) -> Result<(), JsError> {
-        if !anchor_depth_m.is_finite() {
-            return Err(js("anchor_depth_m must be a finite number of metres"));
-        }
-        self.grip = Grip::Pointer { anchor_depth_m };
-        self.grab_offset_m = 0.0;
-        Ok(())
-    }
-
-    /// Grabs or drags at a canvas position (CSS px from the scene's top), as the pointer does.
-    /// The point grabbed keeps its offset from the cord's end, so grabbing does not pull.
-    pub fn grab_at(&mut self, y_px: f64) -> Result<(), JsError> {
-        if !y_px.is_finite() {
-            return Err(js("y_px must be a finite number"));
+    /// The pointer at a canvas point (CSS px from the scene's top left): grabs the weight if
+    /// it lands on it (or drags it, while held) and says whether it holds. The point grabbed
+    /// keeps its offset from the cord's end, so grabbing does not pull.
+    pub fn grab_at(&mut self, x_px: f64, y_px: f64) -> Result<bool, JsError> {
+        if !x_px.is_finite() || !y_px.is_finite() {
+            return Err(js("x_px and y_px must be finite numbers"));
         }
         let at = self.camera.depth_at(y_px);
         if !matches!(self.grip, Grip::Pointer { .. }) {
-            self.grab_offset_m = at - self.lp.plant().depth_m();
+            let depth = self.lp.plant().depth_m();
+            let (top, bottom) = self.camera.weight_span(depth);
+            if !hit::grabs((x_px, y_px), top, bottom) {
+                return Ok(false);
+            }
+            self.grab_offset_m = at - depth;
         }
         self.grip = Grip::Pointer {
             anchor_depth_m: at - self.grab_offset_m,
         };
-        Ok(())
+        Ok(true)
     }
 
     /// Pushes with the keyboard force: `direction` +1 down, −1 up.
@@ -305,66 +301,35 @@ impl Lab {
         self.anchor_prev = None;
     }
 
-    /// Whether the hand holds the weight.
-    pub fn holding(&self) -> bool {
-        self.grip != Grip::Free
-    }
-
     /// Simulated time since the run started.
     pub fn time_s(&self) -> f64 {
         self.lp.time_s() - self.run_start_s
     }
 
-    /// Recorded (A/D) velocity, positive down.
-    pub fn velocity_rad_s(&self) -> f64 {
-        self.lp.sample().omega_meas_rad_s
-    }
-
-    /// True velocity.
-    pub fn true_velocity_rad_s(&self) -> f64 {
-        self.lp.sample().omega_rad_s
-    }
-
-    /// True manual torque T_o (hand plus auxiliary weight), positive down.
-    pub fn true_manual_torque_nm(&self) -> f64 {
-        self.lp.sample().manual_torque_nm
-    }
-
-    /// Detected manual torque T̂_o (eq. 5).
-    pub fn detected_manual_torque_nm(&self) -> f64 {
-        self.lp.sample().detected_manual_torque_nm
-    }
-
-    /// Motor torque K_t I.
-    pub fn motor_torque_nm(&self) -> f64 {
-        self.lp.sample().motor_torque_nm
-    }
-
-    /// Weight depth below the top stop.
-    pub fn depth_m(&self) -> f64 {
-        self.lp.plant().depth_m()
-    }
-
-    /// A line on saturations and limits, empty when none applies.
-    pub fn status(&self) -> String {
+    /// What the page shows as numbers, as JSON: `time_s`, `velocity_rad_s` (the A/D's),
+    /// `true_velocity_rad_s`, `manual_torque_nm` (true T_o, hand plus auxiliary weight),
+    /// `detected_torque_nm` (T̂_o, eq. 5), `motor_torque_nm` (K_t I), `depth_m`, `holding`,
+    /// `status` (saturations and limits, empty when none applies), `weight_x`/`weight_y` (the
+    /// weight's centre on the scene, CSS px) and `px_per_m`.
+    pub fn readouts(&self) -> String {
         let s = self.lp.sample();
-        let mut parts = Vec::new();
-        if s.current_saturated {
-            parts.push("servo amplifier at its 9.8 A limit");
-        }
-        if s.velocity_saturated {
-            parts.push("velocity A/D saturated at 66 rad/s");
-        }
-        match self.lp.contact() {
-            power_assist::plant::Contact::AtFloor => parts.push("weight on the floor"),
-            power_assist::plant::Contact::AtTop => parts.push("weight at the top stop"),
-            power_assist::plant::Contact::Stuck => parts.push("held by static friction"),
-            power_assist::plant::Contact::Sliding { .. } => {}
-        }
-        if self.dropped {
-            parts.push("recording keeps the last 60 s");
-        }
-        parts.join("; ")
+        let depth = self.lp.plant().depth_m();
+        let (x, y) = self.camera.weight_centre(depth);
+        serde_json::json!({
+            "time_s": self.time_s(),
+            "velocity_rad_s": s.omega_meas_rad_s,
+            "true_velocity_rad_s": s.omega_rad_s,
+            "manual_torque_nm": s.manual_torque_nm,
+            "detected_torque_nm": s.detected_manual_torque_nm,
+            "motor_torque_nm": s.motor_torque_nm,
+            "depth_m": depth,
+            "holding": self.grip != Grip::Free,
+            "status": self.status(),
+            "weight_x": x,
+            "weight_y": y,
+            "px_per_m": self.camera.px_per_m,
+        })
+        .to_string()
     }
 
     /// Draws the winch; sets `data-weight-x` / `data-weight-y` (CSS px) on the canvas.
@@ -540,6 +505,28 @@ fn preset_bands(sc: &Scenario) -> Vec<Option<(f64, f64)>> {
 }
 
 impl Lab {
+    /// A line on saturations and limits, empty when none applies.
+    fn status(&self) -> String {
+        let s = self.lp.sample();
+        let mut parts = Vec::new();
+        if s.current_saturated {
+            parts.push("servo amplifier at its 9.8 A limit");
+        }
+        if s.velocity_saturated {
+            parts.push("velocity A/D saturated at 66 rad/s");
+        }
+        match self.lp.contact() {
+            power_assist::plant::Contact::AtFloor => parts.push("weight on the floor"),
+            power_assist::plant::Contact::AtTop => parts.push("weight at the top stop"),
+            power_assist::plant::Contact::Stuck => parts.push("held by static friction"),
+            power_assist::plant::Contact::Sliding { .. } => {}
+        }
+        if self.dropped {
+            parts.push("recording keeps the last 60 s");
+        }
+        parts.join("; ")
+    }
+
     fn build(settings: Settings) -> Result<Self, String> {
         let scenario = scenario_for(&settings.preset);
         let mut params = settings.loop_params();
@@ -729,7 +716,7 @@ mod tests {
             let s = Settings::preset(id).unwrap();
             let mut lab = Lab::build(s).unwrap();
             lab.advance(0.5).map_err(|_| ()).unwrap();
-            assert!(lab.velocity_rad_s().is_finite());
+            assert!(lab.lp.sample().omega_meas_rad_s.is_finite());
         }
     }
 }

@@ -91,6 +91,15 @@ impl Camera {
     pub fn weight_centre(&self, depth_m: f64) -> (f64, f64) {
         (self.cord_x(), self.y(depth_m + 0.5 * MAIN_WEIGHT_SIZE_M.1))
     }
+
+    /// The main weight's vertical axis on screen, top to bottom (for hit-testing).
+    pub fn weight_span(&self, depth_m: f64) -> ((f64, f64), (f64, f64)) {
+        let x = self.cord_x();
+        (
+            (x, self.y(depth_m)),
+            (x, self.y(depth_m + MAIN_WEIGHT_SIZE_M.1)),
+        )
+    }
 }
 
 /// The 2D context of a canvas.
@@ -135,10 +144,27 @@ pub fn draw(
     let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
     ctx.set_fill_style_str("#fbfaf7");
     ctx.fill_rect(0.0, 0.0, cam.width_px, cam.height_px);
-    let x = cam.cord_x();
-    let k = cam.px_per_m;
+    draw_ruler(&ctx, cam, s);
+    draw_rig(&ctx, cam, s);
+    let weight = draw_weights(&ctx, cam, s);
+    if let Some(a) = s.anchor_depth_m {
+        draw_hand_spring(&ctx, cam, weight, a);
+    }
+    draw_force_arrows(&ctx, cam, s, weight);
+    draw_drum_inset(&ctx, cam, s);
+    Ok(())
+}
 
-    // Depth ruler: a tick every 0.1 m, a label every 0.5 m.
+/// The main weight's top (CSS px) and its width and height on screen.
+#[derive(Clone, Copy)]
+struct WeightBox {
+    top: f64,
+    w: f64,
+    h: f64,
+}
+
+/// Depth ruler: a tick every 0.1 m, a label every 0.5 m.
+fn draw_ruler(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
     ctx.set_stroke_style_str("#888");
     ctx.set_fill_style_str("#444");
     ctx.set_line_width(1.0);
@@ -152,13 +178,16 @@ pub fn draw(
         }
         let y = cam.y(d);
         let len = if i % 5 == 0 { 18.0 } else { 9.0 };
-        line(&ctx, 0.0, y, len, y);
+        line(ctx, 0.0, y, len, y);
         if i % 5 == 0 {
             let _ = ctx.fill_text(&format!("{d:.1} m"), 22.0, y + 5.0);
         }
     }
+}
 
-    // Top stop, drum (to scale: r = 10 mm) and the floor.
+/// Top stop, drum (to scale: r = 10 mm) and the floor.
+fn draw_rig(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
+    let (x, k) = (cam.cord_x(), cam.px_per_m);
     let drum_y = cam.y(0.0);
     let r = 0.01 * k;
     ctx.set_fill_style_str("#555");
@@ -174,12 +203,17 @@ pub fn draw(
         ctx.set_fill_style_str("#444");
         let _ = ctx.fill_text("floor (6 m of cord)", 60.0, floor_y + 20.0);
     }
+}
 
-    // Cord from the drum's side down to the weight.
+/// The cord from the drum's side down to the weight, the main weight and the auxiliary
+/// weight on a short link.
+fn draw_weights(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) -> WeightBox {
+    let (x, k) = (cam.cord_x(), cam.px_per_m);
+    let drum_y = cam.y(0.0);
     let top = cam.y(s.depth_m);
     ctx.set_stroke_style_str("#333");
     ctx.set_line_width(1.5);
-    line(&ctx, x, drum_y, x, top);
+    line(ctx, x, drum_y, x, top);
 
     // Main weight, then the auxiliary weight on a short link.
     let (w, h) = (MAIN_WEIGHT_SIZE_M.0 * k, MAIN_WEIGHT_SIZE_M.1 * k);
@@ -199,38 +233,45 @@ pub fn draw(
     }
     ctx.set_text_align("start");
 
-    // The hand's spring to the pointer.
-    if let Some(a) = s.anchor_depth_m {
-        let ya = cam.y(a);
-        let yc = top + 0.5 * h;
-        ctx.set_stroke_style_str("#d55e00");
-        ctx.set_line_width(2.0);
-        ctx.begin_path();
-        ctx.move_to(x + 0.5 * w + 6.0, yc);
-        let n = 10;
-        for i in 1..=n {
-            let f = i as f64 / n as f64;
-            let zig = if i == n {
-                0.0
-            } else if i % 2 == 0 {
-                -6.0
-            } else {
-                6.0
-            };
-            ctx.line_to(x + 0.5 * w + 18.0 + zig, yc + f * (ya - yc));
-        }
-        ctx.stroke();
-        ctx.begin_path();
-        let _ = ctx.arc(x + 0.5 * w + 18.0, ya, 6.0, 0.0, TAU);
-        ctx.stroke();
-    }
+    WeightBox { top, w, h }
+}
 
-    // Manual force arrows: true (left, blue) and detected (right, green), 25 px per newton.
+/// The hand's spring from the weight to the pointer's anchor at depth `anchor_m`.
+fn draw_hand_spring(ctx: &CanvasRenderingContext2d, cam: &Camera, b: WeightBox, anchor_m: f64) {
+    let (x, top, w, h) = (cam.cord_x(), b.top, b.w, b.h);
+    let a = anchor_m;
+    let ya = cam.y(a);
+    let yc = top + 0.5 * h;
+    ctx.set_stroke_style_str("#d55e00");
+    ctx.set_line_width(2.0);
+    ctx.begin_path();
+    ctx.move_to(x + 0.5 * w + 6.0, yc);
+    let n = 10;
+    for i in 1..=n {
+        let f = i as f64 / n as f64;
+        let zig = if i == n {
+            0.0
+        } else if i % 2 == 0 {
+            -6.0
+        } else {
+            6.0
+        };
+        ctx.line_to(x + 0.5 * w + 18.0 + zig, yc + f * (ya - yc));
+    }
+    ctx.stroke();
+    ctx.begin_path();
+    let _ = ctx.arc(x + 0.5 * w + 18.0, ya, 6.0, 0.0, TAU);
+    ctx.stroke();
+}
+
+/// Manual force arrows: true (left, blue) and detected (right, green), 25 px per newton.
+fn draw_force_arrows(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: WeightBox) {
+    let (x, top, w, h) = (cam.cord_x(), b.top, b.w, b.h);
     let yc = top + 0.5 * h;
     let len = |f: f64| (f * ARROW_PX_PER_N).clamp(-0.45 * cam.height_px, 0.45 * cam.height_px);
     if s.manual_force_n.abs() > 1e-3 {
         arrow(
-            &ctx,
+            ctx,
             x - 0.5 * w - 16.0,
             yc,
             yc + len(s.manual_force_n),
@@ -239,7 +280,7 @@ pub fn draw(
     }
     if s.detected_force_n.abs() > 1e-3 {
         arrow(
-            &ctx,
+            ctx,
             x - 0.5 * w - 30.0,
             yc,
             yc + len(s.detected_force_n),
@@ -251,8 +292,11 @@ pub fn draw(
     let _ = ctx.fill_text("T_o true", cam.width_px - 100.0, 20.0);
     ctx.set_fill_style_str("#009e73");
     let _ = ctx.fill_text("T̂_o detected", cam.width_px - 100.0, 38.0);
+}
 
-    // Magnified drum (×8) with a spoke showing θ.
+/// Magnified drum (×8) with a spoke showing θ.
+fn draw_drum_inset(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
+    let k = cam.px_per_m;
     let (cx, cy, rr) = (
         cam.width_px - 50.0,
         cam.height_px - 55.0,
@@ -264,7 +308,7 @@ pub fn draw(
     let _ = ctx.arc(cx, cy, rr, 0.0, TAU);
     ctx.stroke();
     line(
-        &ctx,
+        ctx,
         cx,
         cy,
         cx + rr * s.theta_rad.cos(),
@@ -275,5 +319,4 @@ pub fn draw(
     ctx.set_text_align("center");
     let _ = ctx.fill_text("drum, magnified", cx, cy + rr + 16.0);
     ctx.set_text_align("start");
-    Ok(())
 }

@@ -53,21 +53,37 @@ fn bad_calls_are_refused_and_the_run_goes_on() {
     assert!(lab.advance(f64::NAN).is_err());
     assert!(lab.advance(f64::INFINITY).is_err());
     assert!(lab.advance(-1.0).is_err());
-    assert!(lab.grab(f64::NAN).is_err());
+    assert!(lab.grab_at(f64::NAN, 0.0).is_err());
     assert!(lab.push_key(0.5).is_err());
     assert!(lab.load_preset("fig99").is_err());
     assert_eq!(lab.time_s(), t);
     lab.advance(0.1).unwrap();
-    assert!(lab.velocity_rad_s().is_finite());
+    let r: serde_json::Value = serde_json::from_str(&lab.readouts()).unwrap();
+    assert!(r["velocity_rad_s"].as_f64().is_some_and(f64::is_finite));
 }
 
 #[wasm_bindgen_test]
 fn a_pull_down_is_detected_and_exported() {
     let mut lab = Lab::new("").unwrap();
-    // Keep the pointer 1 cm below the weight (300 N/m: about 3 N, 0.03 N m) for 1.5 s.
+    // Grab the weight at its centre, then keep the pointer 1 cm below it (300 N/m: about 3 N,
+    // 0.03 N m) for 1.5 s, through the page's own hit-test and drag.
+    let at = |lab: &Lab| -> (f64, f64, f64) {
+        let r: serde_json::Value = serde_json::from_str(&lab.readouts()).unwrap();
+        let f = |k: &str| r[k].as_f64().unwrap();
+        (f("weight_x"), f("weight_y"), f("px_per_m"))
+    };
+    let (x, y, _) = at(&lab);
+    assert!(
+        lab.grab_at(x, y).unwrap(),
+        "the pointer lands on the weight"
+    );
+    assert!(
+        !Lab::new("").unwrap().grab_at(x + 200.0, y).unwrap(),
+        "beside it, nothing"
+    );
     for _ in 0..90 {
-        let d = lab.depth_m();
-        lab.grab(d + 0.01).unwrap();
+        let (x, y, k) = at(&lab);
+        lab.grab_at(x, y + 0.01 * k).unwrap();
         lab.advance(1.0 / 60.0).unwrap();
     }
     let csv = lab.csv();

@@ -8,7 +8,9 @@
 
 use nalgebra::Vector2;
 
-use crate::arm::{Arm, ArmInput, ArmParams, ArmPlant, JointMatrix, JointVector, MAX_LINKS};
+use crate::arm::{
+    Arm, ArmInput, ArmParams, ArmPlant, ArmState, Dynamics, JointMatrix, JointVector, MAX_LINKS,
+};
 use crate::closed_loop::PeriodClock;
 use crate::error::{check_range, ParamError};
 use crate::params;
@@ -224,29 +226,46 @@ fn load_forces(
             radius_m,
             stiffness_n_per_m,
             damping_n_s_per_m,
-        } => {
-            let pts = arm.joint_positions(q);
-            for l in 0..n {
-                let (a, b) = (pts[l], pts[l + 1]);
-                let ab = b - a;
-                let len2 = ab.norm_squared();
-                let t = if len2 > 0.0 {
-                    ((centre - a).dot(&ab) / len2).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                let closest = a + t * ab;
-                let d = closest - centre;
-                let dist = d.norm();
-                if dist < radius_m && dist > 1e-12 {
-                    let normal = d / dist;
-                    let s = t * ab.norm();
-                    let v = (arm.point_jacobian(q, l, s) * qd).dot(&normal);
-                    let push =
-                        (stiffness_n_per_m * (radius_m - dist) - damping_n_s_per_m * v).max(0.0);
-                    out.push((l, s, clamp_force(push * normal)));
-                }
-            }
+        } => obstacle_forces(
+            arm,
+            q,
+            qd,
+            (centre, radius_m),
+            (stiffness_n_per_m, damping_n_s_per_m),
+            out,
+        ),
+    }
+}
+
+/// A round obstacle's push on every link that penetrates it: a spring-damper along the normal
+/// at the link's closest point to the centre, pushing only.
+fn obstacle_forces(
+    arm: &Arm,
+    q: &JointVector,
+    qd: &JointVector,
+    (centre, radius_m): (Vector2<f64>, f64),
+    (stiffness_n_per_m, damping_n_s_per_m): (f64, f64),
+    out: &mut Vec<(usize, f64, Vector2<f64>)>,
+) {
+    let pts = arm.joint_positions(q);
+    for l in 0..arm.joints() {
+        let (a, b) = (pts[l], pts[l + 1]);
+        let ab = b - a;
+        let len2 = ab.norm_squared();
+        let t = if len2 > 0.0 {
+            ((centre - a).dot(&ab) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let closest = a + t * ab;
+        let d = closest - centre;
+        let dist = d.norm();
+        if dist < radius_m && dist > 1e-12 {
+            let normal = d / dist;
+            let s = t * ab.norm();
+            let v = (arm.point_jacobian(q, l, s) * qd).dot(&normal);
+            let push = (stiffness_n_per_m * (radius_m - dist) - damping_n_s_per_m * v).max(0.0);
+            out.push((l, s, clamp_force(push * normal)));
         }
     }
 }
@@ -448,22 +467,7 @@ impl ArmLoop {
         let [d, da] = self
             .hat
             .dynamics_weighted(q, qd, [(ones, ones), (alpha, delta)]);
-        // Eq. (6): T̂_oi = Σ Ĵ_ij θ̈_j + Σ D̂_ijk θ̇_j θ̇_k + F̂_bi θ̇_i + F̂_ci + ĝ_i − T̂_mi
-        let mut detected = d.mass_matrix * qdd + d.coriolis + d.gravity - tm;
-        for i in n..MAX_LINKS {
-            detected[i] = 0.0;
-        }
-        for i in 0..n {
-            let l = &hat.links[i];
-            detected[i] += l.viscous_nm_s_per_rad * qd[i];
-            if at_rest[i] {
-                // Static friction unknown within ±F̂_s: the smallest consistent T̂_oi.
-                let x = detected[i];
-                detected[i] = x.signum() * (x.abs() - l.static_friction_nm()).max(0.0);
-            } else {
-                detected[i] += self.channels[i].direction * l.coulomb_nm;
-            }
-        }
+        let detected = self.detect(&d, qd, qdd, tm, at_rest);
         let mut cmd = JointVector::zeros();
         match &self.params.law {
             ArmLaw::Off => {}
@@ -494,6 +498,36 @@ impl ArmLoop {
         (detected, cmd)
     }
 
+    /// Eq. (6): T̂_oi = Σ Ĵ_ij θ̈_j + Σ D̂_ijk θ̇_j θ̇_k + F̂_bi θ̇_i + F̂_ci + ĝ_i − T̂_mi, with the
+    /// identified arm's terms `d`; at rest the smallest T̂_oi consistent with static friction.
+    fn detect(
+        &self,
+        d: &Dynamics,
+        qd: &JointVector,
+        qdd: &JointVector,
+        tm: &JointVector,
+        at_rest: &[bool],
+    ) -> JointVector {
+        let n = self.plant.arm().joints();
+        let hat = self.hat.params();
+        let mut detected = d.mass_matrix * qdd + d.coriolis + d.gravity - tm;
+        for i in n..MAX_LINKS {
+            detected[i] = 0.0;
+        }
+        for i in 0..n {
+            let l = &hat.links[i];
+            detected[i] += l.viscous_nm_s_per_rad * qd[i];
+            if at_rest[i] {
+                // Static friction unknown within ±F̂_s: the smallest consistent T̂_oi.
+                let x = detected[i];
+                detected[i] = x.signum() * (x.abs() - l.static_friction_nm()).max(0.0);
+            } else {
+                detected[i] += self.channels[i].direction * l.coulomb_nm;
+            }
+        }
+        detected
+    }
+
     /// The joint torques Jᵀ F of every load at a state, and what a tip force sensor reads
     /// (the loads applied at the tip only).
     fn load_torques(
@@ -520,19 +554,45 @@ impl ArmLoop {
         (external, tip)
     }
 
+    /// One control period, in the order of Fig. 5's arrows for every joint: sample and filter,
+    /// detect and command (eq. 6, eq. 14 or 18), actuate, record, integrate.
     fn control_period(&mut self, loads: &[Load]) {
-        let s = self.params.sensors;
-        let n = self.plant.arm().joints();
         let st = *self.plant.state();
-        let links = &self.params.arm.links;
+        let m = self.measure(&st);
+        let (detected, cmd) = self.command(&st.q, &m.qd, &m.qdd, &m.tm, &m.at_rest);
+        let (bias, per_accel) = if self.params.sensors.ideal {
+            self.ideal_affine(&st.q, &m)
+        } else {
+            (cmd, JointMatrix::zeros())
+        };
+        let motor = self.actuate(&bias);
+        let (external, tip) = self.load_torques(loads, &st.q, &st.qd);
+        self.sample = ArmSample {
+            t_s: self.time_s(),
+            q: st.q,
+            qd: st.qd,
+            motor: motor + per_accel * self.plant.acceleration(),
+            external,
+            detected,
+            tip_sensor_n: tip,
+        };
+        self.integrate(loads, motor, per_accel, external);
+        self.periods += 1;
+    }
+
+    /// Each joint's sensors, A/D and filters (the encoder angle is exact), and the Coulomb
+    /// directions.
+    fn measure(&mut self, st: &ArmState) -> Measured {
+        let n = self.plant.arm().joints();
         let hat_links = &self.hat.params().links;
-        // Sensors, A/D and filters per joint; the encoder angle is exact.
-        let mut qd_m = JointVector::zeros();
-        let mut qdd_m = JointVector::zeros();
-        let mut tm_m = JointVector::zeros();
-        let mut at_rest = [false; MAX_LINKS];
         let exact_qdd = self.plant.acceleration();
         let t = self.time_s();
+        let mut m = Measured {
+            qd: JointVector::zeros(),
+            qdd: JointVector::zeros(),
+            tm: JointVector::zeros(),
+            at_rest: [false; MAX_LINKS],
+        };
         for i in 0..n {
             let ch = &mut self.channels[i];
             let r = ch
@@ -541,45 +601,52 @@ impl ArmLoop {
             let f = ch
                 .chain
                 .filter(&r, hat_links[i].torque_constant_nm_per_a * r.current_ad);
-            (qd_m[i], qdd_m[i], tm_m[i]) = (f.omega_rad_s, f.accel_rad_s2, f.motor_torque_nm);
-            at_rest[i] = qd_m[i].abs() < self.params.rest_band_rad_s;
-            if !at_rest[i] {
-                ch.direction = qd_m[i].signum();
+            (m.qd[i], m.qdd[i], m.tm[i]) = (f.omega_rad_s, f.accel_rad_s2, f.motor_torque_nm);
+            m.at_rest[i] = m.qd[i].abs() < self.params.rest_band_rad_s;
+            if !m.at_rest[i] {
+                ch.direction = m.qd[i].signum();
             }
         }
-        let (detected, cmd) = self.command(&st.q, &qd_m, &qdd_m, &tm_m, &at_rest);
-        // Ideal sensors: the command's θ̈ part acts instantly (T = A θ̈ + b), solved in the plant.
+        m
+    }
+
+    /// Ideal sensors: the command's θ̈ part acts instantly, T = A θ̈ + b; returns (b, A), for
+    /// the plant to solve the algebraic loop exactly.
+    fn ideal_affine(&self, q: &JointVector, m: &Measured) -> (JointVector, JointMatrix) {
+        let zero = JointVector::zeros();
+        let (_, c0) = self.command(q, &m.qd, &zero, &m.tm, &m.at_rest);
         let mut per_accel = JointMatrix::zeros();
-        let mut bias = cmd;
-        if s.ideal {
-            let zero = JointVector::zeros();
-            let (_, c0) = self.command(&st.q, &qd_m, &zero, &tm_m, &at_rest);
-            for j in 0..n {
-                let mut e = JointVector::zeros();
-                e[j] = 1.0;
-                let (_, cj) = self.command(&st.q, &qd_m, &e, &tm_m, &at_rest);
-                per_accel.set_column(j, &(cj - c0));
-            }
-            bias = c0;
+        for j in 0..self.plant.arm().joints() {
+            let mut e = JointVector::zeros();
+            e[j] = 1.0;
+            let (_, cj) = self.command(q, &m.qd, &e, &m.tm, &m.at_rest);
+            per_accel.set_column(j, &(cj - c0));
         }
-        // D/A, servo amplifiers (current limits), motors: V_in = T_cmd / (K̂_t K̂_a) (eq. 11).
+        (c0, per_accel)
+    }
+
+    /// D/A, servo amplifiers (current limits), motors: V_in = T_cmd / (K̂_t K̂_a) (eq. 11).
+    fn actuate(&mut self, command: &JointVector) -> JointVector {
+        let ka = self.params.sensors.amplifier_gain_a_per_v;
         let mut motor = JointVector::zeros();
-        for i in 0..n {
-            let per_volt = hat_links[i].torque_constant_nm_per_a * s.amplifier_gain_a_per_v;
-            (_, self.current[i]) = self.channels[i].chain.output(bias[i] / per_volt, 0.0);
-            motor[i] = links[i].torque_constant_nm_per_a * self.current[i];
+        for i in 0..self.plant.arm().joints() {
+            let per_volt = self.hat.params().links[i].torque_constant_nm_per_a * ka;
+            (_, self.current[i]) = self.channels[i].chain.output(command[i] / per_volt, 0.0);
+            motor[i] = self.params.arm.links[i].torque_constant_nm_per_a * self.current[i];
         }
-        let (external, tip) = self.load_torques(loads, &st.q, &st.qd);
-        self.sample = ArmSample {
-            t_s: self.time_s(),
-            q: st.q,
-            qd: st.qd,
-            motor: motor + per_accel * exact_qdd,
-            external,
-            detected,
-            tip_sensor_n: tip,
-        };
-        // The plant in finer steps; loads re-evaluated at each (the first uses the sample's).
+        motor
+    }
+
+    /// The plant in finer steps under the held motor torques; loads re-evaluated at each
+    /// sub-step (the first uses the sample's), the differentiators following the tachos.
+    fn integrate(
+        &mut self,
+        loads: &[Load],
+        motor: JointVector,
+        per_accel: JointMatrix,
+        external: JointVector,
+    ) {
+        let s = self.params.sensors;
         let h = s.control_period_s / f64::from(s.substeps);
         let mut ext = external;
         for k in 0..s.substeps {
@@ -596,12 +663,19 @@ impl ArmLoop {
                 h,
             );
             let st = self.plant.state();
-            for i in 0..n {
+            for i in 0..self.plant.arm().joints() {
                 self.channels[i].chain.follow(st.q[i], st.qd[i], h);
             }
         }
-        self.periods += 1;
     }
+}
+
+/// What the computer sees of every joint at one sample.
+struct Measured {
+    qd: JointVector,
+    qdd: JointVector,
+    tm: JointVector,
+    at_rest: [bool; MAX_LINKS],
 }
 
 /// Runs an arm loop for `duration_s` with loads from `loads_at(t, sample)`, recording every

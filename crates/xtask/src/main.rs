@@ -95,6 +95,7 @@ pub fn build_web() -> Result<(), String> {
     )
 }
 
+/// `cargo xtask test`: installs what is missing, then every check in turn.
 fn test(args: &[String]) -> Result<(), String> {
     let browser = !args.iter().any(|a| a == "--no-browser");
     install::rust_target()?;
@@ -103,11 +104,36 @@ fn test(args: &[String]) -> Result<(), String> {
         install::web_tools()?;
     }
     let browser = browser && web && root().join("tests/browser/package.json").exists();
-    let apt = if browser {
-        Some(install::chromium_in_background())
-    } else {
-        None
-    };
+    // Debian's Chromium installs while cargo compiles.
+    let apt = browser.then(install::chromium_in_background);
+    native_checks()?;
+    if web {
+        build_web()?;
+        install::chromium_wait(apt)?;
+        run_in(
+            &root().join("crates/power-assist-web"),
+            "wasm-pack",
+            &["test", "--node", "--release", "--mode", "no-install"],
+        )?;
+    }
+    if root().join("tests/browser/package.json").exists() {
+        install::npm_packages()?;
+        lint_page()?;
+    }
+    if browser {
+        run_in(
+            &root().join("tests/browser"),
+            "node",
+            &["--test", "--test-concurrency=1"],
+        )?;
+    }
+    eprintln!("xtask: all checks passed");
+    Ok(())
+}
+
+/// Format, clippy, the native tests, the docs without a warning (intra-doc links stay
+/// honest), and the model's wasm32 build.
+fn native_checks() -> Result<(), String> {
     run("cargo", &["fmt", "--all", "--", "--check"])?;
     run(
         "cargo",
@@ -122,7 +148,6 @@ fn test(args: &[String]) -> Result<(), String> {
         ],
     )?;
     run("cargo", &["test", "--workspace", "--release"])?;
-    // The docs must build without a warning: intra-doc links stay honest.
     run_env(
         "cargo",
         &["doc", "--workspace", "--no-deps", "--release"],
@@ -138,38 +163,20 @@ fn test(args: &[String]) -> Result<(), String> {
             "wasm32-unknown-unknown",
             "--release",
         ],
-    )?;
-    if web {
-        build_web()?;
-        install::chromium_wait(apt)?;
-        run_in(
-            &root().join("crates/power-assist-web"),
-            "wasm-pack",
-            &["test", "--node", "--release", "--mode", "no-install"],
-        )?;
-    }
-    if root().join("tests/browser/package.json").exists() {
-        // The page's JavaScript is linted (ESLint, config in tests/browser/).
-        install::npm_packages()?;
-        run(
-            "tests/browser/node_modules/.bin/eslint",
-            &[
-                "-c",
-                "tests/browser/eslint.config.mjs",
-                "--max-warnings",
-                "0",
-                "web",
-                "tests/browser",
-            ],
-        )?;
-    }
-    if browser {
-        run_in(
-            &root().join("tests/browser"),
-            "node",
-            &["--test", "--test-concurrency=1"],
-        )?;
-    }
-    eprintln!("xtask: all checks passed");
-    Ok(())
+    )
+}
+
+/// The page's JavaScript, linted by ESLint (config in tests/browser/); a finding fails.
+fn lint_page() -> Result<(), String> {
+    run(
+        "tests/browser/node_modules/.bin/eslint",
+        &[
+            "-c",
+            "tests/browser/eslint.config.mjs",
+            "--max-warnings",
+            "0",
+            "web",
+            "tests/browser",
+        ],
+    )
 }

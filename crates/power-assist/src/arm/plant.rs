@@ -3,7 +3,7 @@
 // Index loops mirror the equations' subscripts i, j, k, l; iterators would hide them.
 #![allow(clippy::needless_range_loop)]
 
-use super::{Arm, Factor, JointMatrix, JointVector, MAX_LINKS};
+use super::{Arm, Factor, JointMatrix, JointVector, Link, MAX_LINKS};
 
 /// Joint-space state of the arm plant.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -194,24 +194,8 @@ impl ArmPlant {
                 }
                 // Free rows see the stuck joints' q̈ = 0, so the coupling columns drop out.
                 qdd = Factor::new(&a, n).map_or(JointVector::zeros(), |f| f.solve(&rhs));
-                // What static friction must supply at each stuck joint: λ = (M q̈ − b)_i.
-                let need = m_eff * qdd - b;
-                let mut worst: Option<(usize, f64)> = None;
-                for i in 0..n {
-                    if st.stuck[i] {
-                        let excess = need[i].abs() - links[i].static_friction_nm();
-                        if excess > 0.0 && worst.is_none_or(|(_, e)| excess > e) {
-                            worst = Some((i, excess));
-                        }
-                    }
-                }
-                match worst {
-                    Some((i, _)) => {
-                        st.stuck[i] = false;
-                        // It moves the way the unbalanced torque pushes: against λ.
-                        st.direction[i] = -need[i].signum();
-                    }
-                    None => break,
+                if !release_worst_stuck(st, links, n, &(m_eff * qdd - b)) {
+                    break;
                 }
             }
         }
@@ -247,4 +231,25 @@ impl ArmPlant {
         }
         self.last_qdd = *qdd;
     }
+}
+
+/// Releases the stuck joint whose static friction is exceeded most, given what friction must
+/// supply at each stuck joint, λ = (M q̈ − b)_i; it slides the way the unbalanced torque pushes
+/// (against λ). `false` if every stuck joint holds.
+fn release_worst_stuck(st: &mut ArmState, links: &[Link], n: usize, need: &JointVector) -> bool {
+    let mut worst: Option<(usize, f64)> = None;
+    for i in 0..n {
+        if st.stuck[i] {
+            let excess = need[i].abs() - links[i].static_friction_nm();
+            if excess > 0.0 && worst.is_none_or(|(_, e)| excess > e) {
+                worst = Some((i, excess));
+            }
+        }
+    }
+    let Some((i, _)) = worst else {
+        return false;
+    };
+    st.stuck[i] = false;
+    st.direction[i] = -need[i].signum();
+    true
 }

@@ -111,6 +111,22 @@ impl Effort {
     }
 }
 
+/// The most velocity reversals in any one hold (after each move), by Fig. 9's criterion.
+fn stop_reversals(hand: &HandModel, samples: &[Sample]) -> usize {
+    (0..2 * hand.cycles as usize)
+        .map(|i| {
+            let t0 = i as f64 * (hand.move_s + hand.hold_s) + hand.move_s;
+            let hold: Vec<Sample> = samples
+                .iter()
+                .filter(|s| s.t_s >= t0 && s.t_s < t0 + hand.hold_s)
+                .copied()
+                .collect();
+            reversals(&hold, RINGING_MIN_SWING_RAD_S).len()
+        })
+        .max()
+        .unwrap_or(0)
+}
+
 /// Sec. 4.5: the hand moves the weight up and down with these gains (no auxiliary weight).
 pub fn manual_handling(
     gains: Compensation,
@@ -157,18 +173,7 @@ pub fn manual_handling(
         err = err.max(e.abs());
         samples.push(s);
     }
-    let stop_reversals = (0..2 * hand.cycles as usize)
-        .map(|i| {
-            let t0 = i as f64 * (hand.move_s + hand.hold_s) + hand.move_s;
-            let hold: Vec<Sample> = samples
-                .iter()
-                .filter(|s| s.t_s >= t0 && s.t_s < t0 + hand.hold_s)
-                .copied()
-                .collect();
-            reversals(&hold, RINGING_MIN_SWING_RAD_S).len()
-        })
-        .max()
-        .unwrap_or(0);
+    let stop_reversals = stop_reversals(hand, &samples);
     Ok((
         Effort {
             peak_n: peak,

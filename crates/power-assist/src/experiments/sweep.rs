@@ -113,73 +113,98 @@ enum Criterion {
 /// weight can reverse and stick between hunting bands), so each onset is found by a scan on
 /// [`SWEEP_GRID`] and refined only between the first grid point that meets it and the one below.
 pub fn alpha_sweep(protocol: Protocol, beta: f64, base: &LoopParams) -> Result<Onsets, ParamError> {
-    let run_at = |alpha: f64| -> Result<Vec<Sample>, ParamError> {
+    let sweep = Sweep {
+        protocol,
+        beta,
+        base,
+    };
+    let first = sweep.scan()?;
+    Ok(Onsets {
+        ringing: sweep.refine(Criterion::Ringing, first[0])?,
+        hunting: sweep.refine(Criterion::Hunting, first[1])?,
+    })
+}
+
+/// One α sweep's set-up: the protocol, β and the base parameters every run shares.
+struct Sweep<'a> {
+    protocol: Protocol,
+    beta: f64,
+    base: &'a LoopParams,
+}
+
+impl Criterion {
+    const BOTH: [Self; 2] = [Self::Ringing, Self::Hunting];
+
+    /// The criterion's frequency if the record meets it.
+    fn test(self, s: &[Sample]) -> Option<f64> {
+        match self {
+            Self::Ringing => ringing(s),
+            Self::Hunting => hunting(s),
+        }
+    }
+}
+
+impl Sweep<'_> {
+    /// The record at this α (γ = δ = 1).
+    fn run_at(&self, alpha: f64) -> Result<Vec<Sample>, ParamError> {
         let sc = Scenario::variable(
             "sweep",
             "α sweep",
-            protocol,
-            Compensation::new(alpha, beta, 1.0, 1.0),
+            self.protocol,
+            Compensation::new(alpha, self.beta, 1.0, 1.0),
             SWEEP_RUN_S,
         );
         let params = LoopParams {
-            sensors: base.sensors,
-            hat_errors: base.hat_errors,
-            torque_source: base.torque_source,
+            sensors: self.base.sensors,
+            hat_errors: self.base.hat_errors,
+            torque_source: self.base.torque_source,
             ..sc.params
         };
         run(params, Hand::Free, SWEEP_RUN_S)
-    };
-    let test = |c: Criterion, s: &[Sample]| match c {
-        Criterion::Ringing => ringing(s),
-        Criterion::Hunting => hunting(s),
-    };
-    let (lo, hi, step) = SWEEP_GRID;
-    let n = ((hi - lo) / step).round() as usize;
-    let mut first: [Option<(f64, f64)>; 2] = [None, None];
-    for k in 0..=n {
-        let alpha = (lo + step * k as f64).min(hi);
-        let s = run_at(alpha)?;
-        for (slot, c) in first
-            .iter_mut()
-            .zip([Criterion::Ringing, Criterion::Hunting])
-        {
-            if slot.is_none() {
-                if let Some(f) = test(c, &s) {
-                    *slot = Some((alpha, f));
+    }
+
+    /// The first grid point (and its frequency) that meets each criterion, scanning up.
+    fn scan(&self) -> Result<[Option<(f64, f64)>; 2], ParamError> {
+        let (lo, hi, step) = SWEEP_GRID;
+        let n = ((hi - lo) / step).round() as usize;
+        let mut first: [Option<(f64, f64)>; 2] = [None, None];
+        for k in 0..=n {
+            let alpha = (lo + step * k as f64).min(hi);
+            let s = self.run_at(alpha)?;
+            for (slot, c) in first.iter_mut().zip(Criterion::BOTH) {
+                if slot.is_none() {
+                    *slot = c.test(&s).map(|f| (alpha, f));
                 }
             }
+            if first.iter().all(Option::is_some) {
+                break;
+            }
         }
-        if first.iter().all(Option::is_some) {
-            break;
-        }
+        Ok(first)
     }
-    let refine = |c: Criterion, found: Option<(f64, f64)>| -> Result<Option<Onset>, ParamError> {
+
+    /// Bisection between a grid point that meets the criterion and the one below, to
+    /// [`SWEEP_RESOLUTION`].
+    fn refine(&self, c: Criterion, found: Option<(f64, f64)>) -> Result<Option<Onset>, ParamError> {
         let Some((mut top, mut f_top)) = found else {
             return Ok(None);
         };
-        if top <= lo {
-            return Ok(Some(Onset {
-                alpha: top,
-                frequency_hz: f_top,
-            }));
-        }
-        let mut bottom = top - step;
-        while top - bottom > SWEEP_RESOLUTION {
-            let mid = 0.5 * (bottom + top);
-            match test(c, &run_at(mid)?) {
-                Some(f) => (top, f_top) = (mid, f),
-                None => bottom = mid,
+        let (lo, _, step) = SWEEP_GRID;
+        if top > lo {
+            let mut bottom = top - step;
+            while top - bottom > SWEEP_RESOLUTION {
+                let mid = 0.5 * (bottom + top);
+                match c.test(&self.run_at(mid)?) {
+                    Some(f) => (top, f_top) = (mid, f),
+                    None => bottom = mid,
+                }
             }
         }
         Ok(Some(Onset {
             alpha: top,
             frequency_hz: f_top,
         }))
-    };
-    Ok(Onsets {
-        ringing: refine(Criterion::Ringing, first[0])?,
-        hunting: refine(Criterion::Hunting, first[1])?,
-    })
+    }
 }
 
 /// The grid of the eq. (7) gain scan: G from 1.5 to 50 in steps of 0.5.
