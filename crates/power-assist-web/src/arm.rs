@@ -12,7 +12,7 @@ use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 
 use crate::hit;
-use crate::scene::context;
+use crate::scene::cleared;
 use crate::settings::ArmSettings;
 use crate::{
     canvas_arg, css_size, draw_chart, js, pixel_ratio, smooth_anchor, ANCHOR_SLICE_S,
@@ -290,10 +290,7 @@ impl ArmLab {
         let (w, h) = css_size(canvas, dpr, "canvas")?;
         let k = w.min(h) / VIEW_M;
         self.scale = (k, 0.5 * w, 0.3 * h);
-        let ctx = context(canvas).map_err(js)?;
-        let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
-        ctx.set_fill_style_str("#fbfaf7");
-        ctx.fill_rect(0.0, 0.0, w, h);
+        let ctx = cleared(canvas, dpr, (w, h)).map_err(js)?;
         let q = self.lp.plant().state().q;
         let pts: Vec<(f64, f64)> = self
             .arm()

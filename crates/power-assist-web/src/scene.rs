@@ -133,6 +133,19 @@ fn arrow(ctx: &CanvasRenderingContext2d, x: f64, y0: f64, y1: f64, colour: &str)
     ctx.fill();
 }
 
+/// A scene canvas's 2D context, scaled to CSS px and cleared to the page's background.
+pub fn cleared(
+    canvas: &HtmlCanvasElement,
+    dpr: f64,
+    (width_px, height_px): (f64, f64),
+) -> Result<CanvasRenderingContext2d, String> {
+    let ctx = context(canvas)?;
+    let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
+    ctx.set_fill_style_str("#fbfaf7");
+    ctx.fill_rect(0.0, 0.0, width_px, height_px);
+    Ok(ctx)
+}
+
 /// Draws the scene; `dpr` is the device pixel ratio the canvas was sized with.
 pub fn draw(
     canvas: &HtmlCanvasElement,
@@ -140,10 +153,7 @@ pub fn draw(
     s: &SceneState,
     dpr: f64,
 ) -> Result<(), String> {
-    let ctx = context(canvas)?;
-    let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
-    ctx.set_fill_style_str("#fbfaf7");
-    ctx.fill_rect(0.0, 0.0, cam.width_px, cam.height_px);
+    let ctx = cleared(canvas, dpr, (cam.width_px, cam.height_px))?;
     draw_ruler(&ctx, cam, s);
     draw_rig(&ctx, cam, s);
     let weight = draw_weights(&ctx, cam, s);
@@ -269,23 +279,13 @@ fn draw_force_arrows(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneStat
     let (x, top, w, h) = (cam.cord_x(), b.top, b.w, b.h);
     let yc = top + 0.5 * h;
     let len = |f: f64| (f * ARROW_PX_PER_N).clamp(-0.45 * cam.height_px, 0.45 * cam.height_px);
-    if s.manual_force_n.abs() > 1e-3 {
-        arrow(
-            ctx,
-            x - 0.5 * w - 16.0,
-            yc,
-            yc + len(s.manual_force_n),
-            "#0072b2",
-        );
-    }
-    if s.detected_force_n.abs() > 1e-3 {
-        arrow(
-            ctx,
-            x - 0.5 * w - 30.0,
-            yc,
-            yc + len(s.detected_force_n),
-            "#009e73",
-        );
+    for (force_n, offset, colour) in [
+        (s.manual_force_n, 16.0, "#0072b2"),
+        (s.detected_force_n, 30.0, "#009e73"),
+    ] {
+        if force_n.abs() > 1e-3 {
+            arrow(ctx, x - 0.5 * w - offset, yc, yc + len(force_n), colour);
+        }
     }
     ctx.set_font("13px sans-serif");
     ctx.set_fill_style_str("#0072b2");
