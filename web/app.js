@@ -137,15 +137,24 @@ function fmt(x, digits = 4) {
   return Math.abs(x) < 1e-12 ? '0' : x.toPrecision(digits);
 }
 
+const REPORT_CAPTION = {
+  running: (t) => `${t}: running the paper's protocol…`,
+  done: (t) => `${t}: complete, the table is frozen. Reset runs it again; any control makes it custom.`,
+  last: (t) => `Last completed run: ${t}. The settings are now custom.`,
+  free: () => 'Your own run: the hand force you used.',
+};
+
 function updateReport() {
-  const rows = JSON.parse(lab.preset_report());
+  const report = JSON.parse(lab.preset_report());
+  $('report-caption').textContent = REPORT_CAPTION[report.state](report.title);
   const body = $('preset-report').tBodies[0];
-  body.replaceChildren(...rows.map((r) => {
+  body.replaceChildren(...report.rows.map((r) => {
     const tr = document.createElement('tr');
     const unit = r.unit === '1' ? '' : ` ${r.unit.replace('^2', '²')}`;
     const band = r.band && r.band[1] > r.band[0] ? `${fmt(r.band[0], 3)} to ${fmt(r.band[1], 3)}` : '—';
     const paper = r.paper === null ? '—' : `${fmt(r.paper, 3)}${unit}${r.role === 'input' ? ' (calibration)' : ''}`;
-    for (const v of [r.quantity, paper, r.live, band, r.theory]) {
+    const live = r.live === null && report.state === 'running' ? 'running…' : r.live;
+    for (const v of [r.quantity, paper, live, band, r.theory]) {
       const td = document.createElement('td');
       td.textContent = typeof v === 'string' ? v : v === null ? '—' : `${fmt(v, 3)}${unit}`;
       tr.append(td);
@@ -195,7 +204,8 @@ function tick(now) {
     const t0 = performance.now();
     if (last !== null && playing) {
       const dt = Math.min((now - last) / 1000, MAX_FRAME_S) * speed;
-      (activeScene === 'arm' ? armLab : lab).advance(dt);
+      if (activeScene === 'arm') armLab.advance(dt);
+      else if (lab.advance(dt)) { playing = false; updateReport(); } // the protocol ended
     }
     last = now;
     render();
@@ -222,14 +232,19 @@ function wire() {
   $('preset').addEventListener('change', () => {
     const id = $('preset').value;
     if (id === 'custom') { apply(readControls(), 'Setting'); return; }
-    try { lab.load_preset(id); showMessage(''); } catch (e) { showMessage(`Preset refused: ${e.message}`); }
+    try { lab.load_preset(id); showMessage(''); playing = true; } catch (e) { showMessage(`Preset refused: ${e.message}`); }
     writeControls(JSON.parse(lab.settings_json()));
     persist();
     updateReport();
   });
   $('play').addEventListener('click', () => { playing = true; });
   $('pause').addEventListener('click', () => { playing = false; });
-  $('step').addEventListener('click', () => { playing = false; (activeScene === 'arm' ? armLab : lab).advance(1 / 60); render(); });
+  $('step').addEventListener('click', () => {
+    playing = false;
+    if (activeScene === 'arm') armLab.advance(1 / 60); else lab.advance(1 / 60);
+    render();
+    updateReport();
+  });
   $('reset').addEventListener('click', () => {
     if (activeScene === 'arm') { armLab.reset(); } else { lab.reset(); updateReport(); }
     render();

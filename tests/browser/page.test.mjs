@@ -3,8 +3,9 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import path from 'node:path';
-import { startServer, launch, openPage, shot, runFor, meanTorques, ARTIFACTS } from './harness.mjs';
+import { startServer, launch, openPage, shot, runFor, meanTorques, ARTIFACTS, ROOT } from './harness.mjs';
 
 let server;
 let browser;
@@ -89,9 +90,10 @@ test('Coulomb compensation: without γ a 1 N push cannot break the static fricti
 test('the Fig. 7(a) preset shows 61 rad/s² and 28 rad/s within the native tolerance', async () => {
   const { page, context } = await openPage(browser, server.url);
   await page.selectOption('#preset', 'fig7a');
-  await runFor(page, 4.2);
+  // The 4 s protocol runs, then the page pauses and the table freezes.
+  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
   await page.waitForTimeout(600); // the report refreshes every 30 frames
-  const rows = await page.evaluate(() => JSON.parse(window.__lab.preset_report()));
+  const rows = await page.evaluate(() => JSON.parse(window.__lab.preset_report()).rows);
   await shot(page, '04-fig7a');
   const rate = rows.find((r) => r.quantity === 'initial rate');
   const vel = rows.find((r) => r.quantity === 'final velocity');
@@ -259,7 +261,68 @@ test('a preset link with a changed setting runs as custom, without the paper tab
   assert.equal(s.alpha, 1.1);
   assert.equal(await page.inputValue('#preset'), 'custom');
   // Free play shows the student's own effort, never the paper's numbers.
-  const rows = await page.evaluate(() => JSON.parse(window.__lab.preset_report()));
+  const rows = await page.evaluate(() => JSON.parse(window.__lab.preset_report()).rows);
   assert.ok(rows.every((r) => r.paper === null), JSON.stringify(rows));
+  await context.close();
+});
+
+// The paper's table on the page is the CLI's: every preset runs its protocol to the end, the
+// table freezes, and each number equals `power-assist reproduce --json` (the same crate in
+// wasm: equal to the printed 6 decimals).
+test('every preset runs its protocol to the end and freezes the table reproduce prints', async () => {
+  const native = JSON.parse(execFileSync('cargo', ['run', '--release', '-q', '-p', 'power-assist-cli', '--', 'reproduce', '--json'],
+    { cwd: ROOT, encoding: 'utf8', maxBuffer: 1 << 24 })).rows;
+  const { page, errors, context } = await openPage(browser, server.url);
+  const presets = await page.evaluate(() => JSON.parse(window.__lab.constructor.presets_json()));
+  let checked = 0;
+  for (const p of presets.filter((x) => x.id !== 'free-handling')) {
+    await page.selectOption('#preset', p.id);
+    await page.click('#pause');
+    const report = await page.evaluate(() => {
+      for (let i = 0; i < 20 && JSON.parse(window.__lab.preset_report()).state === 'running'; i += 1) window.__lab.advance(1);
+      return JSON.parse(window.__lab.preset_report());
+    });
+    assert.equal(report.state, 'done', p.id);
+    const prefix = `${p.id.replace('-', '_')}.`;
+    for (const r of report.rows) {
+      const n = native.find((x) => x.id.startsWith(prefix) && x.quantity.startsWith(r.quantity));
+      assert.ok(n, `${p.id}: ${r.quantity} is in reproduce`);
+      assert.ok(r.live !== null && Number.isFinite(r.live), `${p.id}: ${r.quantity} has a value`);
+      const close = (a, b) => Math.abs(a - b) <= 1e-6 * Math.max(1, Math.abs(b));
+      assert.ok(close(r.live, n.model), `${p.id} ${r.quantity}: page ${r.live} vs reproduce ${n.model}`);
+      if (n.model_min !== null && n.model_max > n.model_min) {
+        assert.ok(close(r.band[0], n.model_min) && close(r.band[1], n.model_max), `${p.id} band`);
+      }
+      assert.equal(r.role, n.role, `${p.id} ${r.quantity} role`);
+      checked += 1;
+    }
+    // The table on the page shows no dash for a completed preset.
+    await page.waitForFunction(() => !/running/.test(document.getElementById('report-caption').textContent));
+    await page.evaluate(() => window.__lab.advance(0)); // no-op; the page's table refresh follows
+  }
+  assert.ok(checked >= 13, `${checked} numbers compared`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a preset pauses at the end of its protocol and shows the whole record on a fixed axis', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  await page.selectOption('#preset', 'fig7d'); // a 2 s protocol
+  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 20_000 });
+  const t1 = await page.evaluate(() => window.__lab.time_s());
+  await page.waitForTimeout(500);
+  assert.equal(await page.evaluate(() => window.__lab.time_s()), t1, 'paused at the end');
+  assert.ok(Math.abs(t1 - 2.0) < 0.001, `ran the whole 2 s protocol: ${t1}`);
+  await page.waitForTimeout(600);
+  const cells = await page.locator('#preset-report tbody td').allTextContents();
+  assert.ok(cells.every((c) => c !== '—' && c !== 'NaN'), JSON.stringify(cells));
+  assert.match(await page.textContent('#report-caption'), /complete, the table is frozen/);
+  await shot(page, '07-fig7d-frozen');
+  // Touching a control makes it custom and keeps the last completed table.
+  await page.fill('#beta', '0.5');
+  await page.dispatchEvent('#beta', 'input');
+  const r = await page.evaluate(() => JSON.parse(window.__lab.preset_report()));
+  assert.equal(r.state, 'last');
+  assert.equal(r.preset, 'fig7d');
   await context.close();
 });

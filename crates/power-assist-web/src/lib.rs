@@ -13,7 +13,7 @@ use std::collections::VecDeque;
 
 use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
-use power_assist::closed_loop::{ClosedLoop, Hand, Sample, CSV_HEADER};
+use power_assist::closed_loop::{ClosedLoop, Hand, PeriodClock, Sample, CSV_HEADER, MAX_STEP_S};
 use power_assist::experiments::{self as ex, Scenario};
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
@@ -141,12 +141,35 @@ enum Grip {
     Key { force_n: f64 },
 }
 
+/// Where a preset's protocol stands.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Run {
+    /// Free play: no protocol, the plots roll.
+    Free,
+    /// A preset's protocol is running; it ends after this many control periods, as
+    /// `power-assist reproduce` runs it.
+    Protocol { periods: usize },
+    /// The protocol ended: the run paused and its table froze.
+    Done,
+}
+
+/// The table of a completed protocol, kept until another completes.
+#[derive(Debug, Clone)]
+struct Frozen {
+    preset: &'static str,
+    title: &'static str,
+    rows: Vec<ReportRow>,
+}
+
 /// The simulator behind the page.
 #[wasm_bindgen]
 pub struct Lab {
     lp: ClosedLoop,
     settings: Settings,
     scenario: Option<Scenario>,
+    run: Run,
+    protocol_clock: PeriodClock,
+    frozen: Option<Frozen>,
     bands: Vec<Option<(f64, f64)>>,
     run_start_s: f64,
     recording: VecDeque<Sample>,
@@ -187,8 +210,12 @@ impl Lab {
         let mut params = s.loop_params();
         params.initial_omega_rad_s = self.lp.params().initial_omega_rad_s;
         self.lp.reconfigure(params).map_err(js)?;
-        self.scenario = scenario_for(&s.preset);
-        self.bands = self.scenario.as_ref().map(preset_bands).unwrap_or_default();
+        if s.preset != self.settings.preset {
+            // Touching a control makes the preset custom: free play, the last table kept.
+            self.scenario = scenario_for(&s.preset);
+            self.bands = self.scenario.as_ref().map(preset_bands).unwrap_or_default();
+            self.run = Run::Free;
+        }
         self.settings = s;
         Ok(())
     }
@@ -199,6 +226,7 @@ impl Lab {
         let s = Settings::preset(id).map_err(js)?;
         let mut next = Self::build(s).map_err(js)?;
         next.camera = self.camera;
+        next.frozen = self.frozen.take();
         *self = next;
         Ok(())
     }
@@ -213,50 +241,36 @@ impl Lab {
         serde_json::Value::Array(items).to_string()
     }
 
-    /// Restarts the run from the initial state of the settings (or of the active preset).
+    /// Restarts the run from the initial state of the settings (or of the active preset,
+    /// whose protocol then runs again).
     pub fn reset(&mut self) {
         self.lp.reset();
         self.clear_records();
+        self.run = self.protocol_of(self.scenario.as_ref());
     }
 
     /// Advances the simulation by `dt_s` of simulated time (0 to 1 s) at the 0.26 ms period.
-    pub fn advance(&mut self, dt_s: f64) -> Result<(), JsError> {
+    /// A preset's protocol stops at its end: then the table freezes and `true` is returned
+    /// (the page pauses). A hand on the weight during a protocol makes the run custom.
+    pub fn advance(&mut self, dt_s: f64) -> Result<bool, JsError> {
         if !dt_s.is_finite() || !(0.0..=MAX_ADVANCE_S).contains(&dt_s) {
             return Err(js(format!(
                 "dt_s must be a number in [0, {MAX_ADVANCE_S}], got {}",
                 power_assist::error::number(dt_s)
             )));
         }
-        let start = self.run_start_s;
-        let period = self.lp.params().sensors.control_period_s;
-        let cap = (RECORD_S / period) as usize;
-        let window = (PLOT_WINDOW_S / period) as u64;
-        // The pointer's anchor is smoothed in slices of ANCHOR_SLICE_S so that it ramps
-        // within a frame instead of stepping once per frame.
-        let mut left = dt_s;
-        while left > 0.0 {
-            let h = left.min(ANCHOR_SLICE_S);
-            left -= h;
-            let hand = self.hand(h);
-            let (rec, hist, dropped) = (&mut self.recording, &mut self.history, &mut self.dropped);
-            self.lp.step_recording(hand, h, |s| {
-                let mut s = *s;
-                s.t_s -= start;
-                if rec.len() >= cap {
-                    rec.pop_front();
-                    *dropped = true;
-                }
-                rec.push_back(s);
-                let k = (s.t_s / period).round() as u64;
-                if k.is_multiple_of(PLOT_DECIMATION) {
-                    hist.push_back(s);
-                    while hist.len() as u64 > window / PLOT_DECIMATION {
-                        hist.pop_front();
-                    }
-                }
-            });
+        if let Run::Protocol { periods } = self.run {
+            if self.grip == Grip::Free {
+                return Ok(self.advance_protocol(dt_s, periods));
+            }
+            self.become_custom();
         }
-        Ok(())
+        if self.run == Run::Done && dt_s > 0.0 {
+            // Played on after the protocol's end: free play, the frozen table kept.
+            self.run = Run::Free;
+        }
+        self.advance_free(dt_s);
+        Ok(false)
     }
 
     /// The pointer at a canvas point (CSS px from the scene's top left): grabs the weight if
@@ -422,11 +436,23 @@ impl Lab {
         )
     }
 
-    /// The active preset's paper numbers beside the live measured ones, as JSON rows
-    /// `[{"quantity", "unit", "paper", "live", "theory", "band": [min, max], "role"}]` (null
-    /// where there is none yet); `role` is `input` for a calibration number.
+    /// The paper-versus-live table as JSON `{"state", "preset", "title", "rows"}`: `state` is
+    /// `running` (a preset's protocol; `live` is null until it ends), `done` (its table frozen),
+    /// `last` (free play after a completed preset: that preset's frozen table) or `free` (the
+    /// student's own effort). Rows: `{"quantity", "unit", "paper", "live", "theory", "band":
+    /// [min, max], "role"}`, `role` `input` for a calibration number.
     pub fn preset_report(&self) -> String {
-        let rows = self.report_rows();
+        let (state, preset, title, rows) = match (&self.scenario, self.run, &self.frozen) {
+            (Some(sc), Run::Protocol { .. }, _) => {
+                ("running", sc.id, sc.title, self.metric_rows(sc, false))
+            }
+            (_, Run::Done, Some(f)) => ("done", f.preset, f.title, f.rows.clone()),
+            (_, _, Some(f)) => ("last", f.preset, f.title, f.rows.clone()),
+            _ => {
+                let rec: Vec<Sample> = self.recording.iter().copied().collect();
+                ("free", "custom", "", self.effort_rows(&rec))
+            }
+        };
         let items: Vec<serde_json::Value> = rows
             .into_iter()
             .map(|r| {
@@ -435,7 +461,8 @@ impl Lab {
                     "role": if r.input { "input" } else { "output" }})
             })
             .collect();
-        serde_json::Value::Array(items).to_string()
+        serde_json::json!({"state": state, "preset": preset, "title": title, "rows": items})
+            .to_string()
     }
 
     /// The recorded run as CSV, the columns of `power-assist simulate`.
@@ -471,6 +498,7 @@ impl Lab {
 }
 
 /// One row of the page's paper-versus-live table.
+#[derive(Debug, Clone)]
 struct ReportRow {
     quantity: &'static str,
     unit: &'static str,
@@ -539,6 +567,9 @@ impl Lab {
             lp,
             settings,
             scenario,
+            run: Run::Free,
+            protocol_clock: PeriodClock::default(),
+            frozen: None,
             bands,
             run_start_s: 0.0,
             recording: VecDeque::new(),
@@ -550,10 +581,88 @@ impl Lab {
             camera: Camera::new(360.0, 520.0),
         };
         lab.clear_records();
+        lab.run = lab.protocol_of(lab.scenario.as_ref());
         Ok(lab)
     }
 
+    /// The protocol a preset runs, or free play.
+    fn protocol_of(&self, sc: Option<&Scenario>) -> Run {
+        match sc {
+            Some(sc) if sc.readout != ex::Readout::None => {
+                let period = sc.params.sensors.control_period_s;
+                let periods = PeriodClock::default().due(sc.duration_s, period, MAX_STEP_S);
+                Run::Protocol {
+                    periods: periods as usize,
+                }
+            }
+            _ => Run::Free,
+        }
+    }
+
+    /// Whole control periods of the protocol, no more than it has left; at its end the table
+    /// freezes. Returns whether it ended now.
+    fn advance_protocol(&mut self, dt_s: f64, periods: usize) -> bool {
+        let period = self.lp.params().sensors.control_period_s;
+        let due = self.protocol_clock.due(dt_s, period, MAX_ADVANCE_S) as usize;
+        let k = due.min(periods.saturating_sub(self.recording.len()));
+        if k > 0 {
+            let start = self.run_start_s;
+            let (rec, hist) = (&mut self.recording, &mut self.history);
+            self.lp.step_recording(Hand::Free, k as f64 * period, |s| {
+                let mut s = *s;
+                s.t_s -= start;
+                keep(rec, hist, &s, None, period);
+            });
+        }
+        if self.recording.len() < periods {
+            return false;
+        }
+        self.run = Run::Done;
+        if let Some(sc) = self.scenario {
+            self.frozen = Some(Frozen {
+                preset: sc.id,
+                title: sc.title,
+                rows: self.metric_rows(&sc, true),
+            });
+        }
+        true
+    }
+
+    /// Free play: the pointer's anchor is smoothed in slices of ANCHOR_SLICE_S so that it ramps
+    /// within a frame instead of stepping once per frame; the plots roll.
+    fn advance_free(&mut self, dt_s: f64) {
+        let start = self.run_start_s;
+        let period = self.lp.params().sensors.control_period_s;
+        let cap = (RECORD_S / period) as usize;
+        let window = (PLOT_WINDOW_S / period) as u64;
+        let mut left = dt_s;
+        while left > 0.0 {
+            let h = left.min(ANCHOR_SLICE_S);
+            left -= h;
+            let hand = self.hand(h);
+            let (rec, hist, dropped) = (&mut self.recording, &mut self.history, &mut self.dropped);
+            self.lp.step_recording(hand, h, |s| {
+                let mut s = *s;
+                s.t_s -= start;
+                if rec.len() >= cap {
+                    rec.pop_front();
+                    *dropped = true;
+                }
+                keep(rec, hist, &s, Some(window), period);
+            });
+        }
+    }
+
+    /// The preset turns custom: its protocol stops, the last frozen table stays.
+    fn become_custom(&mut self) {
+        self.settings.preset = "custom".into();
+        self.scenario = None;
+        self.bands.clear();
+        self.run = Run::Free;
+    }
+
     fn clear_records(&mut self) {
+        self.protocol_clock.reset();
         self.run_start_s = self.lp.time_s();
         self.recording.clear();
         self.history.clear();
@@ -581,7 +690,12 @@ impl Lab {
         }
     }
 
+    /// The plots' time axis: a preset's whole protocol from t = 0, or a rolling window in
+    /// free play.
     fn window(&self) -> (f64, f64) {
+        if let (Some(sc), Run::Protocol { .. } | Run::Done) = (&self.scenario, self.run) {
+            return (0.0, sc.duration_s);
+        }
         let t = self.time_s();
         ((t - PLOT_WINDOW_S).max(0.0), t.max(PLOT_WINDOW_S))
     }
@@ -657,14 +771,10 @@ impl Lab {
         }
     }
 
-    fn report_rows(&self) -> Vec<ReportRow> {
+    /// A preset's metrics over the record; `done`: the protocol is complete, so the live
+    /// values are read (before, they are not yet defined).
+    fn metric_rows(&self, sc: &Scenario, done: bool) -> Vec<ReportRow> {
         let rec: Vec<Sample> = self.recording.iter().copied().collect();
-        let Some(sc) = self.scenario.filter(|s| s.readout != ex::Readout::None) else {
-            return self.effort_rows(&rec);
-        };
-        let sc = &sc;
-        // The paper's numbers are read from a whole record: shown once the preset's run is over.
-        let done = self.time_s() >= sc.duration_s;
         ex::metrics(sc, &rec)
             .into_iter()
             .enumerate()
@@ -717,6 +827,27 @@ mod tests {
             let mut lab = Lab::build(s).unwrap();
             lab.advance(0.5).map_err(|_| ()).unwrap();
             assert!(lab.lp.sample().omega_meas_rad_s.is_finite());
+        }
+    }
+}
+
+/// Keeps a sample in the recording and, every [`PLOT_DECIMATION`]-th period, in the plots'
+/// history; `window` (in periods) trims the history to a rolling window, `None` keeps it whole.
+fn keep(
+    rec: &mut VecDeque<Sample>,
+    hist: &mut VecDeque<Sample>,
+    s: &Sample,
+    window: Option<u64>,
+    period: f64,
+) {
+    rec.push_back(*s);
+    let k = (s.t_s / period).round() as u64;
+    if k.is_multiple_of(PLOT_DECIMATION) {
+        hist.push_back(*s);
+        if let Some(w) = window {
+            while hist.len() as u64 > w / PLOT_DECIMATION {
+                hist.pop_front();
+            }
         }
     }
 }

@@ -6,8 +6,9 @@ use power_assist_web::Lab;
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn report_value(lab: &Lab, quantity: &str) -> f64 {
-    let rows: serde_json::Value = serde_json::from_str(&lab.preset_report()).unwrap();
-    rows.as_array()
+    let report: serde_json::Value = serde_json::from_str(&lab.preset_report()).unwrap();
+    report["rows"]
+        .as_array()
         .unwrap()
         .iter()
         .find(|r| r["quantity"] == quantity)
