@@ -132,9 +132,19 @@ function sizeCanvas(c) {
   return dpr;
 }
 
-function fmt(x, digits = 4) {
+// A force at the hand for the big readouts: two decimals below 10 N, one above, so that the
+// text keeps its width.
+function newtons(f) {
+  if (!Number.isFinite(f)) return '—';
+  const a = Math.abs(f);
+  return a < 0.005 ? '0.00' : f.toFixed(a < 10 ? 2 : 1);
+}
+
+function fmt(x, digits = 3) {
   if (!Number.isFinite(x)) return '—';
-  return Math.abs(x) < 1e-12 ? '0' : x.toPrecision(digits);
+  if (Math.abs(x) < 5e-4) return '0';
+  const t = x.toPrecision(digits);
+  return t.includes('e') ? String(Number(t)) : t;
 }
 
 const REPORT_CAPTION = {
@@ -190,9 +200,12 @@ function render() {
     const r = JSON.parse(lab.readouts());
     $('time').textContent = r.time_s.toFixed(2);
     $('velocity').textContent = r.velocity_rad_s.toFixed(1);
-    $('true-manual-torque').textContent = fmt(r.manual_torque_nm);
-    $('detected-manual-torque').textContent = fmt(r.detected_torque_nm);
-    $('motor-torque').textContent = fmt(r.motor_torque_nm);
+    // Human units: N at the hand (T_o / r), mN·m at the drum, 3 significant digits.
+    $('hand-force').textContent = newtons(r.manual_torque_nm / r.drum_radius_m);
+    $('detected-force').textContent = newtons(r.detected_torque_nm / r.drum_radius_m);
+    $('true-manual-torque').textContent = fmt(1e3 * r.manual_torque_nm, 3);
+    $('detected-manual-torque').textContent = fmt(1e3 * r.detected_torque_nm, 3);
+    $('motor-torque').textContent = fmt(1e3 * r.motor_torque_nm, 3);
     $('status').textContent = r.status;
   }
   if (frame % 15 === 0) $('equations').innerHTML = lab.equations_mathml();
@@ -221,6 +234,8 @@ function tick(now) {
 }
 
 function wire() {
+  const present = $('present-mode');
+  present.addEventListener('change', () => { document.body.classList.toggle('present', present.checked); });
   for (const c of controls) {
     if (c.id === 'preset') continue;
     c.addEventListener('input', () => {

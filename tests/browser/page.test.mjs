@@ -33,11 +33,18 @@ test('dragging the weight down gives a positive manual torque that the detector 
   const wy = Number(await scene.getAttribute('data-weight-y'));
   await page.mouse.move(box.x + wx, box.y + wy);
   await page.mouse.down();
-  // Pull steadily, as a hand does: 2 px every 20 ms (at least 0.1 m/s at 430 px/m), 2.5 s.
+  // Pull steadily, as a hand does: 4.6 mm every 20 ms (at most 0.23 m/s; test overhead makes
+  // it slower), 2.5 s, in metres whatever the scene's scale.
+  const pxPerM = await page.evaluate(() => JSON.parse(window.__lab.readouts()).px_per_m);
+  const tops = new Set();
   for (let i = 1; i <= 125; i += 1) {
-    await page.mouse.move(box.x + wx, box.y + wy + 2 * i);
+    await page.mouse.move(box.x + wx, box.y + wy + 0.0046 * pxPerM * i);
     await page.waitForTimeout(20);
+    if (i % 5 === 0) tops.add((await scene.boundingBox()).y);
   }
+  // The scene stays put under the pointer (a readout that wrapped to a second line once moved
+  // it 34 px, and the weight with it: a 22 N jerk every half second).
+  assert.deepEqual([...tops], [box.y], 'the scene does not move while dragged');
   const m = await meanTorques(page, 1.5);
   await shot(page, '02-drag');
   await page.mouse.up();

@@ -65,6 +65,7 @@ pub fn figure(rep: &Reproduction, fig: Figure) -> Chart {
         y_label: "angular velocity (rad/s)".into(),
         x_range: Some((0.0, x_max)),
         y_range: Some((-25.0, 100.0)),
+        min_span: 1.0,
         series,
     }
 }

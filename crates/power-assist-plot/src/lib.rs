@@ -40,6 +40,9 @@ pub struct Chart {
     pub x_range: Option<(f64, f64)>,
     /// Y range; `None` fits the data with a margin.
     pub y_range: Option<(f64, f64)>,
+    /// The smallest y span a fitted axis shows, in axis units: a near-constant signal gets a
+    /// range around it (with distinct tick labels) instead of a magnified rounding error.
+    pub min_span: f64,
     /// The curves.
     pub series: Vec<Series>,
 }
@@ -48,7 +51,7 @@ pub struct Chart {
 pub const PALETTE: [RGBColor; 6] = [
     RGBColor(0, 114, 178),
     RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
+    RGBColor(0, 122, 90), // Okabe-Ito green, darkened to 5.5:1 on white
     RGBColor(204, 121, 167),
     RGBColor(230, 159, 0),
     RGBColor(86, 180, 233),
@@ -88,7 +91,12 @@ impl Chart {
             .unwrap_or((0.0, 1.0));
         let y = self.y_range.unwrap_or_else(|| {
             let (lo, hi) = finite_range(all().map(|p| p.1)).unwrap_or((0.0, 1.0));
-            let span = (hi - lo).max(1e-9);
+            let mid = 0.5 * (lo + hi);
+            // At least `min_span`, and at least 20 % of the value itself: 3 significant digits
+            // then tell every tick apart.
+            let floor = self.min_span.max(0.2 * mid.abs()).max(1e-12);
+            let span = (hi - lo).max(floor);
+            let (lo, hi) = (lo.min(mid - 0.5 * span), hi.max(mid + 0.5 * span));
             (lo - 0.05 * span, hi + 0.05 * span)
         });
         let widen = |(lo, hi): (f64, f64)| {
@@ -102,6 +110,91 @@ impl Chart {
     }
 }
 
+/// A number to 3 significant digits (an integer part in full), trailing zeros dropped: tick
+/// labels.
+pub fn sig3(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return "0".into();
+    }
+    let decimals = (2 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
+    let t = format!("{v:.decimals$}");
+    let t = if t.contains('.') {
+        t.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        t
+    };
+    if t == "-0" {
+        "0".into()
+    } else {
+        t
+    }
+}
+
+/// The colour and stroke width of a style: recorded curves thick, the true signal as clearly
+/// as the others, the theory fine and black as in the paper's figures.
+fn stroke(style: Style) -> ShapeStyle {
+    let (color, width) = match style {
+        Style::Recorded(n) => (PALETTE[n % PALETTE.len()].to_rgba(), 3),
+        Style::Truth(n) => (PALETTE[n % PALETTE.len()].to_rgba(), 2),
+        Style::Theory => (BLACK.to_rgba(), 1),
+    };
+    ShapeStyle::from(&color).stroke_width(width)
+}
+
+/// Where each legend entry goes in a strip `width` px wide: entries flow left to right and
+/// wrap; returns each labelled series' (x, line) and the number of lines.
+fn legend_layout<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    font: &FontDesc,
+    font_px: u32,
+) -> (Vec<(i32, i32)>, i32) {
+    let px = |k: u32| i32::try_from(k).unwrap_or(i32::MAX / 4);
+    let width = px(area.dim_in_pixel().0);
+    let (start, sample, gap) = (px(font_px * 4), px(font_px * 2), px(font_px));
+    let (mut x, mut line, mut out) = (start, 0, Vec::new());
+    for s in chart.series.iter().filter(|s| !s.label.is_empty()) {
+        let text = area
+            .estimate_text_size(&s.label, &TextStyle::from(font.clone()))
+            .map_or(px(font_px * 6), |(w, _)| px(w));
+        let w = sample + 6 + text;
+        if x > start && x + w > width {
+            (x, line) = (start, line + 1);
+        }
+        out.push((x, line));
+        x += w + gap;
+    }
+    let lines = if out.is_empty() { 0 } else { line + 1 };
+    (out, lines)
+}
+
+/// The legend in its own strip above the plot, so that it never hides data.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    font_px: u32,
+    layout: &[(i32, i32)],
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let font = ("sans-serif", font_px).into_font();
+    let px = |k: u32| i32::try_from(k).unwrap_or(i32::MAX / 4);
+    let (line_h, sample) = (px(font_px * 3 / 2), px(font_px * 2));
+    let labelled = chart.series.iter().filter(|s| !s.label.is_empty());
+    for (s, &(x, line)) in labelled.zip(layout) {
+        let y = line * line_h + px(font_px / 4);
+        let mid = y + px(font_px / 2);
+        area.draw(&PathElement::new(
+            vec![(x, mid), (x + sample, mid)],
+            stroke(s.style),
+        ))?;
+        area.draw(&Text::new(
+            s.label.clone(),
+            (x + sample + 6, y),
+            font.clone(),
+        ))?;
+    }
+    Ok(())
+}
+
 /// Draws `chart` on `area` with text of `font_px` pixels.
 pub fn draw<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -111,8 +204,12 @@ pub fn draw<DB: DrawingBackend>(
     area.fill(&WHITE)?;
     let ((x0, x1), (y0, y1)) = chart.ranges();
     let font = ("sans-serif", font_px).into_font();
-    let mut ctx = ChartBuilder::on(area)
-        .caption(&chart.title, font.clone())
+    let titled = area.titled(&chart.title, font.clone())?;
+    let (layout, lines) = legend_layout(&titled, chart, &font, font_px);
+    let strip = u32::try_from(lines).unwrap_or(0) * font_px * 3 / 2;
+    let (legend, plot) = titled.split_vertically(strip);
+    draw_legend(&legend, chart, font_px, &layout)?;
+    let mut ctx = ChartBuilder::on(&plot)
         .margin(font_px / 2)
         .x_label_area_size(font_px * 3)
         .y_label_area_size(font_px * 5)
@@ -120,36 +217,22 @@ pub fn draw<DB: DrawingBackend>(
     ctx.configure_mesh()
         .x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
+        .x_label_formatter(&|v| sig3(*v))
+        .y_label_formatter(&|v| sig3(*v))
+        .x_labels(6)
+        .y_labels(5)
         .label_style(font.clone())
-        .axis_desc_style(font.clone())
+        .axis_desc_style(font)
         .light_line_style(RGBColor(235, 235, 235))
         .max_light_lines(4)
         .draw()?;
     for s in &chart.series {
-        let (color, width) = match s.style {
-            Style::Recorded(n) => (PALETTE[n % PALETTE.len()].to_rgba(), 3),
-            Style::Truth(n) => (PALETTE[n % PALETTE.len()].mix(0.6), 1),
-            Style::Theory => (BLACK.to_rgba(), 1),
-        };
-        let style = ShapeStyle::from(&color).stroke_width(width);
+        let style = stroke(s.style);
         // A curve breaks where it leaves the plot (a theory ramp past the top), not clamped.
         let inside = |p: &(f64, f64)| p.0.is_finite() && p.1.is_finite() && p.1 >= y0 && p.1 <= y1;
         let pts = decimate(&s.points);
         let runs = pts.split(|p| !inside(p)).filter(|r| !r.is_empty());
-        let drawn = ctx.draw_series(runs.map(|r| PathElement::new(r.to_vec(), style)))?;
-        if !s.label.is_empty() {
-            drawn
-                .label(s.label.clone())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
-        }
-    }
-    if chart.series.iter().any(|s| !s.label.is_empty()) {
-        ctx.configure_series_labels()
-            .label_font(font)
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(200, 200, 200))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()?;
+        ctx.draw_series(runs.map(|r| PathElement::new(r.to_vec(), style)))?;
     }
     area.present()?;
     Ok(())
@@ -176,9 +259,48 @@ mod tests {
             y_label: String::new(),
             x_range: None,
             y_range: None,
+            min_span: 0.0,
             series: vec![],
         };
         let ((x0, x1), (y0, y1)) = c.ranges();
         assert!(x1 > x0 && y1 > y0);
+    }
+
+    /// The defect this guards against: a constant −0.08828 drew eleven ticks that all read
+    /// "-0.08828" (a 1e-9 span magnified).
+    #[test]
+    fn a_near_constant_signal_gets_distinct_tick_labels() {
+        let c = Chart {
+            title: String::new(),
+            x_label: String::new(),
+            y_label: String::new(),
+            x_range: None,
+            y_range: None,
+            min_span: 1e-3,
+            series: vec![Series {
+                label: String::new(),
+                points: (0..100)
+                    .map(|i| (f64::from(i), -0.088_28 + 1e-12 * f64::from(i)))
+                    .collect(),
+                style: Style::Recorded(0),
+            }],
+        };
+        let (_, (y0, y1)) = c.ranges();
+        assert!(y1 - y0 >= 0.2 * 0.088_28, "{y0}..{y1}");
+        let ticks: Vec<String> = (0..=5)
+            .map(|k| sig3(y0 + (y1 - y0) * f64::from(k) / 5.0))
+            .collect();
+        let mut unique = ticks.clone();
+        unique.dedup();
+        assert_eq!(unique.len(), ticks.len(), "{ticks:?}");
+    }
+
+    #[test]
+    fn tick_labels_have_three_significant_digits() {
+        assert_eq!(sig3(28.0), "28");
+        assert_eq!(sig3(0.1234567), "0.123");
+        assert_eq!(sig3(-0.0883), "-0.0883");
+        assert_eq!(sig3(1234.6), "1235");
+        assert_eq!(sig3(-1e-13), "0");
     }
 }

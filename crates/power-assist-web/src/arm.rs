@@ -356,6 +356,7 @@ impl ArmLab {
                 y_label: "torque (N·m)".into(),
                 x_range: Some(window),
                 y_range: None,
+                min_span: 0.01,
                 series: vec![
                     series("true (Jᵀ F)", false, 0),
                     series("detected T̂_o", true, 2),

@@ -324,7 +324,8 @@ impl Lab {
     /// `true_velocity_rad_s`, `manual_torque_nm` (true T_o, hand plus auxiliary weight),
     /// `detected_torque_nm` (T̂_o, eq. 5), `motor_torque_nm` (K_t I), `depth_m`, `holding`,
     /// `status` (saturations and limits, empty when none applies), `weight_x`/`weight_y` (the
-    /// weight's centre on the scene, CSS px) and `px_per_m`.
+    /// weight's centre on the scene, CSS px), `px_per_m` and `drum_radius_m` (force at the
+    /// hand = torque / r).
     pub fn readouts(&self) -> String {
         let s = self.lp.sample();
         let depth = self.lp.plant().depth_m();
@@ -342,6 +343,7 @@ impl Lab {
             "weight_x": x,
             "weight_y": y,
             "px_per_m": self.camera.px_per_m,
+            "drum_radius_m": self.lp.params().winch.drum_radius_m,
         })
         .to_string()
     }
@@ -409,16 +411,21 @@ impl Lab {
             (
                 acceleration,
                 self.simple_chart(
-                    "Angular acceleration (filtered)",
-                    "θ̈ (rad/s²)",
+                    ("Angular acceleration (filtered)", "θ̈ (rad/s²)"),
                     |s| s.accel_filtered_rad_s2,
                     2,
+                    10.0,
                 ),
             ),
             (manual, self.manual_chart()),
             (
                 motor,
-                self.simple_chart("Motor torque K_t I", "T_m (N·m)", |s| s.motor_torque_nm, 3),
+                self.simple_chart(
+                    ("Motor torque K_t I", "T_m (mN·m)"),
+                    |s| 1e3 * s.motor_torque_nm,
+                    3,
+                    1.0,
+                ),
             ),
         ] {
             draw_chart(canvas, &chart, dpr)?;
@@ -715,9 +722,11 @@ impl Lab {
         ];
         if let Some(sc) = &self.scenario {
             let (t0, t1) = self.window();
+            // Clipped to the data's range: no theory ahead of the record.
+            let t_end = self.history.back().map_or(0.0, |s| s.t_s);
             let pts: Vec<(f64, f64)> = (0..=200)
                 .map(|i| t0 + (t1 - t0) * f64::from(i) / 200.0)
-                .filter(|t| *t <= self.time_s())
+                .filter(|t| *t <= t_end)
                 .filter_map(|t| sc.theory_velocity(t).map(|v| (t, v)))
                 .collect();
             series.push(Series {
@@ -732,22 +741,30 @@ impl Lab {
             y_label: "θ̇ (rad/s)".into(),
             x_range: Some(self.window()),
             y_range: None,
+            min_span: 2.0,
             series,
         }
     }
 
+    /// The manual force at the hand (N at the cord: T_o / r), true and detected.
     fn manual_chart(&self) -> Chart {
+        let r = self.lp.params().winch.drum_radius_m;
         Chart {
-            title: "Manual torque: true and detected".into(),
+            title: "Force at the hand: true and detected".into(),
             x_label: "t (s)".into(),
-            y_label: "T_o (N·m)".into(),
+            y_label: "force (N)".into(),
             x_range: Some(self.window()),
             y_range: None,
+            min_span: 0.2,
             series: vec![
-                self.series("true T_o", |s| s.manual_torque_nm, Style::Recorded(0)),
                 self.series(
-                    "detected T̂_o",
-                    |s| s.detected_manual_torque_nm,
+                    "true T_o / r",
+                    |s| s.manual_torque_nm / r,
+                    Style::Recorded(0),
+                ),
+                self.series(
+                    "detected T̂_o / r",
+                    |s| s.detected_manual_torque_nm / r,
                     Style::Recorded(2),
                 ),
             ],
@@ -756,10 +773,10 @@ impl Lab {
 
     fn simple_chart(
         &self,
-        title: &str,
-        y: &str,
+        (title, y): (&str, &str),
         f: impl Fn(&Sample) -> f64,
         colour: usize,
+        min_span: f64,
     ) -> Chart {
         Chart {
             title: title.into(),
@@ -767,6 +784,7 @@ impl Lab {
             y_label: y.into(),
             x_range: Some(self.window()),
             y_range: None,
+            min_span,
             series: vec![self.series("", f, Style::Recorded(colour))],
         }
     }
@@ -815,22 +833,6 @@ impl Lab {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn presets_build_and_run() {
-        for p in &ex::PRESETS {
-            let id = &p.id;
-            let s = Settings::preset(id).unwrap();
-            let mut lab = Lab::build(s).unwrap();
-            lab.advance(0.5).map_err(|_| ()).unwrap();
-            assert!(lab.lp.sample().omega_meas_rad_s.is_finite());
-        }
-    }
-}
-
 /// Keeps a sample in the recording and, every [`PLOT_DECIMATION`]-th period, in the plots'
 /// history; `window` (in periods) trims the history to a rolling window, `None` keeps it whole.
 fn keep(
@@ -848,6 +850,22 @@ fn keep(
             while hist.len() as u64 > w / PLOT_DECIMATION {
                 hist.pop_front();
             }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn presets_build_and_run() {
+        for p in &ex::PRESETS {
+            let id = &p.id;
+            let s = Settings::preset(id).unwrap();
+            let mut lab = Lab::build(s).unwrap();
+            lab.advance(0.5).map_err(|_| ()).unwrap();
+            assert!(lab.lp.sample().omega_meas_rad_s.is_finite());
         }
     }
 }

@@ -15,6 +15,18 @@ pub const MAIN_WEIGHT_SIZE_M: (f64, f64) = (0.05, 0.065);
 pub const AUX_WEIGHT_SIZE_M: (f64, f64) = (0.03, 0.028);
 /// Arrow length per newton of manual force.
 pub const ARROW_PX_PER_N: f64 = 25.0;
+/// The smallest the main weight is drawn (CSS px, width and height): a target to grab and a
+/// shape to see from the back of a classroom; the scene says it is not to scale.
+pub const MIN_WEIGHT_PX: (f64, f64) = (56.0, 64.0);
+/// The true force's colour: the same blue in the scene, the readouts and the plots; 5.3:1 on
+/// the scene's background.
+pub const TRUE_COLOUR: &str = "#0072b2";
+/// The detected force's colour (a darker Okabe-Ito green, 5.5:1 on the background).
+pub const DETECTED_COLOUR: &str = "#007a5a";
+/// The hand's spring (a darker Okabe-Ito vermilion, 4.9:1).
+const HAND_COLOUR: &str = "#b34f00";
+/// Scene text size (CSS px): 16 px reads from the back of a classroom.
+const SCENE_FONT: &str = "16px sans-serif";
 
 /// What the scene needs from the model each frame.
 #[derive(Debug, Clone, Copy)]
@@ -89,15 +101,31 @@ impl Camera {
 
     /// CSS position of the main weight's centre.
     pub fn weight_centre(&self, depth_m: f64) -> (f64, f64) {
-        (self.cord_x(), self.y(depth_m + 0.5 * MAIN_WEIGHT_SIZE_M.1))
+        (self.cord_x(), self.y(depth_m) + 0.5 * self.weight_px().1)
     }
 
     /// The main weight's vertical axis on screen, top to bottom (for hit-testing).
     pub fn weight_span(&self, depth_m: f64) -> ((f64, f64), (f64, f64)) {
-        let x = self.cord_x();
+        let (x, top) = (self.cord_x(), self.y(depth_m));
+        ((x, top), (x, top + self.weight_px().1))
+    }
+
+    /// The main weight as drawn (CSS px): to scale where that is large enough to grab and to
+    /// read from the back of a classroom, else at least [`MIN_WEIGHT_PX`].
+    pub fn weight_px(&self) -> (f64, f64) {
+        let k = self.px_per_m;
         (
-            (x, self.y(depth_m)),
-            (x, self.y(depth_m + MAIN_WEIGHT_SIZE_M.1)),
+            (MAIN_WEIGHT_SIZE_M.0 * k).max(MIN_WEIGHT_PX.0),
+            (MAIN_WEIGHT_SIZE_M.1 * k).max(MIN_WEIGHT_PX.1),
+        )
+    }
+
+    /// The auxiliary weight as drawn (CSS px).
+    pub fn aux_px(&self) -> (f64, f64) {
+        let k = self.px_per_m;
+        (
+            (AUX_WEIGHT_SIZE_M.0 * k).max(0.6 * MIN_WEIGHT_PX.0),
+            (AUX_WEIGHT_SIZE_M.1 * k).max(0.4 * MIN_WEIGHT_PX.1),
         )
     }
 }
@@ -122,13 +150,13 @@ fn line(ctx: &CanvasRenderingContext2d, x0: f64, y0: f64, x1: f64, y1: f64) {
 fn arrow(ctx: &CanvasRenderingContext2d, x: f64, y0: f64, y1: f64, colour: &str) {
     ctx.set_stroke_style_str(colour);
     ctx.set_fill_style_str(colour);
-    ctx.set_line_width(4.0);
+    ctx.set_line_width(10.0);
     line(ctx, x, y0, x, y1);
     let dir = if y1 >= y0 { 1.0 } else { -1.0 };
     ctx.begin_path();
-    ctx.move_to(x, y1 + 10.0 * dir);
-    ctx.line_to(x - 7.0, y1);
-    ctx.line_to(x + 7.0, y1);
+    ctx.move_to(x, y1 + 18.0 * dir);
+    ctx.line_to(x - 13.0, y1);
+    ctx.line_to(x + 13.0, y1);
     ctx.close_path();
     ctx.fill();
 }
@@ -178,7 +206,7 @@ fn draw_ruler(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
     ctx.set_stroke_style_str("#888");
     ctx.set_fill_style_str("#444");
     ctx.set_line_width(1.0);
-    ctx.set_font("14px sans-serif");
+    ctx.set_font(SCENE_FONT);
     let first = (cam.top_m * 10.0).floor() as i64;
     let last = (cam.depth_at(cam.height_px) * 10.0).ceil() as i64;
     for i in first..=last {
@@ -205,8 +233,8 @@ fn draw_rig(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
     ctx.begin_path();
     let _ = ctx.arc(x - r, drum_y, r, 0.0, TAU);
     ctx.fill();
-    let floor_y =
-        cam.y(s.travel_m + MAIN_WEIGHT_SIZE_M.1 + if s.aux { AUX_WEIGHT_SIZE_M.1 } else { 0.0 });
+    let aux_h = if s.aux { cam.aux_px().1 + 2.0 } else { 0.0 };
+    let floor_y = cam.y(s.travel_m) + cam.weight_px().1 + aux_h;
     if floor_y < cam.height_px {
         ctx.set_fill_style_str("#c9c2b5");
         ctx.fill_rect(0.0, floor_y, cam.width_px, cam.height_px - floor_y);
@@ -218,7 +246,7 @@ fn draw_rig(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
 /// The cord from the drum's side down to the weight, the main weight and the auxiliary
 /// weight on a short link.
 fn draw_weights(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) -> WeightBox {
-    let (x, k) = (cam.cord_x(), cam.px_per_m);
+    let x = cam.cord_x();
     let drum_y = cam.y(0.0);
     let top = cam.y(s.depth_m);
     ctx.set_stroke_style_str("#333");
@@ -226,19 +254,19 @@ fn draw_weights(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) ->
     line(ctx, x, drum_y, x, top);
 
     // Main weight, then the auxiliary weight on a short link.
-    let (w, h) = (MAIN_WEIGHT_SIZE_M.0 * k, MAIN_WEIGHT_SIZE_M.1 * k);
+    let (w, h) = cam.weight_px();
     ctx.set_fill_style_str("#3b5b7a");
     ctx.fill_rect(x - 0.5 * w, top, w, h);
     ctx.set_fill_style_str("#fff");
-    ctx.set_font("bold 12px sans-serif");
+    ctx.set_font("bold 16px sans-serif");
     ctx.set_text_align("center");
     let _ = ctx.fill_text("1 kg", x, top + 0.5 * h + 4.0);
     if s.aux {
-        let (aw, ah) = (AUX_WEIGHT_SIZE_M.0 * k, AUX_WEIGHT_SIZE_M.1 * k);
+        let (aw, ah) = cam.aux_px();
         ctx.set_fill_style_str("#a0522d");
         ctx.fill_rect(x - 0.5 * aw, top + h + 2.0, aw, ah);
         ctx.set_fill_style_str("#fff");
-        ctx.set_font("10px sans-serif");
+        ctx.set_font("bold 14px sans-serif");
         let _ = ctx.fill_text("0.1", x, top + h + 2.0 + 0.5 * ah + 4.0);
     }
     ctx.set_text_align("start");
@@ -252,7 +280,7 @@ fn draw_hand_spring(ctx: &CanvasRenderingContext2d, cam: &Camera, b: WeightBox, 
     let a = anchor_m;
     let ya = cam.y(a);
     let yc = top + 0.5 * h;
-    ctx.set_stroke_style_str("#d55e00");
+    ctx.set_stroke_style_str(HAND_COLOUR);
     ctx.set_line_width(2.0);
     ctx.begin_path();
     ctx.move_to(x + 0.5 * w + 6.0, yc);
@@ -280,18 +308,21 @@ fn draw_force_arrows(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneStat
     let yc = top + 0.5 * h;
     let len = |f: f64| (f * ARROW_PX_PER_N).clamp(-0.45 * cam.height_px, 0.45 * cam.height_px);
     for (force_n, offset, colour) in [
-        (s.manual_force_n, 16.0, "#0072b2"),
-        (s.detected_force_n, 30.0, "#009e73"),
+        (s.manual_force_n, 22.0, TRUE_COLOUR),
+        (s.detected_force_n, 50.0, DETECTED_COLOUR),
     ] {
         if force_n.abs() > 1e-3 {
             arrow(ctx, x - 0.5 * w - offset, yc, yc + len(force_n), colour);
         }
     }
-    ctx.set_font("13px sans-serif");
-    ctx.set_fill_style_str("#0072b2");
-    let _ = ctx.fill_text("T_o true", cam.width_px - 100.0, 20.0);
-    ctx.set_fill_style_str("#009e73");
-    let _ = ctx.fill_text("T̂_o detected", cam.width_px - 100.0, 38.0);
+    ctx.set_font("bold 16px sans-serif");
+    ctx.set_fill_style_str(TRUE_COLOUR);
+    let _ = ctx.fill_text("your force (true)", cam.width_px - 165.0, 22.0);
+    ctx.set_fill_style_str(DETECTED_COLOUR);
+    let _ = ctx.fill_text("detected force", cam.width_px - 165.0, 44.0);
+    ctx.set_fill_style_str("#444");
+    ctx.set_font(SCENE_FONT);
+    let _ = ctx.fill_text("weights not to scale", cam.width_px - 165.0, 66.0);
 }
 
 /// Magnified drum (×8) with a spoke showing θ.
@@ -315,8 +346,8 @@ fn draw_drum_inset(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState)
         cy + rr * s.theta_rad.sin(),
     );
     ctx.set_fill_style_str("#444");
-    ctx.set_font("12px sans-serif");
+    ctx.set_font(SCENE_FONT);
     ctx.set_text_align("center");
-    let _ = ctx.fill_text("drum, magnified", cx, cy + rr + 16.0);
+    let _ = ctx.fill_text("drum ×8", cx, cy + rr + 18.0);
     ctx.set_text_align("start");
 }
