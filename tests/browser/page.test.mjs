@@ -333,3 +333,29 @@ test('a preset pauses at the end of its protocol and shows the whole record on a
   assert.equal(r.preset, 'fig7d');
   await context.close();
 });
+
+// axe-core (the npm package, injected into the page) on each screen at the projector's and a
+// phone's size: zero violations.
+for (const [name, viewport, touch] of [['1280x720', { width: 1280, height: 720 }, false], ['390x844', { width: 390, height: 844 }, true]]) {
+  test(`axe-core finds no violation on either screen at ${name}`, async () => {
+    const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch });
+    const page = await context.newPage();
+    await page.goto(server.url);
+    await page.waitForSelector('body[data-ready=true]');
+    await page.addScriptTag({ path: path.join(ROOT, 'tests/browser/node_modules/axe-core/axe.min.js') });
+    for (const tab of ['winch', 'arm']) {
+      await page.click(`#tab-${tab}`);
+      if (tab === 'winch') {
+        await page.selectOption('#preset', 'fig7a');
+        await page.waitForTimeout(800);
+      }
+      const violations = await page.evaluate(async () => (await window.axe.run(document)).violations
+        .map((v) => `${v.id} (${v.impact}): ${v.help} at ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`));
+      assert.deepEqual(violations, [], `${tab} at ${name}`);
+      // No sideways scrolling: the page is as wide as the screen.
+      const width = await page.evaluate(() => Math.max(document.documentElement.scrollWidth, window.innerWidth));
+      assert.equal(width, viewport.width, `${tab} at ${name} scrolls sideways`);
+    }
+    await context.close();
+  });
+}
