@@ -207,6 +207,7 @@ function render() {
     $('detected-manual-torque').textContent = fmt(1e3 * r.detected_torque_nm, 3);
     $('motor-torque').textContent = fmt(1e3 * r.motor_torque_nm, 3);
     $('status').textContent = r.status;
+    if ($('cue').textContent !== r.cue) $('cue').textContent = r.cue;
   }
   if (frame % 15 === 0) $('equations').innerHTML = lab.equations_mathml();
   if (frame % 30 === 0) updateReport();
@@ -336,13 +337,44 @@ function applyArm() {
   writeArmControls();
 }
 
+// Three screens in the PhET pattern: Intro (the winch with one idea at a time), Lab (the winch
+// with everything) and Arm. Intro and Lab share the winch's model.
 function showScene(name) {
-  activeScene = name;
-  $('winch-panel').hidden = name !== 'winch';
+  activeScene = name === 'arm' ? 'arm' : 'winch';
+  document.body.dataset.screen = name;
+  $('winch-panel').hidden = name === 'arm';
   $('arm-panel').hidden = name !== 'arm';
-  $('tab-winch').setAttribute('aria-pressed', String(name === 'winch'));
-  $('tab-arm').setAttribute('aria-pressed', String(name === 'arm'));
+  for (const t of ['intro', 'winch', 'arm']) $(`tab-${t}`).setAttribute('aria-pressed', String(name === t));
+  if (name === 'intro') writeIntro();
   last = null;
+}
+
+// The Intro's switches in plain words, each one term of eq. (16) at a value that feels right.
+const INTRO_VALUES = { alpha: 0.7, beta: 0.8, gamma: 1, delta: 1 };
+const introSwitches = [...document.querySelectorAll('[data-intro]')];
+
+function writeIntro() {
+  const s = JSON.parse(lab.settings_json());
+  for (const c of introSwitches) {
+    const k = c.dataset.intro;
+    c.checked = s.law === 'variable' && s[`${k}_on`] && s[k] > 0;
+  }
+}
+
+function wireIntro() {
+  for (const c of introSwitches) {
+    c.addEventListener('change', () => {
+      const s = JSON.parse(lab.settings_json());
+      const k = c.dataset.intro;
+      s.law = 'variable';
+      s.preset = 'custom';
+      s[`${k}_on`] = c.checked;
+      if (c.checked) s[k] = INTRO_VALUES[k];
+      apply(s, 'Intro switch');
+      writeIntro();
+    });
+  }
+  $('tab-intro').addEventListener('click', () => showScene('intro'));
 }
 
 function wireArm() {
@@ -356,6 +388,7 @@ function wireArm() {
   $('arm-place-post').addEventListener('click', () => armLab.place_post());
   $('arm-remove-post').addEventListener('click', () => armLab.remove_post());
   $('tab-winch').addEventListener('click', () => showScene('winch'));
+  wireIntro();
   $('tab-arm').addEventListener('click', () => showScene('arm'));
   const armCanvas = $('arm-scene');
   armCanvas.addEventListener('pointerdown', (ev) => {
@@ -387,6 +420,11 @@ function wireArm() {
   armCanvas.addEventListener('blur', () => { if (armKeys.size) { armKeys.clear(); armLab.release(); } });
 }
 
+// A first visit starts on the Intro; a returning student or a shared link, on the Lab (read
+// before boot() writes the settings into the address).
+const VISITED = 'power-assist-lab.visited';
+let firstVisit = !location.search;
+try { firstVisit = firstVisit && !localStorage.getItem(VISITED); localStorage.setItem(VISITED, '1'); } catch (_) { /* private mode */ }
 await init();
 boot();
 const armLab = new ArmLab();
@@ -395,6 +433,7 @@ writeArmControls();
 wire();
 wireArm();
 updateReport();
+showScene(firstVisit ? 'intro' : 'winch');
 requestAnimationFrame(tick);
 window.__lab = lab; // for the end-to-end tests' measurements
 document.body.dataset.ready = 'true';

@@ -35,7 +35,7 @@ export async function launch() {
 }
 
 // A page with its console errors collected; resolves once the wasm module is running.
-export async function openPage(browser, url, { viewport = { width: 1600, height: 1000 } } = {}) {
+export async function openPage(browser, url, { viewport = { width: 1600, height: 1000 }, screen = 'winch' } = {}) {
   const context = await browser.newContext({ viewport, acceptDownloads: true });
   const page = await context.newPage();
   const errors = [];
@@ -44,6 +44,8 @@ export async function openPage(browser, url, { viewport = { width: 1600, height:
   page.on('requestfailed', (r) => errors.push(`request failed: ${r.url()}`));
   await page.goto(url);
   await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  // A first visit opens on the Intro; most tests work on the Lab.
+  if (screen !== 'intro') await page.click(`#tab-${screen}`);
   return { page, errors, context };
 }
 

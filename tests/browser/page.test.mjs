@@ -343,7 +343,7 @@ for (const [name, viewport, touch] of [['1280x720', { width: 1280, height: 720 }
     await page.goto(server.url);
     await page.waitForSelector('body[data-ready=true]');
     await page.addScriptTag({ path: path.join(ROOT, 'tests/browser/node_modules/axe-core/axe.min.js') });
-    for (const tab of ['winch', 'arm']) {
+    for (const tab of ['intro', 'winch', 'arm']) {
       await page.click(`#tab-${tab}`);
       if (tab === 'winch') {
         await page.selectOption('#preset', 'fig7a');
@@ -359,3 +359,42 @@ for (const [name, viewport, touch] of [['1280x720', { width: 1280, height: 720 }
     await context.close();
   });
 }
+
+// The Intro is a first visit's start-up screen: one idea at a time, a cue that invites a drag,
+// the hand force in newtons as the main readout, and four switches in plain words.
+test('a first visit opens on the Intro, which invites a drag and answers it in newtons', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 }, screen: 'intro' });
+  assert.equal(await page.getAttribute('#tab-intro', 'aria-pressed'), 'true');
+  assert.ok(await page.isVisible('#intro-switches'));
+  assert.ok(!(await page.isVisible('#preset')), 'the Lab\'s preset menu is not on the Intro');
+  await page.waitForFunction(() => /drag the weight/.test(document.getElementById('cue').textContent));
+  await shot(page, '08-intro-start');
+  // Drag: the big readout shows the hand's force in N, and the cue goes.
+  const scene = page.locator('#scene');
+  const box = await scene.boundingBox();
+  const wx = Number(await scene.getAttribute('data-weight-x'));
+  const wy = Number(await scene.getAttribute('data-weight-y'));
+  await page.mouse.move(box.x + wx, box.y + wy);
+  await page.mouse.down();
+  let force = 0;
+  for (let i = 1; i <= 40; i += 1) {
+    await page.mouse.move(box.x + wx, box.y + wy + 3 * i);
+    await page.waitForTimeout(20);
+    force = Math.max(force, Number(await page.textContent('#hand-force')));
+  }
+  await shot(page, '09-intro-drag');
+  await page.mouse.up();
+  assert.ok(force > 0.1, `the readout shows the pull in N: peak ${force}`);
+  assert.ok(!/drag the weight/.test(await page.textContent('#cue')));
+  // Switching gravity compensation off lets the weight fall to the floor, and the cue says so.
+  await page.uncheck('[data-intro=delta]');
+  await page.waitForFunction(() => /on the floor/.test(document.getElementById('cue').textContent), null, { timeout: 20_000 });
+  const s = JSON.parse(await page.evaluate(() => window.__lab.settings_json()));
+  assert.equal(s.delta_on, false);
+  // A returning visit opens on the Lab.
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.getAttribute('#tab-winch', 'aria-pressed'), 'true');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

@@ -161,6 +161,10 @@ struct Frozen {
     rows: Vec<ReportRow>,
 }
 
+/// Ringing is called hunting only with this much inertia compensation and no hand on the
+/// weight (a jerky drag rings too, for other reasons); Fig. 9's is at 0.85 and above.
+const HUNTING_CUE_ALPHA: f64 = 0.8;
+
 /// The simulator behind the page.
 #[wasm_bindgen]
 pub struct Lab {
@@ -176,6 +180,7 @@ pub struct Lab {
     dropped: bool,
     history: VecDeque<Sample>,
     grip: Grip,
+    ever_held: bool,
     anchor_prev: Option<(f64, f64)>,
     grab_offset_m: f64,
     camera: Camera,
@@ -292,6 +297,7 @@ impl Lab {
         self.grip = Grip::Pointer {
             anchor_depth_m: at - self.grab_offset_m,
         };
+        self.ever_held = true;
         Ok(true)
     }
 
@@ -306,6 +312,7 @@ impl Lab {
         self.grip = Grip::Key {
             force_n: direction * self.settings.key_force_n,
         };
+        self.ever_held = true;
         Ok(())
     }
 
@@ -323,7 +330,8 @@ impl Lab {
     /// What the page shows as numbers, as JSON: `time_s`, `velocity_rad_s` (the A/D's),
     /// `true_velocity_rad_s`, `manual_torque_nm` (true T_o, hand plus auxiliary weight),
     /// `detected_torque_nm` (T̂_o, eq. 5), `motor_torque_nm` (K_t I), `depth_m`, `holding`,
-    /// `status` (saturations and limits, empty when none applies), `weight_x`/`weight_y` (the
+    /// `status` (saturations and limits, empty when none applies), `cue` (what the physics does
+    /// that a student would not expect, or how to start; empty when nothing), `weight_x`/`weight_y` (the
     /// weight's centre on the scene, CSS px), `px_per_m` and `drum_radius_m` (force at the
     /// hand = torque / r).
     pub fn readouts(&self) -> String {
@@ -340,6 +348,7 @@ impl Lab {
             "depth_m": depth,
             "holding": self.grip != Grip::Free,
             "status": self.status(),
+            "cue": self.cue(),
             "weight_x": x,
             "weight_y": y,
             "px_per_m": self.camera.px_per_m,
@@ -380,6 +389,7 @@ impl Lab {
                 Grip::Pointer { anchor_depth_m } => Some(anchor_depth_m),
                 _ => None,
             },
+            cue: self.cue(),
         };
         scene::draw(canvas, &self.camera, &state, dpr).map_err(js)?;
         let (x, y) = self.camera.weight_centre(depth);
@@ -562,6 +572,50 @@ impl Lab {
         parts.join("; ")
     }
 
+    /// The cue for what the physics is doing that a student would not expect, or empty: the
+    /// page shows it beside the weight and announces it.
+    fn cue(&self) -> &'static str {
+        let s = self.lp.sample();
+        let p = self.lp.params();
+        let r = p.winch.drum_radius_m;
+        let hand_n = (s.manual_torque_nm - p.winch.aux_weight_torque_nm()) / r;
+        let moving = s.omega_meas_rad_s.abs() > 0.5;
+        let (alpha, beta) = match p.law {
+            power_assist::assist::AssistLaw::Variable(c) => (c.alpha, c.beta),
+            _ => (0.0, 0.0),
+        };
+        if s.velocity_saturated {
+            "A/D saturated at 66 rad/s: the computer cannot see the weight go any faster"
+        } else if s.current_saturated {
+            "current limit reached: the motor gives all it has (9.8 A)"
+        } else if self.lp.contact() == power_assist::plant::Contact::AtFloor {
+            "on the floor: the cord has run out"
+        } else if alpha >= HUNTING_CUE_ALPHA && self.grip == Grip::Free && self.hunting_now() {
+            "hunting: the filter's lag against the inertia compensation (α near 1)"
+        } else if beta >= 1.0 && moving {
+            "runaway: β ≥ 1 removes all damping, nothing slows the weight"
+        } else if s.at_rest && hand_n.abs() > 0.05 && s.detected_manual_torque_nm == 0.0 {
+            "below static friction: the detector cannot see this force"
+        } else if self.recording.is_empty() || (self.grip == Grip::Free && !self.ever_held) {
+            "drag the weight down, or focus the scene and hold ↓"
+        } else {
+            ""
+        }
+    }
+
+    /// The recorded velocity reverses at least 4 times by more than 2 rad/s in the last 2 s:
+    /// the Fig. 9 criterion of visible ringing.
+    fn hunting_now(&self) -> bool {
+        let t = self.time_s();
+        let tail: Vec<Sample> = self
+            .history
+            .iter()
+            .filter(|s| s.t_s >= t - 2.0)
+            .copied()
+            .collect();
+        ex::ringing(&tail).is_some()
+    }
+
     fn build(settings: Settings) -> Result<Self, String> {
         let scenario = scenario_for(&settings.preset);
         let mut params = settings.loop_params();
@@ -583,6 +637,7 @@ impl Lab {
             dropped: false,
             history: VecDeque::new(),
             grip: Grip::Free,
+            ever_held: false,
             anchor_prev: None,
             grab_offset_m: 0.0,
             camera: Camera::new(360.0, 520.0),

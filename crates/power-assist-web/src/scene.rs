@@ -45,6 +45,8 @@ pub struct SceneState {
     pub detected_force_n: f64,
     /// Where the hand's spring is anchored, if grabbed.
     pub anchor_depth_m: Option<f64>,
+    /// A cue to show beside the weight, or empty.
+    pub cue: &'static str,
 }
 
 /// The view: which depth is at the top of the canvas and the scale.
@@ -189,6 +191,7 @@ pub fn draw(
         draw_hand_spring(&ctx, cam, weight, a);
     }
     draw_force_arrows(&ctx, cam, s, weight);
+    draw_cue(&ctx, cam, s, weight);
     draw_drum_inset(&ctx, cam, s);
     Ok(())
 }
@@ -325,14 +328,50 @@ fn draw_force_arrows(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneStat
     let _ = ctx.fill_text("weights not to scale", cam.width_px - 165.0, 66.0);
 }
 
+/// The cue beside the weight, wrapped into lines that fit right of the cord, on a light
+/// backing so that it reads over the ruler.
+fn draw_cue(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: WeightBox) {
+    if s.cue.is_empty() {
+        return;
+    }
+    let x = cam.cord_x() + 0.5 * b.w + 12.0;
+    let width = (cam.width_px - x - 8.0).max(80.0);
+    ctx.set_font("bold 16px sans-serif");
+    let mut lines: Vec<String> = Vec::new();
+    for word in s.cue.split(' ') {
+        match lines.last_mut() {
+            Some(l)
+                if ctx
+                    .measure_text(&format!("{l} {word}"))
+                    .map_or(0.0, |m| m.width())
+                    <= width =>
+            {
+                l.push(' ');
+                l.push_str(word);
+            }
+            _ => lines.push(word.to_string()),
+        }
+    }
+    let top = (b.top + 0.5 * b.h - 10.0 * lines.len() as f64).max(74.0);
+    ctx.set_fill_style_str("rgba(251, 250, 247, 0.92)");
+    ctx.fill_rect(
+        x - 4.0,
+        top - 16.0,
+        width + 8.0,
+        20.0 * lines.len() as f64 + 8.0,
+    );
+    ctx.set_fill_style_str("#5a2d00");
+    for (i, l) in lines.iter().enumerate() {
+        let _ = ctx.fill_text(l, x, top + 20.0 * i as f64);
+    }
+}
+
 /// Magnified drum (×8) with a spoke showing θ.
 fn draw_drum_inset(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
     let k = cam.px_per_m;
-    let (cx, cy, rr) = (
-        cam.width_px - 50.0,
-        cam.height_px - 55.0,
-        0.01 * k * 8.0_f64.max(40.0 / (0.01 * k)),
-    );
+    // Top right, under the legend: clear of the weight and its cue, which stay mid-height.
+    let rr = 0.01 * k * 8.0_f64.max(40.0 / (0.01 * k));
+    let (cx, cy) = (cam.width_px - 12.0 - rr, 84.0 + rr);
     ctx.set_stroke_style_str("#555");
     ctx.set_line_width(2.0);
     ctx.begin_path();
