@@ -210,7 +210,7 @@ function render() {
     if ($('cue').textContent !== r.cue) $('cue').textContent = r.cue;
   }
   if (frame % 15 === 0) $('equations').innerHTML = lab.equations_mathml();
-  if (frame % 30 === 0) updateReport();
+  if (frame % 30 === 0) { updateReport(); updateLesson(); }
 }
 
 function tick(now) {
@@ -337,6 +337,105 @@ function applyArm() {
   writeArmControls();
 }
 
+// Guided lessons (the table is the web crate's): predict, do the task, see the observation from
+// your own run, then the explanation. Progress and predictions stay in localStorage.
+const PROGRESS = 'power-assist-lab.lessons';
+let lessonList = [];
+let currentLesson = null;
+
+function progress() {
+  try { return JSON.parse(localStorage.getItem(PROGRESS) || '{}'); } catch (_) { return {}; }
+}
+
+function saveProgress(p) {
+  try { localStorage.setItem(PROGRESS, JSON.stringify(p)); } catch (_) { /* private mode */ }
+}
+
+function renderLessonList() {
+  const p = progress();
+  $('lessons').replaceChildren(...lessonList.map((l) => {
+    const li = document.createElement('li');
+    li.dataset.lesson = l.id;
+    li.dataset.done = String(Boolean(p[l.id]?.done));
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.textContent = `${p[l.id]?.done ? '✓ ' : ''}${l.title}`;
+    b.addEventListener('click', () => openLesson(l));
+    li.append(b);
+    return li;
+  }));
+}
+
+function el(tag, text, cls) {
+  const e = document.createElement(tag);
+  if (text) e.textContent = text;
+  if (cls) e.className = cls;
+  return e;
+}
+
+function openLesson(l) {
+  currentLesson = { lesson: l, started: false };
+  const panel = $('lesson-panel');
+  const form = el('fieldset');
+  form.append(el('legend', 'Your prediction'));
+  l.choices.forEach((c, i) => {
+    const label = el('label', '', 'switch');
+    const r = document.createElement('input');
+    r.type = 'radio';
+    r.name = 'prediction';
+    r.value = String(i);
+    label.append(r, ` ${c}`);
+    form.append(label);
+  });
+  const start = el('button', 'Start the task');
+  start.type = 'button';
+  start.id = 'lesson-start';
+  start.disabled = true;
+  form.addEventListener('change', () => { start.disabled = false; });
+  start.addEventListener('click', () => startLesson(l));
+  panel.replaceChildren(el('h3', l.title), el('p', l.question, 'question'), form, start);
+}
+
+function startLesson(l) {
+  const choice = document.querySelector('input[name=prediction]:checked');
+  const p = progress();
+  p[l.id] = { ...p[l.id], prediction: choice ? l.choices[Number(choice.value)] : null };
+  saveProgress(p);
+  try { lab.start_lesson(l.id); showMessage(''); } catch (e) { showMessage(`Lesson refused: ${e.message}`); return; }
+  writeControls(JSON.parse(lab.settings_json()));
+  persist();
+  playing = true;
+  currentLesson = { lesson: l, started: true };
+  $('lesson-panel').replaceChildren(el('h3', l.title), el('p', `You predicted: ${p[l.id].prediction}`, 'note'),
+    el('p', l.task, 'task'), el('p', 'Not done yet.', 'lesson-status'));
+}
+
+function updateLesson() {
+  if (!currentLesson?.started) return;
+  const r = JSON.parse(lab.lesson_progress());
+  if (r.id !== currentLesson.lesson.id) return;
+  const status = document.querySelector('#lesson-panel .lesson-status');
+  if (!r.done) { if (status) status.textContent = 'Not done yet.'; return; }
+  const l = currentLesson.lesson;
+  const p = progress();
+  p[l.id] = { ...p[l.id], done: true, observation: r.observation };
+  saveProgress(p);
+  currentLesson = null;
+  $('lesson-panel').replaceChildren(el('h3', `✓ ${l.title}`), el('p', `You predicted: ${p[l.id].prediction}`, 'note'),
+    el('p', r.observation, 'observation'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
+    el('p', `Now try: ${l.now_try}`, 'note'));
+  renderLessonList();
+}
+
+function wireLessons() {
+  lessonList = JSON.parse(Lab.lessons_json());
+  renderLessonList();
+  $('reset-all').addEventListener('click', () => {
+    try { for (const k of [STORE, PROGRESS, VISITED]) localStorage.removeItem(k); } catch (_) { /* private mode */ }
+    location.href = location.pathname; // every default, no settings in the address
+  });
+}
+
 // Three screens in the PhET pattern: Intro (the winch with one idea at a time), Lab (the winch
 // with everything) and Arm. Intro and Lab share the winch's model.
 function showScene(name) {
@@ -432,6 +531,7 @@ window.__armLab = armLab;
 writeArmControls();
 wire();
 wireArm();
+wireLessons();
 updateReport();
 showScene(firstVisit ? 'intro' : 'winch');
 requestAnimationFrame(tick);

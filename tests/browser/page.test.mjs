@@ -398,3 +398,53 @@ test('a first visit opens on the Intro, which invites a drag and answers it in n
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// Every lesson walked as a student would: predict, start, do the task with the pointer or the
+// keys (or watch the experiment), then see the observation measured from the run.
+test('every lesson can be walked: predict, do the task, see the observation', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
+  assert.ok(lessons.length >= 8);
+  for (const l of lessons) {
+    await page.click(`#lessons li[data-lesson="${l.id}"] button`);
+    assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
+    await page.check('#lesson-panel input[name=prediction][value="1"]');
+    await page.click('#lesson-start');
+    const task = await page.textContent('#lesson-panel .task');
+    if (/Pull the weight down|pull the weight down/.test(task)) {
+      const scene = page.locator('#scene');
+      await scene.scrollIntoViewIfNeeded();
+      const box = await scene.boundingBox();
+      const wx = Number(await scene.getAttribute('data-weight-x'));
+      const wy = Number(await scene.getAttribute('data-weight-y'));
+      const k = await page.evaluate(() => JSON.parse(window.__lab.readouts()).px_per_m);
+      await page.mouse.move(box.x + wx, box.y + wy);
+      await page.mouse.down();
+      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(box.x + wx, box.y + wy + 0.005 * k * i); await page.waitForTimeout(25); }
+      await page.waitForTimeout(400);
+      await page.mouse.up();
+    } else if (/hold ↓/.test(task)) {
+      await page.focus('#scene');
+      await page.keyboard.down('ArrowDown');
+      await page.waitForTimeout(3000);
+      await page.keyboard.up('ArrowDown');
+    }
+    await page.waitForSelector(`#lessons li[data-lesson="${l.id}"][data-done="true"]`, { timeout: 30_000 });
+    const obs = await page.textContent('#lesson-panel .observation');
+    assert.match(obs, /\d/, `${l.id}: the observation has the student's numbers: ${obs}`);
+    assert.ok(!/NaN|undefined/.test(obs), obs);
+    if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
+    if (l.id === 'feel-the-hand') await shot(page, '10-lesson-done');
+  }
+  // Progress survives a reload; Reset all clears it and every setting.
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.locator('#lessons li[data-done="true"]').count(), lessons.length);
+  await page.click('#tab-winch');
+  await page.click('#reset-all');
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.locator('#lessons li[data-done="true"]').count(), 0);
+  assert.equal(await page.getAttribute('#tab-intro', 'aria-pressed'), 'true', 'a fresh start opens on the Intro');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

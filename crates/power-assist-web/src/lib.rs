@@ -6,6 +6,7 @@
 pub mod arm;
 mod equations;
 mod hit;
+pub mod lessons;
 mod scene;
 pub mod settings;
 
@@ -141,6 +142,13 @@ enum Grip {
     Key { force_n: f64 },
 }
 
+/// A lesson under way: which, and where the weight was when it started.
+#[derive(Debug, Clone, Copy)]
+struct LessonRun {
+    lesson: &'static lessons::Lesson,
+    start_depth_m: f64,
+}
+
 /// Where a preset's protocol stands.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Run {
@@ -181,6 +189,7 @@ pub struct Lab {
     history: VecDeque<Sample>,
     grip: Grip,
     ever_held: bool,
+    lesson: Option<LessonRun>,
     anchor_prev: Option<(f64, f64)>,
     grab_offset_m: f64,
     camera: Camera,
@@ -234,6 +243,57 @@ impl Lab {
         next.frozen = self.frozen.take();
         *self = next;
         Ok(())
+    }
+
+    /// The guided lessons as JSON `[{"id", "title", "question", "choices", "task", "explain",
+    /// "equation", "figure", "now_try"}]`, in teaching order.
+    pub fn lessons_json() -> String {
+        let items: Vec<serde_json::Value> = lessons::LESSONS
+            .iter()
+            .map(|l| {
+                serde_json::json!({"id": l.id, "title": l.title, "question": l.question,
+                    "choices": l.choices, "task": l.task, "explain": l.explain,
+                    "equation": l.equation, "figure": l.figure, "now_try": l.now_try})
+            })
+            .collect();
+        serde_json::Value::Array(items).to_string()
+    }
+
+    /// Starts a lesson: sets the winch up as the lesson says and restarts the run.
+    pub fn start_lesson(&mut self, id: &str) -> Result<(), JsError> {
+        let l = lessons::lesson(id).ok_or_else(|| {
+            js(format!(
+                "unknown lesson '{}'",
+                power_assist::error::echo(id)
+            ))
+        })?;
+        match l.setup {
+            lessons::Setup::Preset(p) => self.load_preset(p)?,
+            lessons::Setup::Custom(f) => {
+                let mut s = Settings::default();
+                f(&mut s);
+                let mut next = Self::build(s).map_err(js)?;
+                next.camera = self.camera;
+                next.frozen = self.frozen.take();
+                *self = next;
+            }
+        }
+        self.lesson = Some(LessonRun {
+            lesson: l,
+            start_depth_m: self.lp.plant().depth_m(),
+        });
+        Ok(())
+    }
+
+    /// The lesson under way as JSON `{"id", "done", "observation"}` (`id` null when none):
+    /// the observation is measured from the student's own run.
+    pub fn lesson_progress(&self) -> String {
+        let Some(run) = self.lesson else {
+            return serde_json::json!({"id": null, "done": false, "observation": ""}).to_string();
+        };
+        let (done, observation) = self.observe(&run);
+        serde_json::json!({"id": run.lesson.id, "done": done, "observation": observation})
+            .to_string()
     }
 
     /// The presets of the model's registry for the page's menu, as JSON
@@ -572,6 +632,75 @@ impl Lab {
         parts.join("; ")
     }
 
+    /// Whether the lesson's task is done, and what the run shows, in a sentence with the
+    /// student's own numbers.
+    fn observe(&self, run: &LessonRun) -> (bool, String) {
+        let p = self.lp.params();
+        let r = p.winch.drum_radius_m;
+        let aux = p.winch.aux_weight_torque_nm();
+        let hand = |s: &Sample| (s.manual_torque_nm - aux) / r;
+        match run.lesson.goal {
+            lessons::Goal::PullDown { metres } => {
+                let moving: Vec<&Sample> = self
+                    .recording
+                    .iter()
+                    .filter(|s| s.omega_rad_s.abs() > 0.5)
+                    .collect();
+                let n = moving.len().max(1) as f64;
+                let mean = moving.iter().map(|s| hand(s)).sum::<f64>() / n;
+                let seen = moving
+                    .iter()
+                    .map(|s| s.detected_manual_torque_nm / r)
+                    .sum::<f64>()
+                    / n;
+                let peak = moving.iter().map(|s| hand(s).abs()).fold(0.0, f64::max);
+                let done = self.lp.plant().depth_m() - run.start_depth_m >= metres;
+                (done, format!("While the weight moved you pulled with {mean:.2} N on average (peak {peak:.2} N); the detector saw {seen:.2} N."))
+            }
+            lessons::Goal::PushAtRest { seconds } => {
+                let period = p.sensors.control_period_s;
+                let pushing: Vec<&Sample> = self
+                    .recording
+                    .iter()
+                    .filter(|s| s.omega_rad_s == 0.0 && hand(s).abs() > 0.05)
+                    .collect();
+                let held_s = pushing.len() as f64 * period;
+                let n = pushing.len().max(1) as f64;
+                let push = pushing.iter().map(|s| hand(s)).sum::<f64>() / n;
+                let seen = pushing
+                    .iter()
+                    .map(|s| s.detected_manual_torque_nm / r)
+                    .sum::<f64>()
+                    / n;
+                let fs = p.winch.coulomb_static_nm / r;
+                (held_s >= seconds, format!("You pushed with {push:.2} N for {held_s:.1} s and the weight did not move; the detector read {seen:.2} N (static friction holds up to {fs:.2} N at the cord)."))
+            }
+            lessons::Goal::Protocol => match (&self.frozen, self.run) {
+                (Some(f), Run::Done | Run::Free)
+                    if self.scenario.is_some_and(|s| s.id == f.preset) =>
+                {
+                    let parts: Vec<String> = f
+                        .rows
+                        .iter()
+                        .filter_map(|row| {
+                            let live = row.live?;
+                            let paper = row
+                                .paper
+                                .map_or(String::new(), |p| format!(" (the paper: {p})"));
+                            Some(format!(
+                                "{} {live:.3} {}{paper}",
+                                row.quantity,
+                                row.unit.replace("^2", "²")
+                            ))
+                        })
+                        .collect();
+                    (true, format!("Your run: {}.", parts.join("; ")))
+                }
+                _ => (false, "The experiment is running…".into()),
+            },
+        }
+    }
+
     /// The cue for what the physics is doing that a student would not expect, or empty: the
     /// page shows it beside the weight and announces it.
     fn cue(&self) -> &'static str {
@@ -638,6 +767,7 @@ impl Lab {
             history: VecDeque::new(),
             grip: Grip::Free,
             ever_held: false,
+            lesson: None,
             anchor_prev: None,
             grab_offset_m: 0.0,
             camera: Camera::new(360.0, 520.0),

@@ -1,0 +1,214 @@
+//! The guided lessons, as data: each a question, a prediction to commit to, a task in a set-up
+//! state, an observation measured from the student's own run, and an explanation with its
+//! equation and figure. Predict, try, observe, explain.
+
+use crate::settings::Settings;
+
+/// How a lesson sets the winch up.
+#[derive(Debug, Clone, Copy)]
+pub enum Setup {
+    /// A preset of the registry, whose protocol then runs.
+    Preset(&'static str),
+    /// The default free-play settings changed by this function.
+    Custom(fn(&mut Settings)),
+}
+
+/// When a lesson's task is done.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Goal {
+    /// The weight has been pulled this far down from where the lesson started.
+    PullDown {
+        /// Metres.
+        metres: f64,
+    },
+    /// The hand has pushed this long while the weight stayed put.
+    PushAtRest {
+        /// Seconds.
+        seconds: f64,
+    },
+    /// The preset's protocol has run to its end.
+    Protocol,
+}
+
+/// One lesson.
+#[derive(Debug, Clone, Copy)]
+pub struct Lesson {
+    /// Stable id (`data-lesson`).
+    pub id: &'static str,
+    /// Short title for the list.
+    pub title: &'static str,
+    /// The question, in plain words.
+    pub question: &'static str,
+    /// The predictions to choose from (recorded, never graded).
+    pub choices: [&'static str; 3],
+    /// The state the task starts in.
+    pub setup: Setup,
+    /// What to do, with a clear end.
+    pub task: &'static str,
+    /// When the task is done.
+    pub goal: Goal,
+    /// Why, short.
+    pub explain: &'static str,
+    /// The one equation it is about.
+    pub equation: &'static str,
+    /// The paper's figure or section.
+    pub figure: &'static str,
+    /// One change to try next.
+    pub now_try: &'static str,
+}
+
+fn no_coulomb(s: &mut Settings) {
+    s.gamma_on = false;
+    s.key_force_n = 1.0;
+}
+
+fn gain_two(s: &mut Settings) {
+    s.law = "gain-current".into();
+    s.gain = 2.0;
+}
+
+fn wrong_coulomb_hat(s: &mut Settings) {
+    s.hat_fc = 0.5;
+}
+
+fn free(_: &mut Settings) {}
+
+/// The lessons, in teaching order.
+pub const LESSONS: [Lesson; 8] = [
+    Lesson {
+        id: "feel-the-hand",
+        title: "How can the motor feel your hand?",
+        question: "The winch has no force sensor. Can its motor still tell how hard you pull?",
+        choices: ["No: without a sensor it cannot know", "Roughly: it guesses from the speed", "Yes: from its current and its speed sensors"],
+        setup: Setup::Custom(free),
+        task: "Pull the weight down 20 cm and watch the two arrows.",
+        goal: Goal::PullDown { metres: 0.2 },
+        explain: "The detector adds up what the motor must be fighting: inertia Ĵθ̈, drag F̂_bθ̇, friction F̂_c and gravity ĝ, minus the motor's own torque K̂_t I. What is left over is your hand.",
+        equation: "eq. (5): T̂_o = Ĵθ̈ + F̂_bθ̇ + F̂_c + ĝ(θ) − T̂_m(I)",
+        figure: "Sec. 2.2, Fig. 2",
+        now_try: "Pull faster: the detected arrow lags a little (the 10 Hz filter).",
+    },
+    Lesson {
+        id: "blind-spot",
+        title: "The blind spot: a push below static friction",
+        question: "Push gently on a weight that sticks. What does the detector see?",
+        choices: ["Your full push", "Nothing at all", "About half of it"],
+        setup: Setup::Custom(no_coulomb),
+        task: "Coulomb compensation is off. Focus the scene and hold ↓ (a 1 N push) for 2 s.",
+        goal: Goal::PushAtRest { seconds: 2.0 },
+        explain: "At rest the friction can be anything up to its static level, so the detector cannot tell your push from friction and reports the smallest force that fits: zero. Every sensorless detector shares this.",
+        equation: "eq. (3): at θ̇ = 0 the friction is static, |F_c| ≤ F_s",
+        figure: "Sec. 2.1, the exception after eq. (4)",
+        now_try: "Switch γ back on: the same push now moves the weight, and the detector sees it.",
+    },
+    Lesson {
+        id: "gravity-coulomb",
+        title: "Gravity δ and Coulomb γ (Fig. 7a)",
+        question: "With gravity and friction cancelled, what does a 0.1 kg weight do to a 1 kg one?",
+        choices: ["Nothing: it is too light", "Speeds up for ever", "Speeds up, then settles at a steady speed"],
+        setup: Setup::Preset("fig7a"),
+        task: "Watch the paper's step test run to its end (4 s).",
+        goal: Goal::Protocol,
+        explain: "With γ = δ = 1 only inertia and drag are left: the speed rises at T_o/J and settles where the drag balances the pull, T_o/F_b. The paper read 61 rad/s² and 28 rad/s, which set this model's J and F_b.",
+        equation: "eqs. (24), (25): θ̈(0) = T_o/((1−α)J), θ̇(∞) = T_o/((1−β)F_b)",
+        figure: "Fig. 7(a)",
+        now_try: "Turn δ off in the Lab: the weight falls by itself.",
+    },
+    Lesson {
+        id: "viscous-runaway",
+        title: "Viscous β and the runaway at β = 1 (Fig. 7c)",
+        question: "Cancel all of the drag (β = 1). What happens to the speed?",
+        choices: ["It settles higher", "It keeps rising", "It oscillates"],
+        setup: Setup::Preset("fig7c"),
+        task: "Watch the step test with β = 1 to its end (3 s).",
+        goal: Goal::Protocol,
+        explain: "With nothing left to balance the pull the speed rises steadily, until the A/D converter saturates at 66 rad/s and the computer cannot see it go faster.",
+        equation: "eq. (23) with β = 1: θ̇(t) = T_o t/((1−α)J)",
+        figure: "Fig. 7(c)",
+        now_try: "In the Lab set β = 0.8, as the paper advised for positioning.",
+    },
+    Lesson {
+        id: "inertia",
+        title: "Inertia α: lighter to start and stop (Fig. 7d)",
+        question: "Compensate half the inertia (α = 0.5). How does the start change?",
+        choices: ["Twice as fast", "The same", "Half as fast"],
+        setup: Setup::Preset("fig7d"),
+        task: "Watch the step test with α = 0.5 to its end (2 s).",
+        goal: Goal::Protocol,
+        explain: "α removes a share of the inertia the hand feels, so the same pull accelerates the weight 1/(1−α) = 2 times faster; the 10 Hz filter's lag trims it to about 111 of the theory's 122 rad/s².",
+        equation: "eq. (24): θ̈(0) = T_o/((1−α)J)",
+        figure: "Fig. 7(d), Fig. 8(c)",
+        now_try: "Try α = 0.85 and 0.92 in the Lab (Fig. 9).",
+    },
+    Lesson {
+        id: "hunting",
+        title: "Why α near 1 hunts (Fig. 9)",
+        question: "Compensate 92 % of the inertia. What does the weight do after the step?",
+        choices: ["Settles smoothly", "Overshoots and rings", "Stops"],
+        setup: Setup::Preset("fig9c"),
+        task: "Watch the step test with α = 0.92 to its end (4 s).",
+        goal: Goal::Protocol,
+        explain: "The inertia compensation uses a filtered, differentiated speed that lags the truth; as α nears 1 the little inertia left cannot hide that lag, and a lightly damped mode near 1.5 Hz rings. The paper saw it from α = 0.9-0.95.",
+        equation: "eq. (22): the denominator (1−α)Js + (1−β)F_b nears zero",
+        figure: "Fig. 9(c), Sec. 4.4",
+        now_try: "Run Fig. 9(a) (α = 0.85): a large overshoot, no ringing.",
+    },
+    Lesson {
+        id: "constant-gain",
+        title: "Constant gain G is α = β = γ = 1 − 1/G",
+        question: "Double your force with G = 2 (eq. 7). Which compensation is that?",
+        choices: ["α = β = γ = 0.5", "α = β = γ = 2", "only gravity"],
+        setup: Setup::Custom(gain_two),
+        task: "With G = 2, pull the weight down 20 cm.",
+        goal: Goal::PullDown { metres: 0.2 },
+        explain: "The motor adds (G − 1) times the detected force; substituting eq. (5) shows that is the same as compensating every term by 1 − 1/G, here 0.5.",
+        equation: "eqs. (7), (13): T_m = (1 − 1/G)(Ĵθ̈ + F̂_bθ̇ + F̂_c) + ĝ",
+        figure: "Sec. 3.1, Figs. 3, 4",
+        now_try: "Compare in the Lab with eq. (16) and α = β = γ = 0.5.",
+    },
+    Lesson {
+        id: "wrong-hats",
+        title: "What a wrong F̂_c does",
+        question: "The identified friction F̂_c is 50 % too high. What does the detector report while you pull?",
+        choices: ["Your true force", "More than your force", "Less than your force"],
+        setup: Setup::Custom(wrong_coulomb_hat),
+        task: "Pull the weight down 20 cm and compare the arrows.",
+        goal: Goal::PullDown { metres: 0.2 },
+        explain: "The detector subtracts a model; a model term that is too large shows up in full in T̂_o (eq. 15's mismatch), and the γ compensation now pushes with the wrong friction too.",
+        equation: "eq. (15): T̂_o − T_o = (Ĵ − J)θ̈ + (F̂_b − F_b)θ̇ + (F̂_c − F_c) + …",
+        figure: "Sec. 3.2",
+        now_try: "In the Lab try a K̂_t error instead.",
+    },
+];
+
+/// A lesson by id.
+pub fn lesson(id: &str) -> Option<&'static Lesson> {
+    LESSONS.iter().find(|l| l.id == id)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_lesson_is_whole_and_its_preset_exists() {
+        let mut ids: Vec<&str> = LESSONS.iter().map(|l| l.id).collect();
+        ids.sort_unstable();
+        ids.dedup();
+        assert_eq!(ids.len(), LESSONS.len(), "ids are unique");
+        for l in &LESSONS {
+            for text in [
+                l.title, l.question, l.task, l.explain, l.equation, l.figure, l.now_try,
+            ] {
+                assert!(!text.is_empty(), "{}", l.id);
+            }
+            if let Setup::Preset(p) = l.setup {
+                assert!(
+                    power_assist::experiments::preset(p).is_some(),
+                    "{}: {p}",
+                    l.id
+                );
+            }
+        }
+    }
+}
