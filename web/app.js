@@ -210,7 +210,7 @@ function render() {
     if ($('cue').textContent !== r.cue) $('cue').textContent = r.cue;
   }
   if (frame % 15 === 0) $('equations').innerHTML = lab.equations_mathml();
-  if (frame % 30 === 0) { updateReport(); updateLesson(); }
+  if (frame % 30 === 0) updateReport();
 }
 
 function tick(now) {
@@ -223,6 +223,7 @@ function tick(now) {
     }
     last = now;
     render();
+    if (frame % 30 === 0) updateLesson();
     frame += 1;
     const ms = performance.now() - t0;
     perf.frames += 1; perf.workMs += ms; perf.maxMs = Math.max(perf.maxMs, ms);
@@ -373,8 +374,13 @@ function el(tag, text, cls) {
   return e;
 }
 
+// The handle a lesson runs on, and its screen.
+const lessonHandle = (l) => (l.screen === 'arm' ? armLab : lab);
+
 function openLesson(l) {
   currentLesson = { lesson: l, started: false };
+  if (l.screen === 'arm' && activeScene !== 'arm') showScene('arm');
+  if (l.screen !== 'arm' && activeScene === 'arm') showScene('winch');
   const panel = $('lesson-panel');
   const form = el('fieldset');
   form.append(el('legend', 'Your prediction'));
@@ -401,9 +407,8 @@ function startLesson(l) {
   const p = progress();
   p[l.id] = { ...p[l.id], prediction: choice ? l.choices[Number(choice.value)] : null };
   saveProgress(p);
-  try { lab.start_lesson(l.id); showMessage(''); } catch (e) { showMessage(`Lesson refused: ${e.message}`); return; }
-  writeControls(JSON.parse(lab.settings_json()));
-  persist();
+  try { lessonHandle(l).start_lesson(l.id); showMessage(''); } catch (e) { showMessage(`Lesson refused: ${e.message}`); return; }
+  if (l.screen === 'arm') writeArmControls(); else { writeControls(JSON.parse(lab.settings_json())); persist(); }
   playing = true;
   currentLesson = { lesson: l, started: true };
   $('lesson-panel').replaceChildren(el('h3', l.title), el('p', `You predicted: ${p[l.id].prediction}`, 'note'),
@@ -412,7 +417,7 @@ function startLesson(l) {
 
 function updateLesson() {
   if (!currentLesson?.started) return;
-  const r = JSON.parse(lab.lesson_progress());
+  const r = JSON.parse(lessonHandle(currentLesson.lesson).lesson_progress());
   if (r.id !== currentLesson.lesson.id) return;
   const status = document.querySelector('#lesson-panel .lesson-status');
   if (!r.done) { if (status) status.textContent = 'Not done yet.'; return; }
@@ -444,6 +449,8 @@ function showScene(name) {
   $('winch-panel').hidden = name === 'arm';
   $('arm-panel').hidden = name !== 'arm';
   for (const t of ['intro', 'winch', 'arm']) $(`tab-${t}`).setAttribute('aria-pressed', String(name === t));
+  // The lessons go with the student: at the top of the shown screen's controls.
+  $(name === 'arm' ? 'arm-controls' : 'controls').prepend($('lessons-box'));
   if (name === 'intro') writeIntro();
   last = null;
 }

@@ -404,7 +404,7 @@ test('a first visit opens on the Intro, which invites a drag and answers it in n
 test('every lesson can be walked: predict, do the task, see the observation', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
   const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
-  assert.ok(lessons.length >= 8);
+  assert.ok(lessons.length >= 10);
   for (const l of lessons) {
     await page.click(`#lessons li[data-lesson="${l.id}"] button`);
     assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
@@ -423,6 +423,22 @@ test('every lesson can be walked: predict, do the task, see the observation', as
       for (let i = 1; i <= 60; i += 1) { await page.mouse.move(box.x + wx, box.y + wy + 0.005 * k * i); await page.waitForTimeout(25); }
       await page.waitForTimeout(400);
       await page.mouse.up();
+    } else if (/Drag the arm's tip/.test(task)) {
+      const c = page.locator('#arm-scene');
+      await c.scrollIntoViewIfNeeded();
+      await page.waitForTimeout(300);
+      const box = await c.boundingBox();
+      const at = async (n) => Number(await c.getAttribute(`data-${n}`));
+      const [bx, by, tx, ty] = [await at('base-x'), await at('base-y'), await at('tip-x'), await at('tip-y')];
+      const len = Math.hypot(tx - bx, ty - by);
+      await page.mouse.move(box.x + tx, box.y + ty);
+      await page.mouse.down();
+      for (let i = 1; i <= 60; i += 1) {
+        await page.mouse.move(box.x + tx + (3 * i * (ty - by)) / len, box.y + ty - (3 * i * (tx - bx)) / len);
+        await page.waitForTimeout(25);
+      }
+      await page.waitForTimeout(400);
+      await page.mouse.up();
     } else if (/hold ↓/.test(task)) {
       await page.focus('#scene');
       await page.keyboard.down('ArrowDown');
@@ -432,6 +448,7 @@ test('every lesson can be walked: predict, do the task, see the observation', as
     await page.waitForSelector(`#lessons li[data-lesson="${l.id}"][data-done="true"]`, { timeout: 30_000 });
     const obs = await page.textContent('#lesson-panel .observation');
     assert.match(obs, /\d/, `${l.id}: the observation has the student's numbers: ${obs}`);
+    if (l.id === 'arm-collision') assert.match(obs, /tip would read 0\.00 N/);
     assert.ok(!/NaN|undefined/.test(obs), obs);
     if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
     if (l.id === 'feel-the-hand') await shot(page, '10-lesson-done');
@@ -440,7 +457,6 @@ test('every lesson can be walked: predict, do the task, see the observation', as
   await page.reload();
   await page.waitForSelector('body[data-ready=true]');
   assert.equal(await page.locator('#lessons li[data-done="true"]').count(), lessons.length);
-  await page.click('#tab-winch');
   await page.click('#reset-all');
   await page.waitForSelector('body[data-ready=true]');
   assert.equal(await page.locator('#lessons li[data-done="true"]').count(), 0);

@@ -50,6 +50,7 @@ enum Grip {
 pub struct ArmLab {
     lp: ArmLoop,
     settings: ArmSettings,
+    lesson: Option<(&'static crate::lessons::Lesson, Vector2<f64>)>,
     post: Option<(Vector2<f64>, f64)>,
     grip: Grip,
     anchor_prev: Option<(Vector2<f64>, Vector2<f64>)>,
@@ -114,6 +115,33 @@ impl ArmLab {
         };
         self.reset();
         Ok(())
+    }
+
+    /// Starts an arm lesson: loads its preset and remembers where the tip was.
+    pub fn start_lesson(&mut self, id: &str) -> Result<(), JsError> {
+        let l = crate::lessons::lesson(id)
+            .filter(|l| l.screen() == "arm")
+            .ok_or_else(|| {
+                js(format!(
+                    "unknown arm lesson '{}'",
+                    power_assist::error::echo(id)
+                ))
+            })?;
+        if let crate::lessons::Setup::ArmPreset(p) = l.setup {
+            self.load_preset(p)?;
+        }
+        self.lesson = Some((l, self.tip()));
+        Ok(())
+    }
+
+    /// The arm lesson under way as JSON `{"id", "done", "observation"}` (`id` null when none),
+    /// the observation measured from the run.
+    pub fn lesson_progress(&self) -> String {
+        let Some((l, tip0)) = self.lesson else {
+            return serde_json::json!({"id": null, "done": false, "observation": ""}).to_string();
+        };
+        let (done, observation) = self.observe(l, tip0);
+        serde_json::json!({"id": l.id, "done": done, "observation": observation}).to_string()
     }
 
     /// The law's settings as JSON, for the page's controls.
@@ -421,6 +449,7 @@ impl ArmLab {
         Ok(Self {
             lp,
             settings: ArmSettings::default(),
+            lesson: None,
             post: None,
             grip: Grip::Free,
             anchor_prev: None,
@@ -441,6 +470,37 @@ impl ArmLab {
             }
         };
         format!("tip apparent mass: real {}; assisted {}", f(real), f(virt))
+    }
+
+    /// The tip's position now.
+    fn tip(&self) -> Vector2<f64> {
+        self.arm().tip(&self.lp.plant().state().q)
+    }
+
+    /// Whether an arm lesson's task is done, and what the run shows in the student's numbers.
+    fn observe(&self, l: &crate::lessons::Lesson, tip0: Vector2<f64>) -> (bool, String) {
+        let t = self.lp.time_s();
+        let tail: Vec<&ArmSample> = self.history.iter().filter(|s| s.t_s >= t - 0.5).collect();
+        let n = tail.len().max(1) as f64;
+        let mean = |f: &dyn Fn(&ArmSample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / n;
+        let (e1, e2) = (mean(&|s| s.external[0]), mean(&|s| s.external[1]));
+        let (d1, d2) = (mean(&|s| s.detected[0]), mean(&|s| s.detected[1]));
+        let tip_n = mean(&|s| s.tip_sensor_n.norm());
+        match l.goal {
+            crate::lessons::Goal::ArmRuns { seconds } => (
+                t >= seconds,
+                format!("Resting on the post, joint 1 felt {e1:.2} N·m and its detector saw {d1:.2} N·m; joint 2 felt {e2:.2} N·m and saw {d2:.2} N·m; a force sensor at the tip would read {tip_n:.2} N."),
+            ),
+            crate::lessons::Goal::ArmTipMoved { metres } => {
+                let all = self.history.len().max(1) as f64;
+                let rms = |i: usize| (self.history.iter().map(|s| s.external[i].powi(2)).sum::<f64>() / all).sqrt();
+                (
+                    (self.tip() - tip0).norm() >= metres,
+                    format!("Guiding the lighter virtual arm, your hand loaded joint 1 with {:.2} N·m and joint 2 with {:.2} N·m (RMS).", rms(0), rms(1)),
+                )
+            }
+            _ => (false, "This lesson is on the winch.".into()),
+        }
     }
 
     /// A point of the arm's plane on the canvas (CSS px).

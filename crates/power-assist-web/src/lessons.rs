@@ -11,6 +11,8 @@ pub enum Setup {
     Preset(&'static str),
     /// The default free-play settings changed by this function.
     Custom(fn(&mut Settings)),
+    /// A preset of the arm scene.
+    ArmPreset(&'static str),
 }
 
 /// When a lesson's task is done.
@@ -28,6 +30,16 @@ pub enum Goal {
     },
     /// The preset's protocol has run to its end.
     Protocol,
+    /// The arm has run this long since the lesson started (it settles by itself).
+    ArmRuns {
+        /// Seconds.
+        seconds: f64,
+    },
+    /// The arm's tip has been moved this far from where the lesson started.
+    ArmTipMoved {
+        /// Metres.
+        metres: f64,
+    },
 }
 
 /// One lesson.
@@ -74,7 +86,7 @@ fn wrong_coulomb_hat(s: &mut Settings) {
 fn free(_: &mut Settings) {}
 
 /// The lessons, in teaching order.
-pub const LESSONS: [Lesson; 8] = [
+pub const LESSONS: [Lesson; 10] = [
     Lesson {
         id: "feel-the-hand",
         title: "How can the motor feel your hand?",
@@ -179,7 +191,43 @@ pub const LESSONS: [Lesson; 8] = [
         figure: "Sec. 3.2",
         now_try: "In the Lab try a K̂_t error instead.",
     },
+    Lesson {
+        id: "arm-collision",
+        title: "The arm: a bump on link 1 is seen at joint 1 only",
+        question: "Link 1 falls onto a post at its middle. Which joints' detectors see it?",
+        choices: ["Both joints", "Joint 1 only", "Neither: there is no force sensor"],
+        setup: Setup::ArmPreset("collision"),
+        task: "Watch link 1 settle onto the post (3 s).",
+        goal: Goal::ArmRuns { seconds: 3.0 },
+        explain: "A force on link 1 turns joint 1 only (Jᵀ F has no row for joint 2), and each joint's detector, eq. (6), sees exactly its own share. A force sensor at the tip would read nothing at all.",
+        equation: "eq. (6): T̂_oi = Σ_j Ĵ_ij θ̈_j + Σ_jk D̂_ijk θ̇_j θ̇_k + F̂_bi θ̇_i + F̂_ci + ĝ_i − T̂_mi",
+        figure: "Sec. 2.3",
+        now_try: "Drag link 2 instead: now both joints feel it.",
+    },
+    Lesson {
+        id: "virtual-manipulator",
+        title: "The virtual manipulator: a lighter arm in your hand",
+        question: "The motors make the arm feel like one with 30 % of its link masses. How much less force does guiding take?",
+        choices: ["About the same", "Less, but only at the start", "Much less, all the way"],
+        setup: Setup::ArmPreset("guiding-virtual"),
+        task: "Drag the arm's tip 15 cm, sideways.",
+        goal: Goal::ArmTipMoved { metres: 0.15 },
+        explain: "The motors supply the difference between the real arm's dynamics and those of a virtual arm with lighter links (α_l), less friction (β, γ) and the gravity you choose (δ_l); your hand meets only the virtual arm.",
+        equation: "eq. (18): T_m = (Ĵ − J')θ̈ + (D̂ − D')θ̇θ̇ + (ĝ − g') + β F̂_b θ̇ + γ F̂_c",
+        figure: "Sec. 3.2, eqs. (18)-(20)",
+        now_try: "Pick the guiding preset (gravity only) and drag again: feel the difference.",
+    },
 ];
+
+impl Lesson {
+    /// `arm` for a lesson on the arm scene, else `winch`.
+    pub fn screen(&self) -> &'static str {
+        match self.setup {
+            Setup::ArmPreset(_) => "arm",
+            _ => "winch",
+        }
+    }
+}
 
 /// A lesson by id.
 pub fn lesson(id: &str) -> Option<&'static Lesson> {
@@ -208,6 +256,9 @@ mod tests {
                     "{}: {p}",
                     l.id
                 );
+            }
+            if let Setup::ArmPreset(p) = l.setup {
+                assert!(crate::arm::ARM_PRESETS.contains(&p), "{}: {p}", l.id);
             }
         }
     }

@@ -251,7 +251,7 @@ impl Lab {
         let items: Vec<serde_json::Value> = lessons::LESSONS
             .iter()
             .map(|l| {
-                serde_json::json!({"id": l.id, "title": l.title, "question": l.question,
+                serde_json::json!({"id": l.id, "screen": l.screen(), "title": l.title, "question": l.question,
                     "choices": l.choices, "task": l.task, "explain": l.explain,
                     "equation": l.equation, "figure": l.figure, "now_try": l.now_try})
             })
@@ -269,6 +269,9 @@ impl Lab {
         })?;
         match l.setup {
             lessons::Setup::Preset(p) => self.load_preset(p)?,
+            lessons::Setup::ArmPreset(_) => {
+                return Err(js(format!("lesson '{id}' is on the arm scene")));
+            }
             lessons::Setup::Custom(f) => {
                 let mut s = Settings::default();
                 f(&mut s);
@@ -674,6 +677,9 @@ impl Lab {
                     / n;
                 let fs = p.winch.coulomb_static_nm / r;
                 (held_s >= seconds, format!("You pushed with {push:.2} N for {held_s:.1} s and the weight did not move; the detector read {seen:.2} N (static friction holds up to {fs:.2} N at the cord)."))
+            }
+            lessons::Goal::ArmRuns { .. } | lessons::Goal::ArmTipMoved { .. } => {
+                (false, "This lesson is on the arm scene.".into())
             }
             lessons::Goal::Protocol => match (&self.frozen, self.run) {
                 (Some(f), Run::Done | Run::Free)
