@@ -11,7 +11,9 @@ let lab;
 let activeScene = 'winch';
 let armDragging = false;
 const armKeys = new Set();
-let playing = true;
+// prefers-reduced-motion: nothing moves until the student presses Play (or drags).
+const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+let playing = !reducedMotion;
 let speed = 1;
 let last = null;
 let dragging = false;
@@ -44,6 +46,19 @@ function writeControls(s) {
     const input = $(o.htmlFor.value);
     if (input) o.textContent = Number(input.value).toPrecision(3).replace(/\.?0+$/, '');
   }
+  disableIdleControls(s.law);
+}
+
+// Controls that do nothing under the present law are disabled, and the reason is shown.
+function disableIdleControls(law) {
+  const terms = ['alpha', 'beta', 'gamma', 'delta', 'alpha-on', 'beta-on', 'gamma-on', 'delta-on', 'home-stiffness'];
+  const idleTerms = law !== 'variable';
+  const idleGain = law === 'variable' || law === 'off';
+  for (const id of terms) $(id).disabled = idleTerms;
+  $('gain').disabled = idleGain;
+  $('law-note').textContent = law === 'off' ? 'The motor is unpowered: α, β, γ, δ and G do nothing (the weight falls).'
+    : idleTerms ? 'A constant gain G scales every term at once: α, β, γ, δ do nothing under this law.'
+      : 'Each term is set on its own: G belongs to the constant-gain laws.';
 }
 
 function persist() {
@@ -189,6 +204,21 @@ function renderArm() {
   }
 }
 
+// Each plot's text alternative, kept current: the latest value and what it is doing.
+let lastDescribed = null;
+function describePlots() {
+  const r = JSON.parse(lab.readouts());
+  const trend = lastDescribed === null ? 'starting'
+    : Math.abs(r.velocity_rad_s - lastDescribed) < 0.3 ? 'steady'
+      : r.velocity_rad_s > lastDescribed ? 'rising' : 'falling';
+  lastDescribed = r.velocity_rad_s;
+  const n = (x) => fmt(x, 3);
+  $('velocity-plot').setAttribute('aria-label', `Angular velocity plot: ${n(r.velocity_rad_s)} rad/s now, ${trend}.`);
+  $('accel-plot').setAttribute('aria-label', 'Angular acceleration plot, filtered, as the controller uses it.');
+  $('torque-plot').setAttribute('aria-label', `Force at the hand plot: true ${n(r.manual_torque_nm / r.drum_radius_m)} N, detected ${n(r.detected_torque_nm / r.drum_radius_m)} N now.`);
+  $('motor-plot').setAttribute('aria-label', `Motor torque plot: ${n(1e3 * r.motor_torque_nm)} mN·m now.`);
+}
+
 function render() {
   if (activeScene === 'arm') { renderArm(); return; }
   const dpr = sizeCanvas($('scene'));
@@ -196,6 +226,7 @@ function render() {
   const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($);
   plots.forEach(sizeCanvas);
   if (frame % 2 === 0) lab.draw_plots(...plots, window.devicePixelRatio || 1);
+  if (frame % 30 === 0) describePlots();
   if (frame % 6 === 0) {
     const r = JSON.parse(lab.readouts());
     $('time').textContent = r.time_s.toFixed(2);
@@ -255,6 +286,20 @@ function wire() {
     updateReport();
   });
   $('play').addEventListener('click', () => { playing = true; });
+  $('keys-help').addEventListener('click', () => $('keys-dialog').showModal());
+  document.addEventListener('keydown', (ev) => {
+    if (ev.target.closest('input, select, textarea, canvas') || ev.ctrlKey || ev.metaKey || ev.altKey) return;
+    const act = {
+      ' ': () => { playing = !playing; },
+      s: () => $('step').click(),
+      r: () => $('reset').click(),
+      1: () => showScene('intro'),
+      2: () => showScene('winch'),
+      3: () => showScene('arm'),
+      '?': () => $('keys-dialog').showModal(),
+    }[ev.key.toLowerCase()];
+    if (act) { ev.preventDefault(); act(); }
+  });
   $('pause').addEventListener('click', () => { playing = false; });
   $('step').addEventListener('click', () => {
     playing = false;

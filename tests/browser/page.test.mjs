@@ -175,17 +175,27 @@ test('invalid input shows a message naming the value and keeps the last good set
 
 test('every control is reachable by keyboard', async () => {
   const { page, context } = await openPage(browser, server.url);
-  await page.click('summary'); // open "Sensors and identification"
+  await page.click('summary:has-text("Sensors")'); // open "Sensors and identification"
+  await page.selectOption('#law', 'gain-voltage'); // G is enabled, α-δ disabled
   const seen = new Set();
   await page.focus('body');
-  for (let i = 0; i < 80; i += 1) {
+  for (let i = 0; i < 140; i += 1) {
     await page.keyboard.press('Tab');
     seen.add(await page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName));
   }
-  for (const id of ['scene', 'preset', 'law', 'alpha', 'beta', 'gamma', 'delta', 'alpha-on', 'gain', 'aux-weight',
-    'play', 'pause', 'step', 'reset', 'speed', 'export-csv', 'export-json', 'import-json', 'ideal-sensors', 'cutoff-hz']) {
+  for (const id of ['scene', 'preset', 'law', 'gain', 'aux-weight', 'play', 'pause', 'step', 'reset', 'speed', 'keys-help',
+    'export-csv', 'export-json', 'import-json', 'ideal-sensors', 'cutoff-hz', 'reset-all']) {
     assert.ok(seen.has(id), `#${id} reachable by Tab`);
   }
+  // Under eq. (16) the terms are reachable, and G (idle there) is not.
+  await page.selectOption('#law', 'variable');
+  seen.clear();
+  await page.focus('body');
+  for (let i = 0; i < 140; i += 1) {
+    await page.keyboard.press('Tab');
+    seen.add(await page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName));
+  }
+  for (const id of ['alpha', 'beta', 'gamma', 'delta', 'alpha-on']) assert.ok(seen.has(id), `#${id} reachable by Tab`);
   await context.close();
 });
 
@@ -462,5 +472,45 @@ test('every lesson can be walked: predict, do the task, see the observation', as
   assert.equal(await page.locator('#lessons li[data-done="true"]').count(), 0);
   assert.equal(await page.getAttribute('#tab-intro', 'aria-pressed'), 'true', 'a fresh start opens on the Intro');
   assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('controls that do nothing are disabled with the reason; keys, help and text alternatives', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  await page.selectOption('#law', 'gain-current');
+  assert.ok(await page.isDisabled('#alpha'), 'α does nothing under a constant gain');
+  assert.ok(!(await page.isDisabled('#gain')));
+  assert.match(await page.textContent('#law-note'), /α, β, γ, δ do nothing/);
+  await page.selectOption('#law', 'variable');
+  assert.ok(await page.isDisabled('#gain'));
+  assert.ok(!(await page.isDisabled('#alpha')));
+  // The help dialog lists the shortcuts; Space pauses.
+  await page.focus('body');
+  await page.keyboard.press('?');
+  assert.ok(await page.isVisible('#keys-dialog'));
+  assert.match(await page.textContent('#keys-dialog'), /play or pause/);
+  await page.keyboard.press('Escape');
+  await page.keyboard.press(' ');
+  const t0 = await page.evaluate(() => window.__lab.time_s());
+  await page.waitForTimeout(400);
+  assert.equal(await page.evaluate(() => window.__lab.time_s()), t0, 'Space paused the run');
+  await page.keyboard.press(' ');
+  await runFor(page, 0.6);
+  // Each plot's text alternative says what it shows now.
+  assert.match(await page.getAttribute('#velocity-plot', 'aria-label'), /rad\/s now/);
+  assert.match(await page.getAttribute('#torque-plot', 'aria-label'), /true .* N, detected .* N now/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('prefers-reduced-motion: nothing runs until the student presses Play', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, reducedMotion: 'reduce' });
+  const page = await context.newPage();
+  await page.goto(server.url);
+  await page.waitForSelector('body[data-ready=true]');
+  await page.waitForTimeout(500);
+  assert.equal(await page.evaluate(() => window.__lab.time_s()), 0);
+  await page.click('#play');
+  await page.waitForFunction(() => window.__lab.time_s() > 0.2);
   await context.close();
 });
