@@ -219,12 +219,27 @@ function describePlots() {
   $('motor-plot').setAttribute('aria-label', `Motor torque plot: ${n(1e3 * r.motor_torque_nm)} mN·m now.`);
 }
 
+// The big force readouts are averaged over about 0.2 s, as a hand feels a force: the spring of
+// a pointer steps with every mouse event, and a number that flickers cannot be read.
+const shown = { hand: 0, detected: 0, t: null };
+function smoothReadouts() {
+  const r = JSON.parse(lab.readouts());
+  const dt = shown.t === null ? 1 : Math.max(0, r.time_s - shown.t);
+  const k = 1 - Math.exp(-dt / 0.2);
+  shown.hand += (r.manual_torque_nm / r.drum_radius_m - shown.hand) * k;
+  shown.detected += (r.detected_torque_nm / r.drum_radius_m - shown.detected) * k;
+  shown.t = r.time_s;
+}
+
 function render() {
   if (activeScene === 'arm') { renderArm(); return; }
+  smoothReadouts();
   const dpr = sizeCanvas($('scene'));
   lab.draw_scene($('scene'), dpr);
-  const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($);
-  plots.forEach(sizeCanvas);
+  // Only the plots on screen are sized and drawn (a hidden one has no size to draw at).
+  const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($)
+    .map((c) => (c.offsetParent === null ? null : c));
+  plots.forEach((c) => c && sizeCanvas(c));
   if (frame % 2 === 0) lab.draw_plots(...plots, window.devicePixelRatio || 1);
   if (frame % 30 === 0) describePlots();
   if (frame % 6 === 0) {
@@ -232,8 +247,8 @@ function render() {
     $('time').textContent = r.time_s.toFixed(2);
     $('velocity').textContent = r.velocity_rad_s.toFixed(1);
     // Human units: N at the hand (T_o / r), mN·m at the drum, 3 significant digits.
-    $('hand-force').textContent = newtons(r.manual_torque_nm / r.drum_radius_m);
-    $('detected-force').textContent = newtons(r.detected_torque_nm / r.drum_radius_m);
+    $('hand-force').textContent = newtons(shown.hand);
+    $('detected-force').textContent = newtons(shown.detected);
     $('true-manual-torque').textContent = fmt(1e3 * r.manual_torque_nm, 3);
     $('detected-manual-torque').textContent = fmt(1e3 * r.detected_torque_nm, 3);
     $('motor-torque').textContent = fmt(1e3 * r.motor_torque_nm, 3);
@@ -268,7 +283,7 @@ function tick(now) {
 
 function wire() {
   const present = $('present-mode');
-  present.addEventListener('change', () => { document.body.classList.toggle('present', present.checked); });
+  present.addEventListener('change', () => { document.documentElement.classList.toggle('present', present.checked); });
   for (const c of controls) {
     if (c.id === 'preset') continue;
     c.addEventListener('input', () => {
@@ -424,6 +439,7 @@ const lessonHandle = (l) => (l.screen === 'arm' ? armLab : lab);
 
 function openLesson(l) {
   currentLesson = { lesson: l, started: false };
+  $('lessons-box').classList.add('in-lesson'); // one lesson at a time: the list folds away
   if (l.screen === 'arm' && activeScene !== 'arm') showScene('arm');
   if (l.screen !== 'arm' && activeScene === 'arm') showScene('winch');
   const panel = $('lesson-panel');
@@ -445,6 +461,7 @@ function openLesson(l) {
   form.addEventListener('change', () => { start.disabled = false; });
   start.addEventListener('click', () => startLesson(l));
   panel.replaceChildren(el('h3', l.title), el('p', l.question, 'question'), form, start);
+  panel.scrollIntoView({ block: 'nearest' });
 }
 
 function startLesson(l) {
@@ -454,10 +471,14 @@ function startLesson(l) {
   saveProgress(p);
   try { lessonHandle(l).start_lesson(l.id); showMessage(''); } catch (e) { showMessage(`Lesson refused: ${e.message}`); return; }
   if (l.screen === 'arm') writeArmControls(); else { writeControls(JSON.parse(lab.settings_json())); persist(); }
+  // An experiment's lesson is watched on the Lab, where its speed plot is.
+  if (l.preset && activeScene !== 'winch') showScene('winch');
+  $('lesson-task').textContent = l.screen === 'arm' ? '' : l.task;
   playing = true;
   currentLesson = { lesson: l, started: true };
   $('lesson-panel').replaceChildren(el('h3', l.title), el('p', `You predicted: ${p[l.id].prediction}`, 'note'),
     el('p', l.task, 'task'), el('p', 'Not done yet.', 'lesson-status'));
+  (l.screen === 'arm' ? $('arm-scene') : $('scene')).scrollIntoView({ block: 'nearest' });
 }
 
 function updateLesson() {
@@ -471,8 +492,11 @@ function updateLesson() {
   p[l.id] = { ...p[l.id], done: true, observation: r.observation };
   saveProgress(p);
   currentLesson = null;
-  $('lesson-panel').replaceChildren(el('h3', `✓ ${l.title}`), el('p', `You predicted: ${p[l.id].prediction}`, 'note'),
-    el('p', r.observation, 'observation'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
+  const answer = l.choices[l.answer];
+  const verdict = p[l.id].prediction === answer ? `You predicted it: ${answer}.` : `The answer: ${answer} (you predicted: ${p[l.id].prediction}).`;
+  $('lesson-task').textContent = '';
+  $('lesson-panel').replaceChildren(el('h3', `✓ ${l.title}`), el('p', r.observation, 'observation'),
+    el('p', verdict, 'verdict'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
     el('p', `Now try: ${l.now_try}`, 'note'));
   renderLessonList();
 }
@@ -480,7 +504,14 @@ function updateLesson() {
 function wireLessons() {
   lessonList = JSON.parse(Lab.lessons_json());
   renderLessonList();
+  $('all-lessons').addEventListener('click', () => {
+    $('lessons-box').classList.remove('in-lesson');
+    currentLesson = null;
+    $('lesson-panel').replaceChildren();
+    $('lesson-task').textContent = '';
+  });
   $('reset-all').addEventListener('click', () => {
+    if (!window.confirm('Reset every setting and forget which lessons are done?')) return;
     try { for (const k of [STORE, PROGRESS, VISITED]) localStorage.removeItem(k); } catch (_) { /* private mode */ }
     location.href = location.pathname; // every default, no settings in the address
   });
@@ -494,8 +525,10 @@ function showScene(name) {
   $('winch-panel').hidden = name === 'arm';
   $('arm-panel').hidden = name !== 'arm';
   for (const t of ['intro', 'winch', 'arm']) $(`tab-${t}`).setAttribute('aria-pressed', String(name === t));
-  // The lessons go with the student: at the top of the shown screen's controls.
-  $(name === 'arm' ? 'arm-controls' : 'controls').prepend($('lessons-box'));
+  // The lessons go with the student: at the top of the shown screen's controls (after the
+  // Intro's switches).
+  if (name === 'intro') $('intro-switches').after($('lessons-box'));
+  else $(name === 'arm' ? 'arm-controls' : 'controls').prepend($('lessons-box'));
   if (name === 'intro') writeIntro();
   last = null;
 }

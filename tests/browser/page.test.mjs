@@ -416,6 +416,7 @@ test('every lesson can be walked: predict, do the task, see the observation', as
   const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
   assert.ok(lessons.length >= 10);
   for (const l of lessons) {
+    if (await page.isVisible('#all-lessons')) await page.click('#all-lessons');
     await page.click(`#lessons li[data-lesson="${l.id}"] button`);
     assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
     await page.check('#lesson-panel input[name=prediction][value="1"]');
@@ -455,18 +456,20 @@ test('every lesson can be walked: predict, do the task, see the observation', as
       await page.waitForTimeout(3000);
       await page.keyboard.up('ArrowDown');
     }
-    await page.waitForSelector(`#lessons li[data-lesson="${l.id}"][data-done="true"]`, { timeout: 30_000 });
+    await page.waitForSelector(`#lessons li[data-lesson="${l.id}"][data-done="true"]`, { state: 'attached', timeout: 30_000 });
     const obs = await page.textContent('#lesson-panel .observation');
     assert.match(obs, /\d/, `${l.id}: the observation has the student's numbers: ${obs}`);
     if (l.id === 'arm-collision') assert.match(obs, /tip would read 0\.00 N/);
     assert.ok(!/NaN|undefined/.test(obs), obs);
     if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
+    assert.match(await page.textContent('#lesson-panel .verdict'), /answer|predicted it/);
     if (l.id === 'feel-the-hand') await shot(page, '10-lesson-done');
   }
   // Progress survives a reload; Reset all clears it and every setting.
   await page.reload();
   await page.waitForSelector('body[data-ready=true]');
   assert.equal(await page.locator('#lessons li[data-done="true"]').count(), lessons.length);
+  page.once('dialog', (d) => d.accept());
   await page.click('#reset-all');
   await page.waitForSelector('body[data-ready=true]');
   assert.equal(await page.locator('#lessons li[data-done="true"]').count(), 0);
@@ -514,3 +517,24 @@ test('prefers-reduced-motion: nothing runs until the student presses Play', asyn
   await page.waitForFunction(() => window.__lab.time_s() > 0.2);
   await context.close();
 });
+
+// Real phones and projector laptops have a device pixel ratio of 2 or 3: the Intro (which hides
+// three plots) must run there too. (It stopped on "plot canvas must be at least 1 × 1 CSS px".)
+for (const dpr of [2, 3]) {
+  test(`the Intro runs at a device pixel ratio of ${dpr}`, async () => {
+    const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: dpr, hasTouch: true, isMobile: true });
+    const page = await context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(server.url);
+    await page.waitForSelector('body[data-ready=true]');
+    await page.waitForFunction(() => window.__lab.time_s() > 0.3, null, { timeout: 10_000 });
+    assert.equal(await page.isVisible('#panic'), false, await page.textContent('#panic'));
+    await page.click('#tab-winch');
+    await page.click('#tab-intro');
+    await page.waitForTimeout(300);
+    assert.equal(await page.isVisible('#panic'), false, await page.textContent('#panic'));
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+}

@@ -376,10 +376,7 @@ impl ArmLab {
                 style: Style::Recorded(colour),
             };
             let chart = Chart {
-                title: format!(
-                    "Joint {}: external torque, true and detected (eq. 6)",
-                    i + 1
-                ),
+                title: format!("Joint {}: true and detected torque", i + 1),
                 x_label: "t (s)".into(),
                 y_label: "torque (N·m)".into(),
                 x_range: Some(window),
@@ -464,7 +461,16 @@ impl ArmLab {
         let f = |m: ApparentMass| match m {
             ApparentMass::Ellipse {
                 major_kg, minor_kg, ..
-            } => format!("{major_kg:.2} kg × {minor_kg:.2} kg"),
+            } => {
+                let kg = |m: f64| {
+                    if m > 100.0 {
+                        "over 100 kg".to_string()
+                    } else {
+                        format!("{} kg", power_assist_plot::sig3(m))
+                    }
+                };
+                format!("{} × {}", kg(major_kg), kg(minor_kg))
+            }
             ApparentMass::Singular => {
                 "singular (the arm cannot move its tip in some direction)".into()
             }

@@ -251,8 +251,12 @@ impl Lab {
         let items: Vec<serde_json::Value> = lessons::LESSONS
             .iter()
             .map(|l| {
-                serde_json::json!({"id": l.id, "screen": l.screen(), "title": l.title, "question": l.question,
-                    "choices": l.choices, "task": l.task, "explain": l.explain,
+                let preset = match l.setup {
+                    lessons::Setup::Preset(p) => Some(p),
+                    _ => None,
+                };
+                serde_json::json!({"id": l.id, "screen": l.screen(), "preset": preset, "title": l.title,
+                    "question": l.question, "choices": l.choices, "answer": l.answer, "task": l.task, "explain": l.explain,
                     "equation": l.equation, "figure": l.figure, "now_try": l.now_try})
             })
             .collect();
@@ -465,7 +469,8 @@ impl Lab {
         Ok(())
     }
 
-    /// Draws the four live plots (velocity, acceleration, manual torque, motor torque).
+    /// Draws the four live plots (velocity, acceleration, manual torque, motor torque); a null
+    /// in place of a canvas skips that plot.
     pub fn draw_plots(
         &self,
         velocity: &JsValue,
@@ -475,10 +480,18 @@ impl Lab {
         dpr: f64,
     ) -> Result<(), JsError> {
         let dpr = pixel_ratio(dpr)?;
-        let velocity = &canvas_arg(velocity, "velocity")?;
-        let acceleration = &canvas_arg(acceleration, "acceleration")?;
-        let manual = &canvas_arg(manual, "manual")?;
-        let motor = &canvas_arg(motor, "motor")?;
+        // A plot the page does not show (the Intro hides three) is passed as null: skipped.
+        let arg = |v: &JsValue, name: &str| -> Result<Option<HtmlCanvasElement>, JsError> {
+            if v.is_null() || v.is_undefined() {
+                Ok(None)
+            } else {
+                canvas_arg(v, name).map(Some)
+            }
+        };
+        let velocity = &arg(velocity, "velocity")?;
+        let acceleration = &arg(acceleration, "acceleration")?;
+        let manual = &arg(manual, "manual")?;
+        let motor = &arg(motor, "motor")?;
         for (canvas, chart) in [
             (velocity, self.velocity_chart()),
             (
@@ -501,7 +514,9 @@ impl Lab {
                 ),
             ),
         ] {
-            draw_chart(canvas, &chart, dpr)?;
+            if let Some(canvas) = canvas {
+                draw_chart(canvas, &chart, dpr)?;
+            }
         }
         Ok(())
     }
@@ -724,14 +739,16 @@ impl Lab {
         } else if s.current_saturated {
             "current limit reached: the motor gives all it has (9.8 A)"
         } else if self.lp.contact() == power_assist::plant::Contact::AtFloor {
-            "on the floor: the cord has run out"
+            "on the floor: the cord has run out; press Reset"
         } else if alpha >= HUNTING_CUE_ALPHA && self.grip == Grip::Free && self.hunting_now() {
             "hunting: the filter's lag against the inertia compensation (α near 1)"
         } else if beta >= 1.0 && moving {
             "runaway: β ≥ 1 removes all damping, nothing slows the weight"
         } else if s.at_rest && hand_n.abs() > 0.05 && s.detected_manual_torque_nm == 0.0 {
             "below static friction: the detector cannot see this force"
-        } else if self.recording.is_empty() || (self.grip == Grip::Free && !self.ever_held) {
+        } else if self.run == Run::Free
+            && (self.recording.is_empty() || (self.grip == Grip::Free && !self.ever_held))
+        {
             "drag the weight down, or focus the scene and hold ↓"
         } else {
             ""
