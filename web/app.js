@@ -440,6 +440,7 @@ const lessonHandle = (l) => (l.screen === 'arm' ? armLab : lab);
 function openLesson(l) {
   currentLesson = { lesson: l, started: false };
   $('lessons-box').classList.add('in-lesson'); // one lesson at a time: the list folds away
+  $('lessons-box').open = true;
   if (l.screen === 'arm' && activeScene !== 'arm') showScene('arm');
   if (l.screen !== 'arm' && activeScene === 'arm') showScene('winch');
   const panel = $('lesson-panel');
@@ -460,7 +461,7 @@ function openLesson(l) {
   start.disabled = true;
   form.addEventListener('change', () => { start.disabled = false; });
   start.addEventListener('click', () => startLesson(l));
-  panel.replaceChildren(el('h3', l.title), el('p', l.question, 'question'), form, start);
+  panel.replaceChildren(el('h2', l.title), el('p', l.question, 'question'), form, start);
   panel.scrollIntoView({ block: 'nearest' });
 }
 
@@ -476,7 +477,7 @@ function startLesson(l) {
   $('lesson-task').textContent = l.screen === 'arm' ? '' : l.task;
   playing = true;
   currentLesson = { lesson: l, started: true };
-  $('lesson-panel').replaceChildren(el('h3', l.title), el('p', `You predicted: ${p[l.id].prediction}`, 'note'),
+  $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${p[l.id].prediction}`, 'note'),
     el('p', l.task, 'task'), el('p', 'Not done yet.', 'lesson-status'));
   (l.screen === 'arm' ? $('arm-scene') : $('scene')).scrollIntoView({ block: 'nearest' });
 }
@@ -495,7 +496,7 @@ function updateLesson() {
   const answer = l.choices[l.answer];
   const verdict = p[l.id].prediction === answer ? `You predicted it: ${answer}.` : `The answer: ${answer} (you predicted: ${p[l.id].prediction}).`;
   $('lesson-task').textContent = '';
-  $('lesson-panel').replaceChildren(el('h3', `✓ ${l.title}`), el('p', r.observation, 'observation'),
+  $('lesson-panel').replaceChildren(el('h2', `✓ ${l.title}`), el('p', r.observation, 'observation'),
     el('p', verdict, 'verdict'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
     el('p', `Now try: ${l.now_try}`, 'note'));
   renderLessonList();
@@ -527,6 +528,8 @@ function showScene(name) {
   for (const t of ['intro', 'winch', 'arm']) $(`tab-${t}`).setAttribute('aria-pressed', String(name === t));
   // The lessons go with the student: at the top of the shown screen's controls (after the
   // Intro's switches).
+  // Open on the Intro or during a lesson; folded on the Lab and Arm, whose controls come first.
+  $('lessons-box').open = name === 'intro' || $('lessons-box').classList.contains('in-lesson');
   if (name === 'intro') $('intro-switches').after($('lessons-box'));
   else $(name === 'arm' ? 'arm-controls' : 'controls').prepend($('lessons-box'));
   if (name === 'intro') writeIntro();

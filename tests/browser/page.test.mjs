@@ -184,7 +184,7 @@ test('every control is reachable by keyboard', async () => {
     seen.add(await page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName));
   }
   for (const id of ['scene', 'preset', 'law', 'gain', 'aux-weight', 'play', 'pause', 'step', 'reset', 'speed', 'keys-help',
-    'export-csv', 'export-json', 'import-json', 'ideal-sensors', 'cutoff-hz', 'reset-all']) {
+    'export-csv', 'export-json', 'import-json', 'ideal-sensors', 'cutoff-hz']) {
     assert.ok(seen.has(id), `#${id} reachable by Tab`);
   }
   // Under eq. (16) the terms are reachable, and G (idle there) is not.
@@ -417,7 +417,9 @@ test('every lesson can be walked: predict, do the task, see the observation', as
   assert.ok(lessons.length >= 10);
   for (const l of lessons) {
     if (await page.isVisible('#all-lessons')) await page.click('#all-lessons');
-    await page.click(`#lessons li[data-lesson="${l.id}"] button`);
+    const item = `#lessons li[data-lesson="${l.id}"] button`;
+    if (!(await page.isVisible(item))) await page.click('#lessons-box > summary'); // folded on the Lab
+    await page.click(item);
     assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
     await page.check('#lesson-panel input[name=prediction][value="1"]');
     await page.click('#lesson-start');
@@ -463,13 +465,20 @@ test('every lesson can be walked: predict, do the task, see the observation', as
     assert.ok(!/NaN|undefined/.test(obs), obs);
     if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
     assert.match(await page.textContent('#lesson-panel .verdict'), /answer|predicted it/);
-    if (l.id === 'feel-the-hand') await shot(page, '10-lesson-done');
+    if (l.id === 'feel-the-hand') {
+      await shot(page, '10-lesson-done');
+      // A lesson's panel passes axe-core too.
+      await page.addScriptTag({ path: path.join(ROOT, 'tests/browser/node_modules/axe-core/axe.min.js') });
+      const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
+      assert.deepEqual(v, [], 'axe on a finished lesson');
+    }
   }
   // Progress survives a reload; Reset all clears it and every setting.
   await page.reload();
   await page.waitForSelector('body[data-ready=true]');
   assert.equal(await page.locator('#lessons li[data-done="true"]').count(), lessons.length);
   page.once('dialog', (d) => d.accept());
+  if (!(await page.isVisible('#reset-all'))) await page.click('#lessons-box > summary');
   await page.click('#reset-all');
   await page.waitForSelector('body[data-ready=true]');
   assert.equal(await page.locator('#lessons li[data-done="true"]').count(), 0);
