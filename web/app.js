@@ -175,6 +175,7 @@ function updateReport() {
   const body = $('preset-report').tBodies[0];
   body.replaceChildren(...report.rows.map((r) => {
     const tr = document.createElement('tr');
+    if (r.id) tr.dataset.id = r.id; // the row's id in `power-assist reproduce --json`
     const unit = r.unit === '1' ? '' : ` ${r.unit.replace('^2', '²')}`;
     const band = r.band && r.band[1] > r.band[0] ? `${fmt(r.band[0], 3)} to ${fmt(r.band[1], 3)}` : '—';
     const paper = r.paper === null ? '—' : `${fmt(r.paper, 3)}${unit}${r.role === 'input' ? ' (calibration)' : ''}`;
@@ -568,7 +569,7 @@ function wireArm() {
   for (const c of armControls) c.addEventListener('input', applyArm);
   $('arm-key-force').addEventListener('input', () => writeArmControls());
   $('arm-preset').addEventListener('change', () => {
-    try { armLab.load_preset($('arm-preset').value); showMessage(''); } catch (e) { showMessage(`Arm preset refused: ${e.message}`); }
+    try { armLab.load_preset($('arm-preset').value); showMessage(''); playing = true; } catch (e) { showMessage(`Arm preset refused: ${e.message}`); }
     writeArmControls();
   });
   $('arm-reset').addEventListener('click', () => { armLab.reset(); renderArm(); });

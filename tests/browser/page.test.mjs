@@ -300,9 +300,8 @@ test('every preset runs its protocol to the end and freezes the table reproduce 
       return JSON.parse(window.__lab.preset_report());
     });
     assert.equal(report.state, 'done', p.id);
-    const prefix = `${p.id.replace('-', '_')}.`;
     for (const r of report.rows) {
-      const n = native.find((x) => x.id.startsWith(prefix) && x.quantity.startsWith(r.quantity));
+      const n = native.find((x) => x.id === r.id);
       assert.ok(n, `${p.id}: ${r.quantity} is in reproduce`);
       assert.ok(r.live !== null && Number.isFinite(r.live), `${p.id}: ${r.quantity} has a value`);
       const close = (a, b) => Math.abs(a - b) <= 1e-6 * Math.max(1, Math.abs(b));
@@ -313,8 +312,10 @@ test('every preset runs its protocol to the end and freezes the table reproduce 
       assert.equal(r.role, n.role, `${p.id} ${r.quantity} role`);
       checked += 1;
     }
-    // The table on the page shows no dash for a completed preset.
+    // The table on the page shows no dash for a completed preset, and its rows carry the ids.
     await page.waitForFunction(() => !/running/.test(document.getElementById('report-caption').textContent));
+    const ids = await page.$$eval('#preset-report tbody tr', (trs) => trs.map((t) => t.dataset.id));
+    assert.deepEqual(ids, report.rows.map((r) => r.id), p.id);
     await page.evaluate(() => window.__lab.advance(0)); // no-op; the page's table refresh follows
   }
   assert.ok(checked >= 13, `${checked} numbers compared`);

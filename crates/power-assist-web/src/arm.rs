@@ -336,7 +336,7 @@ impl ArmLab {
         ctx.set_fill_style_str("#333");
         ctx.set_font("14px sans-serif");
         let _ = ctx.fill_text(
-            "grey: real arm's apparent mass at the tip; green: assisted (0.1 m per kg)",
+            "tip's apparent mass: grey real, green assisted",
             8.0,
             h - 10.0,
         );

@@ -551,7 +551,7 @@ impl Lab {
         let items: Vec<serde_json::Value> = rows
             .into_iter()
             .map(|r| {
-                serde_json::json!({"quantity": r.quantity, "unit": r.unit, "paper": r.paper, "live": r.live,
+                serde_json::json!({"id": r.id, "quantity": r.quantity, "unit": r.unit, "paper": r.paper, "live": r.live,
                     "theory": r.theory, "band": r.band.map(|b| [b.0, b.1]),
                     "role": if r.input { "input" } else { "output" }})
             })
@@ -595,6 +595,8 @@ impl Lab {
 /// One row of the page's paper-versus-live table.
 #[derive(Debug, Clone)]
 struct ReportRow {
+    /// The row's id in `reproduce --json` (`fig7a.initial_rate`), empty for the student's own.
+    id: String,
     quantity: &'static str,
     unit: &'static str,
     paper: Option<f64>,
@@ -656,42 +658,18 @@ impl Lab {
         let p = self.lp.params();
         let r = p.winch.drum_radius_m;
         let aux = p.winch.aux_weight_torque_nm();
-        let hand = |s: &Sample| (s.manual_torque_nm - aux) / r;
         match run.lesson.goal {
             lessons::Goal::PullDown { metres } => {
-                let moving: Vec<&Sample> = self
-                    .recording
-                    .iter()
-                    .filter(|s| s.omega_rad_s.abs() > 0.5)
-                    .collect();
-                let n = moving.len().max(1) as f64;
-                let mean = moving.iter().map(|s| hand(s)).sum::<f64>() / n;
-                let seen = moving
-                    .iter()
-                    .map(|s| s.detected_manual_torque_nm / r)
-                    .sum::<f64>()
-                    / n;
-                let peak = moving.iter().map(|s| hand(s).abs()).fold(0.0, f64::max);
+                let rec: Vec<Sample> = self.recording.iter().copied().collect();
+                let h = ex::hand_pull(&rec, r, aux);
                 let done = self.lp.plant().depth_m() - run.start_depth_m >= metres;
-                (done, format!("While the weight moved you pulled with {mean:.2} N on average (peak {peak:.2} N); the detector saw {seen:.2} N."))
+                (done, format!("While the weight moved you pulled with {:.2} N on average (peak {:.2} N); the detector saw {:.2} N.", h.mean_n, h.peak_n, h.detected_n))
             }
             lessons::Goal::PushAtRest { seconds } => {
-                let period = p.sensors.control_period_s;
-                let pushing: Vec<&Sample> = self
-                    .recording
-                    .iter()
-                    .filter(|s| s.omega_rad_s == 0.0 && hand(s).abs() > 0.05)
-                    .collect();
-                let held_s = pushing.len() as f64 * period;
-                let n = pushing.len().max(1) as f64;
-                let push = pushing.iter().map(|s| hand(s)).sum::<f64>() / n;
-                let seen = pushing
-                    .iter()
-                    .map(|s| s.detected_manual_torque_nm / r)
-                    .sum::<f64>()
-                    / n;
+                let rec: Vec<Sample> = self.recording.iter().copied().collect();
+                let h = ex::rest_push(&rec, r, aux, p.sensors.control_period_s);
                 let fs = p.winch.coulomb_static_nm / r;
-                (held_s >= seconds, format!("You pushed with {push:.2} N for {held_s:.1} s and the weight did not move; the detector read {seen:.2} N (static friction holds up to {fs:.2} N at the cord)."))
+                (h.held_s >= seconds, format!("You pushed with {:.2} N for {:.1} s and the weight did not move; the detector read {:.2} N (static friction holds up to {fs:.2} N at the cord).", h.push_n, h.held_s, h.detected_n))
             }
             lessons::Goal::ArmRuns { .. } | lessons::Goal::ArmTipMoved { .. } => {
                 (false, "This lesson is on the arm scene.".into())
@@ -1005,6 +983,7 @@ impl Lab {
             .into_iter()
             .enumerate()
             .map(|(i, m)| ReportRow {
+                id: power_assist::report::metric_row_id(sc.id, m.key),
                 quantity: m.label,
                 unit: m.unit,
                 paper: m.paper,
@@ -1026,6 +1005,7 @@ impl Lab {
         let peak = forces.iter().fold(0.0f64, |m, f| m.max(f.abs()));
         let rms = (forces.iter().map(|f| f * f).sum::<f64>() / forces.len() as f64).sqrt();
         let row = |quantity, live| ReportRow {
+            id: String::new(),
             quantity,
             unit: "N",
             paper: None,

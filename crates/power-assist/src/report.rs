@@ -111,6 +111,12 @@ pub const READING_TOLERANCE: f64 = 0.05;
 /// Note for the sustained-instability rows.
 pub const HUNTING_NOTE: &str = "sustained instability: with exact hats lags of gain <= 1 cannot destabilise below alpha = J/J_hat = 1 (small-gain); the paper's 0.9-0.95 is visible ringing, see fig9.ringing_alpha";
 
+/// The table's id of a preset's metric, `experiment.quantity` (`fig7a.initial_rate`): the same
+/// on the page's table as in `reproduce --json`.
+pub fn metric_row_id(preset_id: &str, key: &str) -> String {
+    format!("{}.{key}", preset_id.replace('-', "_"))
+}
+
 /// Runs every experiment and builds the table (about 2 s natively).
 ///
 /// ```no_run
@@ -133,7 +139,6 @@ fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
     let mut records = Vec::new();
     for sc in ex::presets() {
         let samples = sc.run()?;
-        let prefix = sc.id.replace('-', "_");
         let mut band: Vec<Vec<ex::Metric>> = Vec::new();
         for offset in ex::BAND_OFFSETS_LSB {
             let mut shifted = sc;
@@ -156,7 +161,7 @@ fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
                 model_max: all.iter().copied().reduce(f64::max),
                 theory: m.theory,
                 note: m.note,
-                ..Row::new(&format!("{prefix}.{}", m.key), &quantity, m.unit)
+                ..Row::new(&metric_row_id(sc.id, m.key), &quantity, m.unit)
             });
         }
         if let Some(g) = sc.gains().filter(|_| sc.figure == Some(ex::Figure::Fig9)) {
@@ -170,7 +175,7 @@ fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
             rows.push(Row {
                 theory: Some(mode.damping_ratio),
                 ..Row::new(
-                    &format!("{prefix}.damping_ratio"),
+                    &metric_row_id(sc.id, "damping_ratio"),
                     "damping ratio of the filter mode (linear loop)",
                     "1",
                 )

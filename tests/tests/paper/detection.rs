@@ -104,3 +104,30 @@ fn the_amplifier_input_gives_a_quieter_detection_than_the_pwm_current() {
         "the PWM noise reaches the detection: {current:e}"
     );
 }
+
+/// The blind spot (the exception after eq. 4), as the page's lesson measures it: a 1 N push on
+/// a weight held by static friction (1.18 N at the cord, no Coulomb compensation) moves
+/// nothing, and the detector reports zero for all of it.
+#[test]
+fn a_push_below_static_friction_is_invisible_to_the_detector() {
+    use power_assist::experiments as ex;
+    let params = LoopParams {
+        law: AssistLaw::Variable(Compensation::new(0.0, 0.0, 0.0, 1.0)),
+        initial_theta_rad: START_THETA_RAD,
+        ..LoopParams::default()
+    };
+    let s = ex::run(params, Hand::Torque { torque_nm: 0.01 }, 2.0).unwrap();
+    let w = params.winch;
+    let push = ex::rest_push(&s, w.drum_radius_m, 0.0, params.sensors.control_period_s);
+    paper_tests::assert_rel("held the whole 2 s", push.held_s, 2.0, 1e-3);
+    paper_tests::assert_rel("the push at the hand", push.push_n, 1.0, 1e-9);
+    assert_eq!(push.detected_n, 0.0, "the detector sees none of it");
+    // With γ = 1 the same push slides the weight, and the detector sees it while it moves.
+    let params = LoopParams {
+        law: AssistLaw::Variable(Compensation::new(0.0, 0.0, 1.0, 1.0)),
+        ..params
+    };
+    let s = ex::run(params, Hand::Torque { torque_nm: 0.01 }, 3.0).unwrap();
+    let pull = ex::hand_pull(&s, w.drum_radius_m, 0.0);
+    assert_rel("detected while sliding", pull.detected_n, pull.mean_n, 0.05);
+}

@@ -254,3 +254,70 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
         Readout::None => Vec::new(),
     }
 }
+
+/// The hand's pull over a record, as the page's lessons report it: the force at the cord
+/// (the manual torque less the auxiliary weight's, over r) while the weight moves
+/// (|θ̇| > 0.5 rad/s), and what the detector saw meanwhile.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandPull {
+    /// Mean force at the hand while moving.
+    pub mean_n: f64,
+    /// Largest force at the hand while moving.
+    pub peak_n: f64,
+    /// Mean detected force (T̂_o / r) while moving.
+    pub detected_n: f64,
+}
+
+/// The [`HandPull`] of a record.
+pub fn hand_pull(samples: &[Sample], drum_radius_m: f64, aux_torque_nm: f64) -> HandPull {
+    let moving: Vec<&Sample> = samples
+        .iter()
+        .filter(|s| s.omega_rad_s.abs() > 0.5)
+        .collect();
+    let n = moving.len().max(1) as f64;
+    let hand = |s: &Sample| (s.manual_torque_nm - aux_torque_nm) / drum_radius_m;
+    HandPull {
+        mean_n: moving.iter().map(|s| hand(s)).sum::<f64>() / n,
+        peak_n: moving.iter().map(|s| hand(s).abs()).fold(0.0, f64::max),
+        detected_n: moving
+            .iter()
+            .map(|s| s.detected_manual_torque_nm / drum_radius_m)
+            .sum::<f64>()
+            / n,
+    }
+}
+
+/// A push on a weight that does not move: how hard, how long, and what the detector read.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RestPush {
+    /// Mean force at the hand while it pushed and the weight stayed put.
+    pub push_n: f64,
+    /// How long it pushed so.
+    pub held_s: f64,
+    /// Mean detected force meanwhile.
+    pub detected_n: f64,
+}
+
+/// The [`RestPush`] of a record: samples at rest (θ̇ = 0) with more than 0.05 N at the hand.
+pub fn rest_push(
+    samples: &[Sample],
+    drum_radius_m: f64,
+    aux_torque_nm: f64,
+    period_s: f64,
+) -> RestPush {
+    let hand = |s: &Sample| (s.manual_torque_nm - aux_torque_nm) / drum_radius_m;
+    let pushing: Vec<&Sample> = samples
+        .iter()
+        .filter(|s| s.omega_rad_s == 0.0 && hand(s).abs() > 0.05)
+        .collect();
+    let n = pushing.len().max(1) as f64;
+    RestPush {
+        push_n: pushing.iter().map(|s| hand(s)).sum::<f64>() / n,
+        held_s: pushing.len() as f64 * period_s,
+        detected_n: pushing
+            .iter()
+            .map(|s| s.detected_manual_torque_nm / drum_radius_m)
+            .sum::<f64>()
+            / n,
+    }
+}
