@@ -466,13 +466,13 @@ test('every lesson can be walked: predict, do the task, see the observation', as
     assert.ok(!/NaN|undefined/.test(obs), obs);
     if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
     assert.match(await page.textContent('#lesson-panel .verdict'), /answer|predicted it/);
-    if (l.id === 'feel-the-hand') {
-      await shot(page, '10-lesson-done');
-      // A lesson's panel passes axe-core too.
+    if (l.id === 'feel-the-hand') await shot(page, '10-lesson-done');
+    // Every lesson's finished panel passes axe-core too.
+    if (!(await page.evaluate(() => Boolean(window.axe)))) {
       await page.addScriptTag({ path: path.join(ROOT, 'tests/browser/node_modules/axe-core/axe.min.js') });
-      const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
-      assert.deepEqual(v, [], 'axe on a finished lesson');
     }
+    const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
+    assert.deepEqual(v, [], `axe on the finished lesson ${l.id}`);
   }
   // Progress survives a reload; Reset all clears it and every setting.
   await page.reload();
