@@ -69,3 +69,17 @@ export const meanTorques = (page, seconds) => page.evaluate((w) => {
   const mean = (i) => tail.reduce((s, r) => s + r[i], 0) / tail.length;
   return { true: mean(6), detected: mean(7), n: tail.length };
 }, seconds);
+
+// Presses the mouse on the winch's weight (scrolled into view); returns where, in page px, the
+// scene's box and its scale in px per metre, for a drag to move from there.
+export async function grabWeight(page) {
+  const scene = page.locator('#scene');
+  await scene.scrollIntoViewIfNeeded();
+  const box = await scene.boundingBox();
+  const x = box.x + Number(await scene.getAttribute('data-weight-x'));
+  const y = box.y + Number(await scene.getAttribute('data-weight-y'));
+  const pxPerM = await page.evaluate(() => JSON.parse(window.__lab.readouts()).px_per_m);
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  return { x, y, box, pxPerM };
+}

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
-import { startServer, launch, openPage, shot, runFor, meanTorques, ARTIFACTS, ROOT } from './harness.mjs';
+import { startServer, launch, openPage, shot, runFor, meanTorques, grabWeight, ARTIFACTS, ROOT } from './harness.mjs';
 
 let server;
 let browser;
@@ -27,20 +27,17 @@ test('the page loads with no console errors and shows scene, plots and equations
 
 test('dragging the weight down gives a positive manual torque that the detector follows', async () => {
   const { page, errors, context } = await openPage(browser, server.url);
-  const scene = page.locator('#scene');
-  const box = await scene.boundingBox();
-  const wx = Number(await scene.getAttribute('data-weight-x'));
-  const wy = Number(await scene.getAttribute('data-weight-y'));
-  await page.mouse.move(box.x + wx, box.y + wy);
-  await page.mouse.down();
-  // Pull steadily, as a hand does: 4.6 mm every 20 ms (at most 0.23 m/s; test overhead makes
-  // it slower), 2.5 s, in metres whatever the scene's scale.
-  const pxPerM = await page.evaluate(() => JSON.parse(window.__lab.readouts()).px_per_m);
+  // Pull steadily, as a hand does: 4.6 mm every 20 ms of simulated time (0.23 m/s), 2.5 s, in
+  // metres whatever the scene's scale. The run is paused and advanced by the test, 20 ms a
+  // step, so that a busy machine cannot slow the hand against the simulation.
+  await page.click('#pause');
+  const { x, y, box, pxPerM } = await grabWeight(page);
   const tops = new Set();
   for (let i = 1; i <= 125; i += 1) {
-    await page.mouse.move(box.x + wx, box.y + wy + 0.0046 * pxPerM * i);
-    await page.waitForTimeout(20);
-    if (i % 5 === 0) tops.add((await scene.boundingBox()).y);
+    await page.mouse.move(x, y + 0.0046 * pxPerM * i);
+    await page.evaluate(() => window.__lab.advance(0.02));
+    await page.waitForTimeout(5);
+    if (i % 5 === 0) tops.add((await page.locator('#scene').boundingBox()).y);
   }
   // The scene stays put under the pointer (a readout that wrapped to a second line once moved
   // it 34 px, and the weight with it: a 22 N jerk every half second).
@@ -381,15 +378,10 @@ test('a first visit opens on the Intro, which invites a drag and answers it in n
   await page.waitForFunction(() => /drag the weight/.test(document.getElementById('cue').textContent));
   await shot(page, '08-intro-start');
   // Drag: the big readout shows the hand's force in N, and the cue goes.
-  const scene = page.locator('#scene');
-  const box = await scene.boundingBox();
-  const wx = Number(await scene.getAttribute('data-weight-x'));
-  const wy = Number(await scene.getAttribute('data-weight-y'));
-  await page.mouse.move(box.x + wx, box.y + wy);
-  await page.mouse.down();
+  const { x, y } = await grabWeight(page);
   let force = 0;
   for (let i = 1; i <= 40; i += 1) {
-    await page.mouse.move(box.x + wx, box.y + wy + 3 * i);
+    await page.mouse.move(x, y + 3 * i);
     await page.waitForTimeout(20);
     force = Math.max(force, Number(await page.textContent('#hand-force')));
   }
@@ -426,15 +418,8 @@ test('every lesson can be walked: predict, do the task, see the observation', as
     await page.click('#lesson-start');
     const task = await page.textContent('#lesson-panel .task');
     if (/Pull the weight down|pull the weight down/.test(task)) {
-      const scene = page.locator('#scene');
-      await scene.scrollIntoViewIfNeeded();
-      const box = await scene.boundingBox();
-      const wx = Number(await scene.getAttribute('data-weight-x'));
-      const wy = Number(await scene.getAttribute('data-weight-y'));
-      const k = await page.evaluate(() => JSON.parse(window.__lab.readouts()).px_per_m);
-      await page.mouse.move(box.x + wx, box.y + wy);
-      await page.mouse.down();
-      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(box.x + wx, box.y + wy + 0.005 * k * i); await page.waitForTimeout(25); }
+      const { x, y, pxPerM } = await grabWeight(page);
+      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(x, y + 0.005 * pxPerM * i); await page.waitForTimeout(25); }
       await page.waitForTimeout(400);
       await page.mouse.up();
     } else if (/Drag the arm's tip/.test(task)) {
