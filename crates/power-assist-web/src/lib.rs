@@ -544,7 +544,7 @@ impl Lab {
             (_, Run::Done, Some(f)) => ("done", f.preset, f.title, f.rows.clone()),
             (_, _, Some(f)) => ("last", f.preset, f.title, f.rows.clone()),
             _ => {
-                let rec: Vec<Sample> = self.recording.iter().copied().collect();
+                let rec = self.record();
                 ("free", "custom", "", self.effort_rows(&rec))
             }
         };
@@ -660,13 +660,13 @@ impl Lab {
         let aux = p.winch.aux_weight_torque_nm();
         match run.lesson.goal {
             lessons::Goal::PullDown { metres } => {
-                let rec: Vec<Sample> = self.recording.iter().copied().collect();
+                let rec = self.record();
                 let h = ex::hand_pull(&rec, r, aux);
                 let done = self.lp.plant().depth_m() - run.start_depth_m >= metres;
                 (done, format!("While the weight moved you pulled with {:.2} N on average (peak {:.2} N); the detector saw {:.2} N.", h.mean_n, h.peak_n, h.detected_n))
             }
             lessons::Goal::PushAtRest { seconds } => {
-                let rec: Vec<Sample> = self.recording.iter().copied().collect();
+                let rec = self.record();
                 let h = ex::rest_push(&rec, r, aux, p.sensors.control_period_s);
                 let fs = p.winch.coulomb_static_nm / r;
                 (h.held_s >= seconds, format!("You pushed with {:.2} N for {:.1} s and the weight did not move; the detector read {:.2} N (static friction holds up to {fs:.2} N at the cord).", h.push_n, h.held_s, h.detected_n))
@@ -978,7 +978,7 @@ impl Lab {
     /// A preset's metrics over the record; `done`: the protocol is complete, so the live
     /// values are read (before, they are not yet defined).
     fn metric_rows(&self, sc: &Scenario, done: bool) -> Vec<ReportRow> {
-        let rec: Vec<Sample> = self.recording.iter().copied().collect();
+        let rec = self.record();
         ex::metrics(sc, &rec)
             .into_iter()
             .enumerate()
@@ -993,6 +993,15 @@ impl Lab {
                 input: m.role == ex::Role::Input,
             })
             .collect()
+    }
+
+    /// The recording as one slice: borrowed while the deque is contiguous (until the 60 s cap
+    /// starts dropping the oldest samples), copied only after that.
+    fn record(&self) -> std::borrow::Cow<'_, [Sample]> {
+        match self.recording.as_slices() {
+            (all, []) => std::borrow::Cow::Borrowed(all),
+            _ => std::borrow::Cow::Owned(self.recording.iter().copied().collect()),
+        }
     }
 
     fn effort_rows(&self, rec: &[Sample]) -> Vec<ReportRow> {
