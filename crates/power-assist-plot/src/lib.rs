@@ -251,17 +251,22 @@ mod tests {
         assert_eq!(d.last(), pts.last());
     }
 
-    #[test]
-    fn empty_chart_has_a_drawable_range() {
-        let c = Chart {
+    /// A chart fitted to `series`, untitled.
+    fn fitted(min_span: f64, series: Vec<Series>) -> Chart {
+        Chart {
             title: String::new(),
             x_label: String::new(),
             y_label: String::new(),
             x_range: None,
             y_range: None,
-            min_span: 0.0,
-            series: vec![],
-        };
+            min_span,
+            series,
+        }
+    }
+
+    #[test]
+    fn empty_chart_has_a_drawable_range() {
+        let c = fitted(0.0, vec![]);
         let ((x0, x1), (y0, y1)) = c.ranges();
         assert!(x1 > x0 && y1 > y0);
     }
@@ -270,21 +275,16 @@ mod tests {
     /// "-0.08828" (a 1e-9 span magnified).
     #[test]
     fn a_near_constant_signal_gets_distinct_tick_labels() {
-        let c = Chart {
-            title: String::new(),
-            x_label: String::new(),
-            y_label: String::new(),
-            x_range: None,
-            y_range: None,
-            min_span: 1e-3,
-            series: vec![Series {
+        let c = fitted(
+            1e-3,
+            vec![Series {
                 label: String::new(),
                 points: (0..100)
                     .map(|i| (f64::from(i), -0.088_28 + 1e-12 * f64::from(i)))
                     .collect(),
                 style: Style::Recorded(0),
             }],
-        };
+        );
         let (_, (y0, y1)) = c.ranges();
         assert!(y1 - y0 >= 0.2 * 0.088_28, "{y0}..{y1}");
         let ticks: Vec<String> = (0..=5)
