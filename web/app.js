@@ -382,6 +382,16 @@ function writeArmControls() {
     const input = $(o.htmlFor.value);
     if (input) o.textContent = Number(input.value).toPrecision(3).replace(/\.?0+$/, '');
   }
+  // As on the winch: what does nothing under the arm's law is disabled, with the reason.
+  const virtual = s.law === 'virtual';
+  for (const id of ['arm-alpha1', 'arm-alpha2', 'arm-delta1', 'arm-delta2', 'arm-beta', 'arm-gamma', 'arm-coupling']) $(id).disabled = !virtual;
+  $('arm-gain').disabled = s.law !== 'gain';
+  $('arm-law-note').textContent = {
+    off: 'The motors are unpowered: no setting below acts (the arm falls).',
+    gravity: 'The motors hold the real arm\'s weight only: the sliders below do nothing.',
+    gain: 'Each joint multiplies its detected torque by G (eq. 14): the virtual arm\'s sliders do nothing.',
+    virtual: 'The motors make the arm feel like the virtual one set below (eq. 18): G does nothing.',
+  }[s.law];
 }
 
 function applyArm() {

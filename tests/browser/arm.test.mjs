@@ -98,6 +98,7 @@ test('the keyboard pushes the tip and every arm preset runs, with the ellipse te
 
 test('arm controls refuse nothing valid and are reachable by keyboard', async () => {
   const { page, context } = await armPage();
+  await page.selectOption('#arm-preset', 'guiding-virtual'); // the law whose sliders act
   const seen = new Set();
   await page.focus('body');
   for (let i = 0; i < 60; i += 1) {
@@ -127,5 +128,19 @@ test('performance of the arm scene (reported, not asserted as timings)', async (
   const { ARTIFACTS } = await import('./harness.mjs');
   writeFileSync(`${ARTIFACTS}/perf-arm.json`, JSON.stringify(perf, null, 2));
   assert.ok(perf.frames > 10);
+  await context.close();
+});
+
+test('arm controls that do nothing under the present law are disabled, with the reason', async () => {
+  const { page, context } = await armPage(); // the guiding preset: gravity compensation only
+  assert.ok(await page.isDisabled('#arm-alpha1'));
+  assert.ok(await page.isDisabled('#arm-gain'));
+  assert.match(await page.textContent('#arm-law-note'), /sliders below do nothing/);
+  await page.selectOption('#arm-law', 'virtual');
+  assert.ok(!(await page.isDisabled('#arm-alpha1')));
+  assert.ok(await page.isDisabled('#arm-gain'));
+  await page.selectOption('#arm-law', 'gain');
+  assert.ok(!(await page.isDisabled('#arm-gain')));
+  assert.ok(await page.isDisabled('#arm-beta'));
   await context.close();
 });
