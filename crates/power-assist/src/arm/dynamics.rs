@@ -50,7 +50,9 @@ impl Arm {
         let perp = self.perps(&phi);
         for (l, link) in self.params.links.iter().enumerate() {
             let a = self.jacobian_cols_from(&perp, l, link.com_m);
-            let radial = self.radial_sums(&perp, l, link.com_m);
+            // ∂a_i/∂θ_k = −Σ_{j=max(i,k)..l} r_j u(φ_j): the same sums as the Jacobian's
+            // columns with u⊥ turned back by 90° (u = (u⊥.y, −u⊥.x)), so a's columns turned.
+            let radial = a.map(|c| Vector2::new(c.y, -c.x));
             for i in 0..=l {
                 let gi = link.mass_kg * g * a[i].y;
                 for (s, set) in sets.iter().enumerate() {
@@ -87,24 +89,6 @@ impl Arm {
                 gravity: grav[s],
             }
         })
-    }
-
-    /// ∂a_i/∂θ_k = −Σ_{j=max(i,k)..l} r_j u(φ_j) for the point `com_m` along link `l`: the
-    /// radial sums from each joint out (u(φ) is u⊥(φ) turned back by 90°).
-    fn radial_sums(
-        &self,
-        perp: &[Vector2<f64>; MAX_LINKS],
-        l: usize,
-        com_m: f64,
-    ) -> [Vector2<f64>; MAX_LINKS] {
-        let mut radial = [Vector2::zeros(); MAX_LINKS];
-        let mut acc = com_m * Vector2::new(perp[l].y, -perp[l].x);
-        radial[l] = acc;
-        for j in (0..l).rev() {
-            acc += self.params.links[j].length_m * Vector2::new(perp[j].y, -perp[j].x);
-            radial[j] = acc;
-        }
-        radial
     }
 
     /// The Coriolis matrix C(θ, θ̇) with C θ̇ = the Coriolis vector, and Ṁ (for Ṁ − 2C skew).

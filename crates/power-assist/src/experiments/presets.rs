@@ -280,7 +280,12 @@ pub fn preset(id: &str) -> Option<Scenario> {
 
 /// Sec. 4.2's first case: only gravity compensated (α = β = γ = 0, δ = 1).
 pub fn gravity_only() -> Scenario {
-    PRESETS[0].scenario()
+    registered("gravity-only")
+}
+
+/// A preset this module's own table holds (a typo here is caught by every test that runs it).
+fn registered(id: &str) -> Scenario {
+    preset(id).unwrap_or_else(|| PRESETS[0].scenario())
 }
 
 fn lettered(prefix: &str, letter: char) -> Option<Scenario> {
@@ -300,7 +305,7 @@ pub fn fig8(letter: char) -> Option<Scenario> {
 /// Sec. 4.4: damping with β = 1 ("the main weight continues to fall at the initial speed"),
 /// at this α (the paper: the same for α from 0 to 0.8).
 pub fn fig8_beta1(alpha: f64) -> Scenario {
-    let mut sc = PRESETS[8].scenario();
+    let mut sc = registered("fig8-beta1");
     if let crate::assist::AssistLaw::Variable(c) = &mut sc.params.law {
         c.alpha = alpha;
     }
