@@ -328,14 +328,19 @@ function wire() {
     render();
   });
   $('speed').addEventListener('change', () => { speed = Number($('speed').value); });
-  $('export-csv').addEventListener('click', () => download('power-assist-run.csv', 'text/csv', lab.csv()));
-  $('export-json').addEventListener('click', () => download('power-assist-settings.json', 'application/json', lab.settings_json()));
+  $('export-csv').addEventListener('click', () => download('power-assist-run.csv', 'text/csv', `# ${buildLine()}\n${lab.csv()}`));
+  $('export-json').addEventListener('click', () => {
+    const s = { build: buildLine(), ...JSON.parse(lab.settings_json()) };
+    download('power-assist-settings.json', 'application/json', JSON.stringify(s, null, 1));
+  });
   $('import-json').addEventListener('change', async (ev) => {
     const f = ev.target.files[0];
     if (!f) return;
     const text = await f.text();
     let s;
     try { s = JSON.parse(text); } catch (e) { showMessage(`Imported file refused: not JSON (${e.message}). The last good settings are kept.`); return; }
+    // An exported file names the build that wrote it; the settings are the rest.
+    if (s && typeof s === 'object' && !Array.isArray(s)) delete s.build;
     apply(s, 'Imported file');
     ev.target.value = '';
   });
@@ -618,12 +623,94 @@ function wireArm() {
   armCanvas.addEventListener('blur', () => { if (armKeys.size) { armKeys.clear(); armLab.release(); } });
 }
 
+// Which build this page is: `cargo xtask dist` writes the label (version from Cargo.toml and the
+// git commit) into the page and into a custom section of the wasm; a mismatch is refused.
+const buildMeta = document.querySelector('meta[name="power-assist-build"]');
+const BUILD = { label: buildMeta.content, date: buildMeta.dataset.date };
+
+function inlineWasm() {
+  const holder = $('wasm-inline'); // the single-file page carries the wasm as base64
+  if (!holder) return null;
+  const bin = atob(holder.textContent.trim());
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return bytes;
+}
+
+async function compileModel() {
+  const bytes = inlineWasm();
+  if (bytes) return WebAssembly.compile(bytes);
+  const url = new URL(buildMeta.dataset.wasm, document.baseURI);
+  try { return await WebAssembly.compileStreaming(fetch(url)); } catch (_) {
+    // A host that serves .wasm without application/wasm: compile from the bytes instead.
+    const r = await fetch(url);
+    if (!r.ok) throw new Error(`the model ${url.pathname} could not be loaded (${r.status})`);
+    return WebAssembly.compile(await r.arrayBuffer());
+  }
+}
+
+async function loadModel() {
+  const module = await compileModel();
+  const section = WebAssembly.Module.customSections(module, 'power-assist-build')[0];
+  const modelBuild = section ? new TextDecoder().decode(section) : 'dev';
+  if (modelBuild !== BUILD.label) {
+    const text = `This page (build ${BUILD.label}) and its model (build ${modelBuild}) come from different builds, so it will not run. Reload the page; if this stays, clear the site's data.`;
+    $('panic').textContent = text;
+    $('panic').hidden = false;
+    throw new Error(text);
+  }
+  await init({ module_or_path: module });
+  $('build-label').textContent = BUILD.label === 'dev' ? 'Power Assist Lab, unbuilt sources'
+    : `Power Assist Lab ${BUILD.label}${BUILD.date ? `, ${BUILD.date}` : ''}`;
+}
+
+// Offline after the first visit (served pages only: a file:// page is already on the disk).
+function wireOffline() {
+  const net = $('net-state');
+  const showNet = () => { net.textContent = navigator.onLine ? '' : 'Offline: running from the copy saved on this device.'; };
+  window.addEventListener('online', showNet);
+  window.addEventListener('offline', showNet);
+  showNet();
+  if (!('serviceWorker' in navigator) || !location.protocol.startsWith('http') || BUILD.label === 'dev') return;
+  // Reload only for the update the student asked for (a first visit's worker also takes
+  // control, and that must not reload the page under the student's hand).
+  let asked = false;
+  const offerUpdate = (worker) => {
+    const b = $('update-ready');
+    b.hidden = false;
+    b.onclick = () => { asked = true; worker.postMessage('take-over'); };
+  };
+  navigator.serviceWorker.addEventListener('controllerchange', () => {
+    if (asked) { asked = false; persist(); location.reload(); }
+  });
+  // A worker that has installed while another controls the page is a new build.
+  const watch = (w) => {
+    if (!w) return;
+    const check = () => { if (w.state === 'installed' && navigator.serviceWorker.controller) offerUpdate(w); };
+    check();
+    w.addEventListener('statechange', check);
+  };
+  navigator.serviceWorker.register('sw.js').then((reg) => {
+    watch(reg.waiting);
+    watch(reg.installing);
+    reg.addEventListener('updatefound', () => watch(reg.installing));
+    // Ask the host for a newer build soon after the start (Chromium skips an update asked for
+    // while the page is still loading), then every ten minutes while the page is open.
+    const check = () => { if (navigator.onLine && navigator.serviceWorker.controller) reg.update().catch(() => { /* offline */ }); };
+    setTimeout(check, 2000);
+    setInterval(check, 600_000);
+  }).catch((e) => { if (navigator.onLine) showMessage(`Offline use is not available here: ${e.message}`); });
+}
+
+// The build that produced an exported file, in its first line (CSV) or a "build" field (JSON).
+const buildLine = () => `Power Assist Lab ${BUILD.label}`;
+
 // A first visit starts on the Intro; a returning student or a shared link, on the Lab (read
 // before boot() writes the settings into the address).
 const VISITED = 'power-assist-lab.visited';
 let firstVisit = !location.search;
 try { firstVisit = firstVisit && !localStorage.getItem(VISITED); localStorage.setItem(VISITED, '1'); } catch (_) { /* private mode */ }
-await init();
+await loadModel();
 boot();
 const armLab = new ArmLab();
 window.__armLab = armLab;
@@ -634,5 +721,6 @@ wireLessons();
 updateReport();
 showScene(firstVisit ? 'intro' : 'winch');
 requestAnimationFrame(tick);
+wireOffline();
 window.__lab = lab; // for the end-to-end tests' measurements
 document.body.dataset.ready = 'true';

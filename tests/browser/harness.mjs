@@ -10,9 +10,12 @@ export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '
 export const ARTIFACTS = path.join(ROOT, 'artifacts', 'browser');
 mkdirSync(ARTIFACTS, { recursive: true });
 
-export async function startServer() {
-  const port = 18000 + (process.pid % 2000);
-  const proc = spawn('cargo', ['run', '-q', '-p', 'xtask', '--', 'serve', '--no-build', '--port', String(port)], {
+// The project's server over dist/ (or `dir`); `slot` keeps two servers of one file apart.
+export async function startServer({ dir = null, slot = 0 } = {}) {
+  const port = 18000 + ((process.pid * 4 + slot) % 8000);
+  const args = ['run', '-q', '-p', 'xtask', '--', 'serve', '--no-build', '--port', String(port)];
+  if (dir) args.push('--dir', dir);
+  const proc = spawn('cargo', args, {
     cwd: ROOT, stdio: ['ignore', 'pipe', 'inherit'],
   });
   const url = await new Promise((resolve, reject) => {
@@ -47,6 +50,13 @@ export async function openPage(browser, url, { viewport = { width: 1600, height:
   // A first visit opens on the Intro; most tests work on the Lab.
   if (screen !== 'intro') await page.click(`#tab-${screen}`);
   return { page, errors, context };
+}
+
+// Runs the Fig. 7(a) preset's protocol to the end; resolves with the frozen table's rows.
+export async function runFig7a(page) {
+  await page.selectOption('#preset', 'fig7a');
+  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+  return page.evaluate(() => JSON.parse(window.__lab.preset_report()).rows);
 }
 
 export async function shot(page, name) {

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
-import { startServer, launch, openPage, shot, runFor, meanTorques, grabWeight, ARTIFACTS, ROOT } from './harness.mjs';
+import { startServer, launch, openPage, shot, runFor, meanTorques, grabWeight, runFig7a, ARTIFACTS, ROOT } from './harness.mjs';
 
 let server;
 let browser;
@@ -93,11 +93,9 @@ test('Coulomb compensation: without γ a 1 N push cannot break the static fricti
 
 test('the Fig. 7(a) preset shows 61 rad/s² and 28 rad/s within the native tolerance', async () => {
   const { page, context } = await openPage(browser, server.url);
-  await page.selectOption('#preset', 'fig7a');
   // The 4 s protocol runs, then the page pauses and the table freezes.
-  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+  const rows = await runFig7a(page);
   await page.waitForTimeout(600); // the report refreshes every 30 frames
-  const rows = await page.evaluate(() => JSON.parse(window.__lab.preset_report()).rows);
   await shot(page, '04-fig7a');
   const rate = rows.find((r) => r.quantity === 'initial rate');
   const vel = rows.find((r) => r.quantity === 'final velocity');
@@ -150,9 +148,29 @@ test('CSV export contains the run with the CLI columns', async () => {
   const file = path.join(ARTIFACTS, 'run.csv');
   await download.saveAs(file);
   const lines = readFileSync(file, 'utf8').trim().split('\n');
-  assert.equal(lines[0], 't_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm');
+  // The first line names the build that made the run (a comment line for pandas or R).
+  const label = await page.getAttribute('meta[name="power-assist-build"]', 'content');
+  assert.match(label, /^\d+\.\d+\.\d+\+[0-9a-f]{12}/);
+  assert.equal(lines[0], `# Power Assist Lab ${label}`);
+  assert.equal(lines[1], 't_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm');
   // At least 0.5 s of 0.26 ms control periods.
   assert.ok(lines.length > 1900, `${lines.length} lines`);
+  await context.close();
+});
+
+test('exported settings name their build and import again unchanged', async () => {
+  const { page, context } = await openPage(browser, `${server.url}?preset=fig8b`);
+  const before = await page.evaluate(() => window.__lab.settings_json());
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+  const file = path.join(ARTIFACTS, 'settings.json');
+  await download.saveAs(file);
+  const saved = JSON.parse(readFileSync(file, 'utf8'));
+  assert.match(saved.build, /^Power Assist Lab \d+\.\d+\.\d+\+[0-9a-f]{12}/);
+  await page.selectOption('#preset', 'fig7a');
+  await page.setInputFiles('#import-json', file);
+  await page.waitForFunction((s) => window.__lab.settings_json() === s, before, { timeout: 5_000 });
+  assert.equal(await page.textContent('#message'), '');
+  assert.match(await page.textContent('#build-label'), /^Power Assist Lab \d+\.\d+\.\d+\+/);
   await context.close();
 });
 

@@ -2,12 +2,15 @@
 //!
 //! - `cargo xtask test`: installs what is missing, then runs every check: format, clippy,
 //!   native tests, the model's wasm32 build, the web crate's wasm tests and the browser tests.
-//! - `cargo xtask serve [--port N]`: installs what is missing, builds the page and serves
-//!   `web/` on 127.0.0.1.
+//! - `cargo xtask serve [--port N]`: installs what is missing, builds the page into `dist/`
+//!   and serves it on 127.0.0.1.
+//! - `cargo xtask dist`: builds `dist/`, the static site for any web host, with the
+//!   single-file page `dist/power-assist-lab.html` (see `dist.rs`).
 //! - `cargo xtask build-web`: only builds `web/pkg/`.
 //!
 //! Every install step is idempotent: a tool already present at the pinned version is used.
 
+mod dist;
 mod install;
 mod serve;
 
@@ -24,8 +27,9 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("test") => test(&args[1..]),
         Some("serve") => serve::serve(&args[1..]),
+        Some("dist") => dist::dist(&args[1..]),
         Some("build-web") => install::web_tools().and_then(|()| build_web()),
-        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] | build-web".into()),
+        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] | build-web".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -109,6 +113,7 @@ fn test(args: &[String]) -> Result<(), String> {
     native_checks()?;
     if web {
         build_web()?;
+        dist::dist(&["--no-build".to_owned()])?;
         install::chromium_wait(apt)?;
         run_in(
             &root().join("crates/power-assist-web"),

@@ -1,7 +1,9 @@
-//! A small static file server for `web/`, bound to 127.0.0.1 only, with the MIME types the
-//! page needs (`.wasm` as `application/wasm`, `.js` as a module script) and `nosniff`. It is
-//! bounded: a request head of at most 8 KiB, a 10 s read timeout, 64 connections at once, and
-//! no file outside `web/` (symlinks resolved).
+//! A small static file server for `dist/` (or any folder), bound to 127.0.0.1 only, with the
+//! headers a host should send (docs/hosting.md): the MIME types the page needs (`.wasm` as
+//! `application/wasm`, `.js` as a module script), `nosniff`, the precompressed `.br` or `.gz`
+//! beside a file when the browser accepts it, `immutable` caching for content-hashed names
+//! and `no-cache` for the rest. It is bounded: a request head of at most 8 KiB, a 10 s read
+//! timeout, 64 connections at once, and no file outside the folder (symlinks resolved).
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
@@ -10,7 +12,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Duration;
 
-use crate::{build_web, install, root};
+use crate::{build_web, dist, install, root};
 
 /// The MIME type for a file name.
 pub fn mime(path: &Path) -> &'static str {
@@ -30,13 +32,16 @@ pub fn mime(path: &Path) -> &'static str {
 /// Maps a request path to a file under `dir`, refusing `..` and absolute components.
 pub fn resolve(dir: &Path, request_path: &str) -> Option<PathBuf> {
     let clean = request_path.split(['?', '#']).next().unwrap_or("/");
-    let rel = clean.trim_start_matches('/');
-    let rel = if rel.is_empty() { "index.html" } else { rel };
-    let rel = Path::new(rel);
+    let rel = Path::new(clean.trim_start_matches('/'));
     if rel.components().any(|c| !matches!(c, Component::Normal(_))) {
         return None;
     }
-    Some(dir.join(rel))
+    // A folder's address (ending in '/') is its index.html, as on any static host.
+    Some(if clean.ends_with('/') {
+        dir.join(rel).join("index.html")
+    } else {
+        dir.join(rel)
+    })
 }
 
 /// What the server bounds: it serves one page to one machine, and nothing a client sends can
@@ -69,10 +74,51 @@ fn file_inside(dir: &Path, request_path: &str) -> Option<PathBuf> {
     (real.starts_with(&root) && real.is_file()).then_some(real)
 }
 
-fn write_response(stream: &mut TcpStream, status: &str, kind: &str, body: &[u8], head_only: bool) {
+/// The `Cache-Control` header for a file: content-hashed names never change, so a browser may
+/// keep them for a year; the page and the service worker are checked on every visit.
+pub fn cache_control(name: &str) -> &'static str {
+    if dist::is_hashed(name) {
+        "public, max-age=31536000, immutable"
+    } else {
+        "no-cache"
+    }
+}
+
+/// A response's headers beyond the status line and the body's length.
+struct Head<'a> {
+    kind: &'a str,
+    cache: &'a str,
+    encoding: Option<&'a str>,
+}
+
+const PLAIN: Head<'static> = Head {
+    kind: "text/plain",
+    cache: "no-cache",
+    encoding: None,
+};
+
+/// Whether a request without a trailing '/' names a folder inside `dir`.
+fn is_folder(dir: &Path, request_path: &str) -> bool {
+    let clean = request_path.split(['?', '#']).next().unwrap_or("/");
+    !clean.ends_with('/')
+        && resolve(dir, clean).is_some_and(|f| {
+            f.canonicalize()
+                .ok()
+                .zip(dir.canonicalize().ok())
+                .is_some_and(|(real, root)| real.starts_with(root) && real.is_dir())
+        })
+}
+
+fn write_response(stream: &mut TcpStream, status: &str, h: &Head, body: &[u8], head_only: bool) {
+    let encoding = h
+        .encoding
+        .map(|e| format!("Content-Encoding: {e}\r\nVary: Accept-Encoding\r\n"))
+        .unwrap_or_default();
     let head = format!(
-        "HTTP/1.1 {status}\r\nContent-Type: {kind}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nX-Content-Type-Options: nosniff\r\nConnection: close\r\n\r\n",
-        body.len()
+        "HTTP/1.1 {status}\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: {}\r\n{encoding}X-Content-Type-Options: nosniff\r\nConnection: close\r\n\r\n",
+        h.kind,
+        body.len(),
+        h.cache,
     );
     let _ = stream.write_all(head.as_bytes());
     if !head_only {
@@ -80,14 +126,21 @@ fn write_response(stream: &mut TcpStream, status: &str, kind: &str, body: &[u8],
     }
 }
 
+/// A request head: its first line and the encodings the client accepts.
+struct Request {
+    line: String,
+    accept_encoding: String,
+}
+
 /// Reads the request head, at most `limit` bytes; `None` if it is longer or incomplete.
-fn read_head(stream: &TcpStream, limit: u64) -> Result<Option<String>, std::io::Error> {
+fn read_head(stream: &TcpStream, limit: u64) -> Result<Option<Request>, std::io::Error> {
     let mut reader = BufReader::new(stream.take(limit));
     let mut line = String::new();
     if reader.read_line(&mut line)? == 0 || !line.ends_with('\n') {
         return Ok(None);
     }
-    // Headers: read and drop, within the same budget, up to the empty line.
+    // Headers, within the same budget, up to the empty line: only Accept-Encoding is kept.
+    let mut accept_encoding = String::new();
     let mut header = String::new();
     loop {
         header.clear();
@@ -95,9 +148,52 @@ fn read_head(stream: &TcpStream, limit: u64) -> Result<Option<String>, std::io::
             return Ok(None);
         }
         if header.trim().is_empty() {
-            return Ok(Some(line));
+            return Ok(Some(Request {
+                line,
+                accept_encoding,
+            }));
+        }
+        if let Some((k, v)) = header.split_once(':') {
+            if k.trim().eq_ignore_ascii_case("accept-encoding") {
+                accept_encoding = v.trim().to_ascii_lowercase();
+            }
         }
     }
+}
+
+/// Whether an `Accept-Encoding` value admits `coding` (a `q=0` refuses it).
+fn accepts(accept_encoding: &str, coding: &str) -> bool {
+    accept_encoding.split(',').any(|item| {
+        let mut parts = item.split(';');
+        parts.next().is_some_and(|c| c.trim() == coding)
+            && !parts.any(|p| {
+                p.trim()
+                    .strip_prefix("q=")
+                    .and_then(|q| q.trim().parse::<f64>().ok())
+                    .is_some_and(|q| q == 0.0)
+            })
+    })
+}
+
+/// The bytes to send for `file` and their encoding: the precompressed `.br` or `.gz` beside
+/// it when the client accepts that coding, else the file itself.
+fn body_for(
+    file: &Path,
+    accept_encoding: &str,
+) -> std::io::Result<(Vec<u8>, Option<&'static str>)> {
+    for (coding, ext) in [("br", "br"), ("gzip", "gz")] {
+        if accepts(accept_encoding, coding) {
+            let mut name = file.as_os_str().to_owned();
+            name.push(".");
+            name.push(ext);
+            let pre = PathBuf::from(name);
+            // The compressed twin must lie beside the file itself, not behind a symlink.
+            if pre.is_file() && !pre.is_symlink() {
+                return Ok((std::fs::read(pre)?, Some(coding)));
+            }
+        }
+    }
+    Ok((std::fs::read(file)?, None))
 }
 
 /// Closes gently after refusing a request that was not read whole: stops writing, then reads
@@ -119,14 +215,14 @@ fn linger(stream: &mut TcpStream) {
 fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
     let _ = stream.set_read_timeout(Some(limits.read_timeout));
     let _ = stream.set_write_timeout(Some(limits.read_timeout));
-    let line = match read_head(&stream, limits.max_request_bytes) {
-        Ok(Some(line)) => line,
+    let req = match read_head(&stream, limits.max_request_bytes) {
+        Ok(Some(req)) => req,
         Ok(None) => {
             let msg = b"request head too large or incomplete";
             write_response(
                 &mut stream,
                 "431 Request Header Fields Too Large",
-                "text/plain",
+                &PLAIN,
                 msg,
                 false,
             );
@@ -135,34 +231,44 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
         }
         Err(_) => return, // silent past the timeout, or gone
     };
-    let mut parts = line.split_whitespace();
+    let mut parts = req.line.split_whitespace();
     let (method, path) = (parts.next().unwrap_or(""), parts.next().unwrap_or("/"));
     let head_only = method == "HEAD";
     match (method, file_inside(dir, path)) {
-        ("GET" | "HEAD", Some(f)) => match std::fs::read(&f) {
-            Ok(b) => write_response(&mut stream, "200 OK", mime(&f), &b, head_only),
+        ("GET" | "HEAD", Some(f)) => match body_for(&f, &req.accept_encoding) {
+            Ok((b, encoding)) => {
+                let name = f.file_name().and_then(|n| n.to_str()).unwrap_or("");
+                let h = Head {
+                    kind: mime(&f),
+                    cache: cache_control(name),
+                    encoding,
+                };
+                write_response(&mut stream, "200 OK", &h, &b, head_only)
+            }
             Err(_) => write_response(
                 &mut stream,
                 "500 Internal Server Error",
-                "text/plain",
+                &PLAIN,
                 b"read error",
                 head_only,
             ),
         },
+        ("GET" | "HEAD", None) if is_folder(dir, path) => {
+            // A folder without its '/': send the browser to the folder, so relative names work.
+            let to = format!("{}/", path.split(['?', '#']).next().unwrap_or(path));
+            let _ = write!(
+                stream,
+                "HTTP/1.1 301 Moved Permanently\r\nLocation: {to}\r\nContent-Length: 0\r\nConnection: close\r\n\r\n"
+            );
+        }
         ("GET" | "HEAD", None) => write_response(
             &mut stream,
             "404 Not Found",
-            "text/plain",
+            &PLAIN,
             b"not found",
             head_only,
         ),
-        _ => write_response(
-            &mut stream,
-            "405 Method Not Allowed",
-            "text/plain",
-            b"",
-            false,
-        ),
+        _ => write_response(&mut stream, "405 Method Not Allowed", &PLAIN, b"", false),
     }
 }
 
@@ -175,7 +281,7 @@ pub fn run_server(listener: TcpListener, dir: PathBuf, limits: Limits) {
             write_response(
                 &mut stream,
                 "503 Service Unavailable",
-                "text/plain",
+                &PLAIN,
                 b"too many connections",
                 false,
             );
@@ -190,10 +296,12 @@ pub fn run_server(listener: TcpListener, dir: PathBuf, limits: Limits) {
     }
 }
 
-/// `cargo xtask serve [--port N] [--no-build]`.
+/// `cargo xtask serve [--port N] [--no-build] [--dir DIR]`: builds `dist/` and serves it
+/// (`--no-build` serves the `dist/` there is; `--dir` serves another folder, as is).
 pub fn serve(args: &[String]) -> Result<(), String> {
     let mut port: u16 = 8000;
     let mut build = true;
+    let mut dir = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
@@ -205,18 +313,33 @@ pub fn serve(args: &[String]) -> Result<(), String> {
                     .ok_or("--port needs a port number in [1, 65535]")?
             }
             "--no-build" => build = false,
+            "--dir" => dir = Some(PathBuf::from(it.next().ok_or("--dir needs a folder")?)),
             other => {
                 return Err(format!(
-                    "serve: unknown flag '{other}'; valid: --port N, --no-build"
+                    "serve: unknown flag '{other}'; valid: --port N, --no-build, --dir DIR"
                 ))
             }
         }
     }
-    if build {
-        install::web_tools()?;
-        build_web()?;
-    }
-    let dir = root().join("web");
+    let dir = match dir {
+        Some(d) if d.is_dir() => d,
+        Some(d) => return Err(format!("serve: --dir {} is not a folder", d.display())),
+        None => {
+            if build {
+                install::web_tools()?;
+                build_web()?;
+                dist::dist(&["--no-build".to_owned()])?;
+            }
+            let dist = root().join("dist");
+            if !dist.join("index.html").is_file() {
+                return Err(
+                    "serve: dist/ has no index.html; run `cargo xtask dist` (or serve without --no-build)"
+                        .into(),
+                );
+            }
+            dist
+        }
+    };
     let listener = TcpListener::bind(("127.0.0.1", port))
         .map_err(|e| format!("cannot listen on 127.0.0.1:{port}: {e}"))?;
     println!("Power Assist Lab: http://127.0.0.1:{port}/");
@@ -233,6 +356,10 @@ mod tests {
         let d = Path::new("/srv/web");
         assert_eq!(resolve(d, "/"), Some(d.join("index.html")));
         assert_eq!(resolve(d, "/pkg/a.wasm?x=1"), Some(d.join("pkg/a.wasm")));
+        assert_eq!(
+            resolve(d, "/course/lab/?alpha=1"),
+            Some(d.join("course/lab/index.html"))
+        );
         assert_eq!(resolve(d, "/../etc/passwd"), None);
         assert_eq!(mime(Path::new("x.wasm")), "application/wasm");
     }
@@ -278,6 +405,47 @@ mod tests {
             "a symlink out of web/ is served: {link}"
         );
         assert!(!link.contains("secret"));
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    #[test]
+    fn the_precompressed_twin_and_the_cache_headers_follow_the_name() {
+        let (addr, base) = server(Limits::default());
+        let web = base.join("web");
+        std::fs::write(web.join("app.0123456789abcdef.js"), "raw").unwrap();
+        std::fs::write(web.join("app.0123456789abcdef.js.br"), "BR").unwrap();
+        std::fs::create_dir_all(web.join("course")).unwrap();
+        std::fs::write(web.join("course/index.html"), "<p>lab</p>").unwrap();
+        let get = |extra: &str| {
+            request(
+                addr,
+                format!("GET /app.0123456789abcdef.js HTTP/1.1\r\n{extra}\r\n").as_bytes(),
+            )
+        };
+        let br = get("Accept-Encoding: gzip, br\r\n");
+        assert!(
+            br.contains("Content-Encoding: br") && br.ends_with("BR"),
+            "{br}"
+        );
+        assert!(br.contains("immutable"), "{br}");
+        let raw = get("");
+        assert!(
+            !raw.contains("Content-Encoding") && raw.ends_with("raw"),
+            "{raw}"
+        );
+        let refused = get("Accept-Encoding: br;q=0, gzip\r\n");
+        assert!(
+            refused.ends_with("raw"),
+            "no .gz twin, br refused: {refused}"
+        );
+        let page = request(addr, b"GET / HTTP/1.1\r\n\r\n");
+        assert!(page.contains("Cache-Control: no-cache"), "{page}");
+        let folder = request(addr, b"GET /course HTTP/1.1\r\n\r\n");
+        assert!(
+            folder.starts_with("HTTP/1.1 301") && folder.contains("Location: /course/"),
+            "{folder}"
+        );
+        assert!(request(addr, b"GET /course/ HTTP/1.1\r\n\r\n").ends_with("<p>lab</p>"));
         let _ = std::fs::remove_dir_all(base);
     }
 

@@ -1,0 +1,603 @@
+//! `cargo xtask dist`: the page as a static site for any web host, and as one HTML file.
+//!
+//! From `web/` (the sources) and `web/pkg/` (wasm-pack's output) it writes `dist/`:
+//!
+//! - `index.html` and `sw.js` under fixed names (a host serves them with `no-cache`), and the
+//!   wasm, its JS glue, `app.js` and `style.css` under content-hashed names
+//!   (`name.<16 hex>.ext`, cacheable for ever). Every reference is relative, so the folder
+//!   works under any sub-path of a host.
+//! - the build's label (`<version>+<commit>`, from Cargo.toml and git) in the page, in the
+//!   service worker and in a custom section `power-assist-build` of the wasm, so the page can
+//!   check at start that its model comes from the same build;
+//! - `power-assist-lab.html`: the same page with the CSS, the JS and the wasm (base64)
+//!   inlined, to open from `file://`;
+//! - a `.gz` and a `.br` beside each file (Node's zlib), and the sizes per file. A served page
+//!   over [`BUDGET_GZIP_BYTES`] fails the build.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::{build_web, install, root, run};
+
+/// The served page's transfer budget: index.html, the stylesheet, both scripts, the wasm and
+/// the service worker, gzip-compressed, at most 250 KB (1 KB = 1000 bytes).
+pub const BUDGET_GZIP_BYTES: u64 = 250_000;
+
+/// The wasm custom section that carries the build label.
+pub const BUILD_SECTION: &str = "power-assist-build";
+
+/// 64-bit FNV-1a: a content hash for file names (not a security measure: it only has to
+/// change when the content does).
+pub fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325_u64, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// `stem.<hash>.ext` for `bytes`.
+pub fn hashed_name(stem: &str, ext: &str, bytes: &[u8]) -> String {
+    format!("{stem}.{:016x}.{ext}", fnv1a(bytes))
+}
+
+/// Whether a file name carries a content hash (`name.<16 hex>.ext`), i.e. may be cached for
+/// ever.
+pub fn is_hashed(name: &str) -> bool {
+    let mut parts = name.rsplit('.');
+    let _ext = parts.next();
+    parts
+        .next()
+        .is_some_and(|h| h.len() == 16 && h.bytes().all(|b| b.is_ascii_hexdigit()))
+        && parts.next().is_some()
+}
+
+/// Standard base64 with padding.
+pub fn base64(bytes: &[u8]) -> String {
+    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for c in bytes.chunks(3) {
+        let n = (u32::from(c[0]) << 16)
+            | (u32::from(*c.get(1).unwrap_or(&0)) << 8)
+            | u32::from(*c.get(2).unwrap_or(&0));
+        for (i, shift) in [18, 12, 6, 0].into_iter().enumerate() {
+            out.push(if i <= c.len() {
+                char::from(T[(n >> shift) as usize & 63])
+            } else {
+                '='
+            });
+        }
+    }
+    out
+}
+
+fn leb128(mut n: usize, out: &mut Vec<u8>) {
+    loop {
+        let byte = (n & 0x7f) as u8;
+        n >>= 7;
+        if n == 0 {
+            out.push(byte);
+            return;
+        }
+        out.push(byte | 0x80);
+    }
+}
+
+fn read_leb128(bytes: &[u8], at: &mut usize) -> Option<usize> {
+    let mut n: usize = 0;
+    for shift in (0..35).step_by(7) {
+        let b = *bytes.get(*at)?;
+        *at += 1;
+        n |= usize::from(b & 0x7f) << shift;
+        if b < 0x80 {
+            return Some(n);
+        }
+    }
+    None
+}
+
+/// `wasm` without the custom sections called one of `names` (the other sections byte for
+/// byte). The page strips `name` (function names for debuggers, a quarter of the gzip size)
+/// and `producers` (the toolchain's versions): nothing at run time reads them.
+pub fn without_custom_sections(wasm: &[u8], names: &[&str]) -> Result<Vec<u8>, String> {
+    let bad = || "the wasm file's sections are malformed".to_owned();
+    if wasm.get(..8).map(|h| &h[..4]) != Some(b"\0asm".as_slice()) {
+        return Err("the wasm file does not start with the wasm magic number".into());
+    }
+    let mut out = wasm[..8].to_vec();
+    let mut at = 8;
+    while at < wasm.len() {
+        let start = at;
+        let id = wasm[at];
+        at += 1;
+        let len = read_leb128(wasm, &mut at).ok_or_else(bad)?;
+        let end = at
+            .checked_add(len)
+            .filter(|&e| e <= wasm.len())
+            .ok_or_else(bad)?;
+        let drop = id == 0 && {
+            let mut p = at;
+            let n = read_leb128(wasm, &mut p).ok_or_else(bad)?;
+            let name = wasm.get(p..p + n).ok_or_else(bad)?;
+            names.iter().any(|x| x.as_bytes() == name)
+        };
+        if !drop {
+            out.extend_from_slice(&wasm[start..end]);
+        }
+        at = end;
+    }
+    Ok(out)
+}
+
+/// `wasm` with a custom section `name` holding `data` appended (valid after any section).
+pub fn with_custom_section(wasm: &[u8], name: &str, data: &[u8]) -> Result<Vec<u8>, String> {
+    if wasm.get(..4) != Some(b"\0asm".as_slice()) {
+        return Err("the wasm file does not start with the wasm magic number".into());
+    }
+    let mut payload = Vec::with_capacity(name.len() + data.len() + 5);
+    leb128(name.len(), &mut payload);
+    payload.extend_from_slice(name.as_bytes());
+    payload.extend_from_slice(data);
+    let mut out = wasm.to_vec();
+    out.push(0);
+    leb128(payload.len(), &mut out);
+    out.extend_from_slice(&payload);
+    Ok(out)
+}
+
+/// `text` with the one occurrence of `from` replaced by `to`; an error naming `file` when
+/// `from` occurs zero or several times (the page's sources changed shape: fix the build).
+pub fn replace_once(text: &str, from: &str, to: &str, file: &str) -> Result<String, String> {
+    match text.matches(from).count() {
+        1 => Ok(text.replacen(from, to, 1)),
+        n => Err(format!(
+            "dist: expected '{from}' exactly once in {file}, found it {n} times"
+        )),
+    }
+}
+
+/// The wasm-bindgen glue (an ES module) as plain statements for one inline module: the
+/// `export` keywords and the export list removed. Errors if the glue is not the shape of the
+/// pinned wasm-bindgen's `--target web` output.
+pub fn glue_without_exports(glue: &str) -> Result<String, String> {
+    let text = replace_once(
+        glue,
+        "export { initSync, __wbg_init as default };",
+        "",
+        "the wasm glue",
+    )?;
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines() {
+        let line = line
+            .strip_prefix("export class ")
+            .map(|r| format!("class {r}"))
+            .or_else(|| {
+                line.strip_prefix("export function ")
+                    .map(|r| format!("function {r}"))
+            })
+            .unwrap_or_else(|| line.to_owned());
+        if line.starts_with("export ") || line.starts_with("import ") {
+            return Err(format!(
+                "dist: the wasm glue has an unexpected line: {line}"
+            ));
+        }
+        out.push_str(&line);
+        out.push('\n');
+    }
+    Ok(out)
+}
+
+/// The build label: `<version>+<commit>` (`.dirty` when the tree has changes, `unknown`
+/// without git), then `-<stamp>` when one is given.
+fn build_label(stamp: Option<&str>) -> (String, String) {
+    let git = |args: &[&str]| {
+        Command::new("git")
+            .args(args)
+            .current_dir(root())
+            .output()
+            .ok()
+            .filter(|o| o.status.success())
+            .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_owned())
+    };
+    let commit = git(&["rev-parse", "--short=12", "HEAD"]).unwrap_or_else(|| "unknown".into());
+    let dirty =
+        git(&["status", "--porcelain", "--untracked-files=no"]).is_some_and(|s| !s.is_empty());
+    let date = git(&["log", "-1", "--format=%cs"]).unwrap_or_default();
+    let mut label = format!(
+        "{}+{commit}{}",
+        env!("CARGO_PKG_VERSION"),
+        if dirty { ".dirty" } else { "" }
+    );
+    if let Some(s) = stamp {
+        label.push('-');
+        label.push_str(s);
+    }
+    (label, date)
+}
+
+fn read(path: &Path) -> Result<Vec<u8>, String> {
+    std::fs::read(path).map_err(|e| format!("dist: cannot read {}: {e}", path.display()))
+}
+
+fn read_text(path: &Path) -> Result<String, String> {
+    String::from_utf8(read(path)?).map_err(|_| format!("dist: {} is not UTF-8", path.display()))
+}
+
+fn write(path: &Path, bytes: &[u8]) -> Result<(), String> {
+    std::fs::write(path, bytes).map_err(|e| format!("dist: cannot write {}: {e}", path.display()))
+}
+
+/// One file of the served page and its compressed sizes.
+#[derive(Debug, Clone)]
+pub struct Sized {
+    /// File name in `dist/`.
+    pub name: String,
+    /// Bytes as written.
+    pub raw: u64,
+    /// Bytes gzip-compressed (level 9).
+    pub gzip: u64,
+    /// Bytes brotli-compressed (quality 11).
+    pub brotli: u64,
+}
+
+/// Options of `cargo xtask dist`.
+#[derive(Debug, Default)]
+pub struct Options {
+    /// Skip the wasm build and use `web/pkg/` as it is.
+    pub no_build: bool,
+    /// The output folder (default `dist/`).
+    pub out: Option<PathBuf>,
+    /// Appended to the build label (the tests make two builds that differ only by it).
+    pub stamp: Option<String>,
+}
+
+fn parse(args: &[String]) -> Result<Options, String> {
+    let mut o = Options::default();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--no-build" => o.no_build = true,
+            "--out" => o.out = Some(PathBuf::from(it.next().ok_or("--out needs a folder")?)),
+            "--stamp" => {
+                let s = it.next().ok_or("--stamp needs a word")?;
+                if s.is_empty()
+                    || s.len() > 32
+                    || !s.bytes().all(|b| b.is_ascii_alphanumeric() || b == b'-')
+                {
+                    return Err("--stamp must be 1-32 letters, digits or '-'".into());
+                }
+                o.stamp = Some(s.clone());
+            }
+            other => {
+                return Err(format!(
+                    "dist: unknown flag '{other}'; valid: --no-build, --out DIR, --stamp WORD"
+                ))
+            }
+        }
+    }
+    Ok(o)
+}
+
+/// `cargo xtask dist [--no-build] [--out DIR] [--stamp WORD]`.
+pub fn dist(args: &[String]) -> Result<(), String> {
+    let o = parse(args)?;
+    if !o.no_build {
+        install::web_tools()?;
+        build_web()?;
+    }
+    let out = o.out.clone().unwrap_or_else(|| root().join("dist"));
+    let report = build(&out, o.stamp.as_deref())?;
+    eprintln!("{}", size_table(&report.served, &report.single));
+    eprintln!("dist: {} ({})", out.display(), report.label);
+    Ok(())
+}
+
+/// What [`build`] wrote.
+#[derive(Debug, Clone)]
+pub struct Report {
+    /// The build label (`<version>+<commit>`).
+    pub label: String,
+    /// The served page's files.
+    pub served: Vec<Sized>,
+    /// The single-file page.
+    pub single: Sized,
+}
+
+/// The sizes as a table, with the served page's total against the budget, then the single
+/// file.
+pub fn size_table(sizes: &[Sized], single: &Sized) -> String {
+    let mut s = format!(
+        "{:<44} {:>9} {:>9} {:>9}\n",
+        "file", "bytes", "gzip", "brotli"
+    );
+    for f in sizes {
+        let _ = writeln!(
+            s,
+            "{:<44} {:>9} {:>9} {:>9}",
+            f.name, f.raw, f.gzip, f.brotli
+        );
+    }
+    let total = |g: fn(&Sized) -> u64| sizes.iter().map(g).sum::<u64>();
+    let _ = write!(
+        s,
+        "{:<44} {:>9} {:>9} {:>9}  (budget {} gzip)",
+        "served page",
+        total(|f| f.raw),
+        total(|f| f.gzip),
+        total(|f| f.brotli),
+        BUDGET_GZIP_BYTES
+    );
+    let _ = write!(
+        s,
+        "\n{:<44} {:>9} {:>9} {:>9}  (one file, not served)",
+        single.name, single.raw, single.gzip, single.brotli
+    );
+    s
+}
+
+/// Builds the site into `out` (emptied first). Fails, with the sizes per file, when the
+/// served page exceeds the budget.
+pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
+    let web = root().join("web");
+    let pkg = web.join("pkg");
+    if !pkg.join("power_assist_web_bg.wasm").exists() {
+        return Err("dist: web/pkg/ is missing; run `cargo xtask build-web` first".into());
+    }
+    if out.exists() {
+        std::fs::remove_dir_all(out)
+            .map_err(|e| format!("dist: cannot empty {}: {e}", out.display()))?;
+    }
+    std::fs::create_dir_all(out)
+        .map_err(|e| format!("dist: cannot create {}: {e}", out.display()))?;
+    let (label, date) = build_label(stamp);
+
+    // The hash chain: wasm, then the glue that names it, then app.js that imports the glue.
+    let wasm = with_custom_section(
+        &without_custom_sections(
+            &read(&pkg.join("power_assist_web_bg.wasm"))?,
+            &["name", "producers"],
+        )?,
+        BUILD_SECTION,
+        label.as_bytes(),
+    )?;
+    let wasm_name = hashed_name("power_assist_web_bg", "wasm", &wasm);
+    let glue_src = read_text(&pkg.join("power_assist_web.js"))?;
+    let glue = replace_once(
+        &glue_src,
+        "'power_assist_web_bg.wasm'",
+        &format!("'{wasm_name}'"),
+        "the wasm glue",
+    )?;
+    let glue_name = hashed_name("power_assist_web", "js", glue.as_bytes());
+    let app_src = read_text(&web.join("app.js"))?;
+    const APP_IMPORT: &str = "from './pkg/power_assist_web.js';";
+    let app = replace_once(
+        &app_src,
+        APP_IMPORT,
+        &format!("from './{glue_name}';"),
+        "web/app.js",
+    )?;
+    let app_name = hashed_name("app", "js", app.as_bytes());
+    let css = read(&web.join("style.css"))?;
+    let css_name = hashed_name("style", "css", &css);
+
+    let html_src = read_text(&web.join("index.html"))?;
+    let build_meta = format!(
+        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\">"
+    );
+    let html = replace_once(
+        &html_src,
+        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_bg.wasm\">",
+        &build_meta,
+        "web/index.html",
+    )?;
+    let served_html = replace_once(
+        &replace_once(
+            &html,
+            "href=\"style.css\"",
+            &format!("href=\"{css_name}\""),
+            "web/index.html",
+        )?,
+        "<script type=\"module\" src=\"app.js\"></script>",
+        &format!("<script type=\"module\" src=\"{app_name}\"></script>"),
+        "web/index.html",
+    )?;
+
+    // The service worker: one cache per build, named by the page's own hash (which names
+    // every asset and the label).
+    let cache = format!("power-assist-lab-{:016x}", fnv1a(served_html.as_bytes()));
+    let assets = [
+        "./",
+        "index.html",
+        &css_name,
+        &app_name,
+        &glue_name,
+        &wasm_name,
+    ];
+    let list = assets
+        .iter()
+        .map(|a| format!("'{a}'"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let sw_src = read_text(&web.join("sw.js"))?;
+    let sw = replace_once(
+        &replace_once(
+            &sw_src,
+            "const CACHE = 'power-assist-lab-dev';",
+            &format!("const CACHE = '{cache}';"),
+            "web/sw.js",
+        )?,
+        "const ASSETS = [];",
+        &format!("const ASSETS = [{list}];"),
+        "web/sw.js",
+    )?;
+
+    write(&out.join("index.html"), served_html.as_bytes())?;
+    write(&out.join("sw.js"), sw.as_bytes())?;
+    write(&out.join(&wasm_name), &wasm)?;
+    write(&out.join(&glue_name), glue.as_bytes())?;
+    write(&out.join(&app_name), app.as_bytes())?;
+    write(&out.join(&css_name), &css)?;
+
+    // The single file: styles, glue + app in one inline module, the wasm as base64.
+    let inline_app = replace_once(
+        &app,
+        &format!("import init, {{ Lab, ArmLab }} from './{glue_name}';"),
+        "const init = __wbg_init;",
+        "web/app.js",
+    )?;
+    let script = format!("{}\n{inline_app}", glue_without_exports(&glue)?);
+    let css_text = String::from_utf8_lossy(&css);
+    for (what, text) in [
+        ("the scripts", script.as_str()),
+        ("the stylesheet", &css_text),
+    ] {
+        if text.contains("</script") || text.contains("</style") {
+            return Err(format!(
+                "dist: {what} contain a closing tag and cannot be inlined"
+            ));
+        }
+    }
+    let single = replace_once(
+        &replace_once(
+            &html,
+            "<link rel=\"stylesheet\" href=\"style.css\">",
+            &format!("<style>\n{css_text}</style>"),
+            "web/index.html",
+        )?,
+        "<script type=\"module\" src=\"app.js\"></script>",
+        &format!(
+            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"module\">\n{script}</script>",
+            base64(&wasm)
+        ),
+        "web/index.html",
+    )?;
+    write(&out.join("power-assist-lab.html"), single.as_bytes())?;
+
+    let mut files: Vec<String> = [
+        "index.html",
+        "sw.js",
+        &css_name,
+        &app_name,
+        &glue_name,
+        &wasm_name,
+        "power-assist-lab.html",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    compress(out, &files)?;
+    let single_name = files.pop().expect("seven files");
+    let sizes = files
+        .iter()
+        .map(|f| sized(out, f))
+        .collect::<Result<Vec<_>, _>>()?;
+    let gzip: u64 = sizes.iter().map(|f| f.gzip).sum();
+    let single = sized(out, &single_name)?;
+    if gzip > BUDGET_GZIP_BYTES {
+        return Err(format!(
+            "dist: the served page is {gzip} bytes gzip, over the budget of {BUDGET_GZIP_BYTES}:\n{}",
+            size_table(&sizes, &single)
+        ));
+    }
+    Ok(Report {
+        label,
+        served: sizes,
+        single,
+    })
+}
+
+fn sized(dir: &Path, name: &str) -> Result<Sized, String> {
+    let len = |p: PathBuf| {
+        std::fs::metadata(&p)
+            .map(|m| m.len())
+            .map_err(|e| format!("dist: {}: {e}", p.display()))
+    };
+    Ok(Sized {
+        name: name.to_owned(),
+        raw: len(dir.join(name))?,
+        gzip: len(dir.join(format!("{name}.gz")))?,
+        brotli: len(dir.join(format!("{name}.br")))?,
+    })
+}
+
+/// Writes `name.gz` (gzip level 9) and `name.br` (brotli quality 11) beside each file, with
+/// Node's built-in zlib (Node is already needed by the browser tests; no package).
+fn compress(dir: &Path, names: &[String]) -> Result<(), String> {
+    const SCRIPT: &str = "const z=require('zlib'),fs=require('fs'),p=require('path');\
+        const [dir,...names]=process.argv.slice(1);\
+        for(const n of names){const b=fs.readFileSync(p.join(dir,n));\
+        fs.writeFileSync(p.join(dir,n+'.gz'),z.gzipSync(b,{level:9}));\
+        fs.writeFileSync(p.join(dir,n+'.br'),z.brotliCompressSync(b,{params:{[z.constants.BROTLI_PARAM_QUALITY]:11,[z.constants.BROTLI_PARAM_SIZE_HINT]:b.length}}));}";
+    let dir = dir.to_string_lossy().into_owned();
+    let mut args = vec!["-e", SCRIPT, dir.as_str()];
+    args.extend(names.iter().map(String::as_str));
+    run("node", &args)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_matches_the_standard_vectors() {
+        // RFC 4648, section 10.
+        for (i, o) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(base64(i.as_bytes()), o, "{i}");
+        }
+    }
+
+    #[test]
+    fn hashed_names_change_with_the_content_and_are_recognised() {
+        let a = hashed_name("app", "js", b"one");
+        let b = hashed_name("app", "js", b"two");
+        assert_ne!(a, b);
+        assert!(is_hashed(&a) && is_hashed(&b));
+        assert!(!is_hashed("index.html") && !is_hashed("sw.js"));
+        // FNV-1a's published test value for "a".
+        assert_eq!(fnv1a(b"a"), 0xaf63_dc4c_8601_ec8c);
+    }
+
+    #[test]
+    fn the_custom_section_is_appended_with_its_length() {
+        let wasm = b"\0asm\x01\0\0\0";
+        let out = with_custom_section(wasm, "ab", b"xyz").unwrap();
+        assert_eq!(&out[8..], &[0, 6, 2, b'a', b'b', b'x', b'y', b'z']);
+        assert!(with_custom_section(b"nope", "ab", b"").is_err());
+        let mut long = Vec::new();
+        leb128(300, &mut long);
+        assert_eq!(long, [0xac, 0x02]);
+        assert_eq!(read_leb128(&long, &mut 0), Some(300));
+    }
+
+    #[test]
+    fn only_the_named_custom_sections_are_stripped() {
+        let wasm = b"\0asm\x01\0\0\0\x01\x01\x00";
+        let named = with_custom_section(wasm, "name", b"fn names").unwrap();
+        let both = with_custom_section(&named, "keep", b"k").unwrap();
+        let out = without_custom_sections(&both, &["name"]).unwrap();
+        assert_eq!(out, with_custom_section(wasm, "keep", b"k").unwrap());
+        // A section running past the end is refused, not read out of bounds.
+        assert!(without_custom_sections(b"\0asm\x01\0\0\0\x00\x09ab", &["name"]).is_err());
+    }
+
+    #[test]
+    fn a_source_of_the_wrong_shape_is_refused_by_name() {
+        let e = replace_once("a a", "a", "b", "web/app.js").unwrap_err();
+        assert!(e.contains("web/app.js") && e.contains("2 times"), "{e}");
+        let glue = "export class Lab {\n}\nexport function start() {}\nexport { initSync, __wbg_init as default };\n";
+        let plain = glue_without_exports(glue).unwrap();
+        assert!(!plain.contains("export"), "{plain}");
+        assert!(glue_without_exports(
+            "export const x = 1;\nexport { initSync, __wbg_init as default };"
+        )
+        .is_err());
+    }
+}

@@ -1,0 +1,158 @@
+// The classroom builds, in real headless Chromium: dist/ under a sub-path of a host, offline
+// after the first visit, an update that replaces the old build whole, a page and a wasm of two
+// builds refused, and the single HTML file from file:// with no network at all.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { cpSync, mkdirSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import path from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { startServer, launch, runFig7a, shot, ARTIFACTS, ROOT } from './harness.mjs';
+
+const VERSION = readFileSync(path.join(ROOT, 'Cargo.toml'), 'utf8').match(/^version = "([^"]+)"/m)[1];
+const WORK = path.join(ARTIFACTS, 'dist-work');
+const SITE = path.join(WORK, 'site'); // served; the page lives at /course/lab/
+const LAB = path.join(SITE, 'course', 'lab');
+const build = (name) => path.join(WORK, name);
+
+// Two builds of the same sources that differ only by their label (--stamp), so every
+// content-hashed name differs too.
+function dist(name) {
+  execFileSync('cargo', ['run', '-q', '-p', 'xtask', '--', 'dist', '--no-build', '--out', build(name), '--stamp', name],
+    { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] });
+}
+
+function install(name) {
+  rmSync(LAB, { recursive: true, force: true });
+  mkdirSync(LAB, { recursive: true });
+  cpSync(build(name), LAB, { recursive: true });
+}
+
+let server;
+let browser;
+before(async () => {
+  rmSync(WORK, { recursive: true, force: true });
+  dist('build-a');
+  dist('build-b');
+  install('build-a');
+  server = await startServer({ dir: SITE, slot: 1 });
+  browser = await launch();
+});
+after(async () => { await browser?.close(); server?.stop(); });
+
+const labUrl = () => `${server.url}course/lab/`;
+const footer = (page) => page.textContent('#build-label');
+
+async function open(context, url, { screen = 'winch' } = {}) {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  if (screen !== 'intro') await page.click(`#tab-${screen}`);
+  return { page, errors };
+}
+
+function assertFig7a(rows) {
+  const rate = rows.find((r) => r.quantity === 'initial rate');
+  const vel = rows.find((r) => r.quantity === 'final velocity');
+  // The native run's nominal values are 61.8 and 28.3; 5 % is the page tests' tolerance.
+  assert.ok(Math.abs(rate.live - 61) < 0.05 * 61, `initial rate ${rate.live}`);
+  assert.ok(Math.abs(vel.live - 28) < 0.05 * 28, `final velocity ${vel.live}`);
+}
+
+// The first visit's worker has cached the build, activated and taken control of the page.
+const controlled = (page) => page.waitForFunction(async () => {
+  const reg = await navigator.serviceWorker.getRegistration();
+  return navigator.serviceWorker.controller !== null && reg?.active?.state === 'activated';
+}, null, { timeout: 20_000, polling: 100 });
+const cacheNames = (page) => page.evaluate(() => caches.keys());
+
+test('dist/ served from a sub-path runs, shows its version and goes on offline', async () => {
+  install('build-a');
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const { page, errors } = await open(context, labUrl());
+  assert.match(await footer(page), new RegExp(`Power Assist Lab ${VERSION.replaceAll('.', '\\.')}\\+[0-9a-f]{12}(\\.dirty)?-build-a`));
+  assertFig7a(await runFig7a(page));
+  await controlled(page);
+  assert.equal((await cacheNames(page)).length, 1);
+
+  await context.setOffline(true);
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  assert.match(await page.textContent('#net-state'), /Offline/);
+  await page.click('#tab-winch');
+  assertFig7a(await runFig7a(page));
+  await shot(page, '20-dist-offline');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a new build waits until the student reloads, then replaces the old cache whole', async () => {
+  install('build-a');
+  const context = await browser.newContext();
+  // A first visit opens on the Intro, and this one stays there. Measured on this headless
+  // Chromium and not understood: after a first visit that had switched to the Lab screen, or
+  // that lasted under about 3 s after the worker activated, registration.update() never
+  // settled for the rest of the browser session (the same with Python's http.server, so not
+  // the project's server). A student's next session checks afresh.
+  const { page, errors } = await open(context, labUrl(), { screen: 'intro' });
+  await controlled(page);
+  await page.waitForTimeout(3000);
+  const requests = [];
+  page.on('request', (r) => requests.push(new URL(r.url()).pathname));
+
+  // The host now has build B only: build A's files are gone from it.
+  install('build-b');
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  // Still build A, whole, from its cache: a page of A with a model of B would have been refused.
+  assert.match(await footer(page), /-build-a/);
+  await page.waitForSelector('#update-ready:not([hidden])', { timeout: 20_000 });
+  assert.equal(await page.evaluate(() => document.querySelector('#panic').hidden), true);
+  // Files whose content is the same in both builds (the stylesheet) share their name.
+  const aNames = readdirSync(build('build-a'));
+  const bNames = readdirSync(build('build-b')).filter((n) => !aNames.includes(n));
+  assert.ok(requests.some((p) => p.endsWith('.wasm')), 'the page asked for its wasm');
+  for (const p of requests.filter((q) => /\.[0-9a-f]{16}\./.test(q))) {
+    assert.ok(!bNames.includes(path.basename(p)), `build A's page asked for build B's ${p}`);
+  }
+
+  await Promise.all([page.waitForEvent('load'), page.click('#update-ready')]);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  assert.match(await footer(page), /-build-b/);
+  await page.waitForFunction(() => caches.keys().then((k) => k.length === 1), null, { timeout: 10_000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a page and a wasm from different builds are refused with a message, not run', async () => {
+  install('build-a');
+  // A host that mixed the two builds: A's page and names, B's wasm bytes.
+  const wasmA = readdirSync(LAB).find((f) => f.endsWith('.wasm'));
+  const wasmB = readdirSync(build('build-b')).find((f) => f.endsWith('.wasm'));
+  for (const ext of ['', '.gz', '.br']) cpSync(path.join(build('build-b'), wasmB + ext), path.join(LAB, wasmA + ext));
+  const context = await browser.newContext({ serviceWorkers: 'block' });
+  const page = await context.newPage();
+  await page.goto(labUrl());
+  await page.waitForSelector('#panic:not([hidden])', { timeout: 20_000 });
+  assert.match(await page.textContent('#panic'), /build-a.*build-b.*different builds/);
+  assert.equal(await page.evaluate(() => document.body.dataset.ready), undefined);
+  await context.close();
+  install('build-a');
+});
+
+test('the single HTML file runs from file:// with no network request', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const network = [];
+  context.on('request', (r) => { if (!/^(file|data|blob):/.test(r.url())) network.push(r.url()); });
+  const file = pathToFileURL(path.join(build('build-a'), 'power-assist-lab.html')).href;
+  const { page, errors } = await open(context, file);
+  assert.match(await footer(page), /Power Assist Lab .*-build-a/);
+  assertFig7a(await runFig7a(page));
+  await shot(page, '21-single-file');
+  assert.deepEqual(network, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
