@@ -491,19 +491,25 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
         .iter()
         .map(|f| sized(out, f))
         .collect::<Result<Vec<_>, _>>()?;
-    let gzip: u64 = sizes.iter().map(|f| f.gzip).sum();
     let single = sized(out, &single_name)?;
-    if gzip > BUDGET_GZIP_BYTES {
-        return Err(format!(
-            "dist: the served page is {gzip} bytes gzip, over the budget of {BUDGET_GZIP_BYTES}:\n{}",
-            size_table(&sizes, &single)
-        ));
-    }
+    within_budget(&sizes, &single, BUDGET_GZIP_BYTES)?;
     Ok(Report {
         label,
         served: sizes,
         single,
     })
+}
+
+/// An error with the sizes per file when the served page's gzip total exceeds `budget`.
+pub fn within_budget(sizes: &[Sized], single: &Sized, budget: u64) -> Result<(), String> {
+    let gzip: u64 = sizes.iter().map(|f| f.gzip).sum();
+    if gzip > budget {
+        return Err(format!(
+            "dist: the served page is {gzip} bytes gzip, over the budget of {budget}:\n{}",
+            size_table(sizes, single)
+        ));
+    }
+    Ok(())
 }
 
 fn sized(dir: &Path, name: &str) -> Result<Sized, String> {
@@ -537,6 +543,28 @@ fn compress(dir: &Path, names: &[String]) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_page_over_the_budget_fails_with_the_sizes_per_file() {
+        let f = |name: &str, gzip| Sized {
+            name: name.into(),
+            raw: 3 * gzip,
+            gzip,
+            brotli: gzip - 1,
+        };
+        let files = [f("index.html", 4_000), f("app.wasm", 200_000)];
+        let single = f("one.html", 300_000);
+        assert!(within_budget(&files, &single, 204_000).is_ok());
+        let e = within_budget(&files, &single, 203_999).unwrap_err();
+        assert!(
+            e.contains("204000 bytes gzip, over the budget of 203999"),
+            "{e}"
+        );
+        assert!(
+            e.contains("index.html") && e.contains("app.wasm") && e.contains("200000"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn base64_matches_the_standard_vectors() {
