@@ -255,6 +255,9 @@ pub struct ClosedLoop {
     periods: u64,
     clock: PeriodClock,
     sample: Sample,
+    /// The computation delay's line of (V_in, current) commands, oldest first (empty without
+    /// a delay).
+    delayed: std::collections::VecDeque<(f64, f64)>,
 }
 
 impl ClosedLoop {
@@ -293,6 +296,7 @@ impl ClosedLoop {
             periods: 0,
             clock: PeriodClock::default(),
             sample: Sample::default(),
+            delayed: std::collections::VecDeque::new(),
             params,
         };
         lp.reset();
@@ -323,6 +327,13 @@ impl ClosedLoop {
         self.current_a =
             (hold_nm / s.torque_constant_nm_per_a).clamp(-s.current_limit_a, s.current_limit_a);
         self.v_in = self.current_a / s.amplifier_gain_a_per_v;
+        self.delayed.clear();
+        if !s.ideal {
+            self.delayed.extend(std::iter::repeat_n(
+                (self.v_in, self.current_a),
+                s.delay_samples as usize,
+            ));
+        }
         let hats = self.detector.hats();
         let measured_torque = match self.params.torque_source {
             TorqueSource::Current => hats.torque_constant_nm_per_a * self.current_a,
@@ -562,8 +573,14 @@ impl ClosedLoop {
         } else {
             self.command(&m)
         };
-        self.v_in = out.v_in;
-        self.current_a = out.current_a;
+        (self.v_in, self.current_a) = match self.delayed.pop_front() {
+            // A computation delay: this period applies the command of `delay_samples` ago.
+            Some(old) => {
+                self.delayed.push_back((out.v_in, out.current_a));
+                old
+            }
+            None => (out.v_in, out.current_a),
+        };
         let motor_nm = s.torque_constant_nm_per_a * self.current_a;
         self.sample = Sample {
             t_s: self.time_s(),

@@ -44,4 +44,5 @@ pub mod params;
 pub mod plant;
 pub mod report;
 pub mod sensors;
+pub mod stability;
 pub mod theory;

@@ -135,6 +135,65 @@ pub const CUTOFF_HZ: Spec = Spec {
     default: crate::paper::FILTER_CUTOFF_HZ,
     doc: "cut-off of the 2nd-order Butterworth low-pass (Sec. 4.1: 10 Hz)",
 };
+/// The low-pass filter's order: 2 (the paper's 2nd-order Butterworth) or 4 (two sections of
+/// a 4th-order Butterworth at the same cut-off: steeper, with more phase lag at 1-2 Hz).
+pub const FILTER_ORDER: Spec = Spec {
+    name: "filter_order",
+    unit: "1",
+    min: 2.0,
+    max: 4.0,
+    default: 2.0,
+    doc: "order of the Butterworth low-pass, 2 (Sec. 4.1) or 4",
+};
+/// A second roll-off of the analogue differentiator, 0 for none (the default, whose only
+/// roll-off is its 1 ms time constant). A real op-amp differentiator is rolled off hard to
+/// keep tacho ripple out; at 10-20 Hz it adds the phase lag that moves the hunting frequency
+/// down into the paper's 0.7-1.3 Hz.
+pub const DIFF_ROLLOFF_HZ: Spec = Spec {
+    name: "differentiator_rolloff_hz",
+    unit: "Hz",
+    min: 0.0,
+    max: 200.0,
+    default: 0.0,
+    doc: "extra first-order roll-off of the differentiator, 0 for none",
+};
+/// Computation delay: the command computed at one sample is applied this many control
+/// periods later (0: applied at once, as the paper's 0.26 ms loop does).
+pub const DELAY_SAMPLES: Spec = Spec {
+    name: "delay_samples",
+    unit: "1",
+    min: 0.0,
+    max: 40.0,
+    default: 0.0,
+    doc: "computation delay in control periods (0.26 ms each)",
+};
+/// The operator's hand in the stability explorer: mass moving with the weight.
+pub const HAND_MASS: Spec = Spec {
+    name: "hand_mass_kg",
+    unit: "kg",
+    min: 0.0,
+    max: 3.0,
+    default: 0.0,
+    doc: "mass of the hand holding the weight, 0 for no hand (human: 0.5-2 kg)",
+};
+/// The hand's endpoint stiffness towards where it holds the weight.
+pub const HAND_STIFFNESS: Spec = Spec {
+    name: "hand_stiffness_n_per_m",
+    unit: "N/m",
+    min: 0.0,
+    max: 1000.0,
+    default: 300.0,
+    doc: "stiffness of the holding hand (human: 200-800 N/m)",
+};
+/// The hand's endpoint damping.
+pub const HAND_DAMPING: Spec = Spec {
+    name: "hand_damping_n_s_per_m",
+    unit: "N s/m",
+    min: 0.0,
+    max: 50.0,
+    default: 20.0,
+    doc: "damping of the holding hand (human: 10-30 N s/m)",
+};
 /// Tacho ripple as a fraction of the velocity.
 pub const TACHO_RIPPLE: Spec = Spec {
     name: "tacho_ripple_fraction",
@@ -219,7 +278,7 @@ pub const ARM_KEY_FORCE: Spec = Spec {
 };
 
 /// Every spec, for help texts and the page's consistency tests.
-pub const ALL: [&Spec; 22] = [
+pub const ALL: [&Spec; 28] = [
     &ALPHA,
     &BETA,
     &GAMMA,
@@ -233,6 +292,12 @@ pub const ALL: [&Spec; 22] = [
     &HAT_KT,
     &HAT_KA,
     &CUTOFF_HZ,
+    &FILTER_ORDER,
+    &DIFF_ROLLOFF_HZ,
+    &DELAY_SAMPLES,
+    &HAND_MASS,
+    &HAND_STIFFNESS,
+    &HAND_DAMPING,
     &TACHO_RIPPLE,
     &VELOCITY_NOISE,
     &ACCEL_NOISE,

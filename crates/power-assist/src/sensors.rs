@@ -32,6 +32,14 @@ pub struct SensorParams {
     /// Gain of the analogue differentiator relative to nominal (1 = exact; a documented
     /// mismatch knob for Fig. 9's hunting, docs/modelling.md).
     pub differentiator_gain: f64,
+    /// A second, first-order roll-off of the differentiator ([`params::DIFF_ROLLOFF_HZ`];
+    /// 0 = none, the default).
+    pub differentiator_rolloff_hz: f64,
+    /// Order of the Butterworth low-pass on every channel: 2 (Sec. 4.1) or 4
+    /// ([`params::FILTER_ORDER`]).
+    pub filter_order: u32,
+    /// Computation delay in control periods ([`params::DELAY_SAMPLES`]; 0 = none).
+    pub delay_samples: u32,
     /// A/D velocity range ±limit (Sec. 4.2: saturates at 66 rad/s).
     pub velocity_limit_rad_s: f64,
     /// A/D acceleration range ± (hardware assumption: 1000 rad/s², about 10× Fig. 7(d)'s rate).
@@ -82,6 +90,9 @@ impl Default for SensorParams {
             noise_seed: 1,
             differentiator_time_constant_s: 1.0e-3,
             differentiator_gain: 1.0,
+            differentiator_rolloff_hz: 0.0,
+            filter_order: 2,
+            delay_samples: 0,
             velocity_limit_rad_s: paper::AD_VELOCITY_LIMIT_RAD_S,
             accel_limit_rad_s2: 1000.0,
             converter_bits: 12,
@@ -127,6 +138,21 @@ impl SensorParams {
             0.1,
         )?;
         check_range("differentiator_gain", self.differentiator_gain, 0.5, 1.5)?;
+        params::DIFF_ROLLOFF_HZ.check(self.differentiator_rolloff_hz)?;
+        if self.differentiator_rolloff_hz > 0.0 && self.differentiator_rolloff_hz < 1.0 {
+            return Err(ParamError::Inconsistent {
+                rule: "differentiator_rolloff_hz must be 0 (none) or in [1, 200] Hz",
+            });
+        }
+        if self.filter_order != 2 && self.filter_order != 4 {
+            return Err(ParamError::OutOfRange {
+                name: "filter_order (2 or 4)",
+                min: 2.0,
+                max: 4.0,
+                got: f64::from(self.filter_order),
+            });
+        }
+        params::DELAY_SAMPLES.check(f64::from(self.delay_samples))?;
         check_positive("velocity_limit_rad_s", self.velocity_limit_rad_s)?;
         check_positive("accel_limit_rad_s2", self.accel_limit_rad_s2)?;
         if !(4..=24).contains(&self.converter_bits) {
@@ -208,6 +234,11 @@ pub struct Differentiator {
     last_input: f64,
     /// (dt, e^(−dt/τ)) of the last step: the fine step is constant, so the exponential is cached.
     decay_cache: (f64, f64),
+    /// The optional second roll-off: its time constant (0 = none), its output and its
+    /// cached decay over the fine step.
+    rolloff_s: f64,
+    rolled: f64,
+    rolloff_decay: f64,
 }
 
 impl Differentiator {
@@ -219,6 +250,13 @@ impl Differentiator {
             lagged: 0.0,
             last_input: 0.0,
             decay_cache: (0.0, 1.0),
+            rolloff_s: if p.differentiator_rolloff_hz > 0.0 {
+                1.0 / (std::f64::consts::TAU * p.differentiator_rolloff_hz)
+            } else {
+                0.0
+            },
+            rolled: 0.0,
+            rolloff_decay: 1.0,
         }
     }
 
@@ -226,6 +264,7 @@ impl Differentiator {
     pub fn reset_to(&mut self, input: f64) {
         self.lagged = input;
         self.last_input = input;
+        self.rolled = 0.0;
     }
 
     /// Advances by `dt_s` with the input moving linearly from the last one to `input` (exact
@@ -236,19 +275,37 @@ impl Differentiator {
             let slope_tau = (input - self.last_input) / dt_s * tau;
             if self.decay_cache.0 != dt_s {
                 self.decay_cache = (dt_s, (-dt_s / tau).exp());
+                if self.rolloff_s > 0.0 {
+                    self.rolloff_decay = (-dt_s / self.rolloff_s).exp();
+                }
             }
             let decay = self.decay_cache.1;
             // e = u − x obeys e' = du/dt − e/τ: e(h) = s τ + (e(0) − s τ) e^(−h/τ).
             let e0 = self.last_input - self.lagged;
             self.lagged = input - (slope_tau + (e0 - slope_tau) * decay);
+            if self.rolloff_s > 0.0 {
+                // The roll-off follows the first stage's output, held over the fine step (its
+                // time constant is 100 times the step or more).
+                let d = self.unrolled(input);
+                self.rolled = d + (self.rolled - d) * self.rolloff_decay;
+            }
         }
         self.last_input = input;
         self.output(input)
     }
 
-    /// Output for `input` without advancing time.
-    pub fn output(&self, input: f64) -> f64 {
+    fn unrolled(&self, input: f64) -> f64 {
         self.gain * (input - self.lagged) / self.time_constant_s
+    }
+
+    /// Output for `input` without advancing time (with a roll-off: its state, which moves
+    /// only as time advances).
+    pub fn output(&self, input: f64) -> f64 {
+        if self.rolloff_s > 0.0 {
+            self.rolled
+        } else {
+            self.unrolled(input)
+        }
     }
 }
 
@@ -322,9 +379,14 @@ pub struct LowPass {
 impl LowPass {
     /// A filter with cut-off `cutoff_hz` sampled every `period_s`; `bypass` passes the input.
     pub fn new(cutoff_hz: f64, period_s: f64, bypass: bool) -> Self {
+        Self::section(cutoff_hz, period_s, std::f64::consts::SQRT_2, bypass)
+    }
+
+    /// One 2nd-order section s² + d ω_c s + ω_c² (d = 1/Q; √2 is the 2nd-order Butterworth).
+    pub fn section(cutoff_hz: f64, period_s: f64, damping: f64, bypass: bool) -> Self {
         let wc = std::f64::consts::TAU * cutoff_hz;
         let c = 2.0 / period_s;
-        let k = std::f64::consts::SQRT_2 * wc * c;
+        let k = damping * wc * c;
         let a0 = c * c + k + wc * wc;
         let b0 = wc * wc / a0;
         Self {
@@ -352,6 +414,54 @@ impl LowPass {
         self.s[0] = self.b[1] * input - self.a[0] * y + self.s[1];
         self.s[1] = self.b[2] * input - self.a[1] * y;
         y
+    }
+}
+
+/// The damping factors d = 1/Q of a 4th-order Butterworth's two sections: 2 cos(π/8) and
+/// 2 cos(3π/8).
+pub const BUTTERWORTH4_DAMPING: [f64; 2] = [1.847_759_065_022_573_5, 0.765_366_864_730_179_6];
+
+/// The low-pass of one channel: the 2nd-order Butterworth of Sec. 4.1, or a 4th-order one as
+/// two sections in cascade.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Filter {
+    sections: [LowPass; 2],
+    fourth_order: bool,
+}
+
+impl Filter {
+    /// The filter of `p` (order, cut-off, period; ideal sensors bypass it).
+    pub fn new(p: &SensorParams) -> Self {
+        if p.filter_order == 4 {
+            let sec = |d: f64| LowPass::section(p.cutoff_hz, p.control_period_s, d, p.ideal);
+            Self {
+                sections: [sec(BUTTERWORTH4_DAMPING[0]), sec(BUTTERWORTH4_DAMPING[1])],
+                fourth_order: true,
+            }
+        } else {
+            let lp = LowPass::new(p.cutoff_hz, p.control_period_s, p.ideal);
+            Self {
+                sections: [lp, lp],
+                fourth_order: false,
+            }
+        }
+    }
+
+    /// Sets the state as if the input had been `input` for ever.
+    pub fn reset_to(&mut self, input: f64) {
+        for s in &mut self.sections {
+            s.reset_to(input);
+        }
+    }
+
+    /// Advances one sample.
+    pub fn step(&mut self, input: f64) -> f64 {
+        let y = self.sections[0].step(input);
+        if self.fourth_order {
+            self.sections[1].step(y)
+        } else {
+            y
+        }
     }
 }
 
@@ -437,9 +547,9 @@ pub struct SensorChain {
     current_ad: Converter,
     dac: Converter,
     dac_offset_v: f64,
-    velocity_filter: LowPass,
-    accel_filter: LowPass,
-    torque_filter: LowPass,
+    velocity_filter: Filter,
+    accel_filter: Filter,
+    torque_filter: Filter,
     monitor: CurrentMonitor,
     amplifier: ServoAmplifier,
     noise: Noise,
@@ -459,7 +569,7 @@ impl SensorChain {
             }
         };
         let dac = conv(p.dac_limit_v);
-        let lp = || LowPass::new(p.cutoff_hz, p.control_period_s, p.ideal);
+        let lp = || Filter::new(p);
         let seeded = SensorParams {
             noise_seed: p.noise_seed.wrapping_add(channel),
             ..*p

@@ -23,9 +23,9 @@ pub use presets::{
     fig7, fig8, fig8_beta1, fig9, gravity_only, preset, presets, Figure, Preset, Readout, PRESETS,
 };
 pub use sweep::{
-    alpha_sweep, hunting, max_stable_gain, reversal_frequency, reversals, ringing, Onset, Onsets,
-    GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S,
-    SWEEP_GRID, SWEEP_RESOLUTION, SWEEP_RUN_S,
+    alpha_sweep, hunting, max_stable_gain, reversal_frequency, reversals, reversals_of, ringing,
+    Onset, Onsets, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS,
+    RINGING_MIN_SWING_RAD_S, SWEEP_GRID, SWEEP_RESOLUTION, SWEEP_RUN_S,
 };
 
 use crate::assist::{AssistLaw, Compensation};

@@ -12,14 +12,24 @@ use crate::plant::WinchParams;
 /// Times of the velocity reversals of a record: the turning points of the recorded velocity
 /// that differ from the previous turning point (or the start) by more than `hysteresis_rad_s`.
 pub fn reversals(samples: &[Sample], hysteresis_rad_s: f64) -> Vec<f64> {
+    reversals_of(velocities(samples), hysteresis_rad_s)
+}
+
+/// [`reversals`] of any (time, velocity) record: the linear model's step response counts its
+/// reversals by the same rule.
+pub fn reversals_of(
+    record: impl IntoIterator<Item = (f64, f64)>,
+    hysteresis_rad_s: f64,
+) -> Vec<f64> {
     let mut out = Vec::new();
-    let Some(first) = samples.first() else {
+    let mut points = record.into_iter().peekable();
+    let Some(&(t0, v0)) = points.peek() else {
         return out;
     };
     // dir: +1 rising (tracking a maximum), −1 falling (tracking a minimum), 0 not yet known.
-    let (mut dir, mut ext, mut t_ext) = (0.0, first.omega_meas_rad_s, first.t_s);
+    let (mut dir, mut ext, mut t_ext) = (0.0, v0, t0);
     let (mut lo, mut hi) = (ext, ext);
-    for (t, v) in velocities(samples) {
+    for (t, v) in points {
         if dir == 0.0 {
             lo = lo.min(v);
             hi = hi.max(v);

@@ -1,0 +1,619 @@
+//! Sec. 4.4's stability, made explorable: the linearised assisted winch with every option the
+//! stability lab offers (identification errors, filter cut-off and order, a second roll-off of
+//! the differentiator, a computation delay, the operator's hand), its poles, its root locus
+//! over α, its α limit and its visible-ringing α; and the nonlinear simulation's behaviour at
+//! one (α, β) for the α-β map.
+//!
+//! The loop moves in one direction, so Coulomb friction and its compensation are constants
+//! and drop out; the 10 Hz filters are taken continuous, the differentiator as k s/(τs + 1);
+//! sampling and quantisation are left out; a delay of N control periods is its first-order
+//! Padé approximant. With the paper's options the state matrix is exactly
+//! [`crate::theory::linear_system`]'s.
+
+use nalgebra::{Complex, DMatrix, DVector};
+
+use crate::assist::Compensation;
+use crate::closed_loop::{Hand, LoopParams, Sample};
+use crate::error::{check_range, ParamError};
+use crate::experiments::{self as ex, Protocol, Scenario};
+use crate::params;
+use crate::plant::WinchParams;
+use crate::sensors::{SensorParams, BUTTERWORTH4_DAMPING};
+use crate::theory::{LinearMismatch, Mode};
+
+/// The operator's hand holding the weight: a mass moving with it and a spring-damper towards
+/// where it holds it (the controller's Ĵ does not know the hand).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandImpedance {
+    /// Mass moving with the weight.
+    pub mass_kg: f64,
+    /// Endpoint stiffness.
+    pub stiffness_n_per_m: f64,
+    /// Endpoint damping.
+    pub damping_n_s_per_m: f64,
+}
+
+impl HandImpedance {
+    /// Refuses values outside the explorer's ranges, by name.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        params::HAND_MASS.check(self.mass_kg)?;
+        params::HAND_STIFFNESS.check(self.stiffness_n_per_m)?;
+        params::HAND_DAMPING.check(self.damping_n_s_per_m)
+    }
+}
+
+/// The linearised loop of eq. (16) and its options.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LinearLoop {
+    /// The plant (with the auxiliary weight for Fig. 9's step).
+    pub winch: WinchParams,
+    /// The sensor chain: cut-off, filter order, the differentiator's time constant, gain and
+    /// roll-off, the delay and the control period are used.
+    pub sensors: SensorParams,
+    /// Inertia compensation α.
+    pub alpha: f64,
+    /// Viscous compensation β.
+    pub beta: f64,
+    /// Identification errors.
+    pub mismatch: LinearMismatch,
+    /// The operator's hand, if one holds the weight.
+    pub hand: Option<HandImpedance>,
+}
+
+/// Why there are no modes to report.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StabilityError {
+    /// A parameter out of its range.
+    Param(ParamError),
+    /// The linearisation has no finite eigenvalues (reported, never printed as NaN).
+    Singular,
+}
+
+impl std::fmt::Display for StabilityError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Param(e) => e.fmt(f),
+            Self::Singular => f.write_str("the linearised loop is singular: no finite eigenvalues"),
+        }
+    }
+}
+
+impl std::error::Error for StabilityError {}
+
+impl From<ParamError> for StabilityError {
+    fn from(e: ParamError) -> Self {
+        Self::Param(e)
+    }
+}
+
+/// The largest α the map and the locus cover.
+pub const MAP_ALPHA_MAX: f64 = 1.1;
+/// The largest β the map covers.
+pub const MAP_BETA_MAX: f64 = 1.2;
+/// The α scan of [`alpha_limit`] and [`ringing_alpha`]: 0 to this, in [`ALPHA_SCAN_STEP`].
+pub const ALPHA_SCAN_MAX: f64 = 2.0;
+/// Step of the α scans; a crossing is then refined by bisection to [`ALPHA_RESOLUTION`].
+pub const ALPHA_SCAN_STEP: f64 = 0.005;
+/// Resolution of a refined α.
+pub const ALPHA_RESOLUTION: f64 = 1e-6;
+/// A pole counts as unstable when its real part exceeds this (1/s): β = 1 leaves a pole at
+/// the origin (no viscous drag), which rounding must not make unstable.
+pub const UNSTABLE_REAL_PER_S: f64 = 1e-6;
+/// Time step of the linear step response (exact discretisation).
+pub const STEP_RESPONSE_DT_S: f64 = 1e-3;
+
+/// Where the states sit in the state vector.
+#[derive(Debug, Clone, Copy)]
+struct Layout {
+    theta: Option<usize>,
+    lag: usize,
+    rolloff: Option<usize>,
+    velocity: usize,
+    accel: usize,
+    delay: Option<usize>,
+    sections: usize,
+    n: usize,
+}
+
+impl LinearLoop {
+    /// The loop of `params` (winch, sensors, hats) at this α and β, without a hand.
+    pub fn of(params: &LoopParams, alpha: f64, beta: f64) -> Self {
+        let h = &params.hat_errors;
+        Self {
+            winch: params.winch,
+            sensors: params.sensors,
+            alpha,
+            beta,
+            mismatch: LinearMismatch {
+                inertia: h.inertia,
+                viscous: h.viscous,
+                actuator_gain: 1.0 / ((1.0 + h.torque_constant) * (1.0 + h.amplifier_gain)) - 1.0,
+            },
+            hand: None,
+        }
+    }
+
+    /// The same loop at another α.
+    pub fn at_alpha(&self, alpha: f64) -> Self {
+        Self { alpha, ..*self }
+    }
+
+    /// Refuses α or β beyond the map, and any other parameter out of its range, by name.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        check_range("alpha", self.alpha, 0.0, ALPHA_SCAN_MAX)?;
+        check_range("beta", self.beta, 0.0, MAP_BETA_MAX)?;
+        self.winch.validate()?;
+        self.sensors.validate()?;
+        check_range("hat error J", self.mismatch.inertia, -0.5, 0.5)?;
+        check_range("hat error Fb", self.mismatch.viscous, -0.5, 0.5)?;
+        check_range(
+            "actuator gain error",
+            self.mismatch.actuator_gain,
+            -0.5,
+            1.0,
+        )?;
+        if let Some(h) = self.hand {
+            h.validate()?;
+        }
+        Ok(())
+    }
+
+    fn layout(&self) -> Layout {
+        let mut n = 1;
+        let mut next = || {
+            n += 1;
+            n - 1
+        };
+        let theta = self
+            .hand
+            .filter(|h| h.stiffness_n_per_m > 0.0)
+            .map(|_| next());
+        let lag = next();
+        let rolloff = (self.sensors.differentiator_rolloff_hz > 0.0).then(&mut next);
+        let sections = if self.sensors.filter_order == 4 { 2 } else { 1 };
+        let velocity = next();
+        for _ in 1..2 * sections {
+            next();
+        }
+        let accel = next();
+        for _ in 1..2 * sections {
+            next();
+        }
+        let delay = (self.sensors.delay_samples > 0).then(&mut next);
+        Layout {
+            theta,
+            lag,
+            rolloff,
+            velocity,
+            accel,
+            delay,
+            sections,
+            n,
+        }
+    }
+
+    /// Names of the states, in order (for a reader of the matrix).
+    pub fn state_names(&self) -> Vec<String> {
+        let l = self.layout();
+        let mut names = vec![String::new(); l.n];
+        names[0] = "omega".into();
+        if let Some(i) = l.theta {
+            names[i] = "theta".into();
+        }
+        names[l.lag] = "differentiator lag".into();
+        if let Some(i) = l.rolloff {
+            names[i] = "differentiator roll-off".into();
+        }
+        for k in 0..2 * l.sections {
+            names[l.velocity + k] = format!("velocity filter {}", k + 1);
+            names[l.accel + k] = format!("acceleration filter {}", k + 1);
+        }
+        if let Some(i) = l.delay {
+            names[i] = "delay (Pade)".into();
+        }
+        names
+    }
+
+    /// The drum's inertia with the hand, and the rig's (what Ĵ identifies).
+    fn inertias(&self) -> (f64, f64) {
+        let j = self.winch.inertia_kg_m2();
+        let r = self.winch.drum_radius_m;
+        let hand = self.hand.map_or(0.0, |h| h.mass_kg * r * r);
+        (j + hand, j)
+    }
+
+    /// The state matrix A of ẋ = A x + b T_o (T_o: a manual torque on the drum).
+    pub fn state_matrix(&self) -> DMatrix<f64> {
+        let l = self.layout();
+        let mut a = DMatrix::<f64>::zeros(l.n, l.n);
+        let (j, j_rig) = self.inertias();
+        let fb = self.winch.viscous_nm_s_per_rad;
+        let r = self.winch.drum_radius_m;
+        let kappa = 1.0 + self.mismatch.actuator_gain;
+        let j_hat = j_rig * (1.0 + self.mismatch.inertia);
+        let fb_hat = fb * (1.0 + self.mismatch.viscous);
+        let s = &self.sensors;
+        let wc = std::f64::consts::TAU * s.cutoff_hz;
+        let (tau_d, k_d) = (s.differentiator_time_constant_s, s.differentiator_gain);
+        // The motor's torque u = κ(α Ĵ a + β F̂_b v), a and v the filters' outputs.
+        let mut u = DVector::<f64>::zeros(l.n);
+        u[l.velocity] = kappa * self.beta * fb_hat;
+        u[l.accel] = kappa * self.alpha * j_hat;
+        // Eq. (1) with the hand: J ω' = u − F_b ω − c r² ω − k r² θ.
+        let (c_hand, k_hand) = self.hand.map_or((0.0, 0.0), |h| {
+            (h.damping_n_s_per_m * r * r, h.stiffness_n_per_m * r * r)
+        });
+        a[(0, 0)] = if c_hand > 0.0 {
+            -(fb + c_hand) / j
+        } else {
+            -fb / j
+        };
+        if let Some(t) = l.theta {
+            a[(t, 0)] = 1.0;
+            a[(0, t)] = -k_hand / j;
+        }
+        match l.delay {
+            None => {
+                a[(0, l.velocity)] = u[l.velocity] / j;
+                a[(0, l.accel)] = u[l.accel] / j;
+            }
+            Some(d) => {
+                // Padé (1,1) of e^(−sT): q' = (2/T)(u − q), the applied torque is 2q − u.
+                let t = f64::from(s.delay_samples) * s.control_period_s;
+                for (k, uk) in u.iter().enumerate() {
+                    a[(d, k)] += 2.0 / t * uk;
+                    a[(0, k)] -= uk / j;
+                }
+                a[(d, d)] = -2.0 / t;
+                a[(0, d)] = 2.0 / j;
+            }
+        }
+        // Differentiator: y' = (ω − y)/τ, output k (ω − y)/τ.
+        a[(l.lag, 0)] = 1.0 / tau_d;
+        a[(l.lag, l.lag)] = -1.0 / tau_d;
+        let diff_out = |a: &mut DMatrix<f64>, row: usize, gain: f64| {
+            a[(row, 0)] = gain * k_d / tau_d;
+            a[(row, l.lag)] = -gain * k_d / tau_d;
+        };
+        // The filters: each 2nd-order section x1' = x2, x2' = −ωc² x1 − d ωc x2 + ωc² input.
+        let damping: &[f64] = if l.sections == 2 {
+            &BUTTERWORTH4_DAMPING
+        } else {
+            &[std::f64::consts::SQRT_2]
+        };
+        let section = |a: &mut DMatrix<f64>, first: usize, k: usize| {
+            let (x1, x2) = (first + 2 * k, first + 2 * k + 1);
+            a[(x1, x2)] = 1.0;
+            a[(x2, x1)] = -wc * wc;
+            a[(x2, x2)] = -damping[k] * wc;
+            if k > 0 {
+                a[(x2, x1 - 2)] = wc * wc;
+            }
+        };
+        for k in 0..l.sections {
+            section(&mut a, l.velocity, k);
+            section(&mut a, l.accel, k);
+        }
+        a[(l.velocity + 1, 0)] = wc * wc;
+        match l.rolloff {
+            None => diff_out(&mut a, l.accel + 1, wc * wc),
+            Some(z) => {
+                let wd = std::f64::consts::TAU * s.differentiator_rolloff_hz;
+                diff_out(&mut a, z, wd);
+                a[(z, z)] = -wd;
+                a[(l.accel + 1, z)] = wc * wc;
+            }
+        }
+        a
+    }
+
+    /// The input vector b: a manual torque on the drum accelerates ω by 1/J.
+    pub fn input_vector(&self) -> DVector<f64> {
+        let l = self.layout();
+        let mut b = DVector::<f64>::zeros(l.n);
+        b[0] = 1.0 / self.inertias().0;
+        b
+    }
+
+    /// Every eigenvalue of the state matrix, least stable first. Refuses bad parameters by
+    /// name; a linearisation without finite eigenvalues is [`StabilityError::Singular`].
+    pub fn poles(&self) -> Result<Vec<Complex<f64>>, StabilityError> {
+        self.validate()?;
+        let mut p: Vec<Complex<f64>> = self
+            .state_matrix()
+            .complex_eigenvalues()
+            .iter()
+            .copied()
+            .collect();
+        if p.iter().any(|z| !z.re.is_finite() || !z.im.is_finite()) {
+            return Err(StabilityError::Singular);
+        }
+        p.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
+        Ok(p)
+    }
+
+    /// One mode per real pole or complex pair, least stable first.
+    pub fn modes(&self) -> Result<Vec<Mode>, StabilityError> {
+        Ok(self
+            .poles()?
+            .iter()
+            .filter(|z| z.im >= 0.0)
+            .map(|z| mode_of(*z))
+            .collect())
+    }
+
+    /// The least stable oscillatory mode (the one that hunts), if there is one.
+    pub fn dominant_oscillation(&self) -> Result<Option<Mode>, StabilityError> {
+        Ok(self.modes()?.into_iter().find(|m| m.frequency_hz > 1e-9))
+    }
+
+    fn unstable(&self) -> Result<bool, StabilityError> {
+        Ok(self.poles()?[0].re > UNSTABLE_REAL_PER_S)
+    }
+
+    /// The state settled at velocity `omega_rad_s` (filters and differentiator at rest on it):
+    /// where Sec. 4.3's damping runs release the weight.
+    fn settled_at(&self, omega_rad_s: f64) -> DVector<f64> {
+        let l = self.layout();
+        let mut x = DVector::<f64>::zeros(l.n);
+        x[0] = omega_rad_s;
+        x[l.lag] = omega_rad_s;
+        for k in 0..l.sections {
+            x[l.velocity + 2 * k] = omega_rad_s;
+        }
+        if let Some(d) = l.delay {
+            // The delay line holds the settled command u = κβF̂_b ω (q = u: 2q − u = u).
+            let kappa = 1.0 + self.mismatch.actuator_gain;
+            let fb_hat = self.winch.viscous_nm_s_per_rad * (1.0 + self.mismatch.viscous);
+            x[d] = kappa * self.beta * fb_hat * omega_rad_s;
+        }
+        x
+    }
+
+    /// The velocity's response for `duration_s`, every [`STEP_RESPONSE_DT_S`] (exact
+    /// discretisation), to `protocol`: Fig. 9(a)'s step of the auxiliary weight's torque from
+    /// rest, or Fig. 9(b)'s release at 60 rad/s with no manual torque.
+    pub fn response(
+        &self,
+        protocol: Protocol,
+        duration_s: f64,
+    ) -> Result<Vec<(f64, f64)>, StabilityError> {
+        match protocol {
+            Protocol::Damping => self.simulate(
+                self.settled_at(crate::paper::FIG8_INITIAL_VELOCITY_RAD_S),
+                0.0,
+                duration_s,
+            ),
+            _ => self.step_response(
+                WinchParams::with_aux_weight().aux_weight_torque_nm(),
+                duration_s,
+            ),
+        }
+    }
+
+    /// The velocity's response to a step of manual torque `torque_nm` from rest, every
+    /// [`STEP_RESPONSE_DT_S`] for `duration_s` (exact discretisation of the linear loop).
+    pub fn step_response(
+        &self,
+        torque_nm: f64,
+        duration_s: f64,
+    ) -> Result<Vec<(f64, f64)>, StabilityError> {
+        self.simulate(DVector::zeros(self.layout().n), torque_nm, duration_s)
+    }
+
+    fn simulate(
+        &self,
+        x0: DVector<f64>,
+        torque_nm: f64,
+        duration_s: f64,
+    ) -> Result<Vec<(f64, f64)>, StabilityError> {
+        self.validate()?;
+        check_range("duration_s", duration_s, 0.0, 60.0)?;
+        check_range("torque_nm", torque_nm, -1.0, 1.0)?;
+        let a = self.state_matrix();
+        let b = self.input_vector();
+        let n = a.nrows();
+        // exp([[A, b u], [0, 0]] h) holds both A_d and the input's discrete effect.
+        let mut aug = DMatrix::<f64>::zeros(n + 1, n + 1);
+        aug.view_mut((0, 0), (n, n)).copy_from(&a);
+        for i in 0..n {
+            aug[(i, n)] = b[i] * torque_nm;
+        }
+        let e = (aug * STEP_RESPONSE_DT_S).exp();
+        let ad = e.view((0, 0), (n, n)).into_owned();
+        let bd = e.view((0, n), (n, 1)).into_owned();
+        if ad.iter().chain(bd.iter()).any(|x| !x.is_finite()) {
+            return Err(StabilityError::Singular);
+        }
+        let steps = (duration_s / STEP_RESPONSE_DT_S).round() as usize;
+        let mut x = x0;
+        let mut out = Vec::with_capacity(steps + 1);
+        out.push((0.0, x[0]));
+        for k in 1..=steps {
+            x = &ad * &x + &bd;
+            out.push((k as f64 * STEP_RESPONSE_DT_S, x[0]));
+        }
+        Ok(out)
+    }
+
+    /// Whether the linear response to `protocol` shows visible ringing by the report's
+    /// criterion: at least [`ex::RINGING_MIN_REVERSALS`] reversals larger than
+    /// [`ex::RINGING_MIN_SWING_RAD_S`] within [`ex::SWEEP_RUN_S`].
+    pub fn rings(&self, protocol: Protocol) -> Result<bool, StabilityError> {
+        let r = self.response(protocol, ex::SWEEP_RUN_S)?;
+        Ok(ex::reversals_of(r, ex::RINGING_MIN_SWING_RAD_S).len() >= ex::RINGING_MIN_REVERSALS)
+    }
+}
+
+/// A pole as a mode: real part, damped frequency and damping ratio.
+pub fn mode_of(z: Complex<f64>) -> Mode {
+    let norm = z.norm();
+    Mode {
+        real_per_s: z.re,
+        frequency_hz: z.im.abs() / std::f64::consts::TAU,
+        damping_ratio: if norm > 0.0 { -z.re / norm } else { 1.0 },
+    }
+}
+
+/// Where a scanned criterion first holds: the α (to [`ALPHA_RESOLUTION`]) and the frequency
+/// there (for the α limit, of the pole that crosses, 0 for a real one; for ringing, of the
+/// least stable oscillatory mode).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossing {
+    /// The α.
+    pub alpha: f64,
+    /// The frequency.
+    pub frequency_hz: f64,
+}
+
+/// The first α in [0, [`ALPHA_SCAN_MAX`]] where `test` holds: a scan on [`ALPHA_SCAN_STEP`],
+/// not bisection alone (a criterion can hold, then fail, then hold again), then bisection
+/// between that grid point and the one below. `Ok(None)` if it never holds.
+fn first_alpha(
+    l: &LinearLoop,
+    test: impl Fn(&LinearLoop) -> Result<bool, StabilityError>,
+) -> Result<Option<f64>, StabilityError> {
+    let n = (ALPHA_SCAN_MAX / ALPHA_SCAN_STEP).round() as usize;
+    let mut below = 0.0;
+    for k in 0..=n {
+        let alpha = (k as f64 * ALPHA_SCAN_STEP).min(ALPHA_SCAN_MAX);
+        if test(&l.at_alpha(alpha))? {
+            let mut top = alpha;
+            if k > 0 {
+                while top - below > ALPHA_RESOLUTION {
+                    let mid = 0.5 * (below + top);
+                    if test(&l.at_alpha(mid))? {
+                        top = mid;
+                    } else {
+                        below = mid;
+                    }
+                }
+            }
+            return Ok(Some(top));
+        }
+        below = alpha;
+    }
+    Ok(None)
+}
+
+/// The α limit: the smallest α where a pole crosses into the right half-plane (α = 0 when the
+/// loop is unstable without inertia compensation, as for β > 1), with the crossing mode's
+/// frequency. The loop's own α is ignored.
+pub fn alpha_limit(l: &LinearLoop) -> Result<Option<Crossing>, StabilityError> {
+    let Some(alpha) = first_alpha(l, LinearLoop::unstable)? else {
+        return Ok(None);
+    };
+    let crossing = l.at_alpha(alpha).poles()?[0];
+    Ok(Some(Crossing {
+        alpha,
+        frequency_hz: mode_of(crossing).frequency_hz,
+    }))
+}
+
+/// The smallest α where the linear response to `protocol` rings visibly
+/// ([`LinearLoop::rings`]); the report's sweeps use Fig. 9(a)'s step, the map Fig. 9(b)'s
+/// release ([`MAP_PROTOCOL`]).
+pub fn ringing_alpha(
+    l: &LinearLoop,
+    protocol: Protocol,
+) -> Result<Option<Crossing>, StabilityError> {
+    let Some(alpha) = first_alpha(l, |x| x.rings(protocol))? else {
+        return Ok(None);
+    };
+    let f = l
+        .at_alpha(alpha)
+        .dominant_oscillation()?
+        .map_or(0.0, |m| m.frequency_hz);
+    Ok(Some(Crossing {
+        alpha,
+        frequency_hz: f,
+    }))
+}
+
+/// One α of the root locus and the poles there, least stable first.
+pub type LocusPoint = (f64, Vec<Complex<f64>>);
+
+/// The root locus over α: the poles at each of `steps` + 1 values from 0 to
+/// [`MAP_ALPHA_MAX`].
+pub fn root_locus(
+    l: &LinearLoop,
+    steps: usize,
+) -> Result<Vec<LocusPoint>, StabilityError> {
+    let steps = steps.clamp(1, 10_000);
+    (0..=steps)
+        .map(|k| {
+            let alpha = MAP_ALPHA_MAX * k as f64 / steps as f64;
+            Ok((alpha, l.at_alpha(alpha).poles()?))
+        })
+        .collect()
+}
+
+/// What the nonlinear simulation does at one point of the map (Fig. 9's step, 8 s).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Behaviour {
+    /// No visible ringing.
+    Stable,
+    /// Visible ringing that dies out ([`ex::ringing`] but not [`ex::hunting`]).
+    Rings,
+    /// Sustained oscillation ([`ex::hunting`]).
+    Hunts,
+    /// The velocity reaches the A/D's range (no viscous drag left, or unstable without
+    /// oscillating).
+    RunsAway,
+}
+
+impl Behaviour {
+    /// Every behaviour, in the legend's order.
+    pub const ALL: [Self; 4] = [Self::Stable, Self::Rings, Self::Hunts, Self::RunsAway];
+
+    /// The name the JSON, the SVG legend and the page write.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Stable => "stable",
+            Self::Rings => "rings",
+            Self::Hunts => "hunts",
+            Self::RunsAway => "runs away",
+        }
+    }
+}
+
+/// Classifies a record: runs away, else hunts, else rings, else stable.
+pub fn classify(samples: &[Sample]) -> Behaviour {
+    if samples.iter().any(|s| s.velocity_saturated) {
+        Behaviour::RunsAway
+    } else if ex::hunting(samples).is_some() {
+        Behaviour::Hunts
+    } else if ex::ringing(samples).is_some() {
+        Behaviour::Rings
+    } else {
+        Behaviour::Stable
+    }
+}
+
+/// The map's protocol: Fig. 9(b)'s release of the weight at 60 rad/s without the auxiliary
+/// weight. Fig. 9(a)'s step would carry every β above 0.58 past the A/D's 66 rad/s (its steady
+/// state is 28/(1 − β) rad/s): a limit of the range, not an instability.
+pub const MAP_PROTOCOL: Protocol = Protocol::Damping;
+
+/// The nonlinear run of one map cell: [`MAP_PROTOCOL`] for [`ex::SWEEP_RUN_S`] at this α and
+/// β, γ = δ = 1, with `base`'s sensors (cut-off, order, roll-off, delay), hats and torque
+/// source, as the report's α sweep runs. The operator's hand is in the linear picture only
+/// (the nonlinear hand is Sec. 4.5's handling experiment).
+pub fn map_cell(base: &LoopParams, alpha: f64, beta: f64) -> Result<Behaviour, ParamError> {
+    check_range("alpha", alpha, 0.0, MAP_ALPHA_MAX)?;
+    check_range("beta", beta, 0.0, MAP_BETA_MAX)?;
+    let sc = Scenario::variable(
+        "map",
+        "stability map",
+        MAP_PROTOCOL,
+        Compensation::new(alpha, beta, 1.0, 1.0),
+        ex::SWEEP_RUN_S,
+    );
+    let params = LoopParams {
+        sensors: base.sensors,
+        hat_errors: base.hat_errors,
+        torque_source: base.torque_source,
+        ..sc.params
+    };
+    Ok(classify(&ex::run(params, Hand::Free, ex::SWEEP_RUN_S)?))
+}
