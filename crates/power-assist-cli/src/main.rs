@@ -3,6 +3,8 @@
 //! - `power-assist reproduce [--json] [--svg DIR]`: the paper-versus-model table of Sec. 4,
 //!   and SVG figures in the manner of Figs. 7, 8 and 9.
 //! - `power-assist simulate [flags]`: one configuration, CSV on standard output.
+//! - `power-assist stability [flags] [--json]`: the linearised loop's modes, α limit and
+//!   ringing α; `power-assist stability-map [--nonlinear] [--json|--svg FILE]`: the α-β map.
 //! - `power-assist inverse-dynamics --arm ARM.json --q … --qd … --qdd …`: the n-link arm's
 //!   rigid-body terms of eq. (6) as JSON, to check against another library.
 //!
@@ -12,14 +14,14 @@
 mod figures;
 mod inverse_dynamics;
 mod simulate;
+mod stability;
 
 use std::process::ExitCode;
 
 use power_assist::error::echo;
 use power_assist::report::{self, Row};
 
-const USAGE: &str =
-    "usage: power-assist reproduce [--json] [--svg DIR] | power-assist simulate [--help]";
+const USAGE: &str = "usage: power-assist reproduce [--json] [--svg DIR] | simulate [--help] | stability [--help] | stability-map [--help] | inverse-dynamics";
 
 fn main() -> ExitCode {
     let args = match arguments() {
@@ -30,6 +32,8 @@ fn main() -> ExitCode {
         Some("reproduce") => reproduce(&args[1..]),
         Some("simulate") => simulate::main(&args[1..]),
         Some("inverse-dynamics") => inverse_dynamics::main(&args[1..]),
+        Some("stability") => stability::stability(&args[1..]),
+        Some("stability-map") => stability::stability_map(&args[1..]),
         Some("--help" | "-h" | "help") => Ok(format!("{USAGE}\n")),
         Some(other) => Err(format!("unknown command '{}'; {USAGE}", echo(other))),
         None => Err(USAGE.to_string()),

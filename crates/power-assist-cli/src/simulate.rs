@@ -55,7 +55,7 @@ pub fn help() -> String {
 }
 
 /// A flag's number, refused with the flag and its range unless valid.
-fn value(flag: &str, v: Option<&String>, spec: &Spec) -> Result<f64, String> {
+pub(crate) fn value(flag: &str, v: Option<&String>, spec: &Spec) -> Result<f64, String> {
     let range = format!("a number in [{}, {}]", number(spec.min), number(spec.max));
     let s = v.ok_or_else(|| format!("{flag} needs a value: {range}"))?;
     let x: f64 = s
@@ -166,21 +166,7 @@ fn other_flag<'a>(
             })?;
         }
         "--ideal-sensors" => r.ideal = true,
-        "--hat-error" => {
-            let v = it.next().ok_or(
-                "--hat-error needs NAME=REL, NAME in J, Fb, Fc, g, Kt, Ka, REL in [-0.5, 0.5]",
-            )?;
-            let (name, rel) = v.split_once('=').ok_or_else(|| {
-                format!(
-                    "--hat-error must be NAME=REL (e.g. J=0.05), got '{}'",
-                    echo(v)
-                )
-            })?;
-            let rel = value("--hat-error", Some(&rel.to_string()), &params::HAT_J)?;
-            r.hats
-                .set(name, rel)
-                .map_err(|e| format!("--hat-error: {e}"))?;
-        }
+        "--hat-error" => hat_error(it.next(), &mut r.hats)?,
         "--torque-source" => {
             r.source = match it.next().map(String::as_str) {
                 Some("current") => TorqueSource::Current,
@@ -201,6 +187,20 @@ fn other_flag<'a>(
         }
     }
     Ok(true)
+}
+
+/// `--hat-error NAME=REL`: sets one identification error, refused by name with its range.
+pub(crate) fn hat_error(v: Option<&String>, hats: &mut HatErrors) -> Result<(), String> {
+    let v =
+        v.ok_or("--hat-error needs NAME=REL, NAME in J, Fb, Fc, g, Kt, Ka, REL in [-0.5, 0.5]")?;
+    let (name, rel) = v.split_once('=').ok_or_else(|| {
+        format!(
+            "--hat-error must be NAME=REL (e.g. J=0.05), got '{}'",
+            echo(v)
+        )
+    })?;
+    let rel = value("--hat-error", Some(&rel.to_string()), &params::HAT_J)?;
+    hats.set(name, rel).map_err(|e| format!("--hat-error: {e}"))
 }
 
 /// Parses the flags, runs, and returns the CSV. Everything is validated before anything runs.

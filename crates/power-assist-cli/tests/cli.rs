@@ -338,3 +338,77 @@ fn inverse_dynamics_refuses_bad_input_by_name() {
         .contains("missing field `mass_kg`"));
     let _ = std::fs::remove_file(bad);
 }
+
+#[test]
+fn stability_json_reports_modes_of_its_matrix_and_the_limits() {
+    let out = cli(&["stability", "--beta", "0.5", "--json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let modes = v["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), v["state_matrix"].as_array().unwrap().len());
+    for m in modes {
+        for k in ["re", "im", "frequency_hz", "damping_ratio"] {
+            assert!(m[k].as_f64().unwrap().is_finite(), "{k} in {m}");
+        }
+    }
+    // The README's numbers at β = 0.5: limit 1.038 at 1.07 Hz, ringing from 0.948.
+    let limit = v["alpha_limit"].as_f64().unwrap();
+    assert!((limit - 1.0376).abs() < 1e-3, "{limit}");
+    assert!((v["limit_frequency_hz"].as_f64().unwrap() - 1.070).abs() < 0.01);
+    assert!((v["ringing_alpha"].as_f64().unwrap() - 0.948).abs() < 2e-3);
+}
+
+#[test]
+fn stability_flags_are_refused_by_name_with_their_range() {
+    for (args, msg) in [
+        (
+            &["stability", "--beta", "1.5"][..],
+            "--beta must be a number in [0, 1.2]",
+        ),
+        (
+            &["stability", "--filter-order", "3"][..],
+            "--filter-order must be a whole number (2 or 4)",
+        ),
+        (
+            &["stability", "--law", "gain-current"][..],
+            "--law must be variable or gain-voltage",
+        ),
+        (
+            &["stability-map", "--alpha-steps", "1"][..],
+            "--alpha-steps must be a whole number in [2, 100]",
+        ),
+        (
+            &["stability", "--hat-error", "J=0.9"][..],
+            "--hat-error must be a number in [-0.5, 0.5]",
+        ),
+    ] {
+        let out = cli(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(msg), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn the_nonlinear_map_fills_every_cell_and_reports_its_wall_time() {
+    let out = cli(&[
+        "stability-map",
+        "--nonlinear",
+        "--alpha-steps",
+        "4",
+        "--beta-steps",
+        "3",
+        "--json",
+    ]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let cells = v["cells"].as_array().unwrap();
+    assert_eq!(cells.len(), 12);
+    assert!(cells
+        .iter()
+        .all(|c| ["stable", "rings", "hunts", "runs away"].contains(&c.as_str().unwrap())));
+    assert!(v["wall_time_s"].as_f64().unwrap() > 0.0 && v["threads"].as_u64().unwrap() >= 1);
+    // β = 1.2 (the top row) has negative damping: it runs away at every α.
+    assert!(cells[8..].iter().all(|c| c == "runs away"), "{cells:?}");
+}

@@ -473,14 +473,23 @@ fn first_alpha(
     l: &LinearLoop,
     test: impl Fn(&LinearLoop) -> Result<bool, StabilityError>,
 ) -> Result<Option<f64>, StabilityError> {
-    let n = (ALPHA_SCAN_MAX / ALPHA_SCAN_STEP).round() as usize;
+    first_alpha_on(l, test, (ALPHA_SCAN_MAX, ALPHA_SCAN_STEP, ALPHA_RESOLUTION))
+}
+
+/// [`first_alpha`] on a grid (top, step, resolution).
+fn first_alpha_on(
+    l: &LinearLoop,
+    test: impl Fn(&LinearLoop) -> Result<bool, StabilityError>,
+    (max, step, resolution): (f64, f64, f64),
+) -> Result<Option<f64>, StabilityError> {
+    let n = (max / step).round() as usize;
     let mut below = 0.0;
     for k in 0..=n {
-        let alpha = (k as f64 * ALPHA_SCAN_STEP).min(ALPHA_SCAN_MAX);
+        let alpha = (k as f64 * step).min(max);
         if test(&l.at_alpha(alpha))? {
             let mut top = alpha;
             if k > 0 {
-                while top - below > ALPHA_RESOLUTION {
+                while top - below > resolution {
                     let mid = 0.5 * (below + top);
                     if test(&l.at_alpha(mid))? {
                         top = mid;
@@ -530,15 +539,92 @@ pub fn ringing_alpha(
     }))
 }
 
+/// The map's boundaries are found on a coarser grid than [`alpha_limit`]'s: a 0.02 scan
+/// refined to 0.001, finer than any map's cells.
+pub const MAP_SCAN: (f64, f64, f64) = (MAP_ALPHA_MAX, 0.02, 1e-3);
+
+/// The α-β stability map: the linear limit and ringing boundary for each β, and the
+/// nonlinear behaviour of each cell once computed ([`map_cell`]; the CLI runs them on every
+/// core, the page a few per frame).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StabilityMap {
+    /// The grid's α values, 0 to [`MAP_ALPHA_MAX`].
+    pub alphas: Vec<f64>,
+    /// The grid's β values, 0 to [`MAP_BETA_MAX`].
+    pub betas: Vec<f64>,
+    /// The linear α limit for each β (`None`: stable up to [`MAP_ALPHA_MAX`]; 0: unstable
+    /// at any α).
+    pub limit: Vec<Option<f64>>,
+    /// The linear visible-ringing α for each β under [`MAP_PROTOCOL`].
+    pub ringing: Vec<Option<f64>>,
+    /// Each cell's nonlinear behaviour, row by row (β), `None` until computed.
+    pub cells: Vec<Option<Behaviour>>,
+}
+
+/// Grid sizes the map accepts.
+pub const MAP_STEPS: (usize, usize) = (2, 100);
+
+impl StabilityMap {
+    /// The map of `l` (its α and β ignored; its winch without the auxiliary weight, as
+    /// [`MAP_PROTOCOL`] runs) on `alpha_steps` × `beta_steps` points, with the linear
+    /// boundaries and no nonlinear cell yet.
+    pub fn linear(
+        l: &LinearLoop,
+        alpha_steps: usize,
+        beta_steps: usize,
+    ) -> Result<Self, StabilityError> {
+        for (name, n) in [("alpha_steps", alpha_steps), ("beta_steps", beta_steps)] {
+            if !(MAP_STEPS.0..=MAP_STEPS.1).contains(&n) {
+                return Err(ParamError::OutOfRange {
+                    name,
+                    min: MAP_STEPS.0 as f64,
+                    max: MAP_STEPS.1 as f64,
+                    got: n as f64,
+                }
+                .into());
+            }
+        }
+        let grid = |max: f64, n: usize| -> Vec<f64> {
+            (0..n).map(|i| max * i as f64 / (n - 1) as f64).collect()
+        };
+        let alphas = grid(MAP_ALPHA_MAX, alpha_steps);
+        let betas = grid(MAP_BETA_MAX, beta_steps);
+        let plain = LinearLoop {
+            winch: WinchParams {
+                aux_mass_kg: 0.0,
+                ..l.winch
+            },
+            ..*l
+        };
+        let mut limit = Vec::with_capacity(betas.len());
+        let mut ringing = Vec::with_capacity(betas.len());
+        for &beta in &betas {
+            let at = LinearLoop { beta, ..plain };
+            limit.push(first_alpha_on(&at, LinearLoop::unstable, MAP_SCAN)?);
+            ringing.push(first_alpha_on(&at, |x| x.rings(MAP_PROTOCOL), MAP_SCAN)?);
+        }
+        Ok(Self {
+            cells: vec![None; alphas.len() * betas.len()],
+            alphas,
+            betas,
+            limit,
+            ringing,
+        })
+    }
+
+    /// (α, β) of cell `k` (row by row).
+    pub fn cell_point(&self, k: usize) -> Option<(f64, f64)> {
+        let na = self.alphas.len();
+        Some((*self.alphas.get(k % na)?, *self.betas.get(k / na)?))
+    }
+}
+
 /// One α of the root locus and the poles there, least stable first.
 pub type LocusPoint = (f64, Vec<Complex<f64>>);
 
 /// The root locus over α: the poles at each of `steps` + 1 values from 0 to
 /// [`MAP_ALPHA_MAX`].
-pub fn root_locus(
-    l: &LinearLoop,
-    steps: usize,
-) -> Result<Vec<LocusPoint>, StabilityError> {
+pub fn root_locus(l: &LinearLoop, steps: usize) -> Result<Vec<LocusPoint>, StabilityError> {
     let steps = steps.clamp(1, 10_000);
     (0..=steps)
         .map(|k| {

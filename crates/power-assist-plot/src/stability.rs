@@ -1,0 +1,428 @@
+//! The stability lab's two charts, drawn once for the page's canvas and the CLI's SVG: the
+//! s-plane with the poles and their root locus over α, and the α-β stability map.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use power_assist::experiments::{Protocol, PRESETS};
+use power_assist::stability::{
+    alpha_limit, root_locus, Behaviour, LinearLoop, StabilityError, StabilityMap, MAP_ALPHA_MAX,
+};
+
+use crate::{sig3, PALETTE};
+
+/// Sec. 4.4's reported hunting frequencies, drawn as the target band.
+pub const PAPER_HUNTING_HZ: (f64, f64) = (0.7, 1.3);
+/// Steps of the root locus over α from 0 to [`MAP_ALPHA_MAX`] (0.01 apart).
+pub const LOCUS_STEPS: usize = 110;
+
+/// The s-plane: real part (1/s) across, frequency (Hz, Im λ / 2π) up.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct PolePlot {
+    /// Caption.
+    pub title: String,
+    /// The present poles, (Re λ, Im λ / 2π).
+    pub poles: Vec<(f64, f64)>,
+    /// The root locus: every pole at every α of the sweep, same units, with its α.
+    pub locus: Vec<(f64, f64, f64)>,
+    /// The least stable oscillatory pole and its label (its frequency and damping ratio).
+    pub dominant: Option<(f64, f64, String)>,
+    /// Whether the dominant pole is marked as ringing (its damping below the visible-ringing
+    /// threshold).
+    pub rings: bool,
+    /// Where the locus crosses into the right half-plane: (frequency in Hz, label).
+    pub crossing: Option<(f64, String)>,
+    /// A target frequency band drawn across the plane (the paper's hunting, 0.7-1.3 Hz).
+    pub band_hz: Option<(f64, f64)>,
+    /// Real-part range.
+    pub x_range: (f64, f64),
+    /// Frequency range.
+    pub y_range: (f64, f64),
+}
+
+/// Light shading of the unstable half-plane and of the target band.
+const UNSTABLE_FILL: RGBColor = RGBColor(250, 224, 214);
+const BAND_FILL: RGBColor = RGBColor(214, 234, 248);
+const LOCUS: RGBColor = RGBColor(150, 150, 150);
+
+/// Draws the s-plane.
+pub fn draw_poles<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    p: &PolePlot,
+    font_px: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&WHITE)?;
+    let font = ("sans-serif", font_px).into_font();
+    let titled = area.titled(&p.title, font.clone())?;
+    let ((x0, x1), (y0, y1)) = (p.x_range, p.y_range);
+    let mut ctx = ChartBuilder::on(&titled)
+        .margin(font_px / 2)
+        .x_label_area_size(font_px * 3)
+        .y_label_area_size(font_px * 4)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    ctx.configure_mesh()
+        .x_desc("real part (1/s): left decays faster")
+        .y_desc("frequency (Hz)")
+        .x_label_formatter(&|v| sig3(*v))
+        .y_label_formatter(&|v| sig3(*v))
+        .x_labels(6)
+        .y_labels(7)
+        .label_style(font.clone())
+        .axis_desc_style(font.clone())
+        .light_line_style(RGBColor(240, 240, 240))
+        .max_light_lines(2)
+        .draw()?;
+    ctx.draw_series(std::iter::once(Rectangle::new(
+        [(0.0, y0), (x1.max(0.0), y1)],
+        UNSTABLE_FILL.filled(),
+    )))?;
+    if let Some((lo, hi)) = p.band_hz {
+        for (a, b) in [(lo, hi), (-hi, -lo)] {
+            ctx.draw_series(std::iter::once(Rectangle::new(
+                [(x0, a), (x1, b)],
+                BAND_FILL.filled(),
+            )))?;
+        }
+        ctx.draw_series(std::iter::once(Text::new(
+            format!("the paper's hunting, {}-{} Hz", sig3(lo), sig3(hi)),
+            (x0 + 0.02 * (x1 - x0), hi),
+            font.clone(),
+        )))?;
+    }
+    // The stability boundary: the imaginary axis.
+    ctx.draw_series(std::iter::once(PathElement::new(
+        vec![(0.0, y0), (0.0, y1)],
+        ShapeStyle::from(&RGBColor(213, 94, 0)).stroke_width(2),
+    )))?;
+    ctx.draw_series(std::iter::once(Text::new(
+        "unstable →",
+        (0.0, y0 + 0.04 * (y1 - y0)),
+        font.clone().color(&RGBColor(150, 50, 0)),
+    )))?;
+    let inside = |x: f64, y: f64| x >= x0 && x <= x1 && y >= y0 && y <= y1;
+    ctx.draw_series(
+        p.locus
+            .iter()
+            .filter(|(x, y, _)| inside(*x, *y))
+            .map(|&(x, y, _)| Circle::new((x, y), 1, LOCUS.filled())),
+    )?;
+    let pole_style = ShapeStyle::from(&PALETTE[0]).stroke_width(3);
+    ctx.draw_series(
+        p.poles
+            .iter()
+            .filter(|(x, y)| inside(*x, *y))
+            .map(|&(x, y)| Cross::new((x, y), font_px as i32 / 2, pole_style)),
+    )?;
+    if let Some((x, y, label)) = &p.dominant {
+        if inside(*x, *y) {
+            let color = if p.rings {
+                RGBColor(200, 40, 0)
+            } else {
+                PALETTE[0]
+            };
+            ctx.draw_series(std::iter::once(Circle::new(
+                (*x, *y),
+                font_px as i32 * 3 / 4,
+                ShapeStyle::from(&color).stroke_width(2),
+            )))?;
+            let text = if p.rings {
+                format!("rings: {label}")
+            } else {
+                label.clone()
+            };
+            // Label left of the pole near the axis, where the plane is empty.
+            let tx = (*x - 0.45 * (x1 - x0)).max(x0);
+            ctx.draw_series(std::iter::once(Text::new(
+                text,
+                (tx, *y + 0.06 * (y1 - y0)),
+                font.clone().color(&color),
+            )))?;
+        }
+    }
+    if let Some((f, label)) = &p.crossing {
+        if *f >= y0 && *f <= y1 {
+            ctx.draw_series(std::iter::once(Circle::new((0.0, *f), 4, RED.filled())))?;
+            ctx.draw_series(std::iter::once(Text::new(
+                label.clone(),
+                (x0 + 0.4 * (x1 - x0), *f - 0.08 * (y1 - y0)),
+                font.clone().color(&RGBColor(150, 50, 0)),
+            )))?;
+        }
+    }
+    let off = p.poles.iter().filter(|(x, y)| !inside(*x, *y)).count();
+    if off > 0 {
+        ctx.draw_series(std::iter::once(Text::new(
+            format!("{off} fast poles off the chart (left)"),
+            (x0 + 0.02 * (x1 - x0), y0 + 0.1 * (y1 - y0)),
+            font,
+        )))?;
+    }
+    area.present()?;
+    Ok(())
+}
+
+/// One category of the map's cells: a name and a colour.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Category {
+    /// Legend text.
+    pub name: &'static str,
+    /// Fill.
+    pub color: RGBColor,
+}
+
+/// The map's categories in legend order: stable, rings, hunts, runs away (colour-blind safe,
+/// light to dark).
+pub const MAP_CATEGORIES: [Category; 4] = [
+    Category {
+        name: "stable",
+        color: RGBColor(222, 235, 247),
+    },
+    Category {
+        name: "rings",
+        color: RGBColor(240, 200, 110),
+    },
+    Category {
+        name: "hunts",
+        color: RGBColor(213, 94, 0),
+    },
+    Category {
+        name: "runs away",
+        color: RGBColor(90, 60, 110),
+    },
+];
+
+/// The α-β stability map.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct MapPlot {
+    /// Caption.
+    pub title: String,
+    /// α of each column's centre.
+    pub alphas: Vec<f64>,
+    /// β of each row's centre.
+    pub betas: Vec<f64>,
+    /// Each cell's category (index into [`MAP_CATEGORIES`]), row by row (β), `None` while not
+    /// yet computed.
+    pub cells: Vec<Option<usize>>,
+    /// The linear stability boundary, (α, β) points.
+    pub limit: Vec<(f64, f64)>,
+    /// The linear visible-ringing boundary.
+    pub ringing: Vec<(f64, f64)>,
+    /// Marked points with labels (the paper's presets).
+    pub points: Vec<(f64, f64, String)>,
+    /// The present settings.
+    pub present: Option<(f64, f64)>,
+    /// α range.
+    pub x_range: (f64, f64),
+    /// β range.
+    pub y_range: (f64, f64),
+}
+
+/// Draws the map.
+pub fn draw_map<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    m: &MapPlot,
+    font_px: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&WHITE)?;
+    let font = ("sans-serif", font_px).into_font();
+    let titled = area.titled(&m.title, font.clone())?;
+    let (legend, plot) = titled.split_vertically(font_px * 2);
+    let mut x = i32::try_from(font_px * 3).unwrap_or(0);
+    let lines = [
+        ("linear limit", ShapeStyle::from(&BLACK).stroke_width(3)),
+        (
+            "linear ringing",
+            ShapeStyle::from(&RGBColor(0, 114, 178)).stroke_width(2),
+        ),
+    ];
+    for c in MAP_CATEGORIES {
+        legend.draw(&Rectangle::new(
+            [(x, 2), (x + font_px as i32, 2 + font_px as i32)],
+            c.color.filled(),
+        ))?;
+        legend.draw(&Text::new(
+            c.name,
+            (x + font_px as i32 + 4, 2),
+            font.clone(),
+        ))?;
+        x += font_px as i32 * (2 + c.name.len() as i32 / 2) + 8;
+    }
+    for (name, style) in lines {
+        let mid = 2 + font_px as i32 / 2;
+        legend.draw(&PathElement::new(
+            vec![(x, mid), (x + font_px as i32 * 2, mid)],
+            style,
+        ))?;
+        legend.draw(&Text::new(
+            name,
+            (x + font_px as i32 * 2 + 4, 2),
+            font.clone(),
+        ))?;
+        x += font_px as i32 * (3 + name.len() as i32 / 2) + 8;
+    }
+    let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
+    let mut ctx = ChartBuilder::on(&plot)
+        .margin(font_px / 2)
+        .x_label_area_size(font_px * 3)
+        .y_label_area_size(font_px * 4)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    ctx.configure_mesh()
+        .x_desc("inertia compensation α")
+        .y_desc("viscous compensation β")
+        .x_label_formatter(&|v| sig3(*v))
+        .y_label_formatter(&|v| sig3(*v))
+        .x_labels(6)
+        .y_labels(7)
+        .label_style(font.clone())
+        .axis_desc_style(font.clone())
+        .disable_mesh()
+        .draw()?;
+    let half = |v: &[f64], i: usize| -> (f64, f64) {
+        let step = if v.len() > 1 {
+            (v[1] - v[0]).abs()
+        } else {
+            1.0
+        };
+        (v[i] - 0.5 * step, v[i] + 0.5 * step)
+    };
+    let (na, nb) = (m.alphas.len(), m.betas.len());
+    let cells = (0..nb).flat_map(|j| (0..na).map(move |i| (i, j)));
+    ctx.draw_series(cells.filter_map(|(i, j)| {
+        let c = (*m.cells.get(j * na + i)?)?;
+        let (a0, a1) = half(&m.alphas, i);
+        let (b0, b1) = half(&m.betas, j);
+        Some(Rectangle::new(
+            [(a0.max(x0), b0.max(y0)), (a1.min(x1), b1.min(y1))],
+            MAP_CATEGORIES[c.min(3)].color.filled(),
+        ))
+    }))?;
+    for (pts, (_, style)) in [(&m.limit, lines[0]), (&m.ringing, lines[1])] {
+        let inside: Vec<(f64, f64)> = pts
+            .iter()
+            .copied()
+            .filter(|(a, b)| a.is_finite() && b.is_finite())
+            .map(|(a, b)| (a.clamp(x0, x1), b))
+            .collect();
+        ctx.draw_series(std::iter::once(PathElement::new(inside, style)))?;
+    }
+    for (a, b, label) in &m.points {
+        ctx.draw_series(std::iter::once(TriangleMarker::new(
+            (*a, *b),
+            font_px as i32 / 3,
+            BLACK.filled(),
+        )))?;
+        ctx.draw_series(std::iter::once(Text::new(
+            label.clone(),
+            (*a, *b),
+            ("sans-serif", font_px * 4 / 5).into_font(),
+        )))?;
+    }
+    if let Some((a, b)) = m.present {
+        let style = ShapeStyle::from(&RGBColor(0, 114, 178)).stroke_width(3);
+        ctx.draw_series(std::iter::once(Circle::new(
+            (a, b),
+            font_px as i32 * 2 / 3,
+            style,
+        )))?;
+        ctx.draw_series(std::iter::once(Text::new(
+            "you",
+            (a, b - 0.05 * (y1 - y0)),
+            font.color(&RGBColor(0, 80, 140)),
+        )))?;
+    }
+    area.present()?;
+    Ok(())
+}
+
+/// The s-plane of `l`: its poles, the root locus over α for its β and mismatches, the
+/// dominant oscillation (marked ringing when the linear step response rings by the report's
+/// rule), and the crossing into the right half-plane.
+pub fn pole_plot(l: &LinearLoop) -> Result<PolePlot, StabilityError> {
+    const TAU: f64 = std::f64::consts::TAU;
+    let poles: Vec<(f64, f64)> = l.poles()?.iter().map(|z| (z.re, z.im / TAU)).collect();
+    let mut locus = Vec::new();
+    for (alpha, ps) in root_locus(l, LOCUS_STEPS)? {
+        locus.extend(ps.iter().map(|z| (z.re, z.im / TAU, alpha)));
+    }
+    let dominant = l.dominant_oscillation()?.map(|m| {
+        (
+            m.real_per_s,
+            m.frequency_hz,
+            format!("{} Hz, ζ = {}", sig3(m.frequency_hz), sig3(m.damping_ratio)),
+        )
+    });
+    let crossing = alpha_limit(l)?.map(|c| {
+        (
+            c.frequency_hz,
+            format!(
+                "unstable from α = {} at {} Hz",
+                sig3(c.alpha),
+                sig3(c.frequency_hz)
+            ),
+        )
+    });
+    Ok(PolePlot {
+        title: format!(
+            "Poles at α = {}, β = {} (grey: α from 0 to {})",
+            sig3(l.alpha),
+            sig3(l.beta),
+            sig3(MAP_ALPHA_MAX)
+        ),
+        poles,
+        locus,
+        dominant,
+        rings: l.rings(Protocol::Step)?,
+        crossing,
+        band_hz: Some(PAPER_HUNTING_HZ),
+        x_range: (-50.0, 10.0),
+        y_range: (-9.0, 9.0),
+    })
+}
+
+/// The map's picture: its cells, its boundaries, the paper's presets as points and the
+/// present (α, β).
+pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>) -> MapPlot {
+    let edge = |v: &Option<f64>| v.unwrap_or(MAP_ALPHA_MAX + 0.05);
+    // A staircase at the grid's resolution: each β row's boundary spans the row, so a jump
+    // (β > 1 is unstable at any α) reads as a jump, not as a slope between rows.
+    let half = if m.betas.len() > 1 {
+        0.5 * (m.betas[1] - m.betas[0])
+    } else {
+        0.5
+    };
+    let line = |v: &[Option<f64>]| -> Vec<(f64, f64)> {
+        v.iter()
+            .zip(&m.betas)
+            .flat_map(|(a, b)| [(edge(a), (b - half).max(0.0)), (edge(a), b + half)])
+            .collect()
+    };
+    let points = PRESETS
+        .iter()
+        .filter(|p| {
+            p.id.starts_with("fig9") || p.id == "fig7a" || p.id == "fig7b" || p.id == "fig8b"
+        })
+        .map(|p| {
+            (
+                p.gains.0,
+                p.gains.1,
+                p.id.trim_start_matches("fig").to_string(),
+            )
+        })
+        .collect();
+    MapPlot {
+        title: "Where the loop hunts: α-β map (released at 60 rad/s)".into(),
+        alphas: m.alphas.clone(),
+        betas: m.betas.clone(),
+        cells: m
+            .cells
+            .iter()
+            .map(|c| c.and_then(|b| Behaviour::ALL.iter().position(|x| *x == b)))
+            .collect(),
+        limit: line(&m.limit),
+        ringing: line(&m.ringing),
+        points,
+        present,
+        x_range: (0.0, MAP_ALPHA_MAX + 0.05),
+        y_range: (-0.05, 1.25),
+    }
+}
