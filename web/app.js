@@ -22,6 +22,14 @@ let frame = 0;
 const perf = { frames: 0, workMs: 0, maxMs: 0, samples: [] };
 window.__perf = perf;
 
+// A slider's value in three significant digits without trailing zeros after the point
+// (300 stays 300, 0.50 reads 0.5; a regex that also ate the zeros of 300 read it as 3).
+function sliderText(value) {
+  const t = Number(value).toPrecision(3);
+  const plain = t.includes('e') ? String(Number(t)) : t;
+  return plain.includes('.') ? plain.replace(/0+$/, '').replace(/\.$/, '') : plain;
+}
+
 function showMessage(text) { $('message').textContent = text; }
 
 function readControls() {
@@ -42,9 +50,14 @@ function writeControls(s) {
     if (c.type === 'checkbox') c.checked = Boolean(v);
     else c.value = String(v);
   }
+  // The stability lab's α and β sliders mirror the assist law's.
+  for (const m of document.querySelectorAll('[data-mirror]')) {
+    const v = s[m.dataset.mirror];
+    if (v !== undefined) m.value = String(v);
+  }
   for (const o of document.querySelectorAll('output')) {
     const input = $(o.htmlFor.value);
-    if (input) o.textContent = Number(input.value).toPrecision(3).replace(/\.?0+$/, '');
+    if (input) o.textContent = sliderText(input.value);
   }
   disableIdleControls(s.law);
 }
@@ -69,6 +82,7 @@ function persist() {
   history.replaceState(null, '', `${location.pathname}?${q}`);
   $('share-url').value = location.href;
   try { localStorage.setItem(STORE, json); } catch (_) { /* private mode: the URL still holds them */ }
+  scheduleStability();
 }
 
 // Applies a settings object; on refusal shows the message and keeps the last good settings.
@@ -282,6 +296,113 @@ function tick(now) {
   }
 }
 
+// The stability lab: the poles and the map follow the settings, a little after the last
+// change (a slider drag moves them several times a second), and only once on screen.
+let stabilityTimer = null;
+let stabilityVisible = false;
+const mapJob = { running: false, started: 0 };
+
+function scheduleStability() {
+  if (!stabilityVisible || stabilityTimer !== null) return;
+  stabilityTimer = setTimeout(() => { stabilityTimer = null; updateStability(); }, 80);
+}
+
+const fmt3 = (v) => (v === null || v === undefined ? 'no (up to 2)' : Number(v).toPrecision(3));
+
+function updateStability() {
+  const panel = $('stability-panel');
+  const st = JSON.parse(lab.stability_json());
+  panel.dataset.ok = String(st.ok);
+  if (!st.ok) {
+    $('stability-note').textContent = st.note;
+    for (const id of ['stab-frequency', 'stab-damping', 'stab-rings', 'stab-ringing', 'stab-limit']) $(id).textContent = '–';
+  } else {
+    const d = st.dominant;
+    $('stab-frequency').textContent = d ? d.frequency_hz.toFixed(2) : '–';
+    $('stab-damping').textContent = d ? d.damping_ratio.toFixed(3) : '–';
+    panel.dataset.damping = d ? String(d.damping_ratio) : '';
+    panel.dataset.frequency = d ? String(d.frequency_hz) : '';
+    $('stab-rings').textContent = st.rings ? 'yes' : 'no';
+    $('stab-ringing').textContent = fmt3(st.ringing_alpha);
+    $('stab-limit').textContent = st.alpha_limit === null ? 'no (up to 2)'
+      : `${fmt3(st.alpha_limit)} at ${st.limit_frequency_hz.toFixed(2)} Hz`;
+    $('stability-note').textContent = st.rings
+      ? `At α = ${st.alpha.toFixed(2)} the loop rings: a pull or a stop makes it swing at ${d.frequency_hz.toFixed(2)} Hz.`
+      : '';
+    const poles = $('poles-plot');
+    lab.draw_poles(poles, sizeCanvas(poles));
+  }
+  if (!mapJob.running && lab.map_stale() && st.ok) {
+    const simulated = JSON.parse(lab.map_work(0, () => performance.now())).done > 0;
+    if (simulated) {
+      // A simulated map is kept until the student simulates again: it is never thrown away.
+      $('map-progress').textContent = 'The map was simulated for earlier settings: simulate again to see these.';
+    } else {
+      // A first look, or other hardware: the linear lines for these settings (no simulation).
+      lab.map_start(23, 13, false);
+      $('map-progress').textContent = 'The lines are the linear model for these settings; simulate to colour the cells.';
+    }
+  }
+  drawMap();
+}
+
+function drawMap() {
+  const map = $('map-plot');
+  lab.draw_map(map, sizeCanvas(map));
+}
+
+function mapWork() {
+  if (!mapJob.running) return;
+  // A few milliseconds at a time between frames: the page keeps its 60 frames a second.
+  const p = JSON.parse(lab.map_work(6, () => performance.now()));
+  $('map-progress').textContent = `Simulated ${p.done} of ${p.total} runs…`;
+  if (p.done % 8 === 0 || !p.running) drawMap();
+  if (p.running) { setTimeout(mapWork, 0); return; }
+  mapJob.running = false;
+  $('map-run').disabled = false;
+  $('map-stop').disabled = true;
+  const s = ((performance.now() - mapJob.started) / 1000).toFixed(1);
+  $('map-progress').textContent = `Simulated all ${p.total} runs in ${s} s. Cells: the full simulation; lines: the linear model.`;
+  $('stability-panel').dataset.mapDone = 'true';
+}
+
+function wireStability() {
+  const panel = $('stability-panel');
+  new IntersectionObserver((entries) => {
+    stabilityVisible = entries.some((e) => e.isIntersecting);
+    if (stabilityVisible) scheduleStability();
+  }).observe(panel);
+  for (const m of document.querySelectorAll('[data-mirror]')) {
+    m.addEventListener('input', () => {
+      const main = $(m.dataset.mirror);
+      main.value = m.value;
+      main.dispatchEvent(new Event('input'));
+    });
+  }
+  $('jhat-with-weight').addEventListener('click', () => {
+    const s = readControls();
+    s.preset = 'custom';
+    s.hat_j = Math.round(Lab.jhat_error_with_aux_weight() * 100) / 100; // the slider's 0.01 steps
+    s.aux_weight = false;
+    apply(s, 'Setting');
+  });
+  $('map-run').addEventListener('click', () => {
+    try { lab.map_start(23, 13, true); } catch (e) { showMessage(`Map refused: ${e.message}`); return; }
+    delete panel.dataset.mapDone;
+    mapJob.running = true;
+    mapJob.started = performance.now();
+    $('map-run').disabled = true;
+    $('map-stop').disabled = false;
+    mapWork();
+  });
+  $('map-stop').addEventListener('click', () => {
+    mapJob.running = false;
+    $('map-run').disabled = false;
+    $('map-stop').disabled = true;
+    $('map-progress').textContent = 'Stopped: the coloured cells are the runs done so far.';
+  });
+}
+
 function wire() {
   const present = $('present-mode');
   present.addEventListener('change', () => { document.documentElement.classList.toggle('present', present.checked); });
@@ -385,7 +506,7 @@ function writeArmControls() {
   }
   for (const o of document.querySelectorAll('#arm-panel output')) {
     const input = $(o.htmlFor.value);
-    if (input) o.textContent = Number(input.value).toPrecision(3).replace(/\.?0+$/, '');
+    if (input) o.textContent = sliderText(input.value);
   }
   // As on the winch: what does nothing under the arm's law is disabled, with the reason.
   const virtual = s.law === 'virtual';
@@ -716,6 +837,7 @@ const armLab = new ArmLab();
 window.__armLab = armLab;
 writeArmControls();
 wire();
+wireStability();
 wireArm();
 wireLessons();
 updateReport();

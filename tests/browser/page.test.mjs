@@ -160,7 +160,7 @@ test('CSV export contains the run with the CLI columns', async () => {
 
 test('exported settings name their build and import again unchanged', async () => {
   const { page, context } = await openPage(browser, `${server.url}?preset=fig8b`);
-  const before = await page.evaluate(() => window.__lab.settings_json());
+  const exported = await page.evaluate(() => window.__lab.settings_json());
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
   const file = path.join(ARTIFACTS, 'settings.json');
   await download.saveAs(file);
@@ -168,7 +168,7 @@ test('exported settings name their build and import again unchanged', async () =
   assert.match(saved.build, /^Power Assist Lab \d+\.\d+\.\d+\+[0-9a-f]{12}/);
   await page.selectOption('#preset', 'fig7a');
   await page.setInputFiles('#import-json', file);
-  await page.waitForFunction((s) => window.__lab.settings_json() === s, before, { timeout: 5_000 });
+  await page.waitForFunction((s) => window.__lab.settings_json() === s, exported, { timeout: 5_000 });
   assert.equal(await page.textContent('#message'), '');
   assert.match(await page.textContent('#build-label'), /^Power Assist Lab \d+\.\d+\.\d+\+/);
   await context.close();
@@ -425,7 +425,7 @@ test('a first visit opens on the Intro, which invites a drag and answers it in n
 test('every lesson can be walked: predict, do the task, see the observation', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
   const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
-  assert.ok(lessons.length >= 10);
+  assert.ok(lessons.length >= 12);
   for (const l of lessons) {
     if (await page.isVisible('#all-lessons')) await page.click('#all-lessons');
     const item = `#lessons li[data-lesson="${l.id}"] button`;
@@ -456,6 +456,15 @@ test('every lesson can be walked: predict, do the task, see the observation', as
       }
       await page.waitForTimeout(400);
       await page.mouse.up();
+    } else if (/raise α/.test(task)) {
+      // The keyboard on the stability lab's α slider, 0.01 a press.
+      await page.locator('#stab-alpha').scrollIntoViewIfNeeded();
+      await page.focus('#stab-alpha');
+      for (let i = 0; i < 45; i += 1) await page.keyboard.press('ArrowRight');
+    } else if (/roll-off between 10 and 20 Hz/.test(task)) {
+      await page.locator('#rolloff').scrollIntoViewIfNeeded();
+      await page.focus('#rolloff');
+      for (let i = 0; i < 15; i += 1) await page.keyboard.press('ArrowRight');
     } else if (/hold ↓/.test(task)) {
       await page.focus('#scene');
       await page.keyboard.down('ArrowDown');

@@ -217,12 +217,12 @@ pub struct MapPlot {
     pub y_range: (f64, f64),
 }
 
-/// Draws the map.
+/// Draws the map; returns where the present point is, in the backend's pixels.
 pub fn draw_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     m: &MapPlot,
     font_px: u32,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+) -> Result<Option<(i32, i32)>, DrawingAreaErrorKind<DB::ErrorType>> {
     area.fill(&WHITE)?;
     let font = ("sans-serif", font_px).into_font();
     let titled = area.titled(&m.title, font.clone())?;
@@ -317,7 +317,9 @@ pub fn draw_map<DB: DrawingBackend>(
             ("sans-serif", font_px * 4 / 5).into_font(),
         )))?;
     }
+    let mut at = None;
     if let Some((a, b)) = m.present {
+        at = Some(ctx.backend_coord(&(a, b)));
         let style = ShapeStyle::from(&RGBColor(0, 114, 178)).stroke_width(3);
         ctx.draw_series(std::iter::once(Circle::new(
             (a, b),
@@ -331,7 +333,7 @@ pub fn draw_map<DB: DrawingBackend>(
         )))?;
     }
     area.present()?;
-    Ok(())
+    Ok(at)
 }
 
 /// The s-plane of `l`: its poles, the root locus over α for its β and mismatches, the

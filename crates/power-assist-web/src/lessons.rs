@@ -40,6 +40,18 @@ pub enum Goal {
         /// Metres.
         metres: f64,
     },
+    /// α (eq. 16) has been raised to at least this.
+    AlphaReached {
+        /// The α.
+        alpha: f64,
+    },
+    /// The linear loop rings at a frequency within this band.
+    HuntsInBand {
+        /// Lowest frequency, Hz.
+        lo_hz: f64,
+        /// Highest frequency, Hz.
+        hi_hz: f64,
+    },
 }
 
 /// One lesson.
@@ -87,8 +99,18 @@ fn wrong_coulomb_hat(s: &mut Settings) {
 
 fn free(_: &mut Settings) {}
 
+fn locus_start(s: &mut Settings) {
+    s.alpha = 0.5;
+    s.aux_weight = true;
+}
+
+fn paper_hunting(s: &mut Settings) {
+    s.alpha = 0.92;
+    s.aux_weight = true;
+}
+
 /// The lessons, in teaching order.
-pub const LESSONS: [Lesson; 10] = [
+pub const LESSONS: [Lesson; 12] = [
     Lesson {
         id: "feel-the-hand",
         title: "How can the motor feel your hand?",
@@ -200,6 +222,34 @@ pub const LESSONS: [Lesson; 10] = [
         equation: "eq. (15): T̂_o − T_o = (Ĵ − J)θ̈ + (F̂_b − F_b)θ̇ + (F̂_c − F_c) + …",
         figure: "Sec. 3.2",
         now_try: "In the Lab try a K̂_t error instead.",
+    },
+    Lesson {
+        id: "root-locus",
+        title: "Where do the poles go as α rises?",
+        question: "Each cross in the Stability lab is a mode of the loop. As you raise inertia compensation α from 0.5 to 0.95, where does the slow oscillating pair go?",
+        choices: ["Left: more compensation, more damping", "Right, towards the red line: it loses its damping", "Nowhere: α only changes the feel"],
+        answer: 1,
+        setup: Setup::Custom(locus_start),
+        task: "Open the Stability lab below the plots and raise α (its slider there or in Assist law) from 0.5 to 0.95, watching the circled pair.",
+        goal: Goal::AlphaReached { alpha: 0.95 },
+        explain: "The motor adds αĴ times the filtered, differentiated velocity. The 10 Hz filter delays that signal, so near α = 1 the motor pushes a little late, in step with the motion instead of against it: the slow pair's damping ratio falls towards zero and the grey locus crosses the red line at α ≈ 1.03.",
+        equation: "eq. (16) through the filter: J θ̈ = α Ĵ H(s) D(s) θ̇ + β F̂_b H(s) θ̇ − F_b θ̇ + T_o",
+        figure: "Sec. 4.4, Fig. 9",
+        now_try: "Raise β to 0.5: the crossing moves a little and the pair slows down.",
+    },
+    Lesson {
+        id: "mismatch-hunting",
+        title: "Make it hunt like the paper did",
+        question: "The model rings from α ≈ 0.92, as the paper's winch did, but at 1.5 Hz; the paper saw 0.7-1.3 Hz. Which hardware detail would bring the frequency down?",
+        choices: ["A heavier weight on the cord", "A slower differentiator (a 10-20 Hz roll-off)", "A faster computer"],
+        answer: 1,
+        setup: Setup::Custom(paper_hunting),
+        task: "In the Stability lab set the differentiator roll-off between 10 and 20 Hz and watch the frequency of the circled pair.",
+        goal: Goal::HuntsInBand { lo_hz: 0.7, hi_hz: 1.3 },
+        explain: "A real analogue differentiator is rolled off to keep tacho ripple out. Its lag adds to the filter's, so the phase the motor needs to push in step with the motion is reached at a lower frequency: the hunting frequency falls into the paper's range while the α where it starts hardly moves.",
+        equation: "D(s) = k s / ((τ s + 1)(s/ω_d + 1)), ω_d = 2π × roll-off",
+        figure: "Sec. 4.4",
+        now_try: "Put a hand on it: set the hand mass to 1 kg. Ringing now needs α above 1.1: why α = 0.85 felt fine by hand.",
     },
     Lesson {
         id: "arm-collision",

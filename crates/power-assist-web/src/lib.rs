@@ -9,6 +9,7 @@ mod hit;
 pub mod lessons;
 mod scene;
 pub mod settings;
+mod stability;
 
 use std::collections::VecDeque;
 
@@ -193,6 +194,7 @@ pub struct Lab {
     anchor_prev: Option<(f64, f64)>,
     grab_offset_m: f64,
     camera: Camera,
+    map: Option<stability::MapState>,
 }
 
 fn scenario_for(id: &str) -> Option<Scenario> {
@@ -241,6 +243,7 @@ impl Lab {
         let mut next = Self::build(s).map_err(js)?;
         next.camera = self.camera;
         next.frozen = self.frozen.take();
+        next.map = self.map.take();
         *self = next;
         Ok(())
     }
@@ -674,6 +677,8 @@ impl Lab {
             lessons::Goal::ArmRuns { .. } | lessons::Goal::ArmTipMoved { .. } => {
                 (false, "This lesson is on the arm scene.".into())
             }
+            lessons::Goal::AlphaReached { alpha } => self.observe_locus(alpha),
+            lessons::Goal::HuntsInBand { lo_hz, hi_hz } => self.observe_band(lo_hz, hi_hz),
             lessons::Goal::Protocol => match (&self.frozen, self.run) {
                 (Some(f), Run::Done | Run::Free)
                     if self.scenario.is_some_and(|s| s.id == f.preset) =>
@@ -772,6 +777,7 @@ impl Lab {
             anchor_prev: None,
             grab_offset_m: 0.0,
             camera: Camera::new(360.0, 520.0),
+            map: None,
         };
         lab.clear_records();
         lab.run = lab.protocol_of(lab.scenario.as_ref());

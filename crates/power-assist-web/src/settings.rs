@@ -69,6 +69,18 @@ pub struct Settings {
     pub aux_weight: bool,
     /// Ideal sensors.
     pub ideal_sensors: bool,
+    /// The low-pass filter's order, 2 or 4 (stability lab).
+    pub filter_order: f64,
+    /// A second roll-off of the differentiator, 0 for none (stability lab).
+    pub rolloff_hz: f64,
+    /// Computation delay in control periods (stability lab).
+    pub delay_samples: f64,
+    /// Mass of a hand holding the weight in the linear picture, 0 for none (stability lab).
+    pub hand_mass_kg: f64,
+    /// Its stiffness.
+    pub hand_stiffness: f64,
+    /// Its damping.
+    pub hand_damping: f64,
 }
 
 /// A number setting of the page: its key (JSON, URL and the slider's `data-key`) and the one
@@ -78,14 +90,35 @@ pub struct NumberSetting {
     pub key: &'static str,
     /// Its range and default.
     pub spec: &'static Spec,
+    /// Added after settings were first saved: a file, a link or a stored state without it
+    /// takes the default instead of being refused (nothing a student saved is lost).
+    pub optional: bool,
+    /// Only whole numbers are valid.
+    pub whole: bool,
 }
 
 const fn num(key: &'static str, spec: &'static Spec) -> NumberSetting {
-    NumberSetting { key, spec }
+    NumberSetting {
+        key,
+        spec,
+        optional: false,
+        whole: false,
+    }
+}
+
+/// A setting of the stability lab (new in 0.1's second wave): optional, see
+/// [`NumberSetting::optional`].
+const fn later(key: &'static str, spec: &'static Spec, whole: bool) -> NumberSetting {
+    NumberSetting {
+        key,
+        spec,
+        optional: true,
+        whole,
+    }
 }
 
 /// The winch scene's number settings.
-pub const NUMBERS: [NumberSetting; 14] = [
+pub const NUMBERS: [NumberSetting; 20] = [
     num("alpha", &params::ALPHA),
     num("beta", &params::BETA),
     num("gamma", &params::GAMMA),
@@ -100,6 +133,12 @@ pub const NUMBERS: [NumberSetting; 14] = [
     num("hat_kt", &params::HAT_KT),
     num("home_stiffness", &params::HOME_STIFFNESS),
     num("key_force_n", &params::KEY_FORCE),
+    later("filter_order", &params::FILTER_ORDER, true),
+    later("rolloff_hz", &params::DIFF_ROLLOFF_HZ, false),
+    later("delay_samples", &params::DELAY_SAMPLES, true),
+    later("hand_mass_kg", &params::HAND_MASS, false),
+    later("hand_stiffness", &params::HAND_STIFFNESS, false),
+    later("hand_damping", &params::HAND_DAMPING, false),
 ];
 
 /// The winch scene's flags.
@@ -196,7 +235,20 @@ impl<'a> Reader<'a> {
     }
 
     fn number(&self, n: &NumberSetting) -> Result<f64, String> {
-        number_of(n.key, self.get(n.key, &range_text(n.spec))?, n.spec)
+        if n.optional && !self.obj.contains_key(n.key) {
+            return Ok(n.spec.default);
+        }
+        let x = number_of(n.key, self.get(n.key, &range_text(n.spec))?, n.spec)?;
+        if n.whole && x.fract() != 0.0 {
+            return Err(format!(
+                "{} must be a whole number in [{}, {}], got {}",
+                n.key,
+                number(n.spec.min),
+                number(n.spec.max),
+                number(x)
+            ));
+        }
+        Ok(x)
     }
 
     fn flag(&self, key: &str) -> Result<bool, String> {
@@ -241,6 +293,12 @@ impl Default for Settings {
             delta_on: true,
             aux_weight: false,
             ideal_sensors: false,
+            filter_order: params::FILTER_ORDER.default,
+            rolloff_hz: params::DIFF_ROLLOFF_HZ.default,
+            delay_samples: params::DELAY_SAMPLES.default,
+            hand_mass_kg: params::HAND_MASS.default,
+            hand_stiffness: params::HAND_STIFFNESS.default,
+            hand_damping: params::HAND_DAMPING.default,
         }
     }
 }
@@ -262,6 +320,12 @@ impl Settings {
             "hat_kt" => &mut self.hat_kt,
             "home_stiffness" => &mut self.home_stiffness,
             "key_force_n" => &mut self.key_force_n,
+            "filter_order" => &mut self.filter_order,
+            "rolloff_hz" => &mut self.rolloff_hz,
+            "delay_samples" => &mut self.delay_samples,
+            "hand_mass_kg" => &mut self.hand_mass_kg,
+            "hand_stiffness" => &mut self.hand_stiffness,
+            "hand_damping" => &mut self.hand_damping,
             _ => return None,
         })
     }
@@ -356,6 +420,9 @@ impl Settings {
                 tacho_ripple_fraction: self.tacho_ripple,
                 velocity_noise_rad_s: self.noise_rad_s,
                 accel_noise_rad_s2: 10.0 * self.noise_rad_s,
+                filter_order: self.filter_order as u32,
+                differentiator_rolloff_hz: self.rolloff_hz,
+                delay_samples: self.delay_samples as u32,
                 ..SensorParams::default()
             },
             law: self.law(),
@@ -374,6 +441,15 @@ impl Settings {
             initial_theta_rad: START_THETA_RAD,
             ..LoopParams::default()
         }
+    }
+
+    /// The hand of the stability lab's linear picture (none at zero mass).
+    pub fn hand(&self) -> Option<power_assist::stability::HandImpedance> {
+        (self.hand_mass_kg > 0.0).then_some(power_assist::stability::HandImpedance {
+            mass_kg: self.hand_mass_kg,
+            stiffness_n_per_m: self.hand_stiffness,
+            damping_n_s_per_m: self.hand_damping,
+        })
     }
 
     /// The settings of a preset of the registry: its gains and rig, realistic sensors, exact

@@ -13,7 +13,7 @@
 use nalgebra::{Complex, DMatrix, DVector};
 
 use crate::assist::Compensation;
-use crate::closed_loop::{Hand, LoopParams, Sample};
+use crate::closed_loop::{ClosedLoop, Hand, LoopParams, Sample};
 use crate::error::{check_range, ParamError};
 use crate::experiments::{self as ex, Protocol, Scenario};
 use crate::params;
@@ -419,7 +419,7 @@ impl LinearLoop {
         for i in 0..n {
             aug[(i, n)] = b[i] * torque_nm;
         }
-        let e = (aug * STEP_RESPONSE_DT_S).exp();
+        let e = expm(&(aug * STEP_RESPONSE_DT_S));
         let ad = e.view((0, 0), (n, n)).into_owned();
         let bd = e.view((0, n), (n, 1)).into_owned();
         if ad.iter().chain(bd.iter()).any(|x| !x.is_finite()) {
@@ -443,6 +443,34 @@ impl LinearLoop {
         let r = self.response(protocol, ex::SWEEP_RUN_S)?;
         Ok(ex::reversals_of(r, ex::RINGING_MIN_SWING_RAD_S).len() >= ex::RINGING_MIN_REVERSALS)
     }
+}
+
+/// e^M by scaling and squaring a Taylor series: M is scaled by 2^−s until its norm is at
+/// most ½, where 18 terms leave a truncation error under 1e-22 of the norm, then squared s
+/// times. (Small and exact enough for the step response's M = A h; it keeps a general
+/// matrix exponential out of the page's wasm.)
+pub fn expm(m: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = m.nrows();
+    let norm = m
+        .row_iter()
+        .map(|r| r.iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    let squarings = if norm > 0.5 {
+        (norm / 0.5).log2().ceil().min(60.0) as i32
+    } else {
+        0
+    };
+    let a = m * 0.5_f64.powi(squarings);
+    let mut term = DMatrix::<f64>::identity(n, n);
+    let mut sum = term.clone();
+    for k in 1..=18 {
+        term = &term * &a / f64::from(k);
+        sum += &term;
+    }
+    for _ in 0..squarings {
+        sum = &sum * &sum;
+    }
+    sum
 }
 
 /// A pole as a mode: real part, damped frequency and damping ratio.
@@ -519,14 +547,14 @@ pub fn alpha_limit(l: &LinearLoop) -> Result<Option<Crossing>, StabilityError> {
     }))
 }
 
-/// The smallest α where the linear response to `protocol` rings visibly
-/// ([`LinearLoop::rings`]); the report's sweeps use Fig. 9(a)'s step, the map Fig. 9(b)'s
-/// release ([`MAP_PROTOCOL`]).
-pub fn ringing_alpha(
+/// [`ringing_alpha`] on a grid (top, step, resolution), such as [`MAP_SCAN`]: the page's
+/// live panel uses the coarser grid to answer within a frame or two.
+pub fn ringing_alpha_on(
     l: &LinearLoop,
     protocol: Protocol,
+    grid: (f64, f64, f64),
 ) -> Result<Option<Crossing>, StabilityError> {
-    let Some(alpha) = first_alpha(l, |x| x.rings(protocol))? else {
+    let Some(alpha) = first_alpha_on(l, |x| x.rings(protocol), grid)? else {
         return Ok(None);
     };
     let f = l
@@ -537,6 +565,20 @@ pub fn ringing_alpha(
         alpha,
         frequency_hz: f,
     }))
+}
+
+/// The smallest α where the linear response to `protocol` rings visibly
+/// ([`LinearLoop::rings`]); the report's sweeps use Fig. 9(a)'s step, the map Fig. 9(b)'s
+/// release ([`MAP_PROTOCOL`]).
+pub fn ringing_alpha(
+    l: &LinearLoop,
+    protocol: Protocol,
+) -> Result<Option<Crossing>, StabilityError> {
+    ringing_alpha_on(
+        l,
+        protocol,
+        (ALPHA_SCAN_MAX, ALPHA_SCAN_STEP, ALPHA_RESOLUTION),
+    )
 }
 
 /// The map's boundaries are found on a coarser grid than [`alpha_limit`]'s: a 0.02 scan
@@ -686,20 +728,85 @@ pub const MAP_PROTOCOL: Protocol = Protocol::Damping;
 /// source, as the report's α sweep runs. The operator's hand is in the linear picture only
 /// (the nonlinear hand is Sec. 4.5's handling experiment).
 pub fn map_cell(base: &LoopParams, alpha: f64, beta: f64) -> Result<Behaviour, ParamError> {
-    check_range("alpha", alpha, 0.0, MAP_ALPHA_MAX)?;
-    check_range("beta", beta, 0.0, MAP_BETA_MAX)?;
-    let sc = Scenario::variable(
-        "map",
-        "stability map",
-        MAP_PROTOCOL,
-        Compensation::new(alpha, beta, 1.0, 1.0),
-        ex::SWEEP_RUN_S,
-    );
-    let params = LoopParams {
-        sensors: base.sensors,
-        hat_errors: base.hat_errors,
-        torque_source: base.torque_source,
-        ..sc.params
-    };
-    Ok(classify(&ex::run(params, Hand::Free, ex::SWEEP_RUN_S)?))
+    let mut run = CellRun::new(base, alpha, beta)?;
+    loop {
+        if let Some(b) = run.advance() {
+            return Ok(b);
+        }
+    }
+}
+
+/// Simulated time one [`CellRun::advance`] runs: a fixed slice, so that a run cut into
+/// slices between the page's frames is the run the CLI makes in one go, period for period.
+pub const CELL_SLICE_S: f64 = 0.25;
+
+/// One map cell's nonlinear run, resumable in slices of [`CELL_SLICE_S`] (the page computes
+/// the map between frames without freezing).
+#[derive(Debug, Clone)]
+pub struct CellRun {
+    lp: ClosedLoop,
+    samples: Vec<Sample>,
+    left_s: f64,
+}
+
+impl CellRun {
+    /// The run of the cell at (α, β) with `base`'s sensors, hats and torque source, refused
+    /// by name outside the map.
+    pub fn new(base: &LoopParams, alpha: f64, beta: f64) -> Result<Self, ParamError> {
+        check_range("alpha", alpha, 0.0, MAP_ALPHA_MAX)?;
+        check_range("beta", beta, 0.0, MAP_BETA_MAX)?;
+        let sc = Scenario::variable(
+            "map",
+            "stability map",
+            MAP_PROTOCOL,
+            Compensation::new(alpha, beta, 1.0, 1.0),
+            ex::SWEEP_RUN_S,
+        );
+        let params = LoopParams {
+            sensors: base.sensors,
+            hat_errors: base.hat_errors,
+            torque_source: base.torque_source,
+            ..sc.params
+        };
+        let n = (ex::SWEEP_RUN_S / params.sensors.control_period_s).ceil() as usize;
+        Ok(Self {
+            lp: ClosedLoop::new(params)?,
+            samples: Vec::with_capacity(n + 1),
+            left_s: ex::SWEEP_RUN_S,
+        })
+    }
+
+    /// Runs one slice; the cell's behaviour once the record is complete.
+    pub fn advance(&mut self) -> Option<Behaviour> {
+        if self.left_s > 0.0 {
+            let dt = self.left_s.min(CELL_SLICE_S);
+            let samples = &mut self.samples;
+            self.lp.step_recording(Hand::Free, dt, |s| samples.push(*s));
+            self.left_s -= dt;
+        }
+        (self.left_s <= 0.0).then(|| classify(&self.samples))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_matrix_exponential_matches_closed_forms() {
+        // A rotation generator: e^[[0, −t], [t, 0]] = [[cos t, −sin t], [sin t, cos t]].
+        let t = 3.0;
+        let m = DMatrix::from_row_slice(2, 2, &[0.0, -t, t, 0.0]);
+        let e = expm(&m);
+        let want = [t.cos(), -t.sin(), t.sin(), t.cos()];
+        for (got, want) in e.transpose().iter().zip(want) {
+            assert!((got - want).abs() < 1e-13, "{got} vs {want}");
+        }
+        // A stiff diagonal (the differentiator's −1000/s over 1 ms) and a nilpotent part.
+        let d = DMatrix::from_row_slice(2, 2, &[-1.0, 5.0, 0.0, -1.0]);
+        let e = expm(&d);
+        let x = (-1.0_f64).exp();
+        assert!((e[(0, 0)] - x).abs() < 1e-15 && (e[(0, 1)] - 5.0 * x).abs() < 1e-14);
+        assert_eq!(expm(&DMatrix::zeros(3, 3)), DMatrix::identity(3, 3));
+    }
 }

@@ -166,7 +166,11 @@ pub fn modes(
     beta: f64,
     mismatch: &LinearMismatch,
 ) -> Vec<Mode> {
-    let eig = linear_system(w, s, alpha, beta, mismatch).complex_eigenvalues();
+    // Through a dynamic matrix, as the stability lab's larger loops go: one eigenvalue
+    // routine in the page's wasm instead of two (the same algorithm, the same numbers).
+    let a = linear_system(w, s, alpha, beta, mismatch);
+    let eig = nalgebra::DMatrix::from_column_slice(LINEAR_STATES, LINEAR_STATES, a.as_slice())
+        .complex_eigenvalues();
     let mut out: Vec<Mode> = eig
         .iter()
         .filter(|l| l.im >= 0.0)

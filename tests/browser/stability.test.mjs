@@ -1,0 +1,122 @@
+// The stability lab as a student uses it, in real headless Chromium: the poles follow α, the
+// map marks the present point and computes its nonlinear cells without stopping the page, and
+// the explorer's bad values are refused by name. Screenshots: artifacts/browser/.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { writeFileSync } from 'node:fs';
+import path from 'node:path';
+import { startServer, launch, openPage, shot, ARTIFACTS } from './harness.mjs';
+
+let server;
+let browser;
+before(async () => { server = await startServer({ slot: 2 }); browser = await launch(); });
+after(async () => { await browser?.close(); server?.stop(); });
+
+const panelData = (page) => page.evaluate(() => ({ ...document.getElementById('stability-panel').dataset }));
+
+// Sets the stability lab's α slider with the keyboard from its present value, then waits for
+// the panel to show that α.
+async function alphaTo(page, target) {
+  const now = Number(await page.inputValue('#stab-alpha'));
+  await page.focus('#stab-alpha');
+  const steps = Math.round((target - now) / 0.01);
+  for (let i = 0; i < Math.abs(steps); i += 1) await page.keyboard.press(steps > 0 ? 'ArrowRight' : 'ArrowLeft');
+  await page.waitForFunction((a) => Math.abs(JSON.parse(window.__lab.stability_json()).alpha - a) < 1e-9
+    && document.getElementById('stab-damping').textContent !== '–', target);
+  await page.waitForTimeout(300); // the panel redraws 80 ms after the last change
+}
+
+test('raising α moves the slow pair towards the stability boundary', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await page.locator('#stability-panel').scrollIntoViewIfNeeded();
+  const damping = [];
+  for (const a of [0.5, 0.8, 0.9, 0.95]) {
+    await alphaTo(page, a);
+    const d = await panelData(page);
+    damping.push(Number(d.damping));
+    // The mirror drives the assist law's own slider: one setting, two places to move it.
+    assert.equal(Number(await page.inputValue('#alpha')), a);
+    assert.equal(Number(await page.textContent('#stab-damping')).toFixed(3), Number(d.damping).toFixed(3));
+  }
+  for (let i = 1; i < damping.length; i += 1) assert.ok(damping[i] < damping[i - 1], `damping ratio falls: ${damping}`);
+  assert.match(await page.textContent('#stab-limit'), /^1\.0\d at 1\.\d\d Hz$/);
+  assert.equal(await page.textContent('#stab-rings'), 'yes', 'α = 0.95 rings');
+  await shot(page, '30-stability-poles');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the map marks the present point and computes its cells while the page keeps running', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  const map = page.locator('#map-plot');
+  await map.scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.getElementById('map-plot').hasAttribute('data-present-x'));
+  const at = async () => [Number(await map.getAttribute('data-present-x')), Number(await map.getAttribute('data-present-y'))];
+  const [x0, y0] = await at();
+  const box = await map.boundingBox();
+  assert.ok(x0 > 0 && x0 < box.width && y0 > 0 && y0 < box.height, `present point inside the map: ${x0}, ${y0}`);
+  await alphaTo(page, 0.3);
+  const [x1] = await at();
+  assert.ok(x1 > x0 + 20, `the present point moves right with α: ${x0} → ${x1}`);
+
+  // Simulate the map while the winch runs; count the frames and the simulated time meanwhile.
+  await page.evaluate(() => { window.__perf.samples.length = 0; window.__perf.frames = 0; window.__perf.workMs = 0; window.__perf.maxMs = 0; });
+  const frameLog = page.evaluate(() => new Promise((resolve) => {
+    const intervals = [];
+    let last = performance.now();
+    const t0 = last;
+    const simT0 = window.__lab.time_s();
+    const step = (now) => {
+      intervals.push(now - last);
+      last = now;
+      if (now - t0 < 3000) requestAnimationFrame(step);
+      else resolve({ gaps: intervals, sim_s: window.__lab.time_s() - simT0, wall_s: (now - t0) / 1000 });
+    };
+    requestAnimationFrame(step);
+  }));
+  await page.click('#map-run');
+  const frames = await frameLog;
+  await page.waitForFunction(() => document.getElementById('stability-panel').dataset.mapDone === 'true', null, { timeout: 120_000 });
+  const progress = await page.textContent('#map-progress');
+  assert.match(progress, /Simulated all 299 runs in \d+\.\d s/);
+  const gaps = frames.gaps.slice(1).sort((a, b) => a - b);
+  const report = {
+    frames: gaps.length,
+    mean_frame_ms: gaps.reduce((s, g) => s + g, 0) / gaps.length,
+    p95_frame_ms: gaps[Math.floor(0.95 * gaps.length)],
+    max_frame_ms: gaps[gaps.length - 1],
+    simulated_s_per_wall_s: frames.sim_s / frames.wall_s,
+    map: progress,
+  };
+  writeFileSync(path.join(ARTIFACTS, 'perf-stability-map.json'), JSON.stringify(report, null, 2));
+  // Reported, not asserted as timings: the page kept animating and the winch kept running.
+  assert.ok(frames.sim_s > 0.5 * frames.wall_s, `the winch ran on: ${JSON.stringify(report)}`);
+  assert.ok(gaps.length > 30, `frames went on: ${JSON.stringify(report)}`);
+  await shot(page, '31-stability-map');
+  // A simulated map is kept when the hardware changes; it says it is for earlier settings.
+  await page.focus('#rolloff');
+  for (let i = 0; i < 5; i += 1) await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => /earlier settings/.test(document.getElementById('map-progress').textContent));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('explorer values are refused by name with their range, and sliders read their value', async () => {
+  const { page, context } = await openPage(browser, `${server.url}?filter_order=3`);
+  assert.match(await page.textContent('#message'), /filter_order/);
+  await page.goto(`${server.url}?delay_samples=2.5`);
+  await page.waitForSelector('body[data-ready=true]');
+  assert.match(await page.textContent('#message'), /delay_samples must be a whole number in \[0, 40\], got 2\.5/);
+  // An old saved state without the new settings still loads (their defaults).
+  const old = JSON.parse(await page.evaluate(() => window.__lab.settings_json()));
+  for (const k of ['filter_order', 'rolloff_hz', 'delay_samples', 'hand_mass_kg', 'hand_stiffness', 'hand_damping']) delete old[k];
+  old.alpha = 0.42;
+  await page.evaluate((s) => localStorage.setItem('power-assist-lab.settings', JSON.stringify(s)), old);
+  await page.goto(server.url);
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(JSON.parse(await page.evaluate(() => window.__lab.settings_json())).alpha, 0.42, 'a saved state from before is kept');
+  // The defect this guards against: "300" was shown as "3" (trailing zeros stripped).
+  await page.click('#tab-winch');
+  assert.equal(await page.textContent('output[for=hand-stiffness]'), '300');
+  await context.close();
+});
