@@ -19,6 +19,14 @@ try {
     await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
     await page.waitForTimeout(700);
     await page.screenshot({ path: path.join(out, `lab-${size}.png`) });
+    // The stability lab at α = 0.95 with its simulated map.
+    await page.locator('#stability-panel').scrollIntoViewIfNeeded();
+    await page.fill('#stab-alpha', '0.95');
+    await page.dispatchEvent('#stab-alpha', 'input');
+    await page.click('#map-run');
+    await page.waitForFunction(() => document.getElementById('stability-panel').dataset.mapDone === 'true', null, { timeout: 120_000 });
+    await page.waitForTimeout(400);
+    await page.locator('#stability-panel').screenshot({ path: path.join(out, `stability-${size}.png`) });
     await page.click('#tab-arm');
     await page.selectOption('#arm-preset', 'collision');
     await page.waitForTimeout(2500);

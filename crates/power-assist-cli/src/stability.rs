@@ -161,7 +161,7 @@ fn parse(args: &[String], map: bool) -> Result<Option<Request>, String> {
             }
             "--hat-error" => hat_error(it.next(), &mut r.hats)?,
             "--json" => r.json = true,
-            "--svg" if map => {
+            "--svg" => {
                 r.svg = Some(it.next().ok_or("--svg needs a file name")?.clone());
             }
             "--nonlinear" if map => r.nonlinear = true,
@@ -204,6 +204,18 @@ pub fn stability(args: &[String]) -> Result<String, String> {
     let limit = alpha_limit(&l).map_err(e)?;
     let ringing = ringing_alpha(&l, Protocol::Step).map_err(e)?;
     let opt = |v: Option<f64>| v.map_or("null".to_string(), |x| format!("{x}"));
+    if let Some(file) = &r.svg {
+        let mut svg = String::new();
+        {
+            use plotters::prelude::*;
+            let area = SVGBackend::with_string(&mut svg, (900, 620)).into_drawing_area();
+            let plot = power_assist_plot::stability::pole_plot(&l).map_err(e)?;
+            power_assist_plot::stability::draw_poles(&area, &plot, 16)
+                .map_err(|e| format!("drawing the poles: {e}"))?;
+        }
+        std::fs::write(file, svg).map_err(|e| format!("cannot write {file}: {e}"))?;
+        return Ok(format!("wrote {file}\n"));
+    }
     if r.json {
         let modes: Vec<String> = poles
             .iter()

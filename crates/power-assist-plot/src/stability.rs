@@ -226,8 +226,6 @@ pub fn draw_map<DB: DrawingBackend>(
     area.fill(&WHITE)?;
     let font = ("sans-serif", font_px).into_font();
     let titled = area.titled(&m.title, font.clone())?;
-    let (legend, plot) = titled.split_vertically(font_px * 2);
-    let mut x = i32::try_from(font_px * 3).unwrap_or(0);
     let lines = [
         ("linear limit", ShapeStyle::from(&BLACK).stroke_width(3)),
         (
@@ -235,30 +233,45 @@ pub fn draw_map<DB: DrawingBackend>(
             ShapeStyle::from(&RGBColor(0, 114, 178)).stroke_width(2),
         ),
     ];
-    for c in MAP_CATEGORIES {
-        legend.draw(&Rectangle::new(
-            [(x, 2), (x + font_px as i32, 2 + font_px as i32)],
-            c.color.filled(),
-        ))?;
-        legend.draw(&Text::new(
-            c.name,
-            (x + font_px as i32 + 4, 2),
-            font.clone(),
-        ))?;
-        x += font_px as i32 * (2 + c.name.len() as i32 / 2) + 8;
+    // The legend's entries flow and wrap to the chart's width (a phone's is narrow).
+    let f = font_px as i32;
+    let width = i32::try_from(titled.dim_in_pixel().0).unwrap_or(i32::MAX / 4);
+    let entries: Vec<(&str, Option<RGBColor>, Option<ShapeStyle>)> = MAP_CATEGORIES
+        .iter()
+        .map(|c| (c.name, Some(c.color), None))
+        .chain(lines.iter().map(|(n, s)| (*n, None, Some(*s))))
+        .collect();
+    let text_w = |name: &str| {
+        titled
+            .estimate_text_size(name, &TextStyle::from(font.clone()))
+            .map_or(f * 6, |(w, _)| i32::try_from(w).unwrap_or(f * 6))
+    };
+    let mut placed = Vec::new();
+    let (mut x, mut row) = (f * 3, 0);
+    for (name, fill, stroke) in entries {
+        let sample = if fill.is_some() { f } else { 2 * f };
+        let w = sample + 4 + text_w(name) + f;
+        if x > f * 3 && x + w > width {
+            (x, row) = (f * 3, row + 1);
+        }
+        placed.push((x, row, name, fill, stroke, sample));
+        x += w;
     }
-    for (name, style) in lines {
-        let mid = 2 + font_px as i32 / 2;
-        legend.draw(&PathElement::new(
-            vec![(x, mid), (x + font_px as i32 * 2, mid)],
-            style,
-        ))?;
-        legend.draw(&Text::new(
-            name,
-            (x + font_px as i32 * 2 + 4, 2),
-            font.clone(),
-        ))?;
-        x += font_px as i32 * (3 + name.len() as i32 / 2) + 8;
+    let rows = placed.last().map_or(1, |p| p.1 + 1);
+    let strip = u32::try_from(rows * f * 3 / 2 + f / 2).unwrap_or(font_px * 2);
+    let (legend, plot) = titled.split_vertically(strip);
+    for (x, row, name, fill, stroke, sample) in placed {
+        let y = 2 + row * f * 3 / 2;
+        if let Some(c) = fill {
+            legend.draw(&Rectangle::new([(x, y), (x + f, y + f)], c.filled()))?;
+        }
+        if let Some(s) = stroke {
+            legend.draw(&PathElement::new(
+                vec![(x, y + f / 2), (x + sample, y + f / 2)],
+                s,
+            ))?;
+        }
+        legend.draw(&Text::new(name, (x + sample + 4, y), font.clone()))?;
     }
     let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
     let mut ctx = ChartBuilder::on(&plot)
