@@ -13,6 +13,8 @@ use crate::{sig3, PALETTE};
 
 /// Sec. 4.4's reported hunting frequencies, drawn as the target band.
 pub const PAPER_HUNTING_HZ: (f64, f64) = (0.7, 1.3);
+/// Sec. 4.4's reported hunting onset, drawn as the map's target band.
+pub const PAPER_HUNTING_ALPHA: (f64, f64) = (0.9, 0.95);
 /// Steps of the root locus over α from 0 to [`MAP_ALPHA_MAX`] (0.01 apart).
 pub const LOCUS_STEPS: usize = 110;
 
@@ -126,7 +128,7 @@ pub fn draw_poles<DB: DrawingBackend>(
                 ShapeStyle::from(&color).stroke_width(2),
             )))?;
             let text = if p.rings {
-                format!("rings: {label}")
+                format!("hunting (rings): {label}")
             } else {
                 label.clone()
             };
@@ -211,6 +213,8 @@ pub struct MapPlot {
     pub points: Vec<(f64, f64, String)>,
     /// The present settings.
     pub present: Option<(f64, f64)>,
+    /// A target band of α drawn across the map (the paper's hunting, 0.9-0.95).
+    pub alpha_band: Option<(f64, f64)>,
     /// α range.
     pub x_range: (f64, f64),
     /// β range.
@@ -309,6 +313,17 @@ pub fn draw_map<DB: DrawingBackend>(
             MAP_CATEGORIES[c.min(3)].color.filled(),
         ))
     }))?;
+    if let Some((lo, hi)) = m.alpha_band {
+        ctx.draw_series(std::iter::once(Rectangle::new(
+            [(lo, y0), (hi, y1)],
+            RGBColor(0, 114, 178).mix(0.18).filled(),
+        )))?;
+        ctx.draw_series(std::iter::once(Text::new(
+            format!("the paper's hunting, α = {}-{} →", sig3(lo), sig3(hi)),
+            ((lo - 0.45 * (x1 - x0)).max(x0), y0 + 0.72 * (y1 - y0)),
+            font.clone().color(&RGBColor(0, 80, 140)),
+        )))?;
+    }
     for (pts, (_, style)) in [(&m.limit, lines[0]), (&m.ringing, lines[1])] {
         let inside: Vec<(f64, f64)> = pts
             .iter()
@@ -437,6 +452,7 @@ pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>) -> MapPlot {
         ringing: line(&m.ringing),
         points,
         present,
+        alpha_band: Some(PAPER_HUNTING_ALPHA),
         x_range: (0.0, MAP_ALPHA_MAX + 0.05),
         y_range: (-0.05, 1.25),
     }
