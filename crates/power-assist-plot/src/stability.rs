@@ -374,13 +374,16 @@ pub fn pole_plot(l: &LinearLoop) -> Result<PolePlot, StabilityError> {
     for (alpha, ps) in root_locus(l, LOCUS_STEPS)? {
         locus.extend(ps.iter().map(|z| (z.re, z.im / TAU, alpha)));
     }
-    let dominant = l.dominant_oscillation()?.map(|m| {
-        (
-            m.real_per_s,
-            m.frequency_hz,
-            format!("{} Hz, ζ = {}", sig3(m.frequency_hz), sig3(m.damping_ratio)),
-        )
-    });
+    let m = l.dominant()?;
+    let dominant = Some((
+        m.real_per_s,
+        m.frequency_hz,
+        if m.frequency_hz > 0.0 {
+            format!("{} Hz, ζ = {}", sig3(m.frequency_hz), sig3(m.damping_ratio))
+        } else {
+            "slowest: no swing (ζ = 1)".to_string()
+        },
+    ));
     let crossing = alpha_limit(l)?.map(|c| {
         (
             c.frequency_hz,

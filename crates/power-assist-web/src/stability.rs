@@ -69,7 +69,7 @@ impl Lab {
             Ok(l) => l,
             Err(note) => return Ok(serde_json::json!({"ok": false, "note": note}).to_string()),
         };
-        let dominant = l.dominant_oscillation().map_err(js)?;
+        let dominant = Some(l.dominant().map_err(js)?);
         let limit = alpha_limit(&l).map_err(js)?;
         let ringing = ringing_alpha_on(&l, Protocol::Step, MAP_SCAN).map_err(js)?;
         Ok(serde_json::json!({
@@ -247,20 +247,17 @@ impl Lab {
                 "Use the independent law (eq. 16) with real sensors.".into(),
             );
         };
-        let zeta = |a: f64| {
-            l.at_alpha(a)
-                .dominant_oscillation()
-                .ok()
-                .flatten()
-                .map_or(1.0, |m| m.damping_ratio)
-        };
-        let now = l.dominant_oscillation().ok().flatten();
-        let text = match now {
-            Some(m) => format!(
-                "At α = {:.2} the slow pair oscillates at {:.2} Hz with damping ratio ζ = {:.2} (at α = 0.5 it was {:.2}).",
-                l.alpha, m.frequency_hz, m.damping_ratio, zeta(0.5)
+        let zeta = |a: f64| l.at_alpha(a).dominant().map_or(1.0, |m| m.damping_ratio);
+        let text = match l.dominant() {
+            Ok(m) if m.frequency_hz > 0.0 => format!(
+                "At α = {:.2} the slowest mode swings at {:.2} Hz with damping ratio ζ = {:.2} (at α = 0.5 it was {:.2}: {}).",
+                l.alpha,
+                m.frequency_hz,
+                m.damping_ratio,
+                zeta(0.5),
+                if zeta(0.5) >= 1.0 { "no swing at all" } else { "a swing" }
             ),
-            None => "No oscillating pair yet.".into(),
+            _ => format!("At α = {:.2} the slowest mode does not swing yet (ζ = 1).", l.alpha),
         };
         (l.alpha >= alpha - 1e-9, text)
     }

@@ -236,9 +236,14 @@ impl LinearLoop {
         let wc = std::f64::consts::TAU * s.cutoff_hz;
         let (tau_d, k_d) = (s.differentiator_time_constant_s, s.differentiator_gain);
         // The motor's torque u = κ(α Ĵ a + β F̂_b v), a and v the filters' outputs.
+        // The filters' outputs are their last sections' first states.
+        let (v_out, a_out) = (
+            l.velocity + 2 * (l.sections - 1),
+            l.accel + 2 * (l.sections - 1),
+        );
         let mut u = DVector::<f64>::zeros(l.n);
-        u[l.velocity] = kappa * self.beta * fb_hat;
-        u[l.accel] = kappa * self.alpha * j_hat;
+        u[v_out] = kappa * self.beta * fb_hat;
+        u[a_out] = kappa * self.alpha * j_hat;
         // Eq. (1) with the hand: J ω' = u − F_b ω − c r² ω − k r² θ.
         let (c_hand, k_hand) = self.hand.map_or((0.0, 0.0), |h| {
             (h.damping_n_s_per_m * r * r, h.stiffness_n_per_m * r * r)
@@ -254,8 +259,8 @@ impl LinearLoop {
         }
         match l.delay {
             None => {
-                a[(0, l.velocity)] = u[l.velocity] / j;
-                a[(0, l.accel)] = u[l.accel] / j;
+                a[(0, v_out)] = u[v_out] / j;
+                a[(0, a_out)] = u[a_out] / j;
             }
             Some(d) => {
                 // Padé (1,1) of e^(−sT): q' = (2/T)(u − q), the applied torque is 2q − u.
@@ -340,6 +345,14 @@ impl LinearLoop {
             .filter(|z| z.im >= 0.0)
             .map(|z| mode_of(*z))
             .collect())
+    }
+
+    /// The least stable mode, oscillating or not (ζ = 1 for a real pole): the slowest to die
+    /// out. At low α it is the plant's real pole; from about α = 0.6 (β = 0) the slow pair that
+    /// hunts. (A filter whose output the law does not use, the velocity filter at β = 0, keeps
+    /// its own poles at −44 ± 44j: never the least stable.)
+    pub fn dominant(&self) -> Result<Mode, StabilityError> {
+        Ok(self.modes()?[0])
     }
 
     /// The least stable oscillatory mode (the one that hunts), if there is one.

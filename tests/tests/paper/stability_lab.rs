@@ -68,11 +68,23 @@ fn characteristic(l: &LinearLoop) -> (Vec<f64>, f64) {
     let fb_hat = fb * (1.0 + l.mismatch.viscous);
     let wc = std::f64::consts::TAU * s.cutoff_hz;
     let (tau, k) = (s.differentiator_time_constant_s, s.differentiator_gain);
-    let butterworth = [wc * wc, std::f64::consts::SQRT_2 * wc, 1.0];
-    let mut p0 = mul(&mul(&[fb, j], &butterworth), &[1.0, tau]);
-    p0[0] -= kappa * l.beta * fb_hat * wc * wc;
-    p0[1] -= kappa * l.beta * fb_hat * wc * wc * tau;
-    (p0, kappa * j_hat * wc * wc * k)
+    // The filter's denominator B(s) and numerator ωc^order: one 2nd-order section, or two of
+    // a 4th-order Butterworth (damping 2 cos(π/8), 2 cos(3π/8)).
+    let section = |d: f64| vec![wc * wc, d * wc, 1.0];
+    let (den, num) = if s.filter_order == 4 {
+        let pi8 = std::f64::consts::PI / 8.0;
+        (
+            mul(&section(2.0 * pi8.cos()), &section(2.0 * (3.0 * pi8).cos())),
+            wc.powi(4),
+        )
+    } else {
+        (section(std::f64::consts::SQRT_2), wc * wc)
+    };
+    // (J s + F_b) B(s)(τ s + 1) − κβF̂_b N (τ s + 1) − κα Ĵ N k s.
+    let mut p0 = mul(&mul(&[fb, j], &den), &[1.0, tau]);
+    p0[0] -= kappa * l.beta * fb_hat * num;
+    p0[1] -= kappa * l.beta * fb_hat * num * tau;
+    (p0, kappa * j_hat * num * k)
 }
 
 /// The smallest α > 0 at which P has a root on the imaginary axis, and its frequency: where
@@ -173,6 +185,31 @@ fn the_alpha_limit_agrees_with_the_characteristic_polynomial() {
         f,
         INDEPENDENT,
     );
+    // A 4th-order Butterworth on both channels: the defect this guards against fed the first
+    // section's output back instead of the cascade's (1.33 Hz where the cascade gives 1.12 Hz).
+    for beta in [0.0, 0.5] {
+        let l4 = LinearLoop {
+            sensors: SensorParams {
+                filter_order: 4,
+                ..SensorParams::default()
+            },
+            ..fig9_loop(beta)
+        };
+        let lim = alpha_limit(&l4).unwrap().unwrap();
+        let (alpha4, f4) = independent_crossing(&l4);
+        assert_rel(
+            &format!("4th-order α limit, β = {beta}"),
+            lim.alpha,
+            alpha4,
+            INDEPENDENT,
+        );
+        assert_rel(
+            &format!("4th-order frequency, β = {beta}"),
+            lim.frequency_hz,
+            f4,
+            INDEPENDENT,
+        );
+    }
     // A larger Ĵ compensates more than it says: the limit falls below 1.
     assert!(lim.alpha < 1.0, "{lim:?}");
 }

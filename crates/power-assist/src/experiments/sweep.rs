@@ -9,8 +9,10 @@ use crate::error::ParamError;
 use crate::paper;
 use crate::plant::WinchParams;
 
-/// Times of the velocity reversals of a record: the turning points of the recorded velocity
-/// that differ from the previous turning point (or the start) by more than `hysteresis_rad_s`.
+/// Times of the velocity reversals of a record: the turning points of the recorded velocity,
+/// each counted once the velocity has come back from it by more than `hysteresis_rad_s` (the
+/// first move away from the start only sets the direction). So a reversal is a turning point
+/// followed by a swing back of at least the hysteresis.
 pub fn reversals(samples: &[Sample], hysteresis_rad_s: f64) -> Vec<f64> {
     reversals_of(velocities(samples), hysteresis_rad_s)
 }
@@ -59,8 +61,8 @@ pub fn reversal_frequency(times: &[f64]) -> f64 {
 }
 
 /// Visible ringing (what the paper's records show as hunting): at least
-/// [`RINGING_MIN_REVERSALS`] velocity reversals larger than [`RINGING_MIN_SWING_RAD_S`] within
-/// the record. Returns the ringing frequency.
+/// [`RINGING_MIN_REVERSALS`] velocity reversals (see [`reversals`]) with swings back of more
+/// than [`RINGING_MIN_SWING_RAD_S`] within the record. Returns the ringing frequency.
 pub fn ringing(samples: &[Sample]) -> Option<f64> {
     let r = reversals(samples, RINGING_MIN_SWING_RAD_S);
     (r.len() >= RINGING_MIN_REVERSALS).then(|| reversal_frequency(&r))
