@@ -322,13 +322,20 @@ function updateStability() {
     $('stab-damping').textContent = d ? d.damping_ratio.toFixed(3) : '–';
     panel.dataset.damping = d ? String(d.damping_ratio) : '';
     panel.dataset.frequency = d ? String(d.frequency_hz) : '';
-    $('stab-rings').textContent = st.rings ? 'yes' : 'no';
+    const does = { settles: 'settles', rings: 'rings, then settles', hunts: 'hunts: the swing grows', 'runs away': 'runs away' };
+    $('stab-rings').textContent = does[st.state];
+    panel.dataset.state = st.state;
     $('stab-ringing').textContent = fmt3(st.ringing_alpha);
     $('stab-limit').textContent = st.alpha_limit === null ? 'no (up to 2)'
-      : `${fmt3(st.alpha_limit)} at ${st.limit_frequency_hz.toFixed(2)} Hz`;
-    $('stability-note').textContent = st.rings
-      ? `At α = ${st.alpha.toFixed(2)} the loop rings: a pull or a stop makes it swing at ${d.frequency_hz.toFixed(2)} Hz.`
-      : '';
+      : st.alpha_limit === 0 ? 'any α (β above 1: the motor cancels more drag than there is)'
+        : `${fmt3(st.alpha_limit)} at ${st.limit_frequency_hz.toFixed(2)} Hz`;
+    const a = st.alpha.toFixed(2);
+    $('stability-note').textContent = {
+      rings: `At α = ${a} the loop rings: a pull or a stop makes it swing at ${d.frequency_hz.toFixed(2)} Hz a few times before it settles.`,
+      hunts: `At α = ${a} the loop hunts: its swing at ${d.frequency_hz.toFixed(2)} Hz grows until something limits it.`,
+      'runs away': `At α = ${a}, β = ${st.beta.toFixed(2)} the loop runs away: the weight speeds off without swinging.`,
+      settles: '',
+    }[st.state];
     const poles = $('poles-plot');
     lab.draw_poles(poles, sizeCanvas(poles));
   }
@@ -379,12 +386,21 @@ function wireStability() {
       main.dispatchEvent(new Event('input'));
     });
   }
+  // A toggle: the Ĵ measured with the weight hung, used without it, and back to the exact one.
   $('jhat-with-weight').addEventListener('click', () => {
     const s = readControls();
+    const before = JSON.parse(lab.stability_json()).alpha_limit;
+    const on = $('jhat-with-weight').getAttribute('aria-pressed') !== 'true';
     s.preset = 'custom';
-    s.hat_j = Math.round(Lab.jhat_error_with_aux_weight() * 100) / 100; // the slider's 0.01 steps
-    s.aux_weight = false;
+    s.hat_j = on ? Math.round(Lab.jhat_error_with_aux_weight() * 100) / 100 : 0; // the slider's 0.01 steps
+    if (on) s.aux_weight = false;
     apply(s, 'Setting');
+    $('jhat-with-weight').setAttribute('aria-pressed', String(on));
+    const after = JSON.parse(lab.stability_json()).alpha_limit;
+    const lim = (v) => (v === null ? 'never' : `from α = ${Number(v).toFixed(3)}`);
+    $('jhat-note').textContent = on
+      ? `The detector now takes the drum for ${Math.round(100 * s.hat_j)} % heavier than it is: unstable ${lim(after)} instead of ${lim(before)}. Press again for the exact Ĵ.`
+      : `Back to the exact Ĵ: unstable ${lim(after)}.`;
   });
   $('map-run').addEventListener('click', () => {
     try { lab.map_start(23, 13, true); } catch (e) { showMessage(`Map refused: ${e.message}`); return; }

@@ -40,7 +40,13 @@ test('raising α moves the slow pair towards the stability boundary', async () =
   }
   for (let i = 1; i < damping.length; i += 1) assert.ok(damping[i] < damping[i - 1], `damping ratio falls: ${damping}`);
   assert.match(await page.textContent('#stab-limit'), /^1\.0\d at 1\.\d\d Hz$/);
-  assert.equal(await page.textContent('#stab-rings'), 'yes', 'α = 0.95 rings');
+  assert.equal((await panelData(page)).state, 'rings', 'α = 0.95 rings');
+  assert.equal(await page.textContent('#stab-rings'), 'rings, then settles');
+  // Past the limit the page says the swing grows, not that it rings.
+  await alphaTo(page, 1.1);
+  assert.equal((await panelData(page)).state, 'hunts');
+  assert.match(await page.textContent('#stability-note'), /hunts: its swing at 1\.\d\d Hz grows/);
+  await alphaTo(page, 0.95);
   await shot(page, '30-stability-poles');
   assert.deepEqual(errors, []);
   await context.close();

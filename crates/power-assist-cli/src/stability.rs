@@ -330,7 +330,9 @@ pub fn stability_map(args: &[String]) -> Result<String, String> {
         return Ok(help("stability-map"));
     };
     let l = r.linear();
-    let mut map = StabilityMap::linear(&l, r.steps.0, r.steps.1).map_err(|e| e.to_string())?;
+    // The map's cells are simulated without a hand, so its lines are drawn without one too.
+    let plain = LinearLoop { hand: None, ..l };
+    let mut map = StabilityMap::linear(&plain, r.steps.0, r.steps.1).map_err(|e| e.to_string())?;
     let base = power_assist::closed_loop::LoopParams {
         sensors: l.sensors,
         hat_errors: r.hats,
@@ -348,7 +350,7 @@ pub fn stability_map(args: &[String]) -> Result<String, String> {
         {
             use plotters::prelude::*;
             let area = SVGBackend::with_string(&mut svg, (900, 620)).into_drawing_area();
-            draw_map(&area, &map_plot(&map, Some((l.alpha, l.beta))), 16)
+            draw_map(&area, &map_plot(&map, Some((l.alpha, l.beta)), false), 16)
                 .map_err(|e| format!("drawing the map: {e}"))?;
         }
         std::fs::write(file, svg).map_err(|e| format!("cannot write {file}: {e}"))?;

@@ -4,7 +4,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use power_assist::experiments::{Protocol, PRESETS};
+use power_assist::experiments::PRESETS;
 use power_assist::stability::{
     alpha_limit, root_locus, Behaviour, LinearLoop, StabilityError, StabilityMap, MAP_ALPHA_MAX,
 };
@@ -29,9 +29,9 @@ pub struct PolePlot {
     pub locus: Vec<(f64, f64, f64)>,
     /// The least stable oscillatory pole and its label (its frequency and damping ratio).
     pub dominant: Option<(f64, f64, String)>,
-    /// Whether the dominant pole is marked as ringing (its damping below the visible-ringing
-    /// threshold).
-    pub rings: bool,
+    /// What the loop does (`settles`, `rings`, `hunts`, `runs away`): anything but settling
+    /// marks the dominant pole.
+    pub state: &'static str,
     /// Where the locus crosses into the right half-plane: (frequency in Hz, label).
     pub crossing: Option<(f64, String)>,
     /// A target frequency band drawn across the plane (the paper's hunting, 0.7-1.3 Hz).
@@ -117,7 +117,8 @@ pub fn draw_poles<DB: DrawingBackend>(
     )?;
     if let Some((x, y, label)) = &p.dominant {
         if inside(*x, *y) {
-            let color = if p.rings {
+            let marked = p.state != "settles";
+            let color = if marked {
                 RGBColor(200, 40, 0)
             } else {
                 PALETTE[0]
@@ -127,10 +128,11 @@ pub fn draw_poles<DB: DrawingBackend>(
                 font_px as i32 * 3 / 4,
                 ShapeStyle::from(&color).stroke_width(2),
             )))?;
-            let text = if p.rings {
-                format!("hunting (rings): {label}")
-            } else {
-                label.clone()
+            let text = match p.state {
+                "rings" => format!("rings: {label}"),
+                "hunts" => format!("hunts, the swing grows: {label}"),
+                "runs away" => format!("runs away: {label}"),
+                _ => label.clone(),
             };
             // Label left of the pole near the axis, where the plane is empty.
             let tx = (*x - 0.45 * (x1 - x0)).max(x0);
@@ -144,9 +146,10 @@ pub fn draw_poles<DB: DrawingBackend>(
     if let Some((f, label)) = &p.crossing {
         if *f >= y0 && *f <= y1 {
             ctx.draw_series(std::iter::once(Circle::new((0.0, *f), 4, RED.filled())))?;
+            // Top left, where the plane is empty: the red dot on the axis is the crossing.
             ctx.draw_series(std::iter::once(Text::new(
-                label.clone(),
-                (x0 + 0.4 * (x1 - x0), *f - 0.08 * (y1 - y0)),
+                format!("red dot: {label}"),
+                (x0 + 0.02 * (x1 - x0), y1 - 0.03 * (y1 - y0)),
                 font.clone().color(&RGBColor(150, 50, 0)),
             )))?;
         }
@@ -154,7 +157,11 @@ pub fn draw_poles<DB: DrawingBackend>(
     let off = p.poles.iter().filter(|(x, y)| !inside(*x, *y)).count();
     if off > 0 {
         ctx.draw_series(std::iter::once(Text::new(
-            format!("{off} fast poles off the chart (left)"),
+            if off == 1 {
+                "1 fast mode off the chart (left)".to_string()
+            } else {
+                format!("{off} fast modes off the chart (left)")
+            },
             (x0 + 0.02 * (x1 - x0), y0 + 0.1 * (y1 - y0)),
             font,
         )))?;
@@ -205,10 +212,13 @@ pub struct MapPlot {
     /// Each cell's category (index into [`MAP_CATEGORIES`]), row by row (β), `None` while not
     /// yet computed.
     pub cells: Vec<Option<usize>>,
-    /// The linear stability boundary, (α, β) points.
-    pub limit: Vec<(f64, f64)>,
-    /// The linear visible-ringing boundary.
-    pub ringing: Vec<(f64, f64)>,
+    /// The linear stability boundary: runs of (α, β) points (a β whose limit is outside the
+    /// map, or 0, breaks the line: no boundary is drawn along the map's edges).
+    pub limit: Vec<Vec<(f64, f64)>>,
+    /// The linear visible-ringing boundary, the same way.
+    pub ringing: Vec<Vec<(f64, f64)>>,
+    /// The cells were simulated for other settings: drawn faded, and the title says so.
+    pub stale: bool,
     /// Marked points with labels (the paper's presets).
     pub points: Vec<(f64, f64, String)>,
     /// The present settings.
@@ -244,6 +254,11 @@ pub fn draw_map<DB: DrawingBackend>(
         .iter()
         .map(|c| (c.name, Some(c.color), None))
         .chain(lines.iter().map(|(n, s)| (*n, None, Some(*s))))
+        .chain(std::iter::once((
+            "▲ the paper's runs (Fig. 7a, 8b, 9a-d)",
+            None,
+            None,
+        )))
         .collect();
     let text_w = |name: &str| {
         titled
@@ -269,6 +284,11 @@ pub fn draw_map<DB: DrawingBackend>(
         if let Some(c) = fill {
             legend.draw(&Rectangle::new([(x, y), (x + f, y + f)], c.filled()))?;
         }
+        let sample = if fill.is_none() && stroke.is_none() {
+            -4
+        } else {
+            sample
+        };
         if let Some(s) = stroke {
             legend.draw(&PathElement::new(
                 vec![(x, y + f / 2), (x + sample, y + f / 2)],
@@ -310,7 +330,10 @@ pub fn draw_map<DB: DrawingBackend>(
         let (b0, b1) = half(&m.betas, j);
         Some(Rectangle::new(
             [(a0.max(x0), b0.max(y0)), (a1.min(x1), b1.min(y1))],
-            MAP_CATEGORIES[c.min(3)].color.filled(),
+            MAP_CATEGORIES[c.min(3)]
+                .color
+                .mix(if m.stale { 0.3 } else { 1.0 })
+                .filled(),
         ))
     }))?;
     if let Some((lo, hi)) = m.alpha_band {
@@ -324,14 +347,8 @@ pub fn draw_map<DB: DrawingBackend>(
             font.clone().color(&RGBColor(0, 80, 140)),
         )))?;
     }
-    for (pts, (_, style)) in [(&m.limit, lines[0]), (&m.ringing, lines[1])] {
-        let inside: Vec<(f64, f64)> = pts
-            .iter()
-            .copied()
-            .filter(|(a, b)| a.is_finite() && b.is_finite())
-            .map(|(a, b)| (a.clamp(x0, x1), b))
-            .collect();
-        ctx.draw_series(std::iter::once(PathElement::new(inside, style)))?;
+    for (runs, (_, style)) in [(&m.limit, lines[0]), (&m.ringing, lines[1])] {
+        ctx.draw_series(runs.iter().map(|r| PathElement::new(r.clone(), style)))?;
     }
     for (a, b, label) in &m.points {
         ctx.draw_series(std::iter::once(TriangleMarker::new(
@@ -356,7 +373,10 @@ pub fn draw_map<DB: DrawingBackend>(
         )))?;
         ctx.draw_series(std::iter::once(Text::new(
             "you",
-            (a, b - 0.05 * (y1 - y0)),
+            (
+                (a + 0.015 * (x1 - x0)).min(x1 - 0.06 * (x1 - x0)),
+                b + 0.07 * (y1 - y0),
+            ),
             font.color(&RGBColor(0, 80, 140)),
         )))?;
     }
@@ -396,7 +416,7 @@ pub fn pole_plot(l: &LinearLoop) -> Result<PolePlot, StabilityError> {
     });
     Ok(PolePlot {
         title: format!(
-            "Poles at α = {}, β = {} (grey: α from 0 to {})",
+            "Modes of the loop (poles) at α = {}, β = {}; grey: α from 0 to {}",
             sig3(l.alpha),
             sig3(l.beta),
             sig3(MAP_ALPHA_MAX)
@@ -404,7 +424,7 @@ pub fn pole_plot(l: &LinearLoop) -> Result<PolePlot, StabilityError> {
         poles,
         locus,
         dominant,
-        rings: l.rings(Protocol::Step)?,
+        state: l.state()?,
         crossing,
         band_hz: Some(PAPER_HUNTING_HZ),
         x_range: (-50.0, 10.0),
@@ -414,8 +434,7 @@ pub fn pole_plot(l: &LinearLoop) -> Result<PolePlot, StabilityError> {
 
 /// The map's picture: its cells, its boundaries, the paper's presets as points and the
 /// present (α, β).
-pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>) -> MapPlot {
-    let edge = |v: &Option<f64>| v.unwrap_or(MAP_ALPHA_MAX + 0.05);
+pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>, stale: bool) -> MapPlot {
     // A staircase at the grid's resolution: each β row's boundary spans the row, so a jump
     // (β > 1 is unstable at any α) reads as a jump, not as a slope between rows.
     let half = if m.betas.len() > 1 {
@@ -423,11 +442,20 @@ pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>) -> MapPlot {
     } else {
         0.5
     };
-    let line = |v: &[Option<f64>]| -> Vec<(f64, f64)> {
-        v.iter()
-            .zip(&m.betas)
-            .flat_map(|(a, b)| [(edge(a), (b - half).max(0.0)), (edge(a), b + half)])
-            .collect()
+    let line = |v: &[Option<f64>]| -> Vec<Vec<(f64, f64)>> {
+        let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+        for (a, b) in v.iter().zip(&m.betas) {
+            match a {
+                Some(a) if *a > 0.0 && *a <= MAP_ALPHA_MAX => {
+                    if let Some(run) = runs.last_mut() {
+                        run.extend([(*a, (b - half).max(0.0)), (*a, b + half)]);
+                    }
+                }
+                _ => runs.push(Vec::new()),
+            }
+        }
+        runs.retain(|r| !r.is_empty());
+        runs
     };
     let points = PRESETS
         .iter()
@@ -443,7 +471,12 @@ pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>) -> MapPlot {
         })
         .collect();
     MapPlot {
-        title: "Where the loop hunts: α-β map (released at 60 rad/s)".into(),
+        title: if stale {
+            "α-β map for earlier settings: simulate again".into()
+        } else {
+            "Where the loop rings, hunts or runs away (released at 60 rad/s)".into()
+        },
+        stale,
         alphas: m.alphas.clone(),
         betas: m.betas.clone(),
         cells: m

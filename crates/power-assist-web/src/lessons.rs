@@ -105,7 +105,7 @@ fn locus_start(s: &mut Settings) {
 }
 
 fn paper_hunting(s: &mut Settings) {
-    s.alpha = 0.92;
+    s.alpha = 0.93;
     s.aux_weight = true;
 }
 
@@ -230,7 +230,7 @@ pub const LESSONS: [Lesson; 12] = [
         choices: ["Left: more compensation, more damping", "Right, towards the red line: it loses its damping", "Nowhere: α only changes the feel"],
         answer: 1,
         setup: Setup::Custom(locus_start),
-        task: "Open the Stability lab below the plots and raise α (its slider there or in Assist law) from 0.5 to 0.95, watching the circled mode.",
+        task: "Scroll down to the Stability lab (below the equations) and raise α (its slider there or in Assist law) from 0.5 to 0.95, watching the circled mode.",
         goal: Goal::AlphaReached { alpha: 0.95 },
         explain: "The motor adds αĴ times the filtered, differentiated velocity. The 10 Hz filter delays that signal, and a delayed push has a part in step with the velocity: negative damping. Near α = 1, when the compensation has cancelled almost all the inertia, it outweighs the drag: the slow pair's damping ratio falls towards zero and the grey locus crosses the red line at α ≈ 1.03.",
         equation: "eq. (16) through the filter: J θ̈ = α Ĵ H(s) D(s) θ̇ + β F̂_b H(s) θ̇ − F_b θ̇ + T_o",
@@ -239,12 +239,12 @@ pub const LESSONS: [Lesson; 12] = [
     },
     Lesson {
         id: "mismatch-hunting",
-        title: "Make it hunt like the paper did",
+        title: "Match the paper's hunting frequency",
         question: "The model rings from α ≈ 0.92, as the paper's winch did, but at 1.5 Hz; the paper saw 0.7-1.3 Hz. Which hardware detail would bring the frequency down?",
-        choices: ["A heavier weight on the cord", "A slower differentiator (a 10-20 Hz roll-off)", "A faster computer"],
+        choices: ["A heavier weight on the cord", "A slower differentiator", "A faster computer"],
         answer: 1,
         setup: Setup::Custom(paper_hunting),
-        task: "In the Stability lab set the differentiator roll-off between 10 and 20 Hz and watch the frequency of the circled pair.",
+        task: "Scroll down to the Stability lab (below the equations), set the differentiator roll-off between 10 and 20 Hz and watch the frequency of the circled mode.",
         goal: Goal::HuntsInBand { lo_hz: 0.7, hi_hz: 1.3 },
         explain: "A real analogue differentiator is rolled off to keep tacho ripple out. Its lag adds to the filter's, so the phase the motor needs to push in step with the motion is reached at a lower frequency: the hunting frequency falls into the paper's range while the α where it starts hardly moves.",
         equation: "D(s) = k s / ((τ s + 1)(s/ω_d + 1)), ω_d = 2π × roll-off",

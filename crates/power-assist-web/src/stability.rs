@@ -61,7 +61,7 @@ fn shape(l: &LinearLoop) -> LinearLoop {
 #[wasm_bindgen]
 impl Lab {
     /// The linear picture's numbers as JSON: `{"ok": true, "alpha", "beta", "dominant":
-    /// {"frequency_hz", "damping_ratio", "real_per_s"} | null, "rings", "alpha_limit",
+    /// {"frequency_hz", "damping_ratio", "real_per_s"} | null, "rings", "state", "alpha_limit",
     /// "limit_frequency_hz", "ringing_alpha", "ringing_frequency_hz", "states"}`, or
     /// `{"ok": false, "note"}` when it does not apply.
     pub fn stability_json(&self) -> Result<String, JsError> {
@@ -78,6 +78,7 @@ impl Lab {
             "beta": l.beta,
             "dominant": dominant.map(|m| serde_json::json!({"frequency_hz": m.frequency_hz, "damping_ratio": m.damping_ratio, "real_per_s": m.real_per_s})),
             "rings": l.rings(Protocol::Step).map_err(js)?,
+            "state": l.state().map_err(js)?,
             "alpha_limit": limit.map(|c| c.alpha),
             "limit_frequency_hz": limit.map(|c| c.frequency_hz),
             "ringing_alpha": ringing.map(|c| c.alpha),
@@ -137,9 +138,8 @@ impl Lab {
                 cells: vec![None; m.map.cells.len()],
                 ..m.map.clone()
             },
-            None => {
-                StabilityMap::linear(&l, alpha_steps as usize, beta_steps as usize).map_err(js)?
-            }
+            None => StabilityMap::linear(&shape(&l), alpha_steps as usize, beta_steps as usize)
+                .map_err(js)?,
         };
         self.map = Some(MapState {
             map,
@@ -218,7 +218,7 @@ impl Lab {
             return Ok(());
         };
         let present = linear_of(&self.settings).ok().map(|l| (l.alpha, l.beta));
-        let plot = map_plot(&st.map, present);
+        let plot = map_plot(&st.map, present, self.map_stale());
         let backend = CanvasBackend::with_canvas_object(canvas.clone())
             .ok_or_else(|| js("map canvas is not usable"))?;
         let at = draw_map(

@@ -153,7 +153,7 @@ pub const DIFF_ROLLOFF_HZ: Spec = Spec {
     name: "differentiator_rolloff_hz",
     unit: "Hz",
     min: 0.0,
-    max: 200.0,
+    max: 50.0,
     default: 0.0,
     doc: "extra first-order roll-off of the differentiator, 0 for none",
 };

@@ -141,7 +141,7 @@ impl SensorParams {
         params::DIFF_ROLLOFF_HZ.check(self.differentiator_rolloff_hz)?;
         if self.differentiator_rolloff_hz > 0.0 && self.differentiator_rolloff_hz < 1.0 {
             return Err(ParamError::Inconsistent {
-                rule: "differentiator_rolloff_hz must be 0 (none) or in [1, 200] Hz",
+                rule: "differentiator_rolloff_hz must be 0 (none) or in [1, 50] Hz",
             });
         }
         if self.filter_order != 2 && self.filter_order != 4 {

@@ -364,6 +364,24 @@ impl LinearLoop {
         Ok(self.poles()?[0].re > UNSTABLE_REAL_PER_S)
     }
 
+    /// What the loop does, in the page's words: `runs away` (a real pole in the right
+    /// half-plane), `hunts` (a growing swing), `rings` (the report's visible ringing after
+    /// Fig. 9(a)'s step) or `settles`.
+    pub fn state(&self) -> Result<&'static str, StabilityError> {
+        let p = self.poles()?[0];
+        Ok(if p.re > UNSTABLE_REAL_PER_S {
+            if mode_of(p).frequency_hz > 0.0 {
+                "hunts"
+            } else {
+                "runs away"
+            }
+        } else if self.rings(Protocol::Step)? {
+            "rings"
+        } else {
+            "settles"
+        })
+    }
+
     /// The state settled at velocity `omega_rad_s` (filters and differentiator at rest on it):
     /// where Sec. 4.3's damping runs release the weight.
     fn settled_at(&self, omega_rad_s: f64) -> DVector<f64> {

@@ -80,7 +80,7 @@ fn run_with(dir: &Path, program: &str, args: &[&str], env: &[(&str, &str)]) -> R
 }
 
 /// Builds the web crate into `web/pkg/` with wasm-pack (`--target web`, wasm-opt off), in
-/// the workspace's `wasm-release` profile (whole-program LTO, the model at full optimisation,
+/// the workspace's `wasm-release` profile (whole-program LTO, the model optimised for speed,
 /// the rest for size).
 pub fn build_web() -> Result<(), String> {
     run(
