@@ -68,6 +68,7 @@ function disableIdleControls(law) {
   const idleTerms = law !== 'variable';
   const idleGain = law === 'variable' || law === 'off';
   for (const id of terms) $(id).disabled = idleTerms;
+  for (const id of ['stab-alpha', 'stab-beta']) $(id).disabled = idleTerms; // the mirrors follow
   $('gain').disabled = idleGain;
   $('law-note').textContent = law === 'off' ? 'The motor is unpowered: α, β, γ, δ and G do nothing (the weight falls).'
     : idleTerms ? 'A constant gain G scales every term at once: α, β, γ, δ do nothing under this law.'
@@ -397,7 +398,7 @@ function wireStability() {
     apply(s, 'Setting');
     $('jhat-with-weight').setAttribute('aria-pressed', String(on));
     const after = JSON.parse(lab.stability_json()).alpha_limit;
-    const lim = (v) => (v === null ? 'never' : `from α = ${Number(v).toFixed(3)}`);
+    const lim = (v) => (v === null || v === undefined ? 'never' : `from α = ${Number(v).toFixed(3)}`);
     $('jhat-note').textContent = on
       ? `The detector now takes the drum for ${Math.round(100 * s.hat_j)} % heavier than it is: unstable ${lim(after)} instead of ${lim(before)}. Press again for the exact Ĵ.`
       : `Back to the exact Ĵ: unstable ${lim(after)}.`;
