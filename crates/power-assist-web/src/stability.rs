@@ -49,11 +49,18 @@ pub(crate) fn linear_of(s: &Settings) -> Result<LinearLoop, String> {
     })
 }
 
-/// The loop with α and β cleared, for comparing what a map was computed for.
+/// The loop a map describes: α and β cleared (they only move the present point), no hand
+/// (the map's cells are simulated without one, so its lines are drawn without one too) and no
+/// auxiliary weight (the map's release runs without it whatever the scene has).
 fn shape(l: &LinearLoop) -> LinearLoop {
     LinearLoop {
         alpha: 0.0,
         beta: 0.0,
+        hand: None,
+        winch: power_assist::plant::WinchParams {
+            aux_mass_kg: 0.0,
+            ..l.winch
+        },
         ..*l
     }
 }
@@ -293,6 +300,23 @@ impl Lab {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_map_is_drawn_for_what_its_cells_simulate() {
+        // The defect this guards against: the map's lines included a hand its cells lack.
+        let mut s = Settings {
+            alpha: 0.5,
+            hand_mass_kg: 1.0,
+            aux_weight: true,
+            ..Settings::default()
+        };
+        let with_hand = shape(&linear_of(&s).unwrap());
+        s.hand_mass_kg = 0.0;
+        s.aux_weight = false;
+        s.alpha = 0.9;
+        assert_eq!(with_hand, shape(&linear_of(&s).unwrap()));
+        assert!(with_hand.hand.is_none() && with_hand.winch.aux_mass_kg == 0.0);
+    }
 
     #[test]
     fn the_linear_picture_follows_the_law_and_says_when_it_does_not_apply() {
