@@ -54,6 +54,15 @@ pub fn help() -> String {
     out
 }
 
+/// The value a command's number flags gave `spec` (`numbers` in the order of `flags`), or its
+/// default when no flag of the table is that setting.
+pub(crate) fn flag_number(flags: &[(&str, &Spec)], numbers: &[f64], spec: &Spec) -> f64 {
+    flags
+        .iter()
+        .position(|(_, s)| std::ptr::eq(*s, spec))
+        .map_or(spec.default, |i| numbers[i])
+}
+
 /// A flag's number, refused with the flag and its range unless valid.
 pub(crate) fn value(flag: &str, v: Option<&String>, spec: &Spec) -> Result<f64, String> {
     let range = format!("a number in [{}, {}]", number(spec.min), number(spec.max));
@@ -78,10 +87,7 @@ struct Request {
 
 impl Request {
     fn number(&self, spec: &Spec) -> f64 {
-        NUMBER_FLAGS
-            .iter()
-            .position(|(_, s)| std::ptr::eq(*s, spec))
-            .map_or(spec.default, |i| self.numbers[i])
+        flag_number(&NUMBER_FLAGS, &self.numbers, spec)
     }
 
     /// The loop's parameters.

@@ -17,7 +17,7 @@ use power_assist::stability::{
 };
 use power_assist_plot::stability::{draw_map, map_plot};
 
-use crate::simulate::{hat_error, value};
+use crate::simulate::{flag_number, hat_error, value};
 
 /// The number flags of both commands, each with the one definition of its range.
 const NUMBER_FLAGS: [(&str, &Spec); 13] = [
@@ -49,10 +49,7 @@ struct Request {
 
 impl Request {
     fn n(&self, spec: &Spec) -> f64 {
-        NUMBER_FLAGS
-            .iter()
-            .position(|(_, s)| std::ptr::eq(*s, spec))
-            .map_or(spec.default, |i| self.numbers[i])
+        flag_number(&NUMBER_FLAGS, &self.numbers, spec)
     }
 
     /// The linear loop: eq. (16)'s α and β, or eq. (13)'s gain G as α = β = 1 − 1/G.

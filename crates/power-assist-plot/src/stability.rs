@@ -47,6 +47,47 @@ const UNSTABLE_FILL: RGBColor = RGBColor(250, 224, 214);
 const BAND_FILL: RGBColor = RGBColor(214, 234, 248);
 const LOCUS: RGBColor = RGBColor(150, 150, 150);
 
+/// The Cartesian axes both charts share: the ranges, the axis descriptions, six and seven
+/// ticks in three significant digits; light grid lines when `grid`, none otherwise.
+fn axes<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    ((x0, x1), (y0, y1)): ((f64, f64), (f64, f64)),
+    (x_desc, y_desc): (&str, &str),
+    font_px: u32,
+    grid: bool,
+) -> Result<
+    ChartContext<
+        'a,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    DrawingAreaErrorKind<DB::ErrorType>,
+> {
+    let font = ("sans-serif", font_px).into_font();
+    let mut ctx = ChartBuilder::on(area)
+        .margin(font_px / 2)
+        .x_label_area_size(font_px * 3)
+        .y_label_area_size(font_px * 4)
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    let mut mesh = ctx.configure_mesh();
+    mesh.x_desc(x_desc)
+        .y_desc(y_desc)
+        .x_label_formatter(&|v| sig3(*v))
+        .y_label_formatter(&|v| sig3(*v))
+        .x_labels(6)
+        .y_labels(7)
+        .label_style(font.clone())
+        .axis_desc_style(font);
+    if grid {
+        mesh.light_line_style(RGBColor(240, 240, 240))
+            .max_light_lines(2);
+    } else {
+        mesh.disable_mesh();
+    }
+    mesh.draw()?;
+    Ok(ctx)
+}
+
 /// Draws the s-plane.
 pub fn draw_poles<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -57,23 +98,13 @@ pub fn draw_poles<DB: DrawingBackend>(
     let font = ("sans-serif", font_px).into_font();
     let titled = area.titled(&p.title, font.clone())?;
     let ((x0, x1), (y0, y1)) = (p.x_range, p.y_range);
-    let mut ctx = ChartBuilder::on(&titled)
-        .margin(font_px / 2)
-        .x_label_area_size(font_px * 3)
-        .y_label_area_size(font_px * 4)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
-    ctx.configure_mesh()
-        .x_desc("real part (1/s): left decays faster")
-        .y_desc("frequency (Hz)")
-        .x_label_formatter(&|v| sig3(*v))
-        .y_label_formatter(&|v| sig3(*v))
-        .x_labels(6)
-        .y_labels(7)
-        .label_style(font.clone())
-        .axis_desc_style(font.clone())
-        .light_line_style(RGBColor(240, 240, 240))
-        .max_light_lines(2)
-        .draw()?;
+    let mut ctx = axes(
+        &titled,
+        (p.x_range, p.y_range),
+        ("real part (1/s): left decays faster", "frequency (Hz)"),
+        font_px,
+        true,
+    )?;
     ctx.draw_series(std::iter::once(Rectangle::new(
         [(0.0, y0), (x1.max(0.0), y1)],
         UNSTABLE_FILL.filled(),
@@ -298,22 +329,13 @@ pub fn draw_map<DB: DrawingBackend>(
         legend.draw(&Text::new(name, (x + sample + 4, y), font.clone()))?;
     }
     let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
-    let mut ctx = ChartBuilder::on(&plot)
-        .margin(font_px / 2)
-        .x_label_area_size(font_px * 3)
-        .y_label_area_size(font_px * 4)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
-    ctx.configure_mesh()
-        .x_desc("inertia compensation α")
-        .y_desc("viscous compensation β")
-        .x_label_formatter(&|v| sig3(*v))
-        .y_label_formatter(&|v| sig3(*v))
-        .x_labels(6)
-        .y_labels(7)
-        .label_style(font.clone())
-        .axis_desc_style(font.clone())
-        .disable_mesh()
-        .draw()?;
+    let mut ctx = axes(
+        &plot,
+        (m.x_range, m.y_range),
+        ("inertia compensation α", "viscous compensation β"),
+        font_px,
+        false,
+    )?;
     let half = |v: &[f64], i: usize| -> (f64, f64) {
         let step = if v.len() > 1 {
             (v[1] - v[0]).abs()

@@ -68,7 +68,8 @@ fn shape(l: &LinearLoop) -> LinearLoop {
 #[wasm_bindgen]
 impl Lab {
     /// The linear picture's numbers as JSON: `{"ok": true, "alpha", "beta", "dominant":
-    /// {"frequency_hz", "damping_ratio", "real_per_s"} | null, "rings", "state", "alpha_limit",
+    /// {"frequency_hz", "damping_ratio", "real_per_s"} | null, "state" (`settles`, `rings`,
+    /// `hunts`, `runs away`), "alpha_limit",
     /// "limit_frequency_hz", "ringing_alpha", "ringing_frequency_hz", "states"}`, or
     /// `{"ok": false, "note"}` when it does not apply.
     pub fn stability_json(&self) -> Result<String, JsError> {
@@ -84,7 +85,6 @@ impl Lab {
             "alpha": l.alpha,
             "beta": l.beta,
             "dominant": dominant.map(|m| serde_json::json!({"frequency_hz": m.frequency_hz, "damping_ratio": m.damping_ratio, "real_per_s": m.real_per_s})),
-            "rings": l.rings(Protocol::Step).map_err(js)?,
             "state": l.state().map_err(js)?,
             "alpha_limit": limit.map(|c| c.alpha),
             "limit_frequency_hz": limit.map(|c| c.frequency_hz),
