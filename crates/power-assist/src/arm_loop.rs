@@ -118,6 +118,11 @@ impl ArmLoopParams {
                 rule: "an arm's torque constants and current limits are set per link (ArmParams); leave the sensor chain's torque_constant_nm_per_a and current_limit_a at their defaults",
             });
         }
+        if self.sensors.delay_samples != 0 {
+            return Err(ParamError::Inconsistent {
+                rule: "delay_samples is the winch's stability-lab option; the arm's loop applies each command at once: leave it at 0",
+            });
+        }
         check_range("hat error mass", self.hat_errors.mass, -0.5, 0.5)?;
         check_range("hat error viscous", self.hat_errors.viscous, -0.5, 0.5)?;
         check_range("hat error coulomb", self.hat_errors.coulomb, -0.5, 0.5)?;

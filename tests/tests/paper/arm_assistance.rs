@@ -357,10 +357,35 @@ fn every_sensor_field_is_honoured_or_refused_by_the_arm() {
         ),
         ("substeps", SensorParams { substeps: 2, ..b }),
     ];
+    // The stability lab's chain options: the roll-off and the 4th-order filter live in the
+    // shared chain, so the arm honours them too.
+    let variants = variants.into_iter().chain([
+        (
+            "differentiator_rolloff_hz",
+            SensorParams {
+                differentiator_rolloff_hz: 15.0,
+                ..b
+            },
+        ),
+        (
+            "filter_order",
+            SensorParams {
+                filter_order: 4,
+                ..b
+            },
+        ),
+    ]);
     for (name, sensors) in variants {
         let got = run(sensors).unwrap_or_else(|e| panic!("{name} refused: {e}"));
         assert!(got != base, "{name} changes nothing in the arm's run");
     }
+    // The computation delay is a winch option (the stability lab): the arm refuses it by name.
+    let e = run(SensorParams {
+        delay_samples: 4,
+        ..b
+    })
+    .unwrap_err();
+    assert!(e.contains("delay_samples"), "{e}");
     for (name, sensors) in [
         (
             "torque_constant_nm_per_a",
