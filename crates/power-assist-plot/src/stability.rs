@@ -47,6 +47,13 @@ const UNSTABLE_FILL: RGBColor = RGBColor(250, 224, 214);
 const BAND_FILL: RGBColor = RGBColor(214, 234, 248);
 const LOCUS: RGBColor = RGBColor(150, 150, 150);
 
+/// A chart's plotting context on f64 axes.
+type Plane<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
 /// The Cartesian axes both charts share: the ranges, the axis descriptions, six and seven
 /// ticks in three significant digits; light grid lines when `grid`, none otherwise.
 fn axes<'a, DB: DrawingBackend + 'a>(
@@ -55,14 +62,7 @@ fn axes<'a, DB: DrawingBackend + 'a>(
     (x_desc, y_desc): (&str, &str),
     font_px: u32,
     grid: bool,
-) -> Result<
-    ChartContext<
-        'a,
-        DB,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
-    DrawingAreaErrorKind<DB::ErrorType>,
-> {
+) -> Result<Plane<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
     let font = ("sans-serif", font_px).into_font();
     let mut ctx = ChartBuilder::on(area)
         .margin(font_px / 2)
