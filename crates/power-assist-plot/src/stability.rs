@@ -105,6 +105,33 @@ pub fn draw_poles<DB: DrawingBackend>(
         font_px,
         true,
     )?;
+    draw_regions(&mut ctx, p, &font)?;
+    let inside = |x: f64, y: f64| x >= x0 && x <= x1 && y >= y0 && y <= y1;
+    ctx.draw_series(
+        p.locus
+            .iter()
+            .filter(|(x, y, _)| inside(*x, *y))
+            .map(|&(x, y, _)| Circle::new((x, y), 1, LOCUS.filled())),
+    )?;
+    let pole_style = ShapeStyle::from(&PALETTE[0]).stroke_width(3);
+    ctx.draw_series(
+        p.poles
+            .iter()
+            .filter(|(x, y)| inside(*x, *y))
+            .map(|&(x, y)| Cross::new((x, y), font_px as i32 / 2, pole_style)),
+    )?;
+    draw_pole_labels(&mut ctx, p, &font, font_px)?;
+    area.present()?;
+    Ok(())
+}
+
+/// The s-plane's regions: the unstable half shaded, the target band, the boundary.
+fn draw_regions<DB: DrawingBackend>(
+    ctx: &mut Plane<'_, DB>,
+    p: &PolePlot,
+    font: &FontDesc,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let ((x0, x1), (y0, y1)) = (p.x_range, p.y_range);
     ctx.draw_series(std::iter::once(Rectangle::new(
         [(0.0, y0), (x1.max(0.0), y1)],
         UNSTABLE_FILL.filled(),
@@ -132,20 +159,19 @@ pub fn draw_poles<DB: DrawingBackend>(
         (0.0, y0 + 0.04 * (y1 - y0)),
         font.clone().color(&RGBColor(150, 50, 0)),
     )))?;
+    Ok(())
+}
+
+/// The dominant mode circled with its state, the crossing labelled, the modes off the chart
+/// counted.
+fn draw_pole_labels<DB: DrawingBackend>(
+    ctx: &mut Plane<'_, DB>,
+    p: &PolePlot,
+    font: &FontDesc,
+    font_px: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let ((x0, x1), (y0, y1)) = (p.x_range, p.y_range);
     let inside = |x: f64, y: f64| x >= x0 && x <= x1 && y >= y0 && y <= y1;
-    ctx.draw_series(
-        p.locus
-            .iter()
-            .filter(|(x, y, _)| inside(*x, *y))
-            .map(|&(x, y, _)| Circle::new((x, y), 1, LOCUS.filled())),
-    )?;
-    let pole_style = ShapeStyle::from(&PALETTE[0]).stroke_width(3);
-    ctx.draw_series(
-        p.poles
-            .iter()
-            .filter(|(x, y)| inside(*x, *y))
-            .map(|&(x, y)| Cross::new((x, y), font_px as i32 / 2, pole_style)),
-    )?;
     if let Some((x, y, label)) = &p.dominant {
         if inside(*x, *y) {
             let marked = p.state != "settles";
@@ -194,10 +220,9 @@ pub fn draw_poles<DB: DrawingBackend>(
                 format!("{off} fast modes off the chart (left)")
             },
             (x0 + 0.02 * (x1 - x0), y0 + 0.1 * (y1 - y0)),
-            font,
+            font.clone(),
         )))?;
     }
-    area.present()?;
     Ok(())
 }
 
@@ -271,13 +296,61 @@ pub fn draw_map<DB: DrawingBackend>(
     area.fill(&WHITE)?;
     let font = ("sans-serif", font_px).into_font();
     let titled = area.titled(&m.title, font.clone())?;
-    let lines = [
+    let plot = draw_map_legend(&titled, font_px)?;
+    let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
+    let mut ctx = axes(
+        &plot,
+        (m.x_range, m.y_range),
+        ("inertia compensation α", "viscous compensation β"),
+        font_px,
+        false,
+    )?;
+    let half = |v: &[f64], i: usize| -> (f64, f64) {
+        let step = if v.len() > 1 {
+            (v[1] - v[0]).abs()
+        } else {
+            1.0
+        };
+        (v[i] - 0.5 * step, v[i] + 0.5 * step)
+    };
+    let (na, nb) = (m.alphas.len(), m.betas.len());
+    let cells = (0..nb).flat_map(|j| (0..na).map(move |i| (i, j)));
+    ctx.draw_series(cells.filter_map(|(i, j)| {
+        let c = (*m.cells.get(j * na + i)?)?;
+        let (a0, a1) = half(&m.alphas, i);
+        let (b0, b1) = half(&m.betas, j);
+        Some(Rectangle::new(
+            [(a0.max(x0), b0.max(y0)), (a1.min(x1), b1.min(y1))],
+            MAP_CATEGORIES[c.min(3)]
+                .color
+                .mix(if m.stale { 0.3 } else { 1.0 })
+                .filled(),
+        ))
+    }))?;
+    let at = draw_map_marks(&mut ctx, m, &font, font_px)?;
+    area.present()?;
+    Ok(at)
+}
+
+/// The map's two linear lines: the limit, thick black; the ringing boundary, blue.
+fn map_line_styles() -> [(&'static str, ShapeStyle); 2] {
+    [
         ("linear limit", ShapeStyle::from(&BLACK).stroke_width(3)),
         (
             "linear ringing",
             ShapeStyle::from(&RGBColor(0, 114, 178)).stroke_width(2),
         ),
-    ];
+    ]
+}
+
+/// The map's legend in a strip over the plot, its entries flowing and wrapping to the chart's
+/// width (a phone's is narrow); returns the plot's area below it.
+fn draw_map_legend<DB: DrawingBackend>(
+    titled: &DrawingArea<DB, Shift>,
+    font_px: u32,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let font = ("sans-serif", font_px).into_font();
+    let lines = map_line_styles();
     // The legend's entries flow and wrap to the chart's width (a phone's is narrow).
     let f = font_px as i32;
     let width = i32::try_from(titled.dim_in_pixel().0).unwrap_or(i32::MAX / 4);
@@ -328,36 +401,19 @@ pub fn draw_map<DB: DrawingBackend>(
         }
         legend.draw(&Text::new(name, (x + sample + 4, y), font.clone()))?;
     }
+    Ok(plot)
+}
+
+/// The paper's α band, the linear lines, the paper's runs and the present point; returns
+/// where the present point is, in the backend's pixels.
+fn draw_map_marks<DB: DrawingBackend>(
+    ctx: &mut Plane<'_, DB>,
+    m: &MapPlot,
+    font: &FontDesc,
+    font_px: u32,
+) -> Result<Option<(i32, i32)>, DrawingAreaErrorKind<DB::ErrorType>> {
     let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
-    let mut ctx = axes(
-        &plot,
-        (m.x_range, m.y_range),
-        ("inertia compensation α", "viscous compensation β"),
-        font_px,
-        false,
-    )?;
-    let half = |v: &[f64], i: usize| -> (f64, f64) {
-        let step = if v.len() > 1 {
-            (v[1] - v[0]).abs()
-        } else {
-            1.0
-        };
-        (v[i] - 0.5 * step, v[i] + 0.5 * step)
-    };
-    let (na, nb) = (m.alphas.len(), m.betas.len());
-    let cells = (0..nb).flat_map(|j| (0..na).map(move |i| (i, j)));
-    ctx.draw_series(cells.filter_map(|(i, j)| {
-        let c = (*m.cells.get(j * na + i)?)?;
-        let (a0, a1) = half(&m.alphas, i);
-        let (b0, b1) = half(&m.betas, j);
-        Some(Rectangle::new(
-            [(a0.max(x0), b0.max(y0)), (a1.min(x1), b1.min(y1))],
-            MAP_CATEGORIES[c.min(3)]
-                .color
-                .mix(if m.stale { 0.3 } else { 1.0 })
-                .filled(),
-        ))
-    }))?;
+    let lines = map_line_styles();
     if let Some((lo, hi)) = m.alpha_band {
         ctx.draw_series(std::iter::once(Rectangle::new(
             [(lo, y0), (hi, y1)],
@@ -402,7 +458,6 @@ pub fn draw_map<DB: DrawingBackend>(
             font.color(&RGBColor(0, 80, 140)),
         )))?;
     }
-    area.present()?;
     Ok(at)
 }
 
