@@ -233,8 +233,6 @@ impl LinearLoop {
         let j_hat = j_rig * (1.0 + self.mismatch.inertia);
         let fb_hat = fb * (1.0 + self.mismatch.viscous);
         let s = &self.sensors;
-        let wc = std::f64::consts::TAU * s.cutoff_hz;
-        let (tau_d, k_d) = (s.differentiator_time_constant_s, s.differentiator_gain);
         // The motor's torque u = κ(α Ĵ a + β F̂_b v), a and v the filters' outputs.
         // The filters' outputs are their last sections' first states.
         let (v_out, a_out) = (
@@ -273,6 +271,17 @@ impl LinearLoop {
                 a[(0, d)] = 2.0 / j;
             }
         }
+        self.sensing_rows(&mut a, &l);
+        a
+    }
+
+    /// The sensing rows of the state matrix: the differentiator, its optional roll-off and the
+    /// two filters (2nd-order sections in cascade, the velocity filter fed by ω, the
+    /// acceleration filter by the differentiator or its roll-off).
+    fn sensing_rows(&self, a: &mut DMatrix<f64>, l: &Layout) {
+        let s = &self.sensors;
+        let wc = std::f64::consts::TAU * s.cutoff_hz;
+        let (tau_d, k_d) = (s.differentiator_time_constant_s, s.differentiator_gain);
         // Differentiator: y' = (ω − y)/τ, output k (ω − y)/τ.
         a[(l.lag, 0)] = 1.0 / tau_d;
         a[(l.lag, l.lag)] = -1.0 / tau_d;
@@ -296,20 +305,19 @@ impl LinearLoop {
             }
         };
         for k in 0..l.sections {
-            section(&mut a, l.velocity, k);
-            section(&mut a, l.accel, k);
+            section(a, l.velocity, k);
+            section(a, l.accel, k);
         }
         a[(l.velocity + 1, 0)] = wc * wc;
         match l.rolloff {
-            None => diff_out(&mut a, l.accel + 1, wc * wc),
+            None => diff_out(a, l.accel + 1, wc * wc),
             Some(z) => {
                 let wd = std::f64::consts::TAU * s.differentiator_rolloff_hz;
-                diff_out(&mut a, z, wd);
+                diff_out(a, z, wd);
                 a[(z, z)] = -wd;
                 a[(l.accel + 1, z)] = wc * wc;
             }
         }
-        a
     }
 
     /// The input vector b: a manual torque on the drum accelerates ω by 1/J.
