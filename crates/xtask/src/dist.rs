@@ -336,21 +336,35 @@ pub fn size_table(sizes: &[Sized], single: &Sized) -> String {
 
 /// Builds the site into `out` (emptied first). Fails, with the sizes per file, when the
 /// served page exceeds the budget.
-pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
-    let web = root().join("web");
-    let pkg = web.join("pkg");
-    if !pkg.join("power_assist_web_bg.wasm").exists() {
-        return Err("dist: web/pkg/ is missing; run `cargo xtask build-web` first".into());
-    }
+/// Creates `out`, emptied of an earlier build.
+fn empty_folder(out: &Path) -> Result<(), String> {
     if out.exists() {
         std::fs::remove_dir_all(out)
             .map_err(|e| format!("dist: cannot empty {}: {e}", out.display()))?;
     }
-    std::fs::create_dir_all(out)
-        .map_err(|e| format!("dist: cannot create {}: {e}", out.display()))?;
-    let (label, date) = build_label(stamp);
+    std::fs::create_dir_all(out).map_err(|e| format!("dist: cannot create {}: {e}", out.display()))
+}
 
-    // The hash chain: wasm, then the glue that names it, then app.js that imports the glue.
+/// The page's files with their content-hashed names and the references between them.
+struct Assets {
+    wasm: Vec<u8>,
+    wasm_name: String,
+    glue: String,
+    glue_name: String,
+    app: String,
+    app_name: String,
+    css: Vec<u8>,
+    css_name: String,
+    /// index.html with the build's label, still naming `style.css` and `app.js`.
+    html: String,
+    /// index.html as served, naming the hashed files.
+    served_html: String,
+}
+
+/// Reads `web/` and `web/pkg/` and hashes them in chain order: the wasm (with the label in
+/// its custom section), then the glue that names it, then app.js that imports the glue.
+fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
+    let pkg = web.join("pkg");
     let wasm = with_custom_section(
         &without_custom_sections(
             &read(&pkg.join("power_assist_web_bg.wasm"))?,
@@ -402,16 +416,31 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
         "web/index.html",
     )?;
 
-    // The service worker: one cache per build, named by the page's own hash (which names
-    // every asset and the label).
-    let cache = format!("power-assist-lab-{:016x}", fnv1a(served_html.as_bytes()));
+    Ok(Assets {
+        wasm,
+        wasm_name,
+        glue,
+        glue_name,
+        app,
+        app_name,
+        css,
+        css_name,
+        html,
+        served_html,
+    })
+}
+
+/// The service worker of this build: one cache, named by the page's own hash (which names
+/// every asset and the label), holding the page and every asset it names.
+fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
+    let cache = format!("power-assist-lab-{:016x}", fnv1a(a.served_html.as_bytes()));
     let assets = [
         "./",
         "index.html",
-        &css_name,
-        &app_name,
-        &glue_name,
-        &wasm_name,
+        &a.css_name,
+        &a.app_name,
+        &a.glue_name,
+        &a.wasm_name,
     ];
     let list = assets
         .iter()
@@ -431,22 +460,22 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
         "web/sw.js",
     )?;
 
-    write(&out.join("index.html"), served_html.as_bytes())?;
-    write(&out.join("sw.js"), sw.as_bytes())?;
-    write(&out.join(&wasm_name), &wasm)?;
-    write(&out.join(&glue_name), glue.as_bytes())?;
-    write(&out.join(&app_name), app.as_bytes())?;
-    write(&out.join(&css_name), &css)?;
+    Ok(sw)
+}
 
-    // The single file: styles, glue + app in one inline module, the wasm as base64.
+/// The single file: the stylesheet inline, the glue and app.js as one inline module, the wasm
+/// as base64.
+fn single_file(a: &Assets) -> Result<String, String> {
+    let (app, glue, glue_name, css, html, wasm) =
+        (&a.app, &a.glue, &a.glue_name, &a.css, &a.html, &a.wasm);
     let inline_app = replace_once(
-        &app,
+        app,
         &format!("import init, {{ Lab, ArmLab }} from './{glue_name}';"),
         "const init = __wbg_init;",
         "web/app.js",
     )?;
-    let script = format!("{}\n{inline_app}", glue_without_exports(&glue)?);
-    let css_text = String::from_utf8_lossy(&css);
+    let script = format!("{}\n{inline_app}", glue_without_exports(glue)?);
+    let css_text = String::from_utf8_lossy(css);
     for (what, text) in [
         ("the scripts", script.as_str()),
         ("the stylesheet", &css_text),
@@ -459,7 +488,7 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     }
     let single = replace_once(
         &replace_once(
-            &html,
+            html,
             "<link rel=\"stylesheet\" href=\"style.css\">",
             &format!("<style>\n{css_text}</style>"),
             "web/index.html",
@@ -467,19 +496,52 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
         "<script type=\"module\" src=\"app.js\"></script>",
         &format!(
             "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"module\">\n{script}</script>",
-            base64(&wasm)
+            base64(wasm)
         ),
         "web/index.html",
     )?;
+    Ok(single)
+}
+
+pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
+    let web = root().join("web");
+    if !web.join("pkg/power_assist_web_bg.wasm").exists() {
+        return Err("dist: web/pkg/ is missing; run `cargo xtask build-web` first".into());
+    }
+    empty_folder(out)?;
+    let (label, date) = build_label(stamp);
+
+    let a = assets(&web, &label, &date)?;
+    let sw = service_worker(&web, &a)?;
+    let Assets {
+        wasm,
+        wasm_name,
+        glue,
+        glue_name,
+        app,
+        app_name,
+        css,
+        css_name,
+        served_html,
+        ..
+    } = &a;
+    write(&out.join("index.html"), served_html.as_bytes())?;
+    write(&out.join("sw.js"), sw.as_bytes())?;
+    write(&out.join(wasm_name), wasm)?;
+    write(&out.join(glue_name), glue.as_bytes())?;
+    write(&out.join(app_name), app.as_bytes())?;
+    write(&out.join(css_name), css)?;
+
+    let single = single_file(&a)?;
     write(&out.join("power-assist-lab.html"), single.as_bytes())?;
 
     let mut files: Vec<String> = [
         "index.html",
         "sw.js",
-        &css_name,
-        &app_name,
-        &glue_name,
-        &wasm_name,
+        css_name,
+        app_name,
+        glue_name,
+        wasm_name,
         "power-assist-lab.html",
     ]
     .iter()
