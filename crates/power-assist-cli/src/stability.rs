@@ -12,8 +12,8 @@ use power_assist::params::{self, Spec};
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
 use power_assist::stability::{
-    alpha_limit, map_cell, mode_of, ringing_alpha, Behaviour, HandImpedance, LinearLoop,
-    StabilityMap, MAP_STEPS,
+    alpha_limit, map_cell, mode_of, ringing_alpha, Behaviour, Complex, Crossing, HandImpedance,
+    LinearLoop, StabilityMap, MAP_STEPS,
 };
 use power_assist_plot::stability::{draw_map, map_plot};
 
@@ -125,6 +125,28 @@ fn steps(flag: &str, v: Option<&String>) -> Result<usize, String> {
         .ok_or_else(|| format!("{flag} must be {range}, got '{}'", echo(s)))
 }
 
+/// The filter order (2 or 4) and the delay (periods) must be whole numbers.
+fn whole_numbers(r: &Request) -> Result<(), String> {
+    for (flag, spec) in [
+        ("--filter-order", &params::FILTER_ORDER),
+        ("--delay-samples", &params::DELAY_SAMPLES),
+    ] {
+        let v = r.n(spec);
+        if v.fract() != 0.0 || (spec.name == "filter_order" && v != 2.0 && v != 4.0) {
+            return Err(format!(
+                "{flag} must be a whole number ({}), got {}",
+                if spec.name == "filter_order" {
+                    "2 or 4"
+                } else {
+                    "0 to 40"
+                },
+                number(v)
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Parses the flags; `Ok(None)` asks for the help text.
 fn parse(args: &[String], map: bool) -> Result<Option<Request>, String> {
     let mut r = Request {
@@ -167,23 +189,7 @@ fn parse(args: &[String], map: bool) -> Result<Option<Request>, String> {
             other => return Err(format!("unknown flag '{}' (see --help)", echo(other))),
         }
     }
-    for (flag, spec) in [
-        ("--filter-order", &params::FILTER_ORDER),
-        ("--delay-samples", &params::DELAY_SAMPLES),
-    ] {
-        let v = r.n(spec);
-        if v.fract() != 0.0 || (spec.name == "filter_order" && v != 2.0 && v != 4.0) {
-            return Err(format!(
-                "{flag} must be a whole number ({}), got {}",
-                if spec.name == "filter_order" {
-                    "2 or 4"
-                } else {
-                    "0 to 40"
-                },
-                number(v)
-            ));
-        }
-    }
+    whole_numbers(&r)?;
     if r.json && r.svg.is_some() {
         return Err("--json and --svg: choose one".into());
     }
@@ -197,55 +203,92 @@ pub fn stability(args: &[String]) -> Result<String, String> {
     };
     let l = r.linear();
     let e = |e: power_assist::stability::StabilityError| e.to_string();
+    if let Some(file) = &r.svg {
+        let plot = power_assist_plot::stability::pole_plot(&l).map_err(e)?;
+        write_svg(file, |area| {
+            power_assist_plot::stability::draw_poles(area, &plot, 16)
+                .map_err(|e| format!("drawing the poles: {e}"))
+        })?;
+        return Ok(format!("wrote {file}\n"));
+    }
     let poles = l.poles().map_err(e)?;
     let limit = alpha_limit(&l).map_err(e)?;
     let ringing = ringing_alpha(&l, Protocol::Step).map_err(e)?;
-    let opt = |v: Option<f64>| v.map_or("null".to_string(), |x| format!("{x}"));
-    if let Some(file) = &r.svg {
-        let mut svg = String::new();
-        {
-            use plotters::prelude::*;
-            let area = SVGBackend::with_string(&mut svg, (900, 620)).into_drawing_area();
-            let plot = power_assist_plot::stability::pole_plot(&l).map_err(e)?;
-            power_assist_plot::stability::draw_poles(&area, &plot, 16)
-                .map_err(|e| format!("drawing the poles: {e}"))?;
-        }
-        std::fs::write(file, svg).map_err(|e| format!("cannot write {file}: {e}"))?;
-        return Ok(format!("wrote {file}\n"));
+    Ok(if r.json {
+        modes_json(&l, &poles, limit, ringing)
+    } else {
+        modes_text(&l, &poles, limit, ringing)
+    })
+}
+
+/// `null` or the number, as JSON.
+fn opt(v: Option<f64>) -> String {
+    v.map_or("null".to_string(), |x| format!("{x}"))
+}
+
+/// Draws one SVG of 900 × 620 px with `draw` and writes it to `file`.
+fn write_svg(
+    file: &str,
+    draw: impl for<'a> FnOnce(
+        &plotters::drawing::DrawingArea<plotters::prelude::SVGBackend<'a>, plotters::coord::Shift>,
+    ) -> Result<(), String>,
+) -> Result<(), String> {
+    use plotters::prelude::*;
+    let mut svg = String::new();
+    {
+        let area = SVGBackend::with_string(&mut svg, (900, 620)).into_drawing_area();
+        draw(&area)?;
     }
-    if r.json {
-        let modes: Vec<String> = poles
-            .iter()
-            .map(|z| {
-                let m = mode_of(*z);
-                format!(
-                    "{{\"re\":{},\"im\":{},\"frequency_hz\":{},\"damping_ratio\":{}}}",
-                    z.re, z.im, m.frequency_hz, m.damping_ratio
-                )
-            })
-            .collect();
-        let a = l.state_matrix();
-        let rows: Vec<String> = a
-            .row_iter()
-            .map(|row| {
-                let v: Vec<String> = row.iter().map(|x| format!("{x}")).collect();
-                format!("[{}]", v.join(","))
-            })
-            .collect();
-        let names: Vec<String> = l.state_names().iter().map(|n| format!("\"{n}\"")).collect();
-        return Ok(format!(
-            "{{\"alpha\":{},\"beta\":{},\"modes\":[{}],\"alpha_limit\":{},\"limit_frequency_hz\":{},\"ringing_alpha\":{},\"ringing_frequency_hz\":{},\"states\":[{}],\"state_matrix\":[{}]}}\n",
-            l.alpha,
-            l.beta,
-            modes.join(","),
-            opt(limit.map(|c| c.alpha)),
-            opt(limit.map(|c| c.frequency_hz)),
-            opt(ringing.map(|c| c.alpha)),
-            opt(ringing.map(|c| c.frequency_hz)),
-            names.join(","),
-            rows.join(",")
-        ));
-    }
+    std::fs::write(file, svg).map_err(|e| format!("cannot write {file}: {e}"))
+}
+
+/// `stability --json`: every eigenvalue, the limits, the states and the matrix.
+fn modes_json(
+    l: &LinearLoop,
+    poles: &[Complex<f64>],
+    limit: Option<Crossing>,
+    ringing: Option<Crossing>,
+) -> String {
+    let modes: Vec<String> = poles
+        .iter()
+        .map(|z| {
+            let m = mode_of(*z);
+            format!(
+                "{{\"re\":{},\"im\":{},\"frequency_hz\":{},\"damping_ratio\":{}}}",
+                z.re, z.im, m.frequency_hz, m.damping_ratio
+            )
+        })
+        .collect();
+    let a = l.state_matrix();
+    let rows: Vec<String> = a
+        .row_iter()
+        .map(|row| {
+            let v: Vec<String> = row.iter().map(|x| format!("{x}")).collect();
+            format!("[{}]", v.join(","))
+        })
+        .collect();
+    let names: Vec<String> = l.state_names().iter().map(|n| format!("\"{n}\"")).collect();
+    format!(
+        "{{\"alpha\":{},\"beta\":{},\"modes\":[{}],\"alpha_limit\":{},\"limit_frequency_hz\":{},\"ringing_alpha\":{},\"ringing_frequency_hz\":{},\"states\":[{}],\"state_matrix\":[{}]}}\n",
+        l.alpha,
+        l.beta,
+        modes.join(","),
+        opt(limit.map(|c| c.alpha)),
+        opt(limit.map(|c| c.frequency_hz)),
+        opt(ringing.map(|c| c.alpha)),
+        opt(ringing.map(|c| c.frequency_hz)),
+        names.join(","),
+        rows.join(",")
+    )
+}
+
+/// `stability`'s text: the modes (one per pair), the α limit and the ringing α.
+fn modes_text(
+    l: &LinearLoop,
+    poles: &[Complex<f64>],
+    limit: Option<Crossing>,
+    ringing: Option<Crossing>,
+) -> String {
     let mut out = format!(
         "Linearised loop at α = {}, β = {} ({} states: {})\n  mode                     frequency   damping ratio\n",
         number(l.alpha),
@@ -277,7 +320,7 @@ pub fn stability(args: &[String]) -> Result<String, String> {
         }
         None => out.push_str("no visible ringing up to α = 2\n"),
     }
-    Ok(out)
+    out
 }
 
 /// Fills every cell of `map` with its nonlinear run, on every core (std's scoped threads:
@@ -341,52 +384,72 @@ pub fn stability_map(args: &[String]) -> Result<String, String> {
     } else {
         0
     };
-    let wall = t0.elapsed().as_secs_f64();
+    let run = MapRun {
+        nonlinear: r.nonlinear,
+        wall_s: t0.elapsed().as_secs_f64(),
+        threads,
+    };
     if let Some(file) = &r.svg {
-        let mut svg = String::new();
-        {
-            use plotters::prelude::*;
-            let area = SVGBackend::with_string(&mut svg, (900, 620)).into_drawing_area();
-            draw_map(&area, &map_plot(&map, Some((l.alpha, l.beta)), false), 16)
-                .map_err(|e| format!("drawing the map: {e}"))?;
-        }
-        std::fs::write(file, svg).map_err(|e| format!("cannot write {file}: {e}"))?;
-        return Ok(format!(
-            "wrote {file} ({} × {} points{})\n",
-            map.alphas.len(),
-            map.betas.len(),
-            if r.nonlinear {
-                format!(", nonlinear in {wall:.2} s on {threads} threads")
-            } else {
-                String::new()
-            }
-        ));
-    }
-    let opt = |v: &Option<f64>| v.map_or("null".to_string(), |x| format!("{x}"));
-    if r.json {
-        let list = |v: &[f64]| {
-            v.iter()
-                .map(|x| format!("{x}"))
-                .collect::<Vec<_>>()
-                .join(",")
+        write_svg(file, |area| {
+            draw_map(area, &map_plot(&map, Some((l.alpha, l.beta)), false), 16)
+                .map(|_| ())
+                .map_err(|e| format!("drawing the map: {e}"))
+        })?;
+        let how = if r.nonlinear {
+            format!(", nonlinear in {:.2} s on {threads} threads", run.wall_s)
+        } else {
+            String::new()
         };
-        let cells: Vec<String> = map
-            .cells
-            .iter()
-            .map(|c| c.map_or("null".to_string(), |b| format!("\"{}\"", b.name())))
-            .collect();
         return Ok(format!(
-            "{{\"alphas\":[{}],\"betas\":[{}],\"linear_limit\":[{}],\"linear_ringing\":[{}],\"cells\":[{}],\"nonlinear\":{},\"wall_time_s\":{},\"threads\":{}}}\n",
-            list(&map.alphas),
-            list(&map.betas),
-            map.limit.iter().map(opt).collect::<Vec<_>>().join(","),
-            map.ringing.iter().map(opt).collect::<Vec<_>>().join(","),
-            cells.join(","),
-            r.nonlinear,
-            if r.nonlinear { format!("{wall}") } else { "null".into() },
-            threads
+            "wrote {file} ({} × {} points{how})\n",
+            map.alphas.len(),
+            map.betas.len()
         ));
     }
+    Ok(if r.json {
+        map_json(&map, &run)
+    } else {
+        map_text(&map, &run)
+    })
+}
+
+/// How a map's cells were computed.
+struct MapRun {
+    nonlinear: bool,
+    wall_s: f64,
+    threads: usize,
+}
+
+/// `stability-map --json`.
+fn map_json(map: &StabilityMap, run: &MapRun) -> String {
+    let (wall, threads) = (run.wall_s, run.threads);
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|x| format!("{x}"))
+            .collect::<Vec<_>>()
+            .join(",")
+    };
+    let cells: Vec<String> = map
+        .cells
+        .iter()
+        .map(|c| c.map_or("null".to_string(), |b| format!("\"{}\"", b.name())))
+        .collect();
+    format!(
+        "{{\"alphas\":[{}],\"betas\":[{}],\"linear_limit\":[{}],\"linear_ringing\":[{}],\"cells\":[{}],\"nonlinear\":{},\"wall_time_s\":{},\"threads\":{}}}\n",
+        list(&map.alphas),
+        list(&map.betas),
+        map.limit.iter().map(|v| opt(*v)).collect::<Vec<_>>().join(","),
+        map.ringing.iter().map(|v| opt(*v)).collect::<Vec<_>>().join(","),
+        cells.join(","),
+        run.nonlinear,
+        if run.nonlinear { format!("{wall}") } else { "null".into() },
+        threads
+    )
+}
+
+/// `stability-map`'s text: a character per cell, the linear lines per β.
+fn map_text(map: &StabilityMap, run: &MapRun) -> String {
+    let (wall, threads) = (run.wall_s, run.threads);
     let mut out =
         String::from("β \\ α  (. stable, r rings, H hunts, X runs away; | linear limit)\n");
     let na = map.alphas.len();
@@ -411,16 +474,16 @@ pub fn stability_map(args: &[String]) -> Result<String, String> {
         let _ = writeln!(
             out,
             "   limit {}, ringing {}",
-            opt(&map.limit[j]),
-            opt(&map.ringing[j])
+            opt(map.limit[j]),
+            opt(map.ringing[j])
         );
     }
-    if r.nonlinear {
+    if run.nonlinear {
         let _ = writeln!(
             out,
             "{} cells of 8 s simulated in {wall:.2} s on {threads} threads",
             map.cells.len()
         );
     }
-    Ok(out)
+    out
 }

@@ -121,6 +121,18 @@ pub fn draw_poles<DB: DrawingBackend>(
             .map(|&(x, y)| Cross::new((x, y), font_px as i32 / 2, pole_style)),
     )?;
     draw_pole_labels(&mut ctx, p, &font, font_px)?;
+    let off = p.poles.iter().filter(|(x, y)| !inside(*x, *y)).count();
+    if off > 0 {
+        ctx.draw_series(std::iter::once(Text::new(
+            if off == 1 {
+                "1 fast mode off the chart (left)".to_string()
+            } else {
+                format!("{off} fast modes off the chart (left)")
+            },
+            (x0 + 0.02 * (x1 - x0), y0 + 0.1 * (y1 - y0)),
+            font.clone(),
+        )))?;
+    }
     area.present()?;
     Ok(())
 }
@@ -162,8 +174,7 @@ fn draw_regions<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The dominant mode circled with its state, the crossing labelled, the modes off the chart
-/// counted.
+/// The dominant mode circled with its state, and the crossing labelled.
 fn draw_pole_labels<DB: DrawingBackend>(
     ctx: &mut Plane<'_, DB>,
     p: &PolePlot,
@@ -210,18 +221,6 @@ fn draw_pole_labels<DB: DrawingBackend>(
                 font.clone().color(&RGBColor(150, 50, 0)),
             )))?;
         }
-    }
-    let off = p.poles.iter().filter(|(x, y)| !inside(*x, *y)).count();
-    if off > 0 {
-        ctx.draw_series(std::iter::once(Text::new(
-            if off == 1 {
-                "1 fast mode off the chart (left)".to_string()
-            } else {
-                format!("{off} fast modes off the chart (left)")
-            },
-            (x0 + 0.02 * (x1 - x0), y0 + 0.1 * (y1 - y0)),
-            font.clone(),
-        )))?;
     }
     Ok(())
 }

@@ -10,7 +10,8 @@
 //! Padé approximant. With the paper's options the state matrix is exactly
 //! [`crate::theory::linear_system`]'s.
 
-use nalgebra::{Complex, DMatrix, DVector};
+pub use nalgebra::Complex;
+use nalgebra::{DMatrix, DVector};
 
 use crate::assist::Compensation;
 use crate::closed_loop::{ClosedLoop, Hand, LoopParams, Sample};

@@ -394,12 +394,40 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
     let css = read(&web.join("style.css"))?;
     let css_name = hashed_name("style", "css", &css);
 
-    let html_src = read_text(&web.join("index.html"))?;
+    let (html, served_html) = pages(
+        &read_text(&web.join("index.html"))?,
+        label,
+        date,
+        [&wasm_name, &css_name, &app_name],
+    )?;
+
+    Ok(Assets {
+        wasm,
+        wasm_name,
+        glue,
+        glue_name,
+        app,
+        app_name,
+        css,
+        css_name,
+        html,
+        served_html,
+    })
+}
+
+/// index.html with the build's label (and the wasm's name) in its meta, and the same page as
+/// served, naming the hashed stylesheet and script.
+fn pages(
+    html_src: &str,
+    label: &str,
+    date: &str,
+    [wasm_name, css_name, app_name]: [&str; 3],
+) -> Result<(String, String), String> {
     let build_meta = format!(
         "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\">"
     );
     let html = replace_once(
-        &html_src,
+        html_src,
         "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_bg.wasm\">",
         &build_meta,
         "web/index.html",
@@ -416,18 +444,7 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
         "web/index.html",
     )?;
 
-    Ok(Assets {
-        wasm,
-        wasm_name,
-        glue,
-        glue_name,
-        app,
-        app_name,
-        css,
-        css_name,
-        html,
-        served_html,
-    })
+    Ok((html, served_html))
 }
 
 /// The service worker of this build: one cache, named by the page's own hash (which names
