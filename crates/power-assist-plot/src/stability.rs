@@ -47,6 +47,25 @@ const UNSTABLE_FILL: RGBColor = RGBColor(250, 224, 214);
 const BAND_FILL: RGBColor = RGBColor(214, 234, 248);
 const LOCUS: RGBColor = RGBColor(150, 150, 150);
 
+/// `area` under its title, the title's type shrunk (to 8 px at least) until it fits the width:
+/// a phone's chart is narrower than its title at the text size.
+fn titled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    font_px: u32,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let width = area.dim_in_pixel().0;
+    let mut px = font_px;
+    while px > 8 {
+        let font = ("sans-serif", px).into_font();
+        match area.estimate_text_size(title, &TextStyle::from(font)) {
+            Ok((w, _)) if w > width => px -= 1,
+            _ => break,
+        }
+    }
+    area.titled(title, ("sans-serif", px).into_font())
+}
+
 /// A chart's plotting context on f64 axes.
 type Plane<'a, DB> = ChartContext<
     'a,
@@ -96,7 +115,7 @@ pub fn draw_poles<DB: DrawingBackend>(
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     area.fill(&WHITE)?;
     let font = ("sans-serif", font_px).into_font();
-    let titled = area.titled(&p.title, font.clone())?;
+    let titled = titled(area, &p.title, font_px)?;
     let ((x0, x1), (y0, y1)) = (p.x_range, p.y_range);
     let mut ctx = axes(
         &titled,
@@ -294,7 +313,7 @@ pub fn draw_map<DB: DrawingBackend>(
 ) -> Result<Option<(i32, i32)>, DrawingAreaErrorKind<DB::ErrorType>> {
     area.fill(&WHITE)?;
     let font = ("sans-serif", font_px).into_font();
-    let titled = area.titled(&m.title, font.clone())?;
+    let titled = titled(area, &m.title, font_px)?;
     let plot = draw_map_legend(&titled, font_px)?;
     let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
     let mut ctx = axes(
