@@ -303,6 +303,14 @@ pub struct ArmSample {
     pub detected: JointVector,
     /// What a force sensor at the tip would read (the loads applied at the tip only).
     pub tip_sensor_n: Vector2<f64>,
+    /// Joint velocities as the tachos give them through their A/D (not low-passed).
+    pub qd_meas: JointVector,
+    /// Motor torques K̂_t I as the current monitors give them through their A/D (not
+    /// low-passed), of the currents held over the period that ends at this sample.
+    pub motor_reading: JointVector,
+    /// Each joint's Coulomb direction for the observers: the sign of its tacho's A/D reading,
+    /// 0 inside the rest band.
+    pub coulomb_direction: JointVector,
 }
 
 /// One joint's chain (the winch's, block for block) and the direction its Coulomb terms use.
@@ -371,6 +379,9 @@ impl ArmLoop {
                 external: JointVector::zeros(),
                 detected: JointVector::zeros(),
                 tip_sensor_n: Vector2::zeros(),
+                qd_meas: JointVector::zeros(),
+                motor_reading: JointVector::zeros(),
+                coulomb_direction: JointVector::zeros(),
             },
         };
         lp.reset();
@@ -403,7 +414,11 @@ impl ArmLoop {
             let measured = self.hat.params().links[i].torque_constant_nm_per_a * self.current[i];
             ch.chain.reset(st.q[i], v, measured);
             ch.direction = if v < 0.0 { -1.0 } else { 1.0 };
+            self.sample.motor_reading[i] = measured;
+            self.sample.coulomb_direction[i] =
+                crate::estimators::coulomb_direction(v, self.params.rest_band_rad_s);
         }
+        self.sample.qd_meas = st.qd;
         self.periods = 0;
         self.clock.reset();
         self.sample.t_s = 0.0;
@@ -414,6 +429,11 @@ impl ArmLoop {
     /// The parameters.
     pub fn params(&self) -> &ArmLoopParams {
         &self.params
+    }
+
+    /// The identified arm the detector uses (the hats of eq. 6).
+    pub fn hat_arm(&self) -> &Arm {
+        &self.hat
     }
 
     /// The plant.
@@ -580,6 +600,11 @@ impl ArmLoop {
             external,
             detected,
             tip_sensor_n: tip,
+            qd_meas: m.qd_ad,
+            motor_reading: m.tm_ad,
+            coulomb_direction: m
+                .qd_ad
+                .map(|v| crate::estimators::coulomb_direction(v, self.params.rest_band_rad_s)),
         };
         self.integrate(loads, motor, per_accel, external);
         self.periods += 1;
@@ -596,6 +621,8 @@ impl ArmLoop {
             qd: JointVector::zeros(),
             qdd: JointVector::zeros(),
             tm: JointVector::zeros(),
+            qd_ad: JointVector::zeros(),
+            tm_ad: JointVector::zeros(),
             at_rest: [false; MAX_LINKS],
         };
         for i in 0..n {
@@ -603,9 +630,9 @@ impl ArmLoop {
             let r = ch
                 .chain
                 .sample(st.q[i], st.qd[i], exact_qdd[i], self.current[i], t);
-            let f = ch
-                .chain
-                .filter(&r, hat_links[i].torque_constant_nm_per_a * r.current_ad);
+            m.tm_ad[i] = hat_links[i].torque_constant_nm_per_a * r.current_ad;
+            m.qd_ad[i] = r.omega_ad;
+            let f = ch.chain.filter(&r, m.tm_ad[i]);
             (m.qd[i], m.qdd[i], m.tm[i]) = (f.omega_rad_s, f.accel_rad_s2, f.motor_torque_nm);
             m.at_rest[i] = m.qd[i].abs() < self.params.rest_band_rad_s;
             if !m.at_rest[i] {
@@ -680,6 +707,9 @@ struct Measured {
     qd: JointVector,
     qdd: JointVector,
     tm: JointVector,
+    /// The tachos and the current monitors through their A/D, before the low-pass.
+    qd_ad: JointVector,
+    tm_ad: JointVector,
     at_rest: [bool; MAX_LINKS],
 }
 

@@ -201,6 +201,10 @@ pub struct Sample {
     /// The motor torque T̂_m the detector used: K̂_t I from the current monitor, or
     /// K̂_t K̂_a V_in, through the low-pass.
     pub measured_motor_torque_nm: f64,
+    /// The same T̂_m before the low-pass: K̂_t times the current monitor's A/D reading, or
+    /// K̂_t K̂_a V_in, of the torque held over the period that ends at this sample (what the
+    /// observers of [`crate::estimators`] integrate).
+    pub motor_torque_reading_nm: f64,
     /// The torque the law commanded (D/A part plus the analogue gravity offset), before the D/A
     /// step and the amplifier's limit.
     pub command_nm: f64,
@@ -352,6 +356,7 @@ impl ClosedLoop {
             motor_torque_nm: s.torque_constant_nm_per_a * self.current_a,
             manual_torque_nm: w.aux_weight_torque_nm(),
             measured_motor_torque_nm: measured_torque,
+            motor_torque_reading_nm: measured_torque,
             command_nm: hold_nm,
             direction: self.direction,
             at_rest: st.omega_rad_s.abs() < self.params.rest_band_rad_s,
@@ -465,7 +470,7 @@ impl ClosedLoop {
     }
 
     /// The 10 Hz low-pass on every channel the computer uses, and the Coulomb direction.
-    fn measure(&mut self, r: &Readings) -> Measurement {
+    fn measure(&mut self, r: &Readings) -> (Measurement, f64) {
         let hats = self.detector.hats();
         let torque_raw = match self.params.torque_source {
             TorqueSource::Current => hats.torque_constant_nm_per_a * r.current_ad,
@@ -484,14 +489,15 @@ impl ClosedLoop {
                 self.direction = (home - theta).signum();
             }
         }
-        Measurement {
+        let m = Measurement {
             theta_rad: theta,
             omega_rad_s: omega_f,
             accel_rad_s2: accel_f,
             motor_torque_nm: torque_f,
             direction: self.direction,
             at_rest,
-        }
+        };
+        (m, torque_raw)
     }
 
     /// Ideal sensors: an exact, instantaneous derivative and an exact, undelayed current (or
@@ -567,7 +573,7 @@ impl ClosedLoop {
         let st = self.plant.state();
         let manual_nm = self.manual_torque(hand);
         let readings = self.sample_sensors();
-        let mut m = self.measure(&readings);
+        let (mut m, torque_reading) = self.measure(&readings);
         let out = if s.ideal {
             self.solve_ideal(&mut m, manual_nm)
         } else {
@@ -598,6 +604,7 @@ impl ClosedLoop {
             manual_torque_nm: manual_nm,
             detected_manual_torque_nm: out.detected_nm,
             measured_motor_torque_nm: m.motor_torque_nm,
+            motor_torque_reading_nm: torque_reading,
             command_nm: out.command.total_nm(),
             direction: m.direction,
             at_rest: m.at_rest,

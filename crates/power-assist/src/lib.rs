@@ -10,6 +10,9 @@
 //! - [`theory`]: eqs. (21)-(26) and the linearised loop with its filters.
 //! - [`experiments`]: Sec. 4's protocols and metrics; [`report`]: the paper-versus-model table.
 //! - [`params`]: one definition (name, unit, range, default) per user-settable parameter.
+//! - [`estimators`]: eq. (5) beside the disturbance observer, the momentum observer and a
+//!   Kalman filter on the same signals, with the arena's test inputs and metrics.
+//! - [`identification`]: an excitation experiment and least squares for the hats.
 //! - [`arm`]: the n-link arm of eqs. (6), (19) and its plant; [`arm_loop`]: per-joint detection
 //!   (eq. 6), constant gain per joint (eq. 14) and the virtual manipulator (eqs. 18-20).
 //!
@@ -38,7 +41,9 @@ pub mod assist;
 pub mod closed_loop;
 pub mod detector;
 pub mod error;
+pub mod estimators;
 pub mod experiments;
+pub mod identification;
 pub mod paper;
 pub mod params;
 pub mod plant;

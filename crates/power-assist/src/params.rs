@@ -277,8 +277,41 @@ pub const ARM_KEY_FORCE: Spec = Spec {
     doc: "force of the arrow keys on the arm's tip",
 };
 
+/// The disturbance observer's bandwidth g: its estimate follows a torque step with time
+/// constant 1/g. The default, 63 rad/s, is the paper's 10 Hz filter; above 1000 rad/s
+/// (160 Hz) one 0.26 ms period is a sixth of the time constant.
+pub const DOB_BANDWIDTH: Spec = Spec {
+    name: "dob_bandwidth_rad_s",
+    unit: "rad/s",
+    min: 1.0,
+    max: 1000.0,
+    default: 62.8,
+    doc: "disturbance observer bandwidth g",
+};
+/// The momentum observer's gain K: its residual follows the torque with time constant 1/K.
+/// Its rectangle-rule update is stable for K T < 2; the range keeps K T ≤ 0.26.
+pub const MOMENTUM_GAIN: Spec = Spec {
+    name: "momentum_gain_per_s",
+    unit: "1/s",
+    min: 1.0,
+    max: 1000.0,
+    default: 62.8,
+    doc: "momentum observer gain K",
+};
+/// How fast the Kalman filter assumes the manual torque may wander: the spectral density of
+/// its random walk, as N m per √s. A design choice, not a property of the rig: larger follows
+/// faster and passes more noise.
+pub const KALMAN_DRIFT: Spec = Spec {
+    name: "kalman_drift_nm_per_sqrt_s",
+    unit: "N m/√s",
+    min: 1.0e-4,
+    max: 10.0,
+    default: 0.05,
+    doc: "Kalman filter: random-walk rate of the manual torque",
+};
+
 /// Every spec, for help texts and the page's consistency tests.
-pub const ALL: [&Spec; 28] = [
+pub const ALL: [&Spec; 31] = [
     &ALPHA,
     &BETA,
     &GAMMA,
@@ -307,6 +340,9 @@ pub const ALL: [&Spec; 28] = [
     &HAND_TORQUE,
     &KEY_FORCE,
     &ARM_KEY_FORCE,
+    &DOB_BANDWIDTH,
+    &MOMENTUM_GAIN,
+    &KALMAN_DRIFT,
 ];
 
 #[cfg(test)]

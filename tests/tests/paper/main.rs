@@ -7,6 +7,7 @@ mod arm_dynamics;
 mod bad_input;
 mod detection;
 mod energy;
+mod estimator_arena;
 mod fig7_step_response;
 mod fig8_damping;
 mod fig9_hunting;
