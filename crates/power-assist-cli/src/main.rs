@@ -5,12 +5,15 @@
 //! - `power-assist simulate [flags]`: one configuration, CSV on standard output.
 //! - `power-assist stability [flags] [--json]`: the linearised loop's modes, α limit and
 //!   ringing α; `power-assist stability-map [--nonlinear] [--json|--svg FILE]`: the α-β map.
+//! - `power-assist estimators --scenario NAME [--json]`: the estimator arena's table;
+//!   `power-assist identify [--excitation multisine|chirp] [--json]`: identification.
 //! - `power-assist inverse-dynamics --arm ARM.json --q … --qd … --qdd …`: the n-link arm's
 //!   rigid-body terms of eq. (6) as JSON, to check against another library.
 //!
 //! Bad flags print one line naming the flag and its valid range, exit with code 2, and write
 //! nothing else.
 
+mod estimators;
 mod figures;
 mod inverse_dynamics;
 mod simulate;
@@ -21,7 +24,7 @@ use std::process::ExitCode;
 use power_assist::error::echo;
 use power_assist::report::{self, Row};
 
-const USAGE: &str = "usage: power-assist reproduce [--json] [--svg DIR] | simulate [--help] | stability [--help] | stability-map [--help] | inverse-dynamics";
+const USAGE: &str = "usage: power-assist reproduce [--json] [--svg DIR] | simulate [--help] | stability [--help] | stability-map [--help] | estimators [--help] | identify [--help] | inverse-dynamics";
 
 fn main() -> ExitCode {
     let args = match arguments() {
@@ -34,6 +37,8 @@ fn main() -> ExitCode {
         Some("inverse-dynamics") => inverse_dynamics::main(&args[1..]),
         Some("stability") => stability::stability(&args[1..]),
         Some("stability-map") => stability::stability_map(&args[1..]),
+        Some("estimators") => estimators::estimators(&args[1..]),
+        Some("identify") => estimators::identify(&args[1..]),
         Some("--help" | "-h" | "help") => Ok(format!("{USAGE}\n")),
         Some(other) => Err(format!("unknown command '{}'; {USAGE}", echo(other))),
         None => Err(USAGE.to_string()),

@@ -135,6 +135,8 @@ pub struct ArenaRun {
     pub samples: Vec<Sample>,
     /// Each sample's estimates, in [`EstimatorKind::ALL`]'s order.
     pub estimates: Vec<[f64; 4]>,
+    /// The same before the rest rule ([`Bank::step_both`]), for the noise metric.
+    pub raw: Vec<[f64; 4]>,
 }
 
 /// Runs a winch scenario with the estimators fed from its record.
@@ -154,17 +156,21 @@ pub fn run_scenario(
     let period = params.sensors.control_period_s;
     let n = (scenario.duration_s() / period).round() as usize;
     let (mut samples, mut estimates) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    let mut raw = Vec::with_capacity(n);
     for k in 0..n {
         let hand = scenario.hand(&params.winch, k as f64 * period);
         lp.step_recording(hand, period, |s| {
             samples.push(*s);
-            estimates.push(bank.step(&Signals::of(s, params.rest_band_rad_s)));
+            let (e, r) = bank.step_both(&Signals::of(s, params.rest_band_rad_s));
+            estimates.push(e);
+            raw.push(r);
         });
     }
     Ok(ArenaRun {
         scenario,
         samples,
         estimates,
+        raw,
     })
 }
 
@@ -175,8 +181,8 @@ pub struct Metrics {
     pub rms_error_nm: f64,
     /// From the step until T̂_o first covers 63 % of it; `None`: never (where there is a step).
     pub lag_63_s: Option<f64>,
-    /// Standard deviation of T̂_o at rest with T_o constant, where the scenario has such a
-    /// window.
+    /// Standard deviation of T̂_o at rest with T_o constant, before the rest rule hides it
+    /// (where the scenario has such a window).
     pub noise_rms_nm: Option<f64>,
     /// Mean T̂_o − T_o under the push below static friction.
     pub bias_nm: Option<f64>,
@@ -242,13 +248,19 @@ pub fn metrics(run: &ArenaRun) -> ArenaTable {
                 .zip(&run.estimates)
                 .map(|(s, e)| (s.t_s, e[k], s.manual_torque_nm))
                 .collect();
+            let raw: Vec<(f64, f64, f64)> = run
+                .samples
+                .iter()
+                .zip(&run.raw)
+                .map(|(s, e)| (s.t_s, e[k], s.manual_torque_nm))
+                .collect();
             ArenaRow {
                 id: kind.id().to_string(),
                 name: kind.name().to_string(),
                 metrics: Metrics {
                     rms_error_nm: rms_error(&est),
                     lag_63_s: step.and_then(|(t0, size)| lag_63(&est, t0, size)),
-                    noise_rms_nm: rest.map(|w| spread(&est, w)),
+                    noise_rms_nm: rest.map(|w| spread(&raw, w)),
                     bias_nm: bias.map(|w| mean_error(&est, w)),
                     ..Metrics::default()
                 },

@@ -59,7 +59,14 @@ impl ArmMomentumObserver {
         for i in self.arm.joints()..self.residual.len() {
             self.residual[i] = 0.0;
         }
-        self.residual
+        // At rest the smallest torque consistent with static friction, as eq. (6) reports.
+        let mut out = self.residual;
+        for (i, l) in self.arm.params().links.iter().enumerate() {
+            if s.coulomb_direction[i] == 0.0 {
+                out[i] = super::rest_deadband(out[i], l.static_friction_nm());
+            }
+        }
+        out
     }
 
     /// Ṁ θ̇: M's derivative along θ̇ (central difference over ±1e-6 rad of travel, exact to

@@ -10,7 +10,8 @@
 //!
 //! Here n̂(θ̇) = F̂_b θ̇ + F̂_c sgn θ̇ + ĝ is the identified model of everything but inertia;
 //! inside the rest band the Coulomb term is left out, because static friction is unknown
-//! within ±F̂_s: the observers then read that friction as torque. The observers take θ̇ (and
+//! within ±F̂_s, and every estimator reports, as eq. (5) does, the smallest torque consistent
+//! with it. The observers take θ̇ (and
 //! the Coulomb direction) from the tacho through its A/D and T̂_m from the current monitor's
 //! reading (or V_in), both before the 10 Hz low-pass: their own filter is their bandwidth.
 //! On the arm, [`ArmMomentumObserver`] runs beside eq. (6).
@@ -77,6 +78,12 @@ pub fn coulomb_direction(omega_rad_s: f64, rest_band_rad_s: f64) -> f64 {
     } else {
         omega_rad_s.signum()
     }
+}
+
+/// At rest, the smallest manual torque consistent with an estimate `x` when static friction
+/// may hold anything within ±`static_nm`: x less ±static_nm, zero inside (eq. 5's rule).
+pub fn rest_deadband(x: f64, static_nm: f64) -> f64 {
+    x.signum() * (x.abs() - static_nm).max(0.0)
 }
 
 /// n̂(θ̇) = F̂_b θ̇ + F̂_c sgn θ̇ + ĝ: the identified torques besides inertia; `direction` is
@@ -158,6 +165,7 @@ impl EstimatorSettings {
 /// The four estimators side by side, fed the same signals.
 #[derive(Debug, Clone)]
 pub struct Bank {
+    static_nm: f64,
     eq5: Eq5,
     dob: Dob,
     momentum: MomentumObserver,
@@ -176,6 +184,7 @@ impl Bank {
         settings.validate()?;
         let period = sensors.control_period_s;
         Ok(Self {
+            static_nm: hats.coulomb_static_nm,
             eq5: Eq5::new(*hats),
             dob: Dob::new(*hats, settings.dob_bandwidth_rad_s, period)?,
             momentum: MomentumObserver::new(*hats, settings.momentum_gain_per_s, period)?,
@@ -186,14 +195,33 @@ impl Bank {
         })
     }
 
-    /// Each estimator's T̂_o for this sample, in [`EstimatorKind::ALL`]'s order.
+    /// Each estimator's T̂_o for this sample, in [`EstimatorKind::ALL`]'s order. Inside the
+    /// rest band the observers report, as eq. (5) does, the smallest torque consistent with
+    /// static friction ([`rest_deadband`]); their states run on undisturbed.
     pub fn step(&mut self, s: &Signals) -> [f64; 4] {
-        [
+        self.step_both(s).0
+    }
+
+    /// [`Bank::step`], and beside it each estimate before the rest rule (eq. 5's is
+    /// Ĵθ̈ + F̂_bθ̇ + ĝ − T̂_m without its Coulomb term there): the noise an estimator makes.
+    pub fn step_both(&mut self, s: &Signals) -> ([f64; 4], [f64; 4]) {
+        let raw = [
             self.eq5.step(s),
             self.dob.step(s),
             self.momentum.step(s),
             self.kalman.step(s),
-        ]
+        ];
+        let mut out = raw;
+        let mut raw = raw;
+        if s.coulomb_direction == 0.0 {
+            for x in &mut out[1..] {
+                *x = rest_deadband(*x, self.static_nm);
+            }
+        }
+        if s.filtered.at_rest {
+            raw[0] = self.eq5.residual(s);
+        }
+        (out, raw)
     }
 
     /// Forgets every estimator's state; the next sample starts each at T̂_o = 0.

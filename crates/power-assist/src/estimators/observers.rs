@@ -23,6 +23,16 @@ impl Eq5 {
     pub fn step(&mut self, s: &Signals) -> f64 {
         self.detector.detect(&s.filtered)
     }
+
+    /// Eq. (5) without its Coulomb term and its rest rule: Ĵθ̈ + F̂_bθ̇ + ĝ − T̂_m.
+    pub fn residual(&self, s: &Signals) -> f64 {
+        let m = crate::detector::Measurement {
+            at_rest: false,
+            direction: 0.0,
+            ..s.filtered
+        };
+        self.detector.detect(&m)
+    }
 }
 
 /// The disturbance observer: T̂_o = g/(s + g) · (Ĵ s θ̇ + n̂(θ̇) − T̂_m).
