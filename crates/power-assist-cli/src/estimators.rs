@@ -30,7 +30,7 @@ fn scenario_ids() -> String {
 
 fn estimators_help() -> String {
     format!(
-        "usage: power-assist estimators --scenario NAME [--ideal-sensors] [--dob-bandwidth-rad-s G] [--momentum-gain-per-s K] [--kalman-drift-nm-per-sqrt-s Q] [--json]\n  NAME: {}\n  G in [{}, {}] (default {}), K in [{}, {}] (default {}), Q in [{}, {}] (default {})\n",
+        "usage: power-assist estimators --scenario NAME [--ideal-sensors] [--dob-bandwidth-rad-s G] [--momentum-gain-per-s K] [--kalman-drift-nm-per-sqrt-s Q] [--json] [--svg FILE]\n  --svg: the true and estimated torques over time (the winch's scenarios)\n  NAME: {}\n  G in [{}, {}] (default {}), K in [{}, {}] (default {}), Q in [{}, {}] (default {})\n",
         scenario_ids(),
         params::DOB_BANDWIDTH.min,
         params::DOB_BANDWIDTH.max,
@@ -47,6 +47,7 @@ fn estimators_help() -> String {
 /// `power-assist estimators`.
 pub fn estimators(args: &[String]) -> Result<String, String> {
     let (mut scenario, mut json, mut ideal) = (None, false, false);
+    let mut svg: Option<String> = None;
     let mut settings = EstimatorSettings::default();
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -54,6 +55,7 @@ pub fn estimators(args: &[String]) -> Result<String, String> {
             "--help" | "-h" => return Ok(estimators_help()),
             "--json" => json = true,
             "--ideal-sensors" => ideal = true,
+            "--svg" => svg = Some(it.next().ok_or("--svg needs a file to write")?.clone()),
             "--scenario" => {
                 let name = it
                     .next()
@@ -91,6 +93,9 @@ pub fn estimators(args: &[String]) -> Result<String, String> {
     } else {
         SensorParams::default()
     };
+    if let Some(file) = &svg {
+        write_overlay(file, scenario, &settings, sensors)?;
+    }
     let table = est::table(scenario, &settings, sensors).map_err(|e| e.to_string())?;
     Ok(if json {
         table_json(&table, &settings)
@@ -306,11 +311,62 @@ fn identify_text(r: &power_assist::identification::Identification) -> String {
         );
     }
     out.push_str(&format!(
-        "{} samples, residual RMS {:.3e}; static friction is not identifiable from sliding data\n",
-        r.samples_used, r.residual_rms
+        "{} samples, residual RMS {:.3e} {}; static friction is not identifiable from sliding data\n",
+        r.samples_used,
+        r.residual_rms,
+        if r.torque_constant_identified { "A" } else { "N m" }
     ));
     for n in &r.notes {
         out.push_str(&format!("note: {n}\n"));
     }
     out
+}
+
+/// The true T_o and every estimate of a winch scenario as an SVG chart (mN m over time).
+fn write_overlay(
+    file: &str,
+    scenario: ArenaScenario,
+    settings: &EstimatorSettings,
+    sensors: SensorParams,
+) -> Result<(), String> {
+    use power_assist::estimators::EstimatorKind;
+    use power_assist_plot::{Chart, Series, Style};
+    let run = est::run_scenario(scenario, settings, sensors).map_err(|e| e.to_string())?;
+    // A step: its first 0.3 s, where the lags differ.
+    let x_range = (scenario == ArenaScenario::Fig7aStep).then_some((0.0, 0.3));
+    let t_end = x_range.map_or(f64::INFINITY, |r| r.1);
+    let curve = |f: &dyn Fn(usize) -> f64| -> Vec<(f64, f64)> {
+        (0..run.samples.len())
+            .filter(|i| run.samples[*i].t_s <= t_end)
+            .map(|i| (run.samples[i].t_s, 1e3 * f(i)))
+            .collect()
+    };
+    // The noisiest (the Kalman filter at its default) first, underneath; the truth on top.
+    let mut series: Vec<Series> = EstimatorKind::ALL
+        .iter()
+        .enumerate()
+        .rev()
+        .map(|(k, kind)| Series {
+            label: kind.name().into(),
+            points: curve(&|i| run.estimates[i][k]),
+            style: Style::Truth(k),
+        })
+        .collect();
+    series.push(Series {
+        label: "true T_o".into(),
+        points: curve(&|i| run.samples[i].manual_torque_nm),
+        style: Style::Theory,
+    });
+    let chart = Chart {
+        title: format!("Estimators: {}", scenario.title()),
+        x_label: "t (s)".into(),
+        y_label: "manual torque (mN m)".into(),
+        x_range,
+        y_range: None,
+        min_span: 1.0,
+        series,
+    };
+    crate::stability::write_svg(file, |area| {
+        power_assist_plot::draw(area, &chart, 16).map_err(|e| e.to_string())
+    })
 }

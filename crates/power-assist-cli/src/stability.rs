@@ -227,7 +227,7 @@ fn opt(v: Option<f64>) -> String {
 }
 
 /// Draws one SVG of 900 × 620 px with `draw` and writes it to `file`.
-fn write_svg(
+pub(crate) fn write_svg(
     file: &str,
     draw: impl for<'a> FnOnce(
         &plotters::drawing::DrawingArea<plotters::prelude::SVGBackend<'a>, plotters::coord::Shift>,

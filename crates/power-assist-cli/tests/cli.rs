@@ -412,3 +412,57 @@ fn the_nonlinear_map_fills_every_cell_and_reports_its_wall_time() {
     // β = 1.2 (the top row) has negative damping: it runs away at every α.
     assert!(cells[8..].iter().all(|c| c == "runs away"), "{cells:?}");
 }
+
+#[test]
+fn estimators_prints_the_arena_table_as_json() {
+    let out = cli(&["estimators", "--scenario", "fig7a", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["scenario"], "fig7a");
+    let rows = v["rows"].as_array().unwrap();
+    let ids: Vec<&str> = rows.iter().map(|r| r["id"].as_str().unwrap()).collect();
+    assert_eq!(ids, ["eq5", "dob", "momentum", "kalman"]);
+    for r in rows {
+        // Every estimator covers 63 % of the 9.81 mN m step within 50 ms at its default.
+        let lag = r["lag_63_s"].as_f64().unwrap();
+        assert!(lag > 0.0 && lag < 0.05, "{r}");
+        assert!(r.get("bias_nm").is_none(), "no bias window in a step: {r}");
+    }
+    let out = cli(&["estimators", "--scenario", "nowhere"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("fig7a, drag, below-static, arm-collision"),
+        "{err}"
+    );
+}
+
+#[test]
+fn identify_prints_the_four_hats_with_standard_errors() {
+    let out = cli(&["identify", "--ideal-sensors", "--json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // The bare rig: J = 1.508e-4 kg m², F_b = 3.504e-4 N m s/rad, F_c = 9.81e-3 N m,
+    // g = −M g r = −0.0981 N m (within 0.5 %, the identification test's bound).
+    for (key, truth) in [
+        ("inertia_kg_m2", 1.508_196_7e-4),
+        ("viscous_nm_s_per_rad", 3.503_571e-4),
+        ("coulomb_nm", 9.81e-3),
+        ("gravity_nm", -0.0981),
+    ] {
+        let x = v[key].as_f64().unwrap();
+        assert!((x - truth).abs() <= 0.005 * truth.abs(), "{key}: {x}");
+        assert!(v["std"][key].as_f64().unwrap() > 0.0, "{key}'s std");
+    }
+    let out = cli(&["identify", "--excitation", "square"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("multisine or chirp"));
+}

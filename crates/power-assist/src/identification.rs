@@ -423,9 +423,10 @@ const NAMES: [&str; 5] = [
     "torque constant",
 ];
 
-/// Linear least squares y ≈ X θ by the SVD of the column-scaled X, with the covariance
-/// σ² (XᵀX)⁻¹, σ² = RSS / (N − p). A column the others explain to within 1e-7 of its norm is
-/// refused, naming its parameter.
+/// Linear least squares y ≈ X θ by the normal equations of the column-scaled X, solved by
+/// Cholesky, with the covariance σ² (XᵀX)⁻¹, σ² = RSS / (N − p). A column whose part not
+/// explained by the columns before it is under 1e-6 of its norm (a Cholesky pivot under 1e-12)
+/// is refused, naming its parameter: its regressor is a combination of the others.
 fn least_squares(
     x: &DMatrix<f64>,
     y: &DVector<f64>,
@@ -437,46 +438,45 @@ fn least_squares(
     for (j, mut c) in xs.column_iter_mut().enumerate() {
         c /= scale[j];
     }
-    let svd = xs.clone().svd(true, true);
-    let (u, vt) = (svd.u.as_ref(), svd.v_t.as_ref());
-    let (Some(u), Some(vt)) = (u, vt) else {
-        return Err(IdentifyError::NotIdentifiable {
-            parameter: names[0],
-            reason: "the regression's decomposition failed",
-        });
-    };
-    let s = &svd.singular_values;
-    let smax = s.max();
-    for (i, si) in s.iter().enumerate() {
-        if *si < 1e-7 * smax {
-            let v = vt.row(i);
-            let worst = (0..p)
-                .max_by(|a, b| v[*a].abs().total_cmp(&v[*b].abs()))
-                .unwrap_or(0);
+    let a = xs.transpose() * &xs;
+    // Cholesky a = L Lᵀ, by columns; the pivot is 1 − (the column's explained share).
+    let mut l = DMatrix::<f64>::zeros(p, p);
+    for j in 0..p {
+        let pivot = a[(j, j)] - (0..j).map(|k| l[(j, k)].powi(2)).sum::<f64>();
+        if pivot.is_nan() || pivot <= 1e-12 {
             return Err(IdentifyError::NotIdentifiable {
-                parameter: names[worst],
+                parameter: names[j],
                 reason: "its regressor is (nearly) a combination of the others",
             });
         }
+        l[(j, j)] = pivot.sqrt();
+        for i in j + 1..p {
+            let dot: f64 = (0..j).map(|k| l[(i, k)] * l[(j, k)]).sum();
+            l[(i, j)] = (a[(i, j)] - dot) / l[(j, j)];
+        }
     }
-    let uty = u.transpose() * y;
-    let mut theta_s = DVector::zeros(p);
-    for i in 0..p {
-        theta_s += vt.row(i).transpose() * (uty[i] / s[i]);
-    }
+    // (XᵀX)⁻¹ column by column, from L.
+    let solve = |b: &DVector<f64>| {
+        let mut z = b.clone();
+        for i in 0..p {
+            z[i] = (z[i] - (0..i).map(|k| l[(i, k)] * z[k]).sum::<f64>()) / l[(i, i)];
+        }
+        for i in (0..p).rev() {
+            z[i] = (z[i] - (i + 1..p).map(|k| l[(k, i)] * z[k]).sum::<f64>()) / l[(i, i)];
+        }
+        z
+    };
+    let theta_s = solve(&(xs.transpose() * y));
     let resid = y - &xs * &theta_s;
-    let sigma2 = resid.norm_squared() / (n.saturating_sub(p)).max(1) as f64;
+    let dof = n.saturating_sub(p).max(1) as f64;
+    let sigma2 = resid.norm_squared() / dof;
     let mut std = DVector::zeros(p);
     for j in 0..p {
-        let var: f64 = (0..p).map(|i| (vt[(i, j)] / s[i]).powi(2)).sum();
-        std[j] = (sigma2 * var).sqrt() / scale[j];
+        let inv_col = solve(&DVector::from_fn(p, |i, _| if i == j { 1.0 } else { 0.0 }));
+        std[j] = (sigma2 * inv_col[j]).sqrt() / scale[j];
     }
     let theta = theta_s.component_div(&scale);
-    Ok((
-        theta,
-        std,
-        (sigma2 * (n.saturating_sub(p)) as f64 / n as f64).sqrt(),
-    ))
+    Ok((theta, std, (resid.norm_squared() / n.max(1) as f64).sqrt()))
 }
 
 /// Stacks the kept rows of `parts`, every `thin`-th, into X (with `columns` of the five) and y.
