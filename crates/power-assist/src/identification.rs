@@ -230,8 +230,8 @@ pub fn run_excitation(
     plant.reset();
     let mut chain = SensorChain::new(&sensors, Actuator::of(&sensors), 0);
     chain.reset(theta0, 0.0, 0.0);
-    let period = sensors.control_period_s;
-    let h = period / f64::from(sensors.substeps);
+    let (period, substeps) = (sensors.control_period_s, sensors.substeps);
+    let h = period / f64::from(substeps);
     let n = (e.duration_s / period).round() as usize;
     let mut rec = Record {
         period_s: period,
@@ -273,15 +273,11 @@ pub fn run_excitation(
             break;
         }
         (_, current) = chain.output(command / sensors.amplifier_gain_a_per_v, 0.0);
-        for _ in 0..sensors.substeps {
-            let input = PlantInput {
-                motor_torque_nm: sensors.torque_constant_nm_per_a * current,
-                manual_torque_nm: pull_nm,
-            };
-            plant.step(input, h);
-            let s = plant.state();
-            chain.follow(s.theta_rad, s.omega_rad_s, h);
-        }
+        let input = PlantInput {
+            motor_torque_nm: sensors.torque_constant_nm_per_a * current,
+            manual_torque_nm: pull_nm,
+        };
+        integrate(&mut plant, &mut chain, input, sensors.substeps, h);
     }
     let kept = rec.omega_rad_s.len() as f64 * period;
     if kept < 2.0 {
@@ -291,6 +287,15 @@ pub fn run_excitation(
         });
     }
     Ok(rec)
+}
+
+/// The plant under a held input for `substeps` steps of `h`, the differentiator following.
+fn integrate(plant: &mut Winch, chain: &mut SensorChain, input: PlantInput, substeps: u32, h: f64) {
+    for _ in 0..substeps {
+        plant.step(input, h);
+        let s = plant.state();
+        chain.follow(s.theta_rad, s.omega_rad_s, h);
+    }
 }
 
 /// Identified values with their standard errors.
@@ -361,27 +366,8 @@ fn rows(rec: &Record, e: &Excitation, known: Option<(f64, f64)>) -> Rows {
     for s in &mut series {
         zero_phase(s, e.filter_hz, t);
     }
-    // Leave out everything within the filter's reach (0.1 s) of a sample at rest, and the
-    // first and last 0.5 s (the filter's edges).
-    let reach = (0.1 / t).ceil() as usize;
-    let edge = (0.5 / t).ceil() as usize;
     let m = n.saturating_sub(1);
-    let mut keep = vec![true; m];
-    for k in 0..m {
-        let v = 0.5 * (w[k + 1] + w[k]);
-        if v.abs() < REST_BAND_RAD_S {
-            for x in keep
-                .iter_mut()
-                .take((k + reach + 1).min(m))
-                .skip(k.saturating_sub(reach))
-            {
-                *x = false;
-            }
-        }
-        if k < edge || k + edge >= m {
-            keep[k] = false;
-        }
-    }
+    let keep = sliding_mask(w, t);
     let x = (0..m)
         .map(|k| {
             [
@@ -398,6 +384,26 @@ fn rows(rec: &Record, e: &Excitation, known: Option<(f64, f64)>) -> Rows {
         y: series[5].clone(),
         keep,
     }
+}
+
+/// Which regression rows to keep: none within the filter's reach (0.1 s) of a sample at rest,
+/// none in the first and last 0.5 s (the filter's edges).
+fn sliding_mask(w: &[f64], period_s: f64) -> Vec<bool> {
+    let reach = (0.1 / period_s).ceil() as usize;
+    let edge = (0.5 / period_s).ceil() as usize;
+    let m = w.len().saturating_sub(1);
+    let mut keep = vec![true; m];
+    for k in 0..m {
+        let v = 0.5 * (w[k + 1] + w[k]);
+        if v.abs() < REST_BAND_RAD_S {
+            let (from, to) = (k.saturating_sub(reach), (k + reach + 1).min(m));
+            keep[from..to].fill(false);
+        }
+        if k < edge || k + edge >= m {
+            keep[k] = false;
+        }
+    }
+    keep
 }
 
 /// Forward-backward 2nd-order Butterworth: no phase shift, the same filter on every series.
