@@ -788,17 +788,21 @@ pub fn collision_post(params: &ArmLoopParams) -> Result<(Vector2<f64>, f64), Par
     Ok((mid + normal * radius, radius))
 }
 
+/// Scenario (b)'s post as a load: a stiff, damped obstacle at [`collision_post`].
+pub fn collision_load(params: &ArmLoopParams) -> Result<Load, ParamError> {
+    let (centre, radius) = collision_post(params)?;
+    Ok(Load::Obstacle {
+        centre,
+        radius_m: radius,
+        stiffness_n_per_m: 2.0e4,
+        damping_n_s_per_m: 100.0,
+    })
+}
+
 /// Scenario (b): released from rest, link 1 falls onto a post at its middle and comes to
 /// rest on it. Nothing touches the tip.
 pub fn collision() -> Result<Vec<ArmSample>, ParamError> {
     let params = ArmLoopParams::two_link(collision_law());
-    let (centre, radius) = collision_post(&params)?;
-    run_arm(params, 2.0, |_| {
-        vec![Load::Obstacle {
-            centre,
-            radius_m: radius,
-            stiffness_n_per_m: 2.0e4,
-            damping_n_s_per_m: 100.0,
-        }]
-    })
+    let post = collision_load(&params)?;
+    run_arm(params, 2.0, |_| vec![post])
 }

@@ -313,6 +313,20 @@ pub struct Estimate {
     pub torque_constant_nm_per_a: f64,
 }
 
+impl Estimate {
+    /// The four parameters from the regression's coefficients (per ampere) times K̂_t, with
+    /// `torque_constant` in the fifth place.
+    fn from_coefficients(c: &DVector<f64>, kt: f64, torque_constant: f64) -> Self {
+        Self {
+            inertia_kg_m2: c[0] * kt,
+            viscous_nm_s_per_rad: c[1] * kt,
+            coulomb_nm: c[2] * kt,
+            gravity_nm: c[3] * kt,
+            torque_constant_nm_per_a: torque_constant,
+        }
+    }
+}
+
 /// The result of an identification.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Identification {
@@ -518,13 +532,26 @@ pub struct Experiment {
     pub known_mass_kg: Option<f64>,
 }
 
+impl Experiment {
+    /// The rig without its auxiliary weight or a hand: what the regression identifies.
+    fn bare_rig(&self) -> WinchParams {
+        WinchParams {
+            aux_mass_kg: 0.0,
+            hand_mass_kg: 0.0,
+            ..self.winch
+        }
+    }
+
+    /// Keep every n-th sliding row: 4 per period of the filter's cut-off (80 a second at
+    /// 20 Hz), where the filtered residuals are nearly independent.
+    fn thinning(&self) -> usize {
+        (1.0 / (self.sensors.control_period_s * 4.0 * self.excitation.filter_hz)).floor() as usize
+    }
+}
+
 /// Runs the experiment (twice with a known weight) and the regression.
 pub fn identify(x: &Experiment) -> Result<Identification, IdentifyError> {
-    let bare = WinchParams {
-        aux_mass_kg: 0.0,
-        hand_mass_kg: 0.0,
-        ..x.winch
-    };
+    let bare = x.bare_rig();
     let e = &x.excitation;
     let mut notes = Vec::new();
     let first = run_excitation(e, bare, x.sensors)?;
@@ -541,8 +568,7 @@ pub fn identify(x: &Experiment) -> Result<Identification, IdentifyError> {
         let r = bare.drum_radius_m;
         parts.push(rows(&rec, e, Some((m * r * r, -m * bare.gravity_m_s2 * r))));
     }
-    let thin = (1.0 / (x.sensors.control_period_s * 4.0 * e.filter_hz)).floor() as usize;
-    finish(&parts, x, thin, notes)
+    finish(&parts, x, x.thinning(), notes)
 }
 
 /// The regression over the rows; K̂_t from the known-weight column, else assumed.
@@ -575,23 +601,9 @@ fn finish(
     };
     // A parameter's error is its coefficient's error times K̂_t (K̂_t's own error aside: it
     // scales every parameter alike and is reported on its own).
-    let value = Estimate {
-        inertia_kg_m2: theta[0] * kt,
-        viscous_nm_s_per_rad: theta[1] * kt,
-        coulomb_nm: theta[2] * kt,
-        gravity_nm: theta[3] * kt,
-        torque_constant_nm_per_a: kt,
-    };
-    let sd = Estimate {
-        inertia_kg_m2: std[0] * kt,
-        viscous_nm_s_per_rad: std[1] * kt,
-        coulomb_nm: std[2] * kt,
-        gravity_nm: std[3] * kt,
-        torque_constant_nm_per_a: kt_std,
-    };
     Ok(Identification {
-        value,
-        std: sd,
+        value: Estimate::from_coefficients(&theta, kt, kt),
+        std: Estimate::from_coefficients(&std, kt, kt_std),
         samples_used: ym.len(),
         residual_rms: if with_kt { rms } else { rms * kt },
         torque_constant_identified: with_kt,
@@ -605,20 +617,14 @@ fn finish(
 /// not, the five coefficients would be returned (in amperes per unit regressor).
 pub fn identify_with_static_friction(x: &Experiment) -> Result<Vec<f64>, IdentifyError> {
     let e = &x.excitation;
-    let bare = WinchParams {
-        aux_mass_kg: 0.0,
-        hand_mass_kg: 0.0,
-        ..x.winch
-    };
-    let rec = run_excitation(e, bare, x.sensors)?;
+    let rec = run_excitation(e, x.bare_rig(), x.sensors)?;
     let mut r = rows(&rec, e, None);
     // Column 4 becomes the static-friction indicator: 1 where the weight is at rest.
     for (k, row) in r.x.iter_mut().enumerate() {
         let v = 0.5 * (rec.omega_rad_s[k + 1] + rec.omega_rad_s[k]);
         row[4] = if v.abs() < REST_BAND_RAD_S { 1.0 } else { 0.0 };
     }
-    let thin = (1.0 / (x.sensors.control_period_s * 4.0 * e.filter_hz)).floor() as usize;
-    let (xm, ym) = stack(&[r], &[0, 1, 2, 3, 4], thin);
+    let (xm, ym) = stack(&[r], &[0, 1, 2, 3, 4], x.thinning());
     let names = [NAMES[0], NAMES[1], NAMES[2], NAMES[3], "static friction"];
     let (theta, _, _) = least_squares(&xm, &ym, &names)?;
     Ok(theta.iter().copied().collect())

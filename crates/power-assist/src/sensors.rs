@@ -531,6 +531,10 @@ pub struct Filtered {
     pub motor_torque_nm: f64,
 }
 
+/// The current monitor's A/D spans the amplifier's limit with 2 % to spare (hardware
+/// assumption: a reading at the limit must not saturate).
+pub const CURRENT_AD_RANGE: f64 = 1.02;
+
 /// One joint's sensor and actuator chain, a stage per block of Fig. 5: tacho → analogue
 /// differentiator → A/D converters (with their noise) → the 10 Hz low-pass on every channel
 /// the computer uses; on the way out the D/A (with its offset) → the current-controlled servo
@@ -586,7 +590,7 @@ impl SensorChain {
             differentiator: Differentiator::new(p),
             velocity_ad: conv(p.velocity_limit_rad_s),
             accel_ad: conv(p.accel_limit_rad_s2),
-            current_ad: conv(actuator.current_limit_a * 1.02),
+            current_ad: conv(actuator.current_limit_a * CURRENT_AD_RANGE),
             dac_offset_v: p.dac_offset_lsb * dac.lsb(),
             dac,
             velocity_filter: lp(),

@@ -2,7 +2,7 @@
 
 use super::{ArmMomentumObserver, Bank, EstimatorKind, EstimatorSettings, Signals};
 use crate::arm::JointVector;
-use crate::arm_loop::{self, ArmLoop, ArmLoopParams, ArmSample, Load};
+use crate::arm_loop::{self, ArmLoop, ArmLoopParams, ArmSample};
 use crate::assist::{AssistLaw, Compensation};
 use crate::closed_loop::{ClosedLoop, Hand, LoopParams, Sample};
 use crate::error::ParamError;
@@ -242,18 +242,14 @@ pub fn metrics(run: &ArenaRun) -> ArenaTable {
         .iter()
         .enumerate()
         .map(|(k, kind)| {
-            let est: Vec<(f64, f64, f64)> = run
-                .samples
-                .iter()
-                .zip(&run.estimates)
-                .map(|(s, e)| (s.t_s, e[k], s.manual_torque_nm))
-                .collect();
-            let raw: Vec<(f64, f64, f64)> = run
-                .samples
-                .iter()
-                .zip(&run.raw)
-                .map(|(s, e)| (s.t_s, e[k], s.manual_torque_nm))
-                .collect();
+            let triples = |values: &[[f64; 4]]| -> Vec<(f64, f64, f64)> {
+                run.samples
+                    .iter()
+                    .zip(values)
+                    .map(|(s, e)| (s.t_s, e[k], s.manual_torque_nm))
+                    .collect()
+            };
+            let (est, raw) = (triples(&run.estimates), triples(&run.raw));
             ArenaRow {
                 id: kind.id().to_string(),
                 name: kind.name().to_string(),
@@ -326,13 +322,7 @@ pub fn arm_collision_run(
         sensors,
         ..ArmLoopParams::two_link(arm_loop::collision_law())
     };
-    let (centre, radius) = arm_loop::collision_post(&params)?;
-    let post = [Load::Obstacle {
-        centre,
-        radius_m: radius,
-        stiffness_n_per_m: 2.0e4,
-        damping_n_s_per_m: 100.0,
-    }];
+    let post = [arm_loop::collision_load(&params)?];
     let mut lp = ArmLoop::new(params)?;
     let period = lp.params().sensors.control_period_s;
     let mut observer = ArmMomentumObserver::new(lp.hat_arm().clone(), momentum_gain_per_s, period)?;
@@ -358,7 +348,7 @@ pub fn arm_arena(
         .iter()
         .find(|s| s.external.iter().any(|x| *x != 0.0))
         .map(|s| s.t_s);
-    let joints = 2;
+    let joints = arm_joints();
     let mut rows = Vec::new();
     for (id, name) in [("eq6", "eq. (6)"), ("momentum", "momentum observer")] {
         for j in 0..joints {
@@ -382,6 +372,14 @@ pub fn arm_arena(
         applies: [false, false, false, true],
         rows,
     })
+}
+
+/// Joints of the collision's arm (the page's two-link arm).
+fn arm_joints() -> usize {
+    ArmLoopParams::two_link(arm_loop::collision_law())
+        .arm
+        .links
+        .len()
 }
 
 /// RMS error, detection delay and the largest estimate before contact.

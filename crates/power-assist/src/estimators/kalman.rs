@@ -2,11 +2,11 @@
 
 use nalgebra::{DMatrix, Matrix2, Matrix2x3, Matrix3, Matrix3x2, Vector2, Vector3};
 
-use super::Signals;
+use super::{model_torque_nm, Signals};
 use crate::detector::{Identified, TorqueSource};
 use crate::error::ParamError;
 use crate::params;
-use crate::sensors::{Converter, SensorParams};
+use crate::sensors::{Converter, SensorParams, CURRENT_AD_RANGE};
 use crate::stability::expm;
 
 /// The filter's encoder noise: the model's encoder is exact, but the filter is designed for a
@@ -167,7 +167,7 @@ fn noise_levels(hats: &Identified, s: &SensorParams, source: TorqueSource) -> (f
             hats.torque_constant_nm_per_a
                 * (s.current_noise_a.powi(2)
                     + 0.5 * s.pwm_ripple_a.powi(2)
-                    + rounding(s.current_limit_a * 1.02))
+                    + rounding(s.current_limit_a * CURRENT_AD_RANGE))
                 .sqrt()
         }
         // V_in is the computer's own number: exact.
@@ -209,8 +209,8 @@ impl Kalman {
             self.x = Some(Vector3::new(y.x, y.y, 0.0));
             return 0.0;
         };
-        let coulomb = s.coulomb_direction * self.hats.coulomb_dynamic_nm;
-        let u = s.motor_torque_nm - coulomb - self.hats.gravity_torque_nm;
+        // u = T̂_m − n̂ without its viscous term, which is in the model's A.
+        let u = s.motor_torque_nm - model_torque_nm(&self.hats, 0.0, s.coulomb_direction);
         let d = &self.design;
         let prior = d.transition * x + d.input * u;
         let next = prior + d.gain * (y - d.observation * prior);

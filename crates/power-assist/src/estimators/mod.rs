@@ -205,14 +205,13 @@ impl Bank {
     /// [`Bank::step`], and beside it each estimate before the rest rule (eq. 5's is
     /// Ĵθ̈ + F̂_bθ̇ + ĝ − T̂_m without its Coulomb term there): the noise an estimator makes.
     pub fn step_both(&mut self, s: &Signals) -> ([f64; 4], [f64; 4]) {
-        let raw = [
+        let mut raw = [
             self.eq5.step(s),
             self.dob.step(s),
             self.momentum.step(s),
             self.kalman.step(s),
         ];
         let mut out = raw;
-        let mut raw = raw;
         if s.coulomb_direction == 0.0 {
             for x in &mut out[1..] {
                 *x = rest_deadband(*x, self.static_nm);
