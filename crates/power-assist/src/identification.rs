@@ -247,12 +247,6 @@ pub fn run_excitation(
     for k in 0..n {
         let t = k as f64 * period;
         let st = plant.state();
-        if matches!(st.contact, Contact::AtTop | Contact::AtFloor) {
-            rec.note = Some(format!(
-                "the weight reached a stop of the cord's travel at {t:.2} s"
-            ));
-            break;
-        }
         let r = chain.sample(
             st.theta_rad,
             st.omega_rad_s,
@@ -260,18 +254,20 @@ pub fn run_excitation(
             current,
             t,
         );
-        rec.omega_rad_s.push(r.omega_ad);
-        rec.current_a.push(r.current_ad);
         let command = e.stiffness_a_per_rad * (theta0 - st.theta_rad)
             - e.damping_a_s_per_rad * r.omega_ad
             + e.current_with_peak(t, peak);
-        if command.abs() >= sensors.current_limit_a {
-            rec.note = Some(format!(
-                "the command reached the amplifier's {} A limit at {t:.2} s",
-                sensors.current_limit_a
-            ));
+        let stop = Stop {
+            at_a_stop: matches!(st.contact, Contact::AtTop | Contact::AtFloor),
+            velocity_saturated: chain.velocity_saturated(r.tacho_v),
+            command_saturated: command.abs() >= sensors.current_limit_a,
+        };
+        if let Some(note) = stop.note(t, sensors.current_limit_a) {
+            rec.note = Some(note);
             break;
         }
+        rec.omega_rad_s.push(r.omega_ad);
+        rec.current_a.push(r.current_ad);
         (_, current) = chain.output(command / sensors.amplifier_gain_a_per_v, 0.0);
         let input = PlantInput {
             motor_torque_nm: sensors.torque_constant_nm_per_a * current,
@@ -287,6 +283,33 @@ pub fn run_excitation(
         });
     }
     Ok(rec)
+}
+
+/// What ends an excitation early: a stop of the travel, the tacho's A/D at its range (the
+/// regression would read a clipped θ̇), or a command at the amplifier's limit.
+struct Stop {
+    at_a_stop: bool,
+    velocity_saturated: bool,
+    command_saturated: bool,
+}
+
+impl Stop {
+    /// The note for the record, if the run must end at `t_s`.
+    fn note(&self, t_s: f64, limit_a: f64) -> Option<String> {
+        if self.at_a_stop {
+            Some(format!(
+                "the weight reached a stop of the cord's travel at {t_s:.2} s"
+            ))
+        } else if self.velocity_saturated {
+            Some(format!("the velocity A/D saturated at {t_s:.2} s"))
+        } else if self.command_saturated {
+            Some(format!(
+                "the command reached the amplifier's {limit_a} A limit at {t_s:.2} s"
+            ))
+        } else {
+            None
+        }
+    }
 }
 
 /// The plant under a held input for `substeps` steps of `h`, the differentiator following.

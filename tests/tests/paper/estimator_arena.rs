@@ -400,3 +400,20 @@ fn an_excitation_that_cannot_identify_is_refused_with_its_reason() {
         "high_hz must be in [0.2, 20], got 0.1"
     );
 }
+
+#[test]
+fn an_excitation_that_clips_the_tacho_is_cut_where_it_clips() {
+    // No position loop: gravity (0.098 N m on 1.5e-4 kg m²) takes the weight past the tacho
+    // A/D's 66 rad/s at about 0.1 s, long before a stop (0.96 s). A clipped θ̇ would enter
+    // the regression as if true, so the record ends there, and 0.1 s is too short.
+    let x = Experiment {
+        excitation: Excitation {
+            stiffness_a_per_rad: 0.0,
+            damping_a_s_per_rad: 0.0,
+            ..Excitation::default()
+        },
+        ..Experiment::default()
+    };
+    let e = identify(&x).unwrap_err().to_string();
+    assert!(e.contains("the velocity A/D saturated at 0.1"), "{e}");
+}
