@@ -54,8 +54,8 @@ const MULTISINE_LINES: usize = 8;
 pub struct Excitation {
     /// The waveform.
     pub waveform: Waveform,
-    /// Peak of the excitation current (0.05-9.8 A, the amplifier's limit). 0.5 A is 56 mN m, five times the static
-    /// friction, so the weight slides through most of the record.
+    /// Peak of the excitation current (0.05-9.8 A, the amplifier's limit). 0.5 A is 56 mN m,
+    /// five times the static friction, so the weight slides through most of the record.
     pub amplitude_a: f64,
     /// Low end of the band (0.05-20 Hz; 0.2 Hz is below the loop's 1 Hz spring mode).
     pub low_hz: f64,

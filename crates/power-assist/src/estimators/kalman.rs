@@ -28,8 +28,9 @@ const MAX_ITERATIONS: usize = 200_000;
 /// The filter's model, noise levels and steady-state solution.
 ///
 /// Model, eq. (1) with T_o a state: θ̇ = ω; Ĵω̇ = −F̂_bω + u + T_o; Ṫ_o = w, with the known
-/// input u = T̂_m − F̂_c sgn θ̇ − ĝ (no Coulomb term inside the rest band) held over each period, w white of density q²
-/// (q = [`params::KALMAN_DRIFT`]), and the noise of T̂_m entering through u. Measured:
+/// input u = T̂_m − F̂_c sgn θ̇ − ĝ (no Coulomb term inside the rest band) held over each
+/// period, w white of density q² (q = [`params::KALMAN_DRIFT`]), and the noise of T̂_m
+/// entering through u. Measured:
 /// θ (encoder, [`ENCODER_SIGMA_RAD`]) and θ̇ (tacho through the A/D: its LSB/√12 and its
 /// electrical noise). Discretised exactly (Van Loan); the gain is the Riccati equation's
 /// fixed point.
