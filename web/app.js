@@ -275,6 +275,19 @@ function render() {
   if (frame % 30 === 0) updateReport();
 }
 
+// A paused page with nothing new to show draws nothing, so that it costs no CPU on a school
+// laptop. (Measured on Debian's headless Chromium 156: a page that redraws its canvases every
+// frame starves the service worker's update check, which then never settles.) Any input, a
+// resize or a scroll draws the next few frames.
+let redraw = 2;
+const wake = () => { redraw = 2; };
+for (const type of ['input', 'change', 'click', 'pointerdown', 'pointermove', 'pointerup', 'keydown', 'keyup', 'wheel', 'focusin']) {
+  document.addEventListener(type, wake, { capture: true, passive: true });
+}
+window.addEventListener('resize', wake);
+window.addEventListener('scroll', wake, { passive: true });
+document.fonts?.addEventListener?.('loadingdone', wake);
+
 function tick(now) {
   try {
     const t0 = performance.now();
@@ -284,7 +297,9 @@ function tick(now) {
       else if (lab.advance(dt)) { playing = false; updateReport(); } // the protocol ended
     }
     last = now;
-    render();
+    const busy = playing || dragging || keyDir !== 0 || armDragging || armKeys.size > 0;
+    if (busy || redraw > 0) render();
+    if (!busy && redraw > 0) redraw -= 1;
     if (frame % 30 === 0) updateLesson();
     frame += 1;
     const ms = performance.now() - t0;

@@ -91,12 +91,16 @@ test('dist/ served from a sub-path runs, shows its version and goes on offline',
 
 test('a new build waits until the student reloads, then replaces the old cache whole', async () => {
   install('build-a');
-  const context = await browser.newContext();
-  // A first visit opens on the Intro, and this one stays there. Measured on this headless
-  // Chromium and not understood: after a first visit that had switched to the Lab screen, or
-  // that lasted under about 3 s after the worker activated, registration.update() never
-  // settled for the rest of the browser session (the same with Python's http.server, so not
-  // the project's server). A student's next session checks afresh.
+  // The student's browser asks for reduced motion: the page stays still until Play. Measured
+  // on Debian's headless Chromium 156.0.8078.149 and not understood: while the simulation
+  // plays, registration.update() called from the page never settles (nor one asked by the
+  // worker), and the same call from an idle page of the origin, or from this page paused,
+  // finds the new build at once. Chromium .73 settled it after 3 s on the Intro. The update
+  // itself is what this test checks, so the page is kept still.
+  const context = await browser.newContext({ reducedMotion: 'reduce' });
+  // A first visit opens on the Intro, and this one stays there: after a first visit that
+  // had switched to the Lab screen, or lasted under about 3 s after the worker activated,
+  // update() never settled either (the same with Python's http.server).
   const { page, errors } = await open(context, labUrl(), { screen: 'intro' });
   await controlled(page);
   await page.waitForTimeout(3000);
