@@ -204,12 +204,14 @@ function updateReport() {
   }));
 }
 
-function renderArm() {
-  const dpr = sizeCanvas($('arm-scene'));
-  armLab.draw_scene($('arm-scene'), dpr);
-  const plots = ['joint1-plot', 'joint2-plot'].map($);
-  plots.forEach(sizeCanvas);
-  if (frame % 2 === 0) armLab.draw_plots(...plots, window.devicePixelRatio || 1);
+function renderArm(draw) {
+  if (draw) {
+    const dpr = sizeCanvas($('arm-scene'));
+    armLab.draw_scene($('arm-scene'), dpr);
+    const plots = ['joint1-plot', 'joint2-plot'].map($);
+    plots.forEach(sizeCanvas);
+    if (frame % 2 === 0) armLab.draw_plots(...plots, window.devicePixelRatio || 1);
+  }
   if (frame % 6 === 0 || !playing) {
     const r = JSON.parse(armLab.readouts());
     $('joint1-true').textContent = fmt(r.external[0]);
@@ -247,16 +249,19 @@ function smoothReadouts() {
   shown.t = r.time_s;
 }
 
-function render() {
-  if (activeScene === 'arm') { renderArm(); return; }
+// `draw`: the canvases too; the text (readouts, the table, the equations) always follows.
+function render(draw) {
+  if (activeScene === 'arm') { renderArm(draw); return; }
   smoothReadouts();
-  const dpr = sizeCanvas($('scene'));
-  lab.draw_scene($('scene'), dpr);
-  // Only the plots on screen are sized and drawn (a hidden one has no size to draw at).
-  const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($)
-    .map((c) => (c.offsetParent === null ? null : c));
-  plots.forEach((c) => c && sizeCanvas(c));
-  if (frame % 2 === 0) lab.draw_plots(...plots, window.devicePixelRatio || 1);
+  if (draw) {
+    const dpr = sizeCanvas($('scene'));
+    lab.draw_scene($('scene'), dpr);
+    // Only the plots on screen are sized and drawn (a hidden one has no size to draw at).
+    const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($)
+      .map((c) => (c.offsetParent === null ? null : c));
+    plots.forEach((c) => c && sizeCanvas(c));
+    if (frame % 2 === 0) lab.draw_plots(...plots, window.devicePixelRatio || 1);
+  }
   if (frame % 30 === 0) describePlots();
   if (frame % 6 === 0) {
     const r = JSON.parse(lab.readouts());
@@ -275,10 +280,11 @@ function render() {
   if (frame % 30 === 0) updateReport();
 }
 
-// A paused page with nothing new to show draws nothing, so that it costs no CPU on a school
-// laptop. (Measured on Debian's headless Chromium 156: a page that redraws its canvases every
-// frame starves the service worker's update check, which then never settles.) Any input, a
-// resize or a scroll draws the next few frames.
+// A paused page with nothing new to show does not redraw its canvases, so that it costs
+// little CPU on a school laptop; its text still follows the model. (Measured on Debian's
+// headless Chromium 156: a page that redraws its canvases every frame starves the service
+// worker's update check, which then never settles.) Any input, a resize or a scroll draws
+// the next few frames.
 let redraw = 2;
 const wake = () => { redraw = 2; };
 for (const type of ['input', 'change', 'click', 'pointerdown', 'pointermove', 'pointerup', 'keydown', 'keyup', 'wheel', 'focusin']) {
@@ -298,7 +304,7 @@ function tick(now) {
     }
     last = now;
     const busy = playing || dragging || keyDir !== 0 || armDragging || armKeys.size > 0;
-    if (busy || redraw > 0) render();
+    render(busy || redraw > 0);
     if (!busy && redraw > 0) redraw -= 1;
     if (frame % 30 === 0) updateLesson();
     frame += 1;
@@ -473,12 +479,12 @@ function wire() {
   $('step').addEventListener('click', () => {
     playing = false;
     if (activeScene === 'arm') armLab.advance(1 / 60); else lab.advance(1 / 60);
-    render();
+    render(true);
     updateReport();
   });
   $('reset').addEventListener('click', () => {
     if (activeScene === 'arm') { armLab.reset(); } else { lab.reset(); updateReport(); }
-    render();
+    render(true);
   });
   $('speed').addEventListener('change', () => { speed = Number($('speed').value); });
   $('export-csv').addEventListener('click', () => download('power-assist-run.csv', 'text/csv', `# ${buildLine()}\n${lab.csv()}`));
