@@ -32,12 +32,19 @@ function sliderText(value) {
 
 function showMessage(text) { $('message').textContent = text; }
 
+// A slider snaps to its step, but a setting may be finer (the identified hats are a fraction
+// of a percent): a slider the student has not moved off its setting keeps the setting's value.
 function readControls() {
   const s = {};
+  const now = lab ? JSON.parse(lab.settings_json()) : {};
   for (const c of controls) {
     const k = c.dataset.key;
     if (c.type === 'checkbox') s[k] = c.checked;
-    else if (c.type === 'range') s[k] = Number(c.value);
+    else if (c.type === 'range') {
+      const v = Number(c.value);
+      const step = Number(c.step) || 0;
+      s[k] = typeof now[k] === 'number' && Math.abs(v - now[k]) <= step / 2 ? now[k] : v;
+    }
     else s[k] = c.value;
   }
   return s;
@@ -205,6 +212,7 @@ function updateReport() {
 }
 
 function renderArm(draw) {
+  renderArmEstimators();
   if (draw) {
     const dpr = sizeCanvas($('arm-scene'));
     armLab.draw_scene($('arm-scene'), dpr);
@@ -277,6 +285,7 @@ function render(draw) {
     if ($('cue').textContent !== r.cue) $('cue').textContent = r.cue;
   }
   if (frame % 15 === 0) $('equations').innerHTML = lab.equations_mathml();
+  renderEstimators(draw);
   if (frame % 30 === 0) updateReport();
 }
 
@@ -393,6 +402,230 @@ function mapWork() {
   const s = ((performance.now() - mapJob.started) / 1000).toFixed(1);
   $('map-progress').textContent = `Simulated all ${p.total} runs in ${s} s. Cells: the full simulation; lines: the linear model.`;
   $('stability-panel').dataset.mapDone = 'true';
+}
+
+// The estimator arena: four estimates of the hand's force beside the true one. Its own wasm
+// module (web/pkg-arena) is loaded only when the panel first comes on screen, so the page's
+// first load does not carry it; while the panel is on screen the page's loop hands it every
+// control period's signals, and the curves are drawn.
+let arena = null;            // the module's Arena, once loaded
+let arenaModule = null;      // the module's exports
+let arenaLoading = null;     // the promise of the load, once started
+let estimatorsVisible = false;
+let arenaSettings = '';      // the settings the arena last followed
+let identified = null;       // the last identification's hat errors
+const mN = (x) => (x === null ? 'never' : fmt(1e3 * x, 3));
+const ARENA_COLUMNS = [
+  ['rms_error_nm', 'RMS error (mN·m)', mN, null],
+  ['lag_63_s', 'lag to 63 % (ms)', mN, 'lag'],
+  ['noise_rms_nm', 'noise at rest (mN·m)', mN, 'noise'],
+  ['bias_nm', 'bias (mN·m)', mN, 'bias'],
+  ['detection_delay_s', 'detected after (ms)', mN, 'detection'],
+  ['peak_before_contact_nm', 'largest before contact (N·m)', (x) => fmt(x, 3), 'detection'],
+];
+
+function inlineBytes(id) {
+  const holder = $(id); // the single-file page carries its wasm as base64
+  if (!holder) return null;
+  const bin = atob(holder.textContent.trim());
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return bytes;
+}
+
+// A wasm module of this build, compiled: from the single file's base64, else fetched. A module
+// of another build is refused.
+async function compileWasm(inlineId, path) {
+  const bytes = inlineBytes(inlineId);
+  let module;
+  if (bytes) module = await WebAssembly.compile(bytes);
+  else {
+    const url = new URL(path, document.baseURI);
+    try { module = await WebAssembly.compileStreaming(fetch(url)); } catch (_) {
+      // A host that serves .wasm without application/wasm: compile from the bytes instead.
+      const r = await fetch(url);
+      if (!r.ok) throw new Error(`the model ${url.pathname} could not be loaded (${r.status})`);
+      module = await WebAssembly.compile(await r.arrayBuffer());
+    }
+  }
+  const section = WebAssembly.Module.customSections(module, 'power-assist-build')[0];
+  const built = section ? new TextDecoder().decode(section) : 'dev';
+  if (built !== BUILD.label) {
+    throw new Error(`this page (build ${BUILD.label}) and its model (build ${built}) come from different builds. Reload the page; if this stays, clear the site's data`);
+  }
+  return module;
+}
+
+// Loads the estimator module once (a failed load is tried again next time); `status` shows
+// the progress.
+function loadArenaModule(status) {
+  $(status).textContent = 'Loading the estimators…';
+  arenaLoading ??= (async () => {
+    const glue = $('arena-glue-inline');
+    const url = glue ? URL.createObjectURL(new Blob([glue.textContent], { type: 'text/javascript' }))
+      : new URL(buildMeta.dataset.arenaGlue, document.baseURI).href;
+    const [m, module] = await Promise.all([import(url), compileWasm('arena-wasm-inline', buildMeta.dataset.arenaWasm)]);
+    await m.default({ module_or_path: module });
+    arenaModule = m;
+  })().catch((e) => { arenaLoading = null; throw e; });
+  return arenaLoading.then(() => { $(status).textContent = ''; }, (e) => {
+    $(status).textContent = `The estimators could not be loaded: ${e.message}.`;
+    throw e;
+  });
+}
+
+function loadArena() {
+  loadArenaModule('arena-status').then(() => {
+    if (!arena) {
+      arenaSettings = lab.settings_json();
+      arena = new arenaModule.Arena(arenaSettings);
+      for (const box of document.querySelectorAll('[data-estimator]')) arena.set_shown(box.dataset.estimator, box.checked);
+      for (const b of ['arena-run', 'ident-run']) $(b).disabled = false;
+      $('estimators-panel').dataset.loaded = 'true';
+    }
+    lab.set_estimator_feed(estimatorsVisible);
+  }).catch(() => { /* the status says why */ });
+}
+
+// The arm's momentum observer, drawn on the joint plots while its switch is on.
+let armArena = null;
+let armDesign = '';
+function setArmObserver(on) {
+  if (!on) {
+    armLab.set_estimator_feed(false);
+    armArena = null;
+    $('arm-estimators').dataset.loaded = 'false';
+    redraw = 2;
+    return;
+  }
+  loadArenaModule('arm-arena-status').then(() => {
+    if (!$('arm-observer').checked) return;
+    armDesign = armLab.observer_design_json();
+    armArena = new arenaModule.ArmArena(armDesign);
+    armLab.set_estimator_feed(true);
+    $('arm-estimators').dataset.loaded = 'true';
+  }).catch(() => { $('arm-observer').checked = false; });
+}
+
+function renderArmEstimators() {
+  if (!armArena) return;
+  const d = armLab.observer_design_json();
+  if (d !== armDesign) {
+    try { armArena.follow(d); armDesign = d; } catch (e) { showMessage(`Estimators: ${e.message}`); }
+  }
+  armArena.feed(armLab.take_signals(), armLab.plot_window()[0]);
+  if (frame % 2 === 0) armLab.set_observer_curve(armArena.curve());
+  if (frame % 15 !== 0) return;
+  for (const j of JSON.parse(armArena.live_json()).joints) {
+    const cells = document.querySelector(`[data-arm-joint="${j.joint}"]`).querySelectorAll('td');
+    [j.true_now, j.eq6_now, j.momentum_now, j.eq6_rms_error, j.momentum_rms_error]
+      .forEach((v, i) => { cells[i].textContent = v === null ? '–' : fmt(v, 3); });
+  }
+}
+
+function renderEstimators(draw) {
+  if (!arena || !estimatorsVisible) return;
+  const s = lab.settings_json();
+  if (s !== arenaSettings) {
+    try { arena.follow(s); arenaSettings = s; } catch (e) { showMessage(`Estimators: ${e.message}`); }
+  }
+  const [from, to] = lab.plot_window();
+  arena.feed(lab.take_signals(), from);
+  if (draw && frame % 2 === 0) {
+    const c = $('estimators-plot');
+    sizeCanvas(c);
+    arena.draw(c, window.devicePixelRatio || 1, from, to);
+  }
+  if (frame % 15 !== 0) return;
+  const live = JSON.parse(arena.live_json());
+  for (const r of live.rows) {
+    const cells = document.querySelector(`[data-estimator-row="${r.id}"]`).querySelectorAll('td');
+    [r.now_n, r.rms_error_n, r.mean_error_n].forEach((v, i) => { cells[i].textContent = v === null ? '–' : fmt(v, 3); });
+  }
+  $('estimators-true').textContent = live.true_now_n === null ? '–' : fmt(live.true_now_n, 3);
+}
+
+function cell(tag, text, scope) {
+  const c = document.createElement(tag);
+  if (scope) c.scope = scope;
+  c.textContent = text;
+  return c;
+}
+
+function showArenaTable(t) {
+  const cols = ARENA_COLUMNS.filter((c) => c[3] === null || t.applies[c[3]]);
+  const head = document.createElement('tr');
+  head.append(...['estimator', ...cols.map((c) => c[1])].map((h) => cell('th', h, 'col')));
+  $('arena-table').tHead.replaceChildren(head);
+  $('arena-table').tBodies[0].replaceChildren(...t.rows.map((r) => {
+    const tr = document.createElement('tr');
+    tr.dataset.id = r.id;
+    tr.append(cell('th', r.name, 'row'), ...cols.map(([key, , show]) => cell('td', show(r[key]))));
+    return tr;
+  }));
+  $('arena-caption').textContent = t.applies.detection
+    ? `${t.title}: detection at ${t.threshold_nm} N·m (a crossing before contact would be a false alarm).`
+    : `${t.title}, with your estimator settings and sensors.`;
+  if (t.observation) lab.note_detectors(t.observation);
+}
+
+function showIdentification(r) {
+  $('ident-table').tBodies[0].replaceChildren(...r.rows.map((row) => {
+    const tr = document.createElement('tr');
+    // Identified values are small (Ĵ is about 2e-4 kg·m²): significant digits, never rounded to 0.
+    tr.append(cell('th', row.name, 'row'), ...[`${row.value.toPrecision(4)} ${row.unit}`, row.std.toPrecision(2), `${(100 * row.error).toFixed(2)} %`].map((v) => cell('td', v)));
+    return tr;
+  }));
+  identified = r.hat_errors;
+  $('ident-use').disabled = false;
+  $('ident-note').textContent = `${r.samples} samples of the record used${r.notes.length ? `; ${r.notes.join('; ')}` : ''}. Static friction cannot be identified this way: it acts only when the weight stands still.`;
+}
+
+function useIdentifiedHats() {
+  const s = { ...JSON.parse(lab.settings_json()), ...identified, preset: 'custom' };
+  try { lab.apply_settings(JSON.stringify(s)); } catch (e) { $('ident-note').textContent = `Refused: ${e.message}`; return; }
+  writeControls(s);
+  persist();
+  const pc = (x) => `${(100 * x).toFixed(2)} %`;
+  $('ident-note').textContent = `The detector now uses the identified hats: Ĵ ${pc(s.hat_j)}, F̂_b ${pc(s.hat_fb)}, F̂_c ${pc(s.hat_fc)}, ĝ ${pc(s.hat_g)} off the truth (see Sensors). Drag the weight: the detected force and the feel follow them.`;
+}
+
+// The standard inputs and identification take a second or two: the button says so first.
+function whileRunning(button, work) {
+  button.disabled = true;
+  const label = button.textContent;
+  button.textContent = 'Running…';
+  setTimeout(() => {
+    try { work(); } finally { button.disabled = false; button.textContent = label; }
+  }, 30);
+}
+
+function wireEstimators() {
+  new IntersectionObserver((entries) => {
+    estimatorsVisible = entries.some((e) => e.isIntersecting);
+    if (estimatorsVisible) loadArena();
+    if (arena) {
+      // Off screen the curves stop; back on screen they start again from the present.
+      lab.set_estimator_feed(estimatorsVisible);
+      if (estimatorsVisible) arena.clear();
+    }
+  }).observe($('estimators-panel'));
+  for (const box of document.querySelectorAll('[data-estimator]')) {
+    box.addEventListener('change', () => arena?.set_shown(box.dataset.estimator, box.checked));
+  }
+  $('arena-run').addEventListener('click', () => whileRunning($('arena-run'), () => {
+    try {
+      showArenaTable(JSON.parse(arenaModule.arena_table_json($('arena-scenario').value, lab.settings_json())));
+      showMessage('');
+    } catch (e) { showMessage(`Standard input refused: ${e.message}`); }
+  }));
+  $('ident-run').addEventListener('click', () => whileRunning($('ident-run'), () => {
+    try { showIdentification(JSON.parse(arenaModule.identify_json($('ident-waveform').value, lab.settings_json()))); } catch (e) {
+      $('ident-note').textContent = `Identification refused: ${e.message}`;
+    }
+  }));
+  $('ident-use').addEventListener('click', useIdentifiedHats);
+  $('arm-observer').addEventListener('change', () => setArmObserver($('arm-observer').checked));
 }
 
 function wireStability() {
@@ -787,36 +1020,13 @@ function wireArm() {
 const buildMeta = document.querySelector('meta[name="power-assist-build"]');
 const BUILD = { label: buildMeta.content, date: buildMeta.dataset.date };
 
-function inlineWasm() {
-  const holder = $('wasm-inline'); // the single-file page carries the wasm as base64
-  if (!holder) return null;
-  const bin = atob(holder.textContent.trim());
-  const bytes = new Uint8Array(bin.length);
-  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
-  return bytes;
-}
-
-async function compileModel() {
-  const bytes = inlineWasm();
-  if (bytes) return WebAssembly.compile(bytes);
-  const url = new URL(buildMeta.dataset.wasm, document.baseURI);
-  try { return await WebAssembly.compileStreaming(fetch(url)); } catch (_) {
-    // A host that serves .wasm without application/wasm: compile from the bytes instead.
-    const r = await fetch(url);
-    if (!r.ok) throw new Error(`the model ${url.pathname} could not be loaded (${r.status})`);
-    return WebAssembly.compile(await r.arrayBuffer());
-  }
-}
-
 async function loadModel() {
-  const module = await compileModel();
-  const section = WebAssembly.Module.customSections(module, 'power-assist-build')[0];
-  const modelBuild = section ? new TextDecoder().decode(section) : 'dev';
-  if (modelBuild !== BUILD.label) {
-    const text = `This page (build ${BUILD.label}) and its model (build ${modelBuild}) come from different builds, so it will not run. Reload the page; if this stays, clear the site's data.`;
+  let module;
+  try { module = await compileWasm('wasm-inline', buildMeta.dataset.wasm); } catch (e) {
+    const text = `The page cannot run: ${e.message}.`;
     $('panic').textContent = text;
     $('panic').hidden = false;
-    throw new Error(text);
+    throw e;
   }
   await init({ module_or_path: module });
   $('build-label').textContent = BUILD.label === 'dev' ? 'Power Assist Lab, unbuilt sources'
@@ -876,6 +1086,7 @@ window.__armLab = armLab;
 writeArmControls();
 wire();
 wireStability();
+wireEstimators();
 wireArm();
 wireLessons();
 updateReport();

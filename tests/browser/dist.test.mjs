@@ -84,6 +84,9 @@ test('dist/ served from a sub-path runs, shows its version and goes on offline',
   assert.match(await page.textContent('#net-state'), /Offline/);
   await page.click('#tab-winch');
   assertFig7a(await runFig7a(page));
+  // The estimator module was not part of the first load, but the worker keeps it for offline use.
+  await page.locator('#estimators-panel').scrollIntoViewIfNeeded();
+  await page.waitForSelector('#estimators-panel[data-loaded=true]', { timeout: 20_000 });
   await shot(page, '20-dist-offline');
   assert.deepEqual(errors, []);
   await context.close();
@@ -134,8 +137,9 @@ test('a new build waits until the student reloads, then replaces the old cache w
 test('a page and a wasm from different builds are refused with a message, not run', async () => {
   install('build-a');
   // A host that mixed the two builds: A's page and names, B's wasm bytes.
-  const wasmA = readdirSync(LAB).find((f) => f.endsWith('.wasm'));
-  const wasmB = readdirSync(build('build-b')).find((f) => f.endsWith('.wasm'));
+  const pageWasm = (f) => /^power_assist_web_bg\.[0-9a-f]{16}\.wasm$/.test(f);
+  const wasmA = readdirSync(LAB).find(pageWasm);
+  const wasmB = readdirSync(build('build-b')).find(pageWasm);
   for (const ext of ['', '.gz', '.br']) cpSync(path.join(build('build-b'), wasmB + ext), path.join(LAB, wasmA + ext));
   const context = await browser.newContext({ serviceWorkers: 'block' });
   const page = await context.newPage();
@@ -155,6 +159,9 @@ test('the single HTML file runs from file:// with no network request', async () 
   const { page, errors } = await open(context, file);
   assert.match(await footer(page), /Power Assist Lab .*-build-a/);
   assertFig7a(await runFig7a(page));
+  // The estimator module comes from the file too (its glue as a blob, its wasm as base64).
+  await page.locator('#estimators-panel').scrollIntoViewIfNeeded();
+  await page.waitForSelector('#estimators-panel[data-loaded=true]', { timeout: 20_000 });
   await shot(page, '21-single-file');
   assert.deepEqual(network, []);
   assert.deepEqual(errors, []);

@@ -465,6 +465,12 @@ test('every lesson can be walked: predict, do the task, see the observation', as
       await page.locator('#rolloff').scrollIntoViewIfNeeded();
       await page.focus('#rolloff');
       for (let i = 0; i < 15; i += 1) await page.keyboard.press('ArrowRight');
+    } else if (/run the standard input "the arm: link 1 falls onto a post"/.test(task)) {
+      // The Estimators panel loads its module when it comes on screen.
+      await page.locator('#estimators-panel').scrollIntoViewIfNeeded();
+      await page.waitForSelector('#estimators-panel[data-loaded=true]', { timeout: 20_000 });
+      await page.selectOption('#arena-scenario', 'arm-collision');
+      await page.click('#arena-run');
     } else if (/hold ↓/.test(task)) {
       await page.focus('#scene');
       await page.keyboard.down('ArrowDown');

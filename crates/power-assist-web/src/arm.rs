@@ -56,6 +56,11 @@ pub struct ArmLab {
     anchor_prev: Option<(Vector2<f64>, Vector2<f64>)>,
     history: VecDeque<ArmSample>,
     scale: (f64, f64, f64),
+    /// The Estimators panel's feed (every control period, see [`power_assist_page::tap`]),
+    /// kept only while the panel asks for it.
+    tap: Option<Vec<f64>>,
+    /// The momentum observer's curve from the estimator module: (t, r₁, r₂) triples.
+    observer_curve: Vec<f64>,
 }
 
 #[wasm_bindgen]
@@ -105,6 +110,8 @@ impl ArmLab {
             gamma: 1.0,
             gain: 2.0,
             coupling: true,
+            // The observer watches; a preset keeps the student's K.
+            momentum_gain_per_s: self.settings.momentum_gain_per_s,
         };
         self.lp.set_law(s.law()).map_err(js)?;
         self.settings = s;
@@ -153,6 +160,7 @@ impl ArmLab {
     pub fn reset(&mut self) {
         self.lp.reset();
         self.history.clear();
+        self.observer_curve.clear();
         self.release();
     }
 
@@ -185,10 +193,11 @@ impl ArmLab {
             let h = left.min(ANCHOR_SLICE_S);
             left -= h;
             let loads = self.loads(h);
-            let hist = &mut self.history;
+            let (hist, tap) = (&mut self.history, &mut self.tap);
             let period = self.lp.params().sensors.control_period_s;
             let keep = (WINDOW_S / period) as u64 / DECIMATION;
             self.lp.step_recording(&loads, h, |s| {
+                power_assist_page::tap::push_arm(tap, s);
                 if ((s.t_s / period).round() as u64).is_multiple_of(DECIMATION) {
                     hist.push_back(*s);
                     while hist.len() as u64 > keep {
@@ -363,9 +372,17 @@ impl ArmLab {
         let dpr = pixel_ratio(dpr)?;
         let joint1 = &canvas_arg(joint1, "joint1")?;
         let joint2 = &canvas_arg(joint2, "joint2")?;
-        let t = self.lp.time_s();
-        let window = ((t - WINDOW_S).max(0.0), t.max(WINDOW_S));
+        let window = self.window();
         for (i, canvas) in [joint1, joint2].into_iter().enumerate() {
+            let observer = Series {
+                label: "momentum observer".into(),
+                points: self
+                    .observer_curve
+                    .chunks_exact(3)
+                    .map(|p| (p[0], p[1 + i]))
+                    .collect(),
+                style: Style::Truth(5),
+            };
             let series = |label: &str, det: bool, colour: usize| Series {
                 label: label.into(),
                 points: self
@@ -382,10 +399,13 @@ impl ArmLab {
                 x_range: Some(window),
                 y_range: None,
                 min_span: 0.01,
-                series: vec![
+                series: [
                     series("true (Jᵀ F)", false, 0),
                     series("detected T̂_o", true, 2),
-                ],
+                ]
+                .into_iter()
+                .chain((!observer.points.is_empty()).then_some(observer))
+                .collect(),
             };
             draw_chart(canvas, &chart, dpr)?;
         }
@@ -393,7 +413,59 @@ impl ArmLab {
     }
 }
 
+#[wasm_bindgen]
 impl ArmLab {
+    /// Starts (`true`) or stops keeping every control period's signals for the Estimators
+    /// panel. Stopping drops what was not taken and the observer's curve.
+    pub fn set_estimator_feed(&mut self, on: bool) {
+        self.tap = on.then(|| self.tap.take().unwrap_or_default());
+        if !on {
+            self.observer_curve.clear();
+        }
+    }
+
+    /// The signals kept since the last call, [`power_assist_page::tap::ARM_WIDTH`] numbers
+    /// per control period (empty if the feed is off).
+    pub fn take_signals(&mut self) -> Vec<f64> {
+        self.tap.as_mut().map(std::mem::take).unwrap_or_default()
+    }
+
+    /// What the estimator module's momentum observer is built on, as JSON `{"arm", "period_s",
+    /// "momentum_gain_per_s"}`: the detector's identified arm (eq. 6's hats), the control
+    /// period and the gain K of the settings.
+    pub fn observer_design_json(&self) -> String {
+        serde_json::json!({"arm": self.lp.hat_arm().params(),
+            "period_s": self.lp.params().sensors.control_period_s,
+            "momentum_gain_per_s": self.settings.momentum_gain_per_s})
+        .to_string()
+    }
+
+    /// The plots' time axis `[from_s, to_s]`.
+    pub fn plot_window(&self) -> Vec<f64> {
+        let (a, b) = self.window();
+        vec![a, b]
+    }
+
+    /// The momentum observer's curve to draw on the per-joint plots, as (t, r₁, r₂) triples;
+    /// empty removes it. Refused unless whole triples of finite numbers.
+    pub fn set_observer_curve(&mut self, points: &[f64]) -> Result<(), JsError> {
+        if !points.len().is_multiple_of(3) || !points.iter().all(|x| x.is_finite()) {
+            return Err(js(
+                "points must be finite numbers, three (t, r1, r2) per point",
+            ));
+        }
+        self.observer_curve = points.to_vec();
+        Ok(())
+    }
+}
+
+impl ArmLab {
+    /// The plots' time axis: the last [`WINDOW_S`].
+    fn window(&self) -> (f64, f64) {
+        let t = self.lp.time_s();
+        ((t - WINDOW_S).max(0.0), t.max(WINDOW_S))
+    }
+
     /// The arm (owned by the loop's plant).
     fn arm(&self) -> &Arm {
         self.lp.plant().arm()
@@ -452,6 +524,8 @@ impl ArmLab {
             anchor_prev: None,
             history: VecDeque::new(),
             scale: (520.0 / VIEW_M, 260.0, 156.0),
+            tap: None,
+            observer_curve: Vec::new(),
         })
     }
 

@@ -45,6 +45,8 @@ pub enum Goal {
         /// The α.
         alpha: f64,
     },
+    /// The student has run the arm-collision standard input in the Estimators panel.
+    DetectorsCompared,
     /// The linear loop rings at a frequency within this band.
     HuntsInBand {
         /// Lowest frequency, Hz.
@@ -99,6 +101,11 @@ fn wrong_coulomb_hat(s: &mut Settings) {
 
 fn free(_: &mut Settings) {}
 
+/// The estimators' lesson: Fig. 7(b)'s gains (β = 0.5), a stable assist to drag against.
+fn arena_start(s: &mut Settings) {
+    s.beta = 0.5;
+}
+
 fn locus_start(s: &mut Settings) {
     s.alpha = 0.5;
     s.aux_weight = true;
@@ -110,7 +117,7 @@ fn paper_hunting(s: &mut Settings) {
 }
 
 /// The lessons, in teaching order.
-pub const LESSONS: [Lesson; 12] = [
+pub const LESSONS: [Lesson; 13] = [
     Lesson {
         id: "feel-the-hand",
         title: "How can the motor feel your hand?",
@@ -250,6 +257,20 @@ pub const LESSONS: [Lesson; 12] = [
         equation: "D(s) = k s / ((τ s + 1)(s/ω_d + 1)), ω_d = 2π × roll-off",
         figure: "Sec. 4.4",
         now_try: "Put a hand on it: set the hand mass to 1 kg. Ringing now needs α above 1.1: why α = 0.85 felt fine by hand.",
+    },
+    Lesson {
+        id: "which-detector",
+        title: "Which detector beside people?",
+        question: "A robot works beside people and must notice a bump at once, without a force sensor. Which detector would you put on it?",
+        choices: ["Eq. (5): the paper's, subtracting the model from the motor torque", "The momentum observer: no acceleration signal, and fast", "The Kalman filter: the quickest on a step"],
+        answer: 1,
+        setup: Setup::Custom(arena_start),
+        task: "Scroll down to the Estimators panel (below the Stability lab), drag the weight and watch the four curves; then run the standard input \"the arm: link 1 falls onto a post\".",
+        goal: Goal::DetectorsCompared,
+        explain: "Eq. (5) and eq. (6) need θ̈, which only the 10 Hz filter makes usable, so they wait for it. The momentum observer integrates the motor torque against the change of momentum instead: no θ̈, its own bandwidth K, and on an arm the coupling between the joints is in its model, so a bump on link 1 shows at joint 1 only. The Kalman filter is quick on a step but only as its noise model is right, and at its default it is the noisiest. None of them sees a push below static friction.",
+        equation: "r = K (p − ∫(T̂_m + Cᵀθ̇ − ĝ − F̂ + r) dt), p = M(θ) θ̇",
+        figure: "beyond the paper: its Sec. 5, future work",
+        now_try: "Run \"a push of half the static friction at rest\": every detector misses it by the whole push.",
     },
     Lesson {
         id: "arm-collision",

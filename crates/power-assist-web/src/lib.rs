@@ -5,32 +5,28 @@
 
 pub mod arm;
 mod equations;
+mod feed;
 mod hit;
 pub mod lessons;
 mod scene;
-pub mod settings;
 mod stability;
 
 use std::collections::VecDeque;
 
-use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use power_assist::closed_loop::{ClosedLoop, Hand, PeriodClock, Sample, CSV_HEADER, MAX_STEP_S};
 use power_assist::experiments::{self as ex, Scenario};
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+pub use power_assist_page::settings;
+use power_assist_page::{canvas_arg, css_size, draw_chart, js, pixel_ratio};
+pub use power_assist_page::{PLOT_DECIMATION, PLOT_WINDOW_S};
 use scene::{Camera, SceneState};
 use settings::Settings;
 
 /// Seconds of every control period kept for the CSV export (60 s is 230,000 rows, 15 MB).
 pub const RECORD_S: f64 = 60.0;
-/// Seconds shown by the scrolling plots.
-pub const PLOT_WINDOW_S: f64 = 5.0;
-/// Plot history keeps every n-th control period (26 × 0.26 ms ≈ 6.8 ms, 740 points in 5 s,
-/// more than one per pixel column of a plot; the CSV keeps every period).
-pub const PLOT_DECIMATION: u64 = 26;
 /// The pointer's spring: stiff enough to feel direct, soft enough to stay stable at α = 0.85.
 pub const POINTER_STIFFNESS_N_PER_M: f64 = 300.0;
 /// The pointer spring's damping.
@@ -42,76 +38,11 @@ pub const ANCHOR_SLICE_S: f64 = 0.002;
 /// Longest simulated time one `advance` accepts (a frame of a stalled tab is capped by the page).
 pub const MAX_ADVANCE_S: f64 = 1.0;
 
-/// The one place errors become JavaScript errors.
-fn js(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
-}
-
-/// The device pixel ratio the page sized its canvases with; refused unless finite and > 0.
-fn pixel_ratio(dpr: f64) -> Result<f64, JsError> {
-    if dpr.is_finite() && dpr > 0.0 && dpr <= 16.0 {
-        Ok(dpr)
-    } else {
-        Err(js(format!(
-            "dpr must be a number in (0, 16], got {}",
-            power_assist::error::number(dpr)
-        )))
-    }
-}
-
-/// The canvas a page passed, refused by name unless it is a `<canvas>` element.
-fn canvas_arg(value: &JsValue, name: &str) -> Result<HtmlCanvasElement, JsError> {
-    value
-        .dyn_ref::<HtmlCanvasElement>()
-        .cloned()
-        .ok_or_else(|| js(format!("{name} must be a <canvas> element")))
-}
-
-/// A canvas's size in CSS pixels; refused unless at least 1 × 1 (a zero-height canvas has no
-/// scale to draw the scene at).
-fn css_size(canvas: &HtmlCanvasElement, dpr: f64, name: &str) -> Result<(f64, f64), JsError> {
-    let (w, h) = (
-        f64::from(canvas.width()) / dpr,
-        f64::from(canvas.height()) / dpr,
-    );
-    if w >= 1.0 && h >= 1.0 {
-        Ok((w, h))
-    } else {
-        Err(js(format!(
-            "{name} must be at least 1 × 1 CSS px, got {} × {}",
-            power_assist::error::number(w),
-            power_assist::error::number(h)
-        )))
-    }
-}
-
-/// Draws a chart on a canvas with the shared chart code, text at 14 CSS px.
-fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
-    css_size(canvas, dpr, "plot canvas")?;
-    let backend = CanvasBackend::with_canvas_object(canvas.clone())
-        .ok_or_else(|| js("plot canvas is not usable"))?;
-    power_assist_plot::draw(
-        &backend.into_drawing_area(),
-        chart,
-        (14.0 * dpr).round() as u32,
-    )
-    .map_err(js)
-}
-
-/// Installs a panic hook that shows the message on the page (`#panic`) as well as the console.
+/// Installs the panic hook that shows the message on the page (`#panic`) as well as the
+/// console.
 #[wasm_bindgen(start)]
 pub fn start() {
-    std::panic::set_hook(Box::new(|info| {
-        let msg = format!("The simulator stopped on an internal error (a bug): {info}. Reload the page; your settings are kept in the address.");
-        web_sys::console::error_1(&msg.clone().into());
-        if let Some(el) = web_sys::window()
-            .and_then(|w| w.document())
-            .and_then(|d| d.get_element_by_id("panic"))
-        {
-            el.set_text_content(Some(&msg));
-            let _ = el.remove_attribute("hidden");
-        }
-    }));
+    power_assist_page::install_panic_hook();
 }
 
 /// The pointer's anchor as the hand moves it: pointer events arrive unevenly and in whole
@@ -195,6 +126,11 @@ pub struct Lab {
     grab_offset_m: f64,
     camera: Camera,
     map: Option<stability::MapState>,
+    /// The Estimators panel's feed (every control period's measured signals, see
+    /// [`power_assist_page::tap`]), kept only while the panel asks for it.
+    tap: Option<Vec<f64>>,
+    /// The lesson's observation from the estimator module's last arm-collision table.
+    detectors_seen: Option<String>,
 }
 
 fn scenario_for(id: &str) -> Option<Scenario> {
@@ -244,6 +180,7 @@ impl Lab {
         next.camera = self.camera;
         next.frozen = self.frozen.take();
         next.map = self.map.take();
+        next.keep_panel_state_of(self);
         *self = next;
         Ok(())
     }
@@ -285,6 +222,7 @@ impl Lab {
                 let mut next = Self::build(s).map_err(js)?;
                 next.camera = self.camera;
                 next.frozen = self.frozen.take();
+                next.keep_panel_state_of(self);
                 *self = next;
             }
         }
@@ -679,6 +617,7 @@ impl Lab {
             }
             lessons::Goal::AlphaReached { alpha } => self.observe_locus(alpha),
             lessons::Goal::HuntsInBand { lo_hz, hi_hz } => self.observe_band(lo_hz, hi_hz),
+            lessons::Goal::DetectorsCompared => self.observe_detectors(),
             lessons::Goal::Protocol => match (&self.frozen, self.run) {
                 (Some(f), Run::Done | Run::Free)
                     if self.scenario.is_some_and(|s| s.id == f.preset) =>
@@ -778,6 +717,8 @@ impl Lab {
             grab_offset_m: 0.0,
             camera: Camera::new(360.0, 520.0),
             map: None,
+            tap: None,
+            detectors_seen: None,
         };
         lab.clear_records();
         lab.run = lab.protocol_of(lab.scenario.as_ref());
@@ -806,11 +747,12 @@ impl Lab {
         let k = due.min(periods.saturating_sub(self.recording.len()));
         if k > 0 {
             let start = self.run_start_s;
-            let (rec, hist) = (&mut self.recording, &mut self.history);
+            let (rec, hist, tap) = (&mut self.recording, &mut self.history, &mut self.tap);
             self.lp.step_recording(Hand::Free, k as f64 * period, |s| {
                 let mut s = *s;
                 s.t_s -= start;
                 keep(rec, hist, &s, None, period);
+                power_assist_page::tap::push(tap, &s);
             });
         }
         if self.recording.len() < periods {
@@ -840,6 +782,7 @@ impl Lab {
             left -= h;
             let hand = self.hand(h);
             let (rec, hist, dropped) = (&mut self.recording, &mut self.history, &mut self.dropped);
+            let tap = &mut self.tap;
             self.lp.step_recording(hand, h, |s| {
                 let mut s = *s;
                 s.t_s -= start;
@@ -848,6 +791,7 @@ impl Lab {
                     *dropped = true;
                 }
                 keep(rec, hist, &s, Some(window), period);
+                power_assist_page::tap::push(tap, &s);
             });
         }
     }

@@ -304,8 +304,8 @@ pub const MOMENTUM_GAIN: Spec = Spec {
 pub const KALMAN_DRIFT: Spec = Spec {
     name: "kalman_drift_nm_per_sqrt_s",
     unit: "N m/√s",
-    min: 1.0e-4,
-    max: 10.0,
+    min: 0.001,
+    max: 0.5,
     default: 0.05,
     doc: "Kalman filter: random-walk rate of the manual torque",
 };

@@ -1,18 +1,22 @@
 //! `cargo xtask dist`: the page as a static site for any web host, and as one HTML file.
 //!
-//! From `web/` (the sources) and `web/pkg/` (wasm-pack's output) it writes `dist/`:
+//! From `web/` (the sources) and `web/pkg/` and `web/pkg-arena/` (wasm-pack's output of the
+//! page module and the estimator module) it writes `dist/`:
 //!
-//! - `index.html` and `sw.js` under fixed names (a host serves them with `no-cache`), and the
-//!   wasm, its JS glue, `app.js` and `style.css` under content-hashed names
+//! - `index.html` and `sw.js` under fixed names (a host serves them with `no-cache`), and
+//!   each wasm, its JS glue, `app.js` and `style.css` under content-hashed names
 //!   (`name.<16 hex>.ext`, cacheable for ever). Every reference is relative, so the folder
 //!   works under any sub-path of a host.
 //! - the build's label (`<version>+<commit>`, from Cargo.toml and git) in the page, in the
-//!   service worker and in a custom section `power-assist-build` of the wasm, so the page can
-//!   check at start that its model comes from the same build;
+//!   service worker and in a custom section `power-assist-build` of each wasm, so the page can
+//!   check that a model comes from the same build;
 //! - `power-assist-lab.html`: the same page with the CSS, the JS and the wasm (base64)
 //!   inlined, to open from `file://`;
-//! - a `.gz` and a `.br` beside each file (Node's zlib), and the sizes per file. A served page
-//!   over [`BUDGET_GZIP_BYTES`] fails the build.
+//! - a `.gz` and a `.br` beside each file (Node's zlib), and the sizes per file. A first load
+//!   over [`BUDGET_GZIP_BYTES`] fails the build, and so does an estimator module over it.
+//!   The estimator module is not part of the first load: the page imports it when the
+//!   student opens the Estimators panel, and the service worker fetches it for offline use
+//!   after the page has started.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -20,8 +24,9 @@ use std::process::Command;
 
 use crate::{build_web, install, root, run};
 
-/// The served page's transfer budget: index.html, the stylesheet, both scripts, the wasm and
-/// the service worker, gzip-compressed, at most 250 KB (1 KB = 1000 bytes).
+/// The first load's transfer budget: index.html, the stylesheet, both scripts, the page
+/// module's wasm and the service worker, gzip-compressed, at most 250 KB (1 KB = 1000 bytes).
+/// The estimator module (its glue and wasm), loaded on demand, has the same budget of its own.
 pub const BUDGET_GZIP_BYTES: u64 = 250_000;
 
 /// The wasm custom section that carries the build label.
@@ -286,7 +291,7 @@ pub fn dist(args: &[String]) -> Result<(), String> {
     }
     let out = o.out.clone().unwrap_or_else(|| root().join("dist"));
     let report = build(&out, o.stamp.as_deref())?;
-    eprintln!("{}", size_table(&report.served, &report.single));
+    eprintln!("{}", size_table(&report));
     eprintln!("dist: {} ({})", out.display(), report.label);
     Ok(())
 }
@@ -296,41 +301,43 @@ pub fn dist(args: &[String]) -> Result<(), String> {
 pub struct Report {
     /// The build label (`<version>+<commit>`).
     pub label: String,
-    /// The served page's files.
+    /// The first load's files.
     pub served: Vec<Sized>,
+    /// The estimator module's files, loaded when the Estimators panel opens.
+    pub estimators: Vec<Sized>,
     /// The single-file page.
     pub single: Sized,
 }
 
-/// The sizes as a table, with the served page's total against the budget, then the single
-/// file.
-pub fn size_table(sizes: &[Sized], single: &Sized) -> String {
+/// The sizes as a table: the first load's files and total against the budget, the
+/// estimator module's, then the single file.
+pub fn size_table(r: &Report) -> String {
     let mut s = format!(
-        "{:<44} {:>9} {:>9} {:>9}\n",
+        "{:<48} {:>9} {:>9} {:>9}\n",
         "file", "bytes", "gzip", "brotli"
     );
-    for f in sizes {
-        let _ = writeln!(
-            s,
-            "{:<44} {:>9} {:>9} {:>9}",
-            f.name, f.raw, f.gzip, f.brotli
+    let mut row = |name: &str, raw: u64, gzip: u64, brotli: u64, note: &str| {
+        let _ = writeln!(s, "{name:<48} {raw:>9} {gzip:>9} {brotli:>9}{note}");
+    };
+    for (files, total_name) in [
+        (&r.served, "first load (the page)"),
+        (&r.estimators, "on opening the Estimators panel"),
+    ] {
+        for f in files {
+            row(&f.name, f.raw, f.gzip, f.brotli, "");
+        }
+        let total = |g: fn(&Sized) -> u64| files.iter().map(g).sum::<u64>();
+        row(
+            total_name,
+            total(|f| f.raw),
+            total(|f| f.gzip),
+            total(|f| f.brotli),
+            &format!("  (budget {BUDGET_GZIP_BYTES} gzip)"),
         );
     }
-    let total = |g: fn(&Sized) -> u64| sizes.iter().map(g).sum::<u64>();
-    let _ = write!(
-        s,
-        "{:<44} {:>9} {:>9} {:>9}  (budget {} gzip)",
-        "served page",
-        total(|f| f.raw),
-        total(|f| f.gzip),
-        total(|f| f.brotli),
-        BUDGET_GZIP_BYTES
-    );
-    let _ = write!(
-        s,
-        "\n{:<44} {:>9} {:>9} {:>9}  (one file, not served)",
-        single.name, single.raw, single.gzip, single.brotli
-    );
+    let f = &r.single;
+    row(&f.name, f.raw, f.gzip, f.brotli, "  (one file, not served)");
+    s.pop();
     s
 }
 
@@ -347,11 +354,20 @@ fn empty_folder(out: &Path) -> Result<(), String> {
 
 /// The page's files with their content-hashed names and the references between them.
 struct Assets {
+    arena_wasm: Vec<u8>,
+    arena_wasm_name: String,
+    arena_glue: String,
+    arena_glue_name: String,
     wasm: Vec<u8>,
     wasm_name: String,
+    /// The page module's glue as served (minified), and as wasm-bindgen wrote it (for the
+    /// single file, which inlines it).
     glue: String,
+    glue_full: String,
     glue_name: String,
+    /// app.js as served (minified), and as written (for the single file).
     app: String,
+    app_full: String,
     app_name: String,
     css: Vec<u8>,
     css_name: String,
@@ -364,32 +380,19 @@ struct Assets {
 /// Reads `web/` and `web/pkg/` and hashes them in chain order: the wasm (with the label in
 /// its custom section), then the glue that names it, then app.js that imports the glue.
 fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
-    let pkg = web.join("pkg");
-    let wasm = with_custom_section(
-        &without_custom_sections(
-            &read(&pkg.join("power_assist_web_bg.wasm"))?,
-            &["name", "producers"],
-        )?,
-        BUILD_SECTION,
-        label.as_bytes(),
-    )?;
-    let wasm_name = hashed_name("power_assist_web_bg", "wasm", &wasm);
-    let glue_src = read_text(&pkg.join("power_assist_web.js"))?;
-    let glue = replace_once(
-        &glue_src,
-        "'power_assist_web_bg.wasm'",
-        &format!("'{wasm_name}'"),
-        "the wasm glue",
-    )?;
-    let glue_name = hashed_name("power_assist_web", "js", glue.as_bytes());
+    let (wasm, wasm_name, glue_full, glue, glue_name) =
+        module(&web.join("pkg"), "power_assist_web", label)?;
+    let (arena_wasm, arena_wasm_name, _, arena_glue, arena_glue_name) =
+        module(&web.join("pkg-arena"), "power_assist_arena_web", label)?;
     let app_src = read_text(&web.join("app.js"))?;
     const APP_IMPORT: &str = "from './pkg/power_assist_web.js';";
-    let app = replace_once(
+    let app_full = replace_once(
         &app_src,
         APP_IMPORT,
         &format!("from './{glue_name}';"),
         "web/app.js",
     )?;
+    let app = minify(&app_full, "web/app.js")?;
     let app_name = hashed_name("app", "js", app.as_bytes());
     let css = read(&web.join("style.css"))?;
     let css_name = hashed_name("style", "css", &css);
@@ -398,15 +401,27 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
         &read_text(&web.join("index.html"))?,
         label,
         date,
-        [&wasm_name, &css_name, &app_name],
+        [
+            &wasm_name,
+            &css_name,
+            &app_name,
+            &arena_glue_name,
+            &arena_wasm_name,
+        ],
     )?;
 
     Ok(Assets {
+        arena_wasm,
+        arena_wasm_name,
+        arena_glue,
+        arena_glue_name,
         wasm,
         wasm_name,
         glue,
+        glue_full,
         glue_name,
         app,
+        app_full,
         app_name,
         css,
         css_name,
@@ -415,20 +430,77 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
     })
 }
 
-/// index.html with the build's label (and the wasm's name) in its meta, and the same page as
-/// served, naming the hashed stylesheet and script.
+/// One wasm module: its wasm with the build label in its custom section, its hashed name,
+/// the glue naming it (as written, then minified) and the minified glue's hashed name.
+type Module = (Vec<u8>, String, String, String, String);
+
+/// The [`Module`] of `pkg`, whose files wasm-pack named after `stem`.
+fn module(pkg: &Path, stem: &str, label: &str) -> Result<Module, String> {
+    let wasm = with_custom_section(
+        &without_custom_sections(
+            &read(&pkg.join(format!("{stem}_bg.wasm")))?,
+            &["name", "producers"],
+        )?,
+        BUILD_SECTION,
+        label.as_bytes(),
+    )?;
+    let wasm_name = hashed_name(&format!("{stem}_bg"), "wasm", &wasm);
+    let full = replace_once(
+        &read_text(&pkg.join(format!("{stem}.js")))?,
+        &format!("'{stem}_bg.wasm'"),
+        &format!("'{wasm_name}'"),
+        "the wasm glue",
+    )?;
+    let glue = minify(&full, &format!("{stem}.js"))?;
+    let glue_name = hashed_name(stem, "js", glue.as_bytes());
+    Ok((wasm, wasm_name, full, glue, glue_name))
+}
+
+/// An ES module minified by terser (compress and mangle; the names a module exports and the
+/// string literals are kept), from crates/xtask/minify. Deterministic: the same source gives
+/// the same bytes, so the hashed names stay content hashes.
+fn minify(source: &str, what: &str) -> Result<String, String> {
+    use std::io::Write as _;
+    let terser = root().join("crates/xtask/minify/node_modules/terser/bin/terser");
+    let mut child = Command::new("node")
+        .arg(&terser)
+        .args(["--module", "--compress", "--mangle"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("dist: cannot start terser for {what}: {e}"))?;
+    child
+        .stdin
+        .take()
+        .ok_or("dist: terser has no stdin")?
+        .write_all(source.as_bytes())
+        .map_err(|e| format!("dist: writing {what} to terser: {e}"))?;
+    let out = child
+        .wait_with_output()
+        .map_err(|e| format!("dist: terser on {what}: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "dist: terser could not minify {what} ({})",
+            out.status
+        ));
+    }
+    String::from_utf8(out.stdout).map_err(|_| format!("dist: terser's {what} is not UTF-8"))
+}
+
+/// index.html with the build's label (and the modules' names) in its meta, and the same page
+/// as served, naming the hashed stylesheet and script.
 fn pages(
     html_src: &str,
     label: &str,
     date: &str,
-    [wasm_name, css_name, app_name]: [&str; 3],
+    [wasm_name, css_name, app_name, arena_glue, arena_wasm]: [&str; 5],
 ) -> Result<(String, String), String> {
     let build_meta = format!(
-        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\">"
+        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\" data-arena-glue=\"{arena_glue}\" data-arena-wasm=\"{arena_wasm}\">"
     );
     let html = replace_once(
         html_src,
-        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_bg.wasm\">",
+        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_bg.wasm\" data-arena-glue=\"pkg-arena/power_assist_arena_web.js\" data-arena-wasm=\"pkg-arena/power_assist_arena_web_bg.wasm\">",
         &build_meta,
         "web/index.html",
     )?;
@@ -458,6 +530,8 @@ fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
         &a.app_name,
         &a.glue_name,
         &a.wasm_name,
+        &a.arena_glue_name,
+        &a.arena_wasm_name,
     ];
     let list = assets
         .iter()
@@ -481,10 +555,17 @@ fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
 }
 
 /// The single file: the stylesheet inline, the glue and app.js as one inline module, the wasm
-/// as base64.
+/// as base64; the estimator module's glue as text (the page imports it from a blob) and its
+/// wasm as base64.
 fn single_file(a: &Assets) -> Result<String, String> {
-    let (app, glue, glue_name, css, html, wasm) =
-        (&a.app, &a.glue, &a.glue_name, &a.css, &a.html, &a.wasm);
+    let (app, glue, glue_name, css, html, wasm) = (
+        &a.app_full,
+        &a.glue_full,
+        &a.glue_name,
+        &a.css,
+        &a.html,
+        &a.wasm,
+    );
     let inline_app = replace_once(
         app,
         &format!("import init, {{ Lab, ArmLab }} from './{glue_name}';"),
@@ -495,6 +576,7 @@ fn single_file(a: &Assets) -> Result<String, String> {
     let css_text = String::from_utf8_lossy(css);
     for (what, text) in [
         ("the scripts", script.as_str()),
+        ("the estimator module's glue", a.arena_glue.as_str()),
         ("the stylesheet", &css_text),
     ] {
         if text.contains("</script") || text.contains("</style") {
@@ -512,8 +594,10 @@ fn single_file(a: &Assets) -> Result<String, String> {
         )?,
         "<script type=\"module\" src=\"app.js\"></script>",
         &format!(
-            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"module\">\n{script}</script>",
-            base64(wasm)
+            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"arena-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"arena-glue-inline\">{}</script>\n<script type=\"module\">\n{script}</script>",
+            base64(wasm),
+            base64(&a.arena_wasm),
+            a.arena_glue
         ),
         "web/index.html",
     )?;
@@ -522,9 +606,17 @@ fn single_file(a: &Assets) -> Result<String, String> {
 
 pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     let web = root().join("web");
-    if !web.join("pkg/power_assist_web_bg.wasm").exists() {
-        return Err("dist: web/pkg/ is missing; run `cargo xtask build-web` first".into());
+    for m in [
+        "pkg/power_assist_web_bg.wasm",
+        "pkg-arena/power_assist_arena_web_bg.wasm",
+    ] {
+        if !web.join(m).exists() {
+            return Err(format!(
+                "dist: web/{m} is missing; run `cargo xtask build-web` first"
+            ));
+        }
     }
+    install::minifier()?;
     empty_folder(out)?;
     let (label, date) = build_label(stamp);
 
@@ -548,6 +640,8 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     write(&out.join(glue_name), glue.as_bytes())?;
     write(&out.join(app_name), app.as_bytes())?;
     write(&out.join(css_name), css)?;
+    write(&out.join(&a.arena_glue_name), a.arena_glue.as_bytes())?;
+    write(&out.join(&a.arena_wasm_name), &a.arena_wasm)?;
 
     let single = single_file(&a)?;
     write(&out.join("power-assist-lab.html"), single.as_bytes())?;
@@ -564,29 +658,39 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    compress(out, &files)?;
+    let on_demand = [a.arena_glue_name.clone(), a.arena_wasm_name.clone()];
+    compress(out, &[files.as_slice(), on_demand.as_slice()].concat())?;
     let single_name = files.pop().expect("seven files");
-    let sizes = files
-        .iter()
-        .map(|f| sized(out, f))
-        .collect::<Result<Vec<_>, _>>()?;
-    let single = sized(out, &single_name)?;
-    within_budget(&sizes, &single, BUDGET_GZIP_BYTES)?;
-    Ok(Report {
+    let sized_all = |names: &[String]| {
+        names
+            .iter()
+            .map(|f| sized(out, f))
+            .collect::<Result<Vec<_>, _>>()
+    };
+    let report = Report {
         label,
-        served: sizes,
-        single,
-    })
+        served: sized_all(&files)?,
+        estimators: sized_all(&on_demand)?,
+        single: sized(out, &single_name)?,
+    };
+    within_budget(&report, BUDGET_GZIP_BYTES)?;
+    Ok(report)
 }
 
-/// An error with the sizes per file when the served page's gzip total exceeds `budget`.
-pub fn within_budget(sizes: &[Sized], single: &Sized, budget: u64) -> Result<(), String> {
-    let gzip: u64 = sizes.iter().map(|f| f.gzip).sum();
-    if gzip > budget {
-        return Err(format!(
-            "dist: the served page is {gzip} bytes gzip, over the budget of {budget}:\n{}",
-            size_table(sizes, single)
-        ));
+/// An error with the sizes per file when the first load's or the estimator module's gzip
+/// total exceeds `budget`.
+pub fn within_budget(r: &Report, budget: u64) -> Result<(), String> {
+    for (files, what) in [
+        (&r.served, "first load"),
+        (&r.estimators, "estimator module"),
+    ] {
+        let gzip: u64 = files.iter().map(|f| f.gzip).sum();
+        if gzip > budget {
+            return Err(format!(
+                "dist: the {what} is {gzip} bytes gzip, over the budget of {budget}:\n{}",
+                size_table(r)
+            ));
+        }
     }
     Ok(())
 }
@@ -624,23 +728,33 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_page_over_the_budget_fails_with_the_sizes_per_file() {
+    fn a_page_or_a_module_over_the_budget_fails_with_the_sizes_per_file() {
         let f = |name: &str, gzip| Sized {
             name: name.into(),
             raw: 3 * gzip,
             gzip,
             brotli: gzip - 1,
         };
-        let files = [f("index.html", 4_000), f("app.wasm", 200_000)];
-        let single = f("one.html", 300_000);
-        assert!(within_budget(&files, &single, 204_000).is_ok());
-        let e = within_budget(&files, &single, 203_999).unwrap_err();
+        let report = |arena| Report {
+            label: "0.1.0+test".into(),
+            served: vec![f("index.html", 4_000), f("app.wasm", 200_000)],
+            estimators: vec![f("arena.js", 1_000), f("arena.wasm", arena)],
+            single: f("one.html", 300_000),
+        };
+        assert!(within_budget(&report(100_000), 204_000).is_ok());
+        let e = within_budget(&report(100_000), 203_999).unwrap_err();
         assert!(
-            e.contains("204000 bytes gzip, over the budget of 203999"),
+            e.contains("first load is 204000 bytes gzip, over the budget of 203999"),
             "{e}"
         );
         assert!(
             e.contains("index.html") && e.contains("app.wasm") && e.contains("200000"),
+            "{e}"
+        );
+        // The estimator module is not part of the first load, but has the same budget.
+        let e = within_budget(&report(203_500), 204_000).unwrap_err();
+        assert!(
+            e.contains("estimator module is 204500 bytes gzip") && e.contains("arena.wasm"),
             "{e}"
         );
     }

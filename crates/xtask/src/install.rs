@@ -1,5 +1,6 @@
 //! Idempotent installation of what the project needs: the wasm32 target, the pinned
-//! wasm-bindgen CLI and wasm-pack, Debian's Chromium, and the browser tests' npm packages.
+//! wasm-bindgen CLI and wasm-pack, Debian's Chromium, the browser tests' npm packages and
+//! the build's minifier.
 
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
@@ -86,13 +87,22 @@ pub fn chromium_wait(child: Option<Option<Child>>) -> Result<(), String> {
 
 /// `npm ci` in tests/browser unless node_modules matches package-lock.json already.
 pub fn npm_packages() -> Result<(), String> {
-    let dir = root().join("tests/browser");
+    npm_ci(&root().join("tests/browser"))
+}
+
+/// The build's minifier (terser, pinned in crates/xtask/minify/package-lock.json).
+pub fn minifier() -> Result<(), String> {
+    npm_ci(&root().join("crates/xtask/minify"))
+}
+
+/// `npm ci` in `dir` unless its node_modules matches its package-lock.json already.
+fn npm_ci(dir: &Path) -> Result<(), String> {
     let lock = std::fs::read(dir.join("package-lock.json")).ok();
     let stamp = std::fs::read(dir.join("node_modules/.installed-lock.json")).ok();
     if lock.is_some() && lock == stamp {
         return Ok(());
     }
-    run_in(&dir, "npm", &["ci", "--no-audit", "--no-fund"])?;
+    run_in(dir, "npm", &["ci", "--no-audit", "--no-fund"])?;
     if let Some(lock) = lock {
         std::fs::write(dir.join("node_modules/.installed-lock.json"), lock)
             .map_err(|e| format!("writing the npm stamp: {e}"))?;

@@ -79,27 +79,38 @@ fn run_with(dir: &Path, program: &str, args: &[&str], env: &[(&str, &str)]) -> R
     }
 }
 
-/// Builds the web crate into `web/pkg/` with wasm-pack (`--target web`, wasm-opt off), in
-/// the workspace's `wasm-release` profile (whole-program LTO, the model optimised for speed,
-/// the rest for size).
+/// The page's two wasm modules: the crate and the folder of `web/` wasm-pack writes it to.
+/// The page module loads with the page; the estimator module only when a student opens the
+/// Estimators panel.
+pub const MODULES: [(&str, &str); 2] = [
+    ("crates/power-assist-web", "pkg"),
+    ("crates/power-assist-arena-web", "pkg-arena"),
+];
+
+/// Builds the page's wasm modules into `web/pkg/` and `web/pkg-arena/` with wasm-pack
+/// (`--target web`, wasm-opt off), in the workspace's `wasm-release` profile (whole-program
+/// LTO, the model optimised for speed, the rest for size).
 pub fn build_web() -> Result<(), String> {
-    run(
-        "wasm-pack",
-        &[
-            "build",
-            "crates/power-assist-web",
-            "--profile",
-            "wasm-release",
-            "--target",
-            "web",
-            "--mode",
-            "no-install",
-            "--no-typescript",
-            "--no-pack",
-            "--out-dir",
-            "../../web/pkg",
-        ],
-    )
+    for (krate, dir) in MODULES {
+        run(
+            "wasm-pack",
+            &[
+                "build",
+                krate,
+                "--profile",
+                "wasm-release",
+                "--target",
+                "web",
+                "--mode",
+                "no-install",
+                "--no-typescript",
+                "--no-pack",
+                "--out-dir",
+                &format!("../../web/{dir}"),
+            ],
+        )?;
+    }
+    Ok(())
 }
 
 /// `cargo xtask test`: installs what is missing, then every check in turn.
@@ -118,11 +129,13 @@ fn test(args: &[String]) -> Result<(), String> {
         build_web()?;
         dist::dist(&["--no-build".to_owned()])?;
         install::chromium_wait(apt)?;
-        run_in(
-            &root().join("crates/power-assist-web"),
-            "wasm-pack",
-            &["test", "--node", "--release", "--mode", "no-install"],
-        )?;
+        for (krate, _) in MODULES {
+            run_in(
+                &root().join(krate),
+                "wasm-pack",
+                &["test", "--node", "--release", "--mode", "no-install"],
+            )?;
+        }
     }
     if root().join("tests/browser/package.json").exists() {
         install::npm_packages()?;

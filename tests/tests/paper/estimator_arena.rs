@@ -157,7 +157,7 @@ fn kalman_gain_solves_its_riccati_equation() {
     let w = WinchParams::default();
     for sensors in [SensorParams::default(), SensorParams::ideal()] {
         let hats = Identified::from_truth(&w, &sensors, &Default::default());
-        for drift in [0.005, 0.05, 1.0] {
+        for drift in [0.005, 0.05, 0.5] {
             let d = KalmanDesign::new(&hats, &sensors, TorqueSource::Current, drift).unwrap();
             // The fixed point, to the iteration's 1e-13 stopping rule.
             assert_within("Riccati residual", d.riccati_residual(), 0.0, 1e-10);

@@ -81,6 +81,14 @@ pub struct Settings {
     pub hand_stiffness: f64,
     /// Its damping.
     pub hand_damping: f64,
+    /// Relative error of ĝ (the detector's gravity), as identification may leave it.
+    pub hat_g: f64,
+    /// The disturbance observer's bandwidth g (estimator arena).
+    pub dob_bandwidth_rad_s: f64,
+    /// The momentum observer's gain K (estimator arena).
+    pub momentum_gain_per_s: f64,
+    /// The Kalman filter's random-walk rate of T_o (estimator arena).
+    pub kalman_drift_nm_per_sqrt_s: f64,
 }
 
 /// A number setting of the page: its key (JSON, URL and the slider's `data-key`) and the one
@@ -106,8 +114,8 @@ const fn num(key: &'static str, spec: &'static Spec) -> NumberSetting {
     }
 }
 
-/// A setting of the stability lab (new in 0.1's second wave): optional, see
-/// [`NumberSetting::optional`].
+/// A setting added after settings were first saved (the stability lab's, the estimators'):
+/// optional, see [`NumberSetting::optional`].
 const fn later(key: &'static str, spec: &'static Spec, whole: bool) -> NumberSetting {
     NumberSetting {
         key,
@@ -118,7 +126,7 @@ const fn later(key: &'static str, spec: &'static Spec, whole: bool) -> NumberSet
 }
 
 /// The winch scene's number settings.
-pub const NUMBERS: [NumberSetting; 20] = [
+pub const NUMBERS: [NumberSetting; 24] = [
     num("alpha", &params::ALPHA),
     num("beta", &params::BETA),
     num("gamma", &params::GAMMA),
@@ -139,6 +147,10 @@ pub const NUMBERS: [NumberSetting; 20] = [
     later("hand_mass_kg", &params::HAND_MASS, false),
     later("hand_stiffness", &params::HAND_STIFFNESS, false),
     later("hand_damping", &params::HAND_DAMPING, false),
+    later("hat_g", &params::HAT_G, false),
+    later("dob_bandwidth_rad_s", &params::DOB_BANDWIDTH, false),
+    later("momentum_gain_per_s", &params::MOMENTUM_GAIN, false),
+    later("kalman_drift_nm_per_sqrt_s", &params::KALMAN_DRIFT, false),
 ];
 
 /// The winch scene's flags.
@@ -152,7 +164,7 @@ pub const FLAGS: [&str; 6] = [
 ];
 
 /// The arm scene's number settings (α and δ per link, β and γ and G for both joints).
-pub const ARM_NUMBERS: [NumberSetting; 7] = [
+pub const ARM_NUMBERS: [NumberSetting; 8] = [
     num("alpha1", &params::ALPHA),
     num("alpha2", &params::ALPHA),
     num("delta1", &params::DELTA),
@@ -160,6 +172,7 @@ pub const ARM_NUMBERS: [NumberSetting; 7] = [
     num("beta", &params::BETA),
     num("gamma", &params::GAMMA),
     num("gain", &params::GAIN),
+    later("momentum_gain_per_s", &params::MOMENTUM_GAIN, false),
 ];
 
 /// The arm's laws by their page names.
@@ -299,6 +312,10 @@ impl Default for Settings {
             hand_mass_kg: params::HAND_MASS.default,
             hand_stiffness: params::HAND_STIFFNESS.default,
             hand_damping: params::HAND_DAMPING.default,
+            hat_g: 0.0,
+            dob_bandwidth_rad_s: params::DOB_BANDWIDTH.default,
+            momentum_gain_per_s: params::MOMENTUM_GAIN.default,
+            kalman_drift_nm_per_sqrt_s: params::KALMAN_DRIFT.default,
         }
     }
 }
@@ -326,6 +343,10 @@ impl Settings {
             "hand_mass_kg" => &mut self.hand_mass_kg,
             "hand_stiffness" => &mut self.hand_stiffness,
             "hand_damping" => &mut self.hand_damping,
+            "hat_g" => &mut self.hat_g,
+            "dob_bandwidth_rad_s" => &mut self.dob_bandwidth_rad_s,
+            "momentum_gain_per_s" => &mut self.momentum_gain_per_s,
+            "kalman_drift_nm_per_sqrt_s" => &mut self.kalman_drift_nm_per_sqrt_s,
             _ => return None,
         })
     }
@@ -406,6 +427,15 @@ impl Settings {
         }
     }
 
+    /// The estimator arena's design parameters.
+    pub fn estimator_settings(&self) -> power_assist::estimators::EstimatorSettings {
+        power_assist::estimators::EstimatorSettings {
+            dob_bandwidth_rad_s: self.dob_bandwidth_rad_s,
+            momentum_gain_per_s: self.momentum_gain_per_s,
+            kalman_drift_nm_per_sqrt_s: self.kalman_drift_nm_per_sqrt_s,
+        }
+    }
+
     /// The model's parameters for these settings (initial state: at rest at the start depth).
     pub fn loop_params(&self) -> LoopParams {
         LoopParams {
@@ -430,6 +460,7 @@ impl Settings {
                 inertia: self.hat_j,
                 viscous: self.hat_fb,
                 coulomb: self.hat_fc,
+                gravity: self.hat_g,
                 torque_constant: self.hat_kt,
                 ..HatErrors::default()
             },
@@ -496,6 +527,8 @@ pub struct ArmSettings {
     pub gain: f64,
     /// Compensate the coupling terms (Sec. 3.2).
     pub coupling: bool,
+    /// The Estimators panel's momentum observer gain K (it watches; it does not control).
+    pub momentum_gain_per_s: f64,
 }
 
 impl Default for ArmSettings {
@@ -511,6 +544,7 @@ impl Default for ArmSettings {
             gamma: 0.0,
             gain: params::GAIN.default,
             coupling: true,
+            momentum_gain_per_s: params::MOMENTUM_GAIN.default,
         }
     }
 }
@@ -534,6 +568,7 @@ impl ArmSettings {
             beta: n(4)?,
             gamma: n(5)?,
             gain: n(6)?,
+            momentum_gain_per_s: n(7)?,
             coupling: r.flag("coupling")?,
         })
     }

@@ -1,0 +1,438 @@
+//! The Estimators panel's wasm module. The page loads it only when the student opens the
+//! panel, so the page's first load does not carry it. It runs the four estimators on the
+//! signals the page module's loop measured (handed over per frame, see
+//! [`power_assist_page::tap`]), draws them over the true force, keeps the live errors, runs
+//! the standard inputs' table and identifies the rig. Its settings are the page's own JSON,
+//! read by the same code as the page module's.
+
+mod arm;
+
+use std::collections::VecDeque;
+
+use power_assist::closed_loop::ClosedLoop;
+use power_assist::detector::{Identified, TorqueSource};
+use power_assist::error::ParamError;
+use power_assist::estimators::{self as est, ArenaScenario, Bank, EstimatorKind};
+use power_assist::identification::{self as ident, Excitation, Experiment};
+use power_assist::sensors::SensorParams;
+use power_assist_page::settings::Settings;
+use power_assist_page::{canvas_arg, draw_chart, js, pixel_ratio, tap, PLOT_DECIMATION};
+use power_assist_plot::{Chart, Series, Style};
+use wasm_bindgen::prelude::*;
+
+/// The palette slot of each estimator's curve: eq. (5) keeps the "detected" colour of the
+/// force plot.
+const COLOURS: [usize; 4] = [2, 1, 5, 3];
+
+/// Installs the panic hook that shows the message on the page.
+#[wasm_bindgen(start)]
+pub fn start() {
+    power_assist_page::install_panic_hook();
+}
+
+/// What the bank was built from: a change rebuilds it (and restarts the estimates).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Design {
+    hats: Identified,
+    sensors: SensorParams,
+    source: TorqueSource,
+    settings: est::EstimatorSettings,
+    rest_band_rad_s: f64,
+    drum_radius_m: f64,
+}
+
+impl Design {
+    /// The design for the page's settings, validated as the page module's loop is.
+    fn of(settings_json: &str) -> Result<(Self, Settings), String> {
+        let s = Settings::from_json(settings_json)?;
+        let lp = ClosedLoop::new(s.loop_params()).map_err(|e| e.to_string())?;
+        let p = lp.params();
+        let d = Self {
+            hats: *lp.hats(),
+            sensors: p.sensors,
+            source: p.torque_source,
+            settings: s.estimator_settings(),
+            rest_band_rad_s: p.rest_band_rad_s,
+            drum_radius_m: p.winch.drum_radius_m,
+        };
+        Ok((d, s))
+    }
+
+    fn bank(&self) -> Result<Bank, ParamError> {
+        Bank::new(&self.hats, &self.sensors, self.source, &self.settings)
+    }
+}
+
+/// The estimators beside the page's loop.
+#[wasm_bindgen]
+#[derive(Debug, Clone)]
+pub struct Arena {
+    bank: Bank,
+    design: Design,
+    /// (t, true T_o, estimates), every [`PLOT_DECIMATION`]-th period.
+    history: VecDeque<(f64, f64, [f64; 4])>,
+    /// The last period's time: a feed that goes back in time is a new run.
+    last_t_s: f64,
+    shown: [bool; 4],
+}
+
+#[wasm_bindgen]
+impl Arena {
+    /// The estimators for the page's settings (its JSON, as `Lab.settings_json()` gives it).
+    #[wasm_bindgen(constructor)]
+    pub fn new(settings_json: &str) -> Result<Arena, JsError> {
+        let (design, _) = Design::of(settings_json).map_err(js)?;
+        Ok(Self {
+            bank: design.bank().map_err(js)?,
+            design,
+            history: VecDeque::new(),
+            last_t_s: f64::NEG_INFINITY,
+            shown: [true; 4],
+        })
+    }
+
+    /// Follows new settings: the estimators are rebuilt (from zero) only if what they were
+    /// designed for changed. On error nothing changes.
+    pub fn follow(&mut self, settings_json: &str) -> Result<(), JsError> {
+        let (design, _) = Design::of(settings_json).map_err(js)?;
+        if design != self.design {
+            self.bank = design.bank().map_err(js)?;
+            self.design = design;
+        }
+        Ok(())
+    }
+
+    /// Forgets the curves and restarts the estimates.
+    pub fn clear(&mut self) {
+        self.bank.reset();
+        self.history.clear();
+        self.last_t_s = f64::NEG_INFINITY;
+    }
+
+    /// Steps the estimators through the periods `Lab.take_signals()` gave, and forgets the
+    /// curves before `from_s` (the plots' window). A period earlier than the last one starts
+    /// a new run. Refused, with nothing done, unless whole rows of finite numbers.
+    pub fn feed(&mut self, rows: &[f64], from_s: f64) -> Result<(), JsError> {
+        self.feed_rows(rows, from_s).map_err(js)
+    }
+
+    /// Draws the true force at the hand and each shown estimator's on `canvas`, over the
+    /// time axis `from_s` to `to_s`.
+    pub fn draw(&self, canvas: &JsValue, dpr: f64, from_s: f64, to_s: f64) -> Result<(), JsError> {
+        let dpr = pixel_ratio(dpr)?;
+        let canvas = canvas_arg(canvas, "canvas")?;
+        if !(from_s.is_finite() && to_s.is_finite() && from_s < to_s) {
+            return Err(js(
+                "the time axis must be two finite numbers, from_s < to_s",
+            ));
+        }
+        draw_chart(&canvas, &self.chart(from_s, to_s), dpr)
+    }
+
+    /// Shows or hides one estimator's curve (`eq5`, `dob`, `momentum`, `kalman`).
+    pub fn set_shown(&mut self, id: &str, shown: bool) -> Result<(), JsError> {
+        let k = EstimatorKind::ALL
+            .iter()
+            .position(|e| e.id() == id)
+            .ok_or_else(|| js("estimator must be one of eq5, dob, momentum, kalman"))?;
+        self.shown[k] = shown;
+        Ok(())
+    }
+
+    /// The live errors over the plotted window, as JSON `{"rows": [{"id", "name", "shown",
+    /// "rms_error_n", "mean_error_n", "now_n"}], "true_now_n"}`, in N at the hand.
+    pub fn live_json(&self) -> String {
+        let r = self.design.drum_radius_m;
+        let h = &self.history;
+        let n = h.len().max(1) as f64;
+        let rows: Vec<serde_json::Value> = EstimatorKind::ALL
+            .iter()
+            .enumerate()
+            .map(|(k, kind)| {
+                let err = |(_, truth, e): &(f64, f64, [f64; 4])| (e[k] - truth) / r;
+                let rms = (h.iter().map(|x| err(x).powi(2)).sum::<f64>() / n).sqrt();
+                let mean = h.iter().map(err).sum::<f64>() / n;
+                serde_json::json!({"id": kind.id(), "name": kind.name(), "shown": self.shown[k],
+                    "rms_error_n": opt((!h.is_empty()).then_some(rms)),
+                    "mean_error_n": opt((!h.is_empty()).then_some(mean)),
+                    "now_n": opt(h.back().map(|x| x.2[k] / r))})
+            })
+            .collect();
+        serde_json::json!({"rows": rows, "true_now_n": opt(h.back().map(|x| x.1 / r))}).to_string()
+    }
+}
+
+/// The arena's table for a standard input (`fig7a`, `drag`, `below-static`,
+/// `arm-collision`) with the page's estimator settings and sensors, as JSON `{"scenario",
+/// "title", "applies", "threshold_nm", "rows": [{"id", "name", metric: value|null}],
+/// "observation"}`; the observation (arm collision only) is the lesson's sentence.
+#[wasm_bindgen]
+pub fn arena_table_json(scenario: &str, settings_json: &str) -> Result<String, JsError> {
+    let sc = ArenaScenario::from_id(scenario)
+        .ok_or_else(|| js("scenario must be one of fig7a, drag, below-static, arm-collision"))?;
+    let s = Settings::from_json(settings_json).map_err(js)?;
+    let t = est::table(sc, &s.estimator_settings(), s.loop_params().sensors).map_err(js)?;
+    Ok(table_json(&t))
+}
+
+/// Identifies the page's rig (without its auxiliary weight) by the excitation (`multisine`
+/// or `chirp`), with the page's sensors, as JSON `{"rows": [{"name", "unit", "value",
+/// "std", "truth", "error"}], "samples", "notes", "hat_errors": {"hat_j", "hat_fb",
+/// "hat_fc", "hat_g"}}`: the hat errors are the page's settings that make the detector use
+/// the identified values ("use these hats").
+#[wasm_bindgen]
+pub fn identify_json(waveform: &str, settings_json: &str) -> Result<String, JsError> {
+    let waveform = ident::Waveform::from_name(waveform)
+        .ok_or_else(|| js("waveform must be multisine or chirp"))?;
+    let p = Settings::from_json(settings_json)
+        .map_err(js)?
+        .loop_params();
+    let x = Experiment {
+        excitation: Excitation {
+            waveform,
+            ..Excitation::default()
+        },
+        winch: p.winch,
+        sensors: p.sensors,
+        known_mass_kg: None,
+    };
+    let r = ident::identify(&x).map_err(js)?;
+    let truth = truth_of(&x);
+    let (v, s) = (&r.value, &r.std);
+    let found = [
+        v.inertia_kg_m2,
+        v.viscous_nm_s_per_rad,
+        v.coulomb_nm,
+        v.gravity_nm,
+    ];
+    let rows: Vec<serde_json::Value> = [
+        ("Ĵ", "kg·m²", s.inertia_kg_m2),
+        ("F̂_b", "N·m·s/rad", s.viscous_nm_s_per_rad),
+        ("F̂_c", "N·m", s.coulomb_nm),
+        ("ĝ", "N·m", s.gravity_nm),
+    ]
+    .iter()
+    .zip(found.iter().zip(truth))
+    .map(|((name, unit, std), (value, truth))| {
+        serde_json::json!({"name": name, "unit": unit, "value": value, "std": std,
+            "truth": truth, "error": value / truth - 1.0})
+    })
+    .collect();
+    let e = |k: usize| found[k] / truth[k] - 1.0;
+    Ok(
+        serde_json::json!({"rows": rows, "samples": r.samples_used, "notes": r.notes,
+        "hat_errors": {"hat_j": e(0), "hat_fb": e(1), "hat_fc": e(2), "hat_g": e(3)}})
+        .to_string(),
+    )
+}
+
+/// A metric for JSON: a number, or null where it does not apply or was never reached.
+pub(crate) fn opt(v: Option<f64>) -> serde_json::Value {
+    v.filter(|x| x.is_finite())
+        .map_or(serde_json::Value::Null, serde_json::Value::from)
+}
+
+/// The bare rig's true J, F_b, F_c and g, as the identification sees it.
+fn truth_of(x: &Experiment) -> [f64; 4] {
+    let w = power_assist::plant::WinchParams {
+        aux_mass_kg: 0.0,
+        hand_mass_kg: 0.0,
+        ..x.winch
+    };
+    [
+        w.rig_inertia_kg_m2(),
+        w.viscous_nm_s_per_rad,
+        w.coulomb_dynamic_nm,
+        w.gravity_torque_nm(),
+    ]
+}
+
+fn table_json(t: &est::ArenaTable) -> String {
+    let rows: Vec<serde_json::Value> = t
+        .rows
+        .iter()
+        .map(|r| {
+            let m = &r.metrics;
+            serde_json::json!({"id": r.id, "name": r.name, "rms_error_nm": m.rms_error_nm,
+                "lag_63_s": opt(m.lag_63_s), "noise_rms_nm": opt(m.noise_rms_nm),
+                "bias_nm": opt(m.bias_nm), "detection_delay_s": opt(m.detection_delay_s),
+                "peak_before_contact_nm": opt(m.peak_before_contact_nm)})
+        })
+        .collect();
+    serde_json::json!({"scenario": t.scenario.id(), "title": t.scenario.title(),
+        "applies": {"lag": t.applies[0], "noise": t.applies[1], "bias": t.applies[2], "detection": t.applies[3]},
+        "threshold_nm": est::COLLISION_THRESHOLD_NM, "rows": rows,
+        "observation": (t.scenario == ArenaScenario::ArmCollision).then(|| detection_sentence(t))})
+    .to_string()
+}
+
+/// The lesson's sentence for an arm-collision table: when each joint's eq. (6) and momentum
+/// observer crossed the threshold.
+fn detection_sentence(t: &est::ArenaTable) -> String {
+    let ms = |id: &str| {
+        t.rows
+            .iter()
+            .find(|r| r.id == id)
+            .map_or("?".to_string(), |r| {
+                r.metrics
+                    .detection_delay_s
+                    .map_or("never".into(), |d| format!("{:.1} ms", 1e3 * d))
+            })
+    };
+    format!(
+        "Your settings: at joint 1, eq. (6) crossed {} N·m after {}, the momentum observer after {}; at joint 2 (the post does not load it) eq. (6): {}, momentum observer: {}.",
+        est::COLLISION_THRESHOLD_NM,
+        ms("eq6-joint1"),
+        ms("momentum-joint1"),
+        ms("eq6-joint2"),
+        ms("momentum-joint2")
+    )
+}
+
+impl Arena {
+    /// [`Arena::feed`], its refusal a message.
+    fn feed_rows(&mut self, rows: &[f64], from_s: f64) -> Result<(), String> {
+        if !rows.len().is_multiple_of(tap::WIDTH)
+            || !rows.iter().all(|x| x.is_finite())
+            || !from_s.is_finite()
+        {
+            return Err(format!(
+                "rows must be finite numbers, {} per control period, and from_s finite",
+                tap::WIDTH
+            ));
+        }
+        let period_s = self.design.sensors.control_period_s;
+        for r in rows.chunks_exact(tap::WIDTH) {
+            let p = tap::period(
+                r.try_into().expect("a chunk of WIDTH"),
+                self.design.rest_band_rad_s,
+            );
+            if p.t_s < self.last_t_s {
+                self.clear();
+            }
+            self.last_t_s = p.t_s;
+            let e = self.bank.step(&p.signals);
+            if ((p.t_s / period_s).round() as u64).is_multiple_of(PLOT_DECIMATION) {
+                self.history.push_back((p.t_s, p.manual_torque_nm, e));
+            }
+        }
+        while self.history.front().is_some_and(|h| h.0 < from_s) {
+            self.history.pop_front();
+        }
+        Ok(())
+    }
+
+    /// The true force at the hand and the shown estimates.
+    fn chart(&self, from_s: f64, to_s: f64) -> Chart {
+        let r = self.design.drum_radius_m;
+        let h = &self.history;
+        let mut series: Vec<Series> = EstimatorKind::ALL
+            .iter()
+            .enumerate()
+            .rev()
+            .filter(|(k, _)| self.shown[*k])
+            .map(|(k, kind)| Series {
+                label: kind.name().into(),
+                points: h.iter().map(|(t, _, e)| (*t, e[k] / r)).collect(),
+                style: Style::Truth(COLOURS[k]),
+            })
+            .collect();
+        series.push(Series {
+            label: "true T_o / r".into(),
+            points: h.iter().map(|(t, truth, _)| (*t, truth / r)).collect(),
+            style: Style::Theory,
+        });
+        Chart {
+            title: "Force at the hand: true and four estimates".into(),
+            x_label: "t (s)".into(),
+            y_label: "force (N)".into(),
+            x_range: Some((from_s, to_s)),
+            y_range: None,
+            min_span: 0.2,
+            series,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SETTINGS: fn() -> String = || Settings::default().to_json();
+
+    #[test]
+    fn the_estimators_follow_the_fed_run_and_a_run_that_goes_back_restarts_them() {
+        let s = Settings::default();
+        let mut lp = ClosedLoop::new(s.loop_params()).unwrap();
+        let mut rows = Vec::new();
+        lp.step_recording(power_assist::closed_loop::Hand::Free, 0.5, |x| {
+            rows.extend_from_slice(&tap::row(x));
+        });
+        let mut a = Arena::new(&SETTINGS()).map_err(|_| ()).unwrap();
+        a.feed_rows(&rows, 0.0).map_err(|_| ()).unwrap();
+        let live: serde_json::Value = serde_json::from_str(&a.live_json()).unwrap();
+        assert_eq!(live["rows"].as_array().unwrap().len(), 4);
+        assert!(live["rows"][1]["rms_error_n"].as_f64().is_some());
+        let n = a.history.len();
+        assert!(n > 60, "{n}");
+        // The same run again from t = 0: the curves restart, they do not double.
+        a.feed_rows(&rows, 0.0).map_err(|_| ()).unwrap();
+        assert_eq!(a.history.len(), n);
+        // The window trims what is older.
+        a.feed_rows(&[], 0.25).map_err(|_| ()).unwrap();
+        assert!(a.history.len() < n);
+    }
+
+    #[test]
+    fn identified_hats_are_settings_the_page_accepts() {
+        let id: serde_json::Value = serde_json::from_str(
+            &identify_json("multisine", &SETTINGS())
+                .map_err(|_| ())
+                .unwrap(),
+        )
+        .unwrap();
+        assert_eq!(id["rows"].as_array().unwrap().len(), 4);
+        let mut s: serde_json::Value = serde_json::from_str(&SETTINGS()).unwrap();
+        for (k, v) in id["hat_errors"].as_object().unwrap() {
+            let e = v.as_f64().unwrap();
+            // A fraction of a percent off the truth, and not zero.
+            assert!(e != 0.0 && e.abs() < 0.02, "{k} {e}");
+            s[k] = v.clone();
+        }
+        let s = Settings::from_json(&s.to_string()).unwrap();
+        assert!(s.hat_j != 0.0 && s.hat_g != 0.0);
+        let mut a = Arena::new(&SETTINGS()).map_err(|_| ()).unwrap();
+        let before = a.design;
+        a.follow(&s.to_json()).map_err(|_| ()).unwrap();
+        assert_ne!(a.design.hats.inertia_kg_m2, before.hats.inertia_kg_m2);
+    }
+
+    #[test]
+    fn the_arm_table_carries_the_lessons_sentence() {
+        let t: serde_json::Value = serde_json::from_str(
+            &arena_table_json("arm-collision", &SETTINGS())
+                .map_err(|_| ())
+                .unwrap(),
+        )
+        .unwrap();
+        let o = t["observation"].as_str().unwrap();
+        assert!(o.contains("at joint 1") && o.contains(" ms"), "{o}");
+        let t: serde_json::Value = serde_json::from_str(
+            &arena_table_json("fig7a", &SETTINGS())
+                .map_err(|_| ())
+                .unwrap(),
+        )
+        .unwrap();
+        assert!(t["observation"].is_null());
+    }
+
+    #[test]
+    fn bad_rows_are_refused_and_change_nothing() {
+        let mut a = Arena::new(&SETTINGS()).map_err(|_| ()).unwrap();
+        assert!(a.feed_rows(&[0.0; 7], 0.0).is_err());
+        let mut row = [0.0; tap::WIDTH];
+        row[3] = f64::NAN;
+        assert!(a.feed_rows(&row, 0.0).is_err());
+        assert!(a.history.is_empty() && a.last_t_s == f64::NEG_INFINITY);
+    }
+}

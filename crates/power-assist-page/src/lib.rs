@@ -1,0 +1,91 @@
+//! What the page's two wasm modules share. The page module (`power-assist-web`: the scenes,
+//! the lessons) and the estimator module (`power-assist-arena-web`, loaded when the student
+//! opens the Estimators panel) each link their own copy of the model; they agree because
+//! they read the same settings with the same code, draw with the same chart code and keep
+//! their plots on the same time base. This crate exports nothing to JavaScript itself.
+
+pub mod settings;
+pub mod tap;
+
+use plotters::prelude::*;
+use plotters_canvas::CanvasBackend;
+use power_assist_plot::Chart;
+use wasm_bindgen::prelude::*;
+use web_sys::HtmlCanvasElement;
+
+/// Seconds shown by the scrolling plots.
+pub const PLOT_WINDOW_S: f64 = 5.0;
+/// Plot history keeps every n-th control period (26 × 0.26 ms ≈ 6.8 ms, 740 points in 5 s,
+/// more than one per pixel column of a plot; the CSV keeps every period).
+pub const PLOT_DECIMATION: u64 = 26;
+
+/// The one place errors become JavaScript errors.
+pub fn js(e: impl std::fmt::Display) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// The device pixel ratio the page sized its canvases with; refused unless finite and > 0.
+pub fn pixel_ratio(dpr: f64) -> Result<f64, JsError> {
+    if dpr.is_finite() && dpr > 0.0 && dpr <= 16.0 {
+        Ok(dpr)
+    } else {
+        Err(js(format!(
+            "dpr must be a number in (0, 16], got {}",
+            power_assist::error::number(dpr)
+        )))
+    }
+}
+
+/// The canvas a page passed, refused by name unless it is a `<canvas>` element.
+pub fn canvas_arg(value: &JsValue, name: &str) -> Result<HtmlCanvasElement, JsError> {
+    value
+        .dyn_ref::<HtmlCanvasElement>()
+        .cloned()
+        .ok_or_else(|| js(format!("{name} must be a <canvas> element")))
+}
+
+/// A canvas's size in CSS pixels; refused unless at least 1 × 1 (a zero-height canvas has no
+/// scale to draw the scene at).
+pub fn css_size(canvas: &HtmlCanvasElement, dpr: f64, name: &str) -> Result<(f64, f64), JsError> {
+    let (w, h) = (
+        f64::from(canvas.width()) / dpr,
+        f64::from(canvas.height()) / dpr,
+    );
+    if w >= 1.0 && h >= 1.0 {
+        Ok((w, h))
+    } else {
+        Err(js(format!(
+            "{name} must be at least 1 × 1 CSS px, got {} × {}",
+            power_assist::error::number(w),
+            power_assist::error::number(h)
+        )))
+    }
+}
+
+/// Draws a chart on a canvas with the shared chart code, text at 14 CSS px.
+pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
+    css_size(canvas, dpr, "plot canvas")?;
+    let backend = CanvasBackend::with_canvas_object(canvas.clone())
+        .ok_or_else(|| js("plot canvas is not usable"))?;
+    power_assist_plot::draw(
+        &backend.into_drawing_area(),
+        chart,
+        (14.0 * dpr).round() as u32,
+    )
+    .map_err(js)
+}
+
+/// Installs a panic hook that shows the message on the page (`#panic`) as well as the console.
+pub fn install_panic_hook() {
+    std::panic::set_hook(Box::new(|info| {
+        let msg = format!("The simulator stopped on an internal error (a bug): {info}. Reload the page; your settings are kept in the address.");
+        web_sys::console::error_1(&msg.clone().into());
+        if let Some(el) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("panic"))
+        {
+            el.set_text_content(Some(&msg));
+            let _ = el.remove_attribute("hidden");
+        }
+    }));
+}

@@ -1,0 +1,60 @@
+//! The page module's side of the Estimators panel. The estimators themselves live in the
+//! estimator module (`power-assist-arena-web`), which the page loads only when the student
+//! opens the panel; this side hands it every control period's measured signals and keeps
+//! what the lesson needs from it.
+
+use wasm_bindgen::prelude::*;
+
+use crate::{js, Lab};
+
+#[wasm_bindgen]
+impl Lab {
+    /// Starts (`true`) or stops keeping every control period's measured signals for the
+    /// Estimators panel. Stopping drops what was not taken.
+    pub fn set_estimator_feed(&mut self, on: bool) {
+        self.tap = on.then(|| self.tap.take().unwrap_or_default());
+    }
+
+    /// The signals kept since the last call, [`power_assist_page::tap::WIDTH`] numbers per
+    /// control period (empty if the feed is off).
+    pub fn take_signals(&mut self) -> Vec<f64> {
+        self.tap.as_mut().map(std::mem::take).unwrap_or_default()
+    }
+
+    /// The plots' time axis `[from_s, to_s]`: a preset's whole protocol, or the rolling
+    /// window of free play.
+    pub fn plot_window(&self) -> Vec<f64> {
+        let (a, b) = self.window();
+        vec![a, b]
+    }
+
+    /// Records, for the lesson "Which detector beside people?", what the estimator module
+    /// found in its arm-collision table (a sentence of at most 600 characters).
+    pub fn note_detectors(&mut self, observation: &str) -> Result<(), JsError> {
+        if observation.is_empty() || observation.chars().count() > 600 {
+            return Err(js("observation must be 1 to 600 characters"));
+        }
+        self.detectors_seen = Some(observation.to_string());
+        Ok(())
+    }
+}
+
+impl Lab {
+    /// Takes over the panel's feed and observation when the page builds a new loop for a
+    /// preset or a lesson.
+    pub(crate) fn keep_panel_state_of(&mut self, old: &mut Lab) {
+        self.tap = old.tap.take();
+        self.detectors_seen = old.detectors_seen.take();
+    }
+
+    /// The lesson's observation: the last arm-collision table's detection times.
+    pub(crate) fn observe_detectors(&self) -> (bool, String) {
+        match &self.detectors_seen {
+            Some(o) => (true, o.clone()),
+            None => (
+                false,
+                "Run the standard input \"the arm: link 1 falls onto a post\" in the Estimators panel.".into(),
+            ),
+        }
+    }
+}
