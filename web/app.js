@@ -1,6 +1,6 @@
 // Power Assist Lab page: HTML owns the controls, the Rust crate (web/pkg) owns the model and
 // the drawing. This module only wires events, the animation clock, the URL and files.
-import init, { Lab, ArmLab } from './pkg/power_assist_web.js';
+import init, { Lab } from './pkg/power_assist_web.js';
 
 const $ = (id) => document.getElementById(id);
 const STORE = 'power-assist-lab.settings';
@@ -8,6 +8,7 @@ const MAX_FRAME_S = 0.05;      // a slow or throttled frame only slows the clock
 const controls = [...document.querySelectorAll('[data-key]')];
 
 let lab;
+let armLab = null; // the Arm screen's model, from the extra module once the screen opens
 let activeScene = 'winch';
 let armDragging = false;
 const armKeys = new Set();
@@ -212,6 +213,7 @@ function updateReport() {
 }
 
 function renderArm(draw) {
+  if (!armLab) return;
   renderArmEstimators();
   if (draw) {
     const dpr = sizeCanvas($('arm-scene'));
@@ -308,7 +310,7 @@ function tick(now) {
     const t0 = performance.now();
     if (last !== null && playing) {
       const dt = Math.min((now - last) / 1000, MAX_FRAME_S) * speed;
-      if (activeScene === 'arm') armLab.advance(dt);
+      if (activeScene === 'arm') armLab?.advance(dt);
       else if (lab.advance(dt)) { playing = false; updateReport(); } // the protocol ended
     }
     last = now;
@@ -405,11 +407,11 @@ function mapWork() {
 }
 
 // The estimator arena: four estimates of the hand's force beside the true one. Its own wasm
-// module (web/pkg-arena) is loaded only when the panel first comes on screen, so the page's
+// module (web/pkg-extra) is loaded only when the panel first comes on screen, so the page's
 // first load does not carry it; while the panel is on screen the page's loop hands it every
 // control period's signals, and the curves are drawn.
 let arena = null;            // the module's Arena, once loaded
-let arenaModule = null;      // the module's exports
+let extraModule = null;      // the module's exports
 let arenaLoading = null;     // the promise of the load, once started
 let estimatorsVisible = false;
 let arenaSettings = '';      // the settings the arena last followed
@@ -456,29 +458,41 @@ async function compileWasm(inlineId, path) {
   return module;
 }
 
-// Loads the estimator module once (a failed load is tried again next time); `status` shows
-// the progress.
-function loadArenaModule(status) {
-  $(status).textContent = 'Loading the estimators…';
+// Loads the extra module (the Arm screen and the estimators) once; a failed load is tried
+// again next time. `status` names the element that shows the progress.
+function loadExtra(status, what) {
+  $(status).textContent = `Loading ${what}…`;
   arenaLoading ??= (async () => {
-    const glue = $('arena-glue-inline');
+    const glue = $('extra-glue-inline');
     const url = glue ? URL.createObjectURL(new Blob([glue.textContent], { type: 'text/javascript' }))
-      : new URL(buildMeta.dataset.arenaGlue, document.baseURI).href;
-    const [m, module] = await Promise.all([import(url), compileWasm('arena-wasm-inline', buildMeta.dataset.arenaWasm)]);
+      : new URL(buildMeta.dataset.extraGlue, document.baseURI).href;
+    const [m, module] = await Promise.all([import(url), compileWasm('extra-wasm-inline', buildMeta.dataset.extraWasm)]);
     await m.default({ module_or_path: module });
-    arenaModule = m;
+    extraModule = m;
   })().catch((e) => { arenaLoading = null; throw e; });
   return arenaLoading.then(() => { $(status).textContent = ''; }, (e) => {
-    $(status).textContent = `The estimators could not be loaded: ${e.message}.`;
+    $(status).textContent = `${what[0].toUpperCase()}${what.slice(1)} could not be loaded: ${e.message}.`;
     throw e;
   });
 }
 
+// The Arm screen's model, created when the screen first opens.
+function ensureArm() {
+  return loadExtra('arm-status', 'the arm').then(() => {
+    if (armLab) return;
+    armLab = new extraModule.ArmLab();
+    window.__armLab = armLab; // for the end-to-end tests' measurements
+    writeArmControls();
+    $('arm-panel').dataset.loaded = 'true';
+    redraw = 2;
+  });
+}
+
 function loadArena() {
-  loadArenaModule('arena-status').then(() => {
+  loadExtra('arena-status', 'the estimators').then(() => {
     if (!arena) {
       arenaSettings = lab.settings_json();
-      arena = new arenaModule.Arena(arenaSettings);
+      arena = new extraModule.Arena(arenaSettings);
       for (const box of document.querySelectorAll('[data-estimator]')) arena.set_shown(box.dataset.estimator, box.checked);
       for (const b of ['arena-run', 'ident-run']) $(b).disabled = false;
       $('estimators-panel').dataset.loaded = 'true';
@@ -498,10 +512,10 @@ function setArmObserver(on) {
     redraw = 2;
     return;
   }
-  loadArenaModule('arm-arena-status').then(() => {
+  loadExtra('arm-arena-status', 'the estimators').then(() => {
     if (!$('arm-observer').checked) return;
     armDesign = armLab.observer_design_json();
-    armArena = new arenaModule.ArmArena(armDesign);
+    armArena = new extraModule.ArmArena(armDesign);
     armLab.set_estimator_feed(true);
     $('arm-estimators').dataset.loaded = 'true';
   }).catch(() => { $('arm-observer').checked = false; });
@@ -615,17 +629,16 @@ function wireEstimators() {
   }
   $('arena-run').addEventListener('click', () => whileRunning($('arena-run'), () => {
     try {
-      showArenaTable(JSON.parse(arenaModule.arena_table_json($('arena-scenario').value, lab.settings_json())));
+      showArenaTable(JSON.parse(extraModule.arena_table_json($('arena-scenario').value, lab.settings_json())));
       showMessage('');
     } catch (e) { showMessage(`Standard input refused: ${e.message}`); }
   }));
   $('ident-run').addEventListener('click', () => whileRunning($('ident-run'), () => {
-    try { showIdentification(JSON.parse(arenaModule.identify_json($('ident-waveform').value, lab.settings_json()))); } catch (e) {
+    try { showIdentification(JSON.parse(extraModule.identify_json($('ident-waveform').value, lab.settings_json()))); } catch (e) {
       $('ident-note').textContent = `Identification refused: ${e.message}`;
     }
   }));
   $('ident-use').addEventListener('click', useIdentifiedHats);
-  $('arm-observer').addEventListener('change', () => setArmObserver($('arm-observer').checked));
 }
 
 function wireStability() {
@@ -711,12 +724,12 @@ function wire() {
   $('pause').addEventListener('click', () => { playing = false; });
   $('step').addEventListener('click', () => {
     playing = false;
-    if (activeScene === 'arm') armLab.advance(1 / 60); else lab.advance(1 / 60);
+    if (activeScene === 'arm') armLab?.advance(1 / 60); else lab.advance(1 / 60);
     render(true);
     updateReport();
   });
   $('reset').addEventListener('click', () => {
-    if (activeScene === 'arm') { armLab.reset(); } else { lab.reset(); updateReport(); }
+    if (activeScene === 'arm') { armLab?.reset(); } else { lab.reset(); updateReport(); }
     render(true);
   });
   $('speed').addEventListener('change', () => { speed = Number($('speed').value); });
@@ -843,7 +856,7 @@ function el(tag, text, cls) {
 }
 
 // The handle a lesson runs on, and its screen.
-const lessonHandle = (l) => (l.screen === 'arm' ? armLab : lab);
+const lessonHandle = (l) => (l.screen === 'arm' ? armLab : lab);  // armLab null until the Arm loads
 
 function openLesson(l) {
   currentLesson = { lesson: l, started: false };
@@ -874,6 +887,7 @@ function openLesson(l) {
 }
 
 function startLesson(l) {
+  if (l.screen === 'arm' && !armLab) { ensureArm().then(() => startLesson(l), () => { /* the status says why */ }); return; }
   const choice = document.querySelector('input[name=prediction]:checked');
   const p = progress();
   p[l.id] = { ...p[l.id], prediction: choice ? l.choices[Number(choice.value)] : null };
@@ -891,7 +905,7 @@ function startLesson(l) {
 }
 
 function updateLesson() {
-  if (!currentLesson?.started) return;
+  if (!currentLesson?.started || !lessonHandle(currentLesson.lesson)) return;
   const r = JSON.parse(lessonHandle(currentLesson.lesson).lesson_progress());
   if (r.id !== currentLesson.lesson.id) return;
   const status = document.querySelector('#lesson-panel .lesson-status');
@@ -933,6 +947,7 @@ function showScene(name) {
   document.body.dataset.screen = name;
   $('winch-panel').hidden = name === 'arm';
   $('arm-panel').hidden = name !== 'arm';
+  if (name === 'arm') ensureArm().catch(() => { /* the status says why */ });
   for (const t of ['intro', 'winch', 'arm']) $(`tab-${t}`).setAttribute('aria-pressed', String(name === t));
   // The lessons go with the student: at the top of the shown screen's controls (after the
   // Intro's switches).
@@ -972,21 +987,28 @@ function wireIntro() {
   $('tab-intro').addEventListener('click', () => showScene('intro'));
 }
 
+// The Arm screen's controls do nothing until its model has loaded (a moment after the screen
+// first opens).
+const withArm = (f) => (...args) => { if (armLab) f(...args); };
+
 function wireArm() {
-  for (const c of armControls) c.addEventListener('input', applyArm);
-  $('arm-key-force').addEventListener('input', () => writeArmControls());
+  for (const c of armControls) c.addEventListener('input', withArm(applyArm));
+  $('arm-key-force').addEventListener('input', withArm(() => writeArmControls()));
   $('arm-preset').addEventListener('change', () => {
+    if (!armLab) return;
     try { armLab.load_preset($('arm-preset').value); showMessage(''); playing = true; } catch (e) { showMessage(`Arm preset refused: ${e.message}`); }
     writeArmControls();
   });
-  $('arm-reset').addEventListener('click', () => { armLab.reset(); renderArm(); });
-  $('arm-place-post').addEventListener('click', () => armLab.place_post());
-  $('arm-remove-post').addEventListener('click', () => armLab.remove_post());
+  $('arm-reset').addEventListener('click', withArm(() => { armLab.reset(); renderArm(); }));
+  $('arm-place-post').addEventListener('click', withArm(() => armLab.place_post()));
+  $('arm-remove-post').addEventListener('click', withArm(() => armLab.remove_post()));
+  $('arm-observer').addEventListener('change', withArm(() => setArmObserver($('arm-observer').checked)));
   $('tab-winch').addEventListener('click', () => showScene('winch'));
   wireIntro();
   $('tab-arm').addEventListener('click', () => showScene('arm'));
   const armCanvas = $('arm-scene');
   armCanvas.addEventListener('pointerdown', (ev) => {
+    if (!armLab) return;
     const r = armCanvas.getBoundingClientRect();
     if (!armLab.grab_at(ev.clientX - r.left, ev.clientY - r.top)) return;
     armDragging = true;
@@ -1007,7 +1029,7 @@ function wireArm() {
     if (dx === 0 && dy === 0) armLab.release(); else armLab.push_key(dx, dy, Number($('arm-key-force').value));
   };
   armCanvas.addEventListener('keydown', (ev) => {
-    if (!ev.key.startsWith('Arrow')) return;
+    if (!ev.key.startsWith('Arrow') || !armLab) return;
     ev.preventDefault();
     if (!armKeys.has(ev.key)) { armKeys.add(ev.key); keyPush(); }
   });
@@ -1081,9 +1103,6 @@ let firstVisit = !location.search;
 try { firstVisit = firstVisit && !localStorage.getItem(VISITED); localStorage.setItem(VISITED, '1'); } catch (_) { /* private mode */ }
 await loadModel();
 boot();
-const armLab = new ArmLab();
-window.__armLab = armLab;
-writeArmControls();
 wire();
 wireStability();
 wireEstimators();

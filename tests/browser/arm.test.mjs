@@ -13,6 +13,7 @@ after(async () => { await browser?.close(); server?.stop(); });
 async function armPage() {
   const o = await openPage(browser, server.url);
   await o.page.click('#tab-arm');
+  await o.page.waitForSelector('#arm-panel[data-loaded=true]', { timeout: 20_000 });
   await o.page.selectOption('#arm-preset', 'guiding');
   await o.page.waitForTimeout(300);
   return o;

@@ -43,7 +43,7 @@ test('the module loads when the panel comes on screen, and each estimator is dra
   // Fig. 7(a): the weight is hung at t = 0, a step of the true force to follow.
   await page.selectOption('#preset', 'fig7a');
   await openPanel(page);
-  assert.ok(requested.some((u) => /power_assist_arena_web_bg\.[0-9a-f]{16}\.wasm$/.test(u)), requested.join('\n'));
+  assert.ok(requested.some((u) => /power_assist_web_extra_bg\.[0-9a-f]{16}\.wasm$/.test(u)), requested.join('\n'));
   await page.waitForTimeout(1500);
   for (const id of Object.keys(COLOURS)) {
     for (const other of Object.keys(COLOURS)) {

@@ -245,6 +245,7 @@ test('Step and Reset act on the tab that is shown, and leave the other alone', a
   const winchT = await page.evaluate(() => window.__lab.time_s());
   const winchRows = await page.evaluate(() => window.__lab.recorded_samples());
   await page.click('#tab-arm');
+  await page.waitForSelector('#arm-panel[data-loaded=true]', { timeout: 20_000 });
   const armT0 = await page.evaluate(() => window.__armLab.time_s());
   await page.click('#step');
   const armT1 = await page.evaluate(() => window.__armLab.time_s());
@@ -266,6 +267,9 @@ test('Step and Reset act on the tab that is shown, and leave the other alone', a
 
 test('drawing on a zero-height canvas or on something that is not a canvas is refused by name', async () => {
   const { page, errors, context } = await openPage(browser, server.url);
+  await page.click('#tab-arm'); // the arm's model loads with its screen
+  await page.waitForSelector('#arm-panel[data-loaded=true]', { timeout: 20_000 });
+  await page.click('#tab-winch');
   const msgs = await page.evaluate(() => {
     const tryIt = (f) => { try { f(); return 'no error'; } catch (e) { return e.message; } };
     const flat = document.createElement('canvas');

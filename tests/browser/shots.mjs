@@ -28,6 +28,7 @@ try {
     await page.waitForTimeout(400);
     await page.locator('#stability-panel').screenshot({ path: path.join(out, `stability-${size}.png`) });
     await page.click('#tab-arm');
+    await page.waitForSelector('#arm-panel[data-loaded=true]', { timeout: 20_000 });
     await page.selectOption('#arm-preset', 'collision');
     await page.waitForTimeout(2500);
     await page.screenshot({ path: path.join(out, `arm-${size}.png`) });

@@ -1,9 +1,12 @@
 //! What the page's two wasm modules share. The page module (`power-assist-web`: the scenes,
-//! the lessons) and the estimator module (`power-assist-arena-web`, loaded when the student
+//! the lessons) and the estimator module (`power-assist-web-extra`, loaded when the student
 //! opens the Estimators panel) each link their own copy of the model; they agree because
 //! they read the same settings with the same code, draw with the same chart code and keep
 //! their plots on the same time base. This crate exports nothing to JavaScript itself.
 
+pub mod hit;
+pub mod lessons;
+pub mod pointer;
 pub mod settings;
 pub mod tap;
 
@@ -11,7 +14,7 @@ use plotters::prelude::*;
 use plotters_canvas::CanvasBackend;
 use power_assist_plot::Chart;
 use wasm_bindgen::prelude::*;
-use web_sys::HtmlCanvasElement;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 /// Seconds shown by the scrolling plots.
 pub const PLOT_WINDOW_S: f64 = 5.0;
@@ -88,4 +91,27 @@ pub fn install_panic_hook() {
             let _ = el.remove_attribute("hidden");
         }
     }));
+}
+
+/// The 2D context of a canvas.
+pub fn context(canvas: &HtmlCanvasElement) -> Result<CanvasRenderingContext2d, String> {
+    canvas
+        .get_context("2d")
+        .map_err(|_| "canvas has no 2d context".to_string())?
+        .ok_or("canvas has no 2d context")?
+        .dyn_into::<CanvasRenderingContext2d>()
+        .map_err(|_| "canvas context is not 2d".to_string())
+}
+
+/// A scene canvas's 2D context, scaled to CSS px and cleared to the page's background.
+pub fn cleared(
+    canvas: &HtmlCanvasElement,
+    dpr: f64,
+    (width_px, height_px): (f64, f64),
+) -> Result<CanvasRenderingContext2d, String> {
+    let ctx = context(canvas)?;
+    let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
+    ctx.set_fill_style_str("#fbfaf7");
+    ctx.fill_rect(0.0, 0.0, width_px, height_px);
+    Ok(ctx)
 }

@@ -175,6 +175,9 @@ pub const ARM_NUMBERS: [NumberSetting; 8] = [
     later("momentum_gain_per_s", &params::MOMENTUM_GAIN, false),
 ];
 
+/// Arm presets.
+pub const ARM_PRESETS: [&str; 4] = ["guiding", "guiding-virtual", "collision", "apparent-mass"];
+
 /// The arm's laws by their page names.
 pub const ARM_LAWS: [&str; 4] = ["off", "gravity", "gain", "virtual"];
 

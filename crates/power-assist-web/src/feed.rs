@@ -1,5 +1,5 @@
 //! The page module's side of the Estimators panel. The estimators themselves live in the
-//! estimator module (`power-assist-arena-web`), which the page loads only when the student
+//! estimator module (`power-assist-web-extra`), which the page loads only when the student
 //! opens the panel; this side hands it every control period's measured signals and keeps
 //! what the lesson needs from it.
 

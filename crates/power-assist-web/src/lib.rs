@@ -3,11 +3,8 @@
 //! returns `Result<_, JsError>` where input can be bad, converts errors in one place, and
 //! never panics; a panic would still be reported on the page by the hook [`start`] installs.
 
-pub mod arm;
 mod equations;
 mod feed;
-mod hit;
-pub mod lessons;
 mod scene;
 mod stability;
 
@@ -19,22 +16,17 @@ use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+use power_assist_page::pointer::{
+    smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
+};
 pub use power_assist_page::settings;
-use power_assist_page::{canvas_arg, css_size, draw_chart, js, pixel_ratio};
+use power_assist_page::{canvas_arg, css_size, draw_chart, hit, js, lessons, pixel_ratio};
 pub use power_assist_page::{PLOT_DECIMATION, PLOT_WINDOW_S};
 use scene::{Camera, SceneState};
 use settings::Settings;
 
 /// Seconds of every control period kept for the CSV export (60 s is 230,000 rows, 15 MB).
 pub const RECORD_S: f64 = 60.0;
-/// The pointer's spring: stiff enough to feel direct, soft enough to stay stable at α = 0.85.
-pub const POINTER_STIFFNESS_N_PER_M: f64 = 300.0;
-/// The pointer spring's damping.
-pub const POINTER_DAMPING_N_S_PER_M: f64 = 20.0;
-/// Time constant of the smoothing of the pointer's anchor.
-pub const ANCHOR_SMOOTHING_S: f64 = 0.05;
-/// The anchor is re-smoothed every slice of this length within a frame (2 ms, 8 periods).
-pub const ANCHOR_SLICE_S: f64 = 0.002;
 /// Longest simulated time one `advance` accepts (a frame of a stalled tab is capped by the page).
 pub const MAX_ADVANCE_S: f64 = 1.0;
 
@@ -43,27 +35,6 @@ pub const MAX_ADVANCE_S: f64 = 1.0;
 #[wasm_bindgen(start)]
 pub fn start() {
     power_assist_page::install_panic_hook();
-}
-
-/// The pointer's anchor as the hand moves it: pointer events arrive unevenly and in whole
-/// pixels, so the anchor follows the pointer through a first-order lag of
-/// [`ANCHOR_SMOOTHING_S`], as a hand would, and each event does not kick the spring and its
-/// damper. Takes the last (position, velocity) and returns the new ones.
-pub fn smooth_anchor<V>(prev: Option<(V, V)>, target: V, dt_s: f64) -> (V, V)
-where
-    V: Copy
-        + std::ops::Add<Output = V>
-        + std::ops::Sub<Output = V>
-        + std::ops::Mul<f64, Output = V>,
-{
-    match prev {
-        Some((p, _)) if dt_s > 0.0 => {
-            let pos = p + (target - p) * (1.0 - (-dt_s / ANCHOR_SMOOTHING_S).exp());
-            (pos, (pos - p) * (1.0 / dt_s))
-        }
-        Some(p) => p,
-        None => (target, target * 0.0),
-    }
 }
 
 /// How the hand is on the weight.

@@ -4,7 +4,7 @@
 
 use std::f64::consts::TAU;
 
-use wasm_bindgen::JsCast;
+use power_assist_page::cleared;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 /// Metres of cord the canvas shows top to bottom (sets the scale: CSS height / 1.2 m).
@@ -132,16 +132,6 @@ impl Camera {
     }
 }
 
-/// The 2D context of a canvas.
-pub fn context(canvas: &HtmlCanvasElement) -> Result<CanvasRenderingContext2d, String> {
-    canvas
-        .get_context("2d")
-        .map_err(|_| "canvas has no 2d context".to_string())?
-        .ok_or("canvas has no 2d context")?
-        .dyn_into::<CanvasRenderingContext2d>()
-        .map_err(|_| "canvas context is not 2d".to_string())
-}
-
 fn line(ctx: &CanvasRenderingContext2d, x0: f64, y0: f64, x1: f64, y1: f64) {
     ctx.begin_path();
     ctx.move_to(x0, y0);
@@ -161,19 +151,6 @@ fn arrow(ctx: &CanvasRenderingContext2d, x: f64, y0: f64, y1: f64, colour: &str)
     ctx.line_to(x + 13.0, y1);
     ctx.close_path();
     ctx.fill();
-}
-
-/// A scene canvas's 2D context, scaled to CSS px and cleared to the page's background.
-pub fn cleared(
-    canvas: &HtmlCanvasElement,
-    dpr: f64,
-    (width_px, height_px): (f64, f64),
-) -> Result<CanvasRenderingContext2d, String> {
-    let ctx = context(canvas)?;
-    let _ = ctx.set_transform(dpr, 0.0, 0.0, dpr, 0.0, 0.0);
-    ctx.set_fill_style_str("#fbfaf7");
-    ctx.fill_rect(0.0, 0.0, width_px, height_px);
-    Ok(ctx)
 }
 
 /// Draws the scene; `dpr` is the device pixel ratio the canvas was sized with.

@@ -1,7 +1,7 @@
 //! `cargo xtask dist`: the page as a static site for any web host, and as one HTML file.
 //!
-//! From `web/` (the sources) and `web/pkg/` and `web/pkg-arena/` (wasm-pack's output of the
-//! page module and the estimator module) it writes `dist/`:
+//! From `web/` (the sources) and `web/pkg/` and `web/pkg-extra/` (wasm-pack's output of the
+//! page module and the extra module) it writes `dist/`:
 //!
 //! - `index.html` and `sw.js` under fixed names (a host serves them with `no-cache`), and
 //!   each wasm, its JS glue, `app.js` and `style.css` under content-hashed names
@@ -13,9 +13,10 @@
 //! - `power-assist-lab.html`: the same page with the CSS, the JS and the wasm (base64)
 //!   inlined, to open from `file://`;
 //! - a `.gz` and a `.br` beside each file (Node's zlib), and the sizes per file. A first load
-//!   over [`BUDGET_GZIP_BYTES`] fails the build, and so does an estimator module over it.
-//!   The estimator module is not part of the first load: the page imports it when the
-//!   student opens the Estimators panel, and the service worker fetches it for offline use
+//!   over [`BUDGET_GZIP_BYTES`] fails the build, and so does an extra module over it. The
+//!   extra module (the Arm screen and the Estimators panel) is not part of the first load:
+//!   the page imports it when the student first opens either, and the service worker fetches
+//!   it for offline use
 //!   after the page has started.
 
 use std::fmt::Write as _;
@@ -26,7 +27,7 @@ use crate::{build_web, install, root, run};
 
 /// The first load's transfer budget: index.html, the stylesheet, both scripts, the page
 /// module's wasm and the service worker, gzip-compressed, at most 250 KB (1 KB = 1000 bytes).
-/// The estimator module (its glue and wasm), loaded on demand, has the same budget of its own.
+/// The extra module (its glue and wasm), loaded on demand, has the same budget of its own.
 pub const BUDGET_GZIP_BYTES: u64 = 250_000;
 
 /// The wasm custom section that carries the build label.
@@ -303,14 +304,14 @@ pub struct Report {
     pub label: String,
     /// The first load's files.
     pub served: Vec<Sized>,
-    /// The estimator module's files, loaded when the Estimators panel opens.
-    pub estimators: Vec<Sized>,
+    /// The extra module's files, loaded when the Arm screen or the Estimators panel opens.
+    pub extra: Vec<Sized>,
     /// The single-file page.
     pub single: Sized,
 }
 
 /// The sizes as a table: the first load's files and total against the budget, the
-/// estimator module's, then the single file.
+/// extra module's, then the single file.
 pub fn size_table(r: &Report) -> String {
     let mut s = format!(
         "{:<48} {:>9} {:>9} {:>9}\n",
@@ -321,7 +322,7 @@ pub fn size_table(r: &Report) -> String {
     };
     for (files, total_name) in [
         (&r.served, "first load (the page)"),
-        (&r.estimators, "on opening the Estimators panel"),
+        (&r.extra, "on opening the Arm or the Estimators"),
     ] {
         for f in files {
             row(&f.name, f.raw, f.gzip, f.brotli, "");
@@ -354,10 +355,10 @@ fn empty_folder(out: &Path) -> Result<(), String> {
 
 /// The page's files with their content-hashed names and the references between them.
 struct Assets {
-    arena_wasm: Vec<u8>,
-    arena_wasm_name: String,
-    arena_glue: String,
-    arena_glue_name: String,
+    extra_wasm: Vec<u8>,
+    extra_wasm_name: String,
+    extra_glue: String,
+    extra_glue_name: String,
     wasm: Vec<u8>,
     wasm_name: String,
     /// The page module's glue as served (minified), and as wasm-bindgen wrote it (for the
@@ -382,8 +383,8 @@ struct Assets {
 fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
     let (wasm, wasm_name, glue_full, glue, glue_name) =
         module(&web.join("pkg"), "power_assist_web", label)?;
-    let (arena_wasm, arena_wasm_name, _, arena_glue, arena_glue_name) =
-        module(&web.join("pkg-arena"), "power_assist_arena_web", label)?;
+    let (extra_wasm, extra_wasm_name, _, extra_glue, extra_glue_name) =
+        module(&web.join("pkg-extra"), "power_assist_web_extra", label)?;
     let app_src = read_text(&web.join("app.js"))?;
     const APP_IMPORT: &str = "from './pkg/power_assist_web.js';";
     let app_full = replace_once(
@@ -394,7 +395,7 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
     )?;
     let app = minify(&app_full, "web/app.js")?;
     let app_name = hashed_name("app", "js", app.as_bytes());
-    let css = read(&web.join("style.css"))?;
+    let css = without_indentation(&read_text(&web.join("style.css"))?).into_bytes();
     let css_name = hashed_name("style", "css", &css);
 
     let (html, served_html) = pages(
@@ -405,16 +406,16 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
             &wasm_name,
             &css_name,
             &app_name,
-            &arena_glue_name,
-            &arena_wasm_name,
+            &extra_glue_name,
+            &extra_wasm_name,
         ],
     )?;
 
     Ok(Assets {
-        arena_wasm,
-        arena_wasm_name,
-        arena_glue,
-        arena_glue_name,
+        extra_wasm,
+        extra_wasm_name,
+        extra_glue,
+        extra_glue_name,
         wasm,
         wasm_name,
         glue,
@@ -493,14 +494,14 @@ fn pages(
     html_src: &str,
     label: &str,
     date: &str,
-    [wasm_name, css_name, app_name, arena_glue, arena_wasm]: [&str; 5],
+    [wasm_name, css_name, app_name, extra_glue, extra_wasm]: [&str; 5],
 ) -> Result<(String, String), String> {
     let build_meta = format!(
-        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\" data-arena-glue=\"{arena_glue}\" data-arena-wasm=\"{arena_wasm}\">"
+        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\" data-extra-glue=\"{extra_glue}\" data-extra-wasm=\"{extra_wasm}\">"
     );
     let html = replace_once(
         html_src,
-        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_bg.wasm\" data-arena-glue=\"pkg-arena/power_assist_arena_web.js\" data-arena-wasm=\"pkg-arena/power_assist_arena_web_bg.wasm\">",
+        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_bg.wasm\" data-extra-glue=\"pkg-extra/power_assist_web_extra.js\" data-extra-wasm=\"pkg-extra/power_assist_web_extra_bg.wasm\">",
         &build_meta,
         "web/index.html",
     )?;
@@ -516,7 +517,19 @@ fn pages(
         "web/index.html",
     )?;
 
-    Ok((html, served_html))
+    Ok((html, without_indentation(&served_html)))
+}
+
+/// Text without the indentation of its lines (a line's leading blanks, and blank lines): for
+/// index.html and the stylesheet, where a browser treats any run of white space as one (the
+/// page has no `<pre>`, no `<textarea>` and no inline script).
+pub fn without_indentation(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for line in text.lines().map(str::trim_start).filter(|l| !l.is_empty()) {
+        out.push_str(line);
+        out.push('\n');
+    }
+    out
 }
 
 /// The service worker of this build: one cache, named by the page's own hash (which names
@@ -530,8 +543,8 @@ fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
         &a.app_name,
         &a.glue_name,
         &a.wasm_name,
-        &a.arena_glue_name,
-        &a.arena_wasm_name,
+        &a.extra_glue_name,
+        &a.extra_wasm_name,
     ];
     let list = assets
         .iter()
@@ -555,7 +568,7 @@ fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
 }
 
 /// The single file: the stylesheet inline, the glue and app.js as one inline module, the wasm
-/// as base64; the estimator module's glue as text (the page imports it from a blob) and its
+/// as base64; the extra module's glue as text (the page imports it from a blob) and its
 /// wasm as base64.
 fn single_file(a: &Assets) -> Result<String, String> {
     let (app, glue, glue_name, css, html, wasm) = (
@@ -568,7 +581,7 @@ fn single_file(a: &Assets) -> Result<String, String> {
     );
     let inline_app = replace_once(
         app,
-        &format!("import init, {{ Lab, ArmLab }} from './{glue_name}';"),
+        &format!("import init, {{ Lab }} from './{glue_name}';"),
         "const init = __wbg_init;",
         "web/app.js",
     )?;
@@ -576,7 +589,7 @@ fn single_file(a: &Assets) -> Result<String, String> {
     let css_text = String::from_utf8_lossy(css);
     for (what, text) in [
         ("the scripts", script.as_str()),
-        ("the estimator module's glue", a.arena_glue.as_str()),
+        ("the extra module's glue", a.extra_glue.as_str()),
         ("the stylesheet", &css_text),
     ] {
         if text.contains("</script") || text.contains("</style") {
@@ -594,10 +607,10 @@ fn single_file(a: &Assets) -> Result<String, String> {
         )?,
         "<script type=\"module\" src=\"app.js\"></script>",
         &format!(
-            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"arena-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"arena-glue-inline\">{}</script>\n<script type=\"module\">\n{script}</script>",
+            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"extra-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"extra-glue-inline\">{}</script>\n<script type=\"module\">\n{script}</script>",
             base64(wasm),
-            base64(&a.arena_wasm),
-            a.arena_glue
+            base64(&a.extra_wasm),
+            a.extra_glue
         ),
         "web/index.html",
     )?;
@@ -608,7 +621,7 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     let web = root().join("web");
     for m in [
         "pkg/power_assist_web_bg.wasm",
-        "pkg-arena/power_assist_arena_web_bg.wasm",
+        "pkg-extra/power_assist_web_extra_bg.wasm",
     ] {
         if !web.join(m).exists() {
             return Err(format!(
@@ -640,8 +653,8 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     write(&out.join(glue_name), glue.as_bytes())?;
     write(&out.join(app_name), app.as_bytes())?;
     write(&out.join(css_name), css)?;
-    write(&out.join(&a.arena_glue_name), a.arena_glue.as_bytes())?;
-    write(&out.join(&a.arena_wasm_name), &a.arena_wasm)?;
+    write(&out.join(&a.extra_glue_name), a.extra_glue.as_bytes())?;
+    write(&out.join(&a.extra_wasm_name), &a.extra_wasm)?;
 
     let single = single_file(&a)?;
     write(&out.join("power-assist-lab.html"), single.as_bytes())?;
@@ -658,7 +671,7 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    let on_demand = [a.arena_glue_name.clone(), a.arena_wasm_name.clone()];
+    let on_demand = [a.extra_glue_name.clone(), a.extra_wasm_name.clone()];
     compress(out, &[files.as_slice(), on_demand.as_slice()].concat())?;
     let single_name = files.pop().expect("seven files");
     let sized_all = |names: &[String]| {
@@ -670,20 +683,17 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     let report = Report {
         label,
         served: sized_all(&files)?,
-        estimators: sized_all(&on_demand)?,
+        extra: sized_all(&on_demand)?,
         single: sized(out, &single_name)?,
     };
     within_budget(&report, BUDGET_GZIP_BYTES)?;
     Ok(report)
 }
 
-/// An error with the sizes per file when the first load's or the estimator module's gzip
+/// An error with the sizes per file when the first load's or the extra module's gzip
 /// total exceeds `budget`.
 pub fn within_budget(r: &Report, budget: u64) -> Result<(), String> {
-    for (files, what) in [
-        (&r.served, "first load"),
-        (&r.estimators, "estimator module"),
-    ] {
+    for (files, what) in [(&r.served, "first load"), (&r.extra, "extra module")] {
         let gzip: u64 = files.iter().map(|f| f.gzip).sum();
         if gzip > budget {
             return Err(format!(
@@ -735,10 +745,10 @@ mod tests {
             gzip,
             brotli: gzip - 1,
         };
-        let report = |arena| Report {
+        let report = |extra| Report {
             label: "0.1.0+test".into(),
             served: vec![f("index.html", 4_000), f("app.wasm", 200_000)],
-            estimators: vec![f("arena.js", 1_000), f("arena.wasm", arena)],
+            extra: vec![f("extra.js", 1_000), f("extra.wasm", extra)],
             single: f("one.html", 300_000),
         };
         assert!(within_budget(&report(100_000), 204_000).is_ok());
@@ -751,11 +761,20 @@ mod tests {
             e.contains("index.html") && e.contains("app.wasm") && e.contains("200000"),
             "{e}"
         );
-        // The estimator module is not part of the first load, but has the same budget.
+        // The extra module is not part of the first load, but has the same budget.
         let e = within_budget(&report(203_500), 204_000).unwrap_err();
         assert!(
-            e.contains("estimator module is 204500 bytes gzip") && e.contains("arena.wasm"),
+            e.contains("extra module is 204500 bytes gzip") && e.contains("extra.wasm"),
             "{e}"
+        );
+    }
+
+    #[test]
+    fn indentation_and_blank_lines_go_and_every_line_keeps_its_text() {
+        let html = "<main>\n  <p>two  words\n    and more</p>\n\n  <b>x</b> \n</main>";
+        assert_eq!(
+            without_indentation(html),
+            "<main>\n<p>two  words\nand more</p>\n<b>x</b> \n</main>\n"
         );
     }
 

@@ -84,10 +84,10 @@ fn run_with(dir: &Path, program: &str, args: &[&str], env: &[(&str, &str)]) -> R
 /// Estimators panel.
 pub const MODULES: [(&str, &str); 2] = [
     ("crates/power-assist-web", "pkg"),
-    ("crates/power-assist-arena-web", "pkg-arena"),
+    ("crates/power-assist-web-extra", "pkg-extra"),
 ];
 
-/// Builds the page's wasm modules into `web/pkg/` and `web/pkg-arena/` with wasm-pack
+/// Builds the page's wasm modules into `web/pkg/` and `web/pkg-extra/` with wasm-pack
 /// (`--target web`, wasm-opt off), in the workspace's `wasm-release` profile (whole-program
 /// LTO, the model optimised for speed, the rest for size).
 pub fn build_web() -> Result<(), String> {

@@ -11,13 +11,11 @@ use power_assist::arm_loop::{self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSamp
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 
-use crate::hit;
-use crate::scene::cleared;
-use crate::settings::ArmSettings;
-use crate::{
-    canvas_arg, css_size, draw_chart, js, pixel_ratio, smooth_anchor, ANCHOR_SLICE_S,
-    POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
+use power_assist_page::pointer::{
+    smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
 };
+use power_assist_page::settings::{ArmSettings, ARM_PRESETS};
+use power_assist_page::{canvas_arg, cleared, css_size, draw_chart, hit, js, lessons, pixel_ratio};
 use web_sys::CanvasRenderingContext2d;
 
 /// The shipped arm description, the same file `power-assist inverse-dynamics` is tested on.
@@ -28,8 +26,6 @@ const VIEW_M: f64 = 1.7;
 const WINDOW_S: f64 = 5.0;
 /// Plot history keeps every n-th control period.
 const DECIMATION: u64 = 26;
-/// Arm presets.
-pub const ARM_PRESETS: [&str; 4] = ["guiding", "guiding-virtual", "collision", "apparent-mass"];
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Grip {
@@ -50,7 +46,7 @@ enum Grip {
 pub struct ArmLab {
     lp: ArmLoop,
     settings: ArmSettings,
-    lesson: Option<(&'static crate::lessons::Lesson, Vector2<f64>)>,
+    lesson: Option<(&'static lessons::Lesson, Vector2<f64>)>,
     post: Option<(Vector2<f64>, f64)>,
     grip: Grip,
     anchor_prev: Option<(Vector2<f64>, Vector2<f64>)>,
@@ -126,7 +122,7 @@ impl ArmLab {
 
     /// Starts an arm lesson: loads its preset and remembers where the tip was.
     pub fn start_lesson(&mut self, id: &str) -> Result<(), JsError> {
-        let l = crate::lessons::lesson(id)
+        let l = lessons::lesson(id)
             .filter(|l| l.screen() == "arm")
             .ok_or_else(|| {
                 js(format!(
@@ -134,7 +130,7 @@ impl ArmLab {
                     power_assist::error::echo(id)
                 ))
             })?;
-        if let crate::lessons::Setup::ArmPreset(p) = l.setup {
+        if let lessons::Setup::ArmPreset(p) = l.setup {
             self.load_preset(p)?;
         }
         self.lesson = Some((l, self.tip()));
@@ -558,7 +554,7 @@ impl ArmLab {
     }
 
     /// Whether an arm lesson's task is done, and what the run shows in the student's numbers.
-    fn observe(&self, l: &crate::lessons::Lesson, tip0: Vector2<f64>) -> (bool, String) {
+    fn observe(&self, l: &lessons::Lesson, tip0: Vector2<f64>) -> (bool, String) {
         let t = self.lp.time_s();
         let tail: Vec<&ArmSample> = self.history.iter().filter(|s| s.t_s >= t - 0.5).collect();
         let n = tail.len().max(1) as f64;
@@ -567,11 +563,11 @@ impl ArmLab {
         let (d1, d2) = (mean(&|s| s.detected[0]), mean(&|s| s.detected[1]));
         let tip_n = mean(&|s| s.tip_sensor_n.norm());
         match l.goal {
-            crate::lessons::Goal::ArmRuns { seconds } => (
+            lessons::Goal::ArmRuns { seconds } => (
                 t >= seconds,
                 format!("Resting on the post, joint 1 felt {e1:.2} N·m and its detector saw {d1:.2} N·m; joint 2 felt {e2:.2} N·m and saw {d2:.2} N·m; a force sensor at the tip would read {tip_n:.2} N."),
             ),
-            crate::lessons::Goal::ArmTipMoved { metres } => {
+            lessons::Goal::ArmTipMoved { metres } => {
                 let all = self.history.len().max(1) as f64;
                 let rms = |i: usize| (self.history.iter().map(|s| s.external[i].powi(2)).sum::<f64>() / all).sqrt();
                 (

@@ -341,7 +341,7 @@ mod tests {
                 );
             }
             if let Setup::ArmPreset(p) = l.setup {
-                assert!(crate::arm::ARM_PRESETS.contains(&p), "{}: {p}", l.id);
+                assert!(crate::settings::ARM_PRESETS.contains(&p), "{}: {p}", l.id);
             }
         }
     }

@@ -6,6 +6,7 @@
 //! read by the same code as the page module's.
 
 mod arm;
+pub mod scene_arm;
 
 use std::collections::VecDeque;
 

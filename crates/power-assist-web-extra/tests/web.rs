@@ -4,9 +4,9 @@
 #![cfg(target_arch = "wasm32")]
 
 use power_assist::closed_loop::{ClosedLoop, Hand};
-use power_assist_arena_web::{arena_table_json, identify_json, Arena};
 use power_assist_page::settings::Settings;
 use power_assist_page::tap;
+use power_assist_web_extra::{arena_table_json, identify_json, Arena};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 fn rows(seconds: f64) -> Vec<f64> {
