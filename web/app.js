@@ -494,7 +494,7 @@ function loadArena() {
       arenaSettings = lab.settings_json();
       arena = new extraModule.Arena(arenaSettings);
       for (const box of document.querySelectorAll('[data-estimator]')) arena.set_shown(box.dataset.estimator, box.checked);
-      for (const b of ['arena-run', 'ident-run']) $(b).disabled = false;
+      for (const b of ['arena-run', 'ident-run', 'ident-drag']) $(b).disabled = false;
       $('estimators-panel').dataset.loaded = 'true';
     }
     lab.set_estimator_feed(estimatorsVisible);
@@ -583,21 +583,28 @@ function showArenaTable(t) {
   if (t.observation) lab.note_detectors(t.observation);
 }
 
-function showIdentification(r) {
+// `fromDrag`: the student's own run, where the assist law's share is the prediction to compare.
+function showIdentification(r, fromDrag) {
   $('ident-table').tBodies[0].replaceChildren(...r.rows.map((row) => {
     const tr = document.createElement('tr');
     // Identified values are small (Ĵ is about 2e-4 kg·m²): significant digits, never rounded to 0.
-    tr.append(cell('th', row.name, 'row'), ...[`${row.value.toPrecision(4)} ${row.unit}`, row.std.toPrecision(2), `${(100 * row.error).toFixed(2)} %`].map((v) => cell('td', v)));
+    const share = row.share === null ? '–' : row.share.toPrecision(3);
+    tr.append(cell('th', row.name, 'row'), ...[`${row.value.toPrecision(4)} ${row.unit}`, row.std.toPrecision(2), `${(100 * row.error).toFixed(2)} %`, share].map((v) => cell('td', v)));
     return tr;
   }));
   identified = r.hat_errors;
   $('ident-use').disabled = false;
-  $('ident-note').textContent = `${r.samples} samples of the record used${r.notes.length ? `; ${r.notes.join('; ')}` : ''}. Static friction cannot be identified this way: it acts only when the weight stands still.`;
+  $('ident-caption').textContent = fromDrag ? 'Identified from your run, against the rig as it is'
+    : 'Identified against true (the rig without the extra weight)';
+  const used = `${r.samples} samples of the record used${r.notes.length ? `; ${r.notes.join('; ')}` : ''}.`;
+  $('ident-note').textContent = fromDrag
+    ? `${used} While the assist law runs, the motor's current is the law's own output, αĴθ̈ + βF̂_bθ̇ + γF̂_c + δĝ: your hand supplied the rest. So a drag finds the law's share (last column), not the rig, and the ± std, which assumes the model fits, does not cover your hand. To identify the rig, the motor must drive the weight itself: use the excitation above.`
+    : `${used} Static friction cannot be identified this way: it acts only when the weight stands still.`;
 }
 
 function useIdentifiedHats() {
   const s = { ...JSON.parse(lab.settings_json()), ...identified, preset: 'custom' };
-  try { lab.apply_settings(JSON.stringify(s)); } catch (e) { $('ident-note').textContent = `Refused: ${e.message}`; return; }
+  try { lab.apply_settings(JSON.stringify(s)); } catch (e) { $('ident-note').textContent = `Refused: ${e.message}. These values are too far from the rig for the detector: identify the rig with the excitation above.`; return; }
   writeControls(s);
   persist();
   const pc = (x) => `${(100 * x).toFixed(2)} %`;
@@ -634,8 +641,13 @@ function wireEstimators() {
     } catch (e) { showMessage(`Standard input refused: ${e.message}`); }
   }));
   $('ident-run').addEventListener('click', () => whileRunning($('ident-run'), () => {
-    try { showIdentification(JSON.parse(extraModule.identify_json($('ident-waveform').value, lab.settings_json()))); } catch (e) {
+    try { showIdentification(JSON.parse(extraModule.identify_json($('ident-waveform').value, lab.settings_json())), false); } catch (e) {
       $('ident-note').textContent = `Identification refused: ${e.message}`;
+    }
+  }));
+  $('ident-drag').addEventListener('click', () => whileRunning($('ident-drag'), () => {
+    try { showIdentification(JSON.parse(extraModule.identify_drag_json(lab.drag_record(), lab.settings_json())), true); } catch (e) {
+      $('ident-note').textContent = `Identification from your run refused: ${e.message}. Drag the weight up and down for a few seconds first.`;
     }
   }));
   $('ident-use').addEventListener('click', useIdentifiedHats);

@@ -5,7 +5,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { startServer, launch, openPage, shot, ARTIFACTS } from './harness.mjs';
+import { startServer, launch, openPage, shot, grabWeight, ARTIFACTS } from './harness.mjs';
 
 let server;
 let browser;
@@ -113,6 +113,32 @@ test('"use these hats" feeds the identified values to the detector, and a slider
   for (const k of ['hat_j', 'hat_fb', 'hat_fc', 'hat_g']) assert.equal(later[k], s[k], k);
   assert.equal(later.ideal_sensors, !s.ideal_sensors);
   await page.locator('#estimators-panel').screenshot({ path: path.join(ARTIFACTS, 'estimators-390.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('identification from the student\'s own drag finds the assist law\'s share, and says so', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await openPanel(page);
+  // The default law is eq. (16) with α = 0, β = 0, γ = δ = 1: a drag down and up by the mouse.
+  const { x, y, pxPerM } = await grabWeight(page);
+  for (let i = 1; i <= 40; i += 1) { await page.mouse.move(x, y + pxPerM * 0.15 * Math.sin((Math.PI * i) / 20)); await page.waitForTimeout(50); }
+  for (let i = 1; i <= 40; i += 1) { await page.mouse.move(x, y + pxPerM * 0.15 * Math.sin((Math.PI * i) / 20)); await page.waitForTimeout(50); }
+  await page.mouse.up();
+  await page.click('#ident-drag');
+  await page.waitForFunction(() => document.getElementById('ident-caption').textContent.includes('your run'), null, { timeout: 30_000 });
+  const rows = await page.locator('#ident-table tbody tr').evaluateAll((trs) => trs.map((tr) => [...tr.querySelectorAll('td')].map((td) => td.textContent)));
+  assert.equal(rows.length, 4);
+  // Ĵ: the law's share is α J = 0; what the drag finds is near 0, not near the rig's J
+  // (its error is near −100 %), because the hand, not the motor, supplied the inertia.
+  const [value, , error, share] = rows[0];
+  assert.equal(Number(share), 0);
+  assert.ok(Number(error.replace(' %', '')) < -50, `Ĵ ${value}, error ${error}`);
+  assert.match(await page.textContent('#ident-note'), /the law's share/);
+  // Such hats are outside the detector's ±50 %: "use these hats" says so by name.
+  await page.click('#ident-use');
+  assert.match(await page.textContent('#ident-note'), /Refused: hat_j must be .*identify the rig with the excitation/);
+  await page.locator('#estimators-panel').screenshot({ path: path.join(ARTIFACTS, 'estimators-drag.png') });
   assert.deepEqual(errors, []);
   await context.close();
 });

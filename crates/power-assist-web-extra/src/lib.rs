@@ -198,7 +198,16 @@ pub fn identify_json(waveform: &str, settings_json: &str) -> Result<String, JsEr
         known_mass_kg: None,
     };
     let r = ident::identify(&x).map_err(js)?;
-    let truth = truth_of(&x);
+    Ok(identification_json(&r, truth_of(&x), None))
+}
+
+/// An identification as JSON: the rows (value, standard error, truth, error, and the law's
+/// share where one is given) and the hat errors that would make the detector use the values.
+fn identification_json(
+    r: &ident::Identification,
+    truth: [f64; 4],
+    gains: Option<[f64; 4]>,
+) -> String {
     let (v, s) = (&r.value, &r.std);
     let found = [
         v.inertia_kg_m2,
@@ -213,18 +222,49 @@ pub fn identify_json(waveform: &str, settings_json: &str) -> Result<String, JsEr
         ("ĝ", "N·m", s.gravity_nm),
     ]
     .iter()
-    .zip(found.iter().zip(truth))
-    .map(|((name, unit, std), (value, truth))| {
-        serde_json::json!({"name": name, "unit": unit, "value": value, "std": std,
-            "truth": truth, "error": value / truth - 1.0})
+    .enumerate()
+    .map(|(k, (name, unit, std))| {
+        serde_json::json!({"name": name, "unit": unit, "value": found[k], "std": std,
+            "truth": truth[k], "error": found[k] / truth[k] - 1.0,
+            "share": gains.map(|g| g[k] * truth[k])})
     })
     .collect();
     let e = |k: usize| found[k] / truth[k] - 1.0;
-    Ok(
-        serde_json::json!({"rows": rows, "samples": r.samples_used, "notes": r.notes,
+    serde_json::json!({"rows": rows, "samples": r.samples_used, "notes": r.notes,
         "hat_errors": {"hat_j": e(0), "hat_fb": e(1), "hat_fc": e(2), "hat_g": e(3)}})
-        .to_string(),
-    )
+    .to_string()
+}
+
+/// Identifies the rig from the student's own run (`Lab.drag_record()`: the tacho's and the
+/// current monitor's readings, a pair per control period) with the page's settings, as
+/// JSON like [`identify_json`]'s, each row with its `share`: what the assist law's gain times
+/// the truth predicts (null unless the law is eq. 16's). While the law runs, the motor's
+/// current is the law's output, so a drag finds the law's share, not the rig.
+#[wasm_bindgen]
+pub fn identify_drag_json(record: &[f64], settings_json: &str) -> Result<String, JsError> {
+    identify_drag(record, settings_json).map_err(js)
+}
+
+/// [`identify_drag_json`], its refusal a message.
+fn identify_drag(record: &[f64], settings_json: &str) -> Result<String, String> {
+    let s = Settings::from_json(settings_json)?;
+    let p = s.loop_params();
+    if !record.len().is_multiple_of(2) {
+        return Err("record must hold a (velocity, current) pair per control period".into());
+    }
+    let rec = ident::Record {
+        period_s: p.sensors.control_period_s,
+        omega_rad_s: record.iter().step_by(2).copied().collect(),
+        current_a: record.iter().skip(1).step_by(2).copied().collect(),
+        note: None,
+    };
+    let r = ident::identify_record(&rec, p.winch, p.sensors).map_err(|e| e.to_string())?;
+    let truth = rig_truth(&p.winch);
+    let share = match p.law {
+        power_assist::assist::AssistLaw::Variable(c) => Some([c.alpha, c.beta, c.gamma, c.delta]),
+        _ => None,
+    };
+    Ok(identification_json(&r, truth, share))
 }
 
 /// A metric for JSON: a number, or null where it does not apply or was never reached.
@@ -233,19 +273,24 @@ pub(crate) fn opt(v: Option<f64>) -> serde_json::Value {
         .map_or(serde_json::Value::Null, serde_json::Value::from)
 }
 
-/// The bare rig's true J, F_b, F_c and g, as the identification sees it.
-fn truth_of(x: &Experiment) -> [f64; 4] {
-    let w = power_assist::plant::WinchParams {
-        aux_mass_kg: 0.0,
-        hand_mass_kg: 0.0,
-        ..x.winch
-    };
+/// A rig's true J (with a hung weight), F_b, F_c and the main weight's g: what
+/// identification finds when the model fits.
+fn rig_truth(w: &power_assist::plant::WinchParams) -> [f64; 4] {
     [
         w.rig_inertia_kg_m2(),
         w.viscous_nm_s_per_rad,
         w.coulomb_dynamic_nm,
         w.gravity_torque_nm(),
     ]
+}
+
+/// The bare rig's true J, F_b, F_c and g, as the identification sees it.
+fn truth_of(x: &Experiment) -> [f64; 4] {
+    rig_truth(&power_assist::plant::WinchParams {
+        aux_mass_kg: 0.0,
+        hand_mass_kg: 0.0,
+        ..x.winch
+    })
 }
 
 fn table_json(t: &est::ArenaTable) -> String {
@@ -425,6 +470,41 @@ mod tests {
         )
         .unwrap();
         assert!(t["observation"].is_null());
+    }
+
+    #[test]
+    fn a_drag_identifies_the_laws_share_and_says_what_it_predicts() {
+        let s = Settings::default();
+        let params = s.loop_params();
+        let mut lp = ClosedLoop::new(params).unwrap();
+        let period = params.sensors.control_period_s;
+        let mut samples = Vec::new();
+        for k in 0..(6.0 / period) as usize {
+            let hand = ArenaScenario::Drag.hand(&params.winch, k as f64 * period);
+            lp.step_recording(hand, period, |x| samples.push(*x));
+        }
+        let rec = ident::Record::of_samples(&samples, period, lp.hats().torque_constant_nm_per_a);
+        let flat: Vec<f64> = rec
+            .omega_rad_s
+            .iter()
+            .zip(&rec.current_a)
+            .flat_map(|(w, i)| [*w, *i])
+            .collect();
+        let j: serde_json::Value =
+            serde_json::from_str(&identify_drag(&flat, &s.to_json()).unwrap()).unwrap();
+        let rows = j["rows"].as_array().unwrap();
+        // The page's default law is eq. (16): each row says what α, β, γ, δ times the truth is.
+        let gains = [s.alpha, s.beta, s.gamma, s.delta];
+        for (row, g) in rows.iter().zip(gains) {
+            let (truth, share) = (
+                row["truth"].as_f64().unwrap(),
+                row["share"].as_f64().unwrap(),
+            );
+            assert_eq!(share, g * truth);
+        }
+        assert!(identify_drag(&flat[1..], &s.to_json())
+            .unwrap_err()
+            .contains("pair"));
     }
 
     #[test]

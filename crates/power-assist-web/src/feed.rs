@@ -28,6 +28,23 @@ impl Lab {
         vec![a, b]
     }
 
+    /// The recorded run (up to the last 60 s since a reset) as identification reads it: the
+    /// tacho's reading (rad/s) and the current monitor's (A), a pair per control period.
+    pub fn drag_record(&self) -> Vec<f64> {
+        let period = self.lp.params().sensors.control_period_s;
+        let samples: Vec<_> = self.recording.iter().copied().collect();
+        let rec = power_assist::identification::Record::of_samples(
+            &samples,
+            period,
+            self.lp.hats().torque_constant_nm_per_a,
+        );
+        rec.omega_rad_s
+            .iter()
+            .zip(&rec.current_a)
+            .flat_map(|(w, i)| [*w, *i])
+            .collect()
+    }
+
     /// Records, for the lesson "Which detector beside people?", what the estimator module
     /// found in its arm-collision table (a sentence of at most 600 characters).
     pub fn note_detectors(&mut self, observation: &str) -> Result<(), JsError> {

@@ -20,7 +20,8 @@ use std::fmt;
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::error::{check_range, ParamError};
+use crate::closed_loop::Sample;
+use crate::error::{check_positive, check_range, ParamError};
 use crate::plant::{Contact, PlantInput, Winch, WinchParams};
 use crate::sensors::{Actuator, LowPass, SensorChain, SensorParams};
 
@@ -209,6 +210,39 @@ pub struct Record {
     pub current_a: Vec<f64>,
     /// Why the record was cut short, if it was.
     pub note: Option<String>,
+}
+
+impl Record {
+    /// The record of a closed-loop run (the loop's samples, one per control period): the
+    /// tacho's A/D reading, and the current as the detector read it (T̂_m's reading over the
+    /// detector's K̂_t `hat_kt_nm_per_a`).
+    pub fn of_samples(samples: &[Sample], period_s: f64, hat_kt_nm_per_a: f64) -> Self {
+        Self {
+            period_s,
+            omega_rad_s: samples.iter().map(|s| s.omega_meas_rad_s).collect(),
+            current_a: samples
+                .iter()
+                .map(|s| s.motor_torque_reading_nm / hat_kt_nm_per_a)
+                .collect(),
+            note: None,
+        }
+    }
+
+    /// Refused, naming what is wrong, unless a period > 0 and two series of finite numbers
+    /// of one length.
+    fn validate(&self) -> Result<(), IdentifyError> {
+        check_positive("period_s", self.period_s)?;
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if self.omega_rad_s.len() != self.current_a.len()
+            || !finite(&self.omega_rad_s)
+            || !finite(&self.current_a)
+        {
+            return Err(IdentifyError::Param(ParamError::Inconsistent {
+                rule: "a record's velocities and currents must be finite numbers, one of each per period",
+            }));
+        }
+        Ok(())
+    }
 }
 
 /// Where the weight starts: the middle of the cord's travel.
@@ -592,6 +626,40 @@ pub fn identify(x: &Experiment) -> Result<Identification, IdentifyError> {
         parts.push(rows(&rec, e, Some((m * r * r, -m * bare.gravity_m_s2 * r))));
     }
     finish(&parts, x, x.thinning(), notes)
+}
+
+/// Identifies the rig from a record of normal use (a student's own drag on the page) by the
+/// same regression as [`identify`], on whatever moved the weight. `winch` is the rig as it
+/// was: a hung auxiliary weight is known (its mass is stated), so its pull is moved to the
+/// measured side, and the values are the whole rig's (Ĵ with the hung weight, ĝ the main
+/// weight's). A hand is not in the model: with a hand on the weight each value takes the part
+/// of the hand's torque its regressor explains (a steady pull reads as gravity, a pull that
+/// follows the motion as friction or inertia), and the standard errors, which assume a
+/// model that fits, do not cover it.
+pub fn identify_record(
+    rec: &Record,
+    winch: WinchParams,
+    sensors: SensorParams,
+) -> Result<Identification, IdentifyError> {
+    rec.validate()?;
+    let x = Experiment {
+        excitation: Excitation::default(),
+        winch,
+        sensors,
+        known_mass_kg: None,
+    };
+    let pull_a = winch.aux_weight_torque_nm() / sensors.torque_constant_nm_per_a;
+    let moved = Record {
+        current_a: rec.current_a.iter().map(|i| i + pull_a).collect(),
+        ..rec.clone()
+    };
+    let notes = rec.note.iter().cloned().collect();
+    finish(
+        &[rows(&moved, &x.excitation, None)],
+        &x,
+        x.thinning(),
+        notes,
+    )
 }
 
 /// The regression over the rows; K̂_t from the known-weight column, else assumed.

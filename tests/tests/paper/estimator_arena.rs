@@ -18,7 +18,8 @@ use power_assist::estimators::{
 };
 use power_assist::experiments::START_THETA_RAD;
 use power_assist::identification::{
-    identify, identify_with_static_friction, Excitation, Experiment, IdentifyError, Waveform,
+    identify, identify_record, identify_with_static_friction, run_excitation, Excitation,
+    Experiment, IdentifyError, Record, Waveform,
 };
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
@@ -416,4 +417,111 @@ fn an_excitation_that_clips_the_tacho_is_cut_where_it_clips() {
     };
     let e = identify(&x).unwrap_err().to_string();
     assert!(e.contains("the velocity A/D saturated at 0.1"), "{e}");
+}
+
+#[test]
+fn a_record_with_no_hand_identifies_as_the_experiment_does() {
+    // The same regression on the same record: bit for bit.
+    let x = Experiment::default();
+    let rec = run_excitation(&x.excitation, WinchParams::default(), x.sensors).unwrap();
+    let from_record = identify_record(&rec, WinchParams::default(), x.sensors).unwrap();
+    assert_eq!(from_record.value, identify(&x).unwrap().value);
+    // With the 0.1 kg weight hung (its mass stated, so its pull known): the whole rig's Ĵ and
+    // the main weight's ĝ, each within 3 standard errors.
+    let hung = WinchParams::with_aux_weight();
+    let rec = run_excitation(&x.excitation, hung, x.sensors).unwrap();
+    let r = identify_record(&rec, hung, x.sensors).unwrap();
+    assert_abs(
+        "J with the weight",
+        r.value.inertia_kg_m2,
+        hung.rig_inertia_kg_m2(),
+        3.0 * r.std.inertia_kg_m2,
+    );
+    assert_abs(
+        "g of the main weight",
+        r.value.gravity_nm,
+        hung.gravity_torque_nm(),
+        3.0 * r.std.gravity_nm,
+    );
+}
+
+/// A drag under eq. (16): the motor's current is the law's output αĴθ̈ + βF̂_bθ̇ + γF̂_c + δĝ
+/// and the hand supplies the rest of the torque, so least squares on the current returns the
+/// law's share (αJ, βF_b, γF_c, δg), not the rig.
+///
+/// Tolerances, from one mechanism: the law reads θ̈ and θ̇ through the 10 Hz filter (τ = 16
+/// ms), the regression the 20 Hz zero-phase filtered tacho, so each of the law's terms lags
+/// the regression's signals by τ and leaks into the column of the next derivative (−βF_bτ into
+/// the inertia column, about αJτω² into the viscous one at the drag's ω), and the Coulomb
+/// term switches late at reversals. With α = 0 there is no inertia term to leak: 5 % of J for
+/// Ĵ, 5 % for F̂_b and F̂_c, 1 % for ĝ (a constant, filtered alike). With α = 0.5 the inertia
+/// term's leak into F̂_b is 0.125 F_b on this drag (measured): 10 % of J, 20 % of F_b, 10 % of
+/// F_c, 1 %.
+#[test]
+fn a_drag_under_the_assist_law_identifies_the_laws_share_not_the_rig() {
+    let sensors = SensorParams::default();
+    let cases = [
+        ([0.0, 0.5, 1.0, 1.0], [0.05, 0.05, 0.05, 0.01]),
+        ([0.5, 0.8, 0.5, 1.0], [0.10, 0.20, 0.10, 0.01]),
+    ];
+    for (gains, tolerances) in cases {
+        let [a, b, c, d] = gains;
+        let params = LoopParams {
+            law: AssistLaw::Variable(Compensation::new(a, b, c, d)),
+            ..ArenaScenario::Drag.loop_params(sensors)
+        };
+        let mut lp = ClosedLoop::new(params).unwrap();
+        let period = sensors.control_period_s;
+        let mut samples = Vec::new();
+        let n = (ArenaScenario::Drag.duration_s() / period).round() as usize;
+        for k in 0..n {
+            let hand = ArenaScenario::Drag.hand(&params.winch, k as f64 * period);
+            lp.step_recording(hand, period, |s| samples.push(*s));
+        }
+        let rec = Record::of_samples(&samples, period, lp.hats().torque_constant_nm_per_a);
+        let r = identify_record(&rec, params.winch, sensors).unwrap();
+        let v = r.value;
+        let got = [
+            (v.inertia_kg_m2, r.std.inertia_kg_m2),
+            (v.viscous_nm_s_per_rad, r.std.viscous_nm_s_per_rad),
+            (v.coulomb_nm, r.std.coulomb_nm),
+            (v.gravity_nm, r.std.gravity_nm),
+        ];
+        for (k, name) in ["Ĵ = αJ", "F̂_b = βF_b", "F̂_c = γF_c", "ĝ = δg"]
+            .iter()
+            .enumerate()
+        {
+            let (t, (x, sd)) = (truth()[k], got[k]);
+            assert_abs(name, x, gains[k] * t, tolerances[k] * t.abs());
+            if (1.0 - gains[k]).abs() > 2.0 * tolerances[k] {
+                // Where the share and the rig are told apart by more than the tolerance: nearer
+                // the share, and far outside the standard errors, which assume the model fits
+                // and do not cover the hand.
+                assert!(
+                    (x - gains[k] * t).abs() < (x - t).abs(),
+                    "{name}: {x} vs {t}"
+                );
+                assert!((x - t).abs() > 10.0 * sd, "{name}: {x} ± {sd} vs {t}");
+            }
+        }
+    }
+}
+
+#[test]
+fn a_bad_record_is_refused_by_name() {
+    let rec = Record {
+        period_s: 0.00026,
+        omega_rad_s: vec![0.0; 10],
+        current_a: vec![0.0; 9],
+        note: None,
+    };
+    let e = identify_record(&rec, WinchParams::default(), SensorParams::default()).unwrap_err();
+    assert!(e.to_string().contains("one of each per period"), "{e}");
+    let rest = Record {
+        current_a: vec![0.0; 10],
+        ..rec
+    };
+    // A weight that never moved: nothing to identify from, and it says so.
+    let e = identify_record(&rest, WinchParams::default(), SensorParams::default()).unwrap_err();
+    assert!(e.to_string().contains("at rest"), "{e}");
 }

@@ -105,7 +105,7 @@ impl ArenaScenario {
     }
 
     /// The hand at `t_s` (the winch scenarios).
-    fn hand(self, w: &WinchParams, t_s: f64) -> Hand {
+    pub fn hand(self, w: &WinchParams, t_s: f64) -> Hand {
         match self {
             Self::Drag => {
                 let h = HandModel::default();
