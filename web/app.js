@@ -497,7 +497,7 @@ function loadArena() {
       for (const b of ['arena-run', 'ident-run', 'ident-drag']) $(b).disabled = false;
       $('estimators-panel').dataset.loaded = 'true';
     }
-    lab.set_estimator_feed(estimatorsVisible);
+    lab.set_estimator_feed(true);
   }).catch(() => { /* the status says why */ });
 }
 
@@ -509,6 +509,7 @@ function setArmObserver(on) {
     armLab.set_estimator_feed(false);
     armArena = null;
     $('arm-estimators').dataset.loaded = 'false';
+    for (const td of document.querySelectorAll('#arm-estimators-live td')) td.textContent = '–';
     redraw = 2;
     return;
   }
@@ -537,14 +538,17 @@ function renderArmEstimators() {
   }
 }
 
+// Once loaded, the estimators follow the run even off screen (a drag made above the panel is
+// there when the student scrolls down); only the drawing waits for the panel to show.
 function renderEstimators(draw) {
-  if (!arena || !estimatorsVisible) return;
+  if (!arena || activeScene !== 'winch') return;
   const s = lab.settings_json();
   if (s !== arenaSettings) {
     try { arena.follow(s); arenaSettings = s; } catch (e) { showMessage(`Estimators: ${e.message}`); }
   }
   const [from, to] = lab.plot_window();
   arena.feed(lab.take_signals(), from);
+  if (!estimatorsVisible) return;
   if (draw && frame % 2 === 0) {
     const c = $('estimators-plot');
     sizeCanvas(c);
@@ -593,12 +597,15 @@ function showIdentification(r, fromDrag) {
     return tr;
   }));
   identified = r.hat_errors;
-  $('ident-use').disabled = false;
+  // The detector takes hats within ±50 % of the rig (the Sensors sliders' range).
+  const usable = Object.values(identified).every((e) => Math.abs(e) <= 0.5);
+  $('ident-use').disabled = !usable;
+  $('ident-table').classList.toggle('from-drag', fromDrag); // the law's share: a drag's column only
   $('ident-caption').textContent = fromDrag ? 'Identified from your run, against the rig as it is'
     : 'Identified against true (the rig without the extra weight)';
   const used = `${r.samples} samples of the record used${r.notes.length ? `; ${r.notes.join('; ')}` : ''}.`;
   $('ident-note').textContent = fromDrag
-    ? `${used} While the assist law runs, the motor's current is the law's own output, αĴθ̈ + βF̂_bθ̇ + γF̂_c + δĝ: your hand supplied the rest. So a drag finds the law's share (last column), not the rig, and the ± std, which assumes the model fits, does not cover your hand. To identify the rig, the motor must drive the weight itself: use the excitation above.`
+    ? `${used} While the assist law runs, the motor's current is the law's own output, αĴθ̈ + βF̂_bθ̇ + γF̂_c + δĝ: your hand supplied the rest. So a drag finds the law's share (last column), not the rig, and the standard error, which assumes the model fits, does not cover your hand. To identify the rig, the motor must drive the weight itself: use the excitation above.${usable ? '' : ' These values are too far from the rig for the detector (it takes hats within ±50 %), so "Use these hats" is off.'}`
     : `${used} Static friction cannot be identified this way: it acts only when the weight stands still.`;
 }
 
@@ -625,11 +632,6 @@ function wireEstimators() {
   new IntersectionObserver((entries) => {
     estimatorsVisible = entries.some((e) => e.isIntersecting);
     if (estimatorsVisible) loadArena();
-    if (arena) {
-      // Off screen the curves stop; back on screen they start again from the present.
-      lab.set_estimator_feed(estimatorsVisible);
-      if (estimatorsVisible) arena.clear();
-    }
   }).observe($('estimators-panel'));
   for (const box of document.querySelectorAll('[data-estimator]')) {
     box.addEventListener('change', () => arena?.set_shown(box.dataset.estimator, box.checked));
@@ -909,6 +911,7 @@ function startLesson(l) {
   // An experiment's lesson is watched on the Lab, where its speed plot is.
   if (l.preset && activeScene !== 'winch') showScene('winch');
   $('lesson-task').textContent = l.screen === 'arm' ? '' : l.task;
+  if (l.id === 'which-detector') $('arena-scenario').value = 'arm-collision'; // the input its task names
   playing = true;
   currentLesson = { lesson: l, started: true };
   $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${p[l.id].prediction}`, 'note'),

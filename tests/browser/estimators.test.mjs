@@ -39,7 +39,7 @@ test('the module loads when the panel comes on screen, and each estimator is dra
   page.on('request', (r) => requested.push(r.url()));
   await page.waitForTimeout(500);
   // Not part of the first load: nothing of the estimator module is fetched until the panel shows.
-  assert.ok(!requested.some((u) => u.includes('arena')), requested.join('\n'));
+  assert.ok(!requested.some((u) => u.includes('power_assist_web_extra')), requested.join('\n'));
   // Fig. 7(a): the weight is hung at t = 0, a step of the true force to follow.
   await page.selectOption('#preset', 'fig7a');
   await openPanel(page);
@@ -135,9 +135,9 @@ test('identification from the student\'s own drag finds the assist law\'s share,
   assert.equal(Number(share), 0);
   assert.ok(Number(error.replace(' %', '')) < -50, `Ĵ ${value}, error ${error}`);
   assert.match(await page.textContent('#ident-note'), /the law's share/);
-  // Such hats are outside the detector's ±50 %: "use these hats" says so by name.
-  await page.click('#ident-use');
-  assert.match(await page.textContent('#ident-note'), /Refused: hat_j must be .*identify the rig with the excitation/);
+  // Such hats are outside the detector's ±50 %: "use these hats" is off, and the note says why.
+  assert.equal(await page.isDisabled('#ident-use'), true);
+  assert.match(await page.textContent('#ident-note'), /too far from the rig for the detector/);
   await page.locator('#estimators-panel').screenshot({ path: path.join(ARTIFACTS, 'estimators-drag.png') });
   assert.deepEqual(errors, []);
   await context.close();
@@ -145,7 +145,7 @@ test('identification from the student\'s own drag finds the assist law\'s share,
 
 test('on the arm the momentum observer is drawn on the joint plots and sees the post at joint 1 only', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 }, screen: 'arm' });
-  const sky = [86, 180, 233]; // the observer's colour (PALETTE slot 5)
+  const sky = [213, 94, 0]; // the observer's colour (PALETTE slot 1, vermillion)
   const skyPixels = (id) => page.evaluate(([cid, [r, g, b]]) => {
     const c = document.getElementById(cid);
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
@@ -160,12 +160,17 @@ test('on the arm the momentum observer is drawn on the joint plots and sees the 
   await page.waitForFunction(() => window.__armLab.time_s() > 3, null, { timeout: 30_000 });
   await page.waitForTimeout(500);
   const row = async (j) => (await page.locator(`[data-arm-joint="${j}"] td`).allTextContents()).map(Number);
-  const [j1, j2] = [await row(1), await row(2)];
-  // Columns: true now, eq. (6) now, observer now, the two RMS errors. Link 1 rests on the
-  // post. At rest an estimate is the smallest torque consistent with static friction (joint 1's
-  // is 1.2 × 0.05 = 0.06 N·m, arms/two-link.json), so joint 1's observer reads the true torque
-  // less 0.06 N·m (within 0.03 N·m: the tachos' and current monitors' quantisation); joint
-  // 2's, where the post puts no torque, reads 0 within the same 0.03 N·m.
+  // Columns: true now, eq. (6) now, observer now, the two RMS errors. A single "now" flickers:
+  // one step of a tacho's A/D (0.032 rad/s) moves the observer's momentum by M₁₁ times it, and
+  // its output by K M₁₁ × 0.032 ≈ 0.7 N·m for a moment. So the median of 11 readings over 2 s.
+  const median = (xs) => [...xs].sort((p, q) => p - q)[Math.floor(xs.length / 2)];
+  const reads = [];
+  for (let i = 0; i < 11; i += 1) { reads.push([await row(1), await row(2)]); await page.waitForTimeout(200); }
+  const [j1, j2] = [0, 1].map((j) => [0, 1, 2, 3, 4].map((c) => median(reads.map((r) => r[j][c]))));
+  // Link 1 rests on the post. At rest an estimate is the smallest torque consistent with static
+  // friction (joint 1's is 1.2 × 0.05 = 0.06 N·m, arms/two-link.json), so joint 1's observer
+  // reads the true torque less 0.06 N·m (within 0.03 N·m); joint 2's, where the post puts no
+  // torque, reads 0 within the same 0.03 N·m.
   assert.ok(j1[0] > 0.3 && Math.abs(j1[2] - (j1[0] - 0.06)) < 0.03, j1.join(', '));
   assert.ok(Math.abs(j2[0]) < 1e-9 && Math.abs(j2[2]) < 0.03, j2.join(', '));
   for (const v of [...j1, ...j2]) assert.ok(Number.isFinite(v), `${j1} / ${j2}`);

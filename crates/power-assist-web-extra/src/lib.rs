@@ -384,7 +384,7 @@ impl Arena {
             })
             .collect();
         series.push(Series {
-            label: "true T_o / r".into(),
+            label: "true force (hand and weight)".into(),
             points: h.iter().map(|(t, truth, _)| (*t, truth / r)).collect(),
             style: Style::Theory,
         });

@@ -377,7 +377,7 @@ impl ArmLab {
                     .chunks_exact(3)
                     .map(|p| (p[0], p[1 + i]))
                     .collect(),
-                style: Style::Truth(5),
+                style: Style::Truth(1),
             };
             let series = |label: &str, det: bool, colour: usize| Series {
                 label: label.into(),
