@@ -32,9 +32,9 @@ impl Lab {
     /// tacho's reading (rad/s) and the current monitor's (A), a pair per control period.
     pub fn drag_record(&self) -> Vec<f64> {
         let period = self.lp.params().sensors.control_period_s;
-        let samples: Vec<_> = self.recording.iter().copied().collect();
+        // Streamed from the recording: a copy of 60 s of samples would be 35 MB of wasm memory.
         let rec = power_assist::identification::Record::of_samples(
-            &samples,
+            &self.recording,
             period,
             self.lp.hats().torque_constant_nm_per_a,
         );

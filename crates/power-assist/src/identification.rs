@@ -216,14 +216,24 @@ impl Record {
     /// The record of a closed-loop run (the loop's samples, one per control period): the
     /// tacho's A/D reading, and the current as the detector read it (T̂_m's reading over the
     /// detector's K̂_t `hat_kt_nm_per_a`).
-    pub fn of_samples(samples: &[Sample], period_s: f64, hat_kt_nm_per_a: f64) -> Self {
+    pub fn of_samples<'a>(
+        samples: impl IntoIterator<Item = &'a Sample>,
+        period_s: f64,
+        hat_kt_nm_per_a: f64,
+    ) -> Self {
+        let (omega_rad_s, current_a) = samples
+            .into_iter()
+            .map(|s| {
+                (
+                    s.omega_meas_rad_s,
+                    s.motor_torque_reading_nm / hat_kt_nm_per_a,
+                )
+            })
+            .unzip();
         Self {
             period_s,
-            omega_rad_s: samples.iter().map(|s| s.omega_meas_rad_s).collect(),
-            current_a: samples
-                .iter()
-                .map(|s| s.motor_torque_reading_nm / hat_kt_nm_per_a)
-                .collect(),
+            omega_rad_s,
+            current_a,
             note: None,
         }
     }

@@ -152,8 +152,9 @@ fn test(args: &[String]) -> Result<(), String> {
     Ok(())
 }
 
-/// Format, clippy, the native tests, the docs without a warning (intra-doc links stay
-/// honest), and the model's wasm32 build.
+/// Format, clippy, the native tests and the docs without a warning (intra-doc links stay
+/// honest). The model's wasm32 build is the page modules' (`build_web`), which compile it
+/// unchanged.
 fn native_checks() -> Result<(), String> {
     run("cargo", &["fmt", "--all", "--", "--check"])?;
     run(
@@ -173,17 +174,6 @@ fn native_checks() -> Result<(), String> {
         "cargo",
         &["doc", "--workspace", "--no-deps", "--release"],
         &[("RUSTDOCFLAGS", "-D warnings")],
-    )?;
-    run(
-        "cargo",
-        &[
-            "build",
-            "-p",
-            "power-assist",
-            "--target",
-            "wasm32-unknown-unknown",
-            "--release",
-        ],
     )
 }
 

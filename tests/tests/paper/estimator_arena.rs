@@ -509,19 +509,23 @@ fn a_drag_under_the_assist_law_identifies_the_laws_share_not_the_rig() {
 
 #[test]
 fn a_bad_record_is_refused_by_name() {
-    let rec = Record {
+    let record = |n_omega: usize, n_current: usize| Record {
         period_s: 0.00026,
-        omega_rad_s: vec![0.0; 10],
-        current_a: vec![0.0; 9],
+        omega_rad_s: vec![0.0; n_omega],
+        current_a: vec![0.0; n_current],
         note: None,
     };
-    let e = identify_record(&rec, WinchParams::default(), SensorParams::default()).unwrap_err();
-    assert!(e.to_string().contains("one of each per period"), "{e}");
-    let rest = Record {
-        current_a: vec![0.0; 10],
-        ..rec
+    let refusal = |r: &Record| {
+        identify_record(r, WinchParams::default(), SensorParams::default())
+            .unwrap_err()
+            .to_string()
     };
-    // A weight that never moved: nothing to identify from, and it says so.
-    let e = identify_record(&rest, WinchParams::default(), SensorParams::default()).unwrap_err();
-    assert!(e.to_string().contains("at rest"), "{e}");
+    let e = refusal(&record(10, 9));
+    assert!(e.contains("one of each per period"), "{e}");
+    // An empty record (a run just reset) and a weight that never moved: nothing to identify
+    // from, and it says so (not a panic).
+    for r in [record(0, 0), record(10, 10)] {
+        let e = refusal(&r);
+        assert!(e.contains("at rest"), "{e}");
+    }
 }
