@@ -1,6 +1,7 @@
-//! What the page's two wasm modules share. The page module (`power-assist-web`: the scenes,
-//! the lessons) and the estimator module (`power-assist-web-extra`, loaded when the student
-//! opens the Estimators panel) each link their own copy of the model; they agree because
+//! What the page's two wasm modules share. The page module (`power-assist-web`: the winch,
+//! the stability lab, the lessons' list) and the extra module (`power-assist-web-extra`: the
+//! Arm screen and the estimators, loaded when the student first opens either) each link their
+//! own copy of the model; they agree because
 //! they read the same settings with the same code, draw with the same chart code and keep
 //! their plots on the same time base. This crate exports nothing to JavaScript itself.
 

@@ -1,6 +1,6 @@
-//! The control periods' signals, as the page module hands them to the estimator module: a
+//! The control periods' signals, as the page module hands them to the extra module: a
 //! flat list of numbers, [`WIDTH`] per period, so that one typed array crosses JavaScript
-//! per frame. Encoding and decoding are exact (f64 throughout), so the estimator module's
+//! per frame. Encoding and decoding are exact (f64 throughout), so the extra module's
 //! estimators see what [`Signals::of`] would give them inside the page module.
 
 use power_assist::arm::{JointVector, MAX_LINKS};

@@ -1,9 +1,14 @@
-//! The Estimators panel's wasm module. The page loads it only when the student opens the
-//! panel, so the page's first load does not carry it. It runs the four estimators on the
-//! signals the page module's loop measured (handed over per frame, see
-//! [`power_assist_page::tap`]), draws them over the true force, keeps the live errors, runs
-//! the standard inputs' table and identifies the rig. Its settings are the page's own JSON,
-//! read by the same code as the page module's.
+//! The page's extra wasm module, loaded when the student first opens the Arm screen or the
+//! Estimators panel, so that the page's first load does not carry it.
+//!
+//! - [`scene_arm::ArmLab`]: the Arm screen's model.
+//! - [`Arena`]: the four estimators on the signals the page module's loop measured (handed
+//!   over per frame, see [`power_assist_page::tap`]), drawn over the true force, with the live
+//!   errors; [`arena_table_json`] (the standard inputs), [`identify_json`] (the excitation) and
+//!   [`identify_drag_json`] (the student's own run).
+//! - `ArmArena` (`arm.rs`): the momentum observer per joint beside eq. (6).
+//!
+//! Its settings are the page's own JSON, read by the same code as the page module's.
 
 mod arm;
 pub mod scene_arm;
@@ -44,19 +49,18 @@ struct Design {
 
 impl Design {
     /// The design for the page's settings, validated as the page module's loop is.
-    fn of(settings_json: &str) -> Result<(Self, Settings), String> {
+    fn of(settings_json: &str) -> Result<Self, String> {
         let s = Settings::from_json(settings_json)?;
         let lp = ClosedLoop::new(s.loop_params()).map_err(|e| e.to_string())?;
         let p = lp.params();
-        let d = Self {
+        Ok(Self {
             hats: *lp.hats(),
             sensors: p.sensors,
             source: p.torque_source,
             settings: s.estimator_settings(),
             rest_band_rad_s: p.rest_band_rad_s,
             drum_radius_m: p.winch.drum_radius_m,
-        };
-        Ok((d, s))
+        })
     }
 
     fn bank(&self) -> Result<Bank, ParamError> {
@@ -82,7 +86,7 @@ impl Arena {
     /// The estimators for the page's settings (its JSON, as `Lab.settings_json()` gives it).
     #[wasm_bindgen(constructor)]
     pub fn new(settings_json: &str) -> Result<Arena, JsError> {
-        let (design, _) = Design::of(settings_json).map_err(js)?;
+        let design = Design::of(settings_json).map_err(js)?;
         Ok(Self {
             bank: design.bank().map_err(js)?,
             design,
@@ -95,7 +99,7 @@ impl Arena {
     /// Follows new settings: the estimators are rebuilt (from zero) only if what they were
     /// designed for changed. On error nothing changes.
     pub fn follow(&mut self, settings_json: &str) -> Result<(), JsError> {
-        let (design, _) = Design::of(settings_json).map_err(js)?;
+        let design = Design::of(settings_json).map_err(js)?;
         if design != self.design {
             self.bank = design.bank().map_err(js)?;
             self.design = design;

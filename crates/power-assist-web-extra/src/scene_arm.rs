@@ -55,7 +55,7 @@ pub struct ArmLab {
     /// The Estimators panel's feed (every control period, see [`power_assist_page::tap`]),
     /// kept only while the panel asks for it.
     tap: Option<Vec<f64>>,
-    /// The momentum observer's curve from the estimator module: (t, r₁, r₂) triples.
+    /// The momentum observer's curve from the estimators (`ArmArena`): (t, r₁, r₂) triples.
     observer_curve: Vec<f64>,
 }
 
@@ -426,7 +426,7 @@ impl ArmLab {
         self.tap.as_mut().map(std::mem::take).unwrap_or_default()
     }
 
-    /// What the estimator module's momentum observer is built on, as JSON `{"arm", "period_s",
+    /// What the estimators' momentum observer (`ArmArena`) is built on, as JSON `{"arm", "period_s",
     /// "momentum_gain_per_s"}`: the detector's identified arm (eq. 6's hats), the control
     /// period and the gain K of the settings.
     pub fn observer_design_json(&self) -> String {

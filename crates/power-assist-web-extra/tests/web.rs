@@ -1,4 +1,4 @@
-//! The estimator module's exports, tested in WebAssembly (node): bad input is refused with a
+//! The extra module's estimator exports, tested in WebAssembly (node): bad input is refused with a
 //! message and changes nothing; the page's rows drive the estimators; the standard input and
 //! identification run.
 #![cfg(target_arch = "wasm32")]

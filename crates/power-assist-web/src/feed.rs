@@ -1,6 +1,6 @@
 //! The page module's side of the Estimators panel. The estimators themselves live in the
-//! estimator module (`power-assist-web-extra`), which the page loads only when the student
-//! opens the panel; this side hands it every control period's measured signals and keeps
+//! extra module (`power-assist-web-extra`), which the page loads only when the student first
+//! opens the panel or the Arm screen; this side hands it every control period's measured signals and keeps
 //! what the lesson needs from it.
 
 use wasm_bindgen::prelude::*;
@@ -45,7 +45,7 @@ impl Lab {
             .collect()
     }
 
-    /// Records, for the lesson "Which detector beside people?", what the estimator module
+    /// Records, for the lesson "Which detector beside people?", what the extra module
     /// found in its arm-collision table (a sentence of at most 600 characters).
     pub fn note_detectors(&mut self, observation: &str) -> Result<(), JsError> {
         if observation.is_empty() || observation.chars().count() > 600 {

@@ -100,7 +100,7 @@ pub struct Lab {
     /// The Estimators panel's feed (every control period's measured signals, see
     /// [`power_assist_page::tap`]), kept only while the panel asks for it.
     tap: Option<Vec<f64>>,
-    /// The lesson's observation from the estimator module's last arm-collision table.
+    /// The lesson's observation from the extra module's last arm-collision table.
     detectors_seen: Option<String>,
 }
 

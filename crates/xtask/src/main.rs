@@ -80,7 +80,7 @@ fn run_with(dir: &Path, program: &str, args: &[&str], env: &[(&str, &str)]) -> R
 }
 
 /// The page's two wasm modules: the crate and the folder of `web/` wasm-pack writes it to.
-/// The page module loads with the page; the estimator module only when a student opens the
+/// The page module loads with the page; the extra module only when a student first opens the
 /// Estimators panel.
 pub const MODULES: [(&str, &str); 2] = [
     ("crates/power-assist-web", "pkg"),
