@@ -8,6 +8,7 @@ use power_assist::arm_loop::ArmSample;
 use power_assist::closed_loop::Sample;
 use power_assist::detector::Measurement;
 use power_assist::estimators::{coulomb_direction, Signals};
+use power_assist::identification::Record;
 
 /// Numbers per control period.
 pub const WIDTH: usize = 10;
@@ -30,6 +31,43 @@ pub fn row(s: &Sample) -> [f64; WIDTH] {
         f64::from(u8::from(s.at_rest)),
         s.manual_torque_nm,
     ]
+}
+
+/// Refused, naming the rule, unless `rows` holds whole rows of `width` finite numbers and
+/// `from_s` is finite: what a module checks before it reads a feed.
+pub fn check_rows(rows: &[f64], width: usize, from_s: f64) -> Result<(), String> {
+    if rows.len().is_multiple_of(width) && rows.iter().all(|x| x.is_finite()) && from_s.is_finite()
+    {
+        Ok(())
+    } else {
+        Err(format!(
+            "rows must be finite numbers, {width} per control period, and from_s finite"
+        ))
+    }
+}
+
+/// An identification record as one module hands it to the other: a (tacho reading, current
+/// reading) pair per control period.
+pub fn record_pairs(rec: &Record) -> Vec<f64> {
+    rec.omega_rad_s
+        .iter()
+        .zip(&rec.current_a)
+        .flat_map(|(w, i)| [*w, *i])
+        .collect()
+}
+
+/// The record of [`record_pairs`]'s numbers, sampled every `period_s`; refused unless whole
+/// pairs.
+pub fn record_of_pairs(pairs: &[f64], period_s: f64) -> Result<Record, String> {
+    if !pairs.len().is_multiple_of(2) {
+        return Err("record must hold a (velocity, current) pair per control period".into());
+    }
+    Ok(Record {
+        period_s,
+        omega_rad_s: pairs.iter().step_by(2).copied().collect(),
+        current_a: pairs.iter().skip(1).step_by(2).copied().collect(),
+        note: None,
+    })
 }
 
 /// Appends a period to a feed that is on (`Some`).
@@ -146,6 +184,32 @@ mod tests {
             n += 1;
         });
         assert!(n > 700, "{n} periods");
+    }
+
+    #[test]
+    fn a_record_crosses_as_pairs_unchanged_and_half_a_pair_is_refused() {
+        let rec = Record {
+            period_s: 0.001,
+            omega_rad_s: vec![0.5, -1.25, 3.0],
+            current_a: vec![0.1, 0.2, -0.3],
+            note: None,
+        };
+        let pairs = record_pairs(&rec);
+        assert_eq!(pairs, [0.5, 0.1, -1.25, 0.2, 3.0, -0.3]);
+        assert_eq!(record_of_pairs(&pairs, 0.001).unwrap(), rec);
+        assert!(record_of_pairs(&pairs[1..], 0.001)
+            .unwrap_err()
+            .contains("pair"));
+        assert!(check_rows(&[0.0; 6], 3, 0.0).is_ok());
+        for (rows, from) in [
+            (&[0.0; 5][..], 0.0),
+            (&[f64::NAN; 3][..], 0.0),
+            (&[0.0; 3][..], f64::INFINITY),
+        ] {
+            assert!(check_rows(rows, 3, from)
+                .unwrap_err()
+                .contains("3 per control period"));
+        }
     }
 
     #[test]

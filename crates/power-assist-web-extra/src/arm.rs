@@ -122,15 +122,7 @@ impl ArmArena {
 impl ArmArena {
     /// [`ArmArena::feed`], its refusal a message.
     fn feed_rows(&mut self, rows: &[f64], from_s: f64) -> Result<(), String> {
-        if !rows.len().is_multiple_of(tap::ARM_WIDTH)
-            || !rows.iter().all(|x| x.is_finite())
-            || !from_s.is_finite()
-        {
-            return Err(format!(
-                "rows must be finite numbers, {} per control period, and from_s finite",
-                tap::ARM_WIDTH
-            ));
-        }
+        tap::check_rows(rows, tap::ARM_WIDTH, from_s)?;
         for r in rows.chunks_exact(tap::ARM_WIDTH) {
             let s = tap::arm_sample(r.try_into().expect("a chunk of ARM_WIDTH"));
             if s.t_s < self.last_t_s {

@@ -253,15 +253,7 @@ pub fn identify_drag_json(record: &[f64], settings_json: &str) -> Result<String,
 fn identify_drag(record: &[f64], settings_json: &str) -> Result<String, String> {
     let s = Settings::from_json(settings_json)?;
     let p = s.loop_params();
-    if !record.len().is_multiple_of(2) {
-        return Err("record must hold a (velocity, current) pair per control period".into());
-    }
-    let rec = ident::Record {
-        period_s: p.sensors.control_period_s,
-        omega_rad_s: record.iter().step_by(2).copied().collect(),
-        current_a: record.iter().skip(1).step_by(2).copied().collect(),
-        note: None,
-    };
+    let rec = tap::record_of_pairs(record, p.sensors.control_period_s)?;
     let r = ident::identify_record(&rec, p.winch, p.sensors).map_err(|e| e.to_string())?;
     let truth = rig_truth(&p.winch);
     let share = match p.law {
@@ -342,15 +334,7 @@ fn detection_sentence(t: &est::ArenaTable) -> String {
 impl Arena {
     /// [`Arena::feed`], its refusal a message.
     fn feed_rows(&mut self, rows: &[f64], from_s: f64) -> Result<(), String> {
-        if !rows.len().is_multiple_of(tap::WIDTH)
-            || !rows.iter().all(|x| x.is_finite())
-            || !from_s.is_finite()
-        {
-            return Err(format!(
-                "rows must be finite numbers, {} per control period, and from_s finite",
-                tap::WIDTH
-            ));
-        }
+        tap::check_rows(rows, tap::WIDTH, from_s)?;
         let period_s = self.design.sensors.control_period_s;
         for r in rows.chunks_exact(tap::WIDTH) {
             let p = tap::period(
@@ -488,12 +472,7 @@ mod tests {
             lp.step_recording(hand, period, |x| samples.push(*x));
         }
         let rec = ident::Record::of_samples(&samples, period, lp.hats().torque_constant_nm_per_a);
-        let flat: Vec<f64> = rec
-            .omega_rad_s
-            .iter()
-            .zip(&rec.current_a)
-            .flat_map(|(w, i)| [*w, *i])
-            .collect();
+        let flat = tap::record_pairs(&rec);
         let j: serde_json::Value =
             serde_json::from_str(&identify_drag(&flat, &s.to_json()).unwrap()).unwrap();
         let rows = j["rows"].as_array().unwrap();

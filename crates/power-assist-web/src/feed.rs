@@ -33,16 +33,11 @@ impl Lab {
     pub fn drag_record(&self) -> Vec<f64> {
         let period = self.lp.params().sensors.control_period_s;
         // Streamed from the recording: a copy of 60 s of samples would be 35 MB of wasm memory.
-        let rec = power_assist::identification::Record::of_samples(
+        power_assist_page::tap::record_pairs(&power_assist::identification::Record::of_samples(
             &self.recording,
             period,
             self.lp.hats().torque_constant_nm_per_a,
-        );
-        rec.omega_rad_s
-            .iter()
-            .zip(&rec.current_a)
-            .flat_map(|(w, i)| [*w, *i])
-            .collect()
+        ))
     }
 
     /// Records, for the lesson "Which detector beside people?", what the extra module

@@ -635,45 +635,31 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
 
     let a = assets(&web, &label, &date)?;
     let sw = service_worker(&web, &a)?;
-    let Assets {
-        wasm,
-        wasm_name,
-        glue,
-        glue_name,
-        app,
-        app_name,
-        css,
-        css_name,
-        served_html,
-        ..
-    } = &a;
-    write(&out.join("index.html"), served_html.as_bytes())?;
-    write(&out.join("sw.js"), sw.as_bytes())?;
-    write(&out.join(wasm_name), wasm)?;
-    write(&out.join(glue_name), glue.as_bytes())?;
-    write(&out.join(app_name), app.as_bytes())?;
-    write(&out.join(css_name), css)?;
-    write(&out.join(&a.extra_glue_name), a.extra_glue.as_bytes())?;
-    write(&out.join(&a.extra_wasm_name), &a.extra_wasm)?;
-
     let single = single_file(&a)?;
-    write(&out.join("power-assist-lab.html"), single.as_bytes())?;
-
-    let mut files: Vec<String> = [
-        "index.html",
-        "sw.js",
-        css_name,
-        app_name,
-        glue_name,
-        wasm_name,
-        "power-assist-lab.html",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    let on_demand = [a.extra_glue_name.clone(), a.extra_wasm_name.clone()];
-    compress(out, &[files.as_slice(), on_demand.as_slice()].concat())?;
-    let single_name = files.pop().expect("seven files");
+    const SINGLE: &str = "power-assist-lab.html";
+    // The first load's files in the size table's order, then the extra module's.
+    let served: [(&str, &[u8]); 6] = [
+        ("index.html", a.served_html.as_bytes()),
+        ("sw.js", sw.as_bytes()),
+        (&a.css_name, &a.css),
+        (&a.app_name, a.app.as_bytes()),
+        (&a.glue_name, a.glue.as_bytes()),
+        (&a.wasm_name, &a.wasm),
+    ];
+    let extra: [(&str, &[u8]); 2] = [
+        (&a.extra_glue_name, a.extra_glue.as_bytes()),
+        (&a.extra_wasm_name, &a.extra_wasm),
+    ];
+    for (name, bytes) in served.iter().chain(&extra) {
+        write(&out.join(name), bytes)?;
+    }
+    write(&out.join(SINGLE), single.as_bytes())?;
+    let names = |files: &[(&str, &[u8])]| files.iter().map(|(n, _)| n.to_string()).collect();
+    let (served_names, extra_names): (Vec<String>, Vec<String>) = (names(&served), names(&extra));
+    compress(
+        out,
+        &[&served_names[..], &extra_names[..], &[SINGLE.to_string()]].concat(),
+    )?;
     let sized_all = |names: &[String]| {
         names
             .iter()
@@ -682,9 +668,9 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     };
     let report = Report {
         label,
-        served: sized_all(&files)?,
-        extra: sized_all(&on_demand)?,
-        single: sized(out, &single_name)?,
+        served: sized_all(&served_names)?,
+        extra: sized_all(&extra_names)?,
+        single: sized(out, SINGLE)?,
     };
     within_budget(&report, BUDGET_GZIP_BYTES)?;
     Ok(report)
