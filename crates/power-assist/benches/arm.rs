@@ -1,7 +1,7 @@
-//! The arm: forward dynamics per call for 2, 4 and 6 links, and the 2-link closed loop in
+//! The arm: forward and inverse dynamics per call for 1 to 6 links, and the 2-link closed loop in
 //! simulated seconds per wall second.
 
-use criterion::{criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{black_box, criterion_main, BenchmarkId, Criterion, Throughput};
 use power_assist::arm::{Arm, ArmParams, JointVector, Link};
 use power_assist::arm_loop::{ArmLaw, ArmLoop, ArmLoopParams, VirtualArm};
 
@@ -14,18 +14,45 @@ fn arm(n: usize) -> Arm {
     .expect("valid arm")
 }
 
-fn forward_dynamics(c: &mut Criterion) {
-    let mut g = c.benchmark_group("arm_forward_dynamics");
-    for n in [2, 4, 6] {
-        let a = arm(n);
-        let q = JointVector::from_row_slice(&[0.3, -0.7, 0.4, 0.2, -0.1, 0.5]);
-        let qd = JointVector::from_row_slice(&[0.5, 0.1, -0.3, 0.2, 0.4, -0.2]);
-        let tau = JointVector::from_row_slice(&[1.0, 0.5, 0.2, 0.1, 0.05, 0.02]);
-        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
-            b.iter(|| a.forward_dynamics(&q, &qd, &tau))
-        });
+/// The benchmark state (the first n entries of each).
+fn state() -> (JointVector, JointVector, JointVector) {
+    (
+        JointVector::from_row_slice(&[0.3, -0.7, 0.4, 0.2, -0.1, 0.5]),
+        JointVector::from_row_slice(&[0.5, 0.1, -0.3, 0.2, 0.4, -0.2]),
+        JointVector::from_row_slice(&[1.0, 0.5, 0.2, 0.1, 0.05, 0.02]),
+    )
+}
+
+/// Padding beyond n is zero, as the plant keeps it.
+fn first(v: &JointVector, n: usize) -> JointVector {
+    JointVector::from_fn(|i, _| if i < n { v[i] } else { 0.0 })
+}
+
+/// Forward dynamics (composite-rigid-body inertia, Newton-Euler bias, Cholesky), inverse
+/// dynamics (Newton-Euler), and the Christoffel form's forward dynamics for comparison, at
+/// every n from 1 to 6 (the sizes `cargo xtask bench-anchors` compares).
+fn dynamics(c: &mut Criterion) {
+    let (q, qd, tau) = state();
+    type Call = fn(&Arm, &JointVector, &JointVector, &JointVector) -> JointVector;
+    let groups: [(&str, Call); 3] = [
+        ("arm_forward_dynamics", Arm::forward_dynamics),
+        ("arm_inverse_dynamics", Arm::inverse_dynamics),
+        (
+            "arm_forward_dynamics_christoffel",
+            Arm::forward_dynamics_christoffel,
+        ),
+    ];
+    for (name, call) in groups {
+        let mut g = c.benchmark_group(name);
+        for n in 1..=6 {
+            let a = arm(n);
+            let (q, qd, x) = (first(&q, n), first(&qd, n), first(&tau, n));
+            g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+                b.iter(|| call(&a, black_box(&q), black_box(&qd), black_box(&x)))
+            });
+        }
+        g.finish();
     }
-    g.finish();
 }
 
 fn closed_loop(c: &mut Criterion) {
@@ -46,7 +73,7 @@ fn closed_loop(c: &mut Criterion) {
 // criterion's macro defines an undocumented function.
 #[allow(missing_docs)]
 mod group {
-    criterion::criterion_group!(benches, super::forward_dynamics, super::closed_loop);
+    criterion::criterion_group!(benches, super::dynamics, super::closed_loop);
 }
 use group::benches;
 criterion_main!(benches);

@@ -9,7 +9,7 @@
 use nalgebra::Vector2;
 
 use crate::arm::{
-    Arm, ArmInput, ArmParams, ArmPlant, ArmState, Dynamics, JointMatrix, JointVector, MAX_LINKS,
+    Arm, ArmInput, ArmParams, ArmPlant, ArmState, JointMatrix, JointVector, MassScales, MAX_LINKS,
 };
 use crate::closed_loop::PeriodClock;
 use crate::error::{check_range, ParamError};
@@ -404,11 +404,11 @@ impl ArmLoop {
         self.plant
             .set_initial_velocity(JointVector::from_row_slice(&self.params.qd0));
         let st = *self.plant.state();
-        let d = self.plant.arm().dynamics(&st.q, &st.qd);
+        let bias = self.plant.arm().bias(&st.q, &st.qd);
         let links = &self.params.arm.links;
         for (i, ch) in self.channels.iter_mut().enumerate() {
             let v = st.qd[i];
-            let hold = d.gravity[i] + d.coriolis[i] + links[i].viscous_nm_s_per_rad * v;
+            let hold = bias[i] + links[i].viscous_nm_s_per_rad * v;
             self.current[i] = (hold / links[i].torque_constant_nm_per_a)
                 .clamp(-links[i].current_limit_a, links[i].current_limit_a);
             let measured = self.hat.params().links[i].torque_constant_nm_per_a * self.current[i];
@@ -483,33 +483,33 @@ impl ArmLoop {
     ) -> (JointVector, JointVector) {
         let n = self.plant.arm().joints();
         let hat = self.hat.params();
-        let (alpha, delta, coupling) = match &self.params.law {
-            ArmLaw::Virtual(v) => (v.alpha, v.delta, v.coupling),
-            _ => ([0.0; MAX_LINKS], [0.0; MAX_LINKS], false),
-        };
-        let ones = [1.0; MAX_LINKS];
-        // One pass: the identified arm, α's arm (inertia, coupling) and δ's arm (gravity).
-        let [d, da] = self
-            .hat
-            .dynamics_weighted(q, qd, [(ones, ones), (alpha, delta)]);
-        let detected = self.detect(&d, qd, qdd, tm, at_rest);
+        // Newton-Euler on the identified arm: Ĵ θ̈ + D̂ θ̇θ̇ + ĝ for eq. (6); gravity alone for
+        // the gravity terms of eq. (14).
+        let arm = &self.hat;
+        let rigid = arm.rnea(q, qd, qdd, &MassScales::ONE);
+        let detected = self.detect(&rigid, qd, tm, at_rest);
+        let zero = JointVector::zeros();
+        let gravity = || arm.rnea(q, &zero, &zero, &MassScales::GRAVITY);
         let mut cmd = JointVector::zeros();
         match &self.params.law {
             ArmLaw::Off => {}
-            ArmLaw::GravityOnly => cmd = d.gravity,
+            ArmLaw::GravityOnly => cmd = gravity(),
             // Eq. (14): T_mi = (G_i − 1) T̂_oi + ĝ_i(θ)
             ArmLaw::Gain { gains } => {
+                let g = gravity();
                 for i in 0..n {
-                    cmd[i] = (gains[i] - 1.0) * detected[i] + d.gravity[i];
+                    cmd[i] = (gains[i] - 1.0) * detected[i] + g[i];
                 }
             }
             // Eq. (18): T_m = (Ĵ − J')θ̈ + (D̂ − D')θ̇θ̇ + (ĝ − g') + β F̂_b θ̇ + γ F̂_c, with
-            // Ĵ − J' etc. the identified terms with M_l replaced by M_l − M'_l = α_l M_l (δ_l M_l).
+            // Ĵ − J' etc. the identified terms with M_l replaced by M_l − M'_l = α_l M_l (δ_l M_l):
+            // Newton-Euler on that arm (with θ̇ = 0 where the coupling is not compensated).
             ArmLaw::Virtual(v) => {
-                cmd = da.mass_matrix * qdd + da.gravity;
-                if coupling {
-                    cmd += da.coriolis;
-                }
+                let scales = MassScales {
+                    inertial: v.alpha,
+                    gravity: v.delta,
+                };
+                cmd = arm.rnea(q, if v.coupling { qd } else { &zero }, qdd, &scales);
                 for i in 0..n {
                     let l = &hat.links[i];
                     cmd[i] += v.beta[i] * l.viscous_nm_s_per_rad * qd[i]
@@ -523,19 +523,19 @@ impl ArmLoop {
         (detected, cmd)
     }
 
-    /// Eq. (6): T̂_oi = Σ Ĵ_ij θ̈_j + Σ D̂_ijk θ̇_j θ̇_k + F̂_bi θ̇_i + F̂_ci + ĝ_i − T̂_mi, with the
-    /// identified arm's terms `d`; at rest the smallest T̂_oi consistent with static friction.
+    /// Eq. (6): T̂_oi = Σ Ĵ_ij θ̈_j + Σ D̂_ijk θ̇_j θ̇_k + F̂_bi θ̇_i + F̂_ci + ĝ_i − T̂_mi, with
+    /// `rigid` the identified arm's first three terms; at rest the smallest T̂_oi consistent
+    /// with static friction.
     fn detect(
         &self,
-        d: &Dynamics,
+        rigid: &JointVector,
         qd: &JointVector,
-        qdd: &JointVector,
         tm: &JointVector,
         at_rest: &[bool],
     ) -> JointVector {
         let n = self.plant.arm().joints();
         let hat = self.hat.params();
-        let mut detected = d.mass_matrix * qdd + d.coriolis + d.gravity - tm;
+        let mut detected = rigid - tm;
         for i in n..MAX_LINKS {
             detected[i] = 0.0;
         }

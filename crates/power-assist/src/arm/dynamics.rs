@@ -118,23 +118,9 @@ impl Arm {
         (c, mdot)
     }
 
-    /// Inverse dynamics of the rigid body (no friction): τ = J θ̈ + D θ̇θ̇ + g.
-    pub fn inverse_dynamics(
-        &self,
-        q: &JointVector,
-        qd: &JointVector,
-        qdd: &JointVector,
-    ) -> JointVector {
-        let d = self.dynamics(q, qd);
-        let mut tau = d.mass_matrix * qdd + d.coriolis + d.gravity;
-        for i in self.n..MAX_LINKS {
-            tau[i] = 0.0;
-        }
-        tau
-    }
-
-    /// Forward dynamics of the rigid body (no friction): θ̈ = J⁻¹(τ − D θ̇θ̇ − g).
-    pub fn forward_dynamics(
+    /// Forward dynamics through the Christoffel form (eq. 19's J, D and g), the reference the
+    /// recursive form is checked and benchmarked against: O(n⁴).
+    pub fn forward_dynamics_christoffel(
         &self,
         q: &JointVector,
         qd: &JointVector,

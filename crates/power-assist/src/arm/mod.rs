@@ -6,7 +6,10 @@
 //! Conventions (also those of `power-assist inverse-dynamics`): joint i's angle is relative to
 //! link i−1; θ = 0 points along +x; gravity acts along −y; angles in rad, SI units; positive
 //! torques turn counter-clockwise. Matrices are fixed 6 × 6 (the supported maximum); joints
-//! beyond n are padded with an identity so that the same small solvers serve every n.
+//! beyond n are padded with an identity so that the same small solvers serve every n. The
+//! plant and the loop run the recursive algorithms of `recursive` (Newton-Euler, composite
+//! rigid body), whose loops run over the n links only; the Christoffel form of `dynamics`
+//! gives the individual terms of eq. (19) to the page, the CLI and the tests.
 
 // Index loops mirror the equations' subscripts i, j, k, l; iterators would hide them.
 #![allow(clippy::needless_range_loop)]
@@ -15,10 +18,12 @@ mod apparent;
 mod dynamics;
 mod kinematics;
 mod plant;
+mod recursive;
 
 pub use apparent::{ApparentMass, SINGULAR_CONDITION};
 pub use dynamics::{Dynamics, Factor};
 pub use plant::{ArmInput, ArmPlant, ArmState};
+pub use recursive::MassScales;
 
 use nalgebra::{SMatrix, SVector, Vector2};
 

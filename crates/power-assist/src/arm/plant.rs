@@ -123,13 +123,14 @@ impl ArmPlant {
             JointMatrix::zeros()
         };
         let st = &self.state;
-        let d = self.arm.dynamics(&st.q, &st.qd);
-        let Some((m_eff, chol)) = self.effective_mass(&d.mass_matrix, &a_motor) else {
+        // The composite-rigid-body inertia and the Newton-Euler bias D θ̇θ̇ + g.
+        let (mass, bias) = self.arm.mass_matrix_and_bias(&st.q, &st.qd);
+        let Some((m_eff, chol)) = self.effective_mass(&mass, &a_motor) else {
             return;
         };
         // Torques other than Coulomb friction: motor, external, viscous, rigid-body bias.
         let links = &self.arm.params.links;
-        let mut b = motor + external - d.coriolis - d.gravity;
+        let mut b = motor + external - bias;
         for i in 0..self.arm.joints() {
             b[i] -= links[i].viscous_nm_s_per_rad * st.qd[i];
         }
