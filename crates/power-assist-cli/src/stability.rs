@@ -12,7 +12,7 @@ use power_assist::params::{self, Spec};
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
 use power_assist::stability::{
-    alpha_limit, map_cell, mode_of, ringing_alpha, Behaviour, Complex, Crossing, HandImpedance,
+    alpha_limit, map_cells, mode_of, ringing_alpha, Behaviour, Complex, Crossing, HandImpedance,
     LinearLoop, StabilityMap, MAP_STEPS,
 };
 use power_assist_plot::stability::{draw_map, map_plot};
@@ -323,9 +323,8 @@ fn modes_text(
     out
 }
 
-/// Fills every cell of `map` with its nonlinear run, on every core (std's scoped threads:
-/// the cells are independent, so a fixed split needs no work-stealing library). Returns the
-/// thread count.
+/// Fills every cell of `map` with its nonlinear run, on every core
+/// ([`map_cells`]). Returns the thread count.
 fn fill_nonlinear(
     map: &mut StabilityMap,
     base: &power_assist::closed_loop::LoopParams,
@@ -334,32 +333,9 @@ fn fill_nonlinear(
     let points: Vec<(f64, f64)> = (0..map.cells.len())
         .filter_map(|k| map.cell_point(k))
         .collect();
-    let chunk = points.len().div_ceil(threads);
-    let results: Vec<Result<Vec<Behaviour>, String>> = std::thread::scope(|s| {
-        let handles: Vec<_> = points
-            .chunks(chunk.max(1))
-            .map(|part| {
-                s.spawn(move || {
-                    part.iter()
-                        .map(|&(a, b)| map_cell(base, a, b).map_err(|e| e.to_string()))
-                        .collect()
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| {
-                h.join()
-                    .unwrap_or_else(|_| Err("a map thread panicked".into()))
-            })
-            .collect()
-    });
-    let mut k = 0;
-    for part in results {
-        for b in part? {
-            map.cells[k] = Some(b);
-            k += 1;
-        }
+    let cells = map_cells(base, &points, threads).map_err(|e| e.to_string())?;
+    for (cell, b) in map.cells.iter_mut().zip(cells) {
+        *cell = Some(b);
     }
     Ok(threads)
 }

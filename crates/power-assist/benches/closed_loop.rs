@@ -17,6 +17,19 @@ fn closed_loop(c: &mut Criterion) {
             lp.sample().omega_rad_s
         })
     });
+    // The same run without the current monitor's PWM ripple and switching noise: what the
+    // sine, logarithm and square root those need per period cost (README, Performance).
+    let mut quiet = sc.params;
+    quiet.sensors.pwm_ripple_a = 0.0;
+    quiet.sensors.current_noise_a = 0.0;
+    g.bench_function("fig7d_without_monitor_ripple_and_noise", |b| {
+        let mut lp = ClosedLoop::new(quiet).expect("valid preset");
+        b.iter(|| {
+            lp.reset();
+            lp.step(Hand::Free, 1.0);
+            lp.sample().omega_rad_s
+        })
+    });
     g.finish();
 }
 

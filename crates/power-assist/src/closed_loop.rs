@@ -569,12 +569,15 @@ impl ClosedLoop {
     /// One control period, in the order of Fig. 5's arrows: sample the sensors, filter,
     /// detect and command, actuate, record, then integrate the plant under the held torque.
     fn control_period(&mut self, hand: Hand) {
-        let s = self.params.sensors;
+        // The three settings used after the chain has been mutably borrowed (copying the whole
+        // `SensorParams` each period cost a 200-byte copy).
+        let s = &self.params.sensors;
+        let (ideal, kt, limit) = (s.ideal, s.torque_constant_nm_per_a, s.current_limit_a);
         let st = self.plant.state();
         let manual_nm = self.manual_torque(hand);
         let readings = self.sample_sensors();
         let (mut m, torque_reading) = self.measure(&readings);
-        let out = if s.ideal {
+        let out = if ideal {
             self.solve_ideal(&mut m, manual_nm)
         } else {
             self.command(&m)
@@ -587,13 +590,13 @@ impl ClosedLoop {
             }
             None => (out.v_in, out.current_a),
         };
-        let motor_nm = s.torque_constant_nm_per_a * self.current_a;
+        let motor_nm = kt * self.current_a;
         self.sample = Sample {
             t_s: self.time_s(),
             theta_rad: st.theta_rad,
             omega_rad_s: st.omega_rad_s,
             omega_meas_rad_s: readings.omega_ad,
-            accel_meas_rad_s2: if s.ideal {
+            accel_meas_rad_s2: if ideal {
                 m.accel_rad_s2
             } else {
                 readings.accel_ad
@@ -609,7 +612,7 @@ impl ClosedLoop {
             direction: m.direction,
             at_rest: m.at_rest,
             current_a: self.current_a,
-            current_saturated: self.current_a.abs() >= s.current_limit_a,
+            current_saturated: self.current_a.abs() >= limit,
             velocity_saturated: self.chain.velocity_saturated(readings.tacho_v),
         };
         self.integrate(hand, manual_nm, motor_nm);
@@ -620,10 +623,10 @@ impl ClosedLoop {
     /// differentiator following the tacho; the hand is re-evaluated at each sub-step (the
     /// first uses the sample's).
     fn integrate(&mut self, hand: Hand, manual_nm: f64, motor_nm: f64) {
-        let s = self.params.sensors;
-        let h = s.control_period_s / f64::from(s.substeps);
+        let substeps = self.params.sensors.substeps;
+        let h = self.params.sensors.control_period_s / f64::from(substeps);
         let mut manual = manual_nm;
-        for k in 0..s.substeps {
+        for k in 0..substeps {
             if k > 0 {
                 manual = self.manual_torque(hand);
             }

@@ -187,6 +187,9 @@ pub struct Winch {
     tau_s: f64,
     inv_viscous: f64,
     inv_inertia: f64,
+    /// g(θ) and the floor's angle, computed once (the same operations as their methods).
+    gravity_nm: f64,
+    floor_rad: f64,
     /// (h, e^(−h/τ)) of the last full step: the fine step is constant, so this is cached.
     decay_cache: (f64, f64),
     initial: WinchState,
@@ -218,6 +221,8 @@ impl Winch {
             tau_s: params.inertia_kg_m2() / params.viscous_nm_s_per_rad,
             inv_viscous: 1.0 / params.viscous_nm_s_per_rad,
             inv_inertia: 1.0 / params.inertia_kg_m2(),
+            gravity_nm: params.gravity_torque_nm(),
+            floor_rad: params.floor_angle_rad(),
             decay_cache: (0.0, 1.0),
             initial,
             state: initial,
@@ -314,8 +319,7 @@ impl Winch {
     /// Advances the plant by `dt_s` with the torques held. Never fails: non-finite torques are
     /// treated as zero, and the travel limits stop the weight.
     pub fn step(&mut self, input: PlantInput, dt_s: f64) {
-        let p = &self.params;
-        let mut drive = input.motor_torque_nm + input.manual_torque_nm - p.gravity_torque_nm();
+        let mut drive = input.motor_torque_nm + input.manual_torque_nm - self.gravity_nm;
         if !drive.is_finite() {
             drive = 0.0;
         }
@@ -375,7 +379,7 @@ impl Winch {
             reversal = true;
             decay = (-t / tau).exp();
         }
-        let floor = p.floor_angle_rad();
+        let floor = self.floor_rad;
         let theta_end = self.state.theta_rad + w_inf * t + (w0 - w_inf) * tau * (1.0 - decay);
         if theta_end > floor || theta_end < 0.0 {
             let limit = if theta_end > floor { floor } else { 0.0 };

@@ -731,13 +731,29 @@ impl CurrentMonitor {
         let mut i = current_a;
         if self.ripple_a > 0.0 {
             // The PWM triangle's phase at the sample; a sine of the same peak stands for it.
-            let cycles = (self.pwm_frequency_hz * t_s).fract();
+            let cycles = fract(self.pwm_frequency_hz * t_s);
             i += self.ripple_a * (std::f64::consts::TAU * cycles).sin();
         }
         if self.noise_a > 0.0 {
             i += self.noise_a * self.noise.gaussian();
         }
         i
+    }
+}
+
+/// 2^52: from here on every f64 is an integer.
+const TWO_POW_52: f64 = 4_503_599_627_370_496.0;
+
+/// `x.fract()` bit for bit, without the call to `trunc` that x86-64's baseline instruction set
+/// (no SSE4.1 rounding) makes of it: for 0 < x < 2^52 adding 2^52 rounds to the nearest
+/// integer, one less where that rounded up. Other x (zeros, whose sign `f64::fract` sets, among
+/// them) go to `f64::fract`.
+pub(crate) fn fract(x: f64) -> f64 {
+    if x > 0.0 && x < TWO_POW_52 {
+        let r = (x + TWO_POW_52) - TWO_POW_52;
+        x - if r > x { r - 1.0 } else { r }
+    } else {
+        x.fract()
     }
 }
 
@@ -841,6 +857,30 @@ mod tests {
             a = d.step(50.0 * k as f64 * 1e-4, 1e-4);
         }
         assert!((a - 50.0).abs() < 1e-6, "{a}");
+    }
+
+    #[test]
+    fn fract_is_f64_fract_bit_for_bit() {
+        let mut noise = Noise::new(7);
+        let edges = [
+            0.0,
+            0.5,
+            1.5,
+            2.5,
+            1.0 - f64::EPSILON,
+            3.0,
+            1e15 + 0.5,
+            TWO_POW_52 - 0.5,
+        ];
+        let random = (0..10_000).map(|k| {
+            let u = noise.gaussian().abs();
+            u * 10f64.powi(k % 16)
+        });
+        for x in edges.into_iter().chain(random) {
+            for x in [x, -x, TWO_POW_52 + x, f64::NAN, f64::INFINITY] {
+                assert_eq!(fract(x).to_bits(), x.fract().to_bits(), "{x}");
+            }
+        }
     }
 
     #[test]

@@ -776,6 +776,45 @@ pub fn map_cell(base: &LoopParams, alpha: f64, beta: f64) -> Result<Behaviour, P
     }
 }
 
+/// Every cell's nonlinear run at `points` (α, β) by [`map_cell`], on up to `threads` threads
+/// (1: in this thread, as the page runs it). Each thread takes the next cell from a shared
+/// counter, so a run that ends early frees its thread at once. The results are in the order
+/// of `points` and do not depend on the thread count. The first error is returned.
+pub fn map_cells(
+    base: &LoopParams,
+    points: &[(f64, f64)],
+    threads: usize,
+) -> Result<Vec<Behaviour>, ParamError> {
+    let threads = threads.clamp(1, points.len().max(1));
+    if threads == 1 {
+        return points.iter().map(|&(a, b)| map_cell(base, a, b)).collect();
+    }
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let work = || {
+        let mut done = Vec::new();
+        loop {
+            let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let Some(&(a, b)) = points.get(k) else {
+                return done;
+            };
+            done.push((k, map_cell(base, a, b)));
+        }
+    };
+    let parts: Vec<Vec<(usize, Result<Behaviour, ParamError>)>> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads).map(|_| s.spawn(work)).collect();
+        handles
+            .into_iter()
+            // map_cell does not panic; were it to, the panic is the bug to see.
+            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
+    let mut out = vec![Behaviour::Stable; points.len()];
+    for (k, b) in parts.into_iter().flatten() {
+        out[k] = b?;
+    }
+    Ok(out)
+}
+
 /// Simulated time one [`CellRun::advance`] runs: a fixed slice, so that a run cut into
 /// slices between the page's frames is the run the CLI makes in one go, period for period.
 pub const CELL_SLICE_S: f64 = 0.25;
@@ -831,6 +870,26 @@ impl CellRun {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The cells come back in the order asked, the same on any number of threads, and a
+    /// point off the map is refused by name.
+    #[test]
+    fn map_cells_do_not_depend_on_the_thread_count() {
+        let base = LoopParams::default();
+        let points = [(0.0, 0.0), (1.05, 0.0), (0.5, 1.0)];
+        let one = map_cells(&base, &points, 1).unwrap();
+        for threads in [2, 3, 8] {
+            assert_eq!(map_cells(&base, &points, threads).unwrap(), one);
+        }
+        for (k, &(a, b)) in points.iter().enumerate() {
+            assert_eq!(one[k], map_cell(&base, a, b).unwrap());
+        }
+        let err = map_cells(&base, &[(0.0, 0.0), (3.0, 0.0)], 2).unwrap_err();
+        assert!(
+            err.to_string().starts_with("alpha must be in [0, 1.1]"),
+            "{err}"
+        );
+    }
 
     #[test]
     fn the_matrix_exponential_matches_closed_forms() {

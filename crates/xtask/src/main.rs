@@ -7,9 +7,12 @@
 //! - `cargo xtask dist`: builds `dist/`, the static site for any web host, with the
 //!   single-file page `dist/power-assist-lab.html` (see `dist.rs`).
 //! - `cargo xtask build-web`: only builds `web/pkg/`.
+//! - `cargo xtask bench-anchors`: the arm's dynamics timed beside Pinocchio and MuJoCo
+//!   (installed into a local virtual environment; see `anchors.rs`). Not part of `test`.
 //!
 //! Every install step is idempotent: a tool already present at the pinned version is used.
 
+mod anchors;
 mod dist;
 mod install;
 mod serve;
@@ -29,7 +32,8 @@ fn main() -> ExitCode {
         Some("serve") => serve::serve(&args[1..]),
         Some("dist") => dist::dist(&args[1..]),
         Some("build-web") => install::web_tools().and_then(|()| build_web()),
-        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] | build-web".into()),
+        Some("bench-anchors") => anchors::bench_anchors(&args[1..]),
+        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] | build-web | bench-anchors".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
