@@ -8,11 +8,12 @@
 //!   single-file page `dist/power-assist-lab.html` (see `dist.rs`).
 //! - `cargo xtask build-web`: only builds `web/pkg/`.
 //! - `cargo xtask bench-anchors`: the arm's dynamics timed beside Pinocchio and MuJoCo
-//!   (installed into a local virtual environment; see `anchors.rs`). Not part of `test`.
+//!   (installed into a local virtual environment; see `bench.rs`). Not part of `test`.
+//! - `cargo xtask bench-wasm`: the closed loop in the page's wasm (node) against native.
 //!
 //! Every install step is idempotent: a tool already present at the pinned version is used.
 
-mod anchors;
+mod bench;
 mod dist;
 mod install;
 mod serve;
@@ -32,8 +33,9 @@ fn main() -> ExitCode {
         Some("serve") => serve::serve(&args[1..]),
         Some("dist") => dist::dist(&args[1..]),
         Some("build-web") => install::web_tools().and_then(|()| build_web()),
-        Some("bench-anchors") => anchors::bench_anchors(&args[1..]),
-        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] | build-web | bench-anchors".into()),
+        Some("bench-anchors") => bench::bench_anchors(&args[1..]),
+        Some("bench-wasm") => bench::bench_wasm(&args[1..]),
+        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] | build-web | bench-anchors | bench-wasm".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

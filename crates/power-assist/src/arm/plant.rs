@@ -147,6 +147,11 @@ impl ArmPlant {
         a_motor: &JointMatrix,
     ) -> Option<(JointMatrix, Factor)> {
         let n = self.arm.joints();
+        if a_motor.iter().all(|&x| x == 0.0) {
+            // Real sensors: no torque follows θ̈ within the step, and M − 0 is M bit for bit
+            // (already padded with an identity), so the subtraction is skipped.
+            return Factor::new(m, n).map(|c| (*m, c));
+        }
         let mut m_eff = m - a_motor;
         for i in n..MAX_LINKS {
             m_eff[(i, i)] = 1.0;

@@ -1,3 +1,5 @@
+//! Benchmarks against other builds and other libraries, each in one command and one run.
+//!
 //! `cargo xtask bench-anchors`: the arm's recursive dynamics beside Pinocchio's and MuJoCo's,
 //! on the same machine in the same run.
 //!
@@ -5,7 +7,7 @@
 //!    package registry into `target/bench-anchors/venv`, with Eigen's headers (`cmeel-eigen`),
 //!    which Pinocchio's headers need. Both wheels ship their C/C++ headers and compiled
 //!    libraries, so both are timed from compiled code (no Python call overhead to subtract).
-//! 2. Compiles `crates/xtask/anchors/*.{cpp,c}` against them (again only when the source
+//! 2. Compiles `crates/xtask/bench/*.{cpp,c}` against them (again only when the source
 //!    changed): the planar n-link arm of the project's criterion benchmark, built in each.
 //! 3. Checks that each agrees with the project's inverse dynamics (`power-assist
 //!    inverse-dynamics`) at the benchmark's state, and that their forward dynamics return its θ̈.
@@ -15,6 +17,9 @@
 //!
 //! Not part of `cargo xtask test`: the first run downloads about 150 MB and compiles Pinocchio's
 //! headers for two minutes.
+//!
+//! `cargo xtask bench-wasm`: the 1-DOF closed loop in the page's own wasm build (node, V8)
+//! against the native criterion benchmark, one after the other, and their ratio.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -127,7 +132,7 @@ fn version(program: &str) -> Option<String> {
 
 /// Compiles both anchor programs unless their binaries are newer than their sources.
 fn compile(dir: &Path, site: &Path) -> Result<(PathBuf, PathBuf), String> {
-    let sources = root().join("crates/xtask/anchors");
+    let sources = root().join("crates/xtask/bench");
     let prefix = site.join("cmeel.prefix");
     let mj = site.join("mujoco");
     let libmujoco = std::fs::read_dir(&mj)
@@ -234,16 +239,22 @@ fn json_array(text: &str, key: &str) -> Result<Vec<f64>, String> {
 }
 
 /// Criterion's mean time per call (ns) of one benchmark of this run.
-fn criterion_mean_ns(group: &str, n: usize) -> Result<f64, String> {
-    let path = root().join(format!("target/criterion/{group}/{n}/new/estimates.json"));
+fn criterion_mean_ns(group: &str, id: &str) -> Result<f64, String> {
+    criterion_ns(group, id, "mean")
+}
+
+/// Criterion's `statistic` ("mean", "median") of one benchmark's time per call (ns), this run.
+fn criterion_ns(group: &str, id: &str, statistic: &str) -> Result<f64, String> {
+    let path = root().join(format!("target/criterion/{group}/{id}/new/estimates.json"));
     let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let mean = &text[text.find("\"mean\"").ok_or("no mean")?..];
-    let at = mean
+    let key = format!("\"{statistic}\"");
+    let stat = &text[text.find(&key).ok_or_else(|| format!("no {statistic}"))?..];
+    let at = stat
         .find("\"point_estimate\":")
         .ok_or("no point_estimate")?
         + 17;
-    let end = at + mean[at..].find([',', '}']).ok_or("bad estimates.json")?;
-    mean[at..end]
+    let end = at + stat[at..].find([',', '}']).ok_or("bad estimates.json")?;
+    stat[at..end]
         .trim()
         .parse()
         .map_err(|e| format!("{}: {e}", path.display()))
@@ -324,8 +335,8 @@ fn measure(dir: &Path, n: usize, pinocchio: &Path, mujoco: &Path) -> Result<Row,
     Ok(Row {
         n,
         ours: [
-            criterion_mean_ns("arm_forward_dynamics", n)?,
-            criterion_mean_ns("arm_inverse_dynamics", n)?,
+            criterion_mean_ns("arm_forward_dynamics", &n.to_string())?,
+            criterion_mean_ns("arm_inverse_dynamics", &n.to_string())?,
         ],
         pinocchio: [first(&pin, "ns_aba")?, first(&pin, "ns_rnea")?],
         mujoco: [first(&mj, "ns_forward")?, first(&mj, "ns_inverse")?],
@@ -370,4 +381,65 @@ fn report(rows: &[Row]) -> String {
     }
     t += "\n(×: the anchor's time over the project's; above 1 the project is faster.)\n";
     t
+}
+
+/// The goal of issue 12: the page's wasm within this factor of native.
+const WASM_GOAL: f64 = 1.2;
+
+/// `cargo xtask bench-wasm`: builds the page's wasm, then three times in turn runs the native
+/// criterion benchmark `closed_loop/fig7d_one_simulated_second` and the same work in the
+/// wasm under node (`bench/wasm_loop.mjs`), each reported by its median (criterion's over its
+/// samples, node's over 7 rounds of 20 simulated seconds). Three pairs, because this machine's
+/// speed drifts by tens of per cent within a minute; the median ratio is the result.
+pub fn bench_wasm(args: &[String]) -> Result<(), String> {
+    if !args.is_empty() {
+        return Err(format!("bench-wasm takes no arguments, got {args:?}"));
+    }
+    crate::install::web_tools()?;
+    crate::build_web()?;
+    let script = root().join("crates/xtask/bench/wasm_loop.mjs");
+    let pkg = root().join("web/pkg");
+    let mut pairs = Vec::new();
+    for _ in 0..3 {
+        run(
+            "cargo",
+            &[
+                "bench",
+                "-p",
+                "power-assist",
+                "--bench",
+                "closed_loop",
+                "--",
+                "--warm-up-time",
+                "1",
+                "--measurement-time",
+                "3",
+                "closed_loop/fig7d_one_simulated_second",
+            ],
+        )?;
+        let native = criterion_ns("closed_loop", "fig7d_one_simulated_second", "median")? / 1e6;
+        let out = output("node", &[&script.to_string_lossy(), &pkg.to_string_lossy()])?;
+        pairs.push((native, numbers(&out, "wasm_ms_per_simulated_s")?[0]));
+    }
+    let mut ratios: Vec<f64> = pairs.iter().map(|(n, w)| w / n).collect();
+    ratios.sort_by(f64::total_cmp);
+    let node = output("node", &["--version"]).unwrap_or_default();
+    println!(
+        "bench-wasm: the Fig. 7(d) loop, ms per simulated second (medians; native: criterion, wasm: node {})",
+        node.trim()
+    );
+    for (k, (native, wasm)) in pairs.iter().enumerate() {
+        println!(
+            "  pair {}: native {native:.3} ({:.0}× real time), wasm {wasm:.3} ({:.0}×), wasm / native {:.2}",
+            k + 1,
+            1e3 / native,
+            1e3 / wasm,
+            wasm / native
+        );
+    }
+    println!(
+        "  median wasm / native: {:.2} (goal ≤ {WASM_GOAL})",
+        ratios[1]
+    );
+    Ok(())
 }
