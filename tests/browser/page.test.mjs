@@ -236,6 +236,31 @@ test('performance: frame work, wasm speed and transfer size (reported, not asser
   await context.close();
 });
 
+// The defect: plotters measured every title, tick label and legend entry of every chart by
+// adding a <span> to the page and reading its offsetHeight, which makes the browser lay the
+// whole page out again; four charts did that about sixty times a draw (6.1 ms of a frame's
+// 6.1 ms work at 1280x720, 3.0 ms with each text measured once and remembered).
+test('the running plots measure their labels once, without a page layout each frame', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await page.selectOption('#preset', 'fig9c');
+  await page.waitForTimeout(1000); // the preset's first labels are measured
+  const r = await page.evaluate(async () => {
+    let reads = 0;
+    const d = Object.getOwnPropertyDescriptor(HTMLElement.prototype, 'offsetHeight');
+    Object.defineProperty(HTMLElement.prototype, 'offsetHeight', { configurable: true, get() { reads += 1; return d.get.call(this); } });
+    const f0 = window.__perf.frames;
+    const t0 = window.__lab.time_s();
+    await new Promise((res) => setTimeout(res, 2000));
+    Object.defineProperty(HTMLElement.prototype, 'offsetHeight', d);
+    return { reads, frames: window.__perf.frames - f0, simulated: window.__lab.time_s() - t0 };
+  });
+  assert.ok(r.frames > 20 && r.simulated > 1, `the preset ran with its plots: ${JSON.stringify(r)}`);
+  // A new axis range may bring a new label; one read in ten frames is far below one a label.
+  assert.ok(r.reads <= r.frames / 10, `${r.reads} layout reads in ${r.frames} frames`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 // The defect: a local `const scene` shadowed the tab's name, so on the arm tab Step advanced the
 // hidden winch and Reset wiped the student's winch record.
 test('Step and Reset act on the tab that is shown, and leave the other alone', async () => {

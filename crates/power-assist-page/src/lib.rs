@@ -7,12 +7,12 @@
 
 pub mod hit;
 pub mod lessons;
+pub mod measured;
 pub mod pointer;
 pub mod settings;
 pub mod tap;
 
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use power_assist_plot::Chart;
 use wasm_bindgen::prelude::*;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
@@ -69,7 +69,7 @@ pub fn css_size(canvas: &HtmlCanvasElement, dpr: f64, name: &str) -> Result<(f64
 /// Draws a chart on a canvas with the shared chart code, text at 14 CSS px.
 pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
     css_size(canvas, dpr, "plot canvas")?;
-    let backend = CanvasBackend::with_canvas_object(canvas.clone())
+    let backend = measured::MeasuredCanvas::new(canvas.clone())
         .ok_or_else(|| js("plot canvas is not usable"))?;
     power_assist_plot::draw(
         &backend.into_drawing_area(),

@@ -3,12 +3,12 @@
 //! between frames.
 
 use plotters::prelude::*;
-use plotters_canvas::CanvasBackend;
 use power_assist::closed_loop::LoopParams;
 use power_assist::experiments::Protocol;
 use power_assist::stability::{
     alpha_limit, ringing_alpha_on, CellRun, LinearLoop, StabilityMap, MAP_SCAN, MAP_STEPS,
 };
+use power_assist_page::measured::MeasuredCanvas;
 use power_assist_plot::stability::{draw_map, draw_poles, map_plot, pole_plot};
 use wasm_bindgen::prelude::*;
 
@@ -105,8 +105,8 @@ impl Lab {
             return Ok(());
         };
         let plot = pole_plot(&l).map_err(js)?;
-        let backend = CanvasBackend::with_canvas_object(canvas)
-            .ok_or_else(|| js("poles canvas is not usable"))?;
+        let backend =
+            MeasuredCanvas::new(canvas).ok_or_else(|| js("poles canvas is not usable"))?;
         draw_poles(
             &backend.into_drawing_area(),
             &plot,
@@ -226,8 +226,8 @@ impl Lab {
         };
         let present = linear_of(&self.settings).ok().map(|l| (l.alpha, l.beta));
         let plot = map_plot(&st.map, present, self.map_stale());
-        let backend = CanvasBackend::with_canvas_object(canvas.clone())
-            .ok_or_else(|| js("map canvas is not usable"))?;
+        let backend =
+            MeasuredCanvas::new(canvas.clone()).ok_or_else(|| js("map canvas is not usable"))?;
         let at = draw_map(
             &backend.into_drawing_area(),
             &plot,
