@@ -808,11 +808,17 @@ pub fn map_cells(
             .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
             .collect()
     });
-    let mut out = vec![Behaviour::Stable; points.len()];
+    // Back in the order of `points` before the first error is looked for: the threads'
+    // lists are in the order each took its cells, which depends on timing.
+    let mut slots: Vec<Option<Result<Behaviour, ParamError>>> = vec![None; points.len()];
     for (k, b) in parts.into_iter().flatten() {
-        out[k] = b?;
+        slots[k] = Some(b);
     }
-    Ok(out)
+    slots
+        .into_iter()
+        // Every cell was taken by one thread, so no slot is empty.
+        .map(|b| b.unwrap_or(Ok(Behaviour::Stable)))
+        .collect()
 }
 
 /// Simulated time one [`CellRun::advance`] runs: a fixed slice, so that a run cut into
@@ -883,6 +889,12 @@ mod tests {
         }
         for (k, &(a, b)) in points.iter().enumerate() {
             assert_eq!(one[k], map_cell(&base, a, b).unwrap());
+        }
+        // The first bad point in the order asked is the one named, whichever thread met it.
+        let two_bad = [(0.0, 0.0), (3.0, 0.0), (0.0, 0.0), (0.0, 9.0)];
+        for threads in [1, 2, 4] {
+            let err = map_cells(&base, &two_bad, threads).unwrap_err();
+            assert!(err.to_string().starts_with("alpha"), "{threads}: {err}");
         }
         let err = map_cells(&base, &[(0.0, 0.0), (3.0, 0.0)], 2).unwrap_err();
         assert!(
