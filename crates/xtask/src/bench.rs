@@ -260,8 +260,9 @@ fn criterion_ns(group: &str, id: &str, statistic: &str) -> Result<f64, String> {
         .map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// One size: the agreement checks and the timings.
-fn measure(dir: &Path, n: usize, pinocchio: &Path, mujoco: &Path) -> Result<Row, String> {
+/// The project's inverse dynamics at the benchmark's state, from `power-assist
+/// inverse-dynamics` on the benchmark's arm of `n` links (written to `dir`).
+fn project_torques(dir: &Path, n: usize) -> Result<Vec<f64>, String> {
     let [l, m, c, i] = LINK;
     let link = format!(
         "{{\"length_m\":{l},\"mass_kg\":{m},\"com_m\":{c},\"inertia_kg_m2\":{i},\"viscous_nm_s_per_rad\":0,\"coulomb_nm\":0}}"
@@ -287,7 +288,35 @@ fn measure(dir: &Path, n: usize, pinocchio: &Path, mujoco: &Path) -> Result<Row,
             &list(&QDD[..n]),
         ],
     )?;
-    let tau = json_array(&ours, "tau")?;
+    json_array(&ours, "tau")
+}
+
+/// The largest difference, relative to `scale`, between an anchor's numbers and the project's;
+/// an error past [`AGREEMENT`] or when the anchor gave a different count.
+fn difference(what: &str, got: &[f64], want: &[f64], scale: f64) -> Result<f64, String> {
+    if got.len() != want.len() {
+        return Err(format!(
+            "{what} gave {} numbers for {} joints",
+            got.len(),
+            want.len()
+        ));
+    }
+    let mut worst = 0.0f64;
+    for (g, w) in got.iter().zip(want) {
+        let d = (g - w).abs() / scale;
+        if d.is_nan() || d > AGREEMENT {
+            return Err(format!(
+                "{what} gives {g}, the project {w} (relative {d:e} > {AGREEMENT:e})"
+            ));
+        }
+        worst = worst.max(d);
+    }
+    Ok(worst)
+}
+
+/// One size: the agreement checks and the timings.
+fn measure(dir: &Path, n: usize, pinocchio: &Path, mujoco: &Path) -> Result<Row, String> {
+    let tau = project_torques(dir, n)?;
     let mut args: Vec<String> = vec![n.to_string()];
     args.extend(LINK.iter().map(f64::to_string));
     args.push(GRAVITY.to_string());
@@ -299,38 +328,26 @@ fn measure(dir: &Path, n: usize, pinocchio: &Path, mujoco: &Path) -> Result<Row,
     let mj = output(&mujoco.to_string_lossy(), &args)?;
     let scale = tau.iter().fold(1.0f64, |a, t| a.max(t.abs()));
     let accel_scale = QDD[..n].iter().fold(1.0f64, |a, t| a.max(t.abs()));
-    let mut worst = 0.0f64;
-    for (what, got, want, s) in [
-        ("Pinocchio rnea", numbers(&pin, "rnea")?, &tau[..], scale),
-        (
-            "MuJoCo mj_inverse",
-            numbers(&mj, "inverse")?,
-            &tau[..],
-            scale,
-        ),
-        (
+    let at = |e: String| format!("n = {n}: {e}");
+    let worst = [
+        difference("Pinocchio rnea", &numbers(&pin, "rnea")?, &tau, scale),
+        difference("MuJoCo mj_inverse", &numbers(&mj, "inverse")?, &tau, scale),
+        difference(
             "Pinocchio aba",
-            numbers(&pin, "aba")?,
+            &numbers(&pin, "aba")?,
             &QDD[..n],
             accel_scale,
         ),
-        (
+        difference(
             "MuJoCo mj_forward",
-            numbers(&mj, "forward")?,
+            &numbers(&mj, "forward")?,
             &QDD[..n],
             accel_scale,
         ),
-    ] {
-        for (g, w) in got.iter().zip(want) {
-            let d = (g - w).abs() / s;
-            if d.is_nan() || d > AGREEMENT {
-                return Err(format!(
-                    "n = {n}: {what} gives {g}, the project {w} (relative {d:e} > {AGREEMENT:e})"
-                ));
-            }
-            worst = worst.max(d);
-        }
-    }
+    ]
+    .into_iter()
+    .try_fold(0.0f64, |w, d| d.map(|d| w.max(d)))
+    .map_err(at)?;
     let first = |t: &str, k: &str| numbers(t, k).map(|v| v[0]);
     Ok(Row {
         n,
