@@ -15,7 +15,7 @@
 //!    times `aba`/`rnea` and `mj_forward`/`mj_inverse`, and prints the table and the ratios
 //!    (also written to `target/bench-anchors/latest.md`).
 //!
-//! Not part of `cargo xtask test`: the first run downloads about 150 MB and compiles Pinocchio's
+//! Not part of `cargo xtask test`: the first run installs about 600 MB and compiles Pinocchio's
 //! headers for two minutes.
 //!
 //! `cargo xtask bench-wasm`: the 1-DOF closed loop in the page's own wasm build (node, V8)
@@ -130,7 +130,8 @@ fn version(program: &str) -> Option<String> {
         .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
-/// Compiles both anchor programs unless their binaries are newer than their sources.
+/// Compiles both anchor programs unless their binaries are newer than their sources and the
+/// libraries they link.
 fn compile(dir: &Path, site: &Path) -> Result<(PathBuf, PathBuf), String> {
     let sources = root().join("crates/xtask/bench");
     let prefix = site.join("cmeel.prefix");
@@ -146,7 +147,10 @@ fn compile(dir: &Path, site: &Path) -> Result<(PathBuf, PathBuf), String> {
     let s = |p: &Path| p.to_string_lossy().into_owned();
     let pin_src = sources.join("pinocchio_bench.cpp");
     let pin_bin = dir.join("pinocchio_bench");
-    if stale(&pin_bin, &pin_src) {
+    if stale(
+        &pin_bin,
+        &[&pin_src, &prefix.join("lib/libpinocchio_default.so")],
+    ) {
         let mut args: Vec<String> = ["-O3", "-DNDEBUG", "-std=c++17"]
             .iter()
             .chain(PINOCCHIO_DEFINES.iter())
@@ -167,7 +171,7 @@ fn compile(dir: &Path, site: &Path) -> Result<(PathBuf, PathBuf), String> {
     }
     let mj_src = sources.join("mujoco_bench.c");
     let mj_bin = dir.join("mujoco_bench");
-    if stale(&mj_bin, &mj_src) {
+    if stale(&mj_bin, &[&mj_src, &libmujoco]) {
         let args = [
             "-O2".into(),
             format!("-I{}", s(&mj.join("include"))),
@@ -182,12 +186,14 @@ fn compile(dir: &Path, site: &Path) -> Result<(PathBuf, PathBuf), String> {
     Ok((pin_bin, mj_bin))
 }
 
-fn stale(binary: &Path, source: &Path) -> bool {
+/// Whether `binary` is missing or older than any of `inputs` (its source, the library it links:
+/// a new pinned version of a package rebuilds it).
+fn stale(binary: &Path, inputs: &[&Path]) -> bool {
     let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
-    match (modified(binary), modified(source)) {
-        (Some(b), Some(s)) => b < s,
-        _ => true,
-    }
+    let Some(b) = modified(binary) else {
+        return true;
+    };
+    inputs.iter().any(|i| modified(i).is_none_or(|m| m > b))
 }
 
 /// Runs a program and returns its standard output; fails on a non-zero exit.
