@@ -7,7 +7,8 @@
 //! time it is drawn. Measured in headless Chromium at 1280×720 with Fig. 9(c) running, that
 //! was most of a frame's work. The same texts come back frame after frame, so each size is
 //! measured once, in the same way as before, and kept. The charts therefore draw exactly as
-//! before.
+//! before. Their font is the generic sans-serif, which is never downloaded, so a size measured
+//! at the first frame stays true.
 
 use std::cell::RefCell;
 
@@ -35,11 +36,6 @@ fn fnv1a(s: &str) -> u64 {
     s.bytes().fold(0xcbf2_9ce4_8422_2325, |h, b| {
         (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
     })
-}
-
-/// Texts measured in the page so far (for tests and the performance probe).
-pub fn measured_texts() -> usize {
-    SIZES.with(|s| s.borrow().len())
 }
 
 /// plotters' canvas backend, with text sizes remembered (see the module's documentation).
