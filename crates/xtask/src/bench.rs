@@ -24,6 +24,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+use crate::install::version_of;
 use crate::{root, run};
 
 /// The pinned anchors: Pinocchio, MuJoCo, and the Eigen headers Pinocchio's headers include.
@@ -70,22 +71,7 @@ pub fn bench_anchors(args: &[String]) -> Result<(), String> {
     let site = install(&dir)?;
     let (pinocchio, mujoco) = compile(&dir, &site)?;
     run("cargo", &["build", "--release", "-p", "power-assist-cli"])?;
-    run(
-        "cargo",
-        &[
-            "bench",
-            "-p",
-            "power-assist",
-            "--bench",
-            "arm",
-            "--",
-            "--warm-up-time",
-            "1",
-            "--measurement-time",
-            "3",
-            "arm_(forward|inverse)_dynamics/",
-        ],
-    )?;
+    criterion("arm", "arm_(forward|inverse)_dynamics/")?;
     let mut rows = Vec::new();
     for n in 1..=6 {
         rows.push(measure(&dir, n, &pinocchio, &mujoco)?);
@@ -101,7 +87,7 @@ pub fn bench_anchors(args: &[String]) -> Result<(), String> {
 /// The virtual environment with the pinned packages (pip does nothing when they are there);
 /// returns its site-packages folder.
 fn install(dir: &Path) -> Result<PathBuf, String> {
-    if version("g++").is_none() || version("gcc").is_none() {
+    if version_of("g++").is_none() || version_of("gcc").is_none() {
         run("apt-get", &["install", "-y", "g++"])?;
     }
     let venv = dir.join("venv");
@@ -121,13 +107,6 @@ fn install(dir: &Path) -> Result<PathBuf, String> {
         ],
     )?;
     Ok(PathBuf::from(site.trim()))
-}
-
-fn version(program: &str) -> Option<String> {
-    let out = Command::new(program).arg("--version").output().ok()?;
-    out.status
-        .success()
-        .then(|| String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
 /// Compiles both anchor programs unless their binaries are newer than their sources and the
@@ -194,6 +173,28 @@ fn stale(binary: &Path, inputs: &[&Path]) -> bool {
         return true;
     };
     inputs.iter().any(|i| modified(i).is_none_or(|m| m > b))
+}
+
+/// Runs the model crate's criterion bench `bench` on the benchmarks matching `filter`, with a
+/// 1 s warm-up and 3 s of measurement each (criterion writes its estimates to
+/// `target/criterion/`).
+fn criterion(bench: &str, filter: &str) -> Result<(), String> {
+    run(
+        "cargo",
+        &[
+            "bench",
+            "-p",
+            "power-assist",
+            "--bench",
+            bench,
+            "--",
+            "--warm-up-time",
+            "1",
+            "--measurement-time",
+            "3",
+            filter,
+        ],
+    )
 }
 
 /// Runs a program and returns its standard output; fails on a non-zero exit.
@@ -424,22 +425,7 @@ pub fn bench_wasm(args: &[String]) -> Result<(), String> {
     let pkg = root().join("web/pkg");
     let mut pairs = Vec::new();
     for _ in 0..3 {
-        run(
-            "cargo",
-            &[
-                "bench",
-                "-p",
-                "power-assist",
-                "--bench",
-                "closed_loop",
-                "--",
-                "--warm-up-time",
-                "1",
-                "--measurement-time",
-                "3",
-                "closed_loop/fig7d_one_simulated_second",
-            ],
-        )?;
+        criterion("closed_loop", "closed_loop/fig7d_one_simulated_second")?;
         let native = criterion_ns("closed_loop", "fig7d_one_simulated_second", "median")? / 1e6;
         let out = output("node", &[&script.to_string_lossy(), &pkg.to_string_lossy()])?;
         pairs.push((native, numbers(&out, "wasm_ms_per_simulated_s")?[0]));

@@ -12,7 +12,8 @@ pub fn rust_target() -> Result<(), String> {
     run("rustup", &["target", "add", "wasm32-unknown-unknown"])
 }
 
-fn version_of(program: &str) -> Option<String> {
+/// The `--version` output of `program`, or `None` if it does not run.
+pub(crate) fn version_of(program: &str) -> Option<String> {
     let out = Command::new(program).arg("--version").output().ok()?;
     out.status
         .success()
