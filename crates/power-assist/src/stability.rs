@@ -861,13 +861,19 @@ impl CellRun {
         })
     }
 
-    /// Runs one slice; the cell's behaviour once the record is complete.
+    /// Runs one slice; the cell's behaviour once the record is complete, or as soon as a slice
+    /// saturates the velocity A/D: that is [`classify`]'s first test, so the rest of the record
+    /// cannot change the answer (a fifth of the 40 × 40 map runs away, on average by 0.56 s).
     pub fn advance(&mut self) -> Option<Behaviour> {
         if self.left_s > 0.0 {
             let dt = self.left_s.min(CELL_SLICE_S);
+            let from = self.samples.len();
             let samples = &mut self.samples;
             self.lp.step_recording(Hand::Free, dt, |s| samples.push(*s));
             self.left_s -= dt;
+            if self.samples[from..].iter().any(|s| s.velocity_saturated) {
+                self.left_s = 0.0;
+            }
         }
         (self.left_s <= 0.0).then(|| classify(&self.samples))
     }
@@ -901,6 +907,62 @@ mod tests {
             err.to_string().starts_with("alpha must be in [0, 1.1]"),
             "{err}"
         );
+    }
+
+    /// A cell that runs away stops at the slice where the velocity A/D first saturates, with
+    /// the behaviour the whole 8 s record gives; one that does not runs the whole record.
+    #[test]
+    fn a_runaway_cell_stops_at_its_first_saturated_slice() {
+        let base = LoopParams::default();
+        let whole = |a: f64, b: f64| {
+            let sc = Scenario::variable(
+                "t",
+                "t",
+                MAP_PROTOCOL,
+                Compensation::new(a, b, 1.0, 1.0),
+                8.0,
+            );
+            let record = ex::run(sc.params, Hand::Free, ex::SWEEP_RUN_S).unwrap();
+            (classify(&record), record.len())
+        };
+        let full = whole(0.5, 0.0).1;
+        // β = 1.2 leaves negative damping: the 60 rad/s release speeds up past 66 rad/s.
+        let mut run = CellRun::new(&base, 0.2, 1.2).unwrap();
+        let mut slices = 1;
+        let got = loop {
+            match run.advance() {
+                Some(b) => break b,
+                None => slices += 1,
+            }
+        };
+        assert_eq!(got, Behaviour::RunsAway);
+        assert_eq!(got, whole(0.2, 1.2).0);
+        let first = run
+            .samples
+            .iter()
+            .position(|s| s.velocity_saturated)
+            .unwrap();
+        let slice = (CELL_SLICE_S / base.sensors.control_period_s).round() as usize;
+        assert_eq!(
+            slices,
+            first / slice + 1,
+            "stopped at the slice that saturated"
+        );
+        assert!(
+            run.samples.len() < full / 4,
+            "{} of {full} samples",
+            run.samples.len()
+        );
+        // A stable cell keeps the whole record.
+        let mut calm = CellRun::new(&base, 0.5, 0.0).unwrap();
+        let b = loop {
+            if let Some(b) = calm.advance() {
+                break b;
+            }
+        };
+        assert_eq!(b, Behaviour::Stable);
+        assert_eq!(b, whole(0.5, 0.0).0);
+        assert_eq!(calm.samples.len(), full);
     }
 
     #[test]
