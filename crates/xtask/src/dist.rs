@@ -629,7 +629,7 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
             ));
         }
     }
-    install::minifier()?;
+    install::build_tools()?;
     empty_folder(out)?;
     let (label, date) = build_label(stamp);
 

@@ -1,6 +1,6 @@
 //! Idempotent installation of what the project needs: the wasm32 target, the pinned
 //! wasm-bindgen CLI and wasm-pack, Debian's Chromium, the browser tests' npm packages and
-//! the build's minifier.
+//! the build's npm tools (terser and wasm-opt).
 
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
@@ -91,8 +91,9 @@ pub fn npm_packages() -> Result<(), String> {
     npm_ci(&root().join("tests/browser"))
 }
 
-/// The build's minifier (terser, pinned in crates/xtask/minify/package-lock.json).
-pub fn minifier() -> Result<(), String> {
+/// The build's npm tools, pinned in crates/xtask/minify/package-lock.json: terser (the
+/// scripts) and binaryen's wasm-opt (the wasm).
+pub fn build_tools() -> Result<(), String> {
     npm_ci(&root().join("crates/xtask/minify"))
 }
 

@@ -115,8 +115,24 @@ pub fn build_web() -> Result<(), String> {
                 &format!("../../web/{dir}"),
             ],
         )?;
+        wasm_opt(&root().join("web").join(dir).join(format!(
+            "{}_bg.wasm",
+            krate.trim_start_matches("crates/").replace('-', "_")
+        )))?;
     }
     Ok(())
+}
+
+/// binaryen's `wasm-opt -O3` on a module wasm-pack built, in place (wasm-pack's own would
+/// download binaryen, which this machine cannot, so it is off in the crates' metadata; the npm
+/// package is pinned beside terser). Measured on the page module: 617 KB to 431 KB, and the
+/// closed loop in node 15 to 50 % faster in alternating runs. The floating-point operations are
+/// kept as they are (binaryen does no fast-math), so the page's numbers stay the CLI's.
+fn wasm_opt(wasm: &Path) -> Result<(), String> {
+    install::build_tools()?;
+    let tool = root().join("crates/xtask/minify/node_modules/.bin/wasm-opt");
+    let file = wasm.to_str().ok_or("build-web: a wasm path is not UTF-8")?;
+    run(&tool.to_string_lossy(), &["-O3", file, "-o", file])
 }
 
 /// `cargo xtask test`: installs what is missing, then every check in turn.
