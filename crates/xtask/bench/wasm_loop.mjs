@@ -1,7 +1,7 @@
 // `cargo xtask bench-wasm`: the page module's Lab.benchmark in node (V8, the engine of
 // Chromium), on the build the page serves (web/pkg/, profile wasm-release).
 // usage: node wasm_loop.mjs PKG_DIR
-// prints: "wasm_ms_per_simulated_s X", the median of 7 rounds of 20 calls of Lab.benchmark(1)
+// prints: "wasm_ms_per_simulated_s X", the median of 5 rounds of 20 calls of Lab.benchmark(1)
 // (a new Fig. 7(d) loop and one simulated second each, as the native criterion bench resets
 // its loop and runs one simulated second).
 import fs from 'node:fs';
@@ -13,10 +13,10 @@ const glue = await import(pathToFileURL(path.join(dir, 'power_assist_web.js')).h
 glue.initSync({ module: fs.readFileSync(path.join(dir, 'power_assist_web_bg.wasm')) });
 for (let i = 0; i < 20; i += 1) glue.Lab.benchmark(1); // warm-up: V8's compilation tiers
 const rounds = [];
-for (let round = 0; round < 7; round += 1) {
+for (let round = 0; round < 5; round += 1) {
   const t0 = performance.now();
   for (let i = 0; i < 20; i += 1) glue.Lab.benchmark(1);
   rounds.push((performance.now() - t0) / 20);
 }
 rounds.sort((a, b) => a - b);
-console.log(`wasm_ms_per_simulated_s ${rounds[3]}`);
+console.log(`wasm_ms_per_simulated_s ${rounds[2]}`);

@@ -410,11 +410,12 @@ fn report(rows: &[Row]) -> String {
 /// The goal of issue 12: the page's wasm within this factor of native.
 const WASM_GOAL: f64 = 1.2;
 
-/// `cargo xtask bench-wasm`: builds the page's wasm, then three times in turn runs the native
-/// criterion benchmark `closed_loop/fig7d_one_simulated_second` and the same work in the
-/// wasm under node (`bench/wasm_loop.mjs`), each reported by its median (criterion's over its
-/// samples, node's over 7 rounds of 20 simulated seconds). Three pairs, because this machine's
-/// speed drifts by tens of per cent within a minute; the median ratio is the result.
+/// `cargo xtask bench-wasm`: builds the page's wasm, then five times in turn runs the native
+/// criterion benchmark `closed_loop/fig7d_one_simulated_second` (its median over its samples)
+/// and the same work in the wasm under node (`bench/wasm_loop.mjs`: the median of 5 rounds of
+/// 20 simulated seconds). The result is the best of the 5 native medians against the best of
+/// the 5 wasm medians, as issue 12 asks ("best of 5"): this machine's speed drifts by tens of
+/// per cent within a minute, and a run is only ever slowed by the others.
 pub fn bench_wasm(args: &[String]) -> Result<(), String> {
     if !args.is_empty() {
         return Err(format!("bench-wasm takes no arguments, got {args:?}"));
@@ -424,22 +425,22 @@ pub fn bench_wasm(args: &[String]) -> Result<(), String> {
     let script = root().join("crates/xtask/bench/wasm_loop.mjs");
     let pkg = root().join("web/pkg");
     let mut pairs = Vec::new();
-    for _ in 0..3 {
+    for _ in 0..5 {
         criterion("closed_loop", "closed_loop/fig7d_one_simulated_second")?;
         let native = criterion_ns("closed_loop", "fig7d_one_simulated_second", "median")? / 1e6;
         let out = output("node", &[&script.to_string_lossy(), &pkg.to_string_lossy()])?;
         pairs.push((native, numbers(&out, "wasm_ms_per_simulated_s")?[0]));
     }
-    let mut ratios: Vec<f64> = pairs.iter().map(|(n, w)| w / n).collect();
-    ratios.sort_by(f64::total_cmp);
+    let best = |pick: fn(&(f64, f64)) -> f64| pairs.iter().map(pick).fold(f64::INFINITY, f64::min);
+    let (native, wasm) = (best(|p| p.0), best(|p| p.1));
     let node = output("node", &["--version"]).unwrap_or_default();
     println!(
-        "bench-wasm: the Fig. 7(d) loop, ms per simulated second (medians; native: criterion, wasm: node {})",
+        "bench-wasm: the Fig. 7(d) loop, ms per simulated second (medians: criterion's, and of 5 rounds in node {})",
         node.trim()
     );
     for (k, (native, wasm)) in pairs.iter().enumerate() {
         println!(
-            "  pair {}: native {native:.3} ({:.0}× real time), wasm {wasm:.3} ({:.0}×), wasm / native {:.2}",
+            "  turn {}: native {native:.3} ({:.0}× real time), wasm {wasm:.3} ({:.0}×), wasm / native {:.2}",
             k + 1,
             1e3 / native,
             1e3 / wasm,
@@ -447,8 +448,8 @@ pub fn bench_wasm(args: &[String]) -> Result<(), String> {
         );
     }
     println!(
-        "  median wasm / native: {:.2} (goal ≤ {WASM_GOAL})",
-        ratios[1]
+        "  best of 5: native {native:.3}, wasm {wasm:.3}, wasm / native {:.2} (goal ≤ {WASM_GOAL})",
+        wasm / native
     );
     Ok(())
 }
