@@ -220,7 +220,7 @@ function renderArm(draw) {
     armLab.draw_scene($('arm-scene'), dpr);
     const plots = ['joint1-plot', 'joint2-plot'].map($);
     plots.forEach(sizeCanvas);
-    if (frame % 2 === 0) armLab.draw_plots(...plots, window.devicePixelRatio || 1);
+    armLab.draw_plots(...plots, window.devicePixelRatio || 1);
   }
   if (frame % 6 === 0 || !playing) {
     const r = JSON.parse(armLab.readouts());
@@ -270,7 +270,8 @@ function render(draw) {
     const plots = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map($)
       .map((c) => (c.offsetParent === null ? null : c));
     plots.forEach((c) => c && sizeCanvas(c));
-    if (frame % 2 === 0) lab.draw_plots(...plots, window.devicePixelRatio || 1);
+    // Every frame: the charts set the canvas state only where it changes (measured.rs).
+    lab.draw_plots(...plots, window.devicePixelRatio || 1);
   }
   if (frame % 30 === 0) describePlots();
   if (frame % 6 === 0) {
@@ -529,7 +530,7 @@ function renderArmEstimators() {
     try { armArena.follow(d); armDesign = d; } catch (e) { showMessage(`Estimators: ${e.message}`); }
   }
   armArena.feed(armLab.take_signals(), armLab.plot_window()[0]);
-  if (frame % 2 === 0) armLab.set_observer_curve(armArena.curve());
+  armLab.set_observer_curve(armArena.curve());
   if (frame % 15 !== 0) return;
   for (const j of JSON.parse(armArena.live_json()).joints) {
     const cells = document.querySelector(`[data-arm-joint="${j.joint}"]`).querySelectorAll('td');
@@ -549,7 +550,7 @@ function renderEstimators(draw) {
   const [from, to] = lab.plot_window();
   arena.feed(lab.take_signals(), from);
   if (!estimatorsVisible) return;
-  if (draw && frame % 2 === 0) {
+  if (draw) {
     const c = $('estimators-plot');
     sizeCanvas(c);
     arena.draw(c, window.devicePixelRatio || 1, from, to);

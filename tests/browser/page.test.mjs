@@ -214,9 +214,13 @@ test('every control is reachable by keyboard', async () => {
   await context.close();
 });
 
+// At 1280x720, the projector size issue 12's frame goal names (mean 3 ms, p95 8 ms).
 test('performance: frame work, wasm speed and transfer size (reported, not asserted as timings)', async () => {
-  const { page, context } = await openPage(browser, server.url);
+  const { page, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
   await page.selectOption('#preset', 'fig9c');
+  // The frames of the run, not of the start: the first ones measure each new label once.
+  await page.waitForTimeout(500);
+  await page.evaluate(() => { const p = window.__perf; p.frames = 0; p.workMs = 0; p.maxMs = 0; p.samples.length = 0; });
   await page.waitForTimeout(3000);
   const perf = await page.evaluate(() => {
     const p = window.__perf;
@@ -257,6 +261,44 @@ test('the running plots measure their labels once, without a page layout each fr
   assert.ok(r.frames > 20 && r.simulated > 1, `the preset ran with its plots: ${JSON.stringify(r)}`);
   // A new axis range may bring a new label; one read in ten frames is far below one a label.
   assert.ok(r.reads <= r.frames / 10, `${r.reads} layout reads in ${r.frames} frames`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// The cost: plotters' canvas backend set the font, the fill colour, the alignment and the
+// baseline before every text, and the stroke colour and width before every grid line, each a
+// string built in Rust and parsed by the browser as CSS; the grid and its labels were two
+// thirds of a draw of the four plots. The charts now set what changes only (measured.rs), so
+// the page can draw every plot every frame; the pixels are the same (checked by comparing the
+// four plots' PNGs of a paused Fig. 7(a) before and after, at device pixel ratios 1 and 2).
+test('the plots set the canvas font and stroke style only where they change', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await page.selectOption('#preset', 'fig9c');
+  await page.waitForTimeout(1000);
+  await page.click('#pause');
+  const r = await page.evaluate(() => {
+    const count = { font: 0, strokeStyle: 0, fillText: 0, stroke: 0 };
+    const proto = CanvasRenderingContext2D.prototype;
+    const kept = {};
+    for (const name of ['font', 'strokeStyle']) {
+      kept[name] = Object.getOwnPropertyDescriptor(proto, name);
+      Object.defineProperty(proto, name, { configurable: true, get() { return kept[name].get.call(this); }, set(v) { count[name] += 1; kept[name].set.call(this, v); } });
+    }
+    for (const name of ['fillText', 'stroke']) {
+      kept[name] = proto[name];
+      proto[name] = function counted(...args) { count[name] += 1; return kept[name].apply(this, args); };
+    }
+    const ids = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map((i) => document.getElementById(i));
+    window.__lab.draw_plots(...ids, 1);
+    for (const name of ['font', 'strokeStyle']) Object.defineProperty(proto, name, kept[name]);
+    for (const name of ['fillText', 'stroke']) proto[name] = kept[name];
+    return count;
+  });
+  // Four charts with a title, tick labels, axis labels and legends: dozens of texts and of
+  // strokes; one font a chart (two where a legend's differs), a handful of stroke styles.
+  assert.ok(r.fillText >= 40 && r.stroke >= 80, JSON.stringify(r));
+  assert.ok(r.font <= 8, `${r.font} font sets for ${r.fillText} texts`);
+  assert.ok(r.strokeStyle <= r.stroke / 4, `${r.strokeStyle} stroke styles for ${r.stroke} strokes`);
   assert.deepEqual(errors, []);
   await context.close();
 });
