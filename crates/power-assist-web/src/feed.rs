@@ -10,9 +10,20 @@ use crate::{js, Lab};
 #[wasm_bindgen]
 impl Lab {
     /// Starts (`true`) or stops keeping every control period's measured signals for the
-    /// Estimators panel. Stopping drops what was not taken.
+    /// Estimators panel. Stopping drops what was not taken. Starting hands over the recorded
+    /// run on the plots' time axis first, so a panel opened mid-run, or after a preset has
+    /// ended, shows the run so far as the plots above it do.
     pub fn set_estimator_feed(&mut self, on: bool) {
-        self.tap = on.then(|| self.tap.take().unwrap_or_default());
+        if !on {
+            self.tap = None;
+        } else if self.tap.is_none() {
+            let (from_s, _) = self.window();
+            let mut tap = Some(Vec::new());
+            for s in self.recording.iter().filter(|s| s.t_s >= from_s) {
+                power_assist_page::tap::push(&mut tap, s);
+            }
+            self.tap = tap;
+        }
     }
 
     /// The signals kept since the last call, [`power_assist_page::tap::WIDTH`] numbers per

@@ -986,4 +986,30 @@ mod tests {
             assert!(lab.lp.sample().omega_meas_rad_s.is_finite());
         }
     }
+
+    /// The defect: the panel's feed started empty when it was switched on, so Estimators
+    /// opened after a preset had ended showed no curve at all.
+    #[test]
+    fn the_estimator_feed_starts_with_the_run_on_the_plots() {
+        let mut lab = Lab::build(Settings::preset("fig7a").unwrap()).unwrap();
+        let ended = (0..30).any(|_| lab.advance(1.0).map_err(|_| ()).unwrap());
+        assert!(
+            ended && matches!(lab.run, Run::Done),
+            "the preset ran to its end"
+        );
+        let (from_s, to_s) = lab.window();
+        lab.set_estimator_feed(true);
+        let rows = lab.take_signals();
+        let width = power_assist_page::tap::WIDTH;
+        let periods = (to_s - from_s) / lab.lp.params().sensors.control_period_s;
+        assert!(
+            rows.len() / width + 2 >= periods as usize,
+            "{} rows",
+            rows.len() / width
+        );
+        assert_eq!(rows[0], 0.0, "from the start of the protocol's axis");
+        // On again: nothing handed over twice.
+        lab.set_estimator_feed(true);
+        assert!(lab.take_signals().is_empty());
+    }
 }
