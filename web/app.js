@@ -469,6 +469,7 @@ function loadExtra(status, what) {
       : new URL(buildMeta.dataset.extraGlue, document.baseURI).href;
     const [m, module] = await Promise.all([import(url), compileWasm('extra-wasm-inline', buildMeta.dataset.extraWasm)]);
     await m.default({ module_or_path: module });
+    m.set_chart_text_scale(chartTextScale());
     extraModule = m;
   })().catch((e) => { arenaLoading = null; throw e; });
   return arenaLoading.then(() => { $(status).textContent = ''; }, (e) => {
@@ -702,9 +703,26 @@ function wireStability() {
   });
 }
 
+// Present mode's larger type reaches the charts too, whose canvases draw their own text: the
+// root font's growth (22 px over 17 px) is the charts' text scale, in both modules.
+const baseFontPx = parseFloat(getComputedStyle(document.documentElement).fontSize);
+function chartTextScale() {
+  const px = parseFloat(getComputedStyle(document.documentElement).fontSize);
+  return Math.min(2, Math.max(1, px / baseFontPx || 1));
+}
+function applyTextScale() {
+  const scale = chartTextScale();
+  Lab.set_chart_text_scale(scale);
+  extraModule?.set_chart_text_scale(scale);
+  redraw = 2;
+}
+
 function wire() {
   const present = $('present-mode');
-  present.addEventListener('change', () => { document.documentElement.classList.toggle('present', present.checked); });
+  present.addEventListener('change', () => {
+    document.documentElement.classList.toggle('present', present.checked);
+    applyTextScale();
+  });
   for (const c of controls) {
     if (c.id === 'preset') continue;
     c.addEventListener('input', () => {

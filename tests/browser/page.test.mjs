@@ -303,6 +303,37 @@ test('the plots set the canvas font and stroke style only where they change', as
   await context.close();
 });
 
+// The defect: present mode (large type, for a projector) enlarged the page's text but not the
+// charts', which their canvases draw themselves at 14 px: a class at the back read the ticks
+// of the live plots at three quarters of the size of everything else.
+test('present mode enlarges the charts\' text with the page\'s, and back', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await page.selectOption('#preset', 'fig7a');
+  await page.click('#pause');
+  const fonts = () => page.evaluate(() => {
+    const proto = CanvasRenderingContext2D.prototype;
+    const d = Object.getOwnPropertyDescriptor(proto, 'font');
+    const seen = [];
+    Object.defineProperty(proto, 'font', { configurable: true, get() { return d.get.call(this); }, set(v) { seen.push(v); d.set.call(this, v); } });
+    const ids = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map((i) => document.getElementById(i));
+    window.__lab.draw_plots(...ids, 1);
+    Object.defineProperty(proto, 'font', d);
+    return Math.max(...seen.map((f) => Number(/(\d+(?:\.\d+)?)px/.exec(f)[1])));
+  });
+  const normal = await fonts();
+  await page.check('#present-mode');
+  const large = await fonts();
+  const rootGrowth = await page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize)) / 17;
+  await page.uncheck('#present-mode');
+  const back = await fonts();
+  assert.equal(normal, 14);
+  // Rounded to whole pixels: 14 x 22/17 = 18.1.
+  assert.ok(Math.abs(large - 14 * rootGrowth) <= 0.5 && large > normal, `${normal} px, then ${large} px in present mode`);
+  assert.equal(back, normal);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 // The defect: a local `const scene` shadowed the tab's name, so on the arm tab Step advanced the
 // hidden winch and Reset wiped the student's winch record.
 test('Step and Reset act on the tab that is shown, and leave the other alone', async () => {

@@ -66,7 +66,31 @@ pub fn css_size(canvas: &HtmlCanvasElement, dpr: f64, name: &str) -> Result<(f64
     }
 }
 
-/// Draws a chart on a canvas with the shared chart code, text at 14 CSS px.
+thread_local! {
+    /// The charts' text size over its usual one (present mode's larger text), 1 to 2.
+    static TEXT_SCALE: std::cell::Cell<f64> = const { std::cell::Cell::new(1.0) };
+}
+
+/// Sets the charts' text size to `scale` times its usual size (the page's present mode, for a
+/// projector: 22 px over 16 px). Refused by name outside [1, 2]; then nothing changes.
+pub fn set_text_scale(scale: f64) -> Result<(), JsError> {
+    if !(1.0..=2.0).contains(&scale) {
+        return Err(js(format!(
+            "text scale must be a number in [1, 2], got {}",
+            power_assist::error::number(scale)
+        )));
+    }
+    TEXT_SCALE.with(|s| s.set(scale));
+    Ok(())
+}
+
+/// A chart's text size in canvas pixels: `css_px` CSS px at the present text scale.
+pub fn chart_font_px(css_px: f64, dpr: f64) -> u32 {
+    (css_px * TEXT_SCALE.with(std::cell::Cell::get) * dpr).round() as u32
+}
+
+/// Draws a chart on a canvas with the shared chart code, text at 14 CSS px (times the text
+/// scale).
 pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
     css_size(canvas, dpr, "plot canvas")?;
     let backend = measured::MeasuredCanvas::new(canvas.clone())
@@ -74,7 +98,7 @@ pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result
     power_assist_plot::draw(
         &backend.into_drawing_area(),
         chart,
-        (14.0 * dpr).round() as u32,
+        chart_font_px(14.0, dpr),
     )
     .map_err(js)
 }

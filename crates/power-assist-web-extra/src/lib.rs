@@ -167,6 +167,13 @@ impl Arena {
     }
 }
 
+/// Sets the charts' text size to `scale` times the usual (the page's present mode). Refused
+/// by name outside [1, 2].
+#[wasm_bindgen]
+pub fn set_chart_text_scale(scale: f64) -> Result<(), JsError> {
+    power_assist_page::set_text_scale(scale)
+}
+
 /// The arena's table for a standard input (`fig7a`, `drag`, `below-static`,
 /// `arm-collision`) with the page's estimator settings and sensors, as JSON `{"scenario",
 /// "title", "applies", "threshold_nm", "rows": [{"id", "name", metric: value|null}],

@@ -488,6 +488,12 @@ impl Lab {
         self.recording.len()
     }
 
+    /// Sets the charts' text size to `scale` times the usual (the page's present mode). Refused
+    /// by name outside [1, 2]; then nothing changes.
+    pub fn set_chart_text_scale(scale: f64) -> Result<(), JsError> {
+        power_assist_page::set_text_scale(scale)
+    }
+
     /// Runs the Fig. 7(d) closed loop for `seconds` of simulated time off-screen (for the page's
     /// speed measurement; the page times it). Returns the final velocity.
     pub fn benchmark(seconds: f64) -> Result<f64, JsError> {

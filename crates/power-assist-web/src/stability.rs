@@ -110,7 +110,7 @@ impl Lab {
         draw_poles(
             &backend.into_drawing_area(),
             &plot,
-            (13.0 * dpr).round() as u32,
+            power_assist_page::chart_font_px(13.0, dpr),
         )
         .map_err(js)
     }
@@ -231,7 +231,7 @@ impl Lab {
         let at = draw_map(
             &backend.into_drawing_area(),
             &plot,
-            (13.0 * dpr).round() as u32,
+            power_assist_page::chart_font_px(13.0, dpr),
         )
         .map_err(js)?;
         if let Some((x, y)) = at {
