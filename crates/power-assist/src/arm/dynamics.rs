@@ -7,7 +7,7 @@
 
 use nalgebra::{SMatrix, Vector2};
 
-use super::{Arm, JointMatrix, JointVector, MAX_LINKS};
+use super::{Arm, JointMatrix, JointVector, MassScales, MAX_LINKS};
 
 /// The rigid-body terms of eq. (6) at one state.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -24,71 +24,60 @@ impl Arm {
     /// Eq. (19) evaluated: J_ij(θ), Σ D_ijk θ̇_j θ̇_k and g_i(θ), from the Lagrangian of the
     /// links (kinetic energy Σ ½ m v_c² + ½ I ω², potential Σ m g y_c).
     pub fn dynamics(&self, q: &JointVector, qd: &JointVector) -> Dynamics {
-        let ones = [1.0; MAX_LINKS];
-        self.dynamics_weighted(q, qd, [(ones, ones)])[0]
+        self.dynamics_scaled(q, qd, &MassScales::ONE)
     }
 
-    /// The terms of eq. (19) for K arms of this shape whose link masses (and inertias) are
-    /// this arm's scaled per link: set k scales the inertia and coupling terms by `sets[k].0`
-    /// and gravity by `sets[k].1`. The terms are linear in the link masses (Sec. 3.2), so one
-    /// pass over the geometry serves the identified arm, α's and δ's virtual arms at once.
-    pub fn dynamics_weighted<const K: usize>(
+    /// The terms of eq. (19) for an arm of this shape whose link masses (and inertias) are this
+    /// arm's scaled per link, as a virtual arm's are (Sec. 3.2, eq. 18): `scales.inertial[l]`
+    /// scales link l's part of the inertia and coupling terms, `scales.gravity[l]` its part of
+    /// gravity. The Christoffel form, term by term, for the page, the CLI and the tests that
+    /// show or check the individual terms; the loop uses the recursive algorithms.
+    pub fn dynamics_scaled(
         &self,
         q: &JointVector,
         qd: &JointVector,
-        sets: [([f64; MAX_LINKS], [f64; MAX_LINKS]); K],
-    ) -> [Dynamics; K] {
+        scales: &MassScales,
+    ) -> Dynamics {
         let n = self.n;
         let phi = self.absolute(q);
         let g = self.params.gravity_m_s2;
-        let mut m = [JointMatrix::zeros(); K];
-        let mut grav = [JointVector::zeros(); K];
+        let mut m = JointMatrix::zeros();
+        let mut grav = JointVector::zeros();
         // Christoffel form of the coupling torques, accumulated without storing ∂M/∂θ:
         // c_i = Σ_jk D_ijk θ̇_j θ̇_k = Σ_jk ∂M_ij/∂θ_k θ̇_j θ̇_k − ½ Σ_jk ∂M_jk/∂θ_i θ̇_j θ̇_k,
         // D_ijk = ½(∂M_ij/∂θ_k + ∂M_ik/∂θ_j − ∂M_jk/∂θ_i).
-        let mut cor = [JointVector::zeros(); K];
+        let mut cor = JointVector::zeros();
         let perp = self.perps(&phi);
         for (l, link) in self.params.links.iter().enumerate() {
             let a = self.jacobian_cols_from(&perp, l, link.com_m);
             // ∂a_i/∂θ_k = −Σ_{j=max(i,k)..l} r_j u(φ_j): the same sums as the Jacobian's
             // columns with u⊥ turned back by 90° (u = (u⊥.y, −u⊥.x)), so a's columns turned.
             let radial = a.map(|c| Vector2::new(c.y, -c.x));
+            let (inertial, gravity) = (scales.inertial[l], scales.gravity[l]);
             for i in 0..=l {
-                let gi = link.mass_kg * g * a[i].y;
-                for (s, set) in sets.iter().enumerate() {
-                    grav[s][i] += set.1[l] * gi;
-                }
+                grav[i] += gravity * (link.mass_kg * g * a[i].y);
                 for j in 0..=l {
                     // Eq. (19)'s J_ij: Σ_l m_l a_iᵀ a_j + I_l (the angular part is 1 for i, j ≤ l).
-                    let mij = link.mass_kg * a[i].dot(&a[j]) + link.inertia_kg_m2;
-                    for (s, set) in sets.iter().enumerate() {
-                        m[s][(i, j)] += set.0[l] * mij;
-                    }
+                    m[(i, j)] += inertial * (link.mass_kg * a[i].dot(&a[j]) + link.inertia_kg_m2);
                     for k in 0..=l {
                         let dai = -radial[i.max(k)];
                         let daj = -radial[j.max(k)];
                         // d = this link's ∂M_ij/∂θ_k.
                         let d = link.mass_kg * (dai.dot(&a[j]) + a[i].dot(&daj));
-                        let (to_i, to_k) = (d * qd[k] * qd[j], 0.5 * d * qd[i] * qd[j]);
-                        for (s, set) in sets.iter().enumerate() {
-                            cor[s][i] += set.0[l] * to_i;
-                            cor[s][k] -= set.0[l] * to_k;
-                        }
+                        cor[i] += inertial * (d * qd[k] * qd[j]);
+                        cor[k] -= inertial * (0.5 * d * qd[i] * qd[j]);
                     }
                 }
             }
         }
-        std::array::from_fn(|s| {
-            let mut mass_matrix = m[s];
-            for i in n..MAX_LINKS {
-                mass_matrix[(i, i)] = 1.0;
-            }
-            Dynamics {
-                mass_matrix,
-                coriolis: cor[s],
-                gravity: grav[s],
-            }
-        })
+        for i in n..MAX_LINKS {
+            m[(i, i)] = 1.0;
+        }
+        Dynamics {
+            mass_matrix: m,
+            coriolis: cor,
+            gravity: grav,
+        }
     }
 
     /// The Coriolis matrix C(θ, θ̇) with C θ̇ = the Coriolis vector, and Ṁ (for Ṁ − 2C skew).

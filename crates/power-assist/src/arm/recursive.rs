@@ -287,7 +287,7 @@ mod tests {
                 inertial: [0.7, 0.2, 0.5, 0.9, 0.1, 0.4],
                 gravity: [1.0, 0.6, 0.3, 0.8, 0.0, 1.2],
             };
-            let [dv] = a.dynamics_weighted(&q, &qd, [(scales.inertial, scales.gravity)]);
+            let dv = a.dynamics_scaled(&q, &qd, &scales);
             let tv = a.rnea(&q, &qd, &qdd, &scales);
             let tv_c = dv.mass_matrix * qdd + dv.coriolis + dv.gravity;
             for i in 0..n {
