@@ -58,11 +58,13 @@ function writeControls(s) {
     if (c.type === 'checkbox') c.checked = Boolean(v);
     else c.value = String(v);
   }
-  // The stability lab's α and β sliders mirror the assist law's.
+  // The stability lab's α and β sliders mirror the assist law's, and the Intro's switches show
+  // the same law (a lesson started on the Intro changes it there).
   for (const m of document.querySelectorAll('[data-mirror]')) {
     const v = s[m.dataset.mirror];
     if (v !== undefined) m.value = String(v);
   }
+  if (s.law !== undefined) writeIntro(s);
   for (const o of document.querySelectorAll('output')) {
     const input = $(o.htmlFor.value);
     if (input) o.textContent = sliderText(input.value);
@@ -306,6 +308,15 @@ window.addEventListener('resize', wake);
 window.addEventListener('scroll', wake, { passive: true });
 document.fonts?.addEventListener?.('loadingdone', wake);
 
+// Play and Pause show which one holds (a preset's end pauses the page by itself).
+let shownPlaying = null;
+function showPlaying() {
+  if (playing === shownPlaying) return;
+  shownPlaying = playing;
+  $('play').setAttribute('aria-pressed', String(playing));
+  $('pause').setAttribute('aria-pressed', String(!playing));
+}
+
 function tick(now) {
   try {
     const t0 = performance.now();
@@ -317,6 +328,7 @@ function tick(now) {
     last = now;
     const busy = playing || dragging || keyDir !== 0 || armDragging || armKeys.size > 0;
     render(busy || redraw > 0);
+    showPlaying();
     if (!busy && redraw > 0) redraw -= 1;
     if (frame % 30 === 0) updateLesson();
     frame += 1;
@@ -500,6 +512,7 @@ function loadArena() {
       $('estimators-panel').dataset.loaded = 'true';
     }
     lab.set_estimator_feed(true);
+    wake(); // the run so far is handed over: draw it, even on a paused page
   }).catch(() => { /* the status says why */ });
 }
 
@@ -633,7 +646,8 @@ function whileRunning(button, work) {
 function wireEstimators() {
   new IntersectionObserver((entries) => {
     estimatorsVisible = entries.some((e) => e.isIntersecting);
-    if (estimatorsVisible) loadArena();
+    // A paused page draws only when woken: the panel coming on screen is such a moment.
+    if (estimatorsVisible) { loadArena(); wake(); }
   }).observe($('estimators-panel'));
   for (const box of document.querySelectorAll('[data-estimator]')) {
     box.addEventListener('change', () => arena?.set_shown(box.dataset.estimator, box.checked));
@@ -762,7 +776,13 @@ function wire() {
     updateReport();
   });
   $('reset').addEventListener('click', () => {
-    if (activeScene === 'arm') { armLab?.reset(); } else { lab.reset(); updateReport(); }
+    if (activeScene === 'arm') { armLab?.reset(); } else {
+      lab.reset();
+      // A preset's protocol starts again from t = 0 and runs, as choosing the preset does
+      // (the caption promises it); with reduced motion it waits for Play.
+      if (JSON.parse(lab.preset_report()).state === 'running' && !reducedMotion) playing = true;
+      updateReport();
+    }
     render(true);
   });
   $('speed').addEventListener('change', () => { speed = Number($('speed').value); });
@@ -997,9 +1017,8 @@ function showScene(name) {
 const INTRO_VALUES = { alpha: 0.7, beta: 0.8, gamma: 1, delta: 1 };
 const introSwitches = [...document.querySelectorAll('[data-intro]')];
 
-function writeIntro() {
-  const s = JSON.parse(lab.settings_json());
-  for (const c of introSwitches) {
+function writeIntro(s = JSON.parse(lab.settings_json())) {
+  for (const c of document.querySelectorAll('[data-intro]')) {
     const k = c.dataset.intro;
     c.checked = s.law === 'variable' && s[`${k}_on`] && s[k] > 0;
   }

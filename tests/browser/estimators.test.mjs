@@ -67,6 +67,30 @@ test('the module loads when the panel comes on screen, and each estimator is dra
   await context.close();
 });
 
+// The defect: opened after a preset had ended (the page paused), the panel's plot stayed empty,
+// since the feed started with nothing and a paused page draws only when woken; opened earlier
+// and scrolled back to, it showed the run before the preset until the next input.
+test('the panel opened after a preset has ended shows that run at once', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await page.selectOption('#preset', 'fig7a');
+  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+  await openPanel(page);
+  await page.waitForTimeout(800);
+  // The true force's step to the 0.98 N of the 0.1 kg weight, and eq. (5) following it.
+  assert.ok((await pixelsOf(page, COLOURS.eq5)) > 200, 'eq. (5) is drawn');
+  const rows = await page.$$eval('[data-estimator-row="eq5"] td', (tds) => tds.map((t) => t.textContent));
+  assert.ok(Math.abs(Number(rows[0]) - 0.98) < 0.1, `eq. (5) now: ${rows.join(' ')}`);
+  // Away and back while paused: the plot is the same run, drawn again.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.waitForTimeout(300);
+  await page.locator('#estimators-panel').scrollIntoViewIfNeeded();
+  await page.waitForTimeout(800);
+  assert.ok((await pixelsOf(page, COLOURS.eq5)) > 200, 'still drawn');
+  await page.locator('#estimators-panel').screenshot({ path: path.join(ARTIFACTS, 'estimators-after-preset.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the standard inputs fill the table, and the arm table answers the lesson', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
   await openPanel(page);

@@ -524,6 +524,41 @@ test('a first visit opens on the Intro, which invites a drag and answers it in n
 
 // Every lesson walked as a student would: predict, start, do the task with the pointer or the
 // keys (or watch the experiment), then see the observation measured from the run.
+// The defects: Reset after a preset's end left the page paused at t = 0 with the table on
+// "running", though the caption says "Reset runs it again"; Play and Pause never showed which
+// held; a lesson started on the Intro changed the law but left the Intro's switches as they
+// were (γ off in the Lab, its switch still ticked).
+test('Reset runs an ended preset again, Play and Pause show which holds, the Intro follows a lesson', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await page.selectOption('#preset', 'fig7a');
+  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+  await page.waitForTimeout(100);
+  assert.equal(await page.getAttribute('#pause', 'aria-pressed'), 'true', 'the end paused the page');
+  assert.equal(await page.getAttribute('#play', 'aria-pressed'), 'false');
+  await page.click('#reset');
+  await page.waitForTimeout(600);
+  assert.equal(await page.evaluate(() => JSON.parse(window.__lab.preset_report()).state), 'running');
+  assert.ok(await page.evaluate(() => window.__lab.time_s()) > 0.2, 'the protocol runs again');
+  assert.equal(await page.getAttribute('#play', 'aria-pressed'), 'true');
+  // On the Intro: the γ switch on, then a lesson whose task switches γ off.
+  await page.click('#tab-intro');
+  await page.check('[data-intro="gamma"]');
+  const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
+  const off = lessons.find((l) => /Coulomb compensation is off/.test(l.task));
+  assert.ok(off, 'the lesson that switches γ off');
+  if (await page.isVisible('#all-lessons')) await page.click('#all-lessons');
+  await page.click(`#lessons li[data-lesson="${off.id}"] button`);
+  await page.check('#lesson-panel input[name=prediction][value="1"]');
+  await page.click('#lesson-start');
+  const s = await page.evaluate(() => JSON.parse(window.__lab.settings_json()));
+  for (const k of ['alpha', 'beta', 'gamma', 'delta']) {
+    const shown = await page.isChecked(`[data-intro="${k}"]`);
+    assert.equal(shown, s.law === 'variable' && s[`${k}_on`] && s[k] > 0, `${off.id}: the ${k} switch`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('every lesson can be walked: predict, do the task, see the observation', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
   const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
