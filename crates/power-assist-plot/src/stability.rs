@@ -3,6 +3,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use power_assist::experiments::PRESETS;
 use power_assist::stability::{
@@ -117,15 +118,22 @@ pub fn draw_poles<DB: DrawingBackend>(
     let font = ("sans-serif", font_px).into_font();
     let titled = titled(area, &p.title, font_px)?;
     let ((x0, x1), (y0, y1)) = (p.x_range, p.y_range);
+    let inside = |x: f64, y: f64| x >= x0 && x <= x1 && y >= y0 && y <= y1;
+    // The fast modes off the chart are named under the axis: inside the plane a note met the
+    // crosses in its corners.
+    let x_desc = match p.poles.iter().filter(|(x, y)| !inside(*x, *y)).count() {
+        0 => "real part (1/s): left decays faster".to_string(),
+        1 => "real part (1/s): left decays faster; 1 fast mode off the chart, left".to_string(),
+        off => format!("real part (1/s): left decays faster; {off} fast modes off the chart, left"),
+    };
     let mut ctx = axes(
         &titled,
         (p.x_range, p.y_range),
-        ("real part (1/s): left decays faster", "frequency (Hz)"),
+        (&x_desc, "frequency (Hz)"),
         font_px,
         true,
     )?;
     draw_regions(&mut ctx, p, &font)?;
-    let inside = |x: f64, y: f64| x >= x0 && x <= x1 && y >= y0 && y <= y1;
     ctx.draw_series(
         p.locus
             .iter()
@@ -140,18 +148,6 @@ pub fn draw_poles<DB: DrawingBackend>(
             .map(|&(x, y)| Cross::new((x, y), font_px as i32 / 2, pole_style)),
     )?;
     draw_pole_labels(&mut ctx, p, &font, font_px)?;
-    let off = p.poles.iter().filter(|(x, y)| !inside(*x, *y)).count();
-    if off > 0 {
-        ctx.draw_series(std::iter::once(Text::new(
-            if off == 1 {
-                "1 fast mode off the chart (left)".to_string()
-            } else {
-                format!("{off} fast modes off the chart (left)")
-            },
-            (x0 + 0.02 * (x1 - x0), y0 + 0.1 * (y1 - y0)),
-            font.clone(),
-        )))?;
-    }
     area.present()?;
     Ok(())
 }
@@ -174,10 +170,11 @@ fn draw_regions<DB: DrawingBackend>(
                 BAND_FILL.filled(),
             )))?;
         }
+        // Above the band, so that a label by a mode near the real axis does not meet it.
         ctx.draw_series(std::iter::once(Text::new(
             format!("the paper's hunting, {}-{} Hz", sig3(lo), sig3(hi)),
             (x0 + 0.02 * (x1 - x0), hi),
-            font.clone(),
+            TextStyle::from(font.clone()).pos(Pos::new(HPos::Left, VPos::Bottom)),
         )))?;
     }
     // The stability boundary: the imaginary axis.
@@ -185,10 +182,13 @@ fn draw_regions<DB: DrawingBackend>(
         vec![(0.0, y0), (0.0, y1)],
         ShapeStyle::from(&RGBColor(213, 94, 0)).stroke_width(2),
     )))?;
+    // Bottom-anchored above the axis's tick labels, a little right of the boundary line.
     ctx.draw_series(std::iter::once(Text::new(
         "unstable →",
-        (0.0, y0 + 0.04 * (y1 - y0)),
-        font.clone().color(&RGBColor(150, 50, 0)),
+        (0.01 * (x1 - x0), y0 + 0.03 * (y1 - y0)),
+        font.clone()
+            .color(&RGBColor(150, 50, 0))
+            .pos(Pos::new(HPos::Left, VPos::Bottom)),
     )))?;
     Ok(())
 }
@@ -377,7 +377,7 @@ fn draw_map_legend<DB: DrawingBackend>(
         .map(|c| (c.name, Some(c.color), None))
         .chain(lines.iter().map(|(n, s)| (*n, None, Some(*s))))
         .chain(std::iter::once((
-            "▲ the paper's runs (Fig. 7a, 8b, 9a-d)",
+            "▲ the paper's runs (Fig. 7a-b, 8b, 9a-d)",
             None,
             None,
         )))
@@ -437,10 +437,13 @@ fn draw_map_marks<DB: DrawingBackend>(
             [(lo, y0), (hi, y1)],
             RGBColor(0, 114, 178).mix(0.18).filled(),
         )))?;
+        // Ending just left of the band, whatever the text's size.
         ctx.draw_series(std::iter::once(Text::new(
             format!("the paper's hunting, α = {}-{} →", sig3(lo), sig3(hi)),
-            ((lo - 0.45 * (x1 - x0)).max(x0), y0 + 0.72 * (y1 - y0)),
-            font.clone().color(&RGBColor(0, 80, 140)),
+            (lo - 0.01 * (x1 - x0), y0 + 0.72 * (y1 - y0)),
+            font.clone()
+                .color(&RGBColor(0, 80, 140))
+                .pos(Pos::new(HPos::Right, VPos::Center)),
         )))?;
     }
     for (runs, (_, style)) in [(&m.limit, lines[0]), (&m.ringing, lines[1])] {
@@ -452,10 +455,22 @@ fn draw_map_marks<DB: DrawingBackend>(
             font_px as i32 / 3,
             BLACK.filled(),
         )))?;
+        // Beside the marker, not on it: right of it, or left where another marker follows
+        // close on the same β (Fig. 9's runs at α = 0.85 and 0.92).
+        let crowded = m
+            .points
+            .iter()
+            .any(|q| q.1 == *b && q.0 > *a && q.0 - *a < 0.15 * (x1 - x0));
+        let (dx, side) = if crowded {
+            (-0.012, HPos::Right)
+        } else {
+            (0.012, HPos::Left)
+        };
         ctx.draw_series(std::iter::once(Text::new(
             label.clone(),
-            (*a, *b),
-            ("sans-serif", font_px * 4 / 5).into_font(),
+            (*a + dx * (x1 - x0), *b),
+            TextStyle::from(("sans-serif", font_px * 4 / 5).into_font())
+                .pos(Pos::new(side, VPos::Center)),
         )))?;
     }
     let mut at = None;
@@ -467,13 +482,15 @@ fn draw_map_marks<DB: DrawingBackend>(
             font_px as i32 * 2 / 3,
             style,
         )))?;
+        // Above and right of its circle, clear of it at any text size.
         ctx.draw_series(std::iter::once(Text::new(
             "you",
             (
                 (a + 0.015 * (x1 - x0)).min(x1 - 0.06 * (x1 - x0)),
-                b + 0.07 * (y1 - y0),
+                b + 0.06 * (y1 - y0),
             ),
-            font.color(&RGBColor(0, 80, 140)),
+            font.color(&RGBColor(0, 80, 140))
+                .pos(Pos::new(HPos::Left, VPos::Bottom)),
         )))?;
     }
     Ok(at)
@@ -552,19 +569,24 @@ pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>, stale: bool) -> M
         runs.retain(|r| !r.is_empty());
         runs
     };
-    let points = PRESETS
-        .iter()
-        .filter(|p| {
-            p.id.starts_with("fig9") || p.id == "fig7a" || p.id == "fig7b" || p.id == "fig8b"
-        })
-        .map(|p| {
-            (
-                p.gains.0,
-                p.gains.1,
-                p.id.trim_start_matches("fig").to_string(),
-            )
-        })
-        .collect();
+    let mut points: Vec<(f64, f64, String)> = Vec::new();
+    for p in PRESETS.iter().filter(|p| {
+        p.id.starts_with("fig9") || p.id == "fig7a" || p.id == "fig7b" || p.id == "fig8b"
+    }) {
+        let label = p.id.trim_start_matches("fig");
+        // Presets at the same (α, β) share one marker and one label ("7b/8b"): two labels
+        // drawn on one spot could not be read.
+        match points
+            .iter_mut()
+            .find(|q| q.0 == p.gains.0 && q.1 == p.gains.1)
+        {
+            Some(q) => {
+                q.2.push('/');
+                q.2.push_str(label);
+            }
+            None => points.push((p.gains.0, p.gains.1, label.to_string())),
+        }
+    }
     MapPlot {
         title: if stale {
             "α-β map for earlier settings: simulate again".into()
@@ -586,5 +608,33 @@ pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>, stale: bool) -> M
         alpha_band: Some(PAPER_HUNTING_ALPHA),
         x_range: (0.0, MAP_ALPHA_MAX + 0.05),
         y_range: (-0.05, 1.25),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The defect: Fig. 7(b) and 8(b) sit at the same (α, β), and their two labels were drawn
+    /// on one spot, unreadable. Each spot now has one marker whose label names every run there.
+    #[test]
+    fn presets_at_one_point_share_one_label() {
+        let m = StabilityMap {
+            alphas: vec![0.0, 1.1],
+            betas: vec![0.0, 1.2],
+            limit: vec![None, None],
+            ringing: vec![None, None],
+            cells: vec![None; 4],
+        };
+        let p = map_plot(&m, None, false);
+        for (k, a) in p.points.iter().enumerate() {
+            for b in &p.points[k + 1..] {
+                assert!((a.0, a.1) != (b.0, b.1), "{a:?} and {b:?} share a spot");
+            }
+        }
+        let labels: Vec<&str> = p.points.iter().map(|q| q.2.as_str()).collect();
+        assert!(labels.contains(&"7b/8b"), "{labels:?}");
+        let named: usize = labels.iter().map(|l| l.split('/').count()).sum();
+        assert_eq!(named, 7, "7a, 7b, 8b and 9a-d: {labels:?}");
     }
 }
