@@ -65,6 +65,9 @@ function writeControls(s) {
     if (v !== undefined) m.value = String(v);
   }
   if (s.law !== undefined) writeIntro(s);
+  // The 0.1 kg auxiliary weight pulls on the cord as a hand would (Sec. 4.2's step tests):
+  // the force card counts it, and says so.
+  if (s.aux_weight !== undefined) $('hand-who').textContent = s.aux_weight ? 'you + 0.1 kg' : 'your force';
   for (const o of document.querySelectorAll('output')) {
     const input = $(o.htmlFor.value);
     if (input) o.textContent = sliderText(input.value);
