@@ -295,6 +295,10 @@ fn draw_force_arrows(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneStat
             arrow(ctx, x - 0.5 * w - offset, yc, yc + len(force_n), colour);
         }
     }
+    // On a light backing, so that the legend reads where the top stop's bar or the ruler
+    // passes under it.
+    ctx.set_fill_style_str("rgba(251, 250, 247, 0.9)");
+    ctx.fill_rect(cam.width_px - 170.0, 4.0, 168.0, 68.0);
     ctx.set_font("bold 16px sans-serif");
     ctx.set_fill_style_str(TRUE_COLOUR);
     let _ = ctx.fill_text("your force (true)", cam.width_px - 165.0, 22.0);
