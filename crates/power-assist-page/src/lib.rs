@@ -72,7 +72,7 @@ thread_local! {
 }
 
 /// Sets the charts' text size to `scale` times its usual size (the page's present mode, for a
-/// projector: 22 px over 16 px). Refused by name outside [1, 2]; then nothing changes.
+/// projector: 22 px over 17 px). Refused by name outside [1, 2]; then nothing changes.
 pub fn set_text_scale(scale: f64) -> Result<(), JsError> {
     if !(1.0..=2.0).contains(&scale) {
         return Err(js(format!(

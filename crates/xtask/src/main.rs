@@ -125,9 +125,10 @@ pub fn build_web() -> Result<(), String> {
 
 /// binaryen's `wasm-opt -O3` on a module wasm-pack built, in place (wasm-pack's own would
 /// download binaryen, which this machine cannot, so it is off in the crates' metadata; the npm
-/// package is pinned beside terser). Measured on the page module: 617 KB to 431 KB, and the
-/// closed loop in node 15 to 50 % faster in alternating runs. The floating-point operations are
-/// kept as they are (binaryen does no fast-math), so the page's numbers stay the CLI's.
+/// package is pinned beside terser). Measured on the page module: 468 KB to 435 KB as served
+/// (dist strips the function names either way), 2 KB more gzip, and the closed loop in node
+/// 4 % to 47 % faster in five alternating runs. The floating-point operations are kept as they
+/// are (binaryen does no fast-math), so the page's numbers stay the CLI's (a browser test).
 fn wasm_opt(wasm: &Path) -> Result<(), String> {
     install::build_tools()?;
     let tool = root().join("crates/xtask/minify/node_modules/.bin/wasm-opt");
