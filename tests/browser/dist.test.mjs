@@ -81,6 +81,15 @@ test('dist/ served from a sub-path runs, shows its version and goes on offline',
   await context.setOffline(true);
   await page.reload();
   await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  // The page says it is offline. Debian's Chromium 148.0.7778.167 with playwright-core 1.64.1
+  // starts a document reloaded under the emulated offline network with navigator.onLine still
+  // true (156.0.8078.149 did not); the emulation switched on the live page fires the page's
+  // 'offline' event and sets onLine, so the message is checked after that.
+  if (await page.evaluate(() => navigator.onLine)) {
+    await context.setOffline(false);
+    await context.setOffline(true);
+    await page.waitForFunction(() => !navigator.onLine, null, { timeout: 5_000 });
+  }
   assert.match(await page.textContent('#net-state'), /Offline/);
   await page.click('#tab-winch');
   assertFig7a(await runFig7a(page));
