@@ -265,6 +265,31 @@ test('the running plots measure their labels once, without a page layout each fr
   await context.close();
 });
 
+// One draw of the four plots (the page paused), recording the canvas calls the charts make:
+// each font set, the count of stroke style sets, texts and strokes.
+const drawPlotsRecorded = (page) => page.evaluate(() => {
+  const seen = { fonts: [], strokeStyle: 0, fillText: 0, stroke: 0 };
+  const proto = CanvasRenderingContext2D.prototype;
+  const setters = { font: (v) => seen.fonts.push(v), strokeStyle: () => { seen.strokeStyle += 1; } };
+  const kept = {};
+  for (const [name, note] of Object.entries(setters)) {
+    kept[name] = Object.getOwnPropertyDescriptor(proto, name);
+    Object.defineProperty(proto, name, { configurable: true, get() { return kept[name].get.call(this); }, set(v) { note(v); kept[name].set.call(this, v); } });
+  }
+  for (const name of ['fillText', 'stroke']) {
+    kept[name] = proto[name];
+    proto[name] = function counted(...args) { seen[name] += 1; return kept[name].apply(this, args); };
+  }
+  try {
+    const ids = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map((i) => document.getElementById(i));
+    window.__lab.draw_plots(...ids, 1);
+  } finally {
+    for (const name of Object.keys(setters)) Object.defineProperty(proto, name, kept[name]);
+    for (const name of ['fillText', 'stroke']) proto[name] = kept[name];
+  }
+  return seen;
+});
+
 // The cost: plotters' canvas backend set the font, the fill colour, the alignment and the
 // baseline before every text, and the stroke colour and width before every grid line, each a
 // string built in Rust and parsed by the browser as CSS; the grid and its labels were two
@@ -276,28 +301,11 @@ test('the plots set the canvas font and stroke style only where they change', as
   await page.selectOption('#preset', 'fig9c');
   await page.waitForTimeout(1000);
   await page.click('#pause');
-  const r = await page.evaluate(() => {
-    const count = { font: 0, strokeStyle: 0, fillText: 0, stroke: 0 };
-    const proto = CanvasRenderingContext2D.prototype;
-    const kept = {};
-    for (const name of ['font', 'strokeStyle']) {
-      kept[name] = Object.getOwnPropertyDescriptor(proto, name);
-      Object.defineProperty(proto, name, { configurable: true, get() { return kept[name].get.call(this); }, set(v) { count[name] += 1; kept[name].set.call(this, v); } });
-    }
-    for (const name of ['fillText', 'stroke']) {
-      kept[name] = proto[name];
-      proto[name] = function counted(...args) { count[name] += 1; return kept[name].apply(this, args); };
-    }
-    const ids = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map((i) => document.getElementById(i));
-    window.__lab.draw_plots(...ids, 1);
-    for (const name of ['font', 'strokeStyle']) Object.defineProperty(proto, name, kept[name]);
-    for (const name of ['fillText', 'stroke']) proto[name] = kept[name];
-    return count;
-  });
+  const r = await drawPlotsRecorded(page);
   // Four charts with a title, tick labels, axis labels and legends: dozens of texts and of
   // strokes; one font a chart (two where a legend's differs), a handful of stroke styles.
   assert.ok(r.fillText >= 40 && r.stroke >= 80, JSON.stringify(r));
-  assert.ok(r.font <= 8, `${r.font} font sets for ${r.fillText} texts`);
+  assert.ok(r.fonts.length <= 8, `${r.fonts.length} font sets for ${r.fillText} texts`);
   assert.ok(r.strokeStyle <= r.stroke / 4, `${r.strokeStyle} stroke styles for ${r.stroke} strokes`);
   assert.deepEqual(errors, []);
   await context.close();
@@ -310,16 +318,7 @@ test('present mode enlarges the charts\' text with the page\'s, and back', async
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
   await page.selectOption('#preset', 'fig7a');
   await page.click('#pause');
-  const fonts = () => page.evaluate(() => {
-    const proto = CanvasRenderingContext2D.prototype;
-    const d = Object.getOwnPropertyDescriptor(proto, 'font');
-    const seen = [];
-    Object.defineProperty(proto, 'font', { configurable: true, get() { return d.get.call(this); }, set(v) { seen.push(v); d.set.call(this, v); } });
-    const ids = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'].map((i) => document.getElementById(i));
-    window.__lab.draw_plots(...ids, 1);
-    Object.defineProperty(proto, 'font', d);
-    return Math.max(...seen.map((f) => Number(/(\d+(?:\.\d+)?)px/.exec(f)[1])));
-  });
+  const fonts = async () => Math.max(...(await drawPlotsRecorded(page)).fonts.map((f) => Number(/(\d+(?:\.\d+)?)px/.exec(f)[1])));
   const normal = await fonts();
   await page.check('#present-mode');
   const large = await fonts();

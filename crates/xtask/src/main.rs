@@ -97,6 +97,7 @@ pub const MODULES: [(&str, &str); 2] = [
 /// (`--target web`, wasm-opt off), in the workspace's `wasm-release` profile (whole-program
 /// LTO, the model optimised for speed, the rest for size).
 pub fn build_web() -> Result<(), String> {
+    install::build_tools()?;
     for (krate, dir) in MODULES {
         run(
             "wasm-pack",
@@ -125,12 +126,11 @@ pub fn build_web() -> Result<(), String> {
 
 /// binaryen's `wasm-opt -O3` on a module wasm-pack built, in place (wasm-pack's own would
 /// download binaryen, which this machine cannot, so it is off in the crates' metadata; the npm
-/// package is pinned beside terser). Measured on the page module: 468 KB to 435 KB as served
-/// (dist strips the function names either way), 2 KB more gzip, and the closed loop in node
-/// 4 % to 47 % faster in five alternating runs. The floating-point operations are kept as they
+/// package is pinned beside terser; `build_web` installs it first). Measured on the page
+/// module: 468 KB to 435 KB as served (dist strips the function names either way), 2 KB more
+/// gzip, and the closed loop in node 4 % to 47 % faster in five alternating runs. The floating-point operations are kept as they
 /// are (binaryen does no fast-math), so the page's numbers stay the CLI's (a browser test).
 fn wasm_opt(wasm: &Path) -> Result<(), String> {
-    install::build_tools()?;
     let tool = root().join("crates/xtask/minify/node_modules/.bin/wasm-opt");
     let file = wasm.to_str().ok_or("build-web: a wasm path is not UTF-8")?;
     run(&tool.to_string_lossy(), &["-O3", file, "-o", file])
