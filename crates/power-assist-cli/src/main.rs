@@ -106,11 +106,7 @@ fn reproduce(args: &[String]) -> Result<String, String> {
     if let Some(dir) = &svg_dir {
         figures::write_svgs(&rep, std::path::Path::new(dir))?;
     }
-    Ok(if json {
-        to_json(&rep.rows)
-    } else {
-        to_table(&rep.rows)
-    })
+    Ok(if json { to_json(&rep) } else { to_table(&rep) })
 }
 
 fn num(v: Option<f64>) -> String {
@@ -136,9 +132,12 @@ fn json_str(s: &str) -> String {
 }
 
 /// `{"rows":[{"id":…,"quantity":…,"unit":…,"role":"input"|"output","paper":…,"paper_min":…,
-/// "paper_max":…,"model":…,"model_min":…,"model_max":…,"theory":…,"note":…}]}`.
-fn to_json(rows: &[Row]) -> String {
-    let items: Vec<String> = rows
+/// "paper_max":…,"model":…,"model_min":…,"model_max":…,"theory":…,"note":…}],
+/// "alpha_bands":[{"id":…,"what":…,"bands":[{"regime":…,"from_alpha":…,"to_alpha":…,
+/// "frequency_hz":…}]}],"ringing_sensitivity":[{"swing_rad_s":…,"reversals":…,"alpha":…}]}`.
+fn to_json(rep: &report::Reproduction) -> String {
+    let items: Vec<String> = rep
+        .rows
         .iter()
         .map(|r| {
             let range = |i: usize| r.paper_range.map(|p| if i == 0 { p.0 } else { p.1 });
@@ -159,7 +158,49 @@ fn to_json(rows: &[Row]) -> String {
             )
         })
         .collect();
-    format!("{{\"rows\":[{}]}}\n", items.join(","))
+    let sweeps: Vec<String> = rep
+        .alpha_bands
+        .iter()
+        .map(|s| {
+            let bands: Vec<String> = s
+                .bands
+                .iter()
+                .map(|b| {
+                    format!(
+                        "{{\"regime\":{},\"from_alpha\":{},\"to_alpha\":{},\"frequency_hz\":{}}}",
+                        json_str(b.regime.name()),
+                        num(Some(b.from_alpha)),
+                        num(Some(b.to_alpha)),
+                        num(b.frequency_hz)
+                    )
+                })
+                .collect();
+            format!(
+                "{{\"id\":{},\"what\":{},\"bands\":[{}]}}",
+                json_str(s.id),
+                json_str(s.what),
+                bands.join(",")
+            )
+        })
+        .collect();
+    let sensitivity: Vec<String> = rep
+        .ringing_sensitivity
+        .iter()
+        .map(|e| {
+            format!(
+                "{{\"swing_rad_s\":{},\"reversals\":{},\"alpha\":{}}}",
+                num(Some(e.swing_rad_s)),
+                e.reversals,
+                num(e.alpha)
+            )
+        })
+        .collect();
+    format!(
+        "{{\"rows\":[{}],\"alpha_bands\":[{}],\"ringing_sensitivity\":[{}]}}\n",
+        items.join(","),
+        sweeps.join(","),
+        sensitivity.join(",")
+    )
 }
 
 fn cell(v: Option<f64>) -> String {
@@ -180,7 +221,8 @@ fn band_cell(r: &Row) -> String {
     }
 }
 
-fn to_table(rows: &[Row]) -> String {
+fn to_table(rep: &report::Reproduction) -> String {
+    let rows = &rep.rows;
     let line =
         |id: &str, q: &str, role: &str, p: &str, m: &str, band: &str, t: &str, u: &str, d: &str| {
             format!("{id:<62} {role:<6} {p:>10} {m:>9} {band:>16} {t:>9} {u:<8} {d:>9}  {q}\n")
@@ -215,6 +257,40 @@ fn to_table(rows: &[Row]) -> String {
             &dev,
         ));
     }
+    out.push_str("\nalpha bands (regime: first..last alpha, frequency at the first):\n");
+    for s in &rep.alpha_bands {
+        let bands: Vec<String> = s
+            .bands
+            .iter()
+            .map(|b| {
+                let f = b
+                    .frequency_hz
+                    .map_or(String::new(), |f| format!(" {f:.2} Hz"));
+                format!(
+                    "{} {:.3}..{:.3}{f}",
+                    b.regime.name(),
+                    b.from_alpha,
+                    b.to_alpha
+                )
+            })
+            .collect();
+        out.push_str(&format!("  {} ({}): {}\n", s.id, s.what, bands.join("; ")));
+    }
+    out.push_str("\nringing onset by criterion (step, beta = 0): ");
+    let crit: Vec<String> = rep
+        .ringing_sensitivity
+        .iter()
+        .map(|e| {
+            format!(
+                "{} x > {} rad/s: {}",
+                e.reversals,
+                e.swing_rad_s,
+                cell(e.alpha)
+            )
+        })
+        .collect();
+    out.push_str(&crit.join(", "));
+    out.push('\n');
     let notes: Vec<&Row> = rows.iter().filter(|r| !r.note.is_empty()).collect();
     if !notes.is_empty() {
         out.push_str("\nnotes:\n");

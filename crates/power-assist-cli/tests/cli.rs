@@ -37,7 +37,12 @@ fn reproduce_json_has_every_required_id() {
         "fig9.ringing_frequency_beta05",
         "fig9.hunting_alpha_beta05",
         "fig9.hunting_alpha_jhat_with_aux",
+        "fig9.stick_band_alpha",
+        "fig9.hunting_again_alpha",
+        "fig7b.final_velocity_from_above",
         "gain_current.max_stable_gain",
+        "gain_current.ringing_frequency",
+        "gain_voltage.max_stable_gain",
     ] {
         assert!(text.contains(&format!("\"id\":\"{id}\"")), "missing {id}");
     }
@@ -63,14 +68,23 @@ fn reproduce_json_has_every_required_id() {
         assert_eq!(row(id)["role"], "input", "{id}");
     }
     assert_eq!(row("fig7b.final_velocity")["role"], "output");
-    // Fig. 7(b)'s quantisation band holds 56 and stays below 58.
+    // Fig. 7(b)'s quantisation band, calibrated at each D/A offset, stays below 58 by more
+    // than the reading tolerance (a named deviation), and the equilibrium reached from above
+    // is one D/A level higher.
     let b = row("fig7b.final_velocity");
     let (lo, hi) = (
         b["model_min"].as_f64().unwrap(),
         b["model_max"].as_f64().unwrap(),
     );
-    assert!((lo..=hi).contains(&56.0), "{lo}..{hi}");
-    assert!(hi < 58.0, "{lo}..{hi}");
+    let nominal = b["model"].as_f64().unwrap();
+    assert!(
+        (lo..=hi).contains(&nominal) && nominal < 0.95 * 58.0 && hi < 58.0,
+        "{lo}..{hi}"
+    );
+    let above = row("fig7b.final_velocity_from_above")["model"]
+        .as_f64()
+        .unwrap();
+    assert!(above > hi, "{above} vs {lo}..{hi}");
     // A reported range, not a midpoint.
     let r = row("fig9.ringing_alpha");
     assert_eq!(
@@ -78,6 +92,25 @@ fn reproduce_json_has_every_required_id() {
         (Some(0.9), Some(0.95))
     );
     assert!(row("fig9.ringing_frequency_beta05")["paper_min"].is_null());
+    // The sweeps' bands and the criterion's sensitivity, as top-level lists.
+    let sweeps = v["alpha_bands"].as_array().unwrap();
+    assert_eq!(sweeps.len(), 3);
+    let step = sweeps.iter().find(|s| s["id"] == "step_beta0").unwrap();
+    let regimes: Vec<&str> = step["bands"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b["regime"].as_str().unwrap())
+        .collect();
+    assert!(
+        regimes.contains(&"sticks") && regimes.contains(&"hunts"),
+        "{regimes:?}"
+    );
+    let sens = v["ringing_sensitivity"].as_array().unwrap();
+    assert_eq!(sens.len(), 9);
+    assert!(sens
+        .iter()
+        .all(|e| e["swing_rad_s"].is_number() && e["reversals"].is_u64()));
 }
 
 #[test]
@@ -450,11 +483,13 @@ fn identify_prints_the_four_hats_with_standard_errors() {
         String::from_utf8_lossy(&out.stderr)
     );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    // The bare rig: J = 1.508e-4 kg m², F_b = 3.504e-4 N m s/rad, F_c = 9.81e-3 N m,
-    // g = −M g r = −0.0981 N m (within 0.5 %, the identification test's bound).
+    // The bare rig as calibrated (power_assist::calibration): J = 5.272e-5 + M r² =
+    // 1.527e-4 kg m², F_b = 3.545e-4 N m s/rad, F_c = 9.81e-3 N m, g = −M g r = −0.0981 N m
+    // (within 0.5 %, the identification test's bound).
+    let rig = power_assist::plant::WinchParams::default();
     for (key, truth) in [
-        ("inertia_kg_m2", 1.508_196_7e-4),
-        ("viscous_nm_s_per_rad", 3.503_571e-4),
+        ("inertia_kg_m2", rig.inertia_kg_m2()),
+        ("viscous_nm_s_per_rad", rig.viscous_nm_s_per_rad),
         ("coulomb_nm", 9.81e-3),
         ("gravity_nm", -0.0981),
     ] {

@@ -528,13 +528,11 @@ struct ReportRow {
 
 /// Each metric's quantisation band for a preset, as `reproduce` reports it.
 fn preset_bands(sc: &Scenario) -> Vec<Option<(f64, f64)>> {
-    let runs: Vec<Vec<ex::Metric>> = std::iter::once(0.0)
-        .chain(ex::BAND_OFFSETS_LSB)
-        .filter_map(|offset| {
-            let mut shifted = *sc;
-            shifted.params.sensors.dac_offset_lsb = offset;
-            shifted.run().ok().map(|s| ex::metrics(&shifted, &s))
-        })
+    let runs: Vec<Vec<ex::Metric>> = sc
+        .band_scenarios()
+        .unwrap_or_default()
+        .into_iter()
+        .filter_map(|shifted| shifted.run().ok().map(|s| ex::metrics(&shifted, &s)))
         .collect();
     let n = runs.first().map_or(0, Vec::len);
     (0..n)

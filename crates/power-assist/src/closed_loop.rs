@@ -276,8 +276,8 @@ impl ClosedLoop {
     ///     ..LoopParams::default()
     /// })?;
     /// lp.step(Hand::Torque { torque_nm: 0.01 }, 6.0); // seven time constants of 0.86 s
-    /// // Eq. (25): T_o / ((1 − β) F_b) = 0.01 / 1.75e-4 = 57 rad/s, within the D/A's band.
-    /// assert!((lp.sample().omega_rad_s - 57.1).abs() < 0.03 * 57.1);
+    /// // Eq. (25): T_o / ((1 − β) F_b) = 0.01 / 1.773e-4 = 56.4 rad/s, within the D/A's band.
+    /// assert!((lp.sample().omega_rad_s - 56.4).abs() < 0.03 * 56.4);
     /// // A bad parameter is refused by name with its range.
     /// let bad = LoopParams { law: AssistLaw::Variable(Compensation::new(3.0, 0.0, 1.0, 1.0)), ..LoopParams::default() };
     /// assert_eq!(ClosedLoop::new(bad).unwrap_err().to_string(), "alpha must be in [0, 1.2], got 3");

@@ -9,6 +9,7 @@
 //! - [`closed_loop`]: everything wired as in Fig. 5.
 //! - [`theory`]: eqs. (21)-(26) and the linearised loop with its filters.
 //! - [`experiments`]: Sec. 4's protocols and metrics; [`report`]: the paper-versus-model table.
+//! - [`calibration`]: J and F_b solved from Fig. 7(a) through the model's own D/A.
 //! - [`params`]: one definition (name, unit, range, default) per user-settable parameter.
 //! - [`estimators`]: eq. (5) beside the disturbance observer, the momentum observer and a
 //!   Kalman filter on the same signals, with the arena's test inputs and metrics.
@@ -38,6 +39,7 @@
 pub mod arm;
 pub mod arm_loop;
 pub mod assist;
+pub mod calibration;
 pub mod closed_loop;
 pub mod detector;
 pub mod error;
@@ -45,6 +47,7 @@ pub mod estimators;
 pub mod experiments;
 pub mod identification;
 pub mod paper;
+pub mod parallel;
 pub mod params;
 pub mod plant;
 pub mod report;

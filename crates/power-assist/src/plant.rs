@@ -57,7 +57,22 @@ pub struct WinchParams {
 }
 
 impl Default for WinchParams {
+    /// The rig of Sec. 4.1 with J and F_b calibrated through the model's own D/A
+    /// ([`crate::calibration`]): its Fig. 7(a) record reads 61 rad/s² and 28 rad/s.
     fn default() -> Self {
+        Self {
+            rotor_inertia_kg_m2: crate::calibration::ROTOR_INERTIA_KG_M2,
+            viscous_nm_s_per_rad: crate::calibration::VISCOUS_NM_S_PER_RAD,
+            ..Self::closed_form()
+        }
+    }
+}
+
+impl WinchParams {
+    /// The rig with J and F_b from eqs. (24), (25) read without the D/A: J = m g r / 61,
+    /// F_b = m g r / 28. The starting point of [`crate::calibration::calibrate`]; the model's
+    /// D/A rounds γF̂_c up by 0.22 LSB, so this rig's own Fig. 7(a) reads 61.8 and 28.3.
+    pub fn closed_form() -> Self {
         let r = paper::DRUM_RADIUS_M;
         let g = paper::STANDARD_GRAVITY_M_S2;
         let aux_torque = paper::AUX_MASS_KG * g * r;
@@ -76,9 +91,7 @@ impl Default for WinchParams {
             travel_m: 6.0,
         }
     }
-}
 
-impl WinchParams {
     /// The rig with the 0.1 kg auxiliary weight hung, as in the step tests of Sec. 4.2.
     pub fn with_aux_weight() -> Self {
         Self {
@@ -448,11 +461,20 @@ mod tests {
 
     #[test]
     fn derived_parameters_follow_the_papers_arithmetic() {
-        let p = WinchParams::with_aux_weight();
+        let p = WinchParams {
+            aux_mass_kg: paper::AUX_MASS_KG,
+            ..WinchParams::closed_form()
+        };
         // J = m g r / 61 for the step tests (eq. 24); F_b = m g r / 28 (eq. 25).
         assert!((p.inertia_kg_m2() - 9.81e-3 / 61.0).abs() < 1e-12);
         assert!((p.viscous_nm_s_per_rad - 9.81e-3 / 28.0).abs() < 1e-12);
         assert!((p.rotor_inertia_kg_m2 - 5.082e-5).abs() < 1e-8);
+        // The default is the calibration through the D/A (crate::calibration), 1.2 % above
+        // both: the D/A puts γF̂_c 0.12 mN m above F_c, 1.2 % of m g r.
+        let d = WinchParams::with_aux_weight();
+        let up = |x: f64, y: f64| x / y - 1.0;
+        assert!((up(d.inertia_kg_m2(), p.inertia_kg_m2()) - 0.0118).abs() < 5e-4);
+        assert!((up(d.viscous_nm_s_per_rad, p.viscous_nm_s_per_rad) - 0.0119).abs() < 5e-4);
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! 23-26 or the linear loop). Each row says whether the paper's number is a calibration input
 //! of the model or an output of it.
 
+use crate::assist::Compensation;
 use crate::closed_loop::{LoopParams, Sample};
 use crate::detector::HatErrors;
 use crate::error::ParamError;
@@ -103,13 +104,17 @@ pub struct Reproduction {
     pub rows: Vec<Row>,
     /// Records of every preset, in the paper's order.
     pub records: Vec<Record>,
+    /// Each α sweep's bands of one regime.
+    pub alpha_bands: Vec<AlphaBands>,
+    /// The ringing onset under other criteria.
+    pub ringing_sensitivity: Vec<Sensitivity>,
 }
 
 /// The reading tolerance applied to the paper's numbers: about a line width on a figure.
 pub const READING_TOLERANCE: f64 = 0.05;
 
 /// Note for the sustained-instability rows.
-pub const HUNTING_NOTE: &str = "sustained instability: with exact hats lags of gain <= 1 cannot destabilise below alpha = J/J_hat = 1 (small-gain); the paper's 0.9-0.95 is visible ringing, see fig9.ringing_alpha";
+pub const HUNTING_NOTE: &str = "sustained oscillation by the criterion (> 1 rad/s, decaying < 20 % per 2 s) starts just below the linear loop's limit, where the filter mode's decay is slower than the criterion; with exact hats the linear loop cannot go unstable below alpha = J/J_hat = 1 (small gain: the filter's gain is <= 1). The paper's 0.9-0.95 is visible ringing, see fig9.ringing_alpha";
 
 /// The table's id of a preset's metric, `experiment.quantity` (`fig7a.initial_rate`): the same
 /// on the page's table as in `reproduce --json`.
@@ -126,23 +131,42 @@ pub fn metric_row_id(preset_id: &str, key: &str) -> String {
 /// assert!(row.model_max.unwrap() < 58.0);
 /// ```
 pub fn reproduce() -> Result<Reproduction, ParamError> {
+    let threads = crate::parallel::available();
     let (mut rows, records) = preset_rows()?;
-    rows.extend(sweep_rows()?);
-    rows.extend(gain_rows()?);
-    rows.extend(handling_rows()?);
-    Ok(Reproduction { rows, records })
+    let (sweeps, alpha_bands) = sweep_rows(threads)?;
+    rows.extend(sweeps);
+    rows.extend(gain_rows(threads)?);
+    rows.extend(handling_rows(threads)?);
+    Ok(Reproduction {
+        rows,
+        records,
+        alpha_bands,
+        ringing_sensitivity: ringing_sensitivity(threads)?,
+    })
 }
 
 /// The presets' metrics, each with its quantisation band, and Fig. 9's linear damping ratios.
 fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
     let mut rows = Vec::new();
     let mut records = Vec::new();
+    let calibrations: Vec<(f64, crate::calibration::Calibration)> = ex::BAND_OFFSETS_LSB
+        .iter()
+        .map(|&o| {
+            let sensors = SensorParams {
+                dac_offset_lsb: o,
+                ..SensorParams::default()
+            };
+            Ok((o, crate::calibration::calibrate(&sensors)?))
+        })
+        .collect::<Result<_, ParamError>>()?;
     for sc in ex::presets() {
         let samples = sc.run()?;
         let mut band: Vec<Vec<ex::Metric>> = Vec::new();
-        for offset in ex::BAND_OFFSETS_LSB {
+        for (offset, cal) in &calibrations {
+            // As Scenario::recalibrated, with each offset's calibration solved once.
             let mut shifted = sc;
-            shifted.params.sensors.dac_offset_lsb = offset;
+            shifted.params.sensors.dac_offset_lsb = *offset;
+            cal.apply(&mut shifted.params.winch);
             band.push(ex::metrics(&shifted, &shifted.run()?));
         }
         for (i, m) in ex::metrics(&sc, &samples).into_iter().enumerate() {
@@ -181,6 +205,9 @@ fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
                 )
             });
         }
+        if sc.readout == ex::Readout::Fig7b {
+            rows.push(from_above_row(&sc, &calibrations)?);
+        }
         records.push(Record {
             scenario: sc,
             samples,
@@ -189,7 +216,47 @@ fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
     Ok((rows, records))
 }
 
-/// Rows of one α sweep: the ringing and the sustained-instability onsets with frequencies.
+/// Fig. 7(b)'s other equilibrium: the same law entered from 60 rad/s, 8 s, read over the last
+/// 0.5 s, with its band over the recalibrated D/A offsets. The D/A's levels give the
+/// nonlinear loop two equilibria one level (1.6 rad/s) apart; the paper's protocol (Sec. 4.2,
+/// the weight hung at rest) reaches the lower.
+fn from_above_row(
+    sc: &Scenario,
+    calibrations: &[(f64, crate::calibration::Calibration)],
+) -> Result<Row, ParamError> {
+    let mut above = *sc;
+    above.params.initial_omega_rad_s = paper::FIG8_INITIAL_VELOCITY_RAD_S;
+    above.duration_s = FROM_ABOVE_RUN_S;
+    let read = |s: &Scenario| s.run().map(|r| ex::final_velocity(&r, 0.5));
+    let model = read(&above)?;
+    let (mut lo, mut hi) = (model, model);
+    for (offset, cal) in calibrations {
+        let mut shifted = above;
+        shifted.params.sensors.dac_offset_lsb = *offset;
+        cal.apply(&mut shifted.params.winch);
+        let v = read(&shifted)?;
+        (lo, hi) = (lo.min(v), hi.max(v));
+    }
+    Ok(Row {
+        paper: Some(paper::FIG7B_FINAL_VELOCITY_RAD_S),
+        model: Some(model),
+        model_min: Some(lo),
+        model_max: Some(hi),
+        theory: sc.theory().map(|t| t.final_velocity(sc.params.winch.aux_weight_torque_nm())),
+        note: "not the paper's protocol (it hung the weight at rest): the D/A's levels give two equilibria one level apart, and entered from 60 rad/s the loop stays on the upper one",
+        ..Row::new(
+            "fig7b.final_velocity_from_above",
+            "final velocity entered from 60 rad/s (8 s)",
+            "rad/s",
+        )
+    })
+}
+
+/// How long the from-above run of Fig. 7(b) lasts: 8 s, ten of its 0.87 s time constants.
+pub const FROM_ABOVE_RUN_S: f64 = 8.0;
+
+/// Rows of one α sweep: the ringing onset, the first hunting band, the stick band after it and
+/// the hunting band after that, each with its frequency where it has one.
 fn onset_rows(
     suffix: &str,
     what: &str,
@@ -205,75 +272,90 @@ fn onset_rows(
         "the paper reports its frequency for Fig. 9's beta = 0 only"
     };
     let ringing_note =
-        "visible ringing: >= 4 velocity reversals larger than 2 rad/s in the 8 s record";
-    let (r, h) = (onsets.ringing, onsets.hunting);
-    [
-        (
-            "ringing_alpha",
-            "onset of visible ringing",
-            alpha_range,
-            r.map(|o| o.alpha),
-            None,
-            ringing_note,
-        ),
-        (
-            "ringing_frequency",
-            "ringing frequency at onset",
-            f_range,
-            r.map(|o| o.frequency_hz),
-            None,
-            f_note,
-        ),
-        (
-            "hunting_alpha",
-            "onset of sustained instability",
-            alpha_range,
-            h.map(|o| o.alpha),
-            linear.map(|l| l.0),
-            HUNTING_NOTE,
-        ),
-        (
-            "hunting_frequency",
-            "frequency at the instability",
-            f_range,
-            h.map(|o| o.frequency_hz),
-            linear.map(|l| l.1),
-            f_note,
-        ),
-    ]
-    .into_iter()
-    .map(|(key, quantity, paper_range, model, theory, note)| Row {
-        paper_range,
-        model,
-        theory,
-        note,
-        ..Row::new(
+        "visible ringing: >= 4 velocity reversals larger than 2 rad/s in the 8 s record; the criterion decides the digit (see ringing_sensitivity)";
+    let (r, h, again) = (onsets.ringing, onsets.hunting, onsets.hunting_again);
+    let stick = onsets.stick_band;
+    let row = |key: &str, quantity: &str, unit: &'static str| {
+        Row::new(
             &format!("fig9.{key}{suffix}"),
             &format!("{quantity}, {what}"),
-            if key.ends_with("alpha") { "1" } else { "Hz" },
+            unit,
         )
-    })
-    .collect()
+    };
+    vec![
+        Row {
+            paper_range: alpha_range,
+            model: r.map(|o| o.alpha),
+            note: ringing_note,
+            ..row("ringing_alpha", "onset of visible ringing", "1")
+        },
+        Row {
+            paper_range: f_range,
+            model: r.map(|o| o.frequency_hz),
+            note: f_note,
+            ..row("ringing_frequency", "ringing frequency at onset", "Hz")
+        },
+        Row {
+            paper_range: alpha_range,
+            model: h.map(|o| o.alpha),
+            theory: linear.map(|l| l.0),
+            note: HUNTING_NOTE,
+            ..row("hunting_alpha", "onset of sustained oscillation (first hunting band)", "1")
+        },
+        Row {
+            paper_range: f_range,
+            model: h.map(|o| o.frequency_hz),
+            theory: linear.map(|l| l.1),
+            note: f_note,
+            ..row("hunting_frequency", "frequency at the onset of sustained oscillation", "Hz")
+        },
+        Row {
+            model: stick.map(|b| b.0),
+            model_min: stick.map(|b| b.0),
+            model_max: stick.map(|b| b.1),
+            note: STICK_NOTE,
+            ..row(
+                "stick_band_alpha",
+                "band where the weight reverses once and sticks (model_min..model_max)",
+                "1",
+            )
+        },
+        Row {
+            model: again.map(|o| o.alpha),
+            note: "the linearly unstable weight hunts again once its growing swing no longer ends in a stick",
+            ..row("hunting_again_alpha", "onset of the hunting band above the stick band", "1")
+        },
+        Row {
+            model: again.map(|o| o.frequency_hz),
+            ..row("hunting_again_frequency", "frequency at the onset of the hunting band above the stick band", "Hz")
+        },
+    ]
+}
+
+/// Note for the stick-band rows.
+pub const STICK_NOTE: &str = "above the linear limit the growing swing carries the weight upwards; where it stops there, the Coulomb compensation keeps pushing the way it last moved (upwards), cancelling the auxiliary weight's pull, and static friction holds the weight for good";
+
+/// One α sweep of the report: its id in `alpha_bands`, the row suffix, its description, the
+/// protocol, β, the base parameters and the linear loop's limit (α, Hz).
+struct SweepCase {
+    id: &'static str,
+    suffix: &'static str,
+    what: &'static str,
+    protocol: Protocol,
+    beta: f64,
+    base: LoopParams,
+    linear: Option<(f64, f64)>,
 }
 
 /// Sec. 4.4's α sweeps: the step protocol at β = 0 and 0.5 with exact hats, and the damping
 /// protocol (no auxiliary weight) with Ĵ identified with the auxiliary weight on.
-fn sweep_rows() -> Result<Vec<Row>, ParamError> {
+fn sweep_cases() -> Vec<SweepCase> {
     let base = LoopParams::default();
     let s = SensorParams::default();
     let w = WinchParams::with_aux_weight();
     let exact = LinearMismatch::default();
-    let mut rows = Vec::new();
-    for (beta, suffix, what) in [
-        (0.0, "", "step, beta = 0"),
-        (0.5, "_beta05", "step, beta = 0.5"),
-    ] {
-        let onsets = ex::alpha_sweep(Protocol::Step, beta, &base)?;
-        let linear = theory::stability_limit(&w, &s, beta, &exact);
-        rows.extend(onset_rows(suffix, what, &onsets, linear, beta == 0.0));
-    }
     // Where the mismatch is physical: Sec. 4.2's step tests identify J with the auxiliary weight
-    // hanging; the damping tests of Sec. 4.3 run without it: Ĵ/J = 1.608e-4/1.508e-4.
+    // hanging; the damping tests of Sec. 4.3 run without it: Ĵ/J = 1.627e-4/1.527e-4.
     let jerr = w.inertia_kg_m2() / WinchParams::default().inertia_kg_m2() - 1.0;
     let mismatched = LoopParams {
         hat_errors: HatErrors {
@@ -282,38 +364,169 @@ fn sweep_rows() -> Result<Vec<Row>, ParamError> {
         },
         ..base
     };
-    let onsets = ex::alpha_sweep(Protocol::Damping, 0.0, &mismatched)?;
-    let linear = theory::stability_limit(
-        &WinchParams::default(),
-        &s,
-        0.0,
-        &LinearMismatch {
-            inertia: jerr,
-            ..exact
+    let step = |id, suffix, what, beta| SweepCase {
+        id,
+        suffix,
+        what,
+        protocol: Protocol::Step,
+        beta,
+        base,
+        linear: theory::stability_limit(&w, &s, beta, &exact),
+    };
+    vec![
+        step("step_beta0", "", "step, beta = 0", 0.0),
+        step("step_beta05", "_beta05", "step, beta = 0.5", 0.5),
+        SweepCase {
+            id: "damping_jhat_with_aux",
+            suffix: "_jhat_with_aux",
+            what: "damping, beta = 0, J_hat identified with the auxiliary weight (6.6 % high)",
+            protocol: Protocol::Damping,
+            beta: 0.0,
+            base: mismatched,
+            linear: theory::stability_limit(
+                &WinchParams::default(),
+                &s,
+                0.0,
+                &LinearMismatch {
+                    inertia: jerr,
+                    ..exact
+                },
+            ),
         },
-    );
-    let what = "damping, beta = 0, J_hat identified with the auxiliary weight (6.6 % high)";
-    rows.extend(onset_rows("_jhat_with_aux", what, &onsets, linear, true));
-    Ok(rows)
+    ]
 }
 
-/// Eq. (7) with the real sensor chain: the largest gain without visible ringing.
-fn gain_rows() -> Result<Vec<Row>, ParamError> {
-    let g = ex::max_stable_gain(&LoopParams::default())?;
-    Ok(vec![Row {
-        model: g,
-        note: "eq. (7) is eq. (16) with alpha = beta = gamma = 1 - 1/G (eq. 11): at the first ringing G (+0.5) that alpha is near 0.95, where Fig. 9 rings too. The inertia part rings through the 10 Hz filter's lag as in Fig. 9, with the current monitor's one-sample delay on top; beyond it the weight hops between sticking and ringing",
-        ..Row::new(
-            "gain_current.max_stable_gain",
-            "largest eq. (7) gain G without visible ringing (damping from 60 rad/s)",
-            "1",
-        )
-    }])
+/// The sweeps' rows and bands.
+fn sweep_rows(threads: usize) -> Result<(Vec<Row>, Vec<AlphaBands>), ParamError> {
+    let mut rows = Vec::new();
+    let mut bands = Vec::new();
+    for c in sweep_cases() {
+        let onsets = ex::alpha_sweep(c.protocol, c.beta, &c.base, c.linear.map(|l| l.0), threads)?;
+        rows.extend(onset_rows(
+            c.suffix,
+            c.what,
+            &onsets,
+            c.linear,
+            c.suffix != "_beta05",
+        ));
+        bands.push(AlphaBands {
+            id: c.id,
+            what: c.what,
+            bands: onsets.bands,
+        });
+    }
+    Ok((rows, bands))
 }
+
+/// One sweep's bands, as `reproduce --json` lists them under `alpha_bands`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AlphaBands {
+    /// `step_beta0`, `step_beta05`, `damping_jhat_with_aux`.
+    pub id: &'static str,
+    /// What the sweep runs.
+    pub what: &'static str,
+    /// Its bands in order of α.
+    pub bands: Vec<ex::Band>,
+}
+
+/// One entry of `ringing_sensitivity`: the visible-ringing onset (step, β = 0) with another
+/// swing threshold and count of reversals.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sensitivity {
+    /// The swing a reversal must exceed.
+    pub swing_rad_s: f64,
+    /// How many reversals make ringing.
+    pub reversals: usize,
+    /// The onset, to 0.001; `None` if none by α = 1.2.
+    pub alpha: Option<f64>,
+}
+
+/// The ringing onset of the step at β = 0 for swings of 1, 2, 3 rad/s and 3, 4, 5 reversals:
+/// how much the reported digit owes to the criterion.
+pub fn ringing_sensitivity(threads: usize) -> Result<Vec<Sensitivity>, ParamError> {
+    let cases: Vec<(f64, usize)> = [1.0, 2.0, 3.0]
+        .iter()
+        .flat_map(|&s| [3, 4, 5].map(|n| (s, n)))
+        .collect();
+    crate::parallel::map(&cases, threads, |&(swing, n)| {
+        ex::ringing_onset_by(Protocol::Step, 0.0, &LoopParams::default(), swing, n).map(|alpha| {
+            Sensitivity {
+                swing_rad_s: swing,
+                reversals: n,
+                alpha,
+            }
+        })
+    })
+    .into_iter()
+    .collect()
+}
+
+/// Noise seeds of the eq. (7) gain scan: the nominal seed 1 and nine more.
+pub const GAIN_SEEDS: std::ops::RangeInclusive<u64> = 1..=10;
+
+/// Eq. (7) with the real sensor chain: the largest gain without visible ringing over
+/// [`GAIN_SEEDS`] of the current monitor's noise, the ringing frequency at the first ringing
+/// gain, and eq. (13) beside it on the same grid.
+fn gain_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
+    let seeds: Vec<u64> = GAIN_SEEDS.collect();
+    let scans: Vec<ex::GainScan> = crate::parallel::map(&seeds, threads, |&seed| {
+        let mut base = LoopParams::default();
+        base.sensors.noise_seed = seed;
+        ex::gain_scan(&base, ex::GainForm::Current)
+    })
+    .into_iter()
+    .collect::<Result<_, _>>()?;
+    let spread = |f: &dyn Fn(&ex::GainScan) -> Option<f64>| {
+        let v: Vec<f64> = scans.iter().filter_map(f).collect();
+        (
+            v.iter().copied().reduce(f64::min),
+            v.iter().copied().reduce(f64::max),
+        )
+    };
+    let (g_lo, g_hi) = spread(&|s| s.max_quiet_gain);
+    let (f_lo, f_hi) = spread(&|s| s.ringing_frequency_hz);
+    let voltage = ex::gain_scan(&LoopParams::default(), ex::GainForm::Voltage)?;
+    Ok(vec![
+        Row {
+            model: scans[0].max_quiet_gain,
+            model_min: g_lo,
+            model_max: g_hi,
+            note: GAIN_NOTE,
+            ..Row::new(
+                "gain_current.max_stable_gain",
+                "largest eq. (7) gain G without visible ringing (damping from 60 rad/s; nominal noise seed, min..max over 10 seeds)",
+                "1",
+            )
+        },
+        Row {
+            model: scans[0].ringing_frequency_hz,
+            model_min: f_lo,
+            model_max: f_hi,
+            note: "the stopped weight kicked by amplified noise rings at 2-9 Hz, not at Fig. 9's filter mode",
+            ..Row::new(
+                "gain_current.ringing_frequency",
+                "ringing frequency at the first ringing eq. (7) gain (nominal seed, min..max over 10 seeds)",
+                "Hz",
+            )
+        },
+        Row {
+            model: voltage.max_quiet_gain,
+            note: "eq. (13) feeds back no measured current: no noise is amplified and no gain of the grid (up to 50) rings",
+            ..Row::new(
+                "gain_voltage.max_stable_gain",
+                "largest eq. (13) gain G without visible ringing on the same grid (50: none rings)",
+                "1",
+            )
+        },
+    ])
+}
+
+/// Note for eq. (7)'s limit.
+pub const GAIN_NOTE: &str = "noise amplification: (G - 1) multiplies the filtered current-monitor noise (0.05 A RMS), and the lagged detector's rest rule turns it into kicks of the stopped weight; which G first rings depends on the noise seed. Not Fig. 9's inertia ringing: eq. (13) at the same alpha = beta = gamma = 1 - 1/G never rings";
 
 /// Sec. 4.5's manual handling with the default hand, then the stop-ringing onset over the
 /// stated range of hands.
-fn handling_rows() -> Result<Vec<Row>, ParamError> {
+fn handling_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
     let mut rows = Vec::new();
     let hand = ex::HandModel::default();
     for (id, name, gains) in ex::handling_cases() {
@@ -338,24 +551,66 @@ fn handling_rows() -> Result<Vec<Row>, ParamError> {
             });
         }
     }
-    for h in ex::hand_range() {
-        let id = format!(
-            "handling.hand_{}kg_{}n_per_m_{}n_s_per_m.stop_ringing_alpha",
+    let hands = ex::hand_range();
+    let found = crate::parallel::map(&hands, threads, |h| {
+        let at_090 = Compensation::new(0.9, paper::HANDLING_BETA, 1.0, 1.0);
+        Ok::<_, ParamError>((ex::hand_onsets(h)?, ex::manual_handling(at_090, h)?.0))
+    });
+    let mut sec45 = 0.0;
+    for (h, result) in hands.iter().zip(found) {
+        let (onsets, at_090) = result?;
+        let limit = ex::hand_linear_limit(h).map(|l| l.0);
+        let name = format!(
+            "hand {} kg, {} N/m, {} N s/m",
             h.mass_kg, h.stiffness_n_per_m, h.damping_n_s_per_m
         );
-        rows.push(Row {
-            paper: Some(0.9),
-            model: ex::stop_ringing_alpha(&h)?,
-            note: "Sec. 4.5 felt oscillation on stopping at alpha = 0.9; null: no ringing up to alpha = 1.2. The hand's mass (unknown to J_hat) lowers the effective alpha, its damping damps the filter mode",
-            ..Row::new(
-                &id,
-                &format!(
-                    "smallest alpha (grid 0.05, beta = 0.8) ringing on stopping, hand {} kg, {} N/m, {} N s/m",
-                    h.mass_kg, h.stiffness_n_per_m, h.damping_n_s_per_m
-                ),
-                "1",
-            )
-        });
+        let key = format!(
+            "handling.hand_{}kg_{}n_per_m_{}n_s_per_m",
+            h.mass_kg, h.stiffness_n_per_m, h.damping_n_s_per_m
+        );
+        if at_090.rings_on_stopping() && !at_090.rings_while_moving() {
+            sec45 += 1.0;
+        }
+        rows.extend([
+            Row {
+                paper: Some(0.9),
+                model: onsets.stop_ringing_alpha,
+                theory: limit,
+                note: "Sec. 4.5 felt oscillation on stopping at alpha = 0.9; null: none on the grid up to 1.2; theory: the linearised loop's limit with this hand",
+                ..Row::new(
+                    &format!("{key}.stop_ringing_alpha"),
+                    &format!("smallest alpha (grid 0.30-1.20 by 0.05, beta = 0.8) ringing on stopping, {name}"),
+                    "1",
+                )
+            },
+            Row {
+                model: onsets.move_ringing_alpha,
+                theory: limit,
+                note: "Sec. 4.5 found handling stable while the weight moved; null: no oscillation while moving up to 1.2",
+                ..Row::new(
+                    &format!("{key}.move_ringing_alpha"),
+                    &format!("smallest alpha (same grid) oscillating while moving, {name}"),
+                    "1",
+                )
+            },
+            Row {
+                model: Some(at_090.peak_n),
+                ..Row::new(
+                    &format!("{key}.alpha090_peak_force"),
+                    &format!("peak hand force while moving at alpha = 0.9, beta = 0.8, {name}"),
+                    "N",
+                )
+            },
+        ]);
     }
+    rows.push(Row {
+        model: Some(sec45),
+        note: "Sec. 4.5's report at alpha = 0.9 (stable while moving, oscillating on stopping), counted over the default hand and the 8 corners of the stated ranges",
+        ..Row::new(
+            "handling.hands_stable_moving_ringing_on_stopping",
+            "hands that at alpha = 0.9 move the weight without oscillation and ring on stopping (of 9)",
+            "1",
+        )
+    });
     Ok(rows)
 }

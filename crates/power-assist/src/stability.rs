@@ -785,39 +785,10 @@ pub fn map_cells(
     points: &[(f64, f64)],
     threads: usize,
 ) -> Result<Vec<Behaviour>, ParamError> {
-    let threads = threads.clamp(1, points.len().max(1));
-    if threads == 1 {
-        return points.iter().map(|&(a, b)| map_cell(base, a, b)).collect();
-    }
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let work = || {
-        let mut done = Vec::new();
-        loop {
-            let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            let Some(&(a, b)) = points.get(k) else {
-                return done;
-            };
-            done.push((k, map_cell(base, a, b)));
-        }
-    };
-    let parts: Vec<Vec<(usize, Result<Behaviour, ParamError>)>> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..threads).map(|_| s.spawn(work)).collect();
-        handles
-            .into_iter()
-            // map_cell does not panic; were it to, the panic is the bug to see.
-            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-            .collect()
-    });
-    // Back in the order of `points` before the first error is looked for: the threads'
-    // lists are in the order each took its cells, which depends on timing.
-    let mut slots: Vec<Option<Result<Behaviour, ParamError>>> = vec![None; points.len()];
-    for (k, b) in parts.into_iter().flatten() {
-        slots[k] = Some(b);
-    }
-    slots
+    // In the order of `points`, so the first error is the first in that order, whatever the
+    // threads' timing.
+    crate::parallel::map(points, threads, |&(a, b)| map_cell(base, a, b))
         .into_iter()
-        // Every cell was taken by one thread, so no slot is empty.
-        .map(|b| b.unwrap_or(Ok(Behaviour::Stable)))
         .collect()
 }
 

@@ -54,12 +54,14 @@ fn full_viscous_compensation_keeps_falling_at_60_rad_s() {
     for alpha in [0.0, 0.4, paper::FIG8_BETA1_ALPHA_MAX] {
         let s = ex::fig8_beta1(alpha).run().unwrap();
         let dv = ex::velocity_change(&s).unwrap();
-        // The D/A's 0.55 mN m step leaves a drift of at most 0.5 rad/s over 5 s.
+        // "Does not change": within a line width of the paper's record (the reading
+        // tolerance, 5 % of 60 rad/s). The D/A's rounding of the held torque leaves a drift
+        // that depends on the offset: the report's band over offsets is about −1.2..2.3 rad/s.
         assert_abs(
             &format!("β = 1 velocity change, α = {alpha}"),
             dv,
             paper::FIG8_BETA1_VELOCITY_CHANGE_RAD_S,
-            0.5,
+            crate::READING * paper::FIG8_INITIAL_VELOCITY_RAD_S,
         );
         // "The angular velocity does not oscillate": no swing beyond 1 rad/s.
         let (lo, hi) = s.iter().fold((f64::MAX, f64::MIN), |(l, h), x| {

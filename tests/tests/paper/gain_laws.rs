@@ -99,20 +99,45 @@ fn eq7_with_ideal_sensors_is_eq16_with_one_minus_one_over_g() {
     }
 }
 
-/// With the real chain, eq. (7) rings above G = 18: 1 − 1/G = 0.946 is where Fig. 9's
-/// inertia compensation rings through the 10 Hz filter's lag, and the current monitor adds
-/// one sample of delay. The model's own value on the 0.5 grid, asserted as such.
+/// With the real chain, eq. (7)'s limit is noise amplification, not Fig. 9's ringing: (G − 1)
+/// multiplies whatever the current reading carries (the monitor's noise, the ripple's dither),
+/// and when the weight stops, the lagged detector still reports motion and (G − 1) T̂_o kicks
+/// it. So the first ringing G depends on the noise seed (the model's own values over seeds
+/// 1-10: 4.0-22.0, nominal 16.5), the ringing is faster than the filter mode's 1.5 Hz, and
+/// eq. (13), which feeds back no measured current, does not ring on the same grid at the same
+/// α = β = γ = 1 − 1/G.
 #[test]
-fn eq7_with_the_real_chain_rings_above_g_18() {
-    let g = ex::max_stable_gain(&LoopParams::default())
-        .unwrap()
-        .unwrap();
-    paper_tests::assert_abs("largest G without ringing", g, 18.0, 0.25);
-    let alpha_equivalent = 1.0 - 1.0 / (g + ex::GAIN_GRID.2);
-    paper_tests::assert_within(
-        "1 − 1/G at the first ringing gain vs Fig. 9's ringing range",
-        alpha_equivalent,
-        0.9,
-        0.95,
-    );
+fn eq7_with_the_real_chain_is_limited_by_amplified_noise() {
+    let scan = |seed: u64, form| {
+        let mut base = LoopParams::default();
+        base.sensors.noise_seed = seed;
+        ex::gain_scan(&base, form).unwrap()
+    };
+    let scans: Vec<ex::GainScan> = power_assist::report::GAIN_SEEDS
+        .map(|s| scan(s, ex::GainForm::Current))
+        .collect();
+    let gains: Vec<f64> = scans.iter().map(|s| s.max_quiet_gain.unwrap()).collect();
+    let (lo, hi) = gains
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(l, h), &g| (l.min(g), h.max(g)));
+    // A spread of a factor of several: the seed, not the loop, decides the digit.
+    assert!(hi > 3.0 * lo, "{gains:?}");
+    paper_tests::assert_abs("nominal seed", gains[0], 16.5, 0.25);
+    for s in &scans {
+        let f = s.ringing_frequency_hz.unwrap();
+        // Faster than Fig. 9's filter mode (1.5 Hz) by a third at least: the kicked weight.
+        assert!(f > 2.0, "{s:?}");
+    }
+    // Eq. (13) at the same gains: none of the grid rings, for the nominal seed and another.
+    for seed in [1, 2] {
+        let v = scan(seed, ex::GainForm::Voltage);
+        assert_eq!(v.max_quiet_gain, Some(ex::GAIN_GRID.1), "seed {seed}");
+    }
+    // Without the current monitor's noise and ripple the seed no longer matters.
+    let mut quiet = LoopParams::default();
+    quiet.sensors.current_noise_a = 0.0;
+    quiet.sensors.pwm_ripple_a = 0.0;
+    let g1 = ex::max_stable_gain(&quiet).unwrap();
+    quiet.sensors.noise_seed = 7;
+    assert_eq!(ex::max_stable_gain(&quiet).unwrap(), g1);
 }

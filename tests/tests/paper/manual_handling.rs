@@ -6,9 +6,10 @@
 //! target moves; positioning is the RMS position error while it holds still.
 //!
 //! Named deviation: with the mid-range hand (1 kg, 300 N/m, 20 N s/m) no α up to 1.2 rings on
-//! stopping; ringing at α = 0.9 needs a stiff, lightly damped grip within the stated range.
+//! stopping; where a hand of the stated range rings (a stiff or lightly damped grip), it is
+//! the hand-spring mode, and it oscillates while moving too, which the paper did not see.
 
-use paper_tests::assert_within;
+use paper_tests::{assert_abs, assert_rel, assert_within};
 use power_assist::assist::Compensation;
 use power_assist::detector::{HatErrors, Identified};
 use power_assist::experiments::{self as ex, HandModel};
@@ -82,29 +83,58 @@ fn viscous_compensation_of_80_percent_stops_the_weight_better_than_100() {
     );
 }
 
+/// "When the operator tried to stop the main weight, overshooting and oscillation took place"
+/// at α = 0.9, while the handling was stable as the weight moved. Over the stated range of
+/// hands, on a grid that starts at 0.3 (below every hand's linearised limit), the model finds
+/// no hand that does both: where a hand rings on stopping it oscillates while moving from the
+/// same α, at its hand-spring mode, near the linearised loop's limit with that hand. A named
+/// deviation: the paper's report is reproduced for no hand of the range.
 #[test]
-fn ringing_on_stopping_depends_on_the_hand() {
-    // "When the operator tried to stop the main weight, overshooting and oscillation took
-    // place" at α = 0.9. The mid-range hand never rings up to α = 1.2 (named deviation); over
-    // the stated range of hands the onset spans the paper's 0.9: a stiff, lightly damped grip
-    // rings below it, heavy or well-damped hands do not ring at all.
-    let default = ex::stop_ringing_alpha(&HandModel::default()).unwrap();
-    assert_eq!(default, None, "the mid-range hand rings at {default:?}");
-    let onsets: Vec<Option<f64>> = ex::hand_range()
-        .iter()
-        .map(|h| ex::stop_ringing_alpha(h).unwrap())
-        .collect();
-    let rung: Vec<f64> = onsets.iter().flatten().copied().collect();
-    let lowest = rung.iter().copied().fold(f64::INFINITY, f64::min);
-    assert_within("lowest onset over the range", lowest, 0.8, 0.9);
-    assert!(onsets.iter().any(Option::is_none), "{onsets:?}");
-    // The stiff, lightly damped light hand (0.5 kg, 800 N/m, 10 N s/m) rings by α = 0.9.
+fn oscillation_with_a_hand_is_the_hand_spring_mode_moving_or_stopping() {
+    let default = ex::hand_onsets(&HandModel::default()).unwrap();
+    assert_eq!(default.stop_ringing_alpha, None, "{default:?}");
+    assert_eq!(default.move_ringing_alpha, None, "{default:?}");
+    let mut ringing_hands = 0;
+    for h in ex::hand_range() {
+        let o = ex::hand_onsets(&h).unwrap();
+        // Oscillation while moving starts at or below ringing on stopping.
+        match (o.move_ringing_alpha, o.stop_ringing_alpha) {
+            (Some(m), Some(s)) => assert!(m <= s, "{h:?}: {o:?}"),
+            (None, Some(_)) => panic!("{h:?} rings on stopping only: {o:?}"),
+            _ => {}
+        }
+        if let Some(a) = o.move_ringing_alpha {
+            ringing_hands += 1;
+            // The grid's start never clips an onset.
+            assert!(a > ex::HANDLING_ALPHA_GRID.0, "{h:?}");
+            // Within 0.1 above the linearised loop's limit with the hand (grid 0.05, plus the
+            // criterion's 2 rad/s reversals needing some growth).
+            let (limit, _) = ex::hand_linear_limit(&h).unwrap();
+            assert_within(
+                &format!("onset vs linear limit, {h:?}"),
+                a,
+                limit,
+                limit + 0.1,
+            );
+        }
+        let at_090 = effort(0.9, paper::HANDLING_BETA, &h);
+        assert!(
+            !at_090.rings_on_stopping() || at_090.rings_while_moving(),
+            "Sec. 4.5's report holds for {h:?}"
+        );
+    }
+    assert!(ringing_hands >= 3, "{ringing_hands}");
+    // The stiff, light, lightly damped grip: its limit 0.556 at 3.8 Hz; at α = 0.9 it moves the
+    // weight with a peak force of about 30 N against 2.2 N for the mid-range hand.
     let stiff = HandModel {
         mass_kg: 0.5,
         stiffness_n_per_m: 800.0,
         damping_n_s_per_m: 10.0,
         ..HandModel::default()
     };
-    assert!(effort(0.9, paper::HANDLING_BETA, &stiff).rings_on_stopping());
-    assert!(!effort(0.9, paper::HANDLING_BETA, &HandModel::default()).rings_on_stopping());
+    let (limit, f) = ex::hand_linear_limit(&stiff).unwrap();
+    assert_abs("stiff hand's linear limit", limit, 0.556, 0.003);
+    assert_rel("stiff hand's mode", f, 3.83, 0.02);
+    let e = effort(0.9, paper::HANDLING_BETA, &stiff);
+    assert!(e.peak_n > 10.0 * effort(0.9, paper::HANDLING_BETA, &HandModel::default()).peak_n);
 }

@@ -102,6 +102,9 @@ pub struct Effort {
     /// Most velocity reversals in one hold by the visible-ringing criterion of Fig. 9
     /// ([`RINGING_MIN_SWING_RAD_S`]): ringing on stopping when ≥ [`RINGING_MIN_REVERSALS`].
     pub stop_reversals: usize,
+    /// Most velocity reversals in one move by the same criterion: a minimum-jerk move has none
+    /// of its own, so reversals there are an oscillation while the hand moves the weight.
+    pub move_reversals: usize,
 }
 
 impl Effort {
@@ -109,19 +112,30 @@ impl Effort {
     pub fn rings_on_stopping(&self) -> bool {
         self.stop_reversals >= RINGING_MIN_REVERSALS
     }
+
+    /// The weight oscillates while the hand moves it (Sec. 4.5 found handling stable then).
+    pub fn rings_while_moving(&self) -> bool {
+        self.move_reversals >= RINGING_MIN_REVERSALS
+    }
 }
 
-/// The most velocity reversals in any one hold (after each move), by Fig. 9's criterion.
-fn stop_reversals(hand: &HandModel, samples: &[Sample]) -> usize {
+/// The most velocity reversals in any one hold (after each move, `after_move`) or in any one
+/// move, by Fig. 9's criterion.
+fn phase_reversals(hand: &HandModel, samples: &[Sample], after_move: bool) -> usize {
+    let (offset, length) = if after_move {
+        (hand.move_s, hand.hold_s)
+    } else {
+        (0.0, hand.move_s)
+    };
     (0..2 * hand.cycles as usize)
         .map(|i| {
-            let t0 = i as f64 * (hand.move_s + hand.hold_s) + hand.move_s;
-            let hold: Vec<Sample> = samples
+            let t0 = i as f64 * (hand.move_s + hand.hold_s) + offset;
+            let part: Vec<Sample> = samples
                 .iter()
-                .filter(|s| s.t_s >= t0 && s.t_s < t0 + hand.hold_s)
+                .filter(|s| s.t_s >= t0 && s.t_s < t0 + length)
                 .copied()
                 .collect();
-            reversals(&hold, RINGING_MIN_SWING_RAD_S).len()
+            reversals(&part, RINGING_MIN_SWING_RAD_S).len()
         })
         .max()
         .unwrap_or(0)
@@ -173,7 +187,8 @@ pub fn manual_handling(
         err = err.max(e.abs());
         samples.push(s);
     }
-    let stop_reversals = stop_reversals(hand, &samples);
+    let stop_reversals = phase_reversals(hand, &samples, true);
+    let move_reversals = phase_reversals(hand, &samples, false);
     Ok((
         Effort {
             peak_n: peak,
@@ -181,6 +196,7 @@ pub fn manual_handling(
             max_tracking_error_m: err,
             hold_error_rms_m: (hold_sq / n_hold.max(1) as f64).sqrt(),
             stop_reversals,
+            move_reversals,
         },
         samples,
     ))
@@ -217,22 +233,67 @@ pub fn handling_cases() -> [(&'static str, &'static str, Compensation); 5] {
     ]
 }
 
-/// α grid on which [`stop_ringing_alpha`] looks for ringing on stopping.
-pub const HANDLING_ALPHA_GRID: (f64, f64, f64) = (0.80, 1.20, 0.05);
+/// α grid on which [`hand_onsets`] looks for ringing on stopping and while moving: from 0.30,
+/// below the linearised limit of the stiffest, lightest, least damped hand of the stated
+/// ranges (0.56), so that no hand's onset is clipped by the grid's start.
+pub const HANDLING_ALPHA_GRID: (f64, f64, f64) = (0.30, 1.20, 0.05);
 
-/// The smallest α of [`HANDLING_ALPHA_GRID`] (β = 0.8, γ = δ = 1) at which this hand, moving
-/// the weight as [`HandModel`] does, makes it ring on stopping; `None` if none does.
-pub fn stop_ringing_alpha(hand: &HandModel) -> Result<Option<f64>, ParamError> {
+/// Where one hand's handling starts to oscillate, on [`HANDLING_ALPHA_GRID`] (β = 0.8,
+/// γ = δ = 1); `None` where no α of the grid does.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandOnsets {
+    /// The smallest α at which the weight rings on stopping ([`Effort::rings_on_stopping`]).
+    pub stop_ringing_alpha: Option<f64>,
+    /// The smallest α at which it oscillates while moving ([`Effort::rings_while_moving`]).
+    pub move_ringing_alpha: Option<f64>,
+}
+
+/// Both onsets of one hand, scanning up the grid until both are found.
+pub fn hand_onsets(hand: &HandModel) -> Result<HandOnsets, ParamError> {
     let (lo, hi, step) = HANDLING_ALPHA_GRID;
     let n = ((hi - lo) / step).round() as usize;
+    let mut found = HandOnsets {
+        stop_ringing_alpha: None,
+        move_ringing_alpha: None,
+    };
     for k in 0..=n {
-        let alpha = (lo + step * k as f64).min(hi);
+        // On the grid to 1e-9, so that 0.9 is 0.9.
+        let alpha = ((lo + step * k as f64).min(hi) * 1e9).round() / 1e9;
         let gains = Compensation::new(alpha, paper::HANDLING_BETA, 1.0, 1.0);
-        if manual_handling(gains, hand)?.0.rings_on_stopping() {
-            return Ok(Some(alpha));
+        let (e, _) = manual_handling(gains, hand)?;
+        if found.stop_ringing_alpha.is_none() && e.rings_on_stopping() {
+            found.stop_ringing_alpha = Some(alpha);
+        }
+        if found.move_ringing_alpha.is_none() && e.rings_while_moving() {
+            found.move_ringing_alpha = Some(alpha);
+        }
+        if found.stop_ringing_alpha.is_some() && found.move_ringing_alpha.is_some() {
+            break;
         }
     }
-    Ok(None)
+    Ok(found)
+}
+
+/// The smallest α of [`HANDLING_ALPHA_GRID`] at which this hand makes the weight ring on
+/// stopping ([`hand_onsets`]).
+pub fn stop_ringing_alpha(hand: &HandModel) -> Result<Option<f64>, ParamError> {
+    Ok(hand_onsets(hand)?.stop_ringing_alpha)
+}
+
+/// The linearised loop's α limit (β = 0.8) with this hand holding the weight, and the
+/// frequency of the mode that crosses: where the hand-spring mode goes unstable.
+pub fn hand_linear_limit(hand: &HandModel) -> Option<(f64, f64)> {
+    let params = LoopParams::default();
+    let l = crate::stability::LinearLoop {
+        hand: Some(crate::stability::HandImpedance {
+            mass_kg: hand.mass_kg,
+            stiffness_n_per_m: hand.stiffness_n_per_m,
+            damping_n_s_per_m: hand.damping_n_s_per_m,
+        }),
+        ..crate::stability::LinearLoop::of(&params, 0.0, paper::HANDLING_BETA)
+    };
+    let c = crate::stability::alpha_limit(&l).ok()??;
+    Some((c.alpha, c.frequency_hz))
 }
 
 /// The hands the handling results are shown over: the default, then every corner of the stated

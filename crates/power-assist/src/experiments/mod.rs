@@ -9,9 +9,9 @@ mod sweep;
 
 // The experiments' API in one place; each item lives in the module of its job.
 pub use handling::{
-    hand_range, handling_cases, manual_handling, stop_ringing_alpha, Effort, HandModel,
-    HANDLING_ALPHA_GRID, HAND_DAMPING_RANGE_N_S_PER_M, HAND_MASS_RANGE_KG,
-    HAND_STIFFNESS_RANGE_N_PER_M,
+    hand_linear_limit, hand_onsets, hand_range, handling_cases, manual_handling,
+    stop_ringing_alpha, Effort, HandModel, HandOnsets, HANDLING_ALPHA_GRID,
+    HAND_DAMPING_RANGE_N_S_PER_M, HAND_MASS_RANGE_KG, HAND_STIFFNESS_RANGE_N_PER_M,
 };
 pub use metrics::{
     decay_time_constant, final_velocity, first_order_initial_rate, first_time_at_or_above,
@@ -23,9 +23,11 @@ pub use presets::{
     fig7, fig8, fig8_beta1, fig9, gravity_only, preset, presets, Figure, Preset, Readout, PRESETS,
 };
 pub use sweep::{
-    alpha_sweep, hunting, max_stable_gain, reversal_frequency, reversals, reversals_of, ringing,
-    Onset, Onsets, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS,
-    RINGING_MIN_SWING_RAD_S, SWEEP_GRID, SWEEP_RESOLUTION, SWEEP_RUN_S,
+    alpha_sweep, gain_scan, hunting, max_stable_gain, regime, reversal_frequency, reversals,
+    reversals_of, ringing, ringing_onset_by, sticks, Band, GainForm, GainScan, Onset, Onsets,
+    Regime, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S,
+    STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH, SWEEP_DENSE_STEP, SWEEP_GRID, SWEEP_RESOLUTION,
+    SWEEP_RUN_S,
 };
 
 use crate::assist::{AssistLaw, Compensation};
@@ -136,16 +138,34 @@ impl Scenario {
         run(self.params, Hand::Free, self.duration_s)
     }
 
-    /// The quantisation band of a metric: its range over the nominal run and the runs with the
-    /// D/A offset at each of [`BAND_OFFSETS_LSB`]. `None` where a run has no value.
+    /// The same scenario on a rig whose D/A has this offset (in LSB) and which was calibrated
+    /// through it: J and F_b solved again so that its own Fig. 7(a) reads 61 and 28
+    /// ([`crate::calibration::calibrate`]). The scenario's weights, friction and hats' errors
+    /// are kept.
+    pub fn recalibrated(&self, offset_lsb: f64) -> Result<Self, ParamError> {
+        let mut sc = *self;
+        sc.params.sensors.dac_offset_lsb = offset_lsb;
+        crate::calibration::calibrate(&sc.params.sensors)?.apply(&mut sc.params.winch);
+        Ok(sc)
+    }
+
+    /// The scenario and its [`Self::recalibrated`] copies at each of [`BAND_OFFSETS_LSB`]:
+    /// the runs a quantisation band is taken over.
+    pub fn band_scenarios(&self) -> Result<Vec<Self>, ParamError> {
+        std::iter::once(Ok(*self))
+            .chain(BAND_OFFSETS_LSB.iter().map(|&o| self.recalibrated(o)))
+            .collect()
+    }
+
+    /// The quantisation band of a metric: its range over [`Self::band_scenarios`], the nominal
+    /// run and the runs of the rig calibrated through a D/A offset at each of
+    /// [`BAND_OFFSETS_LSB`]. `None` where a run has no value.
     pub fn quantisation_band(
         &self,
         metric: impl Fn(&[Sample]) -> Option<f64>,
     ) -> Result<Option<(f64, f64)>, ParamError> {
         let mut range: Option<(f64, f64)> = None;
-        for offset in std::iter::once(0.0).chain(BAND_OFFSETS_LSB) {
-            let mut sc = *self;
-            sc.params.sensors.dac_offset_lsb = offset;
+        for sc in self.band_scenarios()? {
             let Some(v) = metric(&sc.run()?) else {
                 return Ok(None);
             };
@@ -157,7 +177,9 @@ impl Scenario {
 
 /// The D/A offsets (in LSB) over which a quantisation band is taken, besides the nominal 0: a
 /// trimmed converter's offset lies within ±½ LSB, which shifts every D/A level by as much, so a
-/// steady state that sits on one D/A level moves across its whole band.
+/// steady state that sits on one D/A level moves across its whole band. Each offset's rig is
+/// calibrated through its own D/A ([`Scenario::recalibrated`]), as the paper's rig was
+/// calibrated through its one converter.
 pub const BAND_OFFSETS_LSB: [f64; 4] = [-0.5, -0.25, 0.25, 0.5];
 
 /// Longest record [`run`] makes (a minute of samples is 230,000 rows).

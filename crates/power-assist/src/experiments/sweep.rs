@@ -89,11 +89,91 @@ pub fn hunting(samples: &[Sample]) -> Option<f64> {
 pub const HUNTING_MIN_AMPLITUDE_RAD_S: f64 = 1.0;
 /// Length of each run of the α sweep.
 pub const SWEEP_RUN_S: f64 = 8.0;
-/// The α sweep's grid: from 0.60 to 1.20 in steps of 0.02; an onset is then refined between
-/// its grid point and the one below by bisection to [`SWEEP_RESOLUTION`].
+/// The α sweep's coarse grid: from 0.60 to 1.20 in steps of 0.02.
 pub const SWEEP_GRID: (f64, f64, f64) = (0.60, 1.20, 0.02);
-/// Resolution of a refined onset.
+/// Around the linear loop's α limit the regimes change within a few thousandths (a hunting
+/// band 0.005 wide at β = 0), so the sweep also scans this far on either side of it ...
+pub const SWEEP_DENSE_HALF_WIDTH: f64 = 0.06;
+/// ... on this finer grid, narrower than any band the model shows there.
+pub const SWEEP_DENSE_STEP: f64 = 0.002;
+/// Wherever two neighbouring points of the scan differ in [`Regime`], the sweep bisects
+/// between them down to this resolution.
 pub const SWEEP_RESOLUTION: f64 = 1e-3;
+/// A weight at rest (recorded velocity within one 12-bit A/D step of 0.032 rad/s) over this
+/// last part of the record is held by static friction.
+pub const STICK_MIN_S: f64 = 1.0;
+
+/// What an 8 s Fig. 9 record does at one α: the classes the sweep separates into bands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Regime {
+    /// No visible ringing ([`ringing`] fails) and the weight still moves or settled.
+    Settles,
+    /// Visible ringing that dies out: [`ringing`] but not [`hunting`].
+    Rings,
+    /// Step protocol: the weight reversed (fewer times than ringing needs) and is at rest for
+    /// the last [`STICK_MIN_S`] although the auxiliary weight pulls: static friction holds it
+    /// (see [`sticks`]).
+    Sticks,
+    /// Sustained oscillation: [`hunting`].
+    Hunts,
+}
+
+impl Regime {
+    /// Its name in the JSON and the docs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Settles => "settles",
+            Self::Rings => "rings",
+            Self::Sticks => "sticks",
+            Self::Hunts => "hunts",
+        }
+    }
+}
+
+/// The weight reversed (one [`reversals`] of more than [`RINGING_MIN_SWING_RAD_S`]) and the
+/// recorded velocity stayed within one A/D step of zero over the last [`STICK_MIN_S`]. In the
+/// step protocol above the linear limit this is a trap: the growing swing carries the weight
+/// upwards, and when it stops there the Coulomb compensation keeps pushing the way it last
+/// moved (upwards, docs/modelling.md), cancelling the auxiliary weight's pull, so nothing is
+/// left to overcome static friction.
+pub fn sticks(samples: &[Sample]) -> bool {
+    let Some(end) = samples.last().map(|s| s.t_s) else {
+        return false;
+    };
+    let still = samples
+        .iter()
+        .filter(|s| s.t_s >= end - STICK_MIN_S)
+        .all(|s| s.omega_meas_rad_s.abs() < 2.0 * paper::AD_VELOCITY_LIMIT_RAD_S / 4096.0);
+    end >= STICK_MIN_S && still && !reversals(samples, RINGING_MIN_SWING_RAD_S).is_empty()
+}
+
+/// Classifies a record of this protocol: hunts, else rings, else sticks (the step protocol
+/// only: in the damping protocol nothing drives the weight, and at rest is where it settles),
+/// else settles; with the frequency of the oscillation for the two that have one.
+pub fn regime(samples: &[Sample], protocol: Protocol) -> (Regime, Option<f64>) {
+    if let Some(f) = hunting(samples) {
+        (Regime::Hunts, Some(f))
+    } else if let Some(f) = ringing(samples) {
+        (Regime::Rings, Some(f))
+    } else if protocol == Protocol::Step && sticks(samples) {
+        (Regime::Sticks, None)
+    } else {
+        (Regime::Settles, None)
+    }
+}
+
+/// A run of neighbouring α with one regime.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// The regime.
+    pub regime: Regime,
+    /// Its first α (to [`SWEEP_RESOLUTION`] where the regime below differs).
+    pub from_alpha: f64,
+    /// Its last α.
+    pub to_alpha: f64,
+    /// The oscillation's frequency at `from_alpha`, for ringing and hunting.
+    pub frequency_hz: Option<f64>,
+}
 
 /// The onset of one criterion found by the sweep.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -104,37 +184,100 @@ pub struct Onset {
     pub frequency_hz: f64,
 }
 
-/// Both onsets of one sweep; `None` where the grid's largest α does not meet the criterion.
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// What one sweep found: its bands over the whole grid, in order of α, and the onsets read
+/// from them.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Onsets {
-    /// Visible ringing ([`ringing`]).
+    /// Every band, from the grid's first α to its last.
+    pub bands: Vec<Band>,
+    /// Visible ringing: the first band that meets [`ringing`] (rings or hunts).
     pub ringing: Option<Onset>,
-    /// Sustained instability ([`hunting`]).
+    /// Sustained instability: the first band that hunts.
     pub hunting: Option<Onset>,
+    /// The first band, after that, where the weight reverses and sticks: (first α, last α).
+    pub stick_band: Option<(f64, f64)>,
+    /// The hunting band after the stick band.
+    pub hunting_again: Option<Onset>,
 }
 
-/// Which criterion a sweep refines.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Criterion {
-    Ringing,
-    Hunting,
+impl Onsets {
+    fn from_bands(bands: Vec<Band>) -> Self {
+        let onset = |b: &Band| {
+            b.frequency_hz.map(|f| Onset {
+                alpha: b.from_alpha,
+                frequency_hz: f,
+            })
+        };
+        let ringing = bands
+            .iter()
+            .find(|b| matches!(b.regime, Regime::Rings | Regime::Hunts))
+            .and_then(onset);
+        let first_hunt = bands.iter().position(|b| b.regime == Regime::Hunts);
+        let stick =
+            first_hunt.and_then(|h| (h..bands.len()).find(|&i| bands[i].regime == Regime::Sticks));
+        let hunting_again = stick.and_then(|s| {
+            bands[s..]
+                .iter()
+                .find(|b| b.regime == Regime::Hunts)
+                .and_then(onset)
+        });
+        Self {
+            ringing,
+            hunting: first_hunt.and_then(|h| onset(&bands[h])),
+            stick_band: stick.map(|s| (bands[s].from_alpha, bands[s].to_alpha)),
+            hunting_again,
+            bands,
+        }
+    }
 }
 
 /// The α sweep of Sec. 4.4 for one protocol (Fig. 9's step or damping), this β (γ = δ = 1)
-/// and these base parameters (sensors, hats, torque source). The sweep is not monotonic (the
-/// weight can reverse and stick between hunting bands), so each onset is found by a scan on
-/// [`SWEEP_GRID`] and refined only between the first grid point that meets it and the one below.
-pub fn alpha_sweep(protocol: Protocol, beta: f64, base: &LoopParams) -> Result<Onsets, ParamError> {
+/// and these base parameters (sensors, hats, torque source). The regimes are not monotonic in
+/// α (the weight can reverse and stick between hunting bands), so every α of [`SWEEP_GRID`]
+/// and of the dense grid around `linear_limit` (± [`SWEEP_DENSE_HALF_WIDTH`] on
+/// [`SWEEP_DENSE_STEP`]) is classified by [`regime`], and every pair of neighbours that differ
+/// is bisected to [`SWEEP_RESOLUTION`]. The runs go on up to `threads` threads (1 on the
+/// page); the result does not depend on the count.
+pub fn alpha_sweep(
+    protocol: Protocol,
+    beta: f64,
+    base: &LoopParams,
+    linear_limit: Option<f64>,
+    threads: usize,
+) -> Result<Onsets, ParamError> {
     let sweep = Sweep {
         protocol,
         beta,
         base,
+        threads,
     };
-    let first = sweep.scan()?;
-    Ok(Onsets {
-        ringing: sweep.refine(Criterion::Ringing, first[0])?,
-        hunting: sweep.refine(Criterion::Hunting, first[1])?,
-    })
+    let mut grid = grid_points(SWEEP_GRID);
+    if let Some(l) = linear_limit {
+        let (lo, hi) = (l - SWEEP_DENSE_HALF_WIDTH, l + SWEEP_DENSE_HALF_WIDTH);
+        let k0 = (lo / SWEEP_DENSE_STEP).ceil();
+        let k1 = (hi / SWEEP_DENSE_STEP).floor();
+        grid.extend(
+            (k0 as i64..=k1 as i64)
+                .map(|k| snap(k as f64 * SWEEP_DENSE_STEP))
+                .filter(|a| (SWEEP_GRID.0..=SWEEP_GRID.1).contains(a)),
+        );
+    }
+    grid.sort_by(f64::total_cmp);
+    grid.dedup();
+    Ok(Onsets::from_bands(sweep.bands(grid)?))
+}
+
+/// The points lo, lo + step, … hi of a grid, each to 1e-9.
+fn grid_points((lo, hi, step): (f64, f64, f64)) -> Vec<f64> {
+    let n = ((hi - lo) / step).round() as usize;
+    (0..=n)
+        .map(|k| snap((lo + step * k as f64).min(hi)))
+        .collect()
+}
+
+/// α to 1e-9, so that points of two grids that are the same number are one point.
+fn snap(alpha: f64) -> f64 {
+    (alpha * 1e9).round() / 1e9
 }
 
 /// One α sweep's set-up: the protocol, β and the base parameters every run shares.
@@ -142,19 +285,11 @@ struct Sweep<'a> {
     protocol: Protocol,
     beta: f64,
     base: &'a LoopParams,
+    threads: usize,
 }
 
-impl Criterion {
-    const BOTH: [Self; 2] = [Self::Ringing, Self::Hunting];
-
-    /// The criterion's frequency if the record meets it.
-    fn test(self, s: &[Sample]) -> Option<f64> {
-        match self {
-            Self::Ringing => ringing(s),
-            Self::Hunting => hunting(s),
-        }
-    }
-}
+/// One classified α.
+type Point = (f64, Regime, Option<f64>);
 
 impl Sweep<'_> {
     /// The record at this α (γ = δ = 1).
@@ -175,58 +310,75 @@ impl Sweep<'_> {
         run(params, Hand::Free, SWEEP_RUN_S)
     }
 
-    /// The first grid point (and its frequency) that meets each criterion, scanning up.
-    fn scan(&self) -> Result<[Option<(f64, f64)>; 2], ParamError> {
-        let (lo, hi, step) = SWEEP_GRID;
-        let n = ((hi - lo) / step).round() as usize;
-        let mut first: [Option<(f64, f64)>; 2] = [None, None];
-        for k in 0..=n {
-            let alpha = (lo + step * k as f64).min(hi);
-            let s = self.run_at(alpha)?;
-            for (slot, c) in first.iter_mut().zip(Criterion::BOTH) {
-                if slot.is_none() {
-                    *slot = c.test(&s).map(|f| (alpha, f));
-                }
-            }
-            if first.iter().all(Option::is_some) {
-                break;
-            }
-        }
-        Ok(first)
+    /// Each α classified, in order, on up to `threads` threads.
+    fn classify(&self, alphas: &[f64]) -> Result<Vec<Point>, ParamError> {
+        let one = |a: f64| {
+            self.run_at(a)
+                .map(|s| regime(&s, self.protocol))
+                .map(|(r, f)| (a, r, f))
+        };
+        crate::parallel::map(alphas, self.threads, |&a| one(a))
+            .into_iter()
+            .collect()
     }
 
-    /// Bisection between a grid point that meets the criterion and the one below, to
-    /// [`SWEEP_RESOLUTION`].
-    fn refine(&self, c: Criterion, found: Option<(f64, f64)>) -> Result<Option<Onset>, ParamError> {
-        let Some((mut top, mut f_top)) = found else {
-            return Ok(None);
-        };
-        let (lo, _, step) = SWEEP_GRID;
-        if top > lo {
-            let mut bottom = top - step;
-            while top - bottom > SWEEP_RESOLUTION {
-                let mid = 0.5 * (bottom + top);
-                match c.test(&self.run_at(mid)?) {
-                    Some(f) => (top, f_top) = (mid, f),
-                    None => bottom = mid,
-                }
+    /// The grid classified, then every change of regime between neighbours bisected to
+    /// [`SWEEP_RESOLUTION`], merged into bands.
+    fn bands(&self, grid: Vec<f64>) -> Result<Vec<Band>, ParamError> {
+        let mut points = self.classify(&grid)?;
+        loop {
+            let mids: Vec<f64> = points
+                .windows(2)
+                .filter(|w| w[0].1 != w[1].1 && w[1].0 - w[0].0 > SWEEP_RESOLUTION + 1e-9)
+                .map(|w| snap(0.5 * (w[0].0 + w[1].0)))
+                .collect();
+            if mids.is_empty() {
+                break;
+            }
+            points.extend(self.classify(&mids)?);
+            points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        let mut bands: Vec<Band> = Vec::new();
+        for (alpha, regime, frequency_hz) in points {
+            match bands.last_mut() {
+                Some(b) if b.regime == regime => b.to_alpha = alpha,
+                _ => bands.push(Band {
+                    regime,
+                    from_alpha: alpha,
+                    to_alpha: alpha,
+                    frequency_hz,
+                }),
             }
         }
-        Ok(Some(Onset {
-            alpha: top,
-            frequency_hz: f_top,
-        }))
+        Ok(bands)
     }
 }
 
 /// The grid of the eq. (7) gain scan: G from 1.5 to 50 in steps of 0.5.
 pub const GAIN_GRID: (f64, f64, f64) = (1.5, 50.0, 0.5);
 
-/// The largest constant gain G of eq. (7) (current detection, Fig. 3) that runs without
-/// visible ringing: the damping protocol of Sec. 4.3 (60 rad/s, no auxiliary weight) at each G
-/// of [`GAIN_GRID`], judged by [`ringing`]; the G just below the first that rings. `None` if
-/// the grid's first G rings; the grid's end if none does.
-pub fn max_stable_gain(base: &LoopParams) -> Result<Option<f64>, ParamError> {
+/// Which constant-gain law a gain scan runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GainForm {
+    /// Eq. (7), current detection (Fig. 3): the measured current is fed back through (G − 1).
+    Current,
+    /// Eq. (13), voltage command (Fig. 4): no measured current in the loop.
+    Voltage,
+}
+
+/// What a gain scan found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GainScan {
+    /// The G just below the first that rings; `None` if the grid's first G rings, the grid's
+    /// end if none does.
+    pub max_quiet_gain: Option<f64>,
+    /// The ringing frequency at the first G that rings.
+    pub ringing_frequency_hz: Option<f64>,
+}
+
+/// The constant-gain law of this form (eq. 7 or 13) run on the damping protocol of Sec. 4.3
+/// (60 rad/s, no auxiliary weight, 3 s) at each G of [`GAIN_GRID`], judged by [`ringing`].
+pub fn gain_scan(base: &LoopParams, form: GainForm) -> Result<GainScan, ParamError> {
     let (lo, hi, step) = GAIN_GRID;
     let n = ((hi - lo) / step).round() as usize;
     let mut last_quiet = None;
@@ -234,15 +386,73 @@ pub fn max_stable_gain(base: &LoopParams) -> Result<Option<f64>, ParamError> {
         let gain = (lo + step * k as f64).min(hi);
         let params = LoopParams {
             winch: WinchParams::default(),
-            law: AssistLaw::GainCurrent { gain },
+            law: match form {
+                GainForm::Current => AssistLaw::GainCurrent { gain },
+                GainForm::Voltage => AssistLaw::GainVoltage { gain },
+            },
             initial_theta_rad: START_THETA_RAD,
             initial_omega_rad_s: paper::FIG8_INITIAL_VELOCITY_RAD_S,
             ..*base
         };
-        if ringing(&run(params, Hand::Free, 3.0)?).is_some() {
-            return Ok(last_quiet);
+        if let Some(f) = ringing(&run(params, Hand::Free, 3.0)?) {
+            return Ok(GainScan {
+                max_quiet_gain: last_quiet,
+                ringing_frequency_hz: Some(f),
+            });
         }
         last_quiet = Some(gain);
     }
-    Ok(last_quiet)
+    Ok(GainScan {
+        max_quiet_gain: last_quiet,
+        ringing_frequency_hz: None,
+    })
+}
+
+/// The largest constant gain G of eq. (7) (current detection, Fig. 3) that runs without
+/// visible ringing ([`gain_scan`] with [`GainForm::Current`]).
+pub fn max_stable_gain(base: &LoopParams) -> Result<Option<f64>, ParamError> {
+    Ok(gain_scan(base, GainForm::Current)?.max_quiet_gain)
+}
+
+/// The visible-ringing onset under another criterion: the smallest α (to
+/// [`SWEEP_RESOLUTION`]) whose record has at least `reversals` reversals with swings back of
+/// more than `swing_rad_s`, scanned up [`SWEEP_GRID`] and bisected between the first grid point
+/// that meets it and the one below. `None` if none by the grid's end.
+pub fn ringing_onset_by(
+    protocol: Protocol,
+    beta: f64,
+    base: &LoopParams,
+    swing_rad_s: f64,
+    reversals_needed: usize,
+) -> Result<Option<f64>, ParamError> {
+    let sweep = Sweep {
+        protocol,
+        beta,
+        base,
+        threads: 1,
+    };
+    let meets = |alpha: f64| -> Result<bool, ParamError> {
+        Ok(reversals(&sweep.run_at(alpha)?, swing_rad_s).len() >= reversals_needed)
+    };
+    let grid = grid_points(SWEEP_GRID);
+    let Some(k) = (0..grid.len()).try_fold(None, |found, k| match found {
+        Some(_) => Ok(found),
+        None => meets(grid[k]).map(|m| m.then_some(k)),
+    })?
+    else {
+        return Ok(None);
+    };
+    let mut top = grid[k];
+    if k > 0 {
+        let mut bottom = grid[k - 1];
+        while top - bottom > SWEEP_RESOLUTION + 1e-9 {
+            let mid = snap(0.5 * (bottom + top));
+            if meets(mid)? {
+                top = mid;
+            } else {
+                bottom = mid;
+            }
+        }
+    }
+    Ok(Some(top))
 }
