@@ -57,7 +57,7 @@ async function open(context, url, { screen = 'winch' } = {}) {
 function assertFig7a(rows) {
   const rate = rows.find((r) => r.quantity === 'initial rate');
   const vel = rows.find((r) => r.quantity === 'final velocity');
-  // The native run's nominal values are 61.8 and 28.3; 5 % is the page tests' tolerance.
+  // The native run's nominal values are 61.0 and 28.0; 5 % is the page tests' tolerance.
   assert.ok(Math.abs(rate.live - 61) < 0.05 * 61, `initial rate ${rate.live}`);
   assert.ok(Math.abs(vel.live - 28) < 0.05 * 28, `final velocity ${vel.live}`);
 }

@@ -64,7 +64,7 @@ async function steadyVelocityWithKey(page) {
 
 test('viscous compensation: a constant push reaches a higher steady velocity with β on', async () => {
   const { page, context } = await openPage(browser, server.url);
-  // Default: α = 0, β = 0, γ = δ = 1; the key pushes 1 N (0.01 N m): θ̇ = 0.01/F_b = 28.5 rad/s.
+  // Default: α = 0, β = 0, γ = δ = 1; the key pushes 1 N (0.01 N m): θ̇ = 0.01/F_b = 28.2 rad/s.
   await page.click('#reset');
   const off = await steadyVelocityWithKey(page);
   await page.fill('#beta', '0.5');
@@ -73,7 +73,7 @@ test('viscous compensation: a constant push reaches a higher steady velocity wit
   const on = await steadyVelocityWithKey(page);
   await shot(page, '03-beta-on');
   // Eq. (25): halving (1 − β) F_b doubles the velocity; within 10 % (filter lag, D/A steps).
-  assert.ok(Math.abs(off - 28.5) < 0.1 * 28.5, `β off: ${off}`);
+  assert.ok(Math.abs(off - 28.2) < 0.1 * 28.2, `β off: ${off}`);
   assert.ok(Math.abs(on / off - 2) < 0.2, `β on: ${on} vs ${off}`);
   await context.close();
 });
@@ -104,7 +104,7 @@ test('the Fig. 7(a) preset shows 61 rad/s² and 28 rad/s within the native toler
   assert.ok(Math.abs(vel.live - 28) < 0.05 * 28, `final velocity ${vel.live}`);
   const cells = await page.locator('#preset-report tbody tr').first().locator('td').allTextContents();
   assert.match(cells[1], /^61.*\(calibration\)/);
-  // Fig. 7(a) calibrates J and F_b; its D/A band holds the paper's numbers, as reproduce's does.
+  // Fig. 7(a) calibrates J and F_b; its D/A band, calibrated again at each offset, holds the paper's numbers, as reproduce's does.
   assert.equal(rate.role, 'input');
   assert.ok(rate.band[0] <= 61 && 61 <= rate.band[1], `band ${rate.band}`);
   assert.ok(vel.band[0] <= 28 && 28 <= vel.band[1], `band ${vel.band}`);

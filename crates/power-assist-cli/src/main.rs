@@ -1,6 +1,6 @@
 //! `power-assist`: the native front end of Power Assist Lab.
 //!
-//! - `power-assist reproduce [--json] [--svg DIR]`: the paper-versus-model table of Sec. 4,
+//! - `power-assist reproduce [--json | --markdown] [--svg DIR]`: the paper-versus-model table of Sec. 4,
 //!   and SVG figures in the manner of Figs. 7, 8 and 9.
 //! - `power-assist simulate [flags]`: one configuration, CSV on standard output.
 //! - `power-assist stability [flags] [--json]`: the linearised loop's modes, α limit and
@@ -24,7 +24,7 @@ use std::process::ExitCode;
 use power_assist::error::echo;
 use power_assist::report::{self, Row};
 
-const USAGE: &str = "usage: power-assist reproduce [--json] [--svg DIR] | simulate [--help] | stability [--help] | stability-map [--help] | estimators [--help] | identify [--help] | inverse-dynamics";
+const USAGE: &str = "usage: power-assist reproduce [--json | --markdown] [--svg DIR] | simulate [--help] | stability [--help] | stability-map [--help] | estimators [--help] | identify [--help] | inverse-dynamics";
 
 fn main() -> ExitCode {
     let args = match arguments() {
@@ -87,11 +87,13 @@ fn fail(msg: &str, code: u8) -> ExitCode {
 
 fn reproduce(args: &[String]) -> Result<String, String> {
     let mut json = false;
+    let mut markdown = false;
     let mut svg_dir = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--json" => json = true,
+            "--markdown" => markdown = true,
             "--svg" => {
                 svg_dir = Some(
                     it.next()
@@ -99,14 +101,20 @@ fn reproduce(args: &[String]) -> Result<String, String> {
                         .clone(),
                 )
             }
-            other => return Err(format!("reproduce: unknown flag '{}'; valid: --json, --svg DIR", echo(other))),
+            other => return Err(format!("reproduce: unknown flag '{}'; valid: --json, --markdown, --svg DIR", echo(other))),
         }
     }
     let rep = report::reproduce().map_err(|e| e.to_string())?;
     if let Some(dir) = &svg_dir {
         figures::write_svgs(&rep, std::path::Path::new(dir))?;
     }
-    Ok(if json { to_json(&rep) } else { to_table(&rep) })
+    Ok(if json {
+        to_json(&rep)
+    } else if markdown {
+        to_markdown(&rep.rows)
+    } else {
+        to_table(&rep)
+    })
 }
 
 fn num(v: Option<f64>) -> String {
@@ -221,6 +229,39 @@ fn band_cell(r: &Row) -> String {
     }
 }
 
+/// The deviation column: "input" for a calibration input, else the relative deviation.
+fn deviation_cell(r: &Row) -> String {
+    match r.role {
+        power_assist::experiments::Role::Input => "input".to_string(),
+        _ => r
+            .relative_deviation()
+            .map_or_else(|| "-".to_string(), |d| format!("{:+.1}%", 100.0 * d)),
+    }
+}
+
+/// README's table: `| experiment | quantity | role | paper | model | band | theory | unit |
+/// deviation |`, one row per report row.
+fn to_markdown(rows: &[Row]) -> String {
+    let mut out = String::from(
+        "| experiment | quantity | role | paper | model | band | theory | unit | deviation |\n|---|---|---|---:|---:|---:|---:|---|---:|\n",
+    );
+    for r in rows {
+        out.push_str(&format!(
+            "| `{}` | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+            r.id,
+            r.quantity,
+            r.role.name(),
+            paper_cell(r),
+            cell(r.model),
+            band_cell(r),
+            cell(r.theory),
+            r.unit,
+            deviation_cell(r)
+        ));
+    }
+    out
+}
+
 fn to_table(rep: &report::Reproduction) -> String {
     let rows = &rep.rows;
     let line =
@@ -233,18 +274,13 @@ fn to_table(rep: &report::Reproduction) -> String {
         "role",
         "paper",
         "model",
-        "D/A band",
+        "band",
         "theory",
         "unit",
         "deviation",
     );
     for r in rows {
-        let dev = match r.role {
-            power_assist::experiments::Role::Input => "input".to_string(),
-            _ => r
-                .relative_deviation()
-                .map_or_else(|| "-".to_string(), |d| format!("{:+.1}%", 100.0 * d)),
-        };
+        let dev = deviation_cell(r);
         out.push_str(&line(
             &r.id,
             &r.quantity,

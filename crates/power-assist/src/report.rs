@@ -502,7 +502,7 @@ fn gain_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
             model: scans[0].ringing_frequency_hz,
             model_min: f_lo,
             model_max: f_hi,
-            note: "the stopped weight kicked by amplified noise rings at 2-9 Hz, not at Fig. 9's filter mode",
+            note: "the kicked weight rings at 2-9 Hz, not at Fig. 9's 1.5 Hz filter mode",
             ..Row::new(
                 "gain_current.ringing_frequency",
                 "ringing frequency at the first ringing eq. (7) gain (nominal seed, min..max over 10 seeds)",
@@ -522,7 +522,7 @@ fn gain_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
 }
 
 /// Note for eq. (7)'s limit.
-pub const GAIN_NOTE: &str = "noise amplification: (G - 1) multiplies the filtered current-monitor noise (0.05 A RMS), and the lagged detector's rest rule turns it into kicks of the stopped weight; which G first rings depends on the noise seed. Not Fig. 9's inertia ringing: eq. (13) at the same alpha = beta = gamma = 1 - 1/G never rings";
+pub const GAIN_NOTE: &str = "the stop's kick, amplified: when the weight sticks, the lagged filtered signals still report motion and (G - 1) T_o_hat kicks it; without any current noise that rings from G = 4.5 (3.4 Hz), and the monitor's noise (0.05 A RMS) and the ripple's dither decide seed by seed whether a kick starts ringing, so the first ringing G spreads over seeds. Not Fig. 9's inertia ringing: eq. (13) at the same alpha = beta = gamma = 1 - 1/G never rings";
 
 /// Sec. 4.5's manual handling with the default hand, then the stop-ringing onset over the
 /// stated range of hands.

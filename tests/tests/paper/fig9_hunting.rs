@@ -406,3 +406,20 @@ fn at_beta_05_the_dac_level_the_weight_settles_on_decides_the_ringing() {
         paper_tests::assert_abs(&format!("α = {}", r.0), r.2 - quiet.2, expected, 0.2);
     }
 }
+
+/// The page's note on the ringing criterion (web/index.html, `#ringing-criterion`) quotes the
+/// model's own onsets for swings of 1, 2 and 3 rad/s: a change of the model shows here.
+#[test]
+fn the_pages_ringing_criterion_note_quotes_the_model() {
+    let html = include_str!("../../../web/index.html");
+    let sens = power_assist::report::ringing_sensitivity(2).unwrap();
+    for swing in [1.0, 2.0, 3.0] {
+        let alpha = sens
+            .iter()
+            .find(|e| e.swing_rad_s == swing && e.reversals == ex::RINGING_MIN_REVERSALS)
+            .and_then(|e| e.alpha)
+            .unwrap();
+        let quoted = format!("<span data-swing=\"{swing}\">{alpha:.3}</span>");
+        assert!(html.contains(&quoted), "index.html should say {quoted}");
+    }
+}

@@ -99,13 +99,13 @@ fn eq7_with_ideal_sensors_is_eq16_with_one_minus_one_over_g() {
     }
 }
 
-/// With the real chain, eq. (7)'s limit is noise amplification, not Fig. 9's ringing: (G − 1)
-/// multiplies whatever the current reading carries (the monitor's noise, the ripple's dither),
-/// and when the weight stops, the lagged detector still reports motion and (G − 1) T̂_o kicks
-/// it. So the first ringing G depends on the noise seed (the model's own values over seeds
-/// 1-10: 4.0-22.0, nominal 16.5), the ringing is faster than the filter mode's 1.5 Hz, and
-/// eq. (13), which feeds back no measured current, does not ring on the same grid at the same
-/// α = β = γ = 1 − 1/G.
+/// With the real chain, eq. (7)'s limit is the stop's kick amplified, not Fig. 9's ringing:
+/// when the weight sticks, the lagged detector still reports motion and (G − 1) T̂_o kicks it.
+/// Without any current noise or ripple that rings from G = 4.5; the monitor's noise and the
+/// ripple's dither decide, seed by seed, whether a kick starts ringing, so the first ringing G
+/// depends on the seed (the model's own values over seeds 1-10: 4.0-22.0, nominal 16.5). The
+/// ringing is faster than the filter mode's 1.5 Hz, and eq. (13), which feeds back no measured
+/// current, does not ring on the same grid at the same α = β = γ = 1 − 1/G.
 #[test]
 fn eq7_with_the_real_chain_is_limited_by_amplified_noise() {
     let scan = |seed: u64, form| {
@@ -133,11 +133,13 @@ fn eq7_with_the_real_chain_is_limited_by_amplified_noise() {
         let v = scan(seed, ex::GainForm::Voltage);
         assert_eq!(v.max_quiet_gain, Some(ex::GAIN_GRID.1), "seed {seed}");
     }
-    // Without the current monitor's noise and ripple the seed no longer matters.
+    // Without the current monitor's noise and ripple the seed no longer matters, and the
+    // kick alone rings from G = 4.5: the low end of the spread is the mechanism itself.
     let mut quiet = LoopParams::default();
     quiet.sensors.current_noise_a = 0.0;
     quiet.sensors.pwm_ripple_a = 0.0;
     let g1 = ex::max_stable_gain(&quiet).unwrap();
+    assert_eq!(g1, Some(4.0));
     quiet.sensors.noise_seed = 7;
     assert_eq!(ex::max_stable_gain(&quiet).unwrap(), g1);
 }

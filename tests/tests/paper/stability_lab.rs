@@ -268,9 +268,10 @@ fn every_mode_is_an_eigenvalue_of_the_stated_matrix() {
 #[test]
 fn the_linear_loop_rings_where_the_paper_hunted_and_the_nonlinear_sweep_rings() {
     // The linear step response, counted by the report's ringing rule, rings from 0.921 at
-    // β = 0 and 0.948 at β = 0.5: inside the paper's 0.9-0.95, and within 0.002 of the
-    // nonlinear sweep's 0.920 and 0.949 (README's table).
-    for (beta, nonlinear) in [(0.0, 0.920), (0.5, 0.949)] {
+    // β = 0 and 0.948 at β = 0.5: inside the paper's 0.9-0.95, and near the nonlinear
+    // sweep's onset by the same rule (0.922 and 0.943): within 0.002 at β = 0, within 0.006
+    // at β = 0.5, where the nonlinear onset is not sharp (0.943-0.947 ring, 0.948 does not).
+    for (beta, within) in [(0.0, 0.002), (0.5, 0.006)] {
         let r = ringing_alpha(&fig9_loop(beta), Protocol::Step)
             .unwrap()
             .unwrap();
@@ -280,7 +281,19 @@ fn the_linear_loop_rings_where_the_paper_hunted_and_the_nonlinear_sweep_rings() 
             PAPER_HUNTING_ALPHA.0,
             PAPER_HUNTING_ALPHA.1,
         );
-        assert!((r.alpha - nonlinear).abs() < 0.002, "β {beta}: {r:?}");
+        let nonlinear = power_assist::experiments::ringing_onset_by(
+            Protocol::Step,
+            beta,
+            &power_assist::closed_loop::LoopParams::default(),
+            power_assist::experiments::RINGING_MIN_SWING_RAD_S,
+            power_assist::experiments::RINGING_MIN_REVERSALS,
+        )
+        .unwrap()
+        .unwrap();
+        assert!(
+            (r.alpha - nonlinear).abs() < within,
+            "β {beta}: {r:?} vs {nonlinear}"
+        );
     }
     // The dominant mode's damping falls as α rises (what the page's pole plot shows).
     let z: Vec<f64> = [0.5, 0.8, 0.9, 0.95]

@@ -222,9 +222,9 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
             fin.map(|v| v.max(0.0)), "").input("calibration: zero by construction (the static friction 1.2 m g r exceeds the auxiliary weight's m g r)")],
         Readout::Fig7a => vec![
             m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7A_INITIAL_RATE_RAD_S2),
-                first_order_initial_rate(samples), rate, "").input("calibration: J = m g r / 61 (WinchParams::rotor_inertia_kg_m2)"),
+                first_order_initial_rate(samples), rate, "").input("calibration: J solved so that this record, through the model's D/A, reads 61 (calibration::calibrate; band: the calibration redone at each D/A offset); theory: eq. 24 with that J, which leaves out the D/A's 0.12 mN m"),
             m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7A_FINAL_VELOCITY_RAD_S),
-                Some(final_velocity(samples, 0.5)), fin, "").input("calibration: F_b = m g r / 28 (WinchParams::viscous_nm_s_per_rad)"),
+                Some(final_velocity(samples, 0.5)), fin, "").input("calibration: F_b solved so that this record, through the model's D/A, reads 28 (calibration::calibrate); theory: eq. 25 with that F_b"),
         ],
         Readout::Fig7b => vec![
             m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7B_INITIAL_RATE_RAD_S2),
@@ -232,7 +232,7 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
                 "the 10 Hz filter delays the viscous compensation: an added inertia F_b*sqrt(2)/w_c"),
             m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7B_FINAL_VELOCITY_RAD_S),
                 Some(final_velocity(samples, 0.5)), fin,
-                "a linear viscous model doubles 28 to 56 exactly; the steady state sits on one D/A level (0.55 mN m, 3.2 rad/s apart here): the band over D/A offsets of +-1/2 LSB holds 56 and stops 0.9 % below 58"),
+                "named deviation, unexplained: eq. 25 doubles 7(a); the calibrated model reads 1.92-1.98 times its 28 at every D/A offset (the D/A's rounding of the held torque does not double), band 54.1-55.2; from above it holds a second equilibrium one D/A level higher (fig7b.final_velocity_from_above). An F_b_hat error cannot close the gap: +6 % would be needed, and the flat beta = 1 record bounds it to about 1 %"),
         ],
         Readout::Fig7c => vec![
             m("rate", "constant acceleration", "eq. 24", "rad/s^2", Some(paper::FIG7C_RATE_RAD_S2),
@@ -242,7 +242,7 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
                 .input("calibration: the A/D range is set to the reported 66 rad/s"),
         ],
         Readout::Fig7d => vec![m("initial_rate", "initial rate", "eq. 24", "rad/s^2", Some(paper::FIG7D_INITIAL_RATE_RAD_S2),
-            ramp_rate(samples, fs), rate, "filter lag of the viscous and inertia terms lowers the theory's 122")],
+            ramp_rate(samples, fs), rate, "filter lag of the viscous and inertia terms lowers the theory's 2 x 7(a)")],
         Readout::Fig8 => vec![m("time_constant", "decay to 1/e of 60 rad/s", "eq. 26", "s", None,
             decay_time_constant(samples), th.map(|t| t.time_constant_s()), "")],
         Readout::Fig8Beta1 => vec![m("velocity_change", "velocity change over 5 s", "beta = 1", "rad/s",
