@@ -218,8 +218,8 @@ fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
 
 /// Fig. 7(b)'s other equilibrium: the same law entered from 60 rad/s, 8 s, read over the last
 /// 0.5 s, with its band over the recalibrated D/A offsets. The D/A's levels give the
-/// nonlinear loop two equilibria one level (1.6 rad/s) apart; the paper's protocol (Sec. 4.2,
-/// the weight hung at rest) reaches the lower.
+/// nonlinear loop two equilibria 1.6 rad/s apart; the paper's protocol (Sec. 4.2, the weight
+/// hung at rest) reaches the lower.
 fn from_above_row(
     sc: &Scenario,
     calibrations: &[(f64, crate::calibration::Calibration)],
@@ -243,7 +243,7 @@ fn from_above_row(
         model_min: Some(lo),
         model_max: Some(hi),
         theory: sc.theory().map(|t| t.final_velocity(sc.params.winch.aux_weight_torque_nm())),
-        note: "not the paper's protocol (it hung the weight at rest): the D/A's levels give two equilibria one level apart, and entered from 60 rad/s the loop stays on the upper one",
+        note: "not the paper's protocol (it hung the weight at rest): the D/A's levels give two equilibria 1.6 rad/s apart, and entered from 60 rad/s the loop stays on the upper one",
         ..Row::new(
             "fig7b.final_velocity_from_above",
             "final velocity entered from 60 rad/s (8 s)",
@@ -322,7 +322,7 @@ fn onset_rows(
         },
         Row {
             model: again.map(|o| o.alpha),
-            note: "the linearly unstable weight hunts again once its growing swing no longer ends in a stick",
+            note: "the linearly unstable weight no longer stays stopped after its first swing back: it hunts again",
             ..row("hunting_again_alpha", "onset of the hunting band above the stick band", "1")
         },
         Row {
@@ -333,7 +333,7 @@ fn onset_rows(
 }
 
 /// Note for the stick-band rows.
-pub const STICK_NOTE: &str = "above the linear limit the growing swing carries the weight upwards; where it stops there, the Coulomb compensation keeps pushing the way it last moved (upwards), cancelling the auxiliary weight's pull, and static friction holds the weight for good";
+pub const STICK_NOTE: &str = "the step's first swing back takes the weight to a stop (about 0.65 s in); by then the Coulomb compensation's direction has turned to raising (the 10 Hz-filtered velocity undershoots past the 0.1 rad/s rest band, or, towards the band's top, the weight really swings up first), and at rest -F_c_hat cancels the auxiliary weight's pull: nothing is left to overcome static friction, for good";
 
 /// One α sweep of the report: its id in `alpha_bands`, the row suffix, its description, the
 /// protocol, β, the base parameters and the linear loop's limit (α, Hz).

@@ -106,7 +106,7 @@ fn viscous_compensation_keeps_the_rate() {
 /// Fig. 7(b)'s 58 rad/s is a named deviation. Eq. (25) doubles 7(a)'s velocity; the model,
 /// calibrated at each D/A offset, reads 1.92-1.98 times its 28 (the D/A's rounding of the
 /// held torque does not double with it), 54.5 rad/s nominal, band 54.1-55.2 rad/s: the
-/// nominal value more than the reading tolerance below 58. Entered from 60 rad/s the loop holds a second equilibrium one D/A level higher,
+/// nominal value more than the reading tolerance below 58. Entered from 60 rad/s the loop holds a second equilibrium 1.6 rad/s higher,
 /// still below 58. The gap is unexplained; an F̂_b error cannot close it (see
 /// `an_fhat_b_error_that_would_give_58_breaks_the_flat_beta_1_record`).
 #[test]
@@ -153,7 +153,8 @@ fn viscous_compensation_doubles_final_velocity_to_about_56_not_58() {
     let lsb_nm = 20.0 / 4096.0 * power_assist::paper::TORQUE_CONSTANT_NM_PER_A;
     let level = lsb_nm / (0.5 * sc.params.winch.viscous_nm_s_per_rad);
     assert_within("band width in D/A levels", (hi - lo) / level, 0.2, 0.6);
-    // From above: the upper equilibrium, one level (within 20 %) above the nominal run.
+    // From above: the upper equilibrium, 1.6 rad/s (half of that level, within 20 %) above the
+    // nominal run.
     let mut above = sc;
     above.params.initial_omega_rad_s = 60.0;
     above.duration_s = 8.0;

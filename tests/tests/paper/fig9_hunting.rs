@@ -386,7 +386,7 @@ fn the_ringing_criterion_decides_the_digit() {
 
 /// At β = 0.5 the ringing onset is not sharp: 0.943-0.947 ring, 0.948 does not, 0.949 rings
 /// again. What decides the count is the D/A level the weight settles on: the ringing records
-/// end on the upper of Fig. 7(b)'s two equilibria, one D/A level above the others.
+/// end on the upper of Fig. 7(b)'s two equilibria, 1.6 rad/s above the others.
 #[test]
 fn at_beta_05_the_dac_level_the_weight_settles_on_decides_the_ringing() {
     let runs: Vec<(f64, bool, f64)> = [0.942, 0.945, 0.948, 0.950]
@@ -421,5 +421,30 @@ fn the_pages_ringing_criterion_note_quotes_the_model() {
             .unwrap();
         let quoted = format!("<span data-swing=\"{swing}\">{alpha:.3}</span>");
         assert!(html.contains(&quoted), "index.html should say {quoted}");
+    }
+}
+
+/// The report's band rows as the model's own values, to the sweep's resolution (0.001):
+/// β = 0 hunts from 1.021, sticks 1.028-1.050, hunts again from 1.052; β = 0.5 hunts from
+/// 1.030, sticks 1.035-1.044, hunts again from 1.045. A change of the chain shows here.
+#[test]
+fn the_reported_bands_are_the_models_own_values() {
+    let tol = ex::SWEEP_RESOLUTION + 1e-9;
+    for (beta, hunt, stick, again) in [
+        (0.0, 1.021, (1.028, 1.050), 1.052),
+        (0.5, 1.030, (1.035, 1.044), 1.045),
+    ] {
+        let o = sweep(Protocol::Step, beta, &LoopParams::default());
+        let what = |s: &str| format!("{s}, β = {beta}");
+        paper_tests::assert_abs(&what("hunting"), o.hunting.unwrap().alpha, hunt, tol);
+        let (s0, s1) = o.stick_band.unwrap();
+        paper_tests::assert_abs(&what("stick from"), s0, stick.0, tol);
+        paper_tests::assert_abs(&what("stick to"), s1, stick.1, tol);
+        paper_tests::assert_abs(
+            &what("hunting again"),
+            o.hunting_again.unwrap().alpha,
+            again,
+            tol,
+        );
     }
 }

@@ -138,3 +138,24 @@ fn oscillation_with_a_hand_is_the_hand_spring_mode_moving_or_stopping() {
     let e = effort(0.9, paper::HANDLING_BETA, &stiff);
     assert!(e.peak_n > 10.0 * effort(0.9, paper::HANDLING_BETA, &HandModel::default()).peak_n);
 }
+
+/// Where the paper's picture does appear: a lightly damped hand just above its linear limit.
+/// 1 kg, 600 N/m, 10 N s/m (inside the stated ranges, limit 0.79 at 3.2 Hz) moves the weight
+/// without oscillating and rings on stopping at α = 0.8, with a peak force near the
+/// mid-range hand's; at 0.9 it oscillates while moving too (peak about 24 N).
+#[test]
+fn a_lightly_damped_hand_rings_only_on_stopping_just_above_its_limit() {
+    let hand = HandModel {
+        mass_kg: 1.0,
+        stiffness_n_per_m: 600.0,
+        damping_n_s_per_m: 10.0,
+        ..HandModel::default()
+    };
+    let (limit, _) = ex::hand_linear_limit(&hand).unwrap();
+    assert_abs("linear limit", limit, 0.791, 0.003);
+    let e = effort(0.8, paper::HANDLING_BETA, &hand);
+    assert!(e.rings_on_stopping() && !e.rings_while_moving(), "{e:?}");
+    assert!(e.peak_n < 5.0, "{e:?}");
+    let e = effort(0.9, paper::HANDLING_BETA, &hand);
+    assert!(e.rings_while_moving() && e.peak_n > 15.0, "{e:?}");
+}

@@ -232,7 +232,7 @@ pub fn metrics(sc: &Scenario, samples: &[Sample]) -> Vec<Metric> {
                 "the 10 Hz filter delays the viscous compensation: an added inertia F_b*sqrt(2)/w_c"),
             m("final_velocity", "final velocity", "eq. 25", "rad/s", Some(paper::FIG7B_FINAL_VELOCITY_RAD_S),
                 Some(final_velocity(samples, 0.5)), fin,
-                "named deviation, unexplained: eq. 25 doubles 7(a); the calibrated model reads 1.92-1.98 times its 28 at every D/A offset (the D/A's rounding of the held torque does not double), band 54.1-55.2; from above it holds a second equilibrium one D/A level higher (fig7b.final_velocity_from_above). An F_b_hat error cannot close the gap: +6 % would be needed, and the flat beta = 1 record bounds it to about 1 %"),
+                "named deviation, unexplained: eq. 25 doubles 7(a); the calibrated model reads 1.92-1.98 times its 28 at every D/A offset (the D/A's rounding of the held torque does not double), band 54.1-55.2; from above it holds a second equilibrium 1.6 rad/s higher (fig7b.final_velocity_from_above). An F_b_hat error cannot close the gap: +6 % would be needed, and the flat beta = 1 record bounds it to 1-2 %"),
         ],
         Readout::Fig7c => vec![
             m("rate", "constant acceleration", "eq. 24", "rad/s^2", Some(paper::FIG7C_RATE_RAD_S2),

@@ -130,12 +130,13 @@ impl Regime {
     }
 }
 
-/// The weight reversed (one [`reversals`] of more than [`RINGING_MIN_SWING_RAD_S`]) and the
+/// The velocity turned (one [`reversals`] of more than [`RINGING_MIN_SWING_RAD_S`]) and the
 /// recorded velocity stayed within one A/D step of zero over the last [`STICK_MIN_S`]. In the
-/// step protocol above the linear limit this is a trap: the growing swing carries the weight
-/// upwards, and when it stops there the Coulomb compensation keeps pushing the way it last
-/// moved (upwards, docs/modelling.md), cancelling the auxiliary weight's pull, so nothing is
-/// left to overcome static friction.
+/// step protocol just above the linear limit this is a trap: the first swing back takes the
+/// weight to a stop; the Coulomb compensation's direction, taken from the filtered velocity,
+/// has turned to raising by then (the filter undershoots past the rest band, or the weight
+/// swings up first), and at rest −F̂_c cancels the auxiliary weight's pull, so nothing is left
+/// to overcome static friction.
 pub fn sticks(samples: &[Sample]) -> bool {
     let Some(end) = samples.last().map(|s| s.t_s) else {
         return false;
