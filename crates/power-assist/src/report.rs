@@ -122,7 +122,7 @@ pub fn metric_row_id(preset_id: &str, key: &str) -> String {
     format!("{}.{key}", preset_id.replace('-', "_"))
 }
 
-/// Runs every experiment and builds the table (about 2 s natively).
+/// Runs every experiment and builds the table (about 4 s natively on 2 threads).
 ///
 /// ```no_run
 /// let rep = power_assist::report::reproduce().unwrap();
@@ -316,7 +316,7 @@ fn onset_rows(
             note: STICK_NOTE,
             ..row(
                 "stick_band_alpha",
-                "band where the weight reverses once and sticks (model_min..model_max)",
+                "band where the first swing back stops the weight and it sticks (model_min..model_max)",
                 "1",
             )
         },
