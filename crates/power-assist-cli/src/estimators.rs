@@ -10,12 +10,16 @@ use power_assist::sensors::SensorParams;
 use crate::simulate::value;
 use crate::{json_str, num};
 
-/// The known weight for K̂_t (kg).
+/// The known weight for K̂_t (kg). Up to 0.15 kg: heavier, the excitation's soft position
+/// loop lets the weight out of the velocity A/D's range within the first 0.25 s (measured on
+/// the rig's sensors: the chirp holds up to 0.15 kg, the multisine up to 0.36 kg), and the
+/// run cannot identify anything. A defect accepted up to 2 kg and then failed without naming
+/// the flag.
 const KNOWN_MASS: Spec = Spec {
     name: "known_mass_kg",
     unit: "kg",
     min: 0.01,
-    max: 2.0,
+    max: 0.15,
     default: 0.1,
     doc: "a known weight hung for a second run, which identifies K̂_t",
 };
@@ -196,7 +200,7 @@ fn table_text(t: &ArenaTable) -> String {
 }
 
 fn identify_help() -> String {
-    "usage: power-assist identify [--excitation multisine|chirp] [--ideal-sensors] [--noise-rad-s X] [--known-weight-kg M] [--json]\n  the bare rig (no auxiliary weight); X: tacho noise in [0, 2] rad/s; M in [0.01, 2] kg identifies K_t from a second run\n".to_string()
+    "usage: power-assist identify [--excitation multisine|chirp] [--ideal-sensors] [--noise-rad-s X] [--known-weight-kg M] [--json]\n  the bare rig (no auxiliary weight); X: tacho noise in [0, 2] rad/s; M in [0.01, 0.15] kg identifies K_t from a second run\n".to_string()
 }
 
 /// `power-assist identify`.

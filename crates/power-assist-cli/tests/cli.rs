@@ -501,3 +501,31 @@ fn identify_prints_the_four_hats_with_standard_errors() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("multisine or chirp"));
 }
+
+/// `identify --known-weight-kg` takes what the excitation can hold: up to 0.15 kg, with the
+/// chirp and the multisine alike. A defect accepted up to 2 kg and failed above about 0.36 kg
+/// (0.15 with the chirp) with "velocity A/D saturated" and no flag named.
+#[test]
+fn identify_takes_the_known_weights_the_excitation_can_hold() {
+    for excitation in ["multisine", "chirp"] {
+        let out = cli(&[
+            "identify",
+            "--known-weight-kg",
+            "0.15",
+            "--excitation",
+            excitation,
+        ]);
+        assert!(
+            out.status.success(),
+            "{excitation}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let out = cli(&["identify", "--known-weight-kg", "0.4"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--known-weight-kg must be a number in [0.01, 0.15], got 0.4"),
+        "{err}"
+    );
+}

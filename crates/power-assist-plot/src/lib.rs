@@ -101,14 +101,35 @@ impl Chart {
             let (lo, hi) = (lo.min(mid - 0.5 * span), hi.max(mid + 0.5 * span));
             (lo - 0.05 * span, hi + 0.05 * span)
         });
-        let widen = |(lo, hi): (f64, f64)| {
-            if hi > lo {
-                (lo, hi)
-            } else {
-                (lo - 0.5, lo + 0.5)
-            }
-        };
-        (widen(x), widen(y))
+        (drawable(x), drawable(y))
+    }
+}
+
+/// No axis goes beyond ±1e12 in its units: far past anything the model produces (the arm's
+/// torques are under 1e3 N m, the runs under 600 s), and small enough that its span is finite
+/// and its ticks are numbers.
+pub const AXIS_LIMIT: f64 = 1e12;
+
+/// A range plotters can draw: both ends finite and within ±[`AXIS_LIMIT`], and a span of at
+/// least 1e-9 of the larger end (a span below the numbers' resolution, or one that overflows
+/// to infinity, made the tick generation loop forever). An empty or reversed range becomes a
+/// unit one around its start.
+fn drawable((lo, hi): (f64, f64)) -> (f64, f64) {
+    let clamp = |v: f64| {
+        if v.is_nan() {
+            0.0
+        } else {
+            v.clamp(-AXIS_LIMIT, AXIS_LIMIT)
+        }
+    };
+    let (lo, hi) = (clamp(lo), clamp(hi));
+    let min_span = 1e-9 * lo.abs().max(hi.abs()).max(1.0);
+    if hi - lo >= min_span {
+        (lo, hi)
+    } else {
+        let mid = 0.5 * (lo + hi);
+        let half = (0.5f64).max(1e-6 * mid.abs());
+        (mid - half, mid + half)
     }
 }
 
@@ -295,6 +316,57 @@ mod tests {
         let mut unique = ticks.clone();
         unique.dedup();
         assert_eq!(unique.len(), ticks.len(), "{ticks:?}");
+    }
+
+    /// A chart drawn into an SVG string on another thread; `None` if it does not return
+    /// within 10 s (the defect: an axis whose span overflowed to infinity, or was below the
+    /// numbers' resolution, generated ticks forever).
+    fn draws_in_time(chart: Chart) -> Option<bool> {
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut svg = String::new();
+            let ok = {
+                let area = plotters::prelude::SVGBackend::with_string(&mut svg, (400, 300))
+                    .into_drawing_area();
+                draw(&area, &chart, 12).is_ok()
+            };
+            let _ = tx.send(ok);
+        });
+        rx.recv_timeout(std::time::Duration::from_secs(10)).ok()
+    }
+
+    #[test]
+    fn ranges_that_overflow_or_vanish_are_clamped_to_drawable_ones() {
+        let curve = |y: f64| Series {
+            label: "s".into(),
+            points: (0..3000).map(|i| (f64::from(i), y)).collect(),
+            style: Style::Recorded(0),
+        };
+        let cases = [
+            // Arena.draw(canvas, 1, -1e308, 1e308): a time axis whose span is infinite.
+            Chart {
+                x_range: Some((-1e308, 1e308)),
+                ..fitted(0.0, vec![curve(1.0)])
+            },
+            // ArmLab's observer curve filled with 1e308: a fitted y axis that overflows.
+            fitted(0.0, vec![curve(1e308)]),
+            // A span below the resolution of the numbers.
+            Chart {
+                y_range: Some((1e12, 1e12 + 1e-6)),
+                ..fitted(0.0, vec![curve(1e12)])
+            },
+        ];
+        for c in cases {
+            let ((x0, x1), (y0, y1)) = c.ranges();
+            for (lo, hi) in [(x0, x1), (y0, y1)] {
+                assert!(
+                    lo.is_finite() && hi.is_finite() && (hi - lo).is_finite(),
+                    "{lo}..{hi}"
+                );
+                assert!(hi - lo >= 1e-9 * lo.abs().max(hi.abs()), "{lo}..{hi}");
+            }
+            assert_eq!(draws_in_time(c), Some(true));
+        }
     }
 
     #[test]

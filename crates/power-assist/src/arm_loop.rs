@@ -355,7 +355,14 @@ impl ArmLoop {
                     &params.sensors,
                     Actuator {
                         torque_constant_nm_per_a: l.torque_constant_nm_per_a,
-                        current_limit_a: l.current_limit_a,
+                        // With ideal sensors the arm solves its θ̈ loop as one affine map
+                        // through the amplifier, which a limit would break: unlimited there,
+                        // as before the winch kept its limit.
+                        current_limit_a: if params.sensors.ideal {
+                            f64::INFINITY
+                        } else {
+                            l.current_limit_a
+                        },
                     },
                     i as u64,
                 ),

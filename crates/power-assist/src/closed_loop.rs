@@ -83,9 +83,41 @@ impl LoopParams {
             self.winch.floor_angle_rad(),
         )?;
         crate::params::INITIAL_VELOCITY.check(self.initial_omega_rad_s)?;
-        Ok(())
+        self.check_ideal_inertia()
+    }
+
+    /// With ideal sensors the inertia term closes an algebraic loop within the sample: the
+    /// weight moves as if its inertia were J − αĴ (eq. 22's (1 − α)J with exact hats). At
+    /// αĴ = J that vanishes and the solve divides by zero; beyond it the inertia is negative
+    /// and nothing (no filter, no lag) bounds the runaway. So ideal sensors take α below
+    /// J/Ĵ only (1 with exact hats); α is eq. (16)'s, or eqs. (7)/(13)'s 1 − 1/G.
+    fn check_ideal_inertia(&self) -> Result<(), ParamError> {
+        let alpha = match self.law {
+            AssistLaw::Variable(c) => c.alpha,
+            AssistLaw::GainCurrent { gain } | AssistLaw::GainVoltage { gain } => 1.0 - 1.0 / gain,
+            AssistLaw::Off => 0.0,
+        };
+        if !self.sensors.ideal || alpha <= 0.0 {
+            return Ok(());
+        }
+        let j_hat = self.winch.rig_inertia_kg_m2() * (1.0 + self.hat_errors.inertia);
+        let limit = self.winch.inertia_kg_m2() / j_hat;
+        // Below the limit by a margin, so that the solve never divides by an inertia of
+        // nothing; the amplifier's current limit, which ideal sensors keep, bounds the torque.
+        if alpha < limit - IDEAL_ALPHA_MARGIN {
+            return Ok(());
+        }
+        Err(ParamError::OutOfRange {
+            name: "alpha (with ideal sensors: below J/J_hat, where the loop's inertia J - alpha J_hat vanishes)",
+            min: 0.0,
+            max: limit - IDEAL_ALPHA_MARGIN,
+            got: alpha,
+        })
     }
 }
+
+/// How far below J/Ĵ ideal sensors take α (see `LoopParams::validate`).
+pub const IDEAL_ALPHA_MARGIN: f64 = 1e-3;
 
 /// The operator's hand: the manual force besides the auxiliary weight.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -12,7 +12,9 @@ use crate::params;
 /// Parameters of the whole sensor and actuator chain. `Default` is Sec. 4.1's rig.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SensorParams {
-    /// Ideal sensors: no filter, no quantisation, no saturation, exact θ̈ from the plant.
+    /// Ideal sensors: no filter, no quantisation, no sensor saturation, exact θ̈ from the plant
+    /// (the servo amplifier keeps its current limit; α must stay below J/Ĵ, see
+    /// `LoopParams::validate`).
     pub ideal: bool,
     /// Low-pass cut-off (Sec. 4.1: 10 Hz).
     pub cutoff_hz: f64,
@@ -578,12 +580,10 @@ impl SensorChain {
             noise_seed: p.noise_seed.wrapping_add(channel),
             ..*p
         };
-        // Ideal sensors: no saturation anywhere, the amplifier's included.
-        let limit = if p.ideal {
-            f64::INFINITY
-        } else {
-            actuator.current_limit_a
-        };
+        // Ideal sensors: no saturation of a sensor. The amplifier is the actuator, not a
+        // sensor: it keeps its current limit, so that no setting drives the motor beyond the
+        // rig's peak torque.
+        let limit = actuator.current_limit_a;
         Self {
             ideal: p.ideal,
             tacho: Tacho::new(p),

@@ -86,3 +86,91 @@ fn the_initial_rate_is_eq_24() {
         0.01,
     );
 }
+
+/// With ideal sensors the inertia term closes an algebraic loop whose inertia is J − αĴ: at
+/// α = J/Ĵ it vanishes, beyond it is negative. A defect let α = 1 through (the first period
+/// then had θ̈ = 8e14 rad/s² and T_m = 1e11 N m, the second put the weight 5.5 m away) and
+/// α = 1.01-1.2 reach 10,615 rad/s and 377 N m. Now such a setting is refused by name, with
+/// the valid range, and the range moves with Ĵ's error.
+#[test]
+fn ideal_sensors_refuse_alpha_where_the_loops_inertia_vanishes() {
+    use power_assist::closed_loop::{ClosedLoop, IDEAL_ALPHA_MARGIN};
+    use power_assist::detector::HatErrors;
+    let at = |alpha: f64, jhat_error: f64| {
+        let mut sc = Scenario::variable(
+            "ideal",
+            "ideal",
+            Protocol::Step,
+            Compensation::new(alpha, 0.0, 1.0, 1.0),
+            1.0,
+        )
+        .with_sensors(SensorParams::ideal());
+        sc.params.hat_errors = HatErrors {
+            inertia: jhat_error,
+            ..HatErrors::default()
+        };
+        ClosedLoop::new(sc.params).map(|_| ())
+    };
+    for alpha in [1.0, 1.01, 1.2] {
+        let e = at(alpha, 0.0).unwrap_err().to_string();
+        assert!(e.starts_with("alpha (with ideal sensors"), "{e}");
+        assert!(
+            e.contains(&format!("[0, {}]", 1.0 - IDEAL_ALPHA_MARGIN)),
+            "{e}"
+        );
+    }
+    assert!(at(0.998, 0.0).is_ok());
+    // Ĵ 6.6 % high: J/Ĵ = 0.938, so 0.95 is refused too.
+    assert!(at(0.95, 0.066).is_err());
+    assert!(at(0.93, 0.066).is_ok());
+    // The real chain's filter lag bounds the loop: α up to 1.2 stays accepted there.
+    let mut real = Scenario::variable(
+        "real",
+        "real",
+        Protocol::Step,
+        Compensation::new(1.2, 0.0, 1.0, 1.0),
+        1.0,
+    );
+    real.params.sensors = SensorParams::default();
+    assert!(ClosedLoop::new(real.params).is_ok());
+}
+
+/// No accepted setting drives the motor beyond the amplifier's limit or moves the weight by
+/// more than one period's physics: with the torque at its peak, the weights and friction, the
+/// velocity changes by at most (K_t I_max + m g r + M g r + F_c) / J · period = 1.97 rad/s
+/// per period. Ideal sensors keep the amplifier's current limit (a defect removed it).
+#[test]
+fn ideal_sensors_keep_the_amplifiers_limit_and_the_periods_physics() {
+    let w = power_assist::plant::WinchParams::with_aux_weight();
+    let s = SensorParams::ideal();
+    let peak = s.torque_constant_nm_per_a * s.current_limit_a;
+    let max_net =
+        peak + w.aux_weight_torque_nm() + w.gravity_torque_nm().abs() + w.coulomb_static_nm;
+    let max_dw = max_net / w.inertia_kg_m2() * s.control_period_s;
+    for alpha in [0.5, 0.9, 0.99, 0.998] {
+        let sc = Scenario::variable(
+            "ideal",
+            "ideal",
+            Protocol::Step,
+            Compensation::new(alpha, 0.5, 1.0, 1.0),
+            1.0,
+        )
+        .with_sensors(s);
+        let rec = ex::run(sc.params, Default::default(), 1.0).unwrap();
+        for pair in rec.windows(2) {
+            let (a, b) = (&pair[0], &pair[1]);
+            assert!(
+                b.motor_torque_nm.abs() <= peak + 1e-12,
+                "α = {alpha}: {b:?}"
+            );
+            assert!(
+                (b.omega_rad_s - a.omega_rad_s).abs() <= max_dw,
+                "α = {alpha} at {}: {} -> {}",
+                b.t_s,
+                a.omega_rad_s,
+                b.omega_rad_s
+            );
+            assert!(b.omega_rad_s.is_finite() && b.theta_rad.is_finite());
+        }
+    }
+}
