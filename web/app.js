@@ -33,6 +33,14 @@ function sliderText(value) {
 
 function showMessage(text) { $('message').textContent = text; }
 
+// What the validating readers dropped from this browser's stored state, said once at the start.
+const storageDropped = new Set();
+function noteStorage(what) { storageDropped.add(what); }
+function reportStorage() {
+  if (storageDropped.size === 0) return;
+  showMessage(`Some of what this browser saved could not be used and was left out: ${[...storageDropped].join('; ')}. Everything else is kept.`);
+}
+
 // A slider snaps to its step, but a setting may be finer (the identified hats are a fraction
 // of a percent): a slider the student has not moved off its setting keeps the setting's value.
 function readControls() {
@@ -133,12 +141,34 @@ function fillPresetMenu() {
   }
 }
 
+// The saved settings laid over the defaults one field at a time: each field the model takes is
+// kept, each it refuses (a value out of range, a preset id or key a newer build removed) is
+// dropped and named, instead of the whole record being replaced by the defaults unseen.
+function storedSettings(defaults) {
+  let raw = null;
+  try { raw = localStorage.getItem(STORE); } catch (_) { return null; }
+  if (raw === null) return null;
+  try { return JSON.parse(new Lab(raw).settings_json()); } catch (_) { /* field by field below */ }
+  let saved;
+  try { saved = JSON.parse(raw); } catch (_) { saved = undefined; }
+  if (!saved || typeof saved !== 'object' || Array.isArray(saved)) {
+    noteStorage('the saved settings (not a settings record)');
+    return null;
+  }
+  let good = { ...defaults };
+  for (const [k, v] of Object.entries(saved)) {
+    const next = { ...good, [k]: v };
+    try { good = JSON.parse(new Lab(JSON.stringify(next)).settings_json()); } catch (e) { noteStorage(`the setting ${k} (${e.message})`); }
+  }
+  return good;
+}
+
 function boot() {
   fillPresetMenu();
-  let stored = null;
-  try { stored = localStorage.getItem(STORE); } catch (_) { stored = null; }
-  let base = JSON.parse(new Lab('').settings_json());
-  if (stored) { try { base = JSON.parse(new Lab(stored).settings_json()); } catch (_) { stored = null; } }
+  const defaults = JSON.parse(new Lab('').settings_json());
+  const saved = storedSettings(defaults);
+  const stored = saved ? JSON.stringify(saved) : null;
+  const base = saved ?? defaults;
   const fromUrl = settingsFromUrl(base);
   if (fromUrl) {
     try {
@@ -881,8 +911,37 @@ const PROGRESS = 'power-assist-lab.lessons';
 let lessonList = [];
 let currentLesson = null;
 
+// The lesson record as stored, read through one validating reader: an object of lesson id to
+// { done, prediction, observation }. Anything else (a record that is not an object, an entry
+// for no lesson, a field of the wrong type) is dropped, named once in the page's message, and
+// never thrown: a corrupted record once stopped the page from starting at all.
 function progress() {
-  try { return JSON.parse(localStorage.getItem(PROGRESS) || '{}'); } catch (_) { return {}; }
+  let raw = null;
+  try { raw = localStorage.getItem(PROGRESS); } catch (_) { return {}; }
+  if (raw === null) return {};
+  let stored;
+  try { stored = JSON.parse(raw); } catch (_) { stored = undefined; }
+  if (!stored || typeof stored !== 'object' || Array.isArray(stored)) {
+    noteStorage('the lesson record (not a record of lessons)');
+    return {};
+  }
+  const ids = new Set(lessonList.map((l) => l.id));
+  const out = {};
+  for (const [id, v] of Object.entries(stored)) {
+    if (!ids.has(id) || !v || typeof v !== 'object' || Array.isArray(v)) {
+      noteStorage(`the lesson record's entry "${id}"`);
+      continue;
+    }
+    const e = {};
+    if (typeof v.done === 'boolean') e.done = v.done;
+    else if (v.done !== undefined) noteStorage(`"${id}": done`);
+    if (typeof v.prediction === 'string' || v.prediction === null) e.prediction = v.prediction;
+    else if (v.prediction !== undefined) noteStorage(`"${id}": prediction`);
+    if (typeof v.observation === 'string') e.observation = v.observation;
+    else if (v.observation !== undefined) noteStorage(`"${id}": observation`);
+    out[id] = e;
+  }
+  return out;
 }
 
 function saveProgress(p) {
@@ -982,7 +1041,6 @@ function updateLesson() {
 }
 
 function wireLessons() {
-  lessonList = JSON.parse(Lab.lessons_json());
   renderLessonList();
   $('all-lessons').addEventListener('click', () => {
     $('lessons-box').classList.remove('in-lesson');
@@ -990,11 +1048,29 @@ function wireLessons() {
     $('lesson-panel').replaceChildren();
     $('lesson-task').textContent = '';
   });
-  $('reset-all').addEventListener('click', () => {
-    if (!window.confirm('Reset every setting and forget which lessons are done?')) return;
-    try { for (const k of [STORE, PROGRESS, VISITED]) localStorage.removeItem(k); } catch (_) { /* private mode */ }
-    location.href = location.pathname; // every default, no settings in the address
-  });
+}
+
+// Forgets what this browser saved and starts again with every default. Wired before anything
+// that can fail, so that it is the way out of any start-up failure.
+function resetAll() {
+  try { for (const k of [STORE, PROGRESS, VISITED]) localStorage.removeItem(k); } catch (_) { /* private mode */ }
+  location.href = location.pathname; // every default, no settings in the address
+}
+$('reset-all').addEventListener('click', () => {
+  if (window.confirm('Reset every setting and forget which lessons are done?')) resetAll();
+});
+
+// A start that fails says so once, with the way out, instead of leaving live-looking controls.
+function bootFailed(e) {
+  const p = $('panic');
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.textContent = 'Reset all and start again';
+  b.addEventListener('click', resetAll);
+  // The model's own refusal (a wrong build, no WebAssembly) has already said why.
+  if (p.hidden) p.replaceChildren(`The lab could not start: ${e.message}. `, b);
+  else p.append(' ', b);
+  p.hidden = false;
 }
 
 // Three screens in the PhET pattern: Intro (the winch with one idea at a time), Lab (the winch
@@ -1157,16 +1233,22 @@ const buildLine = () => `Power Assist Lab ${BUILD.label}`;
 const VISITED = 'power-assist-lab.visited';
 let firstVisit = !location.search;
 try { firstVisit = firstVisit && !localStorage.getItem(VISITED); localStorage.setItem(VISITED, '1'); } catch (_) { /* private mode */ }
-await loadModel();
-boot();
-wire();
-wireStability();
-wireEstimators();
-wireArm();
-wireLessons();
-updateReport();
-showScene(firstVisit ? 'intro' : 'winch');
-requestAnimationFrame(tick);
-wireOffline();
-window.__lab = lab; // for the end-to-end tests' measurements
-document.body.dataset.ready = 'true';
+try {
+  await loadModel();
+  lessonList = JSON.parse(Lab.lessons_json()); // before boot: the readers check lesson ids
+  boot();
+  wire();
+  wireStability();
+  wireEstimators();
+  wireArm();
+  wireLessons();
+  updateReport();
+  showScene(firstVisit ? 'intro' : 'winch');
+  reportStorage();
+  requestAnimationFrame(tick);
+  wireOffline();
+  window.__lab = lab; // for the end-to-end tests' measurements
+  document.body.dataset.ready = 'true';
+} catch (e) {
+  bootFailed(e);
+}

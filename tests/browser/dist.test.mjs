@@ -7,7 +7,7 @@ import { cpSync, mkdirSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { startServer, launch, runFig7a, shot, ARTIFACTS, ROOT } from './harness.mjs';
+import { startServer, launch, runFig7a, shot, countCspViolations, ARTIFACTS, ROOT } from './harness.mjs';
 
 const VERSION = readFileSync(path.join(ROOT, 'Cargo.toml'), 'utf8').match(/^version = "([^"]+)"/m)[1];
 const WORK = path.join(ARTIFACTS, 'dist-work');
@@ -72,9 +72,15 @@ const cacheNames = (page) => page.evaluate(() => caches.keys());
 test('dist/ served from a sub-path runs, shows its version and goes on offline', async () => {
   install('build-a');
   const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const { headers } = await fetch(labUrl());
+  assert.match(headers.get('content-security-policy'), /^default-src 'self'; script-src 'self' 'wasm-unsafe-eval';/);
   const { page, errors } = await open(context, labUrl());
+  await countCspViolations(page);
   assert.match(await footer(page), new RegExp(`Power Assist Lab ${VERSION.replaceAll('.', '\\.')}\\+[0-9a-f]{12}(\\.dirty)?-build-a`));
   assertFig7a(await runFig7a(page));
+  // The hosted page runs under its policy (the server's header and its own meta) with no
+  // violation: its scripts, wasm, stylesheet and service worker are all its own.
+  assert.deepEqual(await page.evaluate(() => window.__cspViolations), []);
   await controlled(page);
   assert.equal((await cacheNames(page)).length, 1);
 
@@ -166,12 +172,18 @@ test('the single HTML file runs from file:// with no network request', async () 
   context.on('request', (r) => { if (!/^(file|data|blob):/.test(r.url())) network.push(r.url()); });
   const file = pathToFileURL(path.join(build('build-a'), 'power-assist-lab.html')).href;
   const { page, errors } = await open(context, file);
+  // Its own Content-Security-Policy (the inline module and stylesheet by hash, no network)
+  // is in force and nothing the page does violates it.
+  const policy = await page.locator('meta[http-equiv=Content-Security-Policy]').getAttribute('content');
+  assert.match(policy, /default-src 'none'; script-src 'sha256-[A-Za-z0-9+/=]+' 'wasm-unsafe-eval' blob:; style-src 'sha256-/);
+  await countCspViolations(page);
   assert.match(await footer(page), /Power Assist Lab .*-build-a/);
   assertFig7a(await runFig7a(page));
   // The estimator module comes from the file too (its glue as a blob, its wasm as base64).
   await page.locator('#estimators-panel').scrollIntoViewIfNeeded();
   await page.waitForSelector('#estimators-panel[data-loaded=true]', { timeout: 20_000 });
   await shot(page, '21-single-file');
+  assert.deepEqual(await page.evaluate(() => window.__cspViolations), []);
   assert.deepEqual(network, []);
   assert.deepEqual(errors, []);
   await context.close();

@@ -1,7 +1,7 @@
 // Shared set-up of the end-to-end tests: the project's own server (`cargo xtask serve`) and
 // Debian's headless Chromium driven by playwright-core. Screenshots go to artifacts/browser/.
 import { spawn } from 'node:child_process';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
@@ -94,4 +94,18 @@ export async function grabWeight(page) {
   await page.mouse.move(x, y);
   await page.mouse.down();
   return { x, y, box, pxPerM };
+}
+
+// axe-core into the page. Evaluated through the DevTools protocol, not added as a script tag:
+// the page's Content-Security-Policy allows its own scripts only, and rightly refuses a tag.
+export async function injectAxe(page) {
+  await page.evaluate(readFileSync(path.join(ROOT, 'tests/browser/node_modules/axe-core/axe.min.js'), 'utf8'));
+}
+
+// Counts the page's Content-Security-Policy violations from now on (window.__cspViolations).
+export async function countCspViolations(page) {
+  await page.evaluate(() => {
+    window.__cspViolations = [];
+    document.addEventListener('securitypolicyviolation', (e) => window.__cspViolations.push(`${e.violatedDirective}: ${e.blockedURI}`));
+  });
 }

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import path from 'node:path';
-import { startServer, launch, openPage, shot, runFor, meanTorques, grabWeight, runFig7a, ARTIFACTS, ROOT } from './harness.mjs';
+import { startServer, launch, openPage, shot, runFor, meanTorques, grabWeight, runFig7a, injectAxe, ARTIFACTS, ROOT } from './harness.mjs';
 
 let server;
 let browser;
@@ -469,7 +469,7 @@ for (const [name, viewport, touch] of [['1280x720', { width: 1280, height: 720 }
     const page = await context.newPage();
     await page.goto(server.url);
     await page.waitForSelector('body[data-ready=true]');
-    await page.addScriptTag({ path: path.join(ROOT, 'tests/browser/node_modules/axe-core/axe.min.js') });
+    await injectAxe(page);
     for (const tab of ['intro', 'winch', 'arm']) {
       await page.click(`#tab-${tab}`);
       if (tab === 'winch') {
@@ -623,7 +623,7 @@ test('every lesson can be walked: predict, do the task, see the observation', as
     if (l.id === 'feel-the-hand') await shot(page, '10-lesson-done');
     // Every lesson's finished panel passes axe-core too.
     if (!(await page.evaluate(() => Boolean(window.axe)))) {
-      await page.addScriptTag({ path: path.join(ROOT, 'tests/browser/node_modules/axe-core/axe.min.js') });
+      await injectAxe(page);
     }
     const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
     assert.deepEqual(v, [], `axe on the finished lesson ${l.id}`);
@@ -702,3 +702,41 @@ for (const dpr of [2, 3]) {
     await context.close();
   });
 }
+
+// Stored state is read through validating readers (issue 28): a corrupted lesson record once
+// stopped the page from starting ('null'), lost every completion ('[]') or made "Start the
+// task" throw (5, "x"); a saved setting the model refuses dropped the whole saved record.
+test('a corrupted lesson record or a stale saved setting never stops the page or loses the rest', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
+  const first = lessons[0].id;
+  for (const record of ['null', '[]', '5', '"x"', 'not json', `{"${first}": {"done": "yes"}, "no-such-lesson": {}}`]) {
+    await page.evaluate((r) => localStorage.setItem('power-assist-lab.lessons', r), record);
+    await page.reload();
+    await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+    assert.equal(await page.locator('#lessons li[data-lesson]').count(), lessons.length, record);
+    assert.match(await page.textContent('#message'), /could not be used and was left out: .*lesson record/, record);
+    // Starting a lesson saves its prediction in a record of lessons.
+    if (!(await page.isVisible(`#lessons li[data-lesson="${first}"] button`))) await page.click('#lessons-box > summary');
+    if (await page.isVisible('#all-lessons')) await page.click('#all-lessons');
+    await page.click(`#lessons li[data-lesson="${first}"] button`);
+    await page.check('#lesson-panel input[name=prediction][value="1"]');
+    await page.click('#lesson-start');
+    const saved = await page.evaluate(() => JSON.parse(localStorage.getItem('power-assist-lab.lessons')));
+    assert.ok(saved && !Array.isArray(saved) && typeof saved[first].prediction === 'string', `${record}: ${JSON.stringify(saved)}`);
+  }
+  // A saved setting the model refuses is dropped by name; the other saved settings are kept.
+  const good = await page.evaluate(() => JSON.parse(window.__lab.settings_json()));
+  await page.evaluate((s) => localStorage.setItem('power-assist-lab.settings', JSON.stringify(s)),
+    { ...good, beta: 0.3, alpha: 5, no_such_key: 1 });
+  await page.goto(server.url);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  const now = await page.evaluate(() => JSON.parse(window.__lab.settings_json()));
+  assert.equal(now.beta, 0.3, 'the good saved setting is kept');
+  assert.equal(now.alpha, good.alpha, 'the refused one is the default again');
+  const msg = await page.textContent('#message');
+  assert.match(msg, /the setting alpha/);
+  assert.match(msg, /the setting no_such_key/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});

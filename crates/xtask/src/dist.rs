@@ -567,6 +567,30 @@ fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
     Ok(sw)
 }
 
+/// The hosted page's Content-Security-Policy as its `meta` says it (the server's header, less
+/// `frame-ancestors`, which a `meta` cannot carry).
+fn page_policy() -> String {
+    crate::serve::CONTENT_SECURITY_POLICY.replace("; frame-ancestors 'self'", "")
+}
+
+/// The single file's policy: its one inline module and one inline stylesheet by their SHA-256
+/// (nothing else inline runs: the wasm and the extra glue are data blocks), the wasm compiled
+/// from those bytes, the extra module imported from a `blob:` of its glue, style attributes
+/// (plotters' label measurement, as on the hosted page); no network at all.
+fn single_file_policy(module: &str, style: &str) -> String {
+    let hash = |text: &str| {
+        format!(
+            "'sha256-{}'",
+            base64(&crate::sha256::digest(text.as_bytes()))
+        )
+    };
+    format!(
+        "default-src 'none'; script-src {} 'wasm-unsafe-eval' blob:; style-src {}; style-src-attr 'unsafe-inline'; img-src data:; object-src 'none'; base-uri 'none'; form-action 'none'",
+        hash(module),
+        hash(style)
+    )
+}
+
 /// The single file: the stylesheet inline, the glue and app.js as one inline module, the wasm
 /// as base64; the extra module's glue as text (the page imports it from a blob) and its
 /// wasm as base64.
@@ -598,16 +622,23 @@ fn single_file(a: &Assets) -> Result<String, String> {
             ));
         }
     }
+    let style = format!("\n{css_text}");
+    let module = format!("\n{script}");
     let single = replace_once(
         &replace_once(
-            html,
+            &replace_once(
+                html,
+                &format!("content=\"{}\"", page_policy()),
+                &format!("content=\"{}\"", single_file_policy(&module, &style)),
+                "web/index.html's Content-Security-Policy",
+            )?,
             "<link rel=\"stylesheet\" href=\"style.css\">",
-            &format!("<style>\n{css_text}</style>"),
+            &format!("<style>{style}</style>"),
             "web/index.html",
         )?,
         "<script type=\"module\" src=\"app.js\"></script>",
         &format!(
-            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"extra-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"extra-glue-inline\">{}</script>\n<script type=\"module\">\n{script}</script>",
+            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"extra-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"extra-glue-inline\">{}</script>\n<script type=\"module\">{module}</script>",
             base64(wasm),
             base64(&a.extra_wasm),
             a.extra_glue

@@ -17,6 +17,7 @@ mod bench;
 mod dist;
 mod install;
 mod serve;
+mod sha256;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};

@@ -2,8 +2,11 @@
 //! headers a host should send (docs/hosting.md): the MIME types the page needs (`.wasm` as
 //! `application/wasm`, `.js` as a module script), `nosniff`, the precompressed `.br` or `.gz`
 //! beside a file when the browser accepts it, `immutable` caching for content-hashed names
-//! and `no-cache` for the rest. It is bounded: a request head of at most 8 KiB, a 10 s read
-//! timeout, 64 connections at once, and no file outside the folder (symlinks resolved).
+//! and `no-cache` for the rest, and the page's Content-Security-Policy. It is bounded: a
+//! request head of at most 8 KiB that must arrive whole within 5 s (a deadline for the whole
+//! head, not per read, so that a client trickling a byte at a time cannot hold a connection),
+//! a 10 s write timeout, 64 connections at once, no file outside the folder (symlinks
+//! resolved) and no dotfile.
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
@@ -29,13 +32,20 @@ pub fn mime(path: &Path) -> &'static str {
     }
 }
 
-/// Maps a request path to a file under `dir`, refusing `..` and absolute components.
+/// The page's Content-Security-Policy, sent with every response and written into the page as
+/// a `meta` (web/index.html; the single file carries its own, with its inline parts' hashes):
+/// its own scripts, styles and wasm (`'wasm-unsafe-eval'` lets it compile them), its service
+/// worker, and nothing else; no plugins, no `<base>`, no forms, no framing by other sites.
+/// Style attributes are allowed (`style-src-attr`), not style elements: plotters measures each
+/// chart label in a `<span style="font-…">`, and without it the labels are measured in the
+/// wrong font.
+pub const CONTENT_SECURITY_POLICY: &str = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; style-src-attr 'unsafe-inline'; img-src 'self' data:; connect-src 'self'; worker-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'; frame-ancestors 'self'";
+
+/// Maps a request path to a file under `dir`, refusing `..`, absolute components and
+/// dotfiles (`.git`, `.env`: nothing the page has); `.` components are dropped.
 pub fn resolve(dir: &Path, request_path: &str) -> Option<PathBuf> {
     let clean = request_path.split(['?', '#']).next().unwrap_or("/");
-    let rel = Path::new(clean.trim_start_matches('/'));
-    if rel.components().any(|c| !matches!(c, Component::Normal(_))) {
-        return None;
-    }
+    let rel: PathBuf = relative(clean)?;
     // A folder's address (ending in '/') is its index.html, as on any static host.
     Some(if clean.ends_with('/') {
         dir.join(rel).join("index.html")
@@ -44,14 +54,30 @@ pub fn resolve(dir: &Path, request_path: &str) -> Option<PathBuf> {
     })
 }
 
+/// The request path's names, in order: `.` dropped, `..`, a root or prefix inside it and any
+/// name starting with '.' refused.
+fn relative(clean: &str) -> Option<PathBuf> {
+    let mut rel = PathBuf::new();
+    for c in Path::new(clean.trim_start_matches('/')).components() {
+        match c {
+            Component::CurDir => {}
+            Component::Normal(name) if !name.to_string_lossy().starts_with('.') => rel.push(name),
+            _ => return None,
+        }
+    }
+    Some(rel)
+}
+
 /// What the server bounds: it serves one page to one machine, and nothing a client sends can
 /// make it hold more than this.
 #[derive(Debug, Clone, Copy)]
 pub struct Limits {
     /// Longest request head read (the request line and headers); longer is refused with 431.
     pub max_request_bytes: u64,
-    /// How long a connection may stay silent before it is closed.
-    pub read_timeout: Duration,
+    /// How long a write may block.
+    pub write_timeout: Duration,
+    /// How long the whole request head may take to arrive, from the connection's first moment.
+    pub head_deadline: Duration,
     /// Connections served at once; more are refused with 503 at once, without a thread.
     pub max_connections: usize,
 }
@@ -60,7 +86,8 @@ impl Default for Limits {
     fn default() -> Self {
         Self {
             max_request_bytes: 8 * 1024,
-            read_timeout: Duration::from_secs(10),
+            write_timeout: Duration::from_secs(10),
+            head_deadline: Duration::from_secs(5),
             max_connections: 64,
         }
     }
@@ -115,7 +142,7 @@ fn write_response(stream: &mut TcpStream, status: &str, h: &Head, body: &[u8], h
         .map(|e| format!("Content-Encoding: {e}\r\nVary: Accept-Encoding\r\n"))
         .unwrap_or_default();
     let head = format!(
-        "HTTP/1.1 {status}\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: {}\r\n{encoding}X-Content-Type-Options: nosniff\r\nConnection: close\r\n\r\n",
+        "HTTP/1.1 {status}\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: {}\r\n{encoding}X-Content-Type-Options: nosniff\r\nContent-Security-Policy: {CONTENT_SECURITY_POLICY}\r\nConnection: close\r\n\r\n",
         h.kind,
         body.len(),
         h.cache,
@@ -132,9 +159,33 @@ struct Request {
     accept_encoding: String,
 }
 
-/// Reads the request head, at most `limit` bytes; `None` if it is longer or incomplete.
-fn read_head(stream: &TcpStream, limit: u64) -> Result<Option<Request>, std::io::Error> {
-    let mut reader = BufReader::new(stream.take(limit));
+/// A stream read against one deadline: each read may wait only for what is left of it.
+struct Deadline<'a> {
+    stream: &'a TcpStream,
+    until: std::time::Instant,
+}
+
+impl Read for Deadline<'_> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let left = self
+            .until
+            .saturating_duration_since(std::time::Instant::now());
+        if left.is_zero() {
+            return Err(std::io::ErrorKind::TimedOut.into());
+        }
+        self.stream.set_read_timeout(Some(left))?;
+        self.stream.read(buf)
+    }
+}
+
+/// Reads the request head, at most `limit` bytes, all of it before `until`; `None` if it is
+/// longer or incomplete, an error if the deadline passes.
+fn read_head(
+    stream: &TcpStream,
+    limit: u64,
+    until: std::time::Instant,
+) -> Result<Option<Request>, std::io::Error> {
+    let mut reader = BufReader::new(Deadline { stream, until }.take(limit));
     let mut line = String::new();
     if reader.read_line(&mut line)? == 0 || !line.ends_with('\n') {
         return Ok(None);
@@ -213,9 +264,9 @@ fn linger(stream: &mut TcpStream) {
 }
 
 fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
-    let _ = stream.set_read_timeout(Some(limits.read_timeout));
-    let _ = stream.set_write_timeout(Some(limits.read_timeout));
-    let req = match read_head(&stream, limits.max_request_bytes) {
+    let until = std::time::Instant::now() + limits.head_deadline;
+    let _ = stream.set_write_timeout(Some(limits.write_timeout));
+    let req = match read_head(&stream, limits.max_request_bytes, until) {
         Ok(Some(req)) => req,
         Ok(None) => {
             let msg = b"request head too large or incomplete";
@@ -229,7 +280,7 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
             linger(&mut stream);
             return;
         }
-        Err(_) => return, // silent past the timeout, or gone
+        Err(_) => return, // not whole by the deadline, or gone
     };
     let mut parts = req.line.split_whitespace();
     let (method, path) = (parts.next().unwrap_or(""), parts.next().unwrap_or("/"));
@@ -255,7 +306,10 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
         },
         ("GET" | "HEAD", None) if is_folder(dir, path) => {
             // A folder without its '/': send the browser to the folder, so relative names work.
-            let to = format!("{}/", path.split(['?', '#']).next().unwrap_or(path));
+            // The address is rebuilt from its names: `//host` would be another site's.
+            let clean = path.split(['?', '#']).next().unwrap_or(path);
+            let names = relative(clean).unwrap_or_default();
+            let to = format!("/{}/", names.to_string_lossy());
             let _ = write!(
                 stream,
                 "HTTP/1.1 301 Moved Permanently\r\nLocation: {to}\r\nContent-Length: 0\r\nConnection: close\r\n\r\n"
@@ -277,7 +331,7 @@ pub fn run_server(listener: TcpListener, dir: PathBuf, limits: Limits) {
     let active = Arc::new(AtomicUsize::new(0));
     for mut stream in listener.incoming().flatten() {
         if active.load(Ordering::SeqCst) >= limits.max_connections {
-            let _ = stream.set_write_timeout(Some(limits.read_timeout));
+            let _ = stream.set_write_timeout(Some(limits.write_timeout));
             write_response(
                 &mut stream,
                 "503 Service Unavailable",
@@ -462,7 +516,7 @@ mod tests {
     #[test]
     fn a_silent_connection_is_closed_after_the_timeout() {
         let limits = Limits {
-            read_timeout: Duration::from_millis(200),
+            head_deadline: Duration::from_millis(200),
             ..Limits::default()
         };
         let (addr, base) = server(limits);
@@ -481,7 +535,7 @@ mod tests {
     fn connections_beyond_the_cap_are_refused_without_a_thread() {
         let limits = Limits {
             max_connections: 3,
-            read_timeout: Duration::from_secs(5),
+            head_deadline: Duration::from_secs(5),
             ..Limits::default()
         };
         let (addr, base) = server(limits);
@@ -490,6 +544,97 @@ mod tests {
         let r = request(addr, b"GET / HTTP/1.1\r\n\r\n");
         assert!(r.starts_with("HTTP/1.1 503"), "{r}");
         drop(idle);
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    /// The defect: the 10 s timeout counted per read, so 64 clients sending a byte every 5 s
+    /// held every connection for as long as they liked. Now the whole head has a deadline: a
+    /// client trickling a byte every 100 ms (each read well inside any per-read timeout) is
+    /// cut off at the deadline.
+    #[test]
+    fn a_trickling_client_is_cut_off_at_the_heads_deadline() {
+        let limits = Limits {
+            head_deadline: Duration::from_millis(500),
+            ..Limits::default()
+        };
+        let (addr, base) = server(limits);
+        let mut s = TcpStream::connect(addr).unwrap();
+        let t0 = std::time::Instant::now();
+        let mut cut = None;
+        for b in b"GET /index.html HTTP/1.1\r\nHost: x"
+            .iter()
+            .cycle()
+            .take(60)
+        {
+            std::thread::sleep(Duration::from_millis(100));
+            if s.write_all(&[*b]).is_err() {
+                cut = Some(t0.elapsed());
+                break;
+            }
+            let mut probe = [0u8; 1];
+            s.set_read_timeout(Some(Duration::from_millis(1))).unwrap();
+            if matches!(s.read(&mut probe), Ok(0)) {
+                cut = Some(t0.elapsed());
+                break;
+            }
+        }
+        let cut = cut.expect("the server kept the trickling connection for 6 s");
+        assert!(cut < Duration::from_secs(2), "{cut:?}");
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    /// `//sub` named the folder `sub` and was answered `Location: //sub/`, which a browser
+    /// reads as the host `sub`. Dotfiles were served, and `/./index.html` answered 404.
+    #[test]
+    fn redirects_stay_on_this_host_dotfiles_are_hidden_and_dots_are_dropped() {
+        let (addr, base) = server(Limits::default());
+        let web = base.join("web");
+        std::fs::create_dir_all(web.join("sub")).unwrap();
+        std::fs::write(web.join("sub/index.html"), "<p>sub</p>").unwrap();
+        std::fs::write(web.join(".env"), "SECRET=1").unwrap();
+        let r = request(addr, b"GET //sub HTTP/1.1\r\n\r\n");
+        assert!(
+            r.starts_with("HTTP/1.1 301") && r.contains("Location: /sub/\r\n"),
+            "{r}"
+        );
+        let r = request(addr, b"GET /sub//./ HTTP/1.1\r\n\r\n");
+        assert!(r.ends_with("<p>sub</p>"), "{r}");
+        let r = request(addr, b"GET /./index.html HTTP/1.1\r\n\r\n");
+        assert!(
+            r.starts_with("HTTP/1.1 200") && r.ends_with("<p>hi</p>"),
+            "{r}"
+        );
+        for path in ["/.env", "/sub/../.env", "/./.env"] {
+            let r = request(addr, format!("GET {path} HTTP/1.1\r\n\r\n").as_bytes());
+            assert!(r.starts_with("HTTP/1.1 404"), "{path}: {r}");
+        }
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    #[test]
+    fn every_answer_carries_the_pages_content_security_policy() {
+        let (addr, base) = server(Limits::default());
+        for raw in [
+            &b"GET / HTTP/1.1\r\n\r\n"[..],
+            b"GET /nothing HTTP/1.1\r\n\r\n",
+        ] {
+            let r = request(addr, raw);
+            assert!(
+                r.contains(&format!(
+                    "Content-Security-Policy: {CONTENT_SECURITY_POLICY}\r\n"
+                )),
+                "{r}"
+            );
+        }
+        // The page's own meta says the same, less what only a header can say.
+        let html = std::fs::read_to_string(root().join("web/index.html")).unwrap();
+        let meta = CONTENT_SECURITY_POLICY.replace("; frame-ancestors 'self'", "");
+        assert!(
+            html.contains(&format!(
+                "http-equiv=\"Content-Security-Policy\" content=\"{meta}\""
+            )),
+            "web/index.html's CSP meta differs from serve.rs's"
+        );
         let _ = std::fs::remove_dir_all(base);
     }
 }
