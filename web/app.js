@@ -38,7 +38,8 @@ const storageDropped = new Set();
 function noteStorage(what) { storageDropped.add(what); }
 function reportStorage() {
   if (storageDropped.size === 0) return;
-  showMessage(`Some of what this browser saved could not be used and was left out: ${[...storageDropped].join('; ')}. Everything else is kept.`);
+  // Before any other message (a link's offer of the saved settings), not over it.
+  $('message').prepend(`Some of what this browser saved could not be used and was left out: ${[...storageDropped].join('; ')}. Everything else is kept. `);
 }
 
 // A slider snaps to its step, but a setting may be finer (the identified hats are a fraction
@@ -163,6 +164,24 @@ function storedSettings(defaults) {
   return good;
 }
 
+// A link sets the lab up and is saved over what this browser had: the student's own settings
+// are kept aside and offered back until the next link (a valid link used to replace them with
+// no way back).
+const BEFORE_LINK = 'power-assist-lab.settings-before-link';
+function offerSavedBack(saved) {
+  try { localStorage.setItem(BEFORE_LINK, saved); } catch (_) { /* private mode: offered for this visit only */ }
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.id = 'restore-saved';
+  b.textContent = 'Use my saved settings instead';
+  b.addEventListener('click', () => {
+    apply(JSON.parse(saved), 'Your saved settings');
+    try { localStorage.removeItem(BEFORE_LINK); } catch (_) { /* private mode */ }
+    b.remove();
+  });
+  $('message').replaceChildren('This link set the lab up; the settings you had saved are kept. ', b);
+}
+
 function boot() {
   fillPresetMenu();
   const defaults = JSON.parse(new Lab('').settings_json());
@@ -173,6 +192,7 @@ function boot() {
   if (fromUrl) {
     try {
       lab = new Lab(JSON.stringify(fromUrl));
+      if (stored && lab.settings_json() !== stored) offerSavedBack(stored);
     } catch (e) {
       showMessage(`Link settings refused: ${e.message}. Your last good settings are used instead.`);
     }
@@ -828,12 +848,14 @@ function wire() {
     const f = ev.target.files[0];
     if (!f) return;
     const text = await f.text();
+    // Cleared at once, whatever the file holds: the same file chosen again (mended) is a
+    // change again.
+    ev.target.value = '';
     let s;
     try { s = JSON.parse(text); } catch (e) { showMessage(`Imported file refused: not JSON (${e.message}). The last good settings are kept.`); return; }
     // An exported file names the build that wrote it; the settings are the rest.
     if (s && typeof s === 'object' && !Array.isArray(s)) delete s.build;
     apply(s, 'Imported file');
-    ev.target.value = '';
   });
 
   const winchCanvas = $('scene');
@@ -1053,7 +1075,7 @@ function wireLessons() {
 // Forgets what this browser saved and starts again with every default. Wired before anything
 // that can fail, so that it is the way out of any start-up failure.
 function resetAll() {
-  try { for (const k of [STORE, PROGRESS, VISITED]) localStorage.removeItem(k); } catch (_) { /* private mode */ }
+  try { for (const k of [STORE, PROGRESS, VISITED, BEFORE_LINK]) localStorage.removeItem(k); } catch (_) { /* private mode */ }
   location.href = location.pathname; // every default, no settings in the address
 }
 $('reset-all').addEventListener('click', () => {

@@ -740,3 +740,26 @@ test('a corrupted lesson record or a stale saved setting never stops the page or
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// A valid link sets the lab up but offers the student's saved settings back; a refused import
+// clears the file input, so that the mended file chosen again is read (issue 28).
+test('a link offers the saved settings back, and a refused import can be chosen again', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  const mine = await page.evaluate(() => JSON.parse(window.__lab.settings_json()));
+  await page.evaluate((s) => localStorage.setItem('power-assist-lab.settings', JSON.stringify(s)), { ...mine, beta: 0.3 });
+  await page.goto(`${server.url}?beta=0.7`);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).beta), 0.7);
+  assert.match(await page.textContent('#message'), /settings you had saved are kept/);
+  await page.click('#restore-saved');
+  assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).beta), 0.3);
+  const notJson = { name: 'settings.json', mimeType: 'application/json', buffer: Buffer.from('{ not json') };
+  await page.setInputFiles('#import-json', notJson);
+  await page.waitForFunction(() => /not JSON/.test(document.getElementById('message').textContent));
+  assert.equal(await page.inputValue('#import-json'), '');
+  await page.evaluate(() => { document.getElementById('message').textContent = ''; });
+  await page.setInputFiles('#import-json', notJson);
+  await page.waitForFunction(() => /not JSON/.test(document.getElementById('message').textContent));
+  assert.deepEqual(errors, []);
+  await context.close();
+});

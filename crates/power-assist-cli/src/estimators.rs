@@ -83,9 +83,8 @@ pub fn estimators(args: &[String]) -> Result<String, String> {
             }
             other => {
                 return Err(format!(
-                    "estimators: unknown flag '{}'; {}",
-                    echo(other),
-                    estimators_help().trim_end()
+                    "estimators: unknown flag '{}' (valid: --scenario, --ideal-sensors, --dob-bandwidth-rad-s, --momentum-gain-per-s, --kalman-drift-nm-per-sqrt-s, --json, --svg; see --help)",
+                    echo(other)
                 ))
             }
         }
@@ -98,6 +97,9 @@ pub fn estimators(args: &[String]) -> Result<String, String> {
         SensorParams::default()
     };
     if let Some(file) = &svg {
+        if scenario == ArenaScenario::ArmCollision {
+            return Err("--svg draws the winch's scenarios (fig7a, drag, below-static); arm-collision runs the arm and has no SVG: use --json".into());
+        }
         write_overlay(file, scenario, &settings, sensors)?;
     }
     let table = est::table(scenario, &settings, sensors).map_err(|e| e.to_string())?;
@@ -231,9 +233,8 @@ pub fn identify(args: &[String]) -> Result<String, String> {
             "--known-weight-kg" => x.known_mass_kg = Some(value(a, it.next(), &KNOWN_MASS)?),
             other => {
                 return Err(format!(
-                    "identify: unknown flag '{}'; {}",
-                    echo(other),
-                    identify_help().trim_end()
+                    "identify: unknown flag '{}' (valid: --excitation, --ideal-sensors, --noise-rad-s, --known-weight-kg, --json; see --help)",
+                    echo(other)
                 ))
             }
         }

@@ -45,8 +45,24 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(text) => write_stdout(&text),
-        Err(msg) => fail(&msg, 2),
+        Err(msg) => fail(&flag_names(msg), 2),
     }
+}
+
+/// A refusal from the model names a parameter as the model does (`differentiator_rolloff_hz
+/// must be …`); the CLI names it by its flag (`--differentiator-rolloff-hz must be …`).
+fn flag_names(msg: String) -> String {
+    for (flag, spec) in simulate::NUMBER_FLAGS
+        .iter()
+        .chain(stability::NUMBER_FLAGS.iter())
+    {
+        if let Some(rest) = msg.strip_prefix(spec.name) {
+            if rest.starts_with([' ', ':']) {
+                return format!("{flag}{rest}");
+            }
+        }
+    }
+    msg
 }
 
 /// The arguments as UTF-8 text; a non-UTF-8 argument is refused by its position.

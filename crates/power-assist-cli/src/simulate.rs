@@ -13,7 +13,7 @@ use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
 
 /// The number flags: each with the one definition of its range and default.
-const NUMBER_FLAGS: [(&str, &Spec); 10] = [
+pub(crate) const NUMBER_FLAGS: [(&str, &Spec); 10] = [
     ("--alpha", &params::ALPHA),
     ("--beta", &params::BETA),
     ("--gamma", &params::GAMMA),
@@ -147,8 +147,16 @@ fn parse(args: &[String]) -> Result<Option<Request>, String> {
             return Ok(None);
         }
     }
-    if r.number(&params::DURATION) == 0.0 {
-        return Err("--duration-s must be a number in (0, 60], got 0".into());
+    // At least one control period: a shorter record has no sample, and the CSV would be its
+    // header alone.
+    let period = power_assist::sensors::SensorParams::default().control_period_s;
+    let duration = r.number(&params::DURATION);
+    if duration < period {
+        return Err(format!(
+            "--duration-s must be a number in [{period}, {}] (one control period at least), got {}",
+            params::DURATION.max,
+            power_assist::error::number(duration)
+        ));
     }
     Ok(Some(r))
 }

@@ -20,7 +20,7 @@ use power_assist_plot::stability::{draw_map, map_plot};
 use crate::simulate::{flag_number, hat_error, value};
 
 /// The number flags of both commands, each with the one definition of its range.
-const NUMBER_FLAGS: [(&str, &Spec); 13] = [
+pub(crate) const NUMBER_FLAGS: [(&str, &Spec); 13] = [
     ("--alpha", &params::ALPHA),
     ("--beta", &params::BETA),
     ("--gamma", &params::GAMMA),

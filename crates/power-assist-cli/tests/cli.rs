@@ -529,3 +529,57 @@ fn identify_takes_the_known_weights_the_excitation_can_hold() {
         "{err}"
     );
 }
+
+/// Issue 28's smaller refusals: each names the flag the user typed, with its range, on one
+/// line (they named an internal parameter, printed a whole usage, named a library function,
+/// or wrote a header-only CSV with exit 0).
+#[test]
+fn refusals_name_the_flag_on_one_line() {
+    let refused = |args: &[&str], expect: &str| {
+        let out = cli(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert!(err.contains(expect), "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+    };
+    refused(
+        &["stability", "--differentiator-rolloff-hz", "0.5"],
+        "--differentiator-rolloff-hz must be 0 (none) or in [1, 50] Hz, got 0.5",
+    );
+    refused(
+        &[
+            "stability",
+            "--hat-error",
+            "Kt=-0.5",
+            "--hat-error",
+            "Ka=-0.5",
+        ],
+        "the hat errors Kt and Ka together (--hat-error Kt=, Ka=)",
+    );
+    refused(
+        &["estimators", "--bogus"],
+        "unknown flag '--bogus' (valid: --scenario",
+    );
+    refused(
+        &["identify", "--bogus"],
+        "unknown flag '--bogus' (valid: --excitation",
+    );
+    refused(
+        &[
+            "estimators",
+            "--scenario",
+            "arm-collision",
+            "--svg",
+            "/tmp/never.svg",
+        ],
+        "arm-collision runs the arm and has no SVG",
+    );
+    refused(
+        &["simulate", "--duration-s", "1e-4"],
+        "--duration-s must be a number in [0.00026, 60] (one control period at least), got 0.0001",
+    );
+    refused(
+        &["simulate", "--alpha", "1", "--ideal-sensors"],
+        "--alpha (with ideal sensors",
+    );
+}

@@ -120,19 +120,25 @@ impl Lab {
     /// [`Lab::map_work`]. Steps outside [2, 100] are refused by name.
     pub fn map_start(
         &mut self,
-        alpha_steps: u32,
-        beta_steps: u32,
+        alpha_steps: f64,
+        beta_steps: f64,
         nonlinear: bool,
     ) -> Result<(), JsError> {
         let l = linear_of(&self.settings).map_err(js)?;
+        // Taken as numbers, so that NaN or 2.5 is refused as itself (as u32, wasm-bindgen
+        // turned NaN into 0 and the message said "got 0").
         for (name, n) in [("alpha_steps", alpha_steps), ("beta_steps", beta_steps)] {
-            if !(MAP_STEPS.0..=MAP_STEPS.1).contains(&(n as usize)) {
+            let range = MAP_STEPS.0 as f64..=MAP_STEPS.1 as f64;
+            if !(range.contains(&n) && n.fract() == 0.0) {
                 return Err(js(format!(
-                    "{name} must be a whole number in [{}, {}], got {n}",
-                    MAP_STEPS.0, MAP_STEPS.1
+                    "{name} must be a whole number in [{}, {}], got {}",
+                    MAP_STEPS.0,
+                    MAP_STEPS.1,
+                    power_assist::error::number(n)
                 )));
             }
         }
+        let (alpha_steps, beta_steps) = (alpha_steps as u32, beta_steps as u32);
         // The linear lines (a quarter of a second in the browser) are kept when the map's grid
         // and hardware are unchanged: only the cells start again.
         let same = self.map.as_ref().filter(|m| {

@@ -108,3 +108,24 @@ fn a_pull_down_is_detected_and_exported() {
     );
     assert_eq!(lines.count(), lab.recorded_samples());
 }
+
+/// The map's grid is refused as the number it was: taken as u32, NaN arrived as 0 and the
+/// message said "got 0".
+#[wasm_bindgen_test]
+fn the_maps_grid_is_refused_as_given() {
+    let mut lab = Lab::new("").unwrap();
+    let message = |e: wasm_bindgen::JsError| {
+        js_sys::Error::from(wasm_bindgen::JsValue::from(e))
+            .message()
+            .as_string()
+            .unwrap()
+    };
+    let e = message(lab.map_start(f64::NAN, 13.0, false).unwrap_err());
+    assert!(
+        e.starts_with("alpha_steps must be a whole number in [") && e.ends_with("got NaN"),
+        "{e}"
+    );
+    let e = message(lab.map_start(23.0, 2.5, false).unwrap_err());
+    assert!(e.ends_with("got 2.5"), "{e}");
+    assert!(lab.map_start(23.0, 13.0, false).is_ok());
+}

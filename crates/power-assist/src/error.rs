@@ -28,6 +28,15 @@ pub enum ParamError {
         /// The value given.
         got: f64,
     },
+    /// A number that must be one of a few values or ranges (a filter's order, 2 or 4).
+    Choice {
+        /// The parameter's name, with its unit.
+        name: &'static str,
+        /// What it may be, in words ("2 or 4").
+        valid: &'static str,
+        /// The value given.
+        got: f64,
+    },
     /// Two parameters that contradict each other.
     Inconsistent {
         /// What must hold.
@@ -60,6 +69,9 @@ impl fmt::Display for ParamError {
             ),
             Self::NotPositive { name, got } => {
                 write!(f, "{name} must be > 0, got {}", number(*got))
+            }
+            Self::Choice { name, valid, got } => {
+                write!(f, "{name} must be {valid}, got {}", number(*got))
             }
             Self::Inconsistent { rule } => write!(f, "{rule}"),
             Self::Link { link, error } => write!(f, "link {link}: {error}"),

@@ -142,15 +142,16 @@ impl SensorParams {
         check_range("differentiator_gain", self.differentiator_gain, 0.5, 1.5)?;
         params::DIFF_ROLLOFF_HZ.check(self.differentiator_rolloff_hz)?;
         if self.differentiator_rolloff_hz > 0.0 && self.differentiator_rolloff_hz < 1.0 {
-            return Err(ParamError::Inconsistent {
-                rule: "differentiator_rolloff_hz must be 0 (none) or in [1, 50] Hz",
+            return Err(ParamError::Choice {
+                name: params::DIFF_ROLLOFF_HZ.name,
+                valid: "0 (none) or in [1, 50] Hz",
+                got: self.differentiator_rolloff_hz,
             });
         }
         if self.filter_order != 2 && self.filter_order != 4 {
-            return Err(ParamError::OutOfRange {
-                name: "filter_order (2 or 4)",
-                min: 2.0,
-                max: 4.0,
+            return Err(ParamError::Choice {
+                name: params::FILTER_ORDER.name,
+                valid: "2 or 4",
                 got: f64::from(self.filter_order),
             });
         }

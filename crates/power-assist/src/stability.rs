@@ -148,7 +148,7 @@ impl LinearLoop {
         check_range("hat error J", self.mismatch.inertia, -0.5, 0.5)?;
         check_range("hat error Fb", self.mismatch.viscous, -0.5, 0.5)?;
         check_range(
-            "actuator gain error",
+            "the hat errors Kt and Ka together (--hat-error Kt=, Ka=), 1/((1 + Kt)(1 + Ka)) - 1",
             self.mismatch.actuator_gain,
             -0.5,
             1.0,
