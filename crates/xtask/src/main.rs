@@ -194,11 +194,31 @@ fn native_checks() -> Result<(), String> {
         ],
     )?;
     run("cargo", &["test", "--workspace", "--release"])?;
+    print_reliability_figures();
     run_env(
         "cargo",
         &["doc", "--workspace", "--no-deps", "--release"],
         &[("RUSTDOCFLAGS", "-D warnings")],
     )
+}
+
+/// The property-based tests' figures (cases tried, accepted, refused; panics, NaN), which each
+/// writes to `target/tmp/reliability/` (docs/reliability.md records them).
+fn print_reliability_figures() {
+    let target =
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from);
+    let dir = target.join("tmp/reliability");
+    let Ok(entries) = std::fs::read_dir(&dir) else {
+        return;
+    };
+    let mut files: Vec<PathBuf> = entries.flatten().map(|e| e.path()).collect();
+    files.sort();
+    eprintln!("xtask: property-based tests:");
+    for f in files {
+        if let Ok(text) = std::fs::read_to_string(&f) {
+            eprintln!("  {}", text.trim_end());
+        }
+    }
 }
 
 /// The page's JavaScript, linted by ESLint (config in tests/browser/); a finding fails.

@@ -16,6 +16,7 @@ mod gravity_only;
 mod home_potential;
 mod ideal_sensors;
 mod manual_handling;
+mod properties;
 mod stability_lab;
 
 /// Reading tolerance for the paper's numbers: a line width on the printed figures, about 5 %.
