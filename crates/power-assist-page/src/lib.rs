@@ -28,6 +28,15 @@ pub fn js(e: impl std::fmt::Display) -> JsError {
     JsError::new(&e.to_string())
 }
 
+/// A text argument from JavaScript, refused by name unless it is a string. The exports take
+/// a `JsValue` rather than `&str`: wasm-bindgen's glue, given a number for a `&str`, read
+/// outside the module's memory and trapped ("memory access out of bounds").
+pub fn text_arg(value: &JsValue, name: &str) -> Result<String, JsError> {
+    value
+        .as_string()
+        .ok_or_else(|| js(format!("{name} must be a string")))
+}
+
 /// The device pixel ratio the page sized its canvases with; refused unless finite and > 0.
 pub fn pixel_ratio(dpr: f64) -> Result<f64, JsError> {
     if dpr.is_finite() && dpr > 0.0 && dpr <= 16.0 {

@@ -5,10 +5,10 @@ use std::collections::VecDeque;
 
 use power_assist::arm::{Arm, ArmParams};
 use power_assist::estimators::ArmMomentumObserver;
-use power_assist_page::{js, tap, PLOT_DECIMATION};
+use power_assist_page::{js, tap, text_arg, PLOT_DECIMATION};
 use wasm_bindgen::prelude::*;
 
-use crate::opt;
+use crate::{numbers_arg, opt};
 
 /// The joints the panel shows (the page's arm has two).
 const JOINTS: usize = 2;
@@ -56,35 +56,22 @@ fn design_of(json: &str) -> Result<(Design, ArmMomentumObserver), String> {
 impl ArmArena {
     /// The observer for `ArmLab.observer_design_json()`.
     #[wasm_bindgen(constructor)]
-    pub fn new(design_json: &str) -> Result<ArmArena, JsError> {
-        let (design, observer) = design_of(design_json).map_err(js)?;
-        Ok(Self {
-            observer,
-            design,
-            history: VecDeque::new(),
-            last_t_s: f64::NEG_INFINITY,
-        })
+    pub fn new(design_json: &JsValue) -> Result<ArmArena, JsError> {
+        Self::of_design(&text_arg(design_json, "design_json")?)
     }
 
     /// Follows a new design (a new K): rebuilt, from zero, only if it changed. On error
     /// nothing changes.
-    pub fn follow(&mut self, design_json: &str) -> Result<(), JsError> {
-        let (design, observer) = design_of(design_json).map_err(js)?;
-        if design != self.design {
-            *self = Self {
-                observer,
-                design,
-                history: VecDeque::new(),
-                last_t_s: f64::NEG_INFINITY,
-            };
-        }
-        Ok(())
+    pub fn follow(&mut self, design_json: &JsValue) -> Result<(), JsError> {
+        self.follow_design(&text_arg(design_json, "design_json")?)
     }
 
     /// Steps the observer through the periods `ArmLab.take_signals()` gave and forgets what
     /// is older than `from_s`; a period earlier than the last starts a new run. Refused, with
     /// nothing done, unless whole rows of finite numbers.
-    pub fn feed(&mut self, rows: &[f64], from_s: f64) -> Result<(), JsError> {
+    pub fn feed(&mut self, rows: &JsValue, from_s: f64) -> Result<(), JsError> {
+        let rows = numbers_arg(rows, "rows")?;
+        let rows = rows.as_slice();
         self.feed_rows(rows, from_s).map_err(js)
     }
 
@@ -144,6 +131,33 @@ impl ArmArena {
     }
 }
 
+impl ArmArena {
+    /// [`ArmArena::new`] on the design's text (what native code and tests call).
+    pub(crate) fn of_design(design_json: &str) -> Result<ArmArena, JsError> {
+        let (design, observer) = design_of(design_json).map_err(js)?;
+        Ok(Self {
+            observer,
+            design,
+            history: VecDeque::new(),
+            last_t_s: f64::NEG_INFINITY,
+        })
+    }
+
+    /// [`ArmArena::follow`] on the design's text.
+    pub(crate) fn follow_design(&mut self, design_json: &str) -> Result<(), JsError> {
+        let (design, observer) = design_of(design_json).map_err(js)?;
+        if design != self.design {
+            *self = Self {
+                observer,
+                design,
+                history: VecDeque::new(),
+                last_t_s: f64::NEG_INFINITY,
+            };
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -166,7 +180,9 @@ mod tests {
         let (samples, residuals) =
             power_assist::estimators::arm_collision_run(62.8, lp.params().sensors).unwrap();
         let rows: Vec<f64> = samples.iter().flat_map(tap::arm_row).collect();
-        let mut a = ArmArena::new(&design(&lp, 62.8)).map_err(|_| ()).unwrap();
+        let mut a = ArmArena::of_design(&design(&lp, 62.8))
+            .map_err(|_| ())
+            .unwrap();
         a.feed_rows(&rows, 0.0).unwrap();
         assert!(a.history.len() > 50);
         for (t, truth, _, r) in &a.history {
@@ -185,7 +201,9 @@ mod tests {
         assert_eq!(a.curve().len(), 3 * a.history.len());
         assert!(a.feed_rows(&rows[..5], 0.0).is_err());
         // A new K rebuilds it from zero.
-        a.follow(&design(&lp, 100.0)).map_err(|_| ()).unwrap();
+        a.follow_design(&design(&lp, 100.0))
+            .map_err(|_| ())
+            .unwrap();
         assert!(a.history.is_empty());
     }
 }

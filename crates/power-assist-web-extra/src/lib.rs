@@ -22,7 +22,7 @@ use power_assist::estimators::{self as est, ArenaScenario, Bank, EstimatorKind};
 use power_assist::identification::{self as ident, Excitation, Experiment};
 use power_assist::sensors::SensorParams;
 use power_assist_page::settings::Settings;
-use power_assist_page::{canvas_arg, draw_chart, js, pixel_ratio, tap, PLOT_DECIMATION};
+use power_assist_page::{canvas_arg, draw_chart, js, pixel_ratio, tap, text_arg, PLOT_DECIMATION};
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 
@@ -85,26 +85,14 @@ pub struct Arena {
 impl Arena {
     /// The estimators for the page's settings (its JSON, as `Lab.settings_json()` gives it).
     #[wasm_bindgen(constructor)]
-    pub fn new(settings_json: &str) -> Result<Arena, JsError> {
-        let design = Design::of(settings_json).map_err(js)?;
-        Ok(Self {
-            bank: design.bank().map_err(js)?,
-            design,
-            history: VecDeque::new(),
-            last_t_s: f64::NEG_INFINITY,
-            shown: [true; 4],
-        })
+    pub fn new(settings_json: &JsValue) -> Result<Arena, JsError> {
+        Self::of_settings(&text_arg(settings_json, "settings_json")?)
     }
 
     /// Follows new settings: the estimators are rebuilt (from zero) only if what they were
     /// designed for changed. On error nothing changes.
-    pub fn follow(&mut self, settings_json: &str) -> Result<(), JsError> {
-        let design = Design::of(settings_json).map_err(js)?;
-        if design != self.design {
-            self.bank = design.bank().map_err(js)?;
-            self.design = design;
-        }
-        Ok(())
+    pub fn follow(&mut self, settings_json: &JsValue) -> Result<(), JsError> {
+        self.follow_settings(&text_arg(settings_json, "settings_json")?)
     }
 
     /// Forgets the curves and restarts the estimates.
@@ -117,7 +105,9 @@ impl Arena {
     /// Steps the estimators through the periods `Lab.take_signals()` gave, and forgets the
     /// curves before `from_s` (the plots' window). A period earlier than the last one starts
     /// a new run. Refused, with nothing done, unless whole rows of finite numbers.
-    pub fn feed(&mut self, rows: &[f64], from_s: f64) -> Result<(), JsError> {
+    pub fn feed(&mut self, rows: &JsValue, from_s: f64) -> Result<(), JsError> {
+        let rows = numbers_arg(rows, "rows")?;
+        let rows = rows.as_slice();
         self.feed_rows(rows, from_s).map_err(js)
     }
 
@@ -135,7 +125,9 @@ impl Arena {
     }
 
     /// Shows or hides one estimator's curve (`eq5`, `dob`, `momentum`, `kalman`).
-    pub fn set_shown(&mut self, id: &str, shown: bool) -> Result<(), JsError> {
+    pub fn set_shown(&mut self, id: &JsValue, shown: bool) -> Result<(), JsError> {
+        let id = text_arg(id, "id")?;
+        let id = id.as_str();
         let k = EstimatorKind::ALL
             .iter()
             .position(|e| e.id() == id)
@@ -179,7 +171,15 @@ pub fn set_chart_text_scale(scale: f64) -> Result<(), JsError> {
 /// "title", "applies", "threshold_nm", "rows": [{"id", "name", metric: value|null}],
 /// "observation"}`; the observation (arm collision only) is the lesson's sentence.
 #[wasm_bindgen]
-pub fn arena_table_json(scenario: &str, settings_json: &str) -> Result<String, JsError> {
+pub fn arena_table_json(scenario: &JsValue, settings_json: &JsValue) -> Result<String, JsError> {
+    arena_table_json_text(
+        &text_arg(scenario, "scenario")?,
+        &text_arg(settings_json, "settings_json")?,
+    )
+}
+
+/// [`arena_table_json`] on text (what native code and tests call).
+fn arena_table_json_text(scenario: &str, settings_json: &str) -> Result<String, JsError> {
     let sc = ArenaScenario::from_id(scenario)
         .ok_or_else(|| js("scenario must be one of fig7a, drag, below-static, arm-collision"))?;
     let s = Settings::from_json(settings_json).map_err(js)?;
@@ -193,7 +193,15 @@ pub fn arena_table_json(scenario: &str, settings_json: &str) -> Result<String, J
 /// "hat_fc", "hat_g"}}`: the hat errors are the page's settings that make the detector use
 /// the identified values ("use these hats").
 #[wasm_bindgen]
-pub fn identify_json(waveform: &str, settings_json: &str) -> Result<String, JsError> {
+pub fn identify_json(waveform: &JsValue, settings_json: &JsValue) -> Result<String, JsError> {
+    identify_json_text(
+        &text_arg(waveform, "waveform")?,
+        &text_arg(settings_json, "settings_json")?,
+    )
+}
+
+/// [`identify_json`] on text (what native code and tests call).
+fn identify_json_text(waveform: &str, settings_json: &str) -> Result<String, JsError> {
     let waveform = ident::Waveform::from_name(waveform)
         .ok_or_else(|| js("waveform must be multisine or chirp"))?;
     let p = Settings::from_json(settings_json)
@@ -252,7 +260,11 @@ fn identification_json(
 /// the truth predicts (null unless the law is eq. 16's). While the law runs, the motor's
 /// current is the law's output, so a drag finds the law's share, not the rig.
 #[wasm_bindgen]
-pub fn identify_drag_json(record: &[f64], settings_json: &str) -> Result<String, JsError> {
+pub fn identify_drag_json(record: &JsValue, settings_json: &JsValue) -> Result<String, JsError> {
+    let record = numbers_arg(record, "record")?;
+    let record = record.as_slice();
+    let settings_json = text_arg(settings_json, "settings_json")?;
+    let settings_json = settings_json.as_str();
     identify_drag(record, settings_json).map_err(js)
 }
 
@@ -395,6 +407,41 @@ impl Arena {
     }
 }
 
+impl Arena {
+    /// [`Arena::new`] on the settings' text (what native code and tests call).
+    pub(crate) fn of_settings(settings_json: &str) -> Result<Arena, JsError> {
+        let design = Design::of(settings_json).map_err(js)?;
+        Ok(Self {
+            bank: design.bank().map_err(js)?,
+            design,
+            history: VecDeque::new(),
+            last_t_s: f64::NEG_INFINITY,
+            shown: [true; 4],
+        })
+    }
+
+    /// [`Arena::follow`] on the settings' text.
+    pub(crate) fn follow_settings(&mut self, settings_json: &str) -> Result<(), JsError> {
+        let design = Design::of(settings_json).map_err(js)?;
+        if design != self.design {
+            self.bank = design.bank().map_err(js)?;
+            self.design = design;
+        }
+        Ok(())
+    }
+}
+
+/// A list of numbers from JavaScript (a `Float64Array` or an array, its entries converted as
+/// JavaScript converts them), refused by name otherwise: the glue, given anything else for a
+/// `&[f64]`, read outside the module's memory and trapped.
+pub(crate) fn numbers_arg(value: &JsValue, name: &str) -> Result<Vec<f64>, JsError> {
+    if value.is_instance_of::<js_sys::Float64Array>() || js_sys::Array::is_array(value) {
+        Ok(js_sys::Float64Array::new(value).to_vec())
+    } else {
+        Err(js(format!("{name} must be an array of numbers")))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -409,7 +456,7 @@ mod tests {
         lp.step_recording(power_assist::closed_loop::Hand::Free, 0.5, |x| {
             rows.extend_from_slice(&tap::row(x));
         });
-        let mut a = Arena::new(&SETTINGS()).map_err(|_| ()).unwrap();
+        let mut a = Arena::of_settings(&SETTINGS()).map_err(|_| ()).unwrap();
         a.feed_rows(&rows, 0.0).map_err(|_| ()).unwrap();
         let live: serde_json::Value = serde_json::from_str(&a.live_json()).unwrap();
         assert_eq!(live["rows"].as_array().unwrap().len(), 4);
@@ -427,7 +474,7 @@ mod tests {
     #[test]
     fn identified_hats_are_settings_the_page_accepts() {
         let id: serde_json::Value = serde_json::from_str(
-            &identify_json("multisine", &SETTINGS())
+            &identify_json_text("multisine", &SETTINGS())
                 .map_err(|_| ())
                 .unwrap(),
         )
@@ -442,16 +489,16 @@ mod tests {
         }
         let s = Settings::from_json(&s.to_string()).unwrap();
         assert!(s.hat_j != 0.0 && s.hat_g != 0.0);
-        let mut a = Arena::new(&SETTINGS()).map_err(|_| ()).unwrap();
+        let mut a = Arena::of_settings(&SETTINGS()).map_err(|_| ()).unwrap();
         let before = a.design;
-        a.follow(&s.to_json()).map_err(|_| ()).unwrap();
+        a.follow_settings(&s.to_json()).map_err(|_| ()).unwrap();
         assert_ne!(a.design.hats.inertia_kg_m2, before.hats.inertia_kg_m2);
     }
 
     #[test]
     fn the_arm_table_carries_the_lessons_sentence() {
         let t: serde_json::Value = serde_json::from_str(
-            &arena_table_json("arm-collision", &SETTINGS())
+            &arena_table_json_text("arm-collision", &SETTINGS())
                 .map_err(|_| ())
                 .unwrap(),
         )
@@ -459,7 +506,7 @@ mod tests {
         let o = t["observation"].as_str().unwrap();
         assert!(o.contains("at joint 1") && o.contains(" ms"), "{o}");
         let t: serde_json::Value = serde_json::from_str(
-            &arena_table_json("fig7a", &SETTINGS())
+            &arena_table_json_text("fig7a", &SETTINGS())
                 .map_err(|_| ())
                 .unwrap(),
         )
@@ -499,7 +546,7 @@ mod tests {
 
     #[test]
     fn bad_rows_are_refused_and_change_nothing() {
-        let mut a = Arena::new(&SETTINGS()).map_err(|_| ()).unwrap();
+        let mut a = Arena::of_settings(&SETTINGS()).map_err(|_| ()).unwrap();
         assert!(a.feed_rows(&[0.0; 7], 0.0).is_err());
         let mut row = [0.0; tap::WIDTH];
         row[3] = f64::NAN;

@@ -11,11 +11,14 @@ use power_assist::arm_loop::{self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSamp
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 
+use crate::numbers_arg;
 use power_assist_page::pointer::{
     smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
 };
 use power_assist_page::settings::{ArmSettings, ARM_PRESETS};
-use power_assist_page::{canvas_arg, cleared, css_size, draw_chart, hit, js, lessons, pixel_ratio};
+use power_assist_page::{
+    canvas_arg, cleared, css_size, draw_chart, hit, js, lessons, pixel_ratio, text_arg,
+};
 use web_sys::CanvasRenderingContext2d;
 
 /// The shipped arm description, the same file `power-assist inverse-dynamics` is tested on.
@@ -70,7 +73,9 @@ impl ArmLab {
     /// Applies the arm's settings (JSON, as [`ArmLab::settings_json`] gives: the law, α and δ
     /// per link, β, γ and G for both joints, coupling) without resetting the run. On error
     /// nothing changes.
-    pub fn apply_settings(&mut self, settings_json: &str) -> Result<(), JsError> {
+    pub fn apply_settings(&mut self, settings_json: &JsValue) -> Result<(), JsError> {
+        let settings_json = text_arg(settings_json, "settings_json")?;
+        let settings_json = settings_json.as_str();
         let s = ArmSettings::from_json(settings_json).map_err(js)?;
         self.lp.set_law(s.law()).map_err(js)?;
         self.settings = s;
@@ -79,49 +84,14 @@ impl ArmLab {
 
     /// Loads a preset: guiding (gravity only), guiding-virtual, collision (link 1 falls onto a
     /// post), apparent-mass. Restarts the run.
-    pub fn load_preset(&mut self, id: &str) -> Result<(), JsError> {
-        let (law, post) = match id {
-            "guiding" => ("gravity", false),
-            "guiding-virtual" | "apparent-mass" => ("virtual", false),
-            "collision" => ("virtual", true),
-            other => {
-                return Err(js(format!(
-                    "unknown arm preset '{other}'; valid: {}",
-                    ARM_PRESETS.join(", ")
-                )))
-            }
-        };
-        let (alpha, delta) = match id {
-            "collision" => ([0.0, 0.0], [0.5, 1.0]),
-            _ => ([0.7, 0.7], [1.0, 1.0]),
-        };
-        let beta = if id == "collision" { 0.0 } else { 0.8 };
-        let s = ArmSettings {
-            law: law.into(),
-            alpha1: alpha[0],
-            alpha2: alpha[1],
-            delta1: delta[0],
-            delta2: delta[1],
-            beta,
-            gamma: 1.0,
-            gain: 2.0,
-            coupling: true,
-            // The observer watches; a preset keeps the student's K.
-            momentum_gain_per_s: self.settings.momentum_gain_per_s,
-        };
-        self.lp.set_law(s.law()).map_err(js)?;
-        self.settings = s;
-        self.post = if post {
-            Some(al::collision_post(self.lp.params()).map_err(js)?)
-        } else {
-            None
-        };
-        self.reset();
-        Ok(())
+    pub fn load_preset(&mut self, id: &JsValue) -> Result<(), JsError> {
+        self.load_preset_id(&text_arg(id, "id")?)
     }
 
     /// Starts an arm lesson: loads its preset and remembers where the tip was.
-    pub fn start_lesson(&mut self, id: &str) -> Result<(), JsError> {
+    pub fn start_lesson(&mut self, id: &JsValue) -> Result<(), JsError> {
+        let id = text_arg(id, "id")?;
+        let id = id.as_str();
         let l = lessons::lesson(id)
             .filter(|l| l.screen() == "arm")
             .ok_or_else(|| {
@@ -131,7 +101,7 @@ impl ArmLab {
                 ))
             })?;
         if let lessons::Setup::ArmPreset(p) = l.setup {
-            self.load_preset(p)?;
+            self.load_preset_id(p)?;
         }
         self.lesson = Some((l, self.tip()));
         Ok(())
@@ -444,7 +414,9 @@ impl ArmLab {
 
     /// The momentum observer's curve to draw on the per-joint plots, as (t, r₁, r₂) triples;
     /// empty removes it. Refused unless whole triples of finite numbers.
-    pub fn set_observer_curve(&mut self, points: &[f64]) -> Result<(), JsError> {
+    pub fn set_observer_curve(&mut self, points: &JsValue) -> Result<(), JsError> {
+        let points = numbers_arg(points, "points")?;
+        let points = points.as_slice();
         if !points.len().is_multiple_of(3) || !points.iter().all(|x| x.is_finite()) {
             return Err(js(
                 "points must be finite numbers, three (t, r1, r2) per point",
@@ -694,6 +666,50 @@ fn draw_links(ctx: &CanvasRenderingContext2d, pts: &[(f64, f64)]) {
     }
 }
 
+impl ArmLab {
+    /// [`ArmLab::load_preset`] by its id's text (what native code and tests call).
+    pub(crate) fn load_preset_id(&mut self, id: &str) -> Result<(), JsError> {
+        let (law, post) = match id {
+            "guiding" => ("gravity", false),
+            "guiding-virtual" | "apparent-mass" => ("virtual", false),
+            "collision" => ("virtual", true),
+            other => {
+                return Err(js(format!(
+                    "unknown arm preset '{other}'; valid: {}",
+                    ARM_PRESETS.join(", ")
+                )))
+            }
+        };
+        let (alpha, delta) = match id {
+            "collision" => ([0.0, 0.0], [0.5, 1.0]),
+            _ => ([0.7, 0.7], [1.0, 1.0]),
+        };
+        let beta = if id == "collision" { 0.0 } else { 0.8 };
+        let s = ArmSettings {
+            law: law.into(),
+            alpha1: alpha[0],
+            alpha2: alpha[1],
+            delta1: delta[0],
+            delta2: delta[1],
+            beta,
+            gamma: 1.0,
+            gain: 2.0,
+            coupling: true,
+            // The observer watches; a preset keeps the student's K.
+            momentum_gain_per_s: self.settings.momentum_gain_per_s,
+        };
+        self.lp.set_law(s.law()).map_err(js)?;
+        self.settings = s;
+        self.post = if post {
+            Some(al::collision_post(self.lp.params()).map_err(js)?)
+        } else {
+            None
+        };
+        self.reset();
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -708,7 +724,7 @@ mod tests {
     fn presets_load_and_run() {
         let mut lab = ArmLab::build().unwrap();
         for id in ARM_PRESETS {
-            lab.load_preset(id).map_err(|_| ()).unwrap();
+            lab.load_preset_id(id).map_err(|_| ()).unwrap();
             lab.advance(0.2).map_err(|_| ()).unwrap();
             let r: serde_json::Value = serde_json::from_str(&lab.readouts()).unwrap();
             assert!(r["detected"][0].as_f64().is_some_and(f64::is_finite));

@@ -6,6 +6,7 @@
 use wasm_bindgen::prelude::*;
 
 use crate::{js, Lab};
+use power_assist_page::text_arg;
 
 #[wasm_bindgen]
 impl Lab {
@@ -53,7 +54,9 @@ impl Lab {
 
     /// Records, for the lesson "Which detector beside people?", what the extra module
     /// found in its arm-collision table (a sentence of at most 600 characters).
-    pub fn note_detectors(&mut self, observation: &str) -> Result<(), JsError> {
+    pub fn note_detectors(&mut self, observation: &JsValue) -> Result<(), JsError> {
+        let observation = text_arg(observation, "observation")?;
+        let observation = observation.as_str();
         if observation.is_empty() || observation.chars().count() > 600 {
             return Err(js("observation must be 1 to 600 characters"));
         }

@@ -20,7 +20,9 @@ use power_assist_page::pointer::{
     smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
 };
 pub use power_assist_page::settings;
-use power_assist_page::{canvas_arg, css_size, draw_chart, hit, js, lessons, pixel_ratio};
+use power_assist_page::{
+    canvas_arg, css_size, draw_chart, hit, js, lessons, pixel_ratio, text_arg,
+};
 pub use power_assist_page::{PLOT_DECIMATION, PLOT_WINDOW_S};
 use scene::{Camera, SceneState};
 use settings::Settings;
@@ -113,7 +115,9 @@ impl Lab {
     /// A simulator with these settings (JSON, as [`Lab::settings_json`] gives), or the defaults
     /// when `settings_json` is empty.
     #[wasm_bindgen(constructor)]
-    pub fn new(settings_json: &str) -> Result<Lab, JsError> {
+    pub fn new(settings_json: &JsValue) -> Result<Lab, JsError> {
+        let settings_json = text_arg(settings_json, "settings_json")?;
+        let settings_json = settings_json.as_str();
         let settings = if settings_json.trim().is_empty() {
             Settings::default()
         } else {
@@ -128,7 +132,9 @@ impl Lab {
     }
 
     /// Applies new settings without resetting the run. On error nothing changes.
-    pub fn apply_settings(&mut self, settings_json: &str) -> Result<(), JsError> {
+    pub fn apply_settings(&mut self, settings_json: &JsValue) -> Result<(), JsError> {
+        let settings_json = text_arg(settings_json, "settings_json")?;
+        let settings_json = settings_json.as_str();
         let s = Settings::from_json(settings_json).map_err(js)?;
         let mut params = s.loop_params();
         params.initial_omega_rad_s = self.lp.params().initial_omega_rad_s;
@@ -145,7 +151,9 @@ impl Lab {
 
     /// Loads a preset (the paper's protocol, gains and rig) and restarts the run from its
     /// initial state. Unknown ids are refused.
-    pub fn load_preset(&mut self, id: &str) -> Result<(), JsError> {
+    pub fn load_preset(&mut self, id: &JsValue) -> Result<(), JsError> {
+        let id = text_arg(id, "id")?;
+        let id = id.as_str();
         let s = Settings::preset(id).map_err(js)?;
         let mut next = Self::build(s).map_err(js)?;
         next.camera = self.camera;
@@ -175,7 +183,9 @@ impl Lab {
     }
 
     /// Starts a lesson: sets the winch up as the lesson says and restarts the run.
-    pub fn start_lesson(&mut self, id: &str) -> Result<(), JsError> {
+    pub fn start_lesson(&mut self, id: &JsValue) -> Result<(), JsError> {
+        let id = text_arg(id, "id")?;
+        let id = id.as_str();
         let l = lessons::lesson(id).ok_or_else(|| {
             js(format!(
                 "unknown lesson '{}'",
@@ -183,7 +193,7 @@ impl Lab {
             ))
         })?;
         match l.setup {
-            lessons::Setup::Preset(p) => self.load_preset(p)?,
+            lessons::Setup::Preset(p) => self.load_preset(&JsValue::from_str(p))?,
             lessons::Setup::ArmPreset(_) => {
                 return Err(js(format!("lesson '{id}' is on the arm scene")));
             }

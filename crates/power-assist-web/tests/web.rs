@@ -5,6 +5,11 @@
 use power_assist_web::Lab;
 use wasm_bindgen_test::wasm_bindgen_test;
 
+/// A text argument as JavaScript passes it.
+fn text(s: &str) -> wasm_bindgen::JsValue {
+    wasm_bindgen::JsValue::from_str(s)
+}
+
 fn report_value(lab: &Lab, quantity: &str) -> f64 {
     let report: serde_json::Value = serde_json::from_str(&lab.preset_report()).unwrap();
     report["rows"]
@@ -18,8 +23,8 @@ fn report_value(lab: &Lab, quantity: &str) -> f64 {
 
 #[wasm_bindgen_test]
 fn fig7a_preset_reproduces_the_native_rates() {
-    let mut lab = Lab::new("").unwrap();
-    lab.load_preset("fig7a").unwrap();
+    let mut lab = Lab::new(&text("")).unwrap();
+    lab.load_preset(&text("fig7a")).unwrap();
     for _ in 0..250 {
         lab.advance(1.0 / 60.0).unwrap();
     }
@@ -32,23 +37,23 @@ fn fig7a_preset_reproduces_the_native_rates() {
 
 #[wasm_bindgen_test]
 fn bad_settings_are_refused_and_change_nothing() {
-    let mut lab = Lab::new("").unwrap();
+    let mut lab = Lab::new(&text("")).unwrap();
     let before = lab.settings_json();
     let mut v: serde_json::Value = serde_json::from_str(&before).unwrap();
     v["alpha"] = serde_json::Value::from(7.0);
-    assert!(lab.apply_settings(&v.to_string()).is_err());
+    assert!(lab.apply_settings(&text(&v.to_string())).is_err());
     v["alpha"] = serde_json::Value::from("NaN");
-    assert!(lab.apply_settings(&v.to_string()).is_err());
+    assert!(lab.apply_settings(&text(&v.to_string())).is_err());
     v.as_object_mut().unwrap().remove("alpha");
-    assert!(lab.apply_settings(&v.to_string()).is_err());
-    assert!(lab.apply_settings("not json").is_err());
+    assert!(lab.apply_settings(&text(&v.to_string())).is_err());
+    assert!(lab.apply_settings(&text("not json")).is_err());
     assert_eq!(lab.settings_json(), before);
-    assert!(Lab::new("{\"alpha\": 1}").is_err());
+    assert!(Lab::new(&text("{\"alpha\": 1}")).is_err());
 }
 
 #[wasm_bindgen_test]
 fn bad_calls_are_refused_and_the_run_goes_on() {
-    let mut lab = Lab::new("").unwrap();
+    let mut lab = Lab::new(&text("")).unwrap();
     lab.advance(0.5).unwrap();
     let t = lab.time_s();
     assert!(lab.advance(f64::NAN).is_err());
@@ -56,7 +61,7 @@ fn bad_calls_are_refused_and_the_run_goes_on() {
     assert!(lab.advance(-1.0).is_err());
     assert!(lab.grab_at(f64::NAN, 0.0).is_err());
     assert!(lab.push_key(0.5).is_err());
-    assert!(lab.load_preset("fig99").is_err());
+    assert!(lab.load_preset(&text("fig99")).is_err());
     assert_eq!(lab.time_s(), t);
     lab.advance(0.1).unwrap();
     let r: serde_json::Value = serde_json::from_str(&lab.readouts()).unwrap();
@@ -65,7 +70,7 @@ fn bad_calls_are_refused_and_the_run_goes_on() {
 
 #[wasm_bindgen_test]
 fn a_pull_down_is_detected_and_exported() {
-    let mut lab = Lab::new("").unwrap();
+    let mut lab = Lab::new(&text("")).unwrap();
     // Grab the weight at its centre, then keep the pointer 1 cm below it (300 N/m: about 3 N,
     // 0.03 N m) for 1.5 s, through the page's own hit-test and drag.
     let at = |lab: &Lab| -> (f64, f64, f64) {
@@ -79,7 +84,7 @@ fn a_pull_down_is_detected_and_exported() {
         "the pointer lands on the weight"
     );
     assert!(
-        !Lab::new("").unwrap().grab_at(x + 200.0, y).unwrap(),
+        !Lab::new(&text("")).unwrap().grab_at(x + 200.0, y).unwrap(),
         "beside it, nothing"
     );
     for _ in 0..90 {
@@ -113,7 +118,7 @@ fn a_pull_down_is_detected_and_exported() {
 /// message said "got 0".
 #[wasm_bindgen_test]
 fn the_maps_grid_is_refused_as_given() {
-    let mut lab = Lab::new("").unwrap();
+    let mut lab = Lab::new(&text("")).unwrap();
     let message = |e: wasm_bindgen::JsError| {
         js_sys::Error::from(wasm_bindgen::JsValue::from(e))
             .message()
@@ -128,4 +133,22 @@ fn the_maps_grid_is_refused_as_given() {
     let e = message(lab.map_start(23.0, 2.5, false).unwrap_err());
     assert!(e.ends_with("got 2.5"), "{e}");
     assert!(lab.map_start(23.0, 13.0, false).is_ok());
+}
+
+/// A number where the API takes text is refused by name. Found by the node fuzz of the API
+/// (tests/browser/wasm-api.test.mjs): the glue, given 0 for a `&str`, read outside the
+/// module's memory and trapped.
+#[wasm_bindgen_test]
+fn a_number_for_a_text_argument_is_refused_by_name() {
+    let e = Lab::new(&wasm_bindgen::JsValue::from_f64(0.0))
+        .err()
+        .unwrap();
+    let m = js_sys::Error::from(wasm_bindgen::JsValue::from(e))
+        .message()
+        .as_string()
+        .unwrap();
+    assert_eq!(m, "settings_json must be a string");
+    let mut lab = Lab::new(&text("")).unwrap();
+    assert!(lab.load_preset(&wasm_bindgen::JsValue::NULL).is_err());
+    assert!(lab.apply_settings(&wasm_bindgen::JsValue::TRUE).is_err());
 }

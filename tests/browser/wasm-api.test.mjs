@@ -1,0 +1,83 @@
+// The page's wasm API fuzzed from node (issue 28): every exported method that does not draw,
+// called with wrong types, NaN, infinities and extremes. Each call returns or throws an Error
+// with a message; none traps (a Rust panic is a WebAssembly.RuntimeError), and afterwards the
+// handle still answers with finite numbers. The figures go to the test's output.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { ROOT } from './harness.mjs';
+
+const NUMBERS = [0, 0.5, 1, -1, 1.2, 60, 1e308, -1e308, Number.NaN, Infinity, -Infinity, Number.MIN_VALUE];
+const STRINGS = ['', 'x', '{}', '[]', 'null', '{"alpha": 1e308}', 'fig7a', 'inertia', 'two-link', 'a'.repeat(10_000)];
+const OTHERS = [undefined, null, true, {}, [], () => 1];
+const ARGS = [...NUMBERS, ...STRINGS, ...OTHERS];
+
+// Every number in a JSON text is finite (JSON has no NaN: a NaN would not parse at all).
+function finiteJson(text) {
+  const walk = (v) => (typeof v === 'number' ? Number.isFinite(v)
+    : v && typeof v === 'object' ? Object.values(v).every(walk) : true);
+  return walk(JSON.parse(text));
+}
+
+// Calls `fn` with each argument list; counts the calls, their refusals, and fails on a trap.
+function fuzz(name, fn, argLists, counts) {
+  for (const args of argLists) {
+    counts.calls += 1;
+    try {
+      fn(...args);
+    } catch (e) {
+      assert.ok(!(e instanceof WebAssembly.RuntimeError), `${name}(${args.map(String).join(', ')}) trapped: ${e}`);
+      assert.ok(String(e?.message ?? e).length > 0, `${name}: an error without a message`);
+      counts.refused += 1;
+    }
+  }
+}
+
+const one = ARGS.map((a) => [a]);
+const two = ARGS.flatMap((a) => [[a, 0.5], [0.5, a]]);
+const three = ARGS.flatMap((a) => [[a, 0, 1], [0, a, 1], [0, 1, a]]);
+
+test('the winch module\'s API refuses what it cannot take and never traps', async () => {
+  const m = await import(path.join(ROOT, 'web/pkg/power_assist_web.js'));
+  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_bg.wasm')) });
+  const counts = { calls: 0, refused: 0 };
+  fuzz('new Lab', (s) => new m.Lab(s), one, counts);
+  const lab = new m.Lab('');
+  const calls = {
+    apply_settings: one, load_preset: one, start_lesson: one, advance: one, push_key: one,
+    grab_at: two, map_start: three, set_estimator_feed: one, note_detectors: one,
+  };
+  for (const [name, lists] of Object.entries(calls)) {
+    fuzz(`Lab.${name}`, (...a) => lab[name](...a), lists, counts);
+    assert.ok(finiteJson(lab.readouts()), `after ${name}: ${lab.readouts()}`);
+    assert.ok(finiteJson(lab.settings_json()), `after ${name}`);
+  }
+  fuzz('Lab.set_chart_text_scale', (s) => m.Lab.set_chart_text_scale(s), one, counts);
+  // The handle still runs: a preset from the start, to its end.
+  lab.apply_settings(new m.Lab('').settings_json());
+  lab.load_preset('fig7a');
+  for (let k = 0; k < 250; k += 1) lab.advance(1 / 60);
+  assert.ok(finiteJson(lab.preset_report()));
+  console.log(`wasm API (winch module): ${counts.calls} calls with wrong types and extremes, ${counts.refused} refused with a message, 0 traps`);
+});
+
+test('the extra module\'s API refuses what it cannot take and never traps', async () => {
+  const m = await import(path.join(ROOT, 'web/pkg-extra/power_assist_web_extra.js'));
+  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-extra/power_assist_web_extra_bg.wasm')) });
+  const counts = { calls: 0, refused: 0 };
+  const arm = new m.ArmLab();
+  const calls = {
+    apply_settings: one, load_preset: one, start_lesson: one, advance: one, grab_at: two,
+    push_key: three, recent_means: one, set_estimator_feed: one,
+    set_observer_curve: [...one, [new Float64Array(3000).fill(1e308)], [new Float64Array(7).fill(Number.NaN)]],
+  };
+  for (const [name, lists] of Object.entries(calls)) {
+    fuzz(`ArmLab.${name}`, (...a) => arm[name](...a), lists, counts);
+    assert.ok(finiteJson(arm.readouts()), `after ${name}: ${arm.readouts()}`);
+  }
+  fuzz('new Arena', (s) => new m.Arena(s), one, counts);
+  fuzz('arena_table_json', (a, b) => m.arena_table_json(a, b), two, counts);
+  fuzz('identify_json', (a, b) => m.identify_json(a, b), two, counts);
+  console.log(`wasm API (extra module): ${counts.calls} calls with wrong types and extremes, ${counts.refused} refused with a message, 0 traps`);
+});
