@@ -38,8 +38,11 @@ const storageDropped = new Set();
 function noteStorage(what) { storageDropped.add(what); }
 function reportStorage() {
   if (storageDropped.size === 0) return;
-  // Before any other message (a link's offer of the saved settings), not over it.
-  $('message').prepend(`Some of what this browser saved could not be used and was left out: ${[...storageDropped].join('; ')}. Everything else is kept. `);
+  // Before any other message (a link's offer of the saved settings), not over it; at most five
+  // named (a record of junk once made a message of megabytes).
+  const all = [...storageDropped].map((w) => (w.length > 120 ? `${w.slice(0, 120)}…` : w));
+  const named = all.length > 5 ? [...all.slice(0, 5), `and ${all.length - 5} more`] : all;
+  $('message').prepend(`Some of what this browser saved could not be used and was left out: ${named.join('; ')}. Everything else is kept. `);
 }
 
 // A slider snaps to its step, but a setting may be finer (the identified hats are a fraction
@@ -152,14 +155,16 @@ function storedSettings(defaults) {
   try { return JSON.parse(new Lab(raw).settings_json()); } catch (_) { /* field by field below */ }
   let saved;
   try { saved = JSON.parse(raw); } catch (_) { saved = undefined; }
-  if (!saved || typeof saved !== 'object' || Array.isArray(saved)) {
-    noteStorage('the saved settings (not a settings record)');
+  // The settings are a few dozen fields; a record of thousands is junk, not worth a model
+  // built for each of its fields (100,000 fields once took 5 s at the start).
+  if (!saved || typeof saved !== 'object' || Array.isArray(saved) || Object.keys(saved).length > 4 * Object.keys(defaults).length) {
+    noteStorage('your saved settings, which could not be read (every setting starts from its default)');
     return null;
   }
   let good = { ...defaults };
   for (const [k, v] of Object.entries(saved)) {
     const next = { ...good, [k]: v };
-    try { good = JSON.parse(new Lab(JSON.stringify(next)).settings_json()); } catch (e) { noteStorage(`the setting ${k} (${e.message})`); }
+    try { good = JSON.parse(new Lab(JSON.stringify(next)).settings_json()); } catch (e) { noteStorage(`the saved setting ${k} (${e.message})`); }
   }
   return good;
 }
@@ -170,16 +175,23 @@ function storedSettings(defaults) {
 const BEFORE_LINK = 'power-assist-lab.settings-before-link';
 function offerSavedBack(saved) {
   try { localStorage.setItem(BEFORE_LINK, saved); } catch (_) { /* private mode: offered for this visit only */ }
-  const b = document.createElement('button');
-  b.type = 'button';
-  b.id = 'restore-saved';
-  b.textContent = 'Use my saved settings instead';
-  b.addEventListener('click', () => {
-    apply(JSON.parse(saved), 'Your saved settings');
-    try { localStorage.removeItem(BEFORE_LINK); } catch (_) { /* private mode */ }
-    b.remove();
-  });
-  $('message').replaceChildren('This link set the lab up; the settings you had saved are kept. ', b);
+  const forget = () => { try { localStorage.removeItem(BEFORE_LINK); } catch (_) { /* private mode */ } };
+  const mine = document.createElement('button');
+  mine.type = 'button';
+  mine.id = 'restore-saved';
+  mine.textContent = 'Use my saved settings instead';
+  mine.addEventListener('click', () => { forget(); apply(JSON.parse(saved), 'Your saved settings'); });
+  const keep = document.createElement('button');
+  keep.type = 'button';
+  keep.id = 'keep-link';
+  keep.textContent = "Keep the link's";
+  keep.addEventListener('click', () => { forget(); showMessage(''); });
+  $('message').replaceChildren('This link changed the settings it names; the settings you had saved are kept aside. ', mine, ' ', keep);
+}
+
+// The settings kept aside by a link, offered again after a reload until the student chooses.
+function savedBeforeLink() {
+  try { return localStorage.getItem(BEFORE_LINK); } catch (_) { return null; }
 }
 
 function boot() {
@@ -192,7 +204,11 @@ function boot() {
   if (fromUrl) {
     try {
       lab = new Lab(JSON.stringify(fromUrl));
-      if (stored && lab.settings_json() !== stored) offerSavedBack(stored);
+      // Compared as JavaScript writes them (the model writes 5.0 where JSON.stringify writes 5).
+      const now = JSON.stringify(JSON.parse(lab.settings_json()));
+      const aside = savedBeforeLink();
+      if (stored && now !== stored) offerSavedBack(stored);
+      else if (aside && now !== aside) offerSavedBack(aside);
     } catch (e) {
       showMessage(`Link settings refused: ${e.message}. Your last good settings are used instead.`);
     }
@@ -264,6 +280,12 @@ function updateReport() {
       tr.append(td);
     }
     return tr;
+  }));
+  // What each number is and why the model and the paper differ, as the report says it.
+  $('report-notes').replaceChildren(...report.rows.filter((r) => r.note).map((r) => {
+    const li = document.createElement('li');
+    li.textContent = `${r.quantity}: ${r.note.replaceAll('_hat', '̂').replaceAll('+-', '±')}`;
+    return li;
   }));
 }
 
@@ -944,23 +966,23 @@ function progress() {
   let stored;
   try { stored = JSON.parse(raw); } catch (_) { stored = undefined; }
   if (!stored || typeof stored !== 'object' || Array.isArray(stored)) {
-    noteStorage('the lesson record (not a record of lessons)');
+    noteStorage('your lesson progress, which could not be read and starts afresh');
     return {};
   }
   const ids = new Set(lessonList.map((l) => l.id));
   const out = {};
   for (const [id, v] of Object.entries(stored)) {
     if (!ids.has(id) || !v || typeof v !== 'object' || Array.isArray(v)) {
-      noteStorage(`the lesson record's entry "${id}"`);
+      noteStorage(`the progress of lesson "${id}"`);
       continue;
     }
     const e = {};
     if (typeof v.done === 'boolean') e.done = v.done;
-    else if (v.done !== undefined) noteStorage(`"${id}": done`);
+    else if (v.done !== undefined) noteStorage(`whether lesson "${id}" is done`);
     if (typeof v.prediction === 'string' || v.prediction === null) e.prediction = v.prediction;
-    else if (v.prediction !== undefined) noteStorage(`"${id}": prediction`);
+    else if (v.prediction !== undefined) noteStorage(`your prediction for lesson "${id}"`);
     if (typeof v.observation === 'string') e.observation = v.observation;
-    else if (v.observation !== undefined) noteStorage(`"${id}": observation`);
+    else if (v.observation !== undefined) noteStorage(`your result for lesson "${id}"`);
     out[id] = e;
   }
   return out;

@@ -8,15 +8,25 @@
 const CACHE = 'power-assist-lab-dev';
 const ASSETS = [];
 const PREFIX = 'power-assist-lab-';
+// The caches of one host are shared by every page on it: two labs served from two folders
+// (two course pages, two projects' GitHub Pages) each keep their own offline copy, named by
+// the build and by the folder, and a new build deletes only its own folder's older ones.
+const SCOPE = new URL(self.registration.scope).pathname;
+const NAME = `${CACHE}@${SCOPE}`;
 
 self.addEventListener('install', (event) => {
   // `cache: 'reload'` so a browser's HTTP cache cannot hand in a file of another build.
-  event.waitUntil(caches.open(CACHE).then((c) => c.addAll(ASSETS.map((a) => new Request(a, { cache: 'reload' })))));
+  event.waitUntil(caches.open(NAME).then((c) => c.addAll(ASSETS.map((a) => new Request(a, { cache: 'reload' })))));
 });
 
 self.addEventListener('activate', (event) => {
   event.waitUntil((async () => {
-    for (const k of await caches.keys()) if (k.startsWith(PREFIX) && k !== CACHE) await caches.delete(k);
+    for (const k of await caches.keys()) {
+      // This folder's older builds, and the caches of builds before caches were named by
+      // their folder (no '@').
+      const ours = k.endsWith(`@${SCOPE}`) || !k.includes('@');
+      if (k.startsWith(PREFIX) && ours && k !== NAME) await caches.delete(k);
+    }
     await self.clients.claim();
   })());
 });
@@ -29,7 +39,7 @@ self.addEventListener('fetch', (event) => {
   const req = event.request;
   if (req.method !== 'GET' || new URL(req.url).origin !== self.location.origin) return;
   event.respondWith((async () => {
-    const cache = await caches.open(CACHE);
+    const cache = await caches.open(NAME);
     // The page is one document whatever its query (the settings travel in the address).
     const path = new URL(req.url).pathname;
     const scope = new URL(self.registration.scope).pathname;

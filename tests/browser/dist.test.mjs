@@ -188,3 +188,28 @@ test('the single HTML file runs from file:// with no network request', async () 
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// Two labs on one host, in two folders (two course pages, two projects' GitHub Pages), each
+// keep their own offline copy: a build's worker once deleted every other lab's cache.
+test('two labs served from two folders of one host keep each other\'s offline copies', async () => {
+  install('build-a');
+  const other = path.join(SITE, 'course', 'other');
+  rmSync(other, { recursive: true, force: true });
+  mkdirSync(other, { recursive: true });
+  cpSync(build('build-b'), other, { recursive: true });
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const { page, errors } = await open(context, labUrl(), { screen: 'intro' });
+  await controlled(page);
+  await page.goto(`${server.url}course/other/`);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  await controlled(page);
+  assert.match(await footer(page), /-build-b/);
+  assert.equal((await cacheNames(page)).length, 2);
+  await context.setOffline(true);
+  await page.goto(labUrl());
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  assert.match(await footer(page), /-build-a/);
+  assert.deepEqual(errors, []);
+  await context.close();
+  rmSync(other, { recursive: true, force: true });
+});

@@ -715,7 +715,7 @@ test('a corrupted lesson record or a stale saved setting never stops the page or
     await page.reload();
     await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
     assert.equal(await page.locator('#lessons li[data-lesson]').count(), lessons.length, record);
-    assert.match(await page.textContent('#message'), /could not be used and was left out: .*lesson record/, record);
+    assert.match(await page.textContent('#message'), /could not be used and was left out: .*lesson/, record);
     // Starting a lesson saves its prediction in a record of lessons.
     if (!(await page.isVisible(`#lessons li[data-lesson="${first}"] button`))) await page.click('#lessons-box > summary');
     if (await page.isVisible('#all-lessons')) await page.click('#all-lessons');
@@ -735,8 +735,8 @@ test('a corrupted lesson record or a stale saved setting never stops the page or
   assert.equal(now.beta, 0.3, 'the good saved setting is kept');
   assert.equal(now.alpha, good.alpha, 'the refused one is the default again');
   const msg = await page.textContent('#message');
-  assert.match(msg, /the setting alpha/);
-  assert.match(msg, /the setting no_such_key/);
+  assert.match(msg, /saved setting alpha/);
+  assert.match(msg, /saved setting no_such_key/);
   assert.deepEqual(errors, []);
   await context.close();
 });
@@ -750,7 +750,11 @@ test('a link offers the saved settings back, and a refused import can be chosen 
   await page.goto(`${server.url}?beta=0.7`);
   await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
   assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).beta), 0.7);
-  assert.match(await page.textContent('#message'), /settings you had saved are kept/);
+  assert.match(await page.textContent('#message'), /settings you had saved are kept aside/);
+  // Offered again after a reload, until the student chooses.
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).beta), 0.7);
   await page.click('#restore-saved');
   assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).beta), 0.3);
   const notJson = { name: 'settings.json', mimeType: 'application/json', buffer: Buffer.from('{ not json') };
@@ -760,6 +764,19 @@ test('a link offers the saved settings back, and a refused import can be chosen 
   await page.evaluate(() => { document.getElementById('message').textContent = ''; });
   await page.setInputFiles('#import-json', notJson);
   await page.waitForFunction(() => /not JSON/.test(document.getElementById('message').textContent));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// A reload of the page's own address (its settings in the link, the same as the saved ones)
+// offers nothing back: only a link that changes the saved settings does.
+test('a reload with the page\'s own address makes no offer', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  await page.fill('#beta', '0.5');
+  await page.dispatchEvent('#beta', 'input');
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  assert.equal(await page.locator('#restore-saved').count(), 0, await page.textContent('#message'));
   assert.deepEqual(errors, []);
   await context.close();
 });

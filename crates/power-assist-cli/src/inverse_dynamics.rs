@@ -28,14 +28,30 @@ fn numbers(flag: &str, v: Option<&String>, n: usize) -> Result<JointVector, Stri
     Ok(out)
 }
 
+/// The longest arm description read: six links of JSON are under 2 KB, so 1 MiB is generous;
+/// an endless file (`/dev/zero`) is refused instead of read until memory runs out.
+pub const MAX_ARM_BYTES: u64 = 1 << 20;
+
 /// Reads and validates an arm description.
 pub fn read_arm(path: &str) -> Result<Arm, String> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| format!("--arm: cannot read {path}: {e}"))?;
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| format!("--arm: cannot read {path}: {e}"))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_ARM_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("--arm: cannot read {path}: {e}"))?;
+    if bytes.len() as u64 > MAX_ARM_BYTES {
+        return Err(format!(
+            "--arm {path}: an arm description must be at most {MAX_ARM_BYTES} bytes"
+        ));
+    }
+    let text = String::from_utf8(bytes).map_err(|_| format!("--arm {path}: not UTF-8 text"))?;
     let params: ArmParams =
         serde_json::from_str(&text).map_err(|e| format!("--arm {path}: {e}"))?;
     Arm::new(params).map_err(|e| format!("--arm {path}: {e}"))
 }
+
+const HELP: &str = "usage: power-assist inverse-dynamics --arm ARM.json --q Q1,Q2,... --qd ... --qdd ...\n  the n-link arm's rigid-body terms of eq. (6) at one state, as JSON (rad, rad/s, rad/s^2)\n";
 
 /// Parses the flags and returns the JSON.
 pub fn main(args: &[String]) -> Result<String, String> {
@@ -44,6 +60,7 @@ pub fn main(args: &[String]) -> Result<String, String> {
     let mut it = args.iter();
     while let Some(flag) = it.next() {
         let slot = match flag.as_str() {
+            "--help" | "-h" => return Ok(HELP.to_string()),
             "--arm" => &mut arm_path,
             "--q" => &mut q,
             "--qd" => &mut qd,

@@ -120,6 +120,9 @@ fn reproduce(args: &[String]) -> Result<String, String> {
             other => return Err(format!("reproduce: unknown flag '{}'; valid: --json, --markdown, --svg DIR", echo(other))),
         }
     }
+    if json && markdown {
+        return Err("reproduce: --json and --markdown: choose one".into());
+    }
     let rep = report::reproduce().map_err(|e| e.to_string())?;
     if let Some(dir) = &svg_dir {
         figures::write_svgs(&rep, std::path::Path::new(dir))?;

@@ -147,17 +147,8 @@ fn parse(args: &[String]) -> Result<Option<Request>, String> {
             return Ok(None);
         }
     }
-    // At least one control period: a shorter record has no sample, and the CSV would be its
-    // header alone.
-    let period = power_assist::sensors::SensorParams::default().control_period_s;
-    let duration = r.number(&params::DURATION);
-    if duration < period {
-        return Err(format!(
-            "--duration-s must be a number in [{period}, {}] (one control period at least), got {}",
-            params::DURATION.max,
-            power_assist::error::number(duration)
-        ));
-    }
+    // The range starts at one control period (params::DURATION): a shorter record would have
+    // no sample, and the CSV would be its header alone.
     Ok(Some(r))
 }
 

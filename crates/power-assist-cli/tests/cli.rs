@@ -258,7 +258,7 @@ fn bad_flags_name_the_flag_and_range_and_write_nothing() {
         ),
         (
             vec!["simulate", "--duration-s", "NaN"],
-            "--duration-s must be a number in [0, 60]",
+            "--duration-s must be a number in [0.00026, 60]",
         ),
         (
             vec!["simulate", "--frobnicate"],
@@ -576,10 +576,22 @@ fn refusals_name_the_flag_on_one_line() {
     );
     refused(
         &["simulate", "--duration-s", "1e-4"],
-        "--duration-s must be a number in [0.00026, 60] (one control period at least), got 0.0001",
+        "--duration-s must be a number in [0.00026, 60], got 1e-4",
     );
     refused(
         &["simulate", "--alpha", "1", "--ideal-sensors"],
         "--alpha (with ideal sensors",
     );
+    // From the second reliability review: an endless file read without bound (3 GB in 4 s),
+    // two output forms at once, and a subcommand without --help.
+    refused(
+        &["inverse-dynamics", "--arm", "/dev/zero"],
+        "an arm description must be at most 1048576 bytes",
+    );
+    refused(
+        &["reproduce", "--json", "--markdown"],
+        "--json and --markdown: choose one",
+    );
+    let help = cli(&["inverse-dynamics", "--help"]);
+    assert!(help.status.success() && String::from_utf8_lossy(&help.stdout).starts_with("usage:"));
 }

@@ -239,7 +239,7 @@ pub const LESSONS: [Lesson; 13] = [
         setup: Setup::Custom(locus_start),
         task: "Scroll down to the Stability lab (below the equations) and raise α (its slider there or in Assist law) from 0.5 to 0.95, watching the circled mode.",
         goal: Goal::AlphaReached { alpha: 0.95 },
-        explain: "The motor adds αĴ times the filtered, differentiated velocity. The 10 Hz filter delays that push, and for slow swings a delayed push acts like an extra mass on the speed; with the drag F_b as the spring, that makes a new swinging mode near 1.5 Hz. The only thing that damps it is the inertia left uncompensated, (1 − α)J: as α nears 1 that damping goes to zero, the slow pair's damping ratio falls towards zero and the grey locus crosses the red line at α ≈ 1.03.",
+        explain: "The motor adds αĴ times the filtered, differentiated velocity. The 10 Hz filter delays that push. Written for the speed ω (not the position), a delayed push acts like an extra mass on the speed, and the drag F_b like a spring pulling the speed back: together a new swinging mode near 1.5 Hz. The only thing that damps it is the inertia left uncompensated, (1 − α)J: as α nears 1 that damping goes to zero, the slow pair's damping ratio falls towards zero and the grey locus crosses the red line at α ≈ 1.03.",
         equation: "eq. (16) through the filter, for slow swings: (√2αJ/ω_c) ω̈ + (1 − α)J ω̇ + (1 − β)F_b ω = T_o",
         figure: "Sec. 4.4, Fig. 9",
         now_try: "Raise β to 0.5: the crossing moves a little and the pair slows down.",

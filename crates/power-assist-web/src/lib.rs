@@ -475,7 +475,7 @@ impl Lab {
             .map(|r| {
                 serde_json::json!({"id": r.id, "quantity": r.quantity, "unit": r.unit, "paper": r.paper, "live": r.live,
                     "theory": r.theory, "band": r.band.map(|b| [b.0, b.1]),
-                    "role": if r.input { "input" } else { "output" }})
+                    "role": if r.input { "input" } else { "output" }, "note": r.note})
             })
             .collect();
         serde_json::json!({"state": state, "preset": preset, "title": title, "rows": items})
@@ -534,6 +534,8 @@ struct ReportRow {
     band: Option<(f64, f64)>,
     /// The paper's number is a calibration input of the model.
     input: bool,
+    /// Why model and paper differ, or what the row is (the report's note), empty if nothing.
+    note: &'static str,
 }
 
 /// Each metric's quantisation band for a preset, as `reproduce` reports it.
@@ -926,6 +928,7 @@ impl Lab {
                 theory: m.theory,
                 band: self.bands.get(i).copied().flatten(),
                 input: m.role == ex::Role::Input,
+                note: m.note,
             })
             .collect()
     }
@@ -957,6 +960,7 @@ impl Lab {
             theory: None,
             band: None,
             input: false,
+            note: "",
         };
         vec![
             row("your peak hand force", peak),

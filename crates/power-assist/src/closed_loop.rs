@@ -104,7 +104,7 @@ impl LoopParams {
         let limit = self.winch.inertia_kg_m2() / j_hat;
         // Below the limit by a margin, so that the solve never divides by an inertia of
         // nothing; the amplifier's current limit, which ideal sensors keep, bounds the torque.
-        if alpha < limit - IDEAL_ALPHA_MARGIN {
+        if alpha <= limit - IDEAL_ALPHA_MARGIN {
             return Ok(());
         }
         Err(ParamError::OutOfRange {

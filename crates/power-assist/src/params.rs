@@ -243,7 +243,8 @@ pub const INITIAL_VELOCITY: Spec = Spec {
 pub const DURATION: Spec = Spec {
     name: "duration_s",
     unit: "s",
-    min: 0.0,
+    // One control period at least: a shorter record has no sample.
+    min: crate::paper::CONTROL_PERIOD_S,
     max: 60.0,
     default: 5.0,
     doc: "record length",

@@ -114,7 +114,7 @@ pub struct Reproduction {
 pub const READING_TOLERANCE: f64 = 0.05;
 
 /// Note for the sustained-instability rows.
-pub const HUNTING_NOTE: &str = "sustained oscillation by the criterion (> 1 rad/s, decaying < 20 % per 2 s) starts just below the linear loop's limit, where the filter mode's decay is slower than the criterion; with exact hats the linear loop cannot go unstable below alpha = J/J_hat = 1 (small gain: the filter's gain is <= 1). The paper's 0.9-0.95 is visible ringing, see fig9.ringing_alpha";
+pub const HUNTING_NOTE: &str = "sustained oscillation by the criterion (> 1 rad/s, decaying < 20 % per 2 s): in the step protocol it starts just below the linear loop's limit (theory), where the filter mode decays more slowly than the criterion; in the damping protocol, where nothing drives the weight, it starts above the limit, once the growth outlasts the weight's coming to rest. With exact hats the linear loop cannot go unstable below alpha = J/J_hat = 1 (small gain: the filter's gain is <= 1). The paper's 0.9-0.95 is visible ringing, see fig9.ringing_alpha";
 
 /// The table's id of a preset's metric, `experiment.quantity` (`fig7a.initial_rate`): the same
 /// on the page's table as in `reproduce --json`.
@@ -511,7 +511,7 @@ fn gain_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
         },
         Row {
             model: voltage.max_quiet_gain,
-            note: "eq. (13) feeds back no measured current: no noise is amplified and no gain of the grid (up to 50) rings",
+            note: "eq. (13) uses no detected force and no measured current: no stop kick, nothing amplified; no gain of the grid (up to 50) rings",
             ..Row::new(
                 "gain_voltage.max_stable_gain",
                 "largest eq. (13) gain G without visible ringing on the same grid (50: none rings)",

@@ -187,7 +187,7 @@ fn read_head(
 ) -> Result<Option<Request>, std::io::Error> {
     let mut reader = BufReader::new(Deadline { stream, until }.take(limit));
     let mut line = String::new();
-    if reader.read_line(&mut line)? == 0 || !line.ends_with('\n') {
+    if text_line(&mut reader, &mut line)? == 0 || !line.ends_with('\n') {
         return Ok(None);
     }
     // Headers, within the same budget, up to the empty line: only Accept-Encoding is kept.
@@ -195,7 +195,7 @@ fn read_head(
     let mut header = String::new();
     loop {
         header.clear();
-        if reader.read_line(&mut header)? == 0 || !header.ends_with('\n') {
+        if text_line(&mut reader, &mut header)? == 0 || !header.ends_with('\n') {
             return Ok(None);
         }
         if header.trim().is_empty() {
@@ -210,6 +210,15 @@ fn read_head(
             }
         }
     }
+}
+
+/// One line of the head as text, bytes that are not UTF-8 replaced (a `Referer` with a Latin-1
+/// byte once ended the connection without an answer).
+fn text_line(reader: &mut impl BufRead, line: &mut String) -> std::io::Result<usize> {
+    let mut bytes = Vec::new();
+    let n = reader.read_until(b'\n', &mut bytes)?;
+    line.push_str(&String::from_utf8_lossy(&bytes));
+    Ok(n)
 }
 
 /// Whether an `Accept-Encoding` value admits `coding` (a `q=0` refuses it).
@@ -252,11 +261,16 @@ fn body_for(
 /// client reads the answer instead of a connection reset.
 fn linger(stream: &mut TcpStream) {
     let _ = stream.shutdown(std::net::Shutdown::Write);
-    let _ = stream.set_read_timeout(Some(Duration::from_secs(1)));
+    // At most 1 s in all, not per read: a client trickling bytes after a refusal must not
+    // hold the connection (a second reliability review held one this way for good).
+    let mut rest = Deadline {
+        stream,
+        until: std::time::Instant::now() + Duration::from_secs(1),
+    };
     let mut buf = [0u8; 8192];
     let mut left: usize = 1 << 20;
     while left > 0 {
-        match stream.read(&mut buf) {
+        match rest.read(&mut buf) {
             Ok(0) | Err(_) => break,
             Ok(n) => left = left.saturating_sub(n),
         }
@@ -309,10 +323,16 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
             // The address is rebuilt from its names: `//host` would be another site's.
             let clean = path.split(['?', '#']).next().unwrap_or(path);
             let names = relative(clean).unwrap_or_default();
-            let to = format!("/{}/", names.to_string_lossy());
+            // The settings travel in the query: kept, so that a shared link to the folder
+            // without its '/' still sets the lab up.
+            let query = path
+                .split_once('?')
+                .map(|(_, q)| format!("?{}", q.split('#').next().unwrap_or("")))
+                .unwrap_or_default();
+            let to = format!("/{}/{query}", names.to_string_lossy());
             let _ = write!(
                 stream,
-                "HTTP/1.1 301 Moved Permanently\r\nLocation: {to}\r\nContent-Length: 0\r\nConnection: close\r\n\r\n"
+                "HTTP/1.1 301 Moved Permanently\r\nLocation: {to}\r\nContent-Length: 0\r\nX-Content-Type-Options: nosniff\r\nContent-Security-Policy: {CONTENT_SECURITY_POLICY}\r\nConnection: close\r\n\r\n"
             );
         }
         ("GET" | "HEAD", None) => write_response(
@@ -635,6 +655,60 @@ mod tests {
             )),
             "web/index.html's CSP meta differs from serve.rs's"
         );
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    /// From the second reliability review: after a 431 the rest of the request was read a
+    /// second at a time with no end (a trickling client held the connection for good); a
+    /// folder's redirect dropped the query and the headers; a non-UTF-8 byte in a header ended
+    /// the connection without an answer.
+    #[test]
+    fn a_refusal_lingers_a_second_and_redirects_keep_the_query_and_headers() {
+        let (addr, base) = server(Limits::default());
+        std::fs::create_dir_all(base.join("web/sub")).unwrap();
+        std::fs::write(base.join("web/sub/index.html"), "<p>sub</p>").unwrap();
+        let mut s = TcpStream::connect(addr).unwrap();
+        let mut raw = b"GET /".to_vec();
+        raw.extend(std::iter::repeat_n(b'a', 9000));
+        s.write_all(&raw).unwrap();
+        let t0 = std::time::Instant::now();
+        let mut closed = false;
+        for _ in 0..40 {
+            std::thread::sleep(Duration::from_millis(100));
+            if s.write_all(b"a").is_err() {
+                closed = true;
+                break;
+            }
+            s.set_read_timeout(Some(Duration::from_millis(1))).unwrap();
+            let mut buf = [0u8; 4096];
+            loop {
+                match s.read(&mut buf) {
+                    Ok(0) => {
+                        closed = true;
+                        break;
+                    }
+                    Ok(_) => continue,
+                    Err(_) => break,
+                }
+            }
+            if closed {
+                break;
+            }
+        }
+        assert!(
+            closed && t0.elapsed() < Duration::from_secs(3),
+            "{:?}",
+            t0.elapsed()
+        );
+        let r = request(addr, b"GET /sub?alpha=0.5 HTTP/1.1\r\n\r\n");
+        assert!(r.contains("Location: /sub/?alpha=0.5\r\n"), "{r}");
+        assert!(
+            r.contains("X-Content-Type-Options: nosniff")
+                && r.contains("Content-Security-Policy: "),
+            "{r}"
+        );
+        let r = request(addr, b"GET / HTTP/1.1\r\nReferer: caf\xe9\r\n\r\n");
+        assert!(r.starts_with("HTTP/1.1 200"), "{r}");
         let _ = std::fs::remove_dir_all(base);
     }
 }

@@ -102,8 +102,9 @@ pub struct Effort {
     /// Most velocity reversals in one hold by the visible-ringing criterion of Fig. 9
     /// ([`RINGING_MIN_SWING_RAD_S`]): ringing on stopping when ≥ [`RINGING_MIN_REVERSALS`].
     pub stop_reversals: usize,
-    /// Most velocity reversals in one move by the same criterion: a minimum-jerk move has none
-    /// of its own, so reversals there are an oscillation while the hand moves the weight.
+    /// Most velocity reversals in one move by the same criterion: a minimum-jerk move has one
+    /// of its own (its peak speed), so [`RINGING_MIN_REVERSALS`] or more are an oscillation
+    /// while the hand moves the weight.
     pub move_reversals: usize,
 }
 
