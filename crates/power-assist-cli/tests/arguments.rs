@@ -6,6 +6,9 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 use std::process::Command;
 
+/// The property tests' seed (the date they were written).
+const SEED: u64 = 20_261_220;
+
 /// A subcommand's flags (the slow ones left out: `reproduce`, `--nonlinear`), and what each
 /// may be followed by.
 const COMMANDS: [(&str, &[&str]); 6] = [
@@ -134,6 +137,9 @@ fn any_arguments_end_in_output_or_one_line_of_refusal() {
     let mut runner = TestRunner::new(Config {
         cases: 300,
         failure_persistence: None,
+        // One fixed seed: the same cases on every run, so that a run in CI is the run here
+        // (change SEED to explore others).
+        rng_seed: proptest::test_runner::RngSeed::Fixed(SEED),
         ..Config::default()
     });
     let counts = std::cell::RefCell::new((0usize, 0usize));

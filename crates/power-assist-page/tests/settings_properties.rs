@@ -6,6 +6,9 @@ use power_assist_page::settings::Settings;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 
+/// The property tests' seed (the date they were written).
+const SEED: u64 = 20_261_220;
+
 /// A value a settings field may be given: a number of any size or sign, one written as text
 /// (a link's), not a number at all, a flag, null, or a nested value.
 fn any_value() -> impl Strategy<Value = serde_json::Value> {
@@ -58,6 +61,9 @@ fn any_settings_object_is_refused_with_a_message_or_read_back_unchanged() {
     let mut runner = TestRunner::new(Config {
         cases: 2000,
         failure_persistence: None,
+        // One fixed seed: the same cases on every run, so that a run in CI is the run here
+        // (change SEED to explore others).
+        rng_seed: proptest::test_runner::RngSeed::Fixed(SEED),
         ..Config::default()
     });
     let counts = std::cell::RefCell::new((0usize, 0usize));
@@ -93,7 +99,10 @@ fn any_settings_object_is_refused_with_a_message_or_read_back_unchanged() {
 /// Any text at all (not only objects) is refused or read, never a panic.
 #[test]
 fn any_text_is_refused_or_read() {
-    proptest!(ProptestConfig { cases: 1000, failure_persistence: None, ..ProptestConfig::default() },
+    proptest!(ProptestConfig { cases: 1000, failure_persistence: None,
+        // One fixed seed: the same cases on every run, so that a run in CI is the run here
+        // (change SEED to explore others).
+        rng_seed: proptest::test_runner::RngSeed::Fixed(SEED), ..ProptestConfig::default() },
     |(text in "\\PC{0,200}")| {
         let _ = Settings::from_json(&text);
     });

@@ -14,9 +14,25 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
+/// The property tests' seed (the date they were written).
+const SEED: u64 = 20_261_220;
+
 /// Cases each property tries: enough to cover every law, sensor set and sign of every input
 /// many times, within a second or two of the test run.
 const CASES: u32 = 1000;
+
+/// A runner of [`CASES`] cases that keeps no failure file in the sources (a failure prints its
+/// minimal case instead).
+fn runner() -> TestRunner {
+    TestRunner::new(Config {
+        cases: CASES,
+        failure_persistence: None,
+        // One fixed seed: the same cases on every run, so that a run in CI is the run here
+        // (change SEED to explore others).
+        rng_seed: proptest::test_runner::RngSeed::Fixed(SEED),
+        ..Config::default()
+    })
+}
 
 /// Writes one property's figures where the test command reads them.
 fn record(name: &str, text: &str) {
@@ -105,11 +121,7 @@ fn any_loop() -> impl Strategy<Value = (LoopParams, f64)> {
 #[test]
 fn any_accepted_setting_runs_bounded() {
     let (tried, accepted) = (AtomicUsize::new(0), AtomicUsize::new(0));
-    let mut runner = TestRunner::new(Config {
-        cases: CASES,
-        failure_persistence: None,
-        ..Config::default()
-    });
+    let mut runner = runner();
     runner
         .run(&any_loop(), |(p, hand_nm)| {
             tried.fetch_add(1, Ordering::Relaxed);
@@ -136,9 +148,14 @@ fn any_accepted_setting_runs_bounded() {
                 + hand_nm.abs()
                 + w.aux_weight_torque_nm()
                 + w.gravity_torque_nm().abs()
-                + w.coulomb_static_nm
-                + w.viscous_nm_s_per_rad * 200.0;
-            let max_dw = most / w.inertia_kg_m2() * s.control_period_s;
+                + w.coulomb_static_nm;
+            // The drag at the faster of the period's two speeds: a weight thrown at hundreds
+            // of rad/s is braked by F_b θ̇ (the first draft allowed it for 200 rad/s only, and
+            // a run at 764 rad/s failed the property with no fault of the model's).
+            let max_dw = |a: f64, b: f64| {
+                (most + w.viscous_nm_s_per_rad * a.abs().max(b.abs())) / w.inertia_kg_m2()
+                    * s.control_period_s
+            };
             let floor = w.floor_angle_rad();
             let mut last = p.initial_omega_rad_s;
             let mut out = Ok(());
@@ -154,7 +171,7 @@ fn any_accepted_setting_runs_bounded() {
                 if out.is_ok() && !(finite && x.motor_torque_nm.abs() <= peak + 1e-9) {
                     out = Err(format!("at {} s: {x:?}", x.t_s));
                 } else if out.is_ok()
-                    && (x.omega_rad_s - last).abs() > max_dw
+                    && (x.omega_rad_s - last).abs() > max_dw(last, x.omega_rad_s)
                     // A stop of the travel ends the motion at once (an inelastic stop).
                     && !(x.omega_rad_s == 0.0 && (x.theta_rad <= 0.0 || x.theta_rad >= floor))
                 {
@@ -228,11 +245,7 @@ fn any_link() -> impl Strategy<Value = String> {
 #[test]
 fn any_arm_description_is_refused_or_gives_finite_dynamics() {
     let (tried, accepted) = (AtomicUsize::new(0), AtomicUsize::new(0));
-    let mut runner = TestRunner::new(Config {
-        cases: CASES,
-        failure_persistence: None,
-        ..Config::default()
-    });
+    let mut runner = runner();
     let description = (
         prop_oneof![8 => 1usize..=6, 1 => Just(0usize), 1 => 7usize..=8]
             .prop_flat_map(|n| proptest::collection::vec(any_link(), n)),
