@@ -112,3 +112,18 @@ pub fn calibrate(sensors: &SensorParams) -> Result<Calibration, ParamError> {
         rule: "Fig. 7(a) must calibrate J and F_b (its record does not read 61 rad/s^2 and 28 rad/s within 10 steps)",
     })
 }
+
+/// The calibration through each of [`ex::BAND_OFFSETS_LSB`] of these sensors' D/A: what a
+/// quantisation band's runs are calibrated with.
+pub fn band_calibrations(sensors: &SensorParams) -> Result<Vec<(f64, Calibration)>, ParamError> {
+    ex::BAND_OFFSETS_LSB
+        .iter()
+        .map(|&offset| {
+            let at = SensorParams {
+                dac_offset_lsb: offset,
+                ..*sensors
+            };
+            Ok((offset, calibrate(&at)?))
+        })
+        .collect()
+}

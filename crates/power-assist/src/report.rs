@@ -149,25 +149,13 @@ pub fn reproduce() -> Result<Reproduction, ParamError> {
 fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
     let mut rows = Vec::new();
     let mut records = Vec::new();
-    let calibrations: Vec<(f64, crate::calibration::Calibration)> = ex::BAND_OFFSETS_LSB
-        .iter()
-        .map(|&o| {
-            let sensors = SensorParams {
-                dac_offset_lsb: o,
-                ..SensorParams::default()
-            };
-            Ok((o, crate::calibration::calibrate(&sensors)?))
-        })
-        .collect::<Result<_, ParamError>>()?;
+    // Every preset runs on the default sensors: each offset's calibration is solved once.
+    let calibrations = crate::calibration::band_calibrations(&SensorParams::default())?;
     for sc in ex::presets() {
         let samples = sc.run()?;
         let mut band: Vec<Vec<ex::Metric>> = Vec::new();
-        for (offset, cal) in &calibrations {
-            // As Scenario::recalibrated, with each offset's calibration solved once.
-            let mut shifted = sc;
-            shifted.params.sensors.dac_offset_lsb = *offset;
-            cal.apply(&mut shifted.params.winch);
-            band.push(ex::metrics(&shifted, &shifted.run()?));
+        for shifted in &sc.band_scenarios_with(&calibrations)[1..] {
+            band.push(ex::metrics(shifted, &shifted.run()?));
         }
         for (i, m) in ex::metrics(&sc, &samples).into_iter().enumerate() {
             let values = band.iter().filter_map(|b| b.get(i).and_then(|x| x.model));
@@ -230,11 +218,8 @@ fn from_above_row(
     let read = |s: &Scenario| s.run().map(|r| ex::final_velocity(&r, 0.5));
     let model = read(&above)?;
     let (mut lo, mut hi) = (model, model);
-    for (offset, cal) in calibrations {
-        let mut shifted = above;
-        shifted.params.sensors.dac_offset_lsb = *offset;
-        cal.apply(&mut shifted.params.winch);
-        let v = read(&shifted)?;
+    for shifted in &above.band_scenarios_with(calibrations)[1..] {
+        let v = read(shifted)?;
         (lo, hi) = (lo.min(v), hi.max(v));
     }
     Ok(Row {

@@ -143,17 +143,36 @@ impl Scenario {
     /// ([`crate::calibration::calibrate`]). The scenario's weights, friction and hats' errors
     /// are kept.
     pub fn recalibrated(&self, offset_lsb: f64) -> Result<Self, ParamError> {
+        let mut sensors = self.params.sensors;
+        sensors.dac_offset_lsb = offset_lsb;
+        let cal = crate::calibration::calibrate(&sensors)?;
+        Ok(self.calibrated_at(offset_lsb, &cal))
+    }
+
+    /// The same scenario with this D/A offset and the calibration solved through it (what
+    /// [`Self::recalibrated`] solves, given once for many scenarios).
+    pub fn calibrated_at(&self, offset_lsb: f64, cal: &crate::calibration::Calibration) -> Self {
         let mut sc = *self;
         sc.params.sensors.dac_offset_lsb = offset_lsb;
-        crate::calibration::calibrate(&sc.params.sensors)?.apply(&mut sc.params.winch);
-        Ok(sc)
+        cal.apply(&mut sc.params.winch);
+        sc
     }
 
     /// The scenario and its [`Self::recalibrated`] copies at each of [`BAND_OFFSETS_LSB`]:
     /// the runs a quantisation band is taken over.
     pub fn band_scenarios(&self) -> Result<Vec<Self>, ParamError> {
-        std::iter::once(Ok(*self))
-            .chain(BAND_OFFSETS_LSB.iter().map(|&o| self.recalibrated(o)))
+        let cals = crate::calibration::band_calibrations(&self.params.sensors)?;
+        Ok(self.band_scenarios_with(&cals))
+    }
+
+    /// [`Self::band_scenarios`] with the offsets' calibrations solved once
+    /// ([`crate::calibration::band_calibrations`]), for many scenarios of one sensor chain.
+    pub fn band_scenarios_with(
+        &self,
+        cals: &[(f64, crate::calibration::Calibration)],
+    ) -> Vec<Self> {
+        std::iter::once(*self)
+            .chain(cals.iter().map(|(o, c)| self.calibrated_at(*o, c)))
             .collect()
     }
 
