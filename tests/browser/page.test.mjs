@@ -780,3 +780,30 @@ test('a reload with the page\'s own address makes no offer', async () => {
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// The defects: a push during a preset's protocol made it custom in the model, but the menu, the
+// address and the saved copy kept the preset (the page showed the settings only after its own
+// changes); a preset's lesson started on the Intro stayed on the Intro, which hides the plots
+// its task is read from (the Intro runs the winch too, and "the winch" was taken for the Lab).
+test('a push during a preset shows it custom everywhere; a preset lesson from the Intro opens the Lab', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  await page.selectOption('#preset', 'fig7a');
+  await runFor(page, 0.2);
+  await page.focus('#scene');
+  await page.keyboard.down('ArrowDown');
+  await runFor(page, 0.2);
+  await page.keyboard.up('ArrowDown');
+  assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).preset), 'custom');
+  await page.waitForFunction(() => document.getElementById('preset').value === 'custom', null, { timeout: 5_000 });
+  assert.match(await page.evaluate(() => location.search), /preset=custom/);
+  assert.equal(await page.evaluate(() => JSON.parse(localStorage.getItem('power-assist-lab.settings')).preset), 'custom');
+
+  await page.click('#tab-intro');
+  await page.click('[data-lesson="gravity-coulomb"] button');
+  await page.check('input[name=prediction] >> nth=0');
+  await page.click('#lesson-start');
+  assert.equal(await page.getAttribute('#tab-winch', 'aria-pressed'), 'true');
+  assert.ok(await page.isVisible('#velocity-plot'), 'the task\'s plot is on screen');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

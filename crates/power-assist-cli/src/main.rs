@@ -163,53 +163,8 @@ fn json_str(s: &str) -> String {
 /// "alpha_bands":[{"id":…,"what":…,"bands":[{"regime":…,"from_alpha":…,"to_alpha":…,
 /// "frequency_hz":…}]}],"ringing_sensitivity":[{"swing_rad_s":…,"reversals":…,"alpha":…}]}`.
 fn to_json(rep: &report::Reproduction) -> String {
-    let items: Vec<String> = rep
-        .rows
-        .iter()
-        .map(|r| {
-            let range = |i: usize| r.paper_range.map(|p| if i == 0 { p.0 } else { p.1 });
-            format!(
-                "{{\"id\":{},\"quantity\":{},\"unit\":{},\"role\":{},\"paper\":{},\"paper_min\":{},\"paper_max\":{},\"model\":{},\"model_min\":{},\"model_max\":{},\"theory\":{},\"note\":{}}}",
-                json_str(&r.id),
-                json_str(&r.quantity),
-                json_str(r.unit),
-                json_str(r.role.name()),
-                num(r.paper),
-                num(range(0)),
-                num(range(1)),
-                num(r.model),
-                num(r.model_min),
-                num(r.model_max),
-                num(r.theory),
-                json_str(r.note)
-            )
-        })
-        .collect();
-    let sweeps: Vec<String> = rep
-        .alpha_bands
-        .iter()
-        .map(|s| {
-            let bands: Vec<String> = s
-                .bands
-                .iter()
-                .map(|b| {
-                    format!(
-                        "{{\"regime\":{},\"from_alpha\":{},\"to_alpha\":{},\"frequency_hz\":{}}}",
-                        json_str(b.regime.name()),
-                        num(Some(b.from_alpha)),
-                        num(Some(b.to_alpha)),
-                        num(b.frequency_hz)
-                    )
-                })
-                .collect();
-            format!(
-                "{{\"id\":{},\"what\":{},\"bands\":[{}]}}",
-                json_str(s.id),
-                json_str(s.what),
-                bands.join(",")
-            )
-        })
-        .collect();
+    let items: Vec<String> = rep.rows.iter().map(row_json).collect();
+    let sweeps: Vec<String> = rep.alpha_bands.iter().map(sweep_json).collect();
     let sensitivity: Vec<String> = rep
         .ringing_sensitivity
         .iter()
@@ -227,6 +182,49 @@ fn to_json(rep: &report::Reproduction) -> String {
         items.join(","),
         sweeps.join(","),
         sensitivity.join(",")
+    )
+}
+
+/// One report row as a JSON object.
+fn row_json(r: &report::Row) -> String {
+    let range = |i: usize| r.paper_range.map(|p| if i == 0 { p.0 } else { p.1 });
+    format!(
+        "{{\"id\":{},\"quantity\":{},\"unit\":{},\"role\":{},\"paper\":{},\"paper_min\":{},\"paper_max\":{},\"model\":{},\"model_min\":{},\"model_max\":{},\"theory\":{},\"note\":{}}}",
+        json_str(&r.id),
+        json_str(&r.quantity),
+        json_str(r.unit),
+        json_str(r.role.name()),
+        num(r.paper),
+        num(range(0)),
+        num(range(1)),
+        num(r.model),
+        num(r.model_min),
+        num(r.model_max),
+        num(r.theory),
+        json_str(r.note)
+    )
+}
+
+/// One α sweep's bands as a JSON object.
+fn sweep_json(s: &report::AlphaBands) -> String {
+    let bands: Vec<String> = s
+        .bands
+        .iter()
+        .map(|b| {
+            format!(
+                "{{\"regime\":{},\"from_alpha\":{},\"to_alpha\":{},\"frequency_hz\":{}}}",
+                json_str(b.regime.name()),
+                num(Some(b.from_alpha)),
+                num(Some(b.to_alpha)),
+                num(b.frequency_hz)
+            )
+        })
+        .collect();
+    format!(
+        "{{\"id\":{},\"what\":{},\"bands\":[{}]}}",
+        json_str(s.id),
+        json_str(s.what),
+        bands.join(",")
     )
 }
 
@@ -258,7 +256,7 @@ fn deviation_cell(r: &Row) -> String {
     }
 }
 
-/// README's table: `| experiment | quantity | role | paper | model | band | theory | unit |
+/// docs/reproduction.md's table: `| experiment | quantity | role | paper | model | band | theory | unit |
 /// deviation |`, one row per report row.
 fn to_markdown(rows: &[Row]) -> String {
     let mut out = String::from(
@@ -279,6 +277,26 @@ fn to_markdown(rows: &[Row]) -> String {
         ));
     }
     out
+}
+
+/// One α sweep's bands as a line of the table's tail.
+fn sweep_line(s: &report::AlphaBands) -> String {
+    let bands: Vec<String> = s
+        .bands
+        .iter()
+        .map(|b| {
+            let f = b
+                .frequency_hz
+                .map_or(String::new(), |f| format!(" {f:.2} Hz"));
+            format!(
+                "{} {:.3}..{:.3}{f}",
+                b.regime.name(),
+                b.from_alpha,
+                b.to_alpha
+            )
+        })
+        .collect();
+    format!("  {} ({}): {}\n", s.id, s.what, bands.join("; "))
 }
 
 fn to_table(rep: &report::Reproduction) -> String {
@@ -314,22 +332,7 @@ fn to_table(rep: &report::Reproduction) -> String {
     }
     out.push_str("\nalpha bands (regime: first..last alpha, frequency at the first):\n");
     for s in &rep.alpha_bands {
-        let bands: Vec<String> = s
-            .bands
-            .iter()
-            .map(|b| {
-                let f = b
-                    .frequency_hz
-                    .map_or(String::new(), |f| format!(" {f:.2} Hz"));
-                format!(
-                    "{} {:.3}..{:.3}{f}",
-                    b.regime.name(),
-                    b.from_alpha,
-                    b.to_alpha
-                )
-            })
-            .collect();
-        out.push_str(&format!("  {} ({}): {}\n", s.id, s.what, bands.join("; ")));
+        out.push_str(&sweep_line(s));
     }
     out.push_str("\nringing onset by criterion (step, beta = 0): ");
     let crit: Vec<String> = rep

@@ -11,6 +11,10 @@ fn cli(args: &[&str]) -> std::process::Output {
 }
 
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a table: every id the report must carry"
+)]
 fn reproduce_json_has_every_required_id() {
     let out = cli(&["reproduce", "--json"]);
     assert!(out.status.success());
@@ -594,4 +598,28 @@ fn refusals_name_the_flag_on_one_line() {
     );
     let help = cli(&["inverse-dynamics", "--help"]);
     assert!(help.status.success() && String::from_utf8_lossy(&help.stdout).starts_with("usage:"));
+}
+
+/// docs/reproduction.md carries the report's table as `reproduce --markdown` writes it, between
+/// its two markers: a number the model changes must change there too, or this fails.
+#[test]
+fn the_reproduction_doc_holds_the_reports_table() {
+    let out = cli(&["reproduce", "--markdown"]);
+    assert!(out.status.success());
+    let table = String::from_utf8(out.stdout).unwrap();
+    let doc = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../docs/reproduction.md"
+    ))
+    .unwrap();
+    let inside = doc
+        .split("<!-- reproduce --markdown: begin -->\n")
+        .nth(1)
+        .and_then(|rest| rest.split("<!-- reproduce --markdown: end -->").next())
+        .expect("docs/reproduction.md has the table's markers");
+    assert_eq!(
+        inside.trim_end(),
+        table.trim_end(),
+        "regenerate it with `power-assist reproduce --markdown`"
+    );
 }

@@ -45,8 +45,12 @@ pub enum Goal {
         /// The α.
         alpha: f64,
     },
-    /// The student has run the arm-collision standard input in the Estimators panel.
-    DetectorsCompared,
+    /// The student has run this standard input (an id of the Estimators panel's menu, which
+    /// the page selects when the task starts).
+    DetectorsCompared {
+        /// The standard input's id.
+        scenario: &'static str,
+    },
     /// The linear loop rings at a frequency within this band.
     HuntsInBand {
         /// Lowest frequency, Hz.
@@ -266,7 +270,9 @@ pub const LESSONS: [Lesson; 13] = [
         answer: 1,
         setup: Setup::Custom(arena_start),
         task: "Scroll down to the Estimators panel (below the Stability lab), drag the weight and watch the four curves; then run the standard input \"the arm: link 1 falls onto a post\".",
-        goal: Goal::DetectorsCompared,
+        goal: Goal::DetectorsCompared {
+            scenario: "arm-collision",
+        },
         explain: "Eq. (5) and eq. (6) need θ̈, which only the 10 Hz filter makes usable, so they wait for it. The momentum observer integrates the motor torque against the change of momentum instead: no θ̈, its own bandwidth K, and on an arm the coupling between the joints is in its model, so a bump on link 1 shows at joint 1 only. The Kalman filter is quick on a step but only as its noise model is right, and at its default it is the noisiest. None of them sees a push below static friction.",
         equation: "r = K (p − ∫(T̂_m + Cᵀθ̇ − ĝ − F̂ + r) dt), p = M(θ) θ̇",
         figure: "beyond the paper: its Sec. 5, future work",
@@ -341,7 +347,7 @@ mod tests {
                 );
             }
             if let Setup::ArmPreset(p) = l.setup {
-                assert!(crate::settings::ARM_PRESETS.contains(&p), "{}: {p}", l.id);
+                assert!(crate::settings::arm_preset(p).is_some(), "{}: {p}", l.id);
             }
         }
     }

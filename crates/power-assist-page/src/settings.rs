@@ -175,8 +175,65 @@ pub const ARM_NUMBERS: [NumberSetting; 8] = [
     later("momentum_gain_per_s", &params::MOMENTUM_GAIN, false),
 ];
 
-/// Arm presets.
-pub const ARM_PRESETS: [&str; 4] = ["guiding", "guiding-virtual", "collision", "apparent-mass"];
+/// One of the Arm screen's scenarios: the law and gains it sets, and whether the post stands.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmPreset {
+    /// Stable id (the page's menu value, a lesson's `ArmPreset`).
+    pub id: &'static str,
+    /// The law, one of [`ARM_LAWS`].
+    pub law: &'static str,
+    /// Eq. (18)'s virtual link masses for inertia, per link.
+    pub alpha: [f64; 2],
+    /// Eq. (18)'s virtual link masses for gravity, per link.
+    pub delta: [f64; 2],
+    /// The viscous compensation.
+    pub beta: f64,
+    /// A post stands under link 1's middle.
+    pub post: bool,
+}
+
+/// The Arm screen's scenarios, in the menu's order: a typed registry, as the winch's presets
+/// are (nothing dispatches on an id).
+pub const ARM_PRESETS: [ArmPreset; 4] = [
+    ArmPreset {
+        id: "guiding",
+        law: "gravity",
+        alpha: [0.7, 0.7],
+        delta: [1.0, 1.0],
+        beta: 0.8,
+        post: false,
+    },
+    ArmPreset {
+        id: "guiding-virtual",
+        law: "virtual",
+        alpha: [0.7, 0.7],
+        delta: [1.0, 1.0],
+        beta: 0.8,
+        post: false,
+    },
+    // Link 1 falls onto the post: no inertia compensation, half its weight held.
+    ArmPreset {
+        id: "collision",
+        law: "virtual",
+        alpha: [0.0, 0.0],
+        delta: [0.5, 1.0],
+        beta: 0.0,
+        post: true,
+    },
+    ArmPreset {
+        id: "apparent-mass",
+        law: "virtual",
+        alpha: [0.7, 0.7],
+        delta: [1.0, 1.0],
+        beta: 0.8,
+        post: false,
+    },
+];
+
+/// The arm preset of this id.
+pub fn arm_preset(id: &str) -> Option<&'static ArmPreset> {
+    ARM_PRESETS.iter().find(|p| p.id == id)
+}
 
 /// The arm's laws by their page names.
 pub const ARM_LAWS: [&str; 4] = ["off", "gravity", "gain", "virtual"];
@@ -714,5 +771,23 @@ mod tests {
             NUMBERS.len() + ARM_NUMBERS.len() + 1,
             "every setting has its slider"
         );
+    }
+
+    /// The Arm screen's scenario menu lists the registry's presets, in its order.
+    #[test]
+    fn the_arm_menu_is_the_registry() {
+        let html = include_str!("../../../web/index.html");
+        let menu = html
+            .split("<select id=\"arm-preset\">")
+            .nth(1)
+            .and_then(|rest| rest.split("</select>").next())
+            .expect("index.html has the arm's menu");
+        let values: Vec<&str> = menu
+            .split("<option value=\"")
+            .skip(1)
+            .filter_map(|o| o.split('"').next())
+            .collect();
+        let ids: Vec<&str> = ARM_PRESETS.iter().map(|p| p.id).collect();
+        assert_eq!(values, ids);
     }
 }

@@ -15,7 +15,7 @@ use crate::numbers_arg;
 use power_assist_page::pointer::{
     smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
 };
-use power_assist_page::settings::{ArmSettings, ARM_PRESETS};
+use power_assist_page::settings::{arm_preset, ArmSettings, ARM_PRESETS};
 use power_assist_page::{
     canvas_arg, cleared, css_size, draw_chart, hit, js, lessons, pixel_ratio, text_arg,
 };
@@ -669,29 +669,20 @@ fn draw_links(ctx: &CanvasRenderingContext2d, pts: &[(f64, f64)]) {
 impl ArmLab {
     /// [`ArmLab::load_preset`] by its id's text (what native code and tests call).
     pub(crate) fn load_preset_id(&mut self, id: &str) -> Result<(), JsError> {
-        let (law, post) = match id {
-            "guiding" => ("gravity", false),
-            "guiding-virtual" | "apparent-mass" => ("virtual", false),
-            "collision" => ("virtual", true),
-            other => {
-                return Err(js(format!(
-                    "unknown arm preset '{other}'; valid: {}",
-                    ARM_PRESETS.join(", ")
-                )))
-            }
-        };
-        let (alpha, delta) = match id {
-            "collision" => ([0.0, 0.0], [0.5, 1.0]),
-            _ => ([0.7, 0.7], [1.0, 1.0]),
-        };
-        let beta = if id == "collision" { 0.0 } else { 0.8 };
+        let p = arm_preset(id).ok_or_else(|| {
+            js(format!(
+                "unknown arm preset '{}'; valid: {}",
+                power_assist::error::echo(id),
+                ARM_PRESETS.map(|p| p.id).join(", ")
+            ))
+        })?;
         let s = ArmSettings {
-            law: law.into(),
-            alpha1: alpha[0],
-            alpha2: alpha[1],
-            delta1: delta[0],
-            delta2: delta[1],
-            beta,
+            law: p.law.into(),
+            alpha1: p.alpha[0],
+            alpha2: p.alpha[1],
+            delta1: p.delta[0],
+            delta2: p.delta[1],
+            beta: p.beta,
             gamma: 1.0,
             gain: 2.0,
             coupling: true,
@@ -700,7 +691,7 @@ impl ArmLab {
         };
         self.lp.set_law(s.law()).map_err(js)?;
         self.settings = s;
-        self.post = if post {
+        self.post = if p.post {
             Some(al::collision_post(self.lp.params()).map_err(js)?)
         } else {
             None
@@ -723,8 +714,8 @@ mod tests {
     #[test]
     fn presets_load_and_run() {
         let mut lab = ArmLab::build().unwrap();
-        for id in ARM_PRESETS {
-            lab.load_preset_id(id).map_err(|_| ()).unwrap();
+        for p in ARM_PRESETS {
+            lab.load_preset_id(p.id).map_err(|_| ()).unwrap();
             lab.advance(0.2).map_err(|_| ()).unwrap();
             let r: serde_json::Value = serde_json::from_str(&lab.readouts()).unwrap();
             assert!(r["detected"][0].as_f64().is_some_and(f64::is_finite));

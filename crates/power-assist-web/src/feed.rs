@@ -66,11 +66,13 @@ impl Lab {
 }
 
 impl Lab {
-    /// Takes over the panel's feed and observation when the page builds a new loop for a
+    /// Takes over the panel's feed, the observation and the settings revision when the page builds a new loop for a
     /// preset or a lesson.
     pub(crate) fn keep_panel_state_of(&mut self, old: &mut Lab) {
         self.tap = old.tap.take();
         self.detectors_seen = old.detectors_seen.take();
+        // A new run with new settings: the page must see them as a change.
+        self.revision = old.revision.wrapping_add(1);
     }
 
     /// The lesson's observation: the last arm-collision table's detection times.

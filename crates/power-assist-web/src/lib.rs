@@ -104,6 +104,8 @@ pub struct Lab {
     tap: Option<Vec<f64>>,
     /// The lesson's observation from the extra module's last arm-collision table.
     detectors_seen: Option<String>,
+    /// Counts the changes of `settings` (see [`Lab::settings_revision`]).
+    revision: u32,
 }
 
 fn scenario_for(id: &str) -> Option<Scenario> {
@@ -131,6 +133,13 @@ impl Lab {
         self.settings.to_json()
     }
 
+    /// A number that changes whenever the settings do (applied, a preset or lesson loaded,
+    /// or the preset turned custom by a drag): the page reads the settings again only then,
+    /// instead of polling [`Lab::settings_json`] every frame.
+    pub fn settings_revision(&self) -> u32 {
+        self.revision
+    }
+
     /// Applies new settings without resetting the run. On error nothing changes.
     pub fn apply_settings(&mut self, settings_json: &JsValue) -> Result<(), JsError> {
         let settings_json = text_arg(settings_json, "settings_json")?;
@@ -146,6 +155,7 @@ impl Lab {
             self.run = Run::Free;
         }
         self.settings = s;
+        self.revision = self.revision.wrapping_add(1);
         Ok(())
     }
 
@@ -174,9 +184,14 @@ impl Lab {
                     lessons::Setup::Preset(p) => Some(p),
                     _ => None,
                 };
+                let standard_input = match l.goal {
+                    lessons::Goal::DetectorsCompared { scenario } => Some(scenario),
+                    _ => None,
+                };
                 serde_json::json!({"id": l.id, "screen": l.screen(), "preset": preset, "title": l.title,
                     "question": l.question, "choices": l.choices, "answer": l.answer, "task": l.task, "explain": l.explain,
-                    "equation": l.equation, "figure": l.figure, "now_try": l.now_try})
+                    "equation": l.equation, "figure": l.figure, "now_try": l.now_try,
+                    "standard_input": standard_input})
             })
             .collect();
         serde_json::Value::Array(items).to_string()
@@ -604,7 +619,7 @@ impl Lab {
             }
             lessons::Goal::AlphaReached { alpha } => self.observe_locus(alpha),
             lessons::Goal::HuntsInBand { lo_hz, hi_hz } => self.observe_band(lo_hz, hi_hz),
-            lessons::Goal::DetectorsCompared => self.observe_detectors(),
+            lessons::Goal::DetectorsCompared { .. } => self.observe_detectors(),
             lessons::Goal::Protocol => match (&self.frozen, self.run) {
                 (Some(f), Run::Done | Run::Free)
                     if self.scenario.is_some_and(|s| s.id == f.preset) =>
@@ -706,6 +721,7 @@ impl Lab {
             map: None,
             tap: None,
             detectors_seen: None,
+            revision: 0,
         };
         lab.clear_records();
         lab.run = lab.protocol_of(lab.scenario.as_ref());
@@ -786,6 +802,7 @@ impl Lab {
     /// The preset turns custom: its protocol stops, the last frozen table stays.
     fn become_custom(&mut self) {
         self.settings.preset = "custom".into();
+        self.revision = self.revision.wrapping_add(1);
         self.scenario = None;
         self.bands.clear();
         self.run = Run::Free;

@@ -152,3 +152,33 @@ fn a_number_for_a_text_argument_is_refused_by_name() {
     assert!(lab.load_preset(&wasm_bindgen::JsValue::NULL).is_err());
     assert!(lab.apply_settings(&wasm_bindgen::JsValue::TRUE).is_err());
 }
+
+/// The page reads the settings only when their revision changes: every way they change
+/// (applied, a preset, a lesson, a drag that makes a preset custom) must change it, and a
+/// refused setting or a plain step must not.
+#[wasm_bindgen_test]
+fn every_change_of_the_settings_changes_their_revision() {
+    let mut lab = Lab::new(&text("")).unwrap();
+    let mut seen = lab.settings_revision();
+    let mut changed = |lab: &Lab, what: &str, expected: bool| {
+        let now = lab.settings_revision();
+        assert_eq!(now != seen, expected, "{what}: revision {seen} -> {now}");
+        seen = now;
+    };
+    lab.advance(0.1).unwrap();
+    changed(&lab, "a step", false);
+    let mut s: serde_json::Value = serde_json::from_str(&lab.settings_json()).unwrap();
+    s["alpha"] = serde_json::Value::from(0.3);
+    lab.apply_settings(&text(&s.to_string())).unwrap();
+    changed(&lab, "applied settings", true);
+    assert!(lab.apply_settings(&text("{\"alpha\": 9}")).is_err());
+    changed(&lab, "refused settings", false);
+    lab.load_preset(&text("fig7a")).unwrap();
+    changed(&lab, "a preset", true);
+    lab.advance(0.1).unwrap();
+    lab.push_key(1.0).unwrap();
+    lab.advance(0.1).unwrap();
+    changed(&lab, "a drag during the preset's protocol", true);
+    lab.start_lesson(&text("which-detector")).unwrap();
+    changed(&lab, "a lesson", true);
+}

@@ -1,6 +1,6 @@
 //! One definition per user-settable parameter: its name, unit, valid range, default and what
 //! it is. The model's validation, the CLI's parser and help, the page's settings and the HTML
-//! sliders' bounds all read these (the web crate's tests check the sliders against them), so
+//! sliders' bounds all read these (power-assist-page's tests check the sliders against them), so
 //! they cannot drift apart.
 
 use crate::error::{check_range, ParamError};
@@ -311,7 +311,7 @@ pub const KALMAN_DRIFT: Spec = Spec {
     doc: "Kalman filter: random-walk rate of the manual torque",
 };
 
-/// Every spec, for help texts and the page's consistency tests.
+/// Every spec, for this module's own checks of every range and default.
 pub const ALL: [&Spec; 31] = [
     &ALPHA,
     &BETA,

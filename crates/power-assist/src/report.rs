@@ -242,6 +242,10 @@ pub const FROM_ABOVE_RUN_S: f64 = 8.0;
 
 /// Rows of one α sweep: the ringing onset, the first hunting band, the stick band after it and
 /// the hunting band after that, each with its frequency where it has one.
+#[expect(
+    clippy::too_many_lines,
+    reason = "a table: the seven rows of one sweep, one struct literal each"
+)]
 fn onset_rows(
     suffix: &str,
     what: &str,
@@ -512,6 +516,13 @@ pub const GAIN_NOTE: &str = "the stop's kick, amplified: when the weight sticks,
 /// Sec. 4.5's manual handling with the default hand, then the stop-ringing onset over the
 /// stated range of hands.
 fn handling_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
+    let mut rows = default_hand_rows()?;
+    rows.extend(hand_range_rows(threads)?);
+    Ok(rows)
+}
+
+/// Sec. 4.5's manual handling with the default hand: force and holding error per case.
+fn default_hand_rows() -> Result<Vec<Row>, ParamError> {
     let mut rows = Vec::new();
     let hand = ex::HandModel::default();
     for (id, name, gains) in ex::handling_cases() {
@@ -536,57 +547,25 @@ fn handling_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
             });
         }
     }
+    Ok(rows)
+}
+
+/// The ringing onsets over the stated range of hands, and how many of them reproduce Sec.
+/// 4.5's report at α = 0.9.
+fn hand_range_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
     let hands = ex::hand_range();
     let found = crate::parallel::map(&hands, threads, |h| {
         let at_090 = Compensation::new(0.9, paper::HANDLING_BETA, 1.0, 1.0);
         Ok::<_, ParamError>((ex::hand_onsets(h)?, ex::manual_handling(at_090, h)?.0))
     });
+    let mut rows = Vec::new();
     let mut sec45 = 0.0;
     for (h, result) in hands.iter().zip(found) {
         let (onsets, at_090) = result?;
-        let limit = ex::hand_linear_limit(h).map(|l| l.0);
-        let name = format!(
-            "hand {} kg, {} N/m, {} N s/m",
-            h.mass_kg, h.stiffness_n_per_m, h.damping_n_s_per_m
-        );
-        let key = format!(
-            "handling.hand_{}kg_{}n_per_m_{}n_s_per_m",
-            h.mass_kg, h.stiffness_n_per_m, h.damping_n_s_per_m
-        );
         if at_090.rings_on_stopping() && !at_090.rings_while_moving() {
             sec45 += 1.0;
         }
-        rows.extend([
-            Row {
-                paper: Some(0.9),
-                model: onsets.stop_ringing_alpha,
-                theory: limit,
-                note: "Sec. 4.5 felt oscillation on stopping at alpha = 0.9; null: none on the grid up to 1.2; theory: the linearised loop's limit with this hand",
-                ..Row::new(
-                    &format!("{key}.stop_ringing_alpha"),
-                    &format!("smallest alpha (grid 0.30-1.20 by 0.05, beta = 0.8) ringing on stopping, {name}"),
-                    "1",
-                )
-            },
-            Row {
-                model: onsets.move_ringing_alpha,
-                theory: limit,
-                note: "Sec. 4.5 found handling stable while the weight moved; null: no oscillation while moving up to 1.2",
-                ..Row::new(
-                    &format!("{key}.move_ringing_alpha"),
-                    &format!("smallest alpha (same grid) oscillating while moving, {name}"),
-                    "1",
-                )
-            },
-            Row {
-                model: Some(at_090.peak_n),
-                ..Row::new(
-                    &format!("{key}.alpha090_peak_force"),
-                    &format!("peak hand force while moving at alpha = 0.9, beta = 0.8, {name}"),
-                    "N",
-                )
-            },
-        ]);
+        rows.extend(hand_rows(h, &onsets, &at_090));
     }
     rows.push(Row {
         model: Some(sec45),
@@ -598,4 +577,48 @@ fn handling_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
         )
     });
     Ok(rows)
+}
+
+/// One hand's rows: where it rings on stopping and while moving, and its peak force at α = 0.9.
+fn hand_rows(h: &ex::HandModel, onsets: &ex::HandOnsets, at_090: &ex::Effort) -> [Row; 3] {
+    let limit = ex::hand_linear_limit(h).map(|l| l.0);
+    let name = format!(
+        "hand {} kg, {} N/m, {} N s/m",
+        h.mass_kg, h.stiffness_n_per_m, h.damping_n_s_per_m
+    );
+    let key = format!(
+        "handling.hand_{}kg_{}n_per_m_{}n_s_per_m",
+        h.mass_kg, h.stiffness_n_per_m, h.damping_n_s_per_m
+    );
+    [
+        Row {
+            paper: Some(0.9),
+            model: onsets.stop_ringing_alpha,
+            theory: limit,
+            note: "Sec. 4.5 felt oscillation on stopping at alpha = 0.9; null: none on the grid up to 1.2; theory: the linearised loop's limit with this hand",
+            ..Row::new(
+                &format!("{key}.stop_ringing_alpha"),
+                &format!("smallest alpha (grid 0.30-1.20 by 0.05, beta = 0.8) ringing on stopping, {name}"),
+                "1",
+            )
+        },
+        Row {
+            model: onsets.move_ringing_alpha,
+            theory: limit,
+            note: "Sec. 4.5 found handling stable while the weight moved; null: no oscillation while moving up to 1.2",
+            ..Row::new(
+                &format!("{key}.move_ringing_alpha"),
+                &format!("smallest alpha (same grid) oscillating while moving, {name}"),
+                "1",
+            )
+        },
+        Row {
+            model: Some(at_090.peak_n),
+            ..Row::new(
+                &format!("{key}.alpha090_peak_force"),
+                &format!("peak hand force while moving at alpha = 0.9, beta = 0.8, {name}"),
+                "N",
+            )
+        },
+    ]
 }

@@ -122,6 +122,10 @@ impl SensorParams {
     }
 
     /// Validates every field once.
+    #[expect(
+        clippy::too_many_lines,
+        reason = "a table: one range check per field, in the struct's order"
+    )]
     pub fn validate(&self) -> Result<(), ParamError> {
         params::CUTOFF_HZ.check(self.cutoff_hz)?;
         params::TACHO_RIPPLE.check(self.tacho_ripple_fraction)?;

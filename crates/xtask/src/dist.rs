@@ -4,7 +4,9 @@
 //! page module and the extra module) it writes `dist/`:
 //!
 //! - `index.html` and `sw.js` under fixed names (a host serves them with `no-cache`), and
-//!   each wasm, its JS glue, `app.js` and `style.css` under content-hashed names
+//!   each wasm, the page's script (`app.<hash>.js`: web/main.js and every module it imports,
+//!   the page module's glue included, bundled by esbuild), the extra module's glue and
+//!   `style.css` under content-hashed names
 //!   (`name.<16 hex>.ext`, cacheable for ever). Every reference is relative, so the folder
 //!   works under any sub-path of a host.
 //! - the build's label (`<version>+<commit>`, from Cargo.toml and git) in the page, in the
@@ -159,37 +161,6 @@ pub fn replace_once(text: &str, from: &str, to: &str, file: &str) -> Result<Stri
             "dist: expected '{from}' exactly once in {file}, found it {n} times"
         )),
     }
-}
-
-/// The wasm-bindgen glue (an ES module) as plain statements for one inline module: the
-/// `export` keywords and the export list removed. Errors if the glue is not the shape of the
-/// pinned wasm-bindgen's `--target web` output.
-pub fn glue_without_exports(glue: &str) -> Result<String, String> {
-    let text = replace_once(
-        glue,
-        "export { initSync, __wbg_init as default };",
-        "",
-        "the wasm glue",
-    )?;
-    let mut out = String::with_capacity(text.len());
-    for line in text.lines() {
-        let line = line
-            .strip_prefix("export class ")
-            .map(|r| format!("class {r}"))
-            .or_else(|| {
-                line.strip_prefix("export function ")
-                    .map(|r| format!("function {r}"))
-            })
-            .unwrap_or_else(|| line.to_owned());
-        if line.starts_with("export ") || line.starts_with("import ") {
-            return Err(format!(
-                "dist: the wasm glue has an unexpected line: {line}"
-            ));
-        }
-        out.push_str(&line);
-        out.push('\n');
-    }
-    Ok(out)
 }
 
 /// The build label: `<version>+<commit>` (`.dirty` when the tree has changes, `unknown`
@@ -361,39 +332,26 @@ struct Assets {
     extra_glue_name: String,
     wasm: Vec<u8>,
     wasm_name: String,
-    /// The page module's glue as served (minified), and as wasm-bindgen wrote it (for the
-    /// single file, which inlines it).
-    glue: String,
-    glue_full: String,
-    glue_name: String,
-    /// app.js as served (minified), and as written (for the single file).
+    /// The page's script as served (minified), and as esbuild bundled it (for the single file).
     app: String,
     app_full: String,
     app_name: String,
     css: Vec<u8>,
     css_name: String,
-    /// index.html with the build's label, still naming `style.css` and `app.js`.
+    /// index.html with the build's label, still naming `style.css` and `main.js`.
     html: String,
     /// index.html as served, naming the hashed files.
     served_html: String,
 }
 
 /// Reads `web/` and `web/pkg/` and hashes them in chain order: the wasm (with the label in
-/// its custom section), then the glue that names it, then app.js that imports the glue.
+/// its custom section), then the page's script (whose glue names the wasm).
 fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
-    let (wasm, wasm_name, glue_full, glue, glue_name) =
-        module(&web.join("pkg"), "power_assist_web", label)?;
-    let (extra_wasm, extra_wasm_name, _, extra_glue, extra_glue_name) =
+    let (wasm, wasm_name) = labelled_wasm(&web.join("pkg"), "power_assist_web", label)?;
+    let (extra_wasm, extra_wasm_name, extra_glue, extra_glue_name) =
         module(&web.join("pkg-extra"), "power_assist_web_extra", label)?;
-    let app_src = read_text(&web.join("app.js"))?;
-    const APP_IMPORT: &str = "from './pkg/power_assist_web.js';";
-    let app_full = replace_once(
-        &app_src,
-        APP_IMPORT,
-        &format!("from './{glue_name}';"),
-        "web/app.js",
-    )?;
-    let app = minify(&app_full, "web/app.js")?;
+    let app_full = bundle(&web.join("main.js"), &wasm_name)?;
+    let app = minify(&app_full, "the page's script")?;
     let app_name = hashed_name("app", "js", app.as_bytes());
     let css = without_indentation(&read_text(&web.join("style.css"))?).into_bytes();
     let css_name = hashed_name("style", "css", &css);
@@ -418,9 +376,6 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
         extra_glue_name,
         wasm,
         wasm_name,
-        glue,
-        glue_full,
-        glue_name,
         app,
         app_full,
         app_name,
@@ -431,12 +386,9 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
     })
 }
 
-/// One wasm module: its wasm with the build label in its custom section, its hashed name,
-/// the glue naming it (as written, then minified) and the minified glue's hashed name.
-type Module = (Vec<u8>, String, String, String, String);
-
-/// The [`Module`] of `pkg`, whose files wasm-pack named after `stem`.
-fn module(pkg: &Path, stem: &str, label: &str) -> Result<Module, String> {
+/// The wasm of `pkg` (whose files wasm-pack named after `stem`) with the build label in its
+/// custom section and without its names, and its hashed name.
+fn labelled_wasm(pkg: &Path, stem: &str, label: &str) -> Result<(Vec<u8>, String), String> {
     let wasm = with_custom_section(
         &without_custom_sections(
             &read(&pkg.join(format!("{stem}_bg.wasm")))?,
@@ -446,6 +398,17 @@ fn module(pkg: &Path, stem: &str, label: &str) -> Result<Module, String> {
         label.as_bytes(),
     )?;
     let wasm_name = hashed_name(&format!("{stem}_bg"), "wasm", &wasm);
+    Ok((wasm, wasm_name))
+}
+
+/// A module the page imports on demand: its [`labelled_wasm`] and name, and its glue naming
+/// it (minified) and the glue's hashed name.
+fn module(
+    pkg: &Path,
+    stem: &str,
+    label: &str,
+) -> Result<(Vec<u8>, String, String, String), String> {
+    let (wasm, wasm_name) = labelled_wasm(pkg, stem, label)?;
     let full = replace_once(
         &read_text(&pkg.join(format!("{stem}.js")))?,
         &format!("'{stem}_bg.wasm'"),
@@ -454,7 +417,28 @@ fn module(pkg: &Path, stem: &str, label: &str) -> Result<Module, String> {
     )?;
     let glue = minify(&full, &format!("{stem}.js"))?;
     let glue_name = hashed_name(stem, "js", glue.as_bytes());
-    Ok((wasm, wasm_name, full, glue, glue_name))
+    Ok((wasm, wasm_name, glue, glue_name))
+}
+
+/// `entry` and every module it imports, the page module's glue included (its default wasm
+/// name made `wasm_name`), as one ES module: esbuild, pinned in crates/xtask/minify, run by
+/// its `bundle.mjs`.
+fn bundle(entry: &Path, wasm_name: &str) -> Result<String, String> {
+    let script = root().join("crates/xtask/minify/bundle.mjs");
+    let out = Command::new("node")
+        .arg(&script)
+        .arg(entry)
+        .arg(wasm_name)
+        .output()
+        .map_err(|e| format!("dist: cannot start esbuild: {e}"))?;
+    if !out.status.success() {
+        return Err(format!(
+            "dist: esbuild could not bundle {}: {}",
+            entry.display(),
+            String::from_utf8_lossy(&out.stderr).trim()
+        ));
+    }
+    String::from_utf8(out.stdout).map_err(|_| "dist: esbuild's bundle is not UTF-8".into())
 }
 
 /// An ES module minified by terser (compress and mangle; the names a module exports and the
@@ -512,7 +496,7 @@ fn pages(
             &format!("href=\"{css_name}\""),
             "web/index.html",
         )?,
-        "<script type=\"module\" src=\"app.js\"></script>",
+        "<script type=\"module\" src=\"main.js\"></script>",
         &format!("<script type=\"module\" src=\"{app_name}\"></script>"),
         "web/index.html",
     )?;
@@ -541,7 +525,6 @@ fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
         "index.html",
         &a.css_name,
         &a.app_name,
-        &a.glue_name,
         &a.wasm_name,
         &a.extra_glue_name,
         &a.extra_wasm_name,
@@ -591,28 +574,14 @@ fn single_file_policy(module: &str, style: &str) -> String {
     )
 }
 
-/// The single file: the stylesheet inline, the glue and app.js as one inline module, the wasm
-/// as base64; the extra module's glue as text (the page imports it from a blob) and its
-/// wasm as base64.
+/// The single file: the stylesheet inline, the page's bundled script as one inline module,
+/// the wasm as base64; the extra module's glue as text (the page imports it from a blob) and
+/// its wasm as base64.
 fn single_file(a: &Assets) -> Result<String, String> {
-    let (app, glue, glue_name, css, html, wasm) = (
-        &a.app_full,
-        &a.glue_full,
-        &a.glue_name,
-        &a.css,
-        &a.html,
-        &a.wasm,
-    );
-    let inline_app = replace_once(
-        app,
-        &format!("import init, {{ Lab }} from './{glue_name}';"),
-        "const init = __wbg_init;",
-        "web/app.js",
-    )?;
-    let script = format!("{}\n{inline_app}", glue_without_exports(glue)?);
+    let (script, css, html, wasm) = (&a.app_full, &a.css, &a.html, &a.wasm);
     let css_text = String::from_utf8_lossy(css);
     for (what, text) in [
-        ("the scripts", script.as_str()),
+        ("the script", script.as_str()),
         ("the extra module's glue", a.extra_glue.as_str()),
         ("the stylesheet", &css_text),
     ] {
@@ -636,7 +605,7 @@ fn single_file(a: &Assets) -> Result<String, String> {
             &format!("<style>{style}</style>"),
             "web/index.html",
         )?,
-        "<script type=\"module\" src=\"app.js\"></script>",
+        "<script type=\"module\" src=\"main.js\"></script>",
         &format!(
             "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"extra-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"extra-glue-inline\">{}</script>\n<script type=\"module\">{module}</script>",
             base64(wasm),
@@ -669,12 +638,11 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     let single = single_file(&a)?;
     const SINGLE: &str = "power-assist-lab.html";
     // The first load's files in the size table's order, then the extra module's.
-    let served: [(&str, &[u8]); 6] = [
+    let served: [(&str, &[u8]); 5] = [
         ("index.html", a.served_html.as_bytes()),
         ("sw.js", sw.as_bytes()),
         (&a.css_name, &a.css),
         (&a.app_name, a.app.as_bytes()),
-        (&a.glue_name, a.glue.as_bytes()),
         (&a.wasm_name, &a.wasm),
     ];
     let extra: [(&str, &[u8]); 2] = [
@@ -847,14 +815,7 @@ mod tests {
 
     #[test]
     fn a_source_of_the_wrong_shape_is_refused_by_name() {
-        let e = replace_once("a a", "a", "b", "web/app.js").unwrap_err();
-        assert!(e.contains("web/app.js") && e.contains("2 times"), "{e}");
-        let glue = "export class Lab {\n}\nexport function start() {}\nexport { initSync, __wbg_init as default };\n";
-        let plain = glue_without_exports(glue).unwrap();
-        assert!(!plain.contains("export"), "{plain}");
-        assert!(glue_without_exports(
-            "export const x = 1;\nexport { initSync, __wbg_init as default };"
-        )
-        .is_err());
+        let e = replace_once("a a", "a", "b", "web/index.html").unwrap_err();
+        assert!(e.contains("web/index.html") && e.contains("2 times"), "{e}");
     }
 }

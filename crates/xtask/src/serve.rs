@@ -277,6 +277,23 @@ fn linger(stream: &mut TcpStream) {
     }
 }
 
+/// A folder asked for without its '/': the browser is sent to the folder, so relative names
+/// work. The address is rebuilt from its names (`//host` would be another site's); the query
+/// is kept, so that a shared link to the folder without its '/' still sets the lab up.
+fn redirect_to_folder(stream: &mut TcpStream, path: &str) {
+    let clean = path.split(['?', '#']).next().unwrap_or(path);
+    let names = relative(clean).unwrap_or_default();
+    let query = path
+        .split_once('?')
+        .map(|(_, q)| format!("?{}", q.split('#').next().unwrap_or("")))
+        .unwrap_or_default();
+    let to = format!("/{}/{query}", names.to_string_lossy());
+    let _ = write!(
+        stream,
+        "HTTP/1.1 301 Moved Permanently\r\nLocation: {to}\r\nContent-Length: 0\r\nX-Content-Type-Options: nosniff\r\nContent-Security-Policy: {CONTENT_SECURITY_POLICY}\r\nConnection: close\r\n\r\n"
+    );
+}
+
 fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
     let until = std::time::Instant::now() + limits.head_deadline;
     let _ = stream.set_write_timeout(Some(limits.write_timeout));
@@ -318,23 +335,7 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
                 head_only,
             ),
         },
-        ("GET" | "HEAD", None) if is_folder(dir, path) => {
-            // A folder without its '/': send the browser to the folder, so relative names work.
-            // The address is rebuilt from its names: `//host` would be another site's.
-            let clean = path.split(['?', '#']).next().unwrap_or(path);
-            let names = relative(clean).unwrap_or_default();
-            // The settings travel in the query: kept, so that a shared link to the folder
-            // without its '/' still sets the lab up.
-            let query = path
-                .split_once('?')
-                .map(|(_, q)| format!("?{}", q.split('#').next().unwrap_or("")))
-                .unwrap_or_default();
-            let to = format!("/{}/{query}", names.to_string_lossy());
-            let _ = write!(
-                stream,
-                "HTTP/1.1 301 Moved Permanently\r\nLocation: {to}\r\nContent-Length: 0\r\nX-Content-Type-Options: nosniff\r\nContent-Security-Policy: {CONTENT_SECURITY_POLICY}\r\nConnection: close\r\n\r\n"
-            );
-        }
+        ("GET" | "HEAD", None) if is_folder(dir, path) => redirect_to_folder(&mut stream, path),
         ("GET" | "HEAD", None) => write_response(
             &mut stream,
             "404 Not Found",

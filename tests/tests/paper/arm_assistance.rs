@@ -200,6 +200,10 @@ fn constant_gain_per_joint_multiplies_the_hands_torque() {
 /// changes the arm's run (it is honoured) or is refused by name (the motor's K_t and current
 /// limit, which an arm sets per link). Before, the arm ignored 9 of the chain's fields.
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a table: one case per field of SensorParams"
+)]
 fn every_sensor_field_is_honoured_or_refused_by_the_arm() {
     // Ripple and noise on, so that the fields that shape them matter too.
     let base_sensors = SensorParams {

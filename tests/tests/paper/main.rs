@@ -6,6 +6,7 @@ mod arm_assistance;
 mod arm_dynamics;
 mod bad_input;
 mod detection;
+mod docs;
 mod energy;
 mod estimator_arena;
 mod fig7_step_response;

@@ -141,48 +141,8 @@ fn any_accepted_setting_runs_bounded() {
                 return Ok(());
             }
             accepted.fetch_add(1, Ordering::Relaxed);
-            let s = p.sensors;
-            let w = p.winch;
-            let peak = s.torque_constant_nm_per_a * s.current_limit_a;
-            let most = peak
-                + hand_nm.abs()
-                + w.aux_weight_torque_nm()
-                + w.gravity_torque_nm().abs()
-                + w.coulomb_static_nm;
-            // The drag at the faster of the period's two speeds: a weight thrown at hundreds
-            // of rad/s is braked by F_b θ̇ (the first draft allowed it for 200 rad/s only, and
-            // a run at 764 rad/s failed the property with no fault of the model's).
-            let max_dw = |a: f64, b: f64| {
-                (most + w.viscous_nm_s_per_rad * a.abs().max(b.abs())) / w.inertia_kg_m2()
-                    * s.control_period_s
-            };
-            let floor = w.floor_angle_rad();
-            let mut last = p.initial_omega_rad_s;
-            let mut out = Ok(());
-            lp.step_recording(Hand::Torque { torque_nm: hand_nm }, 0.5, |x| {
-                let finite = [
-                    x.theta_rad,
-                    x.omega_rad_s,
-                    x.motor_torque_nm,
-                    x.detected_manual_torque_nm,
-                ]
-                .iter()
-                .all(|v| v.is_finite());
-                if out.is_ok() && !(finite && x.motor_torque_nm.abs() <= peak + 1e-9) {
-                    out = Err(format!("at {} s: {x:?}", x.t_s));
-                } else if out.is_ok()
-                    && (x.omega_rad_s - last).abs() > max_dw(last, x.omega_rad_s)
-                    // A stop of the travel ends the motion at once (an inelastic stop).
-                    && !(x.omega_rad_s == 0.0 && (x.theta_rad <= 0.0 || x.theta_rad >= floor))
-                {
-                    out = Err(format!(
-                        "at {} s the velocity jumped {} -> {}",
-                        x.t_s, last, x.omega_rad_s
-                    ));
-                }
-                last = x.omega_rad_s;
-            });
-            out.map_err(|e| TestCaseError::fail(format!("{p:?}: {e}")))
+            bounded_run(&mut lp, &p, hand_nm)
+                .map_err(|e| TestCaseError::fail(format!("{p:?}: {e}")))
         })
         .unwrap();
     record(
@@ -194,6 +154,54 @@ fn any_accepted_setting_runs_bounded() {
             tried.load(Ordering::Relaxed) - accepted.load(Ordering::Relaxed)
         ),
     );
+}
+
+/// Runs `lp` 0.5 s with the hand's torque: every sample finite, the motor within its
+/// amplifier, and the velocity changing by no more per period than the rig's largest torque
+/// allows (but at a stop of the travel); the first sample that is not, as the error.
+fn bounded_run(lp: &mut ClosedLoop, p: &LoopParams, hand_nm: f64) -> Result<(), String> {
+    let s = p.sensors;
+    let w = p.winch;
+    let peak = s.torque_constant_nm_per_a * s.current_limit_a;
+    let most = peak
+        + hand_nm.abs()
+        + w.aux_weight_torque_nm()
+        + w.gravity_torque_nm().abs()
+        + w.coulomb_static_nm;
+    // The drag at the faster of the period's two speeds: a weight thrown at hundreds
+    // of rad/s is braked by F_b θ̇ (the first draft allowed it for 200 rad/s only, and
+    // a run at 764 rad/s failed the property with no fault of the model's).
+    let max_dw = |a: f64, b: f64| {
+        (most + w.viscous_nm_s_per_rad * a.abs().max(b.abs())) / w.inertia_kg_m2()
+            * s.control_period_s
+    };
+    let floor = w.floor_angle_rad();
+    let mut last = p.initial_omega_rad_s;
+    let mut out = Ok(());
+    lp.step_recording(Hand::Torque { torque_nm: hand_nm }, 0.5, |x| {
+        let finite = [
+            x.theta_rad,
+            x.omega_rad_s,
+            x.motor_torque_nm,
+            x.detected_manual_torque_nm,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
+        if out.is_ok() && !(finite && x.motor_torque_nm.abs() <= peak + 1e-9) {
+            out = Err(format!("at {} s: {x:?}", x.t_s));
+        } else if out.is_ok()
+            && (x.omega_rad_s - last).abs() > max_dw(last, x.omega_rad_s)
+            // A stop of the travel ends the motion at once (an inelastic stop).
+            && !(x.omega_rad_s == 0.0 && (x.theta_rad <= 0.0 || x.theta_rad >= floor))
+        {
+            out = Err(format!(
+                "at {} s the velocity jumped {} -> {}",
+                x.t_s, last, x.omega_rad_s
+            ));
+        }
+        last = x.omega_rad_s;
+    });
+    out
 }
 
 /// One link of an arm description as a JSON object: a plausible link (its centre of mass on

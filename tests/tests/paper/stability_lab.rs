@@ -18,7 +18,7 @@ use power_assist::experiments::Protocol;
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
 use power_assist::stability::{
-    self, alpha_limit, map_cell, ringing_alpha, Behaviour, HandImpedance, LinearLoop,
+    self, alpha_limit, map_cell, ringing_alpha, Behaviour, Crossing, HandImpedance, LinearLoop,
 };
 use power_assist::theory::{self, LinearMismatch};
 
@@ -138,21 +138,7 @@ fn the_paper_options_give_exactly_the_reports_state_matrix() {
 #[test]
 fn the_alpha_limit_agrees_with_the_characteristic_polynomial() {
     for beta in [0.0, 0.5] {
-        let l = fig9_loop(beta);
-        let lim = alpha_limit(&l).unwrap().unwrap();
-        let (alpha, f) = independent_crossing(&l);
-        assert_rel(
-            &format!("α limit, β = {beta}"),
-            lim.alpha,
-            alpha,
-            INDEPENDENT,
-        );
-        assert_rel(
-            &format!("frequency, β = {beta}"),
-            lim.frequency_hz,
-            f,
-            INDEPENDENT,
-        );
+        agrees_with_the_polynomial(&format!("β = {beta}"), &fig9_loop(beta));
     }
     // β = 1: no viscous drag is left, P(s) = s Q(s), and a real pole crosses the origin
     // where Q(0) = J ωc² + √2 F_b ωc − α Ĵ ωc² k = 0.
@@ -168,7 +154,7 @@ fn the_alpha_limit_agrees_with_the_characteristic_polynomial() {
     // Ĵ identified with the auxiliary weight on, applied without it (Sec. 4.4's damping runs).
     let aux = WinchParams::with_aux_weight().inertia_kg_m2();
     let plain = WinchParams::default();
-    let l = LinearLoop {
+    let heavier = LinearLoop {
         winch: plain,
         mismatch: LinearMismatch {
             inertia: aux / plain.inertia_kg_m2() - 1.0,
@@ -176,15 +162,10 @@ fn the_alpha_limit_agrees_with_the_characteristic_polynomial() {
         },
         ..fig9_loop(0.0)
     };
-    let lim = alpha_limit(&l).unwrap().unwrap();
-    let (alpha, f) = independent_crossing(&l);
-    assert_rel("α limit, Ĵ with the weight", lim.alpha, alpha, INDEPENDENT);
-    assert_rel(
-        "frequency, Ĵ with the weight",
-        lim.frequency_hz,
-        f,
-        INDEPENDENT,
-    );
+    let lim = agrees_with_the_polynomial("Ĵ with the weight", &heavier);
+    // A larger Ĵ compensates more than it says: the limit falls below 1. (This read the
+    // 4th-order loop's limit below, which had shadowed it, until the test was split.)
+    assert!(lim.alpha < 1.0, "{lim:?}");
     // A 4th-order Butterworth on both channels: the defect this guards against fed the first
     // section's output back instead of the cascade's (1.33 Hz where the cascade gives 1.12 Hz).
     for beta in [0.0, 0.5] {
@@ -195,23 +176,23 @@ fn the_alpha_limit_agrees_with_the_characteristic_polynomial() {
             },
             ..fig9_loop(beta)
         };
-        let lim = alpha_limit(&l4).unwrap().unwrap();
-        let (alpha4, f4) = independent_crossing(&l4);
-        assert_rel(
-            &format!("4th-order α limit, β = {beta}"),
-            lim.alpha,
-            alpha4,
-            INDEPENDENT,
-        );
-        assert_rel(
-            &format!("4th-order frequency, β = {beta}"),
-            lim.frequency_hz,
-            f4,
-            INDEPENDENT,
-        );
+        agrees_with_the_polynomial(&format!("4th order, β = {beta}"), &l4);
     }
-    // A larger Ĵ compensates more than it says: the limit falls below 1.
-    assert!(lim.alpha < 1.0, "{lim:?}");
+}
+
+/// The loop's α limit and frequency against the independent crossing of its characteristic
+/// polynomial; the limit, for the caller's own checks.
+fn agrees_with_the_polynomial(what: &str, l: &LinearLoop) -> Crossing {
+    let lim = alpha_limit(l).unwrap().unwrap();
+    let (alpha, f) = independent_crossing(l);
+    assert_rel(&format!("α limit, {what}"), lim.alpha, alpha, INDEPENDENT);
+    assert_rel(
+        &format!("frequency, {what}"),
+        lim.frequency_hz,
+        f,
+        INDEPENDENT,
+    );
+    lim
 }
 
 /// Smallest singular value of (A − λI), relative to the norm of A.
@@ -311,6 +292,10 @@ fn the_linear_loop_rings_where_the_paper_hunted_and_the_nonlinear_sweep_rings() 
 }
 
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a table: one mismatch per case, each with the story it checks"
+)]
 fn each_mismatch_moves_the_limit_or_the_frequency_as_its_story_says() {
     let base = fig9_loop(0.0);
     let nominal = alpha_limit(&base).unwrap().unwrap();

@@ -1,0 +1,61 @@
+// Unit tests of the page's pure formatting module (web/lib/format.js), in node: no browser.
+import assert from 'node:assert/strict';
+import test from 'node:test';
+import fc from 'fast-check';
+import { SEED } from './seed.mjs';
+import { fmt, newtons, noteText, reportCells, sliderText, storageMessage } from '../../../web/lib/format.js';
+
+test('a slider reads in three significant digits, its zeros before the point kept', () => {
+  // 300 once read as 3: a regex that ate trailing zeros also ate those of an integer.
+  assert.equal(sliderText(300), '300');
+  assert.equal(sliderText('0.50'), '0.5');
+  assert.equal(sliderText(0.123456), '0.123');
+  assert.equal(sliderText(1), '1');
+  assert.equal(sliderText(2.5e-7), '2.5e-7');
+});
+
+test('the big force readouts keep their width: two decimals below 10 N, one above', () => {
+  assert.equal(newtons(0.004), '0.00');
+  assert.equal(newtons(-0.004), '0.00');
+  assert.equal(newtons(1.234), '1.23');
+  assert.equal(newtons(12.34), '12.3');
+  assert.equal(newtons(Number.NaN), '—');
+});
+
+test('fmt gives significant digits in plain notation, a dash for what is not a number', () => {
+  assert.equal(fmt(0.0001), '0');
+  assert.equal(fmt(123456), '123000'); // three digits, not 1.23e+5
+  assert.equal(fmt(0.012345), '0.0123');
+  assert.equal(fmt(Number.POSITIVE_INFINITY), '—');
+});
+
+test('fmt never throws and never writes NaN for any number', () => {
+  fc.assert(fc.property(fc.double(), fc.integer({ min: 1, max: 21 }), (x, d) => {
+    const t = fmt(x, d);
+    return typeof t === 'string' && !t.includes('NaN');
+  }), { seed: SEED, numRuns: 2000 });
+});
+
+test('the storage message names at most five losses, each at most 121 characters', () => {
+  assert.equal(storageMessage([]), '');
+  const many = Array.from({ length: 9 }, (_, i) => `item ${i} ${'x'.repeat(200)}`);
+  const m = storageMessage(many);
+  assert.match(m, /and 4 more/);
+  assert.ok(!m.includes('item 5'));
+  assert.ok(m.length < 5 * 125 + 200, `${m.length} characters`);
+  fc.assert(fc.property(fc.array(fc.string({ maxLength: 500 }), { maxLength: 50 }), (list) => {
+    const text = storageMessage(list);
+    return list.length === 0 ? text === '' : text.length <= 5 * 122 + 200;
+  }), { seed: SEED });
+});
+
+test("a report row's cells: the paper's value with its unit, a calibration input marked", () => {
+  const row = { id: 'fig7a.initial_rate', quantity: 'initial rate', unit: 'rad/s^2', paper: 61, live: 60.99, band: [60, 62], theory: null, role: 'input', note: null };
+  assert.deepEqual(reportCells(row, 'done'), ['initial rate', '61.0 rad/s² (calibration)', '61.0 rad/s²', '60.0 to 62.0', '—']);
+  assert.equal(reportCells({ ...row, live: null }, 'running')[2], 'running…');
+  assert.equal(reportCells({ ...row, band: [1, 1] }, 'done')[3], '—');
+});
+
+test("a note's ASCII shorthand reads as symbols", () => {
+  assert.equal(noteText('F_b_hat +- 2 %'), 'F_b̂ ± 2 %');
+});

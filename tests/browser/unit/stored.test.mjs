@@ -1,0 +1,108 @@
+// Unit and property tests of the page's validating readers (web/lib/stored.js), in node: what
+// a browser stored or a link carries, however broken, never throws and never yields a field
+// of the wrong type.
+import assert from 'node:assert/strict';
+import test from 'node:test';
+import fc from 'fast-check';
+import { SEED } from './seed.mjs';
+import { importedSettings, linkSettings, mergeSaved, readProgress, settingsQuery } from '../../../web/lib/stored.js';
+
+const IDS = new Set(['fig7a', 'root-locus', 'which-detector']);
+
+/** Any JSON-ish text: valid JSON of any shape, or junk. */
+const storedText = fc.oneof(
+  fc.json(),
+  fc.string(),
+  fc.dictionary(fc.constantFrom(...IDS, 'gone', '__proto__'), fc.anything()).map((o) => JSON.stringify(o)),
+  fc.dictionary(fc.constantFrom(...IDS), fc.record({ done: fc.anything(), prediction: fc.anything(), observation: fc.anything() }, { requiredKeys: [] }))
+    .map((o) => JSON.stringify(o)),
+);
+
+test('the lesson record, whatever was stored, keeps only typed entries of known lessons', () => {
+  fc.assert(fc.property(storedText, (raw) => {
+    const { progress, dropped } = readProgress(raw, IDS);
+    for (const [id, e] of Object.entries(progress)) {
+      if (!IDS.has(id)) return false;
+      if (e.done !== undefined && typeof e.done !== 'boolean') return false;
+      if (e.prediction !== undefined && e.prediction !== null && typeof e.prediction !== 'string') return false;
+      if (e.observation !== undefined && typeof e.observation !== 'string') return false;
+    }
+    return dropped.every((d) => typeof d === 'string' && d.length > 0);
+  }), { seed: SEED, numRuns: 3000 });
+});
+
+test('a record that is not an object is named once and starts afresh', () => {
+  for (const raw of ['null', '[]', '5', '"x"', '{', 'junk']) {
+    const r = readProgress(raw, IDS);
+    assert.deepEqual(r.progress, {}, raw);
+    assert.equal(r.dropped.length, 1, raw);
+  }
+  assert.deepEqual(readProgress(null, IDS), { progress: {}, dropped: [] });
+  const mixed = readProgress(JSON.stringify({ fig7a: { done: 'yes', prediction: 'A' }, gone: {} }), IDS);
+  assert.deepEqual(mixed.progress, { fig7a: { prediction: 'A' } });
+  assert.equal(mixed.dropped.length, 2);
+});
+
+// A model of the model's validation: known keys with a number in [0, 2], else refused by name.
+const DEFAULTS = { alpha: 0.5, beta: 0, gain: 1 };
+function validate(text) {
+  const s = JSON.parse(text);
+  for (const [k, v] of Object.entries(s)) {
+    if (!(k in DEFAULTS)) throw new Error(`unknown setting '${k}'`);
+    if (typeof v !== 'number' || !(v >= 0 && v <= 2)) throw new Error(`${k} must be a number in [0, 2]`);
+  }
+  return { ...DEFAULTS, ...s };
+}
+
+test('saved settings keep every field the model takes and name every one it refuses', () => {
+  const settings = fc.dictionary(fc.constantFrom('alpha', 'beta', 'gain', 'gone'), fc.oneof(fc.double(), fc.string(), fc.constant(null)));
+  fc.assert(fc.property(fc.oneof(settings.map((o) => JSON.stringify(o)), fc.string()), (raw) => {
+    const { settings: s, dropped } = mergeSaved(raw, DEFAULTS, validate);
+    if (s === null) return dropped.length === 1;
+    if (Object.keys(s).some((k) => !(k in DEFAULTS))) return false;
+    // Every valid saved field is kept as it was saved.
+    let saved = {};
+    try { saved = JSON.parse(raw); } catch (_) { return false; }
+    for (const [k, v] of Object.entries(saved)) {
+      const ok = k in DEFAULTS && typeof v === 'number' && v >= 0 && v <= 2;
+      if (ok && s[k] !== v) return false;
+      if (!ok && !dropped.some((d) => d.includes(k))) return false;
+    }
+    return true;
+  }), { seed: SEED, numRuns: 3000 });
+  assert.deepEqual(mergeSaved(null, DEFAULTS, validate), { settings: null, dropped: [] });
+});
+
+test('a record of thousands of fields is junk, refused whole without validating each', () => {
+  let calls = 0;
+  const counted = (t) => { calls += 1; return validate(t); };
+  const junk = JSON.stringify(Object.fromEntries(Array.from({ length: 5000 }, (_, i) => [`k${i}`, i])));
+  const r = mergeSaved(junk, DEFAULTS, counted);
+  assert.equal(r.settings, null);
+  assert.equal(calls, 1); // the whole record once, then no field by field
+});
+
+test("a link's __proto__ is a setting's name like any other (refused by the model by name)", () => {
+  // Plain assignment changed the object's prototype instead, and the value went unseen.
+  const s = linkSettings('?__proto__=1&alpha=0.7', { alpha: 0.5 });
+  assert.ok(Object.hasOwn(s, '__proto__'));
+  assert.match(JSON.stringify(s), /"__proto__":"1"/);
+  assert.equal(s.alpha, '0.7');
+  assert.equal(linkSettings('', { alpha: 0.5 }), null);
+});
+
+test('a link holds every setting and reads back to the same text values', () => {
+  fc.assert(fc.property(fc.dictionary(fc.string({ minLength: 1 }), fc.oneof(fc.string(), fc.double(), fc.boolean())), (s) => {
+    const back = linkSettings(`?${settingsQuery(s)}`, {});
+    if (Object.keys(s).length === 0) return back === null;
+    return Object.entries(s).every(([k, v]) => back[k] === String(v));
+  }), { seed: SEED, numRuns: 1000 });
+});
+
+test('an imported file: JSON or a refusal that says why, never a throw; its build line dropped', () => {
+  fc.assert(fc.property(fc.oneof(fc.json(), fc.string()), (text) => {
+    const r = importedSettings(text);
+    return 'settings' in r || (typeof r.error === 'string' && r.error.startsWith('not JSON'));
+  }), { seed: SEED, numRuns: 2000 });
+  assert.deepEqual(importedSettings('{"build":"x","alpha":1}'), { settings: { alpha: 1 } });
+});

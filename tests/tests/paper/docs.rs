@@ -1,0 +1,80 @@
+//! The docs are true where a test can tell: the README stays a front page (under 250 lines,
+//! the rest in docs/), and every file or folder the README and ARCHITECTURE.md name exists.
+
+use std::path::Path;
+
+/// The README's length limit: what a newcomer reads first; the long tables live in docs/.
+const README_MAX_LINES: usize = 250;
+
+fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .expect("tests/ is in the workspace")
+}
+
+fn read(name: &str) -> String {
+    std::fs::read_to_string(root().join(name)).unwrap_or_else(|e| panic!("{name}: {e}"))
+}
+
+/// The repository paths a markdown text names: its links (not web addresses or anchors) and
+/// its code spans that start at a top-level folder, without a glob or a line number.
+fn named_paths(text: &str, base: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for link in text.split("](").skip(1) {
+        let target = link.split(')').next().unwrap_or("");
+        let target = target.split('#').next().unwrap_or("");
+        if !target.is_empty() && !target.contains("://") {
+            out.push(format!("{base}{target}"));
+        }
+    }
+    for span in text.split('`').skip(1).step_by(2) {
+        let first = span.split_whitespace().next().unwrap_or("");
+        let tops = ["crates/", "web/", "tests/", "docs/", ".ci/", ".clippy.toml"];
+        if span == first
+            && tops.iter().any(|t| first.starts_with(t))
+            && !first.contains(['*', '{', '<', ':'])
+        {
+            out.push(first.to_string());
+        }
+    }
+    out
+}
+
+#[test]
+fn the_readme_is_a_front_page() {
+    let lines = read("README.md").lines().count();
+    assert!(
+        lines <= README_MAX_LINES,
+        "README.md has {lines} lines (at most {README_MAX_LINES}: the long tables belong in docs/)"
+    );
+}
+
+#[test]
+fn every_path_the_readme_and_architecture_name_exists() {
+    let mut checked = 0;
+    for (file, base) in [("README.md", ""), ("ARCHITECTURE.md", "")] {
+        for p in named_paths(&read(file), base) {
+            assert!(
+                root().join(&p).exists(),
+                "{file} names {p}, which does not exist"
+            );
+            checked += 1;
+        }
+    }
+    for doc in std::fs::read_dir(root().join("docs")).unwrap().flatten() {
+        let name = doc.file_name().to_string_lossy().into_owned();
+        if name.ends_with(".md") {
+            for p in named_paths(&read(&format!("docs/{name}")), "docs/") {
+                // A link in docs/ is relative to docs/; a code span names a path from the root.
+                let ok =
+                    root().join(&p).exists() || root().join(p.trim_start_matches("docs/")).exists();
+                assert!(ok, "docs/{name} names {p}, which does not exist");
+                checked += 1;
+            }
+        }
+    }
+    assert!(
+        checked > 40,
+        "only {checked} paths found: the extraction is broken"
+    );
+}

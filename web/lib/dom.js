@@ -1,0 +1,107 @@
+// @ts-check
+// Small DOM helpers shared by every module.
+
+/**
+ * The element of an id the page has (index.html), typed as the caller expects it. A missing
+ * one throws, naming the id, instead of failing later on null.
+ * @template {HTMLElement} [T=HTMLElement]
+ * @param {string} id
+ * @returns {T}
+ */
+export function $(id) {
+  const e = document.getElementById(id);
+  if (!e) throw new Error(`the page has no element #${id}`);
+  return /** @type {T} */ (e);
+}
+
+/** @param {string} id @returns {HTMLInputElement} */
+export const input = (id) => $(id);
+
+/** @param {string} id @returns {HTMLSelectElement} */
+export const select = (id) => $(id);
+
+/** @param {string} id @returns {HTMLCanvasElement} */
+export const canvas = (id) => $(id);
+
+/** @param {string} id @returns {HTMLButtonElement} */
+export const button = (id) => $(id);
+
+/**
+ * A new element with its text and class.
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag
+ * @param {string} [text]
+ * @param {string} [cls]
+ * @returns {HTMLElementTagNameMap[K]}
+ */
+export function el(tag, text, cls) {
+  const e = document.createElement(tag);
+  if (text) e.textContent = text;
+  if (cls) e.className = cls;
+  return e;
+}
+
+/**
+ * A table cell with its text, a header's scope when given.
+ * @param {'th' | 'td'} tag
+ * @param {string} text
+ * @param {string} [scope]
+ */
+export function cell(tag, text, scope) {
+  const c = el(tag, text);
+  if (scope && c instanceof HTMLTableCellElement) c.scope = scope;
+  return c;
+}
+
+/** A button of the page's kind (never a form's submit). @param {string} text @param {string} [id] */
+export function plainButton(text, id) {
+  const b = el('button', text);
+  b.type = 'button';
+  if (id) b.id = id;
+  return b;
+}
+
+/**
+ * Saves `text` as a file the browser downloads.
+ * @param {string} name
+ * @param {string} type
+ * @param {string} text
+ */
+export function download(name, type, text) {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const a = el('a');
+  a.href = url;
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+/** The device's pixels per CSS pixel. */
+export const pixelRatio = () => window.devicePixelRatio || 1;
+
+/**
+ * Sizes a canvas's pixels to its box on screen; returns the device pixel ratio it drew at.
+ * @param {HTMLCanvasElement} c
+ */
+export function sizeCanvas(c) {
+  const dpr = pixelRatio();
+  const r = c.getBoundingClientRect();
+  const w = Math.max(1, Math.round(r.width * dpr));
+  const h = Math.max(1, Math.round(r.height * dpr));
+  if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
+  return dpr;
+}
+
+/**
+ * Writes each slider's value into the `<output>` that names it, under `root`.
+ * @param {ParentNode} root
+ * @param {(v: string) => string} show
+ */
+export function showOutputs(root, show) {
+  for (const o of root.querySelectorAll('output')) {
+    const target = document.getElementById(o.htmlFor.value);
+    if (target instanceof HTMLInputElement) o.textContent = show(target.value);
+  }
+}

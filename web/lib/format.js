@@ -1,0 +1,90 @@
+// @ts-check
+// Numbers and messages as the page writes them. Pure: no DOM, no model (unit-tested from node).
+
+/**
+ * A slider's value in three significant digits without trailing zeros after the point
+ * (300 stays 300, 0.50 reads 0.5; a regex that also ate the zeros of 300 read it as 3).
+ * @param {string | number} value
+ */
+export function sliderText(value) {
+  const t = Number(value).toPrecision(3);
+  const plain = t.includes('e') ? String(Number(t)) : t;
+  return plain.includes('.') ? plain.replace(/0+$/, '').replace(/\.$/, '') : plain;
+}
+
+/**
+ * A force at the hand for the big readouts: two decimals below 10 N, one above, so that the
+ * text keeps its width.
+ * @param {number} f
+ */
+export function newtons(f) {
+  if (!Number.isFinite(f)) return '—';
+  const a = Math.abs(f);
+  return a < 0.005 ? '0.00' : f.toFixed(a < 10 ? 2 : 1);
+}
+
+/**
+ * `digits` significant digits, plain notation; 0 below 5e-4, a dash for what is not a number.
+ * @param {number} x
+ * @param {number} [digits]
+ */
+export function fmt(x, digits = 3) {
+  if (!Number.isFinite(x)) return '—';
+  if (Math.abs(x) < 5e-4) return '0';
+  const t = x.toPrecision(digits);
+  return t.includes('e') ? String(Number(t)) : t;
+}
+
+/** An α the loop reaches, or that it stays stable up to 2. @param {number | null | undefined} v */
+export const fmt3 = (v) => (v === null || v === undefined ? 'no (up to 2)' : Number(v).toPrecision(3));
+
+/** Seconds or N·m shown in thousandths, or "never". @param {number | null} x */
+export const milli = (x) => (x === null ? 'never' : fmt(1e3 * x, 3));
+
+/** A value of a table cell, or a dash. @param {number | null} v */
+export const cellNumber = (v) => (v === null ? '–' : fmt(v, 3));
+
+/**
+ * What the validating readers dropped from this browser's stored state, in one sentence: at
+ * most five named, each cut at 120 characters (a record of junk once made a message of
+ * megabytes); empty when nothing was dropped.
+ * @param {Iterable<string>} dropped
+ */
+export function storageMessage(dropped) {
+  const all = [...dropped].map((w) => (w.length > 120 ? `${w.slice(0, 120)}…` : w));
+  if (all.length === 0) return '';
+  const named = all.length > 5 ? [...all.slice(0, 5), `and ${all.length - 5} more`] : all;
+  return `Some of what this browser saved could not be used and was left out: ${named.join('; ')}. Everything else is kept. `;
+}
+
+/** The report's caption for each state of the preset's run. */
+export const REPORT_CAPTION = {
+  /** @param {string} t */
+  running: (t) => `${t}: running the paper's protocol…`,
+  /** @param {string} t */
+  done: (t) => `${t}: complete, the table is frozen. Reset runs it again; any control makes it custom.`,
+  /** @param {string} t */
+  last: (t) => `Last completed run: ${t}. The settings are now custom.`,
+  free: () => 'Your own run: the hand force you used.',
+};
+
+/**
+ * One row of the report's table as its five cells' text: quantity, paper, live, band, theory.
+ * @param {import('../boundary.js').ReportRow} r
+ * @param {import('../boundary.js').Report['state']} state
+ * @returns {string[]}
+ */
+export function reportCells(r, state) {
+  const unit = r.unit === '1' ? '' : ` ${r.unit.replace('^2', '²')}`;
+  const band = r.band && r.band[1] > r.band[0] ? `${fmt(r.band[0], 3)} to ${fmt(r.band[1], 3)}` : '—';
+  const paper = r.paper === null ? '—' : `${fmt(r.paper, 3)}${unit}${r.role === 'input' ? ' (calibration)' : ''}`;
+  const live = r.live === null && state === 'running' ? 'running…' : r.live;
+  return [r.quantity, paper, live, band, r.theory]
+    .map((v) => (typeof v === 'string' ? v : v === null ? '—' : `${fmt(v, 3)}${unit}`));
+}
+
+/**
+ * A report note as a reader sees it: the CLI's ASCII shorthand (F_b_hat, +-) as the symbols.
+ * @param {string} note
+ */
+export const noteText = (note) => note.replaceAll('_hat', '̂').replaceAll('+-', '±');

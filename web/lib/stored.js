@@ -1,0 +1,126 @@
+// @ts-check
+// The validating readers of what a browser stored or a link carries. Pure: the model's
+// validation comes in as a function, so that node's tests (and fast-check) can drive them.
+// None of them throws on any input: a corrupted record once stopped the page from starting.
+
+/**
+ * @typedef {{ done?: boolean, prediction?: string | null, observation?: string }} LessonRecord
+ * @typedef {Record<string, LessonRecord>} Progress
+ * @typedef {Record<string, unknown>} SettingsObject
+ */
+
+/** @param {unknown} v @returns {v is Record<string, unknown>} */
+const isRecord = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+
+/**
+ * The lesson record as stored: an object of lesson id to { done, prediction, observation }.
+ * Anything else (a record that is not an object, an entry for no lesson, a field of the wrong
+ * type) is dropped and named in `dropped`.
+ * @param {string | null} raw the stored text, or null when nothing is stored
+ * @param {Set<string>} ids the lessons this build has
+ * @returns {{ progress: Progress, dropped: string[] }}
+ */
+export function readProgress(raw, ids) {
+  /** @type {string[]} */
+  const dropped = [];
+  /** @type {Progress} */
+  const progress = {};
+  if (raw === null) return { progress, dropped };
+  let stored;
+  try { stored = JSON.parse(raw); } catch (_) { stored = undefined; }
+  if (!isRecord(stored)) {
+    dropped.push('your lesson progress, which could not be read and starts afresh');
+    return { progress, dropped };
+  }
+  for (const [id, v] of Object.entries(stored)) {
+    if (!ids.has(id) || !isRecord(v)) {
+      dropped.push(`the progress of lesson "${id}"`);
+      continue;
+    }
+    /** @type {LessonRecord} */
+    const e = {};
+    if (typeof v.done === 'boolean') e.done = v.done;
+    else if (v.done !== undefined) dropped.push(`whether lesson "${id}" is done`);
+    if (typeof v.prediction === 'string' || v.prediction === null) e.prediction = v.prediction;
+    else if (v.prediction !== undefined) dropped.push(`your prediction for lesson "${id}"`);
+    if (typeof v.observation === 'string') e.observation = v.observation;
+    else if (v.observation !== undefined) dropped.push(`your result for lesson "${id}"`);
+    progress[id] = e;
+  }
+  return { progress, dropped };
+}
+
+/**
+ * The saved settings laid over the defaults one field at a time: each field `validate` takes
+ * is kept, each it refuses (a value out of range, a preset id or key a newer build removed) is
+ * dropped and named, instead of the whole record being replaced by the defaults unseen.
+ * `validate` returns the settings as the model holds them, or throws its refusal.
+ * @param {string | null} raw
+ * @param {SettingsObject} defaults
+ * @param {(s: string) => SettingsObject} validate
+ * @returns {{ settings: SettingsObject | null, dropped: string[] }}
+ */
+export function mergeSaved(raw, defaults, validate) {
+  /** @type {string[]} */
+  const dropped = [];
+  if (raw === null) return { settings: null, dropped };
+  try { return { settings: validate(raw), dropped }; } catch (_) { /* field by field below */ }
+  let saved;
+  try { saved = JSON.parse(raw); } catch (_) { saved = undefined; }
+  // The settings are a few dozen fields; a record of thousands is junk, not worth a model
+  // built for each of its fields (100,000 fields once took 5 s at the start).
+  if (!isRecord(saved) || Object.keys(saved).length > 4 * Object.keys(defaults).length) {
+    dropped.push('your saved settings, which could not be read (every setting starts from its default)');
+    return { settings: null, dropped };
+  }
+  let good = { ...defaults };
+  for (const [k, v] of Object.entries(saved)) {
+    try { good = validate(JSON.stringify({ ...good, [k]: v })); } catch (e) {
+      dropped.push(`the saved setting ${k} (${e instanceof Error ? e.message : String(e)})`);
+    }
+  }
+  return { settings: good, dropped };
+}
+
+/**
+ * A link's values laid over `base` (a link may name only the settings it changes); null for a
+ * link with none. The values stay text: the model validates each and refuses a bad one by name.
+ * @param {string} search `location.search`
+ * @param {SettingsObject} base
+ * @returns {SettingsObject | null}
+ */
+export function linkSettings(search, base) {
+  const q = new URLSearchParams(search);
+  if ([...q.keys()].length === 0) return null;
+  /** @type {SettingsObject} */
+  const s = { ...base };
+  // defineProperty: a key such as __proto__ is a setting's name like any other, which the
+  // model then refuses by name (plain assignment would change the object's prototype instead).
+  for (const [k, v] of q) Object.defineProperty(s, k, { value: v, enumerable: true, writable: true, configurable: true });
+  return s;
+}
+
+/**
+ * An imported settings file: its settings (the "build" line an export writes is dropped), or
+ * why it is refused.
+ * @param {string} text
+ * @returns {{ settings: unknown } | { error: string }}
+ */
+export function importedSettings(text) {
+  let s;
+  try { s = JSON.parse(text); } catch (e) {
+    return { error: `not JSON (${e instanceof Error ? e.message : String(e)})` };
+  }
+  if (isRecord(s)) delete s.build;
+  return { settings: s };
+}
+
+/**
+ * The settings as a link's query, in the order the model writes them.
+ * @param {SettingsObject} s
+ */
+export function settingsQuery(s) {
+  const q = new URLSearchParams();
+  for (const [k, v] of Object.entries(s)) q.set(k, String(v));
+  return q.toString();
+}

@@ -1,0 +1,110 @@
+// @ts-check
+// Loads the page's two wasm modules: the first (web/pkg: the winch, its plots, the stability
+// lab) before the page starts; the second (web/pkg-extra: the Arm screen and the estimators)
+// when one of them first shows. A module of another build than the page is refused.
+import init, { Lab } from './pkg/power_assist_web.js';
+import { $ } from './lib/dom.js';
+import { app, wake } from './state.js';
+
+// Which build this page is: `cargo xtask dist` writes the label (version from Cargo.toml and the
+// git commit) into the page and into a custom section of the wasm; a mismatch is refused.
+const buildMeta = /** @type {HTMLMetaElement} */ (document.querySelector('meta[name="power-assist-build"]'));
+export const BUILD = { label: buildMeta.content, date: buildMeta.dataset.date ?? '' };
+
+/** The build that produced an exported file, in its first line (CSV) or a "build" field (JSON). */
+export const buildLine = () => `Power Assist Lab ${BUILD.label}`;
+
+/** The single-file page carries its wasm as base64 in a data block. @param {string} id */
+function inlineBytes(id) {
+  const holder = document.getElementById(id);
+  if (!holder) return null;
+  const bin = atob((holder.textContent ?? '').trim());
+  const bytes = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return bytes;
+}
+
+/**
+ * A wasm module of this build, compiled: from the single file's base64, else fetched.
+ * @param {string} inlineId
+ * @param {string} path
+ */
+async function compileWasm(inlineId, path) {
+  const bytes = inlineBytes(inlineId);
+  let module;
+  if (bytes) module = await WebAssembly.compile(bytes);
+  else {
+    const url = new URL(path, document.baseURI);
+    try { module = await WebAssembly.compileStreaming(fetch(url)); } catch (_) {
+      // A host that serves .wasm without application/wasm: compile from the bytes instead.
+      const r = await fetch(url);
+      if (!r.ok) throw new Error(`the model ${url.pathname} could not be loaded (${r.status})`);
+      module = await WebAssembly.compile(await r.arrayBuffer());
+    }
+  }
+  const section = WebAssembly.Module.customSections(module, 'power-assist-build')[0];
+  const built = section ? new TextDecoder().decode(section) : 'dev';
+  if (built !== BUILD.label) {
+    throw new Error(`this page (build ${BUILD.label}) and its model (build ${built}) come from different builds. Reload the page; if this stays, clear the site's data`);
+  }
+  return module;
+}
+
+/** The first module, before anything else runs; a failure says why on the page. */
+export async function loadModel() {
+  let module;
+  try { module = await compileWasm('wasm-inline', buildMeta.dataset.wasm ?? ''); } catch (e) {
+    $('panic').textContent = `The page cannot run: ${e instanceof Error ? e.message : e}.`;
+    $('panic').hidden = false;
+    throw e;
+  }
+  await init({ module_or_path: module });
+  $('build-label').textContent = BUILD.label === 'dev' ? 'Power Assist Lab, unbuilt sources'
+    : `Power Assist Lab ${BUILD.label}${BUILD.date ? `, ${BUILD.date}` : ''}`;
+}
+
+/** @type {Promise<void> | null} */
+let extraLoading = null;
+
+/**
+ * Loads the extra module once (a failed load is tried again next time); `status` names the
+ * element that shows the progress.
+ * @param {string} status
+ * @param {string} what
+ * @returns {Promise<import('./boundary.js').Extra>}
+ */
+export function loadExtra(status, what) {
+  $(status).textContent = `Loading ${what}…`;
+  extraLoading ??= (async () => {
+    const glue = document.getElementById('extra-glue-inline');
+    const url = glue ? URL.createObjectURL(new Blob([glue.textContent ?? ''], { type: 'text/javascript' }))
+      : new URL(buildMeta.dataset.extraGlue ?? '', document.baseURI).href;
+    const [m, module] = await Promise.all([import(url), compileWasm('extra-wasm-inline', buildMeta.dataset.extraWasm ?? '')]);
+    await m.default({ module_or_path: module });
+    m.set_chart_text_scale(chartTextScale());
+    app.extra = m;
+  })().catch((e) => { extraLoading = null; throw e; });
+  return extraLoading.then(() => {
+    $(status).textContent = '';
+    return /** @type {import('./boundary.js').Extra} */ (app.extra);
+  }, (e) => {
+    $(status).textContent = `${what[0].toUpperCase()}${what.slice(1)} could not be loaded: ${e.message}.`;
+    throw e;
+  });
+}
+
+// Present mode's larger type reaches the charts too, whose canvases draw their own text: the
+// root font's growth (22 px over 17 px) is the charts' text scale, in both modules.
+const baseFontPx = parseFloat(getComputedStyle(document.documentElement).fontSize);
+function chartTextScale() {
+  const px = parseFloat(getComputedStyle(document.documentElement).fontSize);
+  return Math.min(2, Math.max(1, px / baseFontPx || 1));
+}
+
+/** The charts' text follows the page's type (present mode). */
+export function applyTextScale() {
+  const scale = chartTextScale();
+  Lab.set_chart_text_scale(scale);
+  app.extra?.set_chart_text_scale(scale);
+  wake();
+}

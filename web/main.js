@@ -1,0 +1,69 @@
+// @ts-check
+// Power Assist Lab page: HTML owns the controls, the Rust crates (web/pkg, web/pkg-extra) own
+// the model and the drawing. This file is the boot order only; ARCHITECTURE.md maps the rest.
+import { startClock } from './clock.js';
+import { $, plainButton } from './lib/dom.js';
+import { loadLessons, updateLesson, wireLessons } from './lessons.js';
+import { applyTextScale, loadModel } from './loader.js';
+import { wireOffline } from './offline.js';
+import { wireEstimators, wireArmObserver } from './panels/estimators.js';
+import { wireStability } from './panels/stability.js';
+import { advanceShown, renderShown, showScene, wireScenes } from './scenes.js';
+import { wireArm } from './screens/arm.js';
+import { updateReport, wireWinch } from './screens/winch.js';
+import { bootSettings, wirePresetMenu, wireSettings } from './settings.js';
+import { app, forget, KEYS, reportStorage, store, stored } from './state.js';
+
+// Forgets what this browser saved and starts again with every default. Wired before anything
+// that can fail, so that it is the way out of any start-up failure.
+function resetAll() {
+  for (const k of Object.values(KEYS)) forget(k);
+  location.href = location.pathname; // every default, no settings in the address
+}
+$('reset-all').addEventListener('click', () => {
+  if (window.confirm('Reset every setting and forget which lessons are done?')) resetAll();
+});
+
+/** A start that fails says so once, with the way out, instead of leaving live-looking controls. @param {unknown} e */
+function bootFailed(e) {
+  const p = $('panic');
+  const b = plainButton('Reset all and start again');
+  b.addEventListener('click', resetAll);
+  // The model's own refusal (a wrong build, no WebAssembly) has already said why.
+  if (p.hidden) p.replaceChildren(`The lab could not start: ${e instanceof Error ? e.message : e}. `, b);
+  else p.append(' ', b);
+  p.hidden = false;
+}
+
+// A first visit starts on the Intro; a returning student or a shared link, on the Lab (read
+// before the settings are written into the address).
+const firstVisit = !location.search && stored(KEYS.visited) === null;
+store(KEYS.visited, '1');
+try {
+  await loadModel();
+  loadLessons(); // the lessons, and what of the stored progress is valid for them
+  bootSettings();
+  const present = /** @type {HTMLInputElement} */ ($('present-mode'));
+  present.addEventListener('change', () => {
+    document.documentElement.classList.toggle('present', present.checked);
+    applyTextScale();
+  });
+  wireSettings();
+  wirePresetMenu(updateReport);
+  wireScenes();
+  const winchHand = wireWinch();
+  const armHand = wireArm();
+  wireStability();
+  wireEstimators();
+  wireArmObserver();
+  wireLessons();
+  updateReport();
+  showScene(firstVisit ? 'intro' : 'winch');
+  reportStorage();
+  startClock({ advance: advanceShown, render: renderShown, busy: () => winchHand() || armHand(), every30: updateLesson });
+  wireOffline();
+  Object.assign(window, { __lab: app.lab }); // for the end-to-end tests' measurements
+  document.body.dataset.ready = 'true';
+} catch (e) {
+  bootFailed(e);
+}

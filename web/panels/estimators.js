@@ -1,0 +1,228 @@
+// @ts-check
+// The estimator arena: four estimates of the hand's force beside the true one, the standard
+// inputs' table and identification (the winch), and the momentum observer on the arm's joint
+// plots. All from the extra module, loaded when the panel first comes on screen; while loaded,
+// the page's loop hands it every control period's signals.
+import { decode, settingsOf } from '../boundary.js';
+import { $, button, canvas, cell, input, pixelRatio, select, sizeCanvas } from '../lib/dom.js';
+import { cellNumber, fmt, milli } from '../lib/format.js';
+import { loadExtra } from '../loader.js';
+import { showSettings } from '../settings.js';
+import { app, showMessage, wake } from '../state.js';
+
+/** @type {import('../boundary.js').Arena | null} */
+let arena = null;
+let visible = false;
+let followed = -1;           // the settings revision the arena last followed
+/** @type {Record<string, number> | null} */
+let identified = null;       // the last identification's hat errors
+
+/** @type {[string, string, (x: number | null) => string, string | null][]} */
+const ARENA_COLUMNS = [
+  ['rms_error_nm', 'RMS error (mN·m)', milli, null],
+  ['lag_63_s', 'lag to 63 % (ms)', milli, 'lag'],
+  ['noise_rms_nm', 'noise at rest (mN·m)', milli, 'noise'],
+  ['bias_nm', 'bias (mN·m)', milli, 'bias'],
+  ['detection_delay_s', 'detected after (ms)', milli, 'detection'],
+  ['peak_before_contact_nm', 'largest before contact (N·m)', (x) => (x === null ? '—' : fmt(x, 3)), 'detection'],
+];
+
+function loadArena() {
+  loadExtra('arena-status', 'the estimators').then((extra) => {
+    if (!arena) {
+      followed = app.lab.settings_revision();
+      arena = new extra.Arena(app.lab.settings_json());
+      for (const box of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('[data-estimator]'))) arena.set_shown(box.dataset.estimator ?? '', box.checked);
+      for (const b of ['arena-run', 'ident-run', 'ident-drag']) button(b).disabled = false;
+      $('estimators-panel').dataset.loaded = 'true';
+    }
+    app.lab.set_estimator_feed(true);
+    wake(); // the run so far is handed over: draw it, even on a paused page
+  }).catch(() => { /* the status says why */ });
+}
+
+/**
+ * Once loaded, the estimators follow the run even off screen (a drag made above the panel is
+ * there when the student scrolls down); only the drawing waits for the panel to show.
+ * @param {boolean} draw
+ */
+export function renderEstimators(draw) {
+  if (!arena) return;
+  const lab = app.lab;
+  const revision = lab.settings_revision();
+  if (revision !== followed) {
+    try { arena.follow(lab.settings_json()); followed = revision; } catch (e) { showMessage(`Estimators: ${e instanceof Error ? e.message : e}`); }
+  }
+  const [from, to] = lab.plot_window();
+  arena.feed(lab.take_signals(), from);
+  if (!visible) return;
+  if (draw) {
+    const c = canvas('estimators-plot');
+    sizeCanvas(c);
+    arena.draw(c, pixelRatio(), from, to);
+  }
+  if (app.frame % 15 !== 0) return;
+  /** @type {import('../boundary.js').ArenaLive} */
+  const live = decode(arena.live_json());
+  for (const r of live.rows) {
+    const cells = document.querySelectorAll(`[data-estimator-row="${r.id}"] td`);
+    [r.now_n, r.rms_error_n, r.mean_error_n].forEach((v, i) => { cells[i].textContent = cellNumber(v); });
+  }
+  $('estimators-true').textContent = cellNumber(live.true_now_n);
+}
+
+/** @param {import('../boundary.js').ArenaTable} t */
+function showArenaTable(t) {
+  const cols = ARENA_COLUMNS.filter((c) => c[3] === null || t.applies[c[3]]);
+  const head = document.createElement('tr');
+  head.append(...['estimator', ...cols.map((c) => c[1])].map((h) => cell('th', h, 'col')));
+  const table = /** @type {HTMLTableElement} */ ($('arena-table'));
+  table.tHead?.replaceChildren(head);
+  table.tBodies[0].replaceChildren(...t.rows.map((r) => {
+    const tr = document.createElement('tr');
+    tr.dataset.id = r.id;
+    tr.append(cell('th', r.name, 'row'), ...cols.map(([key, , show]) => cell('td', show(r[key]))));
+    return tr;
+  }));
+  $('arena-caption').textContent = t.applies.detection
+    ? `${t.title}: detection at ${t.threshold_nm} N·m (a crossing before contact would be a false alarm).`
+    : `${t.title}, with your estimator settings and sensors.`;
+  if (t.observation) app.lab.note_detectors(t.observation);
+}
+
+/**
+ * @param {import('../boundary.js').Identification} r
+ * @param {boolean} fromDrag the student's own run, where the assist law's share is the prediction to compare
+ */
+function showIdentification(r, fromDrag) {
+  const table = /** @type {HTMLTableElement} */ ($('ident-table'));
+  table.tBodies[0].replaceChildren(...r.rows.map((row) => {
+    const tr = document.createElement('tr');
+    // Identified values are small (Ĵ is about 2e-4 kg·m²): significant digits, never rounded to 0.
+    const share = row.share === null ? '–' : row.share.toPrecision(3);
+    tr.append(cell('th', row.name, 'row'), ...[`${row.value.toPrecision(4)} ${row.unit}`, row.std.toPrecision(2), `${(100 * row.error).toFixed(2)} %`, share].map((v) => cell('td', v)));
+    return tr;
+  }));
+  identified = r.hat_errors;
+  // The detector takes hats within ±50 % of the rig (the Sensors sliders' range).
+  const usable = Object.values(identified).every((e) => Math.abs(e) <= 0.5);
+  button('ident-use').disabled = !usable;
+  table.classList.toggle('from-drag', fromDrag); // the law's share: a drag's column only
+  $('ident-caption').textContent = fromDrag ? 'Identified from your run, against the rig as it is'
+    : 'Identified against true (the rig without the extra weight)';
+  const used = `${r.samples} samples of the record used${r.notes.length ? `; ${r.notes.join('; ')}` : ''}.`;
+  $('ident-note').textContent = fromDrag
+    ? `${used} While the assist law runs, the motor's current is the law's own output, αĴθ̈ + βF̂_bθ̇ + γF̂_c + δĝ: your hand supplied the rest. So a drag finds the law's share (last column), not the rig, and the standard error, which assumes the model fits, does not cover your hand. To identify the rig, the motor must drive the weight itself: use the excitation above.${usable ? '' : ' These values are too far from the rig for the detector (it takes hats within ±50 %), so "Use these hats" is off.'}`
+    : `${used} Static friction cannot be identified this way: it acts only when the weight stands still.`;
+}
+
+function useIdentifiedHats() {
+  const s = { ...settingsOf(app.lab), ...identified, preset: 'custom' };
+  try { app.lab.apply_settings(JSON.stringify(s)); } catch (e) {
+    $('ident-note').textContent = `Refused: ${e instanceof Error ? e.message : e}. These values are too far from the rig for the detector: identify the rig with the excitation above.`;
+    return;
+  }
+  showSettings();
+  const pc = (/** @type {number} */ x) => `${(100 * x).toFixed(2)} %`;
+  $('ident-note').textContent = `The detector now uses the identified hats: Ĵ ${pc(s.hat_j)}, F̂_b ${pc(s.hat_fb)}, F̂_c ${pc(s.hat_fc)}, ĝ ${pc(s.hat_g)} off the truth (see Sensors). Drag the weight: the detected force and the feel follow them.`;
+}
+
+/**
+ * The standard inputs and identification take a second or two: the button says so first.
+ * @param {string} id
+ * @param {(extra: import('../boundary.js').Extra) => void} work
+ */
+function whileRunning(id, work) {
+  const b = button(id);
+  b.addEventListener('click', () => {
+    const extra = app.extra;
+    if (!extra) return;
+    b.disabled = true;
+    const label = b.textContent;
+    b.textContent = 'Running…';
+    setTimeout(() => {
+      try { work(extra); } finally { b.disabled = false; b.textContent = label; }
+    }, 30);
+  });
+}
+
+/** @param {unknown} e */
+const why = (e) => (e instanceof Error ? e.message : String(e));
+
+export function wireEstimators() {
+  new IntersectionObserver((entries) => {
+    visible = entries.some((e) => e.isIntersecting);
+    // A paused page draws only when woken: the panel coming on screen is such a moment.
+    if (visible) { loadArena(); wake(); }
+  }).observe($('estimators-panel'));
+  for (const box of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('[data-estimator]'))) {
+    box.addEventListener('change', () => arena?.set_shown(box.dataset.estimator ?? '', box.checked));
+  }
+  whileRunning('arena-run', (extra) => {
+    try {
+      showArenaTable(decode(extra.arena_table_json(select('arena-scenario').value, app.lab.settings_json())));
+      showMessage('');
+    } catch (e) { showMessage(`Standard input refused: ${why(e)}`); }
+  });
+  whileRunning('ident-run', (extra) => {
+    try { showIdentification(decode(extra.identify_json(select('ident-waveform').value, app.lab.settings_json())), false); } catch (e) {
+      $('ident-note').textContent = `Identification refused: ${why(e)}`;
+    }
+  });
+  whileRunning('ident-drag', (extra) => {
+    try { showIdentification(decode(extra.identify_drag_json(app.lab.drag_record(), app.lab.settings_json())), true); } catch (e) {
+      $('ident-note').textContent = `Identification from your run refused: ${why(e)}. Drag the weight up and down for a few seconds first.`;
+    }
+  });
+  $('ident-use').addEventListener('click', useIdentifiedHats);
+}
+
+// The arm's momentum observer, drawn on the joint plots while its switch is on.
+/** @type {import('../boundary.js').ArmArena | null} */
+let armArena = null;
+let armDesign = '';
+
+/** @param {boolean} on */
+function setArmObserver(on) {
+  const arm = app.armLab;
+  if (!arm) return;
+  if (!on) {
+    arm.set_estimator_feed(false);
+    armArena = null;
+    $('arm-estimators').dataset.loaded = 'false';
+    for (const td of document.querySelectorAll('#arm-estimators-live td')) td.textContent = '–';
+    wake();
+    return;
+  }
+  loadExtra('arm-arena-status', 'the estimators').then((extra) => {
+    if (!input('arm-observer').checked) return;
+    armDesign = arm.observer_design_json();
+    armArena = new extra.ArmArena(armDesign);
+    arm.set_estimator_feed(true);
+    $('arm-estimators').dataset.loaded = 'true';
+  }).catch(() => { input('arm-observer').checked = false; });
+}
+
+export function renderArmEstimators() {
+  const arm = app.armLab;
+  if (!armArena || !arm) return;
+  const d = arm.observer_design_json();
+  if (d !== armDesign) {
+    try { armArena.follow(d); armDesign = d; } catch (e) { showMessage(`Estimators: ${why(e)}`); }
+  }
+  armArena.feed(arm.take_signals(), arm.plot_window()[0]);
+  arm.set_observer_curve(armArena.curve());
+  if (app.frame % 15 !== 0) return;
+  /** @type {import('../boundary.js').ArmArenaLive} */
+  const live = decode(armArena.live_json());
+  for (const j of live.joints) {
+    const cells = document.querySelectorAll(`[data-arm-joint="${j.joint}"] td`);
+    [j.true_now, j.eq6_now, j.momentum_now, j.eq6_rms_error, j.momentum_rms_error]
+      .forEach((v, i) => { cells[i].textContent = cellNumber(v); });
+  }
+}
+
+export function wireArmObserver() {
+  const box = input('arm-observer');
+  box.addEventListener('change', () => setArmObserver(box.checked));
+}

@@ -1,0 +1,153 @@
+// @ts-check
+// The stability lab: the poles and the map follow the settings, a little after the last
+// change (a slider drag moves them several times a second), and only once on screen.
+import { Lab } from '../pkg/power_assist_web.js';
+import { decode } from '../boundary.js';
+import { $, button, canvas, input, sizeCanvas } from '../lib/dom.js';
+import { fmt3 } from '../lib/format.js';
+import { apply, readControls } from '../settings.js';
+import { app, onSettings, showMessage } from '../state.js';
+
+/** @typedef {import('../boundary.js').Stability} Stability */
+
+/** @type {ReturnType<typeof setTimeout> | null} */
+let timer = null;
+let visible = false;
+const mapJob = { running: false, started: 0 };
+
+function schedule() {
+  if (!visible || timer !== null) return;
+  timer = setTimeout(() => { timer = null; update(); }, 80);
+}
+
+/** @returns {Stability} */
+const stability = () => decode(app.lab.stability_json());
+
+/** @type {Record<import('../boundary.js').StabilityNumbers['state'], string>} */
+const DOES = { settles: 'settles', rings: 'rings, then settles', hunts: 'hunts: the swing grows', 'runs away': 'runs away' };
+
+/** The dominant mode's numbers and what the loop does. @param {import('../boundary.js').StabilityNumbers} st */
+function showAnalysis(st) {
+  const panel = $('stability-panel');
+  const d = st.dominant;
+  $('stab-frequency').textContent = d ? d.frequency_hz.toFixed(2) : '–';
+  $('stab-damping').textContent = d ? d.damping_ratio.toFixed(3) : '–';
+  panel.dataset.damping = d ? String(d.damping_ratio) : '';
+  panel.dataset.frequency = d ? String(d.frequency_hz) : '';
+  $('stab-rings').textContent = DOES[st.state];
+  panel.dataset.state = st.state;
+  $('stab-ringing').textContent = fmt3(st.ringing_alpha);
+  $('stab-limit').textContent = st.alpha_limit === null ? 'no (up to 2)'
+    : st.alpha_limit === 0 ? 'any α (β above 1: the motor cancels more drag than there is)'
+      : `${fmt3(st.alpha_limit)} at ${(st.limit_frequency_hz ?? 0).toFixed(2)} Hz`;
+  const a = st.alpha.toFixed(2);
+  const hz = d ? d.frequency_hz.toFixed(2) : '–';
+  $('stability-note').textContent = {
+    rings: `At α = ${a} the loop rings: a pull or a stop makes it swing at ${hz} Hz a few times before it settles.`,
+    hunts: `At α = ${a} the loop hunts: its swing at ${hz} Hz grows until something limits it.`,
+    'runs away': `At α = ${a}, β = ${st.beta.toFixed(2)} the loop runs away: the weight speeds off without swinging.`,
+    settles: '',
+  }[st.state];
+  const poles = canvas('poles-plot');
+  app.lab.draw_poles(poles, sizeCanvas(poles));
+}
+
+function update() {
+  const st = stability();
+  $('stability-panel').dataset.ok = String(st.ok);
+  if (!st.ok) {
+    $('stability-note').textContent = st.note;
+    for (const id of ['stab-frequency', 'stab-damping', 'stab-rings', 'stab-ringing', 'stab-limit']) $(id).textContent = '–';
+  } else showAnalysis(st);
+  if (!mapJob.running && app.lab.map_stale() && st.ok) {
+    /** @type {import('../boundary.js').MapProgress} */
+    const p = decode(app.lab.map_work(0, () => performance.now()));
+    if (p.done > 0) {
+      // A simulated map is kept until the student simulates again: it is never thrown away.
+      $('map-progress').textContent = 'The map was simulated for earlier settings: simulate again to see these.';
+    } else {
+      // A first look, or other hardware: the linear lines for these settings (no simulation).
+      app.lab.map_start(23, 13, false);
+      $('map-progress').textContent = 'The lines are the linear model for these settings; simulate to colour the cells.';
+    }
+  }
+  drawMap();
+}
+
+function drawMap() {
+  const map = canvas('map-plot');
+  app.lab.draw_map(map, sizeCanvas(map));
+}
+
+/** @param {boolean} running */
+function mapButtons(running) {
+  mapJob.running = running;
+  button('map-run').disabled = running;
+  button('map-stop').disabled = !running;
+}
+
+function mapWork() {
+  if (!mapJob.running) return;
+  // A few milliseconds at a time between frames: the page keeps its 60 frames a second.
+  /** @type {import('../boundary.js').MapProgress} */
+  const p = decode(app.lab.map_work(6, () => performance.now()));
+  $('map-progress').textContent = `Simulated ${p.done} of ${p.total} runs…`;
+  if (p.done % 8 === 0 || !p.running) drawMap();
+  if (p.running) { setTimeout(mapWork, 0); return; }
+  mapButtons(false);
+  const s = ((performance.now() - mapJob.started) / 1000).toFixed(1);
+  $('map-progress').textContent = `Simulated all ${p.total} runs in ${s} s. Cells: the full simulation; lines: the linear model.`;
+  $('stability-panel').dataset.mapDone = 'true';
+}
+
+/** The α where the loop turns unstable, null when never (or no linear picture). */
+const alphaLimit = () => { const st = stability(); return st.ok ? st.alpha_limit : null; };
+
+/** @param {number | null | undefined} v */
+const limitText = (v) => (v === null || v === undefined ? 'never' : `from α = ${Number(v).toFixed(3)}`);
+
+/** A toggle: the Ĵ measured with the weight hung, used without it, and back to the exact one. */
+function toggleJhatWithWeight() {
+  const toggle = $('jhat-with-weight');
+  const s = readControls();
+  const before = alphaLimit();
+  const on = toggle.getAttribute('aria-pressed') !== 'true';
+  s.preset = 'custom';
+  const hatJ = on ? Math.round(Lab.jhat_error_with_aux_weight() * 100) / 100 : 0; // the slider's 0.01 steps
+  s.hat_j = hatJ;
+  if (on) s.aux_weight = false;
+  apply(s, 'Setting');
+  toggle.setAttribute('aria-pressed', String(on));
+  const after = alphaLimit();
+  $('jhat-note').textContent = on
+    ? `The detector now takes the drum for ${Math.round(100 * hatJ)} % heavier than it is: unstable ${limitText(after)} instead of ${limitText(before)}. Press again for the exact Ĵ.`
+    : `Back to the exact Ĵ: unstable ${limitText(after)}.`;
+}
+
+export function wireStability() {
+  const panel = $('stability-panel');
+  new IntersectionObserver((entries) => {
+    visible = entries.some((e) => e.isIntersecting);
+    if (visible) schedule();
+  }).observe(panel);
+  onSettings(schedule);
+  for (const m of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('[data-mirror]'))) {
+    m.addEventListener('input', () => {
+      const main = input(/** @type {string} */ (m.dataset.mirror));
+      main.value = m.value;
+      main.dispatchEvent(new Event('input'));
+    });
+  }
+  $('jhat-with-weight').addEventListener('click', toggleJhatWithWeight);
+  $('map-run').addEventListener('click', () => {
+    try { app.lab.map_start(23, 13, true); } catch (e) { showMessage(`Map refused: ${e instanceof Error ? e.message : e}`); return; }
+    delete panel.dataset.mapDone;
+    mapJob.started = performance.now();
+    mapButtons(true);
+    mapWork();
+  });
+  $('map-stop').addEventListener('click', () => {
+    mapButtons(false);
+    $('map-progress').textContent = 'Stopped: the coloured cells are the runs done so far.';
+  });
+}

@@ -1,0 +1,108 @@
+// @ts-check
+// The winch (the Intro and Lab screens): its scene and plots drawn by the model, the readouts,
+// the plots' text alternatives, the preset's report and the equations.
+import { decode } from '../boundary.js';
+import { wireHand } from '../drag.js';
+import { $, canvas, pixelRatio, sizeCanvas } from '../lib/dom.js';
+import { fmt, newtons, noteText, REPORT_CAPTION, reportCells } from '../lib/format.js';
+import { app } from '../state.js';
+
+/** @typedef {import('../boundary.js').Readouts} Readouts */
+
+/** The preset's report: its caption, its table and the notes under it. */
+export function updateReport() {
+  /** @type {import('../boundary.js').Report} */
+  const report = decode(app.lab.preset_report());
+  $('report-caption').textContent = REPORT_CAPTION[report.state](report.title);
+  const table = /** @type {HTMLTableElement} */ ($('preset-report'));
+  table.tBodies[0].replaceChildren(...report.rows.map((r) => {
+    const tr = document.createElement('tr');
+    if (r.id) tr.dataset.id = r.id; // the row's id in `power-assist reproduce --json`
+    for (const text of reportCells(r, report.state)) {
+      const td = document.createElement('td');
+      td.textContent = text;
+      tr.append(td);
+    }
+    return tr;
+  }));
+  // What each number is and why the model and the paper differ, as the report says it.
+  $('report-notes').replaceChildren(...report.rows.filter((r) => r.note).map((r) => {
+    const li = document.createElement('li');
+    li.textContent = `${r.quantity}: ${noteText(r.note ?? '')}`;
+    return li;
+  }));
+}
+
+/** @type {number | null} */
+let lastDescribed = null;
+/** Each plot's text alternative, kept current: the latest value and what it is doing. @param {Readouts} r */
+function describePlots(r) {
+  const trend = lastDescribed === null ? 'starting'
+    : Math.abs(r.velocity_rad_s - lastDescribed) < 0.3 ? 'steady'
+      : r.velocity_rad_s > lastDescribed ? 'rising' : 'falling';
+  lastDescribed = r.velocity_rad_s;
+  const n = (/** @type {number} */ x) => fmt(x, 3);
+  $('velocity-plot').setAttribute('aria-label', `Angular velocity plot: ${n(r.velocity_rad_s)} rad/s now, ${trend}.`);
+  $('accel-plot').setAttribute('aria-label', 'Angular acceleration plot, filtered, as the controller uses it.');
+  $('torque-plot').setAttribute('aria-label', `Force at the hand plot: true ${n(r.manual_torque_nm / r.drum_radius_m)} N, detected ${n(r.detected_torque_nm / r.drum_radius_m)} N now.`);
+  $('motor-plot').setAttribute('aria-label', `Motor torque plot: ${n(1e3 * r.motor_torque_nm)} mN·m now.`);
+}
+
+// The big force readouts are averaged over about 0.2 s, as a hand feels a force: the spring of
+// a pointer steps with every mouse event, and a number that flickers cannot be read.
+const shown = { hand: 0, detected: 0, t: /** @type {number | null} */ (null) };
+/** @param {Readouts} r */
+function smoothReadouts(r) {
+  const dt = shown.t === null ? 1 : Math.max(0, r.time_s - shown.t);
+  const k = 1 - Math.exp(-dt / 0.2);
+  shown.hand += (r.manual_torque_nm / r.drum_radius_m - shown.hand) * k;
+  shown.detected += (r.detected_torque_nm / r.drum_radius_m - shown.detected) * k;
+  shown.t = r.time_s;
+}
+
+/** @param {Readouts} r */
+function showReadouts(r) {
+  $('time').textContent = r.time_s.toFixed(2);
+  $('velocity').textContent = r.velocity_rad_s.toFixed(1);
+  // Human units: N at the hand (T_o / r), mN·m at the drum, 3 significant digits.
+  $('hand-force').textContent = newtons(shown.hand);
+  $('detected-force').textContent = newtons(shown.detected);
+  $('true-manual-torque').textContent = fmt(1e3 * r.manual_torque_nm, 3);
+  $('detected-manual-torque').textContent = fmt(1e3 * r.detected_torque_nm, 3);
+  $('motor-torque').textContent = fmt(1e3 * r.motor_torque_nm, 3);
+  $('status').textContent = r.status;
+  if ($('cue').textContent !== r.cue) $('cue').textContent = r.cue;
+}
+
+const plotIds = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'];
+
+/** The winch's frame: one readouts decode; the canvases when `draw`. @param {boolean} draw */
+export function renderWinch(draw) {
+  const lab = app.lab;
+  /** @type {Readouts} */
+  const r = decode(lab.readouts());
+  smoothReadouts(r);
+  if (draw) {
+    const scene = canvas('scene');
+    lab.draw_scene(scene, sizeCanvas(scene));
+    // Only the plots on screen are sized and drawn (a hidden one has no size to draw at).
+    const [v, a, t, m] = plotIds.map(canvas).map((c) => (c.offsetParent === null ? undefined : c));
+    for (const c of [v, a, t, m]) if (c) sizeCanvas(c);
+    // Every frame: the charts set the canvas state only where it changes (measured.rs).
+    lab.draw_plots(v, a, t, m, pixelRatio());
+  }
+  if (app.frame % 30 === 0) describePlots(r);
+  if (app.frame % 6 === 0) showReadouts(r);
+  if (app.frame % 15 === 0) $('equations').innerHTML = lab.equations_mathml();
+  if (app.frame % 30 === 0) updateReport();
+}
+
+/** The hand on the winch's weight: the pointer, or Up and Down on the focused scene. */
+export function wireWinch() {
+  return wireHand(canvas('scene'), () => ({
+    grab: (x, y) => app.lab.grab_at(x, y),
+    release: () => app.lab.release(),
+    push: (_dx, dy) => { if (dy === 0) app.lab.release(); else app.lab.push_key(-dy); },
+    arrows: ['ArrowUp', 'ArrowDown'],
+  }));
+}

@@ -1,0 +1,77 @@
+// @ts-check
+// What the page's modules share: the model handles, the clock's state, the storage keys, the
+// message line, and a change event for the settings (modules listen instead of polling).
+import { $ } from './lib/dom.js';
+import { storageMessage } from './lib/format.js';
+
+/** The keys of this page in localStorage (Reset all forgets every one). */
+export const KEYS = {
+  settings: 'power-assist-lab.settings',
+  beforeLink: 'power-assist-lab.settings-before-link',
+  lessons: 'power-assist-lab.lessons',
+  visited: 'power-assist-lab.visited',
+};
+
+// prefers-reduced-motion: nothing moves until the student presses Play (or drags).
+export const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)').matches;
+
+/**
+ * The page's shared state. `lab` is set by `settings.bootSettings` once the model has loaded,
+ * before any other module reads it; the Arm's handle and the extra module arrive when first
+ * needed. `screen` is the screen shown; `scene` the model it runs (the Intro and the Lab
+ * share the winch's).
+ */
+export const app = {
+  lab: /** @type {import('./boundary.js').Lab} */ (/** @type {unknown} */ (null)),
+  /** @type {import('./boundary.js').ArmLab | null} */
+  armLab: null,
+  /** @type {import('./boundary.js').Extra | null} */
+  extra: null,
+  /** @type {'intro' | 'winch' | 'arm'} */
+  screen: 'winch',
+  /** @type {'winch' | 'arm'} */
+  scene: 'winch',
+  /** The winch's settings revision the page last showed and saved (see `settings.persist`). */
+  shownRevision: -1,
+  playing: !reducedMotion,
+  speed: 1,
+  /** Frames drawn so far: the text follows every few. */
+  frame: 0,
+  /** Frames still to draw on a paused page (any input draws the next few). */
+  redraw: 2,
+};
+
+/** Draw the next few frames, even on a paused page. */
+export function wake() { app.redraw = 2; }
+
+/** @param {string} text */
+export function showMessage(text) { $('message').textContent = text; }
+
+/** What the validating readers dropped from this browser's stored state, said once at the start. */
+const storageDropped = new Set();
+/** @param {Iterable<string>} what */
+export function noteStorage(what) { for (const w of what) storageDropped.add(w); }
+export function reportStorage() {
+  // Before any other message (a link's offer of the saved settings), not over it.
+  const text = storageMessage(storageDropped);
+  if (text) $('message').prepend(text);
+}
+
+/** @type {Set<() => void>} */
+const settingsListeners = new Set();
+/** Calls `f` after every change of the winch's settings. @param {() => void} f */
+export function onSettings(f) { settingsListeners.add(f); }
+export function settingsChanged() { for (const f of settingsListeners) f(); }
+
+/** localStorage, or nothing in private mode. @param {string} key */
+export function stored(key) {
+  try { return localStorage.getItem(key); } catch (_) { return null; }
+}
+/** @param {string} key @param {string} value */
+export function store(key, value) {
+  try { localStorage.setItem(key, value); } catch (_) { /* private mode: the URL still holds them */ }
+}
+/** @param {string} key */
+export function forget(key) {
+  try { localStorage.removeItem(key); } catch (_) { /* private mode */ }
+}
