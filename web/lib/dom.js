@@ -95,6 +95,22 @@ export function sizeCanvas(c) {
 }
 
 /**
+ * Marks where the model drew named points on a canvas, as `data-<name>-x` and `-y` in CSS px
+ * (the hooks a test's pointer aims at: the weight, the arm's base, link 1 and tip, the map's
+ * present point). `xy` holds x, y pairs in the names' order; a point it lacks is left as it was.
+ * @param {HTMLCanvasElement} c
+ * @param {string[]} names
+ * @param {ArrayLike<number>} xy
+ */
+export function markPoints(c, names, xy) {
+  names.forEach((name, i) => {
+    if (xy.length < 2 * i + 2) return;
+    c.setAttribute(`data-${name}-x`, xy[2 * i].toFixed(1));
+    c.setAttribute(`data-${name}-y`, xy[2 * i + 1].toFixed(1));
+  });
+}
+
+/**
  * Writes each slider's value into the `<output>` that names it, under `root`.
  * @param {ParentNode} root
  * @param {(v: string) => string} show

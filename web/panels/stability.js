@@ -3,7 +3,7 @@
 // change (a slider drag moves them several times a second), and only once on screen.
 import { Lab } from '../pkg/power_assist_web.js';
 import { decode } from '../boundary.js';
-import { $, button, canvas, input, sizeCanvas } from '../lib/dom.js';
+import { $, button, canvas, input, markPoints, sizeCanvas } from '../lib/dom.js';
 import { fmt3 } from '../lib/format.js';
 import { apply, readControls } from '../settings.js';
 import { app, onSettings, showMessage } from '../state.js';
@@ -76,7 +76,7 @@ function update() {
 
 function drawMap() {
   const map = canvas('map-plot');
-  app.lab.draw_map(map, sizeCanvas(map));
+  markPoints(map, ['present'], app.lab.draw_map(map, sizeCanvas(map)));
 }
 
 /** @param {boolean} running */

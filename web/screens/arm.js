@@ -3,7 +3,7 @@
 // first opens. Its controls go through ArmLab.apply_settings, which refuses bad values by name.
 import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
-import { $, canvas, input, pixelRatio, select, showOutputs, sizeCanvas } from '../lib/dom.js';
+import { $, canvas, input, markPoints, pixelRatio, select, showOutputs, sizeCanvas } from '../lib/dom.js';
 import { fmt, sliderText } from '../lib/format.js';
 import { loadExtra } from '../loader.js';
 import { app, showMessage, wake } from '../state.js';
@@ -70,7 +70,7 @@ export function renderArm(draw) {
   if (!arm) return;
   if (draw) {
     const scene = canvas('arm-scene');
-    arm.draw_scene(scene, sizeCanvas(scene));
+    markPoints(scene, ['base', 'link1', 'tip'], arm.draw_scene(scene, sizeCanvas(scene)));
     const [j1, j2] = ['joint1-plot', 'joint2-plot'].map(canvas);
     sizeCanvas(j1);
     sizeCanvas(j2);

@@ -3,7 +3,7 @@
 // the plots' text alternatives, the preset's report and the equations.
 import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
-import { $, canvas, pixelRatio, sizeCanvas } from '../lib/dom.js';
+import { $, canvas, markPoints, pixelRatio, sizeCanvas } from '../lib/dom.js';
 import { fmt, newtons, noteText, REPORT_CAPTION, reportCells } from '../lib/format.js';
 import { app } from '../state.js';
 
@@ -84,7 +84,7 @@ export function renderWinch(draw) {
   smoothReadouts(r);
   if (draw) {
     const scene = canvas('scene');
-    lab.draw_scene(scene, sizeCanvas(scene));
+    markPoints(scene, ['weight'], lab.draw_scene(scene, sizeCanvas(scene)));
     // Only the plots on screen are sized and drawn (a hidden one has no size to draw at).
     const [v, a, t, m] = plotIds.map(canvas).map((c) => (c.offsetParent === null ? undefined : c));
     for (const c of [v, a, t, m]) if (c) sizeCanvas(c);

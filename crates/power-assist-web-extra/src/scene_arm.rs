@@ -285,9 +285,11 @@ impl ArmLab {
         self.lp.time_s()
     }
 
-    /// Draws the arm, the post, the hand's spring and the apparent-mass ellipses; sets
-    /// `data-link1-x/y` (middle of link 1) and `data-tip-x/y` in CSS px on the canvas.
-    pub fn draw_scene(&mut self, canvas: &JsValue, dpr: f64) -> Result<(), JsError> {
+    /// Draws the arm, the post, the hand's spring and the apparent-mass ellipses; returns where
+    /// the base, the middle of link 1 and the tip are drawn, `[base x, base y, link 1 x,
+    /// link 1 y, tip x, tip y]` in CSS px (the page marks them on the canvas for a test's
+    /// pointer).
+    pub fn draw_scene(&mut self, canvas: &JsValue, dpr: f64) -> Result<Vec<f64>, JsError> {
         let dpr = pixel_ratio(dpr)?;
         let canvas = &canvas_arg(canvas, "canvas")?;
         let (w, h) = css_size(canvas, dpr, "canvas")?;
@@ -318,19 +320,7 @@ impl ArmLab {
         let mid = self.px(self
             .arm()
             .point(&q, 0, 0.5 * self.arm().params().links[0].length_m));
-        for (name, v) in [
-            ("data-base-x", base.0),
-            ("data-base-y", base.1),
-            ("data-link1-x", mid.0),
-            ("data-link1-y", mid.1),
-            ("data-tip-x", tip.0),
-            ("data-tip-y", tip.1),
-        ] {
-            canvas
-                .set_attribute(name, &format!("{v:.1}"))
-                .map_err(|_| js("cannot set the scene's data attributes"))?;
-        }
-        Ok(())
+        Ok(vec![base.0, base.1, mid.0, mid.1, tip.0, tip.1])
     }
 
     /// Draws the per-joint plots: true external torque and detected T̂_oi.

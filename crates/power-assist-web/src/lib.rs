@@ -361,8 +361,9 @@ impl Lab {
         .to_string()
     }
 
-    /// Draws the winch; sets `data-weight-x` / `data-weight-y` (CSS px) on the canvas.
-    pub fn draw_scene(&mut self, canvas: &JsValue, dpr: f64) -> Result<(), JsError> {
+    /// Draws the winch; returns where the weight's centre is drawn, `[x, y]` in CSS px (the
+    /// page marks it on the canvas for a test's pointer).
+    pub fn draw_scene(&mut self, canvas: &JsValue, dpr: f64) -> Result<Vec<f64>, JsError> {
         let dpr = pixel_ratio(dpr)?;
         let canvas = &canvas_arg(canvas, "canvas")?;
         let (w, h) = css_size(canvas, dpr, "canvas")?;
@@ -397,13 +398,7 @@ impl Lab {
         };
         scene::draw(canvas, &self.camera, &state, dpr).map_err(js)?;
         let (x, y) = self.camera.weight_centre(depth);
-        canvas
-            .set_attribute("data-weight-x", &format!("{x:.1}"))
-            .map_err(|_| js("cannot set data-weight-x"))?;
-        canvas
-            .set_attribute("data-weight-y", &format!("{y:.1}"))
-            .map_err(|_| js("cannot set data-weight-y"))?;
-        Ok(())
+        Ok(vec![x, y])
     }
 
     /// Draws the four live plots (velocity, acceleration, manual torque, motor torque); a null

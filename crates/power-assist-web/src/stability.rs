@@ -221,14 +221,14 @@ impl Lab {
         }
     }
 
-    /// Draws the map with the present (α, β) marked; sets `data-present-x` / `data-present-y`
-    /// (CSS px) on the canvas. Without a map, nothing.
-    pub fn draw_map(&self, canvas: &JsValue, dpr: f64) -> Result<(), JsError> {
+    /// Draws the map with the present (α, β) marked; returns where the mark is, `[x, y]` in CSS
+    /// px (empty when it is off the map). Without a map, nothing is drawn.
+    pub fn draw_map(&self, canvas: &JsValue, dpr: f64) -> Result<Vec<f64>, JsError> {
         let dpr = pixel_ratio(dpr)?;
         let canvas = canvas_arg(canvas, "map canvas")?;
         css_size(&canvas, dpr, "map canvas")?;
         let Some(st) = &self.map else {
-            return Ok(());
+            return Ok(Vec::new());
         };
         let present = linear_of(&self.settings).ok().map(|l| (l.alpha, l.beta));
         let plot = map_plot(&st.map, present, self.map_stale());
@@ -240,14 +240,9 @@ impl Lab {
             power_assist_page::chart_font_px(13.0, dpr),
         )
         .map_err(js)?;
-        if let Some((x, y)) = at {
-            for (name, v) in [("data-present-x", x), ("data-present-y", y)] {
-                canvas
-                    .set_attribute(name, &format!("{:.1}", f64::from(v) / dpr))
-                    .map_err(|_| js("cannot mark the present point"))?;
-            }
-        }
-        Ok(())
+        Ok(at.map_or_else(Vec::new, |(x, y)| {
+            vec![f64::from(x) / dpr, f64::from(y) / dpr]
+        }))
     }
 }
 

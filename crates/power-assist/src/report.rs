@@ -79,13 +79,6 @@ impl Row {
             _ => None,
         }
     }
-
-    /// Whether the quantisation band includes the paper's value (or overlaps its range).
-    pub fn band_reaches_paper(&self) -> Option<bool> {
-        let (lo, hi) = (self.model_min?, self.model_max?);
-        let (plo, phi) = self.paper_range.or(self.paper.map(|p| (p, p)))?;
-        Some(lo <= phi && hi >= plo)
-    }
 }
 
 /// One recorded scenario with its theory curve, for the figures.

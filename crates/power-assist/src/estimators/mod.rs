@@ -229,9 +229,4 @@ impl Bank {
         self.momentum.reset();
         self.kalman.reset();
     }
-
-    /// The Kalman filter's design (its gain, noise levels and Riccati solution).
-    pub fn kalman_design(&self) -> &KalmanDesign {
-        self.kalman.design()
-    }
 }
