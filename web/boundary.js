@@ -87,6 +87,7 @@
  * @property {'winch' | 'arm'} screen
  * @property {string | null} preset
  * @property {string | null} standard_input the Estimators panel's input its task names
+ * @property {'plots' | 'stability' | 'estimators' | null} panel where on the Lab its task is done
  * @property {string} title
  * @property {string} question
  * @property {string[]} choices
@@ -130,6 +131,7 @@
  * @property {true} ok
  * @property {Mode | null} dominant
  * @property {'settles' | 'rings' | 'hunts' | 'runs away'} state
+ * @property {number} overshoot how far the linear step response passes its final value (a fraction)
  * @property {number | null} ringing_alpha
  * @property {number | null} ringing_frequency_hz
  * @property {number} states the linear model's order

@@ -1,15 +1,16 @@
 // @ts-check
-// Guided lessons (the table is the Rust's, lessons.rs): predict, do the task, see the
-// observation from your own run, then the explanation. Progress and predictions stay in
-// localStorage, read through one validating reader.
+// Guided lessons (the table is the Rust's, lessons.rs): predict, do the task, check, see the
+// observation from your own run, then the explanation. A lesson ends when the student presses
+// Check and its goal holds (never by itself, so that a task nobody did is not done); it opens
+// the screen and panel its task needs; the open lesson and the progress stay in localStorage.
 import { Lab } from './pkg/power_assist_web.js';
 import { decode } from './boundary.js';
-import { $, el, select } from './lib/dom.js';
-import { readProgress } from './lib/stored.js';
+import { $, el, plainButton, select } from './lib/dom.js';
+import { readOpenLesson, readProgress } from './lib/stored.js';
 import { showScene } from './scenes.js';
 import { ensureArm, writeArmControls } from './screens/arm.js';
 import { showSettings } from './settings.js';
-import { app, KEYS, noteStorage, showMessage, store, stored } from './state.js';
+import { app, forget, KEYS, noteStorage, showMessage, store, stored } from './state.js';
 
 /** @typedef {import('./boundary.js').Lesson} Lesson */
 
@@ -18,26 +19,37 @@ let lessonList = [];
 /** @type {{ lesson: Lesson, started: boolean } | null} */
 let current = null;
 
-/** The lessons of this build, read once at the start (before the stored progress, whose ids they check). */
+const ids = () => new Set(lessonList.map((l) => l.id));
+
+/** The lessons of this build, read once at the start, and what of the stored progress is valid for them. */
 export function loadLessons() {
   lessonList = decode(Lab.lessons_json());
-  noteStorage(readProgress(stored(KEYS.lessons), new Set(lessonList.map((l) => l.id))).dropped);
+  noteStorage(readProgress(stored(KEYS.lessons), ids()).dropped);
 }
 
 /** The stored progress, what is valid of it. */
-const progress = () => readProgress(stored(KEYS.lessons), new Set(lessonList.map((l) => l.id))).progress;
+const progress = () => readProgress(stored(KEYS.lessons), ids()).progress;
 
 /** @param {import('./lib/stored.js').Progress} p */
 const saveProgress = (p) => store(KEYS.lessons, JSON.stringify(p));
 
+/** The open lesson, kept for a reload. */
+function keepOpen() {
+  if (current) store(KEYS.openLesson, JSON.stringify({ id: current.lesson.id, started: current.started }));
+  else forget(KEYS.openLesson);
+}
+
 function renderLessonList() {
   const p = progress();
+  const done = lessonList.filter((l) => p[l.id]?.done).length;
+  $('lesson-progress').textContent = done === 0
+    ? `${lessonList.length} lessons. Start here: "${lessonList[0]?.title ?? ''}".`
+    : `${done} of ${lessonList.length} done.`;
   $('lessons').replaceChildren(...lessonList.map((l) => {
     const li = el('li');
     li.dataset.lesson = l.id;
     li.dataset.done = String(Boolean(p[l.id]?.done));
-    const b = el('button', `${p[l.id]?.done ? '✓ ' : ''}${l.title}`);
-    b.type = 'button';
+    const b = plainButton(`${p[l.id]?.done ? '✓ ' : ''}${l.title}`);
     b.addEventListener('click', () => openLesson(l));
     li.append(b);
     return li;
@@ -50,6 +62,7 @@ const handle = (l) => (l.screen === 'arm' ? app.armLab : app.lab);
 /** @param {Lesson} l */
 function openLesson(l) {
   current = { lesson: l, started: false };
+  keepOpen();
   const box = /** @type {HTMLDetailsElement} */ ($('lessons-box'));
   box.classList.add('in-lesson'); // one lesson at a time: the list folds away
   box.open = true;
@@ -57,25 +70,28 @@ function openLesson(l) {
   if (l.screen !== 'arm' && app.scene === 'arm') showScene('winch');
   const form = el('fieldset');
   form.append(el('legend', 'Your prediction'));
+  const before = progress()[l.id]?.prediction;
   l.choices.forEach((c, i) => {
     const label = el('label', '', 'switch');
     const r = el('input');
     r.type = 'radio';
     r.name = 'prediction';
     r.value = String(i);
+    r.checked = c === before;
     label.append(r, ` ${c}`);
     form.append(label);
   });
-  const start = el('button', 'Start the task');
-  start.type = 'button';
-  start.id = 'lesson-start';
-  start.disabled = true;
+  const start = plainButton('Start the task', 'lesson-start');
+  start.disabled = !l.choices.includes(before ?? '');
   form.addEventListener('change', () => { start.disabled = false; });
   start.addEventListener('click', () => startLesson(l));
   const panel = $('lesson-panel');
   panel.replaceChildren(el('h2', l.title), el('p', l.question, 'question'), form, start);
   panel.scrollIntoView({ block: 'nearest' });
 }
+
+/** Where a lesson's task is done, brought into view. @type {Record<string, string>} */
+const PANEL_TARGET = { stability: 'stability-panel', estimators: 'estimators-panel', plots: 'velocity-plot' };
 
 /** @param {Lesson} l */
 function startLesson(l) {
@@ -90,51 +106,104 @@ function startLesson(l) {
     return;
   }
   if (l.screen === 'arm') writeArmControls(); else showSettings();
-  // An experiment's lesson is watched on the Lab, where its speed plot is.
-  // (The Intro runs the winch too, but hides the plots: a preset's lesson leaves it.)
-  if (l.preset && app.screen !== 'winch') showScene('winch');
+  showStarted(l, prediction);
+}
+
+/**
+ * The started task's panel: on the screen and panel it needs, with the Check control.
+ * @param {Lesson} l
+ * @param {string | null | undefined} prediction
+ */
+function showStarted(l, prediction) {
+  // A task in one of the Lab's panels (the experiment's plots, the stability lab, the
+  // estimators) is done on the Lab, whichever screen the lesson was started from: the Intro
+  // runs the same winch but shows none of them.
+  if (l.panel && app.screen !== 'winch') showScene('winch');
   $('lesson-task').textContent = l.screen === 'arm' ? '' : l.task;
   if (l.standard_input) select('arena-scenario').value = l.standard_input; // the input its task names
   app.playing = true;
   current = { lesson: l, started: true };
+  keepOpen();
+  const check = plainButton('Check my result', 'lesson-check');
+  check.addEventListener('click', checkLesson);
   $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${prediction}`, 'note'),
-    el('p', l.task, 'task'), el('p', 'Not done yet.', 'lesson-status'));
-  $(l.screen === 'arm' ? 'arm-scene' : 'scene').scrollIntoView({ block: 'nearest' });
+    el('p', l.task, 'task'), check, el('p', 'Do the task, then press Check.', 'lesson-status'));
+  $(l.panel ? PANEL_TARGET[l.panel] : l.screen === 'arm' ? 'arm-scene' : 'scene').scrollIntoView({ block: 'nearest' });
 }
 
-/** The lesson under way, from its model's observation of the student's run (every 30 frames). */
-export function updateLesson() {
+/** The lesson under way, as its model measures it from the student's run so far. */
+function lessonNow() {
   const l = current?.started ? current.lesson : null;
   const h = l && handle(l);
-  if (!l || !h) return;
+  if (!l || !h) return null;
   /** @type {import('./boundary.js').LessonProgress} */
   const r = decode(h.lesson_progress());
-  if (r.id !== l.id) return;
+  return r.id === l.id ? { l, r } : null;
+}
+
+/** The student says the task is done: the goal is checked now, from the run and the settings as they are. */
+function checkLesson() {
+  const now = lessonNow();
+  if (!now) return;
+  const { l, r } = now;
   const status = document.querySelector('#lesson-panel .lesson-status');
-  if (!r.done) { if (status) status.textContent = 'Not done yet.'; return; }
+  if (!r.done) {
+    if (status) status.textContent = `Not yet: ${r.observation}`;
+    return;
+  }
   const p = progress();
   p[l.id] = { ...p[l.id], done: true, observation: r.observation };
   saveProgress(p);
   current = null;
+  keepOpen();
   const answer = l.choices[l.answer];
   const predicted = p[l.id].prediction;
   const verdict = predicted === answer ? `You predicted it: ${answer}.` : `The answer: ${answer} (you predicted: ${predicted}).`;
-  $('lesson-task').textContent = '';
+  // The banner keeps its place (it emptied under the student's pointer before, and the scene
+  // jumped up by its height mid-drag).
+  if ($('lesson-task').textContent) $('lesson-task').textContent = `✓ ${l.title}: done. The result is in the lesson panel.`;
   $('lesson-panel').replaceChildren(el('h2', `✓ ${l.title}`), el('p', r.observation, 'observation'),
     el('p', verdict, 'verdict'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
     el('p', `Now try: ${l.now_try}`, 'note'));
   renderLessonList();
 }
 
+/** Every 30 frames: what the run shows so far, under the task (never the end of it). */
+export function updateLesson() {
+  const now = lessonNow();
+  const status = document.querySelector('#lesson-panel .lesson-status');
+  if (!now || !status) return;
+  const text = now.r.done ? 'Done? Press Check.' : `So far: ${now.r.observation}`;
+  if (status.textContent !== text && !status.textContent?.startsWith('Not yet')) status.textContent = text;
+}
+
 /** Whether a lesson is open: its box stays open on every screen. */
 export const inLesson = () => $('lessons-box').classList.contains('in-lesson');
 
+function closeLesson() {
+  $('lessons-box').classList.remove('in-lesson');
+  current = null;
+  keepOpen();
+  $('lesson-panel').replaceChildren();
+  $('lesson-task').textContent = '';
+}
+
 export function wireLessons() {
   renderLessonList();
-  $('all-lessons').addEventListener('click', () => {
-    $('lessons-box').classList.remove('in-lesson');
-    current = null;
-    $('lesson-panel').replaceChildren();
-    $('lesson-task').textContent = '';
-  });
+  $('all-lessons').addEventListener('click', closeLesson);
+}
+
+/** After a reload: the lesson that was open opens again; a started task is taken up where the settings were saved (nothing is reset). */
+export function resumeLesson() {
+  const open = readOpenLesson(stored(KEYS.openLesson), ids());
+  const l = open && lessonList.find((q) => q.id === open.id);
+  if (!open || !l) { forget(KEYS.openLesson); return; }
+  openLesson(l);
+  if (!open.started) return;
+  const resume = () => {
+    try { handle(l)?.resume_lesson(l.id); } catch (e) { showMessage(`Lesson refused: ${e instanceof Error ? e.message : e}`); return; }
+    showStarted(l, progress()[l.id]?.prediction);
+  };
+  if (l.screen === 'arm' && !app.armLab) ensureArm().then(resume, () => { /* the status says why */ });
+  else resume();
 }

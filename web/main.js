@@ -3,7 +3,7 @@
 // the model and the drawing. This file is the boot order only; ARCHITECTURE.md maps the rest.
 import { startClock } from './clock.js';
 import { $, plainButton } from './lib/dom.js';
-import { loadLessons, updateLesson, wireLessons } from './lessons.js';
+import { loadLessons, resumeLesson, updateLesson, wireLessons } from './lessons.js';
 import { applyTextScale, loadModel } from './loader.js';
 import { wireOffline } from './offline.js';
 import { wireEstimators, wireArmObserver } from './panels/estimators.js';
@@ -59,6 +59,7 @@ try {
   wireLessons();
   updateReport();
   showScene(firstVisit ? 'intro' : 'winch');
+  resumeLesson();
   reportStorage();
   startClock({ advance: advanceShown, render: renderShown, busy: () => winchHand() || armHand(), every30: updateLesson });
   wireOffline();

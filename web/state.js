@@ -9,6 +9,7 @@ export const KEYS = {
   settings: 'power-assist-lab.settings',
   beforeLink: 'power-assist-lab.settings-before-link',
   lessons: 'power-assist-lab.lessons',
+  openLesson: 'power-assist-lab.lesson-open',
   visited: 'power-assist-lab.visited',
 };
 

@@ -558,7 +558,20 @@ test('Reset runs an ended preset again, Play and Pause show which holds, the Int
   await context.close();
 });
 
-test('every lesson can be walked: predict, do the task, see the observation', async () => {
+// Lessons end when the student presses Check and the goal holds, never by themselves: "what a
+// wrong F̂_c does" once completed in 2 s untouched (the wrong term drove the weight down), and
+// "match the paper's hunting frequency" recorded the first in-range value the slider crossed.
+// Presses Check until the lesson is done (an experiment runs to its end first).
+async function checkUntilDone(page, id) {
+  for (let k = 0; k < 60; k += 1) {
+    await page.click('#lesson-check');
+    if (await page.locator(`#lessons li[data-lesson="${id}"][data-done="true"]`).count()) return;
+    await page.waitForTimeout(500);
+  }
+  assert.fail(`${id}: not done after its task: ${await page.textContent('#lesson-panel')}`);
+}
+
+test('every lesson can be walked: predict, do the task, check, see the observation', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
   const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
   assert.ok(lessons.length >= 12);
@@ -571,6 +584,12 @@ test('every lesson can be walked: predict, do the task, see the observation', as
     await page.check('#lesson-panel input[name=prediction][value="1"]');
     await page.click('#lesson-start');
     const task = await page.textContent('#lesson-panel .task');
+    // Untouched, no lesson is done: 3 s of the run, then Check (an experiment to watch, at
+    // once: it is not over yet).
+    if (l.preset === null && !/^Watch/.test(task)) await page.waitForTimeout(3000);
+    await page.click('#lesson-check');
+    assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${l.id} was done untouched`);
+    assert.match(await page.textContent('#lesson-panel .lesson-status'), /^Not yet/, l.id);
     if (/Pull the weight down|pull the weight down/.test(task)) {
       const { x, y, pxPerM } = await grabWeight(page);
       for (let i = 1; i <= 60; i += 1) { await page.mouse.move(x, y + 0.005 * pxPerM * i); await page.waitForTimeout(25); }
@@ -613,7 +632,7 @@ test('every lesson can be walked: predict, do the task, see the observation', as
       await page.waitForTimeout(3000);
       await page.keyboard.up('ArrowDown');
     }
-    await page.waitForSelector(`#lessons li[data-lesson="${l.id}"][data-done="true"]`, { state: 'attached', timeout: 30_000 });
+    await checkUntilDone(page, l.id);
     const obs = await page.textContent('#lesson-panel .observation');
     assert.match(obs, /\d/, `${l.id}: the observation has the student's numbers: ${obs}`);
     if (l.id === 'arm-collision') assert.match(obs, /tip would read 0\.00 N/);
@@ -628,6 +647,7 @@ test('every lesson can be walked: predict, do the task, see the observation', as
     const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
     assert.deepEqual(v, [], `axe on the finished lesson ${l.id}`);
   }
+  assert.equal(await page.textContent('#lesson-progress'), `${lessons.length} of ${lessons.length} done.`);
   // Progress survives a reload; Reset all clears it and every setting.
   await page.reload();
   await page.waitForSelector('body[data-ready=true]');
@@ -717,8 +737,9 @@ test('a corrupted lesson record or a stale saved setting never stops the page or
     assert.equal(await page.locator('#lessons li[data-lesson]').count(), lessons.length, record);
     assert.match(await page.textContent('#message'), /could not be used and was left out: .*lesson/, record);
     // Starting a lesson saves its prediction in a record of lessons.
-    if (!(await page.isVisible(`#lessons li[data-lesson="${first}"] button`))) await page.click('#lessons-box > summary');
+    // (A reload opens the lesson that was open again: back to the list first.)
     if (await page.isVisible('#all-lessons')) await page.click('#all-lessons');
+    if (!(await page.isVisible(`#lessons li[data-lesson="${first}"] button`))) await page.click('#lessons-box > summary');
     await page.click(`#lessons li[data-lesson="${first}"] button`);
     await page.check('#lesson-panel input[name=prediction][value="1"]');
     await page.click('#lesson-start');
@@ -777,6 +798,39 @@ test('a reload with the page\'s own address makes no offer', async () => {
   await page.reload();
   await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
   assert.equal(await page.locator('#restore-saved').count(), 0, await page.textContent('#message'));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// The defect: a reload mid-lesson lost the lesson and the prediction, and reopened the Lab
+// with the lessons folded. Now the open lesson opens again, and a started task is taken up
+// with the settings as the student left them (not set up afresh).
+test('a reload mid-lesson resumes it with its prediction, on its screen', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  if (!(await page.isVisible('[data-lesson="root-locus"] button'))) await page.click('#lessons-box > summary');
+  assert.match(await page.textContent('#lesson-progress'), /Start here/);
+  await page.click('[data-lesson="root-locus"] button');
+  await page.check('#lesson-panel input[name=prediction][value="2"]');
+  await page.click('#lesson-start');
+  assert.ok(await page.isVisible('#stability-panel'), 'the stability lab, where the task is done');
+  await page.focus('#stab-alpha');
+  for (let i = 0; i < 5; i += 1) await page.keyboard.press('ArrowRight');
+  const alpha = await page.evaluate(() => JSON.parse(window.__lab.settings_json()).alpha);
+  assert.ok(alpha > 0.5, `α raised to ${alpha}`);
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.ok(await page.isVisible('#lesson-check'), 'the task is open again');
+  assert.match(await page.textContent('#lesson-panel'), /You predicted: /);
+  const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
+  const l = lessons.find((q) => q.id === 'root-locus');
+  assert.ok((await page.textContent('#lesson-panel .note')).includes(l.choices[2]), 'the prediction kept');
+  assert.equal(JSON.parse(await page.evaluate(() => window.__lab.lesson_progress())).id, 'root-locus');
+  assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).alpha), alpha, 'the student\'s α kept');
+  // Closing it forgets it: the next reload opens no lesson.
+  await page.click('#all-lessons');
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.locator('#lesson-check').count(), 0);
   assert.deepEqual(errors, []);
   await context.close();
 });

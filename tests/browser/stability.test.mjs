@@ -33,6 +33,10 @@ test('raising α moves the slow pair towards the stability boundary', async () =
   for (const a of [0.5, 0.8, 0.9, 0.95]) {
     await alphaTo(page, a);
     const d = await panelData(page);
+    // At 0.9 the loop settles by the ringing rule, but swings 40 % past its final speed (the
+    // word "settles" alone contradicted the run beside it); at 0.5 it does not swing past.
+    if (a === 0.5) assert.equal(await page.textContent('#stab-rings'), 'settles');
+    if (a === 0.9) assert.match(await page.textContent('#stab-rings'), /^settles after swinging 40 % past its final speed$/);
     damping.push(Number(d.damping));
     // The mirror drives the assist law's own slider: one setting, two places to move it.
     assert.equal(Number(await page.inputValue('#alpha')), a);

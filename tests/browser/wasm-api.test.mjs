@@ -45,7 +45,7 @@ test('the winch module\'s API refuses what it cannot take and never traps', asyn
   fuzz('new Lab', (s) => new m.Lab(s), one, counts);
   const lab = new m.Lab('');
   const calls = {
-    apply_settings: one, load_preset: one, start_lesson: one, advance: one, push_key: one,
+    apply_settings: one, load_preset: one, start_lesson: one, resume_lesson: one, advance: one, push_key: one,
     grab_at: two, map_start: three, set_estimator_feed: one, note_detectors: one,
   };
   for (const [name, lists] of Object.entries(calls)) {
@@ -68,7 +68,7 @@ test('the extra module\'s API refuses what it cannot take and never traps', asyn
   const counts = { calls: 0, refused: 0 };
   const arm = new m.ArmLab();
   const calls = {
-    apply_settings: one, load_preset: one, start_lesson: one, advance: one, grab_at: two,
+    apply_settings: one, load_preset: one, start_lesson: one, resume_lesson: one, advance: one, grab_at: two,
     push_key: three, recent_means: one, set_estimator_feed: one,
     set_observer_curve: [...one, [new Float64Array(3000).fill(1e308)], [new Float64Array(7).fill(Number.NaN)]],
   };

@@ -51,6 +51,21 @@ export function readProgress(raw, ids) {
 }
 
 /**
+ * The lesson that was open when the page was left: its id and whether its task had started;
+ * null when none was, or when what is stored is not a lesson of this build.
+ * @param {string | null} raw
+ * @param {Set<string>} ids
+ * @returns {{ id: string, started: boolean } | null}
+ */
+export function readOpenLesson(raw, ids) {
+  if (raw === null) return null;
+  let v;
+  try { v = JSON.parse(raw); } catch (_) { return null; }
+  if (!isRecord(v) || typeof v.id !== 'string' || !ids.has(v.id) || typeof v.started !== 'boolean') return null;
+  return { id: v.id, started: v.started };
+}
+
+/**
  * The saved settings laid over the defaults one field at a time: each field `validate` takes
  * is kept, each it refuses (a value out of range, a preset id or key a newer build removed) is
  * dropped and named, instead of the whole record being replaced by the defaults unseen.

@@ -34,7 +34,10 @@ function showAnalysis(st) {
   $('stab-damping').textContent = d ? d.damping_ratio.toFixed(3) : '–';
   panel.dataset.damping = d ? String(d.damping_ratio) : '';
   panel.dataset.frequency = d ? String(d.frequency_hz) : '';
-  $('stab-rings').textContent = DOES[st.state];
+  // "Settles" by the ringing criterion, but a swing past the final speed is told (Fig. 9(c)'s
+  // α = 0.92 overshoots by 45 % beside it; the word alone contradicted the run).
+  const swing = st.overshoot >= 0.05 ? `settles after swinging ${Math.round(100 * st.overshoot)} % past its final speed` : null;
+  $('stab-rings').textContent = st.state === 'settles' && swing ? swing : DOES[st.state];
   panel.dataset.state = st.state;
   $('stab-ringing').textContent = fmt3(st.ringing_alpha);
   $('stab-limit').textContent = st.alpha_limit === null ? 'no (up to 2)'

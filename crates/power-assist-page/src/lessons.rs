@@ -89,6 +89,33 @@ pub struct Lesson {
     pub now_try: &'static str,
 }
 
+/// A value in three significant digits, plain notation, trailing zeros of a fraction kept
+/// (0.449, 28.0, 110, 0.00312): how the lessons' observations write a measured number.
+pub fn significant(x: f64) -> String {
+    if !x.is_finite() {
+        return "–".into();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    let digits = 3 - 1 - x.abs().log10().floor() as i32;
+    if digits > 0 {
+        format!("{x:.prec$}", prec = digits as usize)
+    } else {
+        let scale = 10f64.powi(-digits);
+        format!("{:.0}", (x / scale).round() * scale)
+    }
+}
+
+/// A unit as an observation writes it after a number: " rad/s²", or nothing for a ratio.
+pub fn unit_text(unit: &str) -> String {
+    if unit == "1" || unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", unit.replace("^2", "²"))
+    }
+}
+
 fn no_coulomb(s: &mut Settings) {
     s.gamma_on = false;
     s.key_force_n = 1.0;
@@ -168,12 +195,12 @@ pub const LESSONS: [Lesson; 13] = [
         id: "viscous-runaway",
         title: "Viscous β and the runaway at β = 1 (Fig. 7c)",
         question: "Cancel all of the drag (β = 1). What happens to the speed?",
-        choices: ["It settles higher", "It keeps rising", "It oscillates"],
+        choices: ["It settles a little higher than with half the drag cancelled", "It rises at a steady rate: nothing balances the pull", "It oscillates"],
         answer: 1,
         setup: Setup::Preset("fig7c"),
         task: "Watch the step test with β = 1 to its end (3 s).",
         goal: Goal::Protocol,
-        explain: "With nothing left to balance the pull the speed rises steadily, until the A/D converter saturates at 66 rad/s and the computer cannot see it go faster.",
+        explain: "With nothing left to balance the pull the speed rises at a steady rate (Fig. 7(c)'s 58 rad/s²), as long as the computer can see it. At 66 rad/s the velocity's A/D converter saturates: βF̂_bθ̇ stops growing, the drag above 66 rad/s is no longer cancelled, and the true speed (the plot's true line) levels where that drag balances the pull, near 66 + 28 = 94 rad/s, while the recorded speed stays flat at 66.",
         equation: "eq. (23) with β = 1: θ̇(t) = T_o t/((1−α)J)",
         figure: "Fig. 7(c)",
         now_try: "In the Lab set β = 0.8, as the paper advised for positioning.",
@@ -316,6 +343,19 @@ impl Lesson {
             _ => "winch",
         }
     }
+
+    /// Where on the Lab screen the task is done, which the page opens and brings into view
+    /// from whichever screen the lesson was started: the experiment's plots, the stability
+    /// lab or the estimators; none for a task on the scene itself (any winch screen will do).
+    pub fn panel(&self) -> Option<&'static str> {
+        match (self.setup, self.goal) {
+            (Setup::ArmPreset(_), _) => None,
+            (_, Goal::AlphaReached { .. } | Goal::HuntsInBand { .. }) => Some("stability"),
+            (_, Goal::DetectorsCompared { .. }) => Some("estimators"),
+            (Setup::Preset(_), _) => Some("plots"),
+            _ => None,
+        }
+    }
 }
 
 /// A lesson by id.
@@ -326,6 +366,36 @@ pub fn lesson(id: &str) -> Option<&'static Lesson> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn observations_write_three_significant_digits_and_no_unit_for_a_ratio() {
+        for (x, text) in [
+            (0.449_2, "0.449"),
+            (28.004, "28.0"),
+            (109.66, "110"),
+            (0.003_123, "0.00312"),
+            (-54.46, "-54.5"),
+            (1234.0, "1230"),
+            (0.0, "0"),
+        ] {
+            assert_eq!(significant(x), text, "{x}");
+        }
+        assert_eq!(significant(f64::NAN), "–");
+        // "overshoot of the step response 0.449 1." was what a ratio's unit printed.
+        assert_eq!(unit_text("1"), "");
+        assert_eq!(unit_text("rad/s^2"), " rad/s²");
+    }
+
+    #[test]
+    fn a_lesson_whose_task_is_in_a_panel_names_it() {
+        let panel = |id: &str| lesson(id).and_then(Lesson::panel);
+        assert_eq!(panel("root-locus"), Some("stability"));
+        assert_eq!(panel("mismatch-hunting"), Some("stability"));
+        assert_eq!(panel("which-detector"), Some("estimators"));
+        assert_eq!(panel("gravity-coulomb"), Some("plots"));
+        assert_eq!(panel("feel-the-hand"), None);
+        assert_eq!(panel("virtual-manipulator"), None);
+    }
 
     #[test]
     fn every_lesson_is_whole_and_its_preset_exists() {

@@ -107,6 +107,22 @@ impl ArmLab {
         Ok(())
     }
 
+    /// Takes up an arm lesson after a reload: measured from where the tip is now; nothing is
+    /// reset.
+    pub fn resume_lesson(&mut self, id: &JsValue) -> Result<(), JsError> {
+        let id = text_arg(id, "id")?;
+        let l = lessons::lesson(&id)
+            .filter(|l| l.screen() == "arm")
+            .ok_or_else(|| {
+                js(format!(
+                    "unknown arm lesson '{}'",
+                    power_assist::error::echo(&id)
+                ))
+            })?;
+        self.lesson = Some((l, self.tip()));
+        Ok(())
+    }
+
     /// The arm lesson under way as JSON `{"id", "done", "observation"}` (`id` null when none),
     /// the observation measured from the run.
     pub fn lesson_progress(&self) -> String {

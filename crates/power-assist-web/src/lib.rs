@@ -47,11 +47,10 @@ enum Grip {
     Key { force_n: f64 },
 }
 
-/// A lesson under way: which, and where the weight was when it started.
+/// A lesson under way (its run is the record since it started).
 #[derive(Debug, Clone, Copy)]
 struct LessonRun {
     lesson: &'static lessons::Lesson,
-    start_depth_m: f64,
 }
 
 /// Where a preset's protocol stands.
@@ -191,7 +190,7 @@ impl Lab {
                 serde_json::json!({"id": l.id, "screen": l.screen(), "preset": preset, "title": l.title,
                     "question": l.question, "choices": l.choices, "answer": l.answer, "task": l.task, "explain": l.explain,
                     "equation": l.equation, "figure": l.figure, "now_try": l.now_try,
-                    "standard_input": standard_input})
+                    "standard_input": standard_input, "panel": l.panel()})
             })
             .collect();
         serde_json::Value::Array(items).to_string()
@@ -222,10 +221,24 @@ impl Lab {
                 *self = next;
             }
         }
-        self.lesson = Some(LessonRun {
-            lesson: l,
-            start_depth_m: self.lp.plant().depth_m(),
-        });
+        self.lesson = Some(LessonRun { lesson: l });
+        Ok(())
+    }
+
+    /// Takes up a lesson after a reload: its goal is measured from now on, with the settings as
+    /// they are (the lesson's set-up and whatever the student changed since, which the page
+    /// saved); nothing is reset.
+    pub fn resume_lesson(&mut self, id: &JsValue) -> Result<(), JsError> {
+        let id = text_arg(id, "id")?;
+        let l = lessons::lesson(&id)
+            .filter(|l| l.screen() != "arm")
+            .ok_or_else(|| {
+                js(format!(
+                    "unknown lesson '{}'",
+                    power_assist::error::echo(&id)
+                ))
+            })?;
+        self.lesson = Some(LessonRun { lesson: l });
         Ok(())
     }
 
@@ -600,8 +613,10 @@ impl Lab {
             lessons::Goal::PullDown { metres } => {
                 let rec = self.record();
                 let h = ex::hand_pull(&rec, r, aux);
-                let done = self.lp.plant().depth_m() - run.start_depth_m >= metres;
-                (done, format!("While the weight moved you pulled with {:.2} N on average (peak {:.2} N); the detector saw {:.2} N.", h.mean_n, h.peak_n, h.detected_n))
+                // Only the way the hand was on it counts: a weight that runs down by itself
+                // (a wrong F̂_c drives it) does not do the student's task.
+                let done = h.pulled_m >= metres;
+                (done, format!("You pulled the weight {:.2} m down with {:.2} N on average (peak {:.2} N); the detector saw {:.2} N.", h.pulled_m, h.mean_n, h.peak_n, h.detected_n))
             }
             lessons::Goal::PushAtRest { seconds } => {
                 let rec = self.record();
@@ -624,13 +639,14 @@ impl Lab {
                         .iter()
                         .filter_map(|row| {
                             let live = row.live?;
-                            let paper = row
-                                .paper
-                                .map_or(String::new(), |p| format!(" (the paper: {p})"));
+                            let unit = lessons::unit_text(row.unit);
+                            let paper = row.paper.map_or(String::new(), |p| {
+                                format!(" (the paper: {}{unit})", lessons::significant(p))
+                            });
                             Some(format!(
-                                "{} {live:.3} {}{paper}",
+                                "{} {}{unit}{paper}",
                                 row.quantity,
-                                row.unit.replace("^2", "²")
+                                lessons::significant(live)
                             ))
                         })
                         .collect();

@@ -69,7 +69,7 @@ fn shape(l: &LinearLoop) -> LinearLoop {
 impl Lab {
     /// The linear picture's numbers as JSON: `{"ok": true, "alpha", "beta", "dominant":
     /// {"frequency_hz", "damping_ratio", "real_per_s"} | null, "state" (`settles`, `rings`,
-    /// `hunts`, `runs away`), "alpha_limit",
+    /// `hunts`, `runs away`), "overshoot" (the step response's, a fraction), "alpha_limit",
     /// "limit_frequency_hz", "ringing_alpha", "ringing_frequency_hz", "states"}`, or
     /// `{"ok": false, "note"}` when it does not apply.
     pub fn stability_json(&self) -> Result<String, JsError> {
@@ -86,6 +86,7 @@ impl Lab {
             "beta": l.beta,
             "dominant": dominant.map(|m| serde_json::json!({"frequency_hz": m.frequency_hz, "damping_ratio": m.damping_ratio, "real_per_s": m.real_per_s})),
             "state": l.state().map_err(js)?,
+            "overshoot": l.step_overshoot().map_err(js)?,
             "alpha_limit": limit.map(|c| c.alpha),
             "limit_frequency_hz": limit.map(|c| c.frequency_hz),
             "ringing_alpha": ringing.map(|c| c.alpha),

@@ -476,6 +476,21 @@ impl LinearLoop {
         Ok(out)
     }
 
+    /// How far the linear step response's peak passes its final value, as a fraction of it
+    /// (0 when it creeps up without passing it, or when it has no final value within
+    /// [`ex::SWEEP_RUN_S`]): a loop that "settles" by the ringing criterion may still swing
+    /// past (Fig. 9(c)'s α = 0.92 overshoots by 45 % and settles).
+    pub fn step_overshoot(&self) -> Result<f64, StabilityError> {
+        let r = self.response(Protocol::Step, ex::SWEEP_RUN_S)?;
+        let last = r.last().map_or(0.0, |p| p.1);
+        let peak = r.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max);
+        Ok(if last > 0.0 && peak.is_finite() {
+            (peak / last - 1.0).max(0.0)
+        } else {
+            0.0
+        })
+    }
+
     /// Whether the linear response to `protocol` shows visible ringing by the report's
     /// criterion: at least [`ex::RINGING_MIN_REVERSALS`] reversals larger than
     /// [`ex::RINGING_MIN_SWING_RAD_S`] within [`ex::SWEEP_RUN_S`].

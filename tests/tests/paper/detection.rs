@@ -6,7 +6,7 @@ use paper_tests::assert_rel;
 use power_assist::assist::{AssistLaw, Compensation};
 use power_assist::closed_loop::{ClosedLoop, Hand, LoopParams};
 use power_assist::detector::TorqueSource;
-use power_assist::experiments::START_THETA_RAD;
+use power_assist::experiments::{self as ex, START_THETA_RAD};
 use power_assist::sensors::SensorParams;
 
 fn detected_mean(params: LoopParams, hand_nm: f64) -> (f64, f64) {
@@ -110,7 +110,6 @@ fn the_amplifier_input_gives_a_quieter_detection_than_the_pwm_current() {
 /// nothing, and the detector reports zero for all of it.
 #[test]
 fn a_push_below_static_friction_is_invisible_to_the_detector() {
-    use power_assist::experiments as ex;
     let params = LoopParams {
         law: AssistLaw::Variable(Compensation::new(0.0, 0.0, 0.0, 1.0)),
         initial_theta_rad: START_THETA_RAD,
@@ -130,4 +129,44 @@ fn a_push_below_static_friction_is_invisible_to_the_detector() {
     let s = ex::run(params, Hand::Torque { torque_nm: 0.01 }, 3.0).unwrap();
     let pull = ex::hand_pull(&s, w.drum_radius_m, 0.0);
     assert_rel("detected while sliding", pull.detected_n, pull.mean_n, 0.05);
+}
+
+/// The lessons' "pull the weight down 20 cm" counts the way the hand pulled it: a weight that
+/// runs down by itself (the motor unpowered, or a wrong F̂_c driving it) adds nothing, and a
+/// hand that pulls it counts all of its way down. Before, the lesson "what a wrong F̂_c does"
+/// completed within 2 s without a touch.
+#[test]
+fn only_the_way_the_hand_pulled_the_weight_counts_as_pulled() {
+    let w = power_assist::plant::WinchParams::default();
+    let falling = LoopParams {
+        law: AssistLaw::Off,
+        initial_theta_rad: START_THETA_RAD,
+        ..LoopParams::default()
+    };
+    let s = ex::run(falling, Hand::Torque { torque_nm: 0.0 }, 1.0).unwrap();
+    let fell_m = (s.last().unwrap().theta_rad - START_THETA_RAD) * w.drum_radius_m;
+    assert!(fell_m > 0.2, "the unpowered weight falls {fell_m} m in 1 s");
+    assert_eq!(ex::hand_pull(&s, w.drum_radius_m, 0.0).pulled_m, 0.0);
+
+    // A 1 N pull (at the cord) under gravity and Coulomb compensation: every metre is the hand's.
+    let assisted = LoopParams {
+        law: AssistLaw::Variable(Compensation::new(0.0, 0.0, 1.0, 1.0)),
+        ..falling
+    };
+    let s = ex::run(
+        assisted,
+        Hand::Torque {
+            torque_nm: w.drum_radius_m,
+        },
+        2.0,
+    )
+    .unwrap();
+    let went_m = (s.last().unwrap().theta_rad - START_THETA_RAD) * w.drum_radius_m;
+    let pulled = ex::hand_pull(&s, w.drum_radius_m, 0.0).pulled_m;
+    assert!(
+        went_m > 0.2,
+        "a 1 N pull moves the weight {went_m} m in 2 s"
+    );
+    // The first sample's step is before the record's first window: within one period's travel.
+    assert_rel("pulled against travelled", pulled, went_m, 0.01);
 }

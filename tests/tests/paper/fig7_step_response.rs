@@ -212,6 +212,30 @@ fn full_viscous_compensation_ramps_at_58_rad_s2_until_the_ad_saturates_at_66() {
     assert!(s.iter().any(|x| x.omega_rad_s > FS + 5.0));
 }
 
+/// The lesson "viscous β and the runaway at β = 1" says what the run does past the A/D's
+/// limit: β F̂_b θ̇ is computed from the recorded 66 rad/s, so the drag above it is no longer
+/// cancelled, and the true speed levels where F_b (θ̇ − 66) balances the weight's pull, which
+/// Fig. 7(a) measures as F_b × 28 rad/s: near 66 + 28 = 94 rad/s. (The lesson said "keeps
+/// rising" before; the student's own plot contradicted it.)
+#[test]
+fn past_the_ad_limit_the_runaway_levels_near_66_plus_28_rad_s() {
+    let mut sc = ex::fig7('c').unwrap();
+    sc.duration_s = 5.0;
+    let s = sc.run().unwrap();
+    // The last sample at or before t (the record's last is a period short of 5 s).
+    let at = |t: f64| s.iter().rev().find(|x| x.t_s <= t).unwrap().omega_rad_s;
+    assert!(
+        s.last().unwrap().t_s > 4.9,
+        "the weight ran the whole 5 s, off the floor"
+    );
+    let level = FS + paper::FIG7A_FINAL_VELOCITY_RAD_S;
+    // Within 1 %: Coulomb friction's D/A rounding is not in the 66 + 28 (it is 93.4 here).
+    assert_rel("the true speed at 4 s", at(4.0), level, 0.01);
+    // Levelled: the last second adds under 0.3 % (it rose 36 rad/s in its second second).
+    assert_rel("from 4 s to 5 s", at(5.0), at(4.0), 0.003);
+    assert!(at(2.0) - at(1.0) > 20.0, "{} -> {}", at(1.0), at(2.0));
+}
+
 #[test]
 fn inertia_compensation_doubles_the_rate_to_about_107() {
     let s = record('d');

@@ -517,3 +517,17 @@ fn the_nonlinear_loop_honours_the_explorers_roll_off_order_and_delay() {
     };
     assert!(differs(&fourth) && differs(&delayed));
 }
+
+/// The stability lab's word for a loop that settles by the ringing criterion but swings past
+/// its final speed: the linear step response's overshoot, against the full run's. At Fig.
+/// 9(c)'s α = 0.92 the full run overshoots by 44.8 % (the report's `fig9c.overshoot`); the
+/// lab beside it said "settles", which the student's own plot contradicted.
+#[test]
+fn the_linear_overshoot_tells_the_swing_the_ringing_word_leaves_out() {
+    let at = |alpha: f64| fig9_loop(0.0).at_alpha(alpha).step_overshoot().unwrap();
+    let full_run = 0.448; // reproduce's fig9c.overshoot (0.448, band 0.448..0.452)
+                          // The linear loop leaves out the converters and Coulomb's switching: within a quarter.
+    assert_rel("overshoot at α = 0.92", at(0.92), full_run, 0.25);
+    assert!(at(0.0) < 0.05, "no compensation, no swing: {}", at(0.0));
+    assert!(at(0.5) < at(0.92), "{} then {}", at(0.5), at(0.92));
+}

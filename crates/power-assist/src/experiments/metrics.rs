@@ -266,6 +266,10 @@ pub struct HandPull {
     pub peak_n: f64,
     /// Mean detected force (T̂_o / r) while moving.
     pub detected_n: f64,
+    /// How far the weight went down while the hand was on it (more than 0.05 N at the cord,
+    /// pulling or holding back), metres: a weight that runs down by itself, with no hand on
+    /// it, adds nothing.
+    pub pulled_m: f64,
 }
 
 /// The [`HandPull`] of a record.
@@ -284,6 +288,11 @@ pub fn hand_pull(samples: &[Sample], drum_radius_m: f64, aux_torque_nm: f64) -> 
             .map(|s| s.detected_manual_torque_nm / drum_radius_m)
             .sum::<f64>()
             / n,
+        pulled_m: samples
+            .windows(2)
+            .filter(|w| hand(&w[1]).abs() > 0.05)
+            .map(|w| (w[1].theta_rad - w[0].theta_rad).max(0.0) * drum_radius_m)
+            .sum(),
     }
 }
 
