@@ -5,7 +5,7 @@
 // the screen and panel its task needs; the open lesson and the progress stay in localStorage.
 import { Lab } from './pkg/power_assist_web.js';
 import { decode } from './boundary.js';
-import { $, el, plainButton, select } from './lib/dom.js';
+import { $, el, plainButton, select, typeset } from './lib/dom.js';
 import { readOpenLesson, readProgress } from './lib/stored.js';
 import { showScene } from './scenes.js';
 import { ensureArm, writeArmControls } from './screens/arm.js';
@@ -78,7 +78,7 @@ function openLesson(l) {
     r.name = 'prediction';
     r.value = String(i);
     r.checked = c === before;
-    label.append(r, ` ${c}`);
+    label.append(r, ' ', ...typeset(c));
     form.append(label);
   });
   const start = plainButton('Start the task', 'lesson-start');
@@ -119,7 +119,7 @@ function showStarted(l, prediction) {
   // estimators) is done on the Lab, whichever screen the lesson was started from: the Intro
   // runs the same winch but shows none of them.
   if (l.panel && app.screen !== 'winch') showScene('winch');
-  $('lesson-task').textContent = l.screen === 'arm' ? '' : l.task;
+  $('lesson-task').replaceChildren(...typeset(l.screen === 'arm' ? '' : l.task));
   if (l.standard_input) select('arena-scenario').value = l.standard_input; // the input its task names
   app.playing = true;
   current = { lesson: l, started: true };
@@ -148,7 +148,7 @@ function checkLesson() {
   const { l, r } = now;
   const status = document.querySelector('#lesson-panel .lesson-status');
   if (!r.done) {
-    if (status) status.textContent = `Not yet: ${r.observation}`;
+    if (status) status.replaceChildren(...typeset(`Not yet: ${r.observation}`));
     return;
   }
   const p = progress();
@@ -174,7 +174,7 @@ export function updateLesson() {
   const status = document.querySelector('#lesson-panel .lesson-status');
   if (!now || !status) return;
   const text = now.r.done ? 'Done? Press Check.' : `So far: ${now.r.observation}`;
-  if (status.textContent !== text && !status.textContent?.startsWith('Not yet')) status.textContent = text;
+  if (status.textContent !== text.replaceAll(/_(?=[A-Za-z0-9])/g, '') && !status.textContent?.startsWith('Not yet')) status.replaceChildren(...typeset(text));
 }
 
 /** Whether a lesson is open: its box stays open on every screen. */

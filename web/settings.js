@@ -177,6 +177,10 @@ export function writeIntro(s = settingsOf(app.lab)) {
   for (const c of introSwitches) {
     const k = /** @type {string} */ (c.dataset.intro);
     c.checked = s.law === 'variable' && Boolean(all[`${k}_on`]) && Number(all[k]) > 0;
+    // The value its label names: the one in force while it is on, else the one it will set
+    // (the label said α = 0.7 while the Lab had set 0.5).
+    const shown = document.querySelector(`[data-intro-value="${k}"]`);
+    if (shown) shown.textContent = sliderText(c.checked ? Number(all[k]) : INTRO_VALUES[k]);
   }
 }
 

@@ -861,3 +861,39 @@ test('a push during a preset shows it custom everywhere; a preset lesson from th
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+// The defect: "focus the scene and hold ↓" needed a keyboard; on a phone the blind-spot lesson
+// could not be done. The push buttons push while a finger holds them.
+test('on a touch phone the push button does the blind-spot lesson, and the Intro names the α in force', async () => {
+  const context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(server.url);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  // The Intro's inertia switch names the α it sets, or the one in force.
+  assert.equal(await page.textContent('[data-intro-value="alpha"]'), '0.7');
+  await page.evaluate(() => {
+    const s = JSON.parse(window.__lab.settings_json());
+    window.__lab.apply_settings(JSON.stringify({ ...s, law: 'variable', alpha: 0.5, alpha_on: true }));
+  });
+  await page.tap('#tab-winch');
+  await page.tap('#tab-intro');
+  assert.equal(await page.textContent('[data-intro-value="alpha"]'), '0.5');
+  await page.tap('[data-lesson="blind-spot"] button');
+  await page.tap('#lesson-panel input[name=prediction][value="1"]');
+  await page.tap('#lesson-start');
+  const hold = (type) => page.dispatchEvent('#push-down', type, { pointerId: 7, pointerType: 'touch', isPrimary: true, bubbles: true });
+  await page.locator('#push-down').scrollIntoViewIfNeeded();
+  await hold('pointerdown');
+  await page.waitForTimeout(2600);
+  const pushing = await page.evaluate(() => JSON.parse(window.__lab.readouts()).manual_torque_nm);
+  await hold('pointerup');
+  assert.ok(pushing > 0.009, `the button pushed ${pushing} N·m (1 N at the cord)`);
+  await page.tap('#lesson-check');
+  await page.waitForSelector('#lessons li[data-lesson="blind-spot"][data-done="true"]', { state: 'attached', timeout: 5_000 });
+  assert.match(await page.textContent('#lesson-panel .observation'), /detector read 0\.00 N/);
+  assert.equal(await page.evaluate(() => JSON.parse(window.__lab.readouts()).holding), false, 'released');
+  assert.deepEqual(errors, []);
+  await context.close();
+});

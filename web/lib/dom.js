@@ -1,5 +1,6 @@
 // @ts-check
 // Small DOM helpers shared by every module.
+import { subscriptParts } from './format.js';
 
 /**
  * The element of an id the page has (index.html), typed as the caller expects it. A missing
@@ -27,6 +28,16 @@ export const canvas = (id) => $(id);
 export const button = (id) => $(id);
 
 /**
+ * Nodes for a text with its subscripts typeset (`T_o` becomes T<sub>o</sub>): never raw
+ * underscores before a student. Built as nodes, never as HTML.
+ * @param {string} text
+ * @returns {(string | HTMLElement)[]}
+ */
+export function typeset(text) {
+  return subscriptParts(text).map((p) => (p.sub ? el('sub', p.text) : p.text));
+}
+
+/**
  * A new element with its text and class.
  * @template {keyof HTMLElementTagNameMap} K
  * @param {K} tag
@@ -36,7 +47,7 @@ export const button = (id) => $(id);
  */
 export function el(tag, text, cls) {
   const e = document.createElement(tag);
-  if (text) e.textContent = text;
+  if (text) e.append(...typeset(text));
   if (cls) e.className = cls;
   return e;
 }

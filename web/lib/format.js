@@ -84,6 +84,27 @@ export function reportCells(r, state) {
 }
 
 /**
+ * A text with the model's ASCII subscripts (T_o, F̂_b, ω_c) as parts to typeset: plain text,
+ * and the subscripts (one to three letters or digits after an underscore) marked `sub`.
+ * @param {string} text
+ * @returns {{ text: string, sub: boolean }[]}
+ */
+export function subscriptParts(text) {
+  /** @type {{ text: string, sub: boolean }[]} */
+  const parts = [];
+  let at = 0;
+  for (const m of text.matchAll(/_([A-Za-z0-9]{1,3})/g)) {
+    const i = m.index ?? 0;
+    if (i === 0) continue; // a subscript belongs to a symbol before it
+    if (i > at) parts.push({ text: text.slice(at, i), sub: false });
+    parts.push({ text: m[1], sub: true });
+    at = i + m[0].length;
+  }
+  if (at < text.length) parts.push({ text: text.slice(at), sub: false });
+  return parts;
+}
+
+/**
  * A report note as a reader sees it: the CLI's ASCII shorthand (F_b_hat, +-) as the symbols.
  * @param {string} note
  */

@@ -4,7 +4,7 @@
 // plots. All from the extra module, loaded when the panel first comes on screen; while loaded,
 // the page's loop hands it every control period's signals.
 import { decode, settingsOf } from '../boundary.js';
-import { $, button, canvas, cell, input, pixelRatio, select, sizeCanvas } from '../lib/dom.js';
+import { $, button, canvas, cell, input, pixelRatio, select, sizeCanvas, typeset } from '../lib/dom.js';
 import { cellNumber, fmt, milli } from '../lib/format.js';
 import { loadExtra } from '../loader.js';
 import { showSettings } from '../settings.js';
@@ -111,9 +111,9 @@ function showIdentification(r, fromDrag) {
   $('ident-caption').textContent = fromDrag ? 'Identified from your run, against the rig as it is'
     : 'Identified against true (the rig without the extra weight)';
   const used = `${r.samples} samples of the record used${r.notes.length ? `; ${r.notes.join('; ')}` : ''}.`;
-  $('ident-note').textContent = fromDrag
+  $('ident-note').replaceChildren(...typeset(fromDrag
     ? `${used} While the assist law runs, the motor's current is the law's own output, αĴθ̈ + βF̂_bθ̇ + γF̂_c + δĝ: your hand supplied the rest. So a drag finds the law's share (last column), not the rig, and the standard error, which assumes the model fits, does not cover your hand. To identify the rig, the motor must drive the weight itself: use the excitation above.${usable ? '' : ' These values are too far from the rig for the detector (it takes hats within ±50 %), so "Use these hats" is off.'}`
-    : `${used} Static friction cannot be identified this way: it acts only when the weight stands still.`;
+    : `${used} Static friction cannot be identified this way: it acts only when the weight stands still.`));
 }
 
 function useIdentifiedHats() {
@@ -124,7 +124,7 @@ function useIdentifiedHats() {
   }
   showSettings();
   const pc = (/** @type {number} */ x) => `${(100 * x).toFixed(2)} %`;
-  $('ident-note').textContent = `The detector now uses the identified hats: Ĵ ${pc(s.hat_j)}, F̂_b ${pc(s.hat_fb)}, F̂_c ${pc(s.hat_fc)}, ĝ ${pc(s.hat_g)} off the truth (see Sensors). Drag the weight: the detected force and the feel follow them.`;
+  $('ident-note').replaceChildren(...typeset(`The detector now uses the identified hats: Ĵ ${pc(s.hat_j)}, F̂_b ${pc(s.hat_fb)}, F̂_c ${pc(s.hat_fc)}, ĝ ${pc(s.hat_g)} off the truth (see Sensors). Drag the weight: the detected force and the feel follow them.`));
 }
 
 /**

@@ -3,7 +3,7 @@
 // the plots' text alternatives, the preset's report and the equations.
 import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
-import { $, canvas, markPoints, pixelRatio, sizeCanvas } from '../lib/dom.js';
+import { $, canvas, markPoints, pixelRatio, sizeCanvas, typeset } from '../lib/dom.js';
 import { fmt, newtons, noteText, REPORT_CAPTION, reportCells } from '../lib/format.js';
 import { app } from '../state.js';
 
@@ -28,7 +28,7 @@ export function updateReport() {
   // What each number is and why the model and the paper differ, as the report says it.
   $('report-notes').replaceChildren(...report.rows.filter((r) => r.note).map((r) => {
     const li = document.createElement('li');
-    li.textContent = `${r.quantity}: ${noteText(r.note ?? '')}`;
+    li.append(...typeset(`${r.quantity}: ${noteText(r.note ?? '')}`));
     return li;
   }));
 }
@@ -97,12 +97,43 @@ export function renderWinch(draw) {
   if (app.frame % 30 === 0) updateReport();
 }
 
-/** The hand on the winch's weight: the pointer, or Up and Down on the focused scene. */
+/**
+ * A button that pushes while it is held (a finger, the mouse, or Space/Enter on it): the
+ * arrow keys' push for a phone.
+ * @param {string} id
+ * @param {number} direction 1 down, −1 up
+ * @param {{ held: boolean }} state
+ */
+function pushButton(id, direction, state) {
+  const b = $(id);
+  const push = () => { if (!state.held) { state.held = true; app.lab.push_key(direction); } };
+  const stop = () => { if (state.held) { state.held = false; app.lab.release(); } };
+  b.addEventListener('pointerdown', (ev) => {
+    try { b.setPointerCapture(ev.pointerId); } catch (_) { /* a pointer the page cannot capture: the release still stops it */ }
+    ev.preventDefault();
+    push();
+  });
+  for (const type of ['pointerup', 'pointercancel', 'lostpointercapture']) b.addEventListener(type, stop);
+  b.addEventListener('keydown', (ev) => { if ((ev.key === ' ' || ev.key === 'Enter') && !ev.repeat) { ev.preventDefault(); push(); } });
+  b.addEventListener('keyup', (ev) => { if (ev.key === ' ' || ev.key === 'Enter') stop(); });
+  b.addEventListener('blur', stop);
+  b.addEventListener('contextmenu', (ev) => ev.preventDefault()); // a long press is a push
+}
+
+/**
+ * The hand on the winch's weight: the pointer, Up and Down on the focused scene, or the two
+ * push buttons.
+ * @returns {() => boolean} whether the hand is on it
+ */
 export function wireWinch() {
-  return wireHand(canvas('scene'), () => ({
+  const held = { held: false };
+  pushButton('push-down', 1, held);
+  pushButton('push-up', -1, held);
+  const onScene = wireHand(canvas('scene'), () => ({
     grab: (x, y) => app.lab.grab_at(x, y),
     release: () => app.lab.release(),
     push: (_dx, dy) => { if (dy === 0) app.lab.release(); else app.lab.push_key(-dy); },
     arrows: ['ArrowUp', 'ArrowDown'],
   }));
+  return () => held.held || onScene();
 }

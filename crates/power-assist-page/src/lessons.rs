@@ -170,7 +170,7 @@ pub const LESSONS: [Lesson; 13] = [
         choices: ["Your full push", "Nothing at all", "About half of it"],
         answer: 1,
         setup: Setup::Custom(no_coulomb),
-        task: "Coulomb compensation is off. Focus the scene and hold ↓ (a 1 N push) for 2 s.",
+        task: "Coulomb compensation is off. Press and hold ↓ push down (or the ↓ key on the focused scene) for 2 s: a 1 N push.",
         goal: Goal::PushAtRest { seconds: 2.0 },
         explain: "At rest the friction can be anything up to its static level, so the detector cannot tell your push from friction and reports the smallest force that fits: zero. Every sensorless detector shares this.",
         equation: "eq. (3): at θ̇ = 0 the friction is static, |F_c| ≤ F_s",

@@ -684,7 +684,7 @@ impl Lab {
         } else if self.run == Run::Free
             && (self.recording.is_empty() || (self.grip == Grip::Free && !self.ever_held))
         {
-            "drag the weight down, or focus the scene and hold ↓"
+            "drag the weight down, or hold ↓ push down"
         } else {
             ""
         }
@@ -909,12 +909,12 @@ impl Lab {
             min_span: 0.2,
             series: vec![
                 self.series(
-                    "true T_o / r",
+                    "true Tₒ / r",
                     |s| s.manual_torque_nm / r,
                     Style::Recorded(0),
                 ),
                 self.series(
-                    "detected T̂_o / r",
+                    "detected T̂ₒ / r",
                     |s| s.detected_manual_torque_nm / r,
                     Style::Recorded(2),
                 ),

@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import test from 'node:test';
 import fc from 'fast-check';
 import { SEED } from './seed.mjs';
-import { fmt, newtons, noteText, reportCells, sliderText, storageMessage } from '../../../web/lib/format.js';
+import { fmt, newtons, noteText, reportCells, sliderText, storageMessage, subscriptParts } from '../../../web/lib/format.js';
 
 test('a slider reads in three significant digits, its zeros before the point kept', () => {
   // 300 once read as 3: a regex that ate trailing zeros also ate those of an integer.
@@ -58,4 +58,19 @@ test("a report row's cells: the paper's value with its unit, a calibration input
 
 test("a note's ASCII shorthand reads as symbols", () => {
   assert.equal(noteText('F_b_hat +- 2 %'), 'F_b̂ ± 2 %');
+});
+
+test('subscripts are typeset, never shown as underscores', () => {
+  assert.deepEqual(subscriptParts('T_o/F_b'), [
+    { text: 'T', sub: false }, { text: 'o', sub: true }, { text: '/F', sub: false }, { text: 'b', sub: true },
+  ]);
+  assert.deepEqual(subscriptParts('F̂_bθ̇ and T̂_mi'), [
+    { text: 'F̂', sub: false }, { text: 'b', sub: true }, { text: 'θ̇ and T̂', sub: false }, { text: 'mi', sub: true },
+  ]);
+  assert.deepEqual(subscriptParts('no subscript'), [{ text: 'no subscript', sub: false }]);
+  // The text reads the same with the subscripts put back, whatever it holds.
+  fc.assert(fc.property(fc.string(), (t) => {
+    const back = subscriptParts(t).map((p) => (p.sub ? `_${p.text}` : p.text)).join('');
+    return back === t;
+  }), { seed: SEED, numRuns: 2000 });
 });
