@@ -88,6 +88,7 @@
  * @property {string | null} preset
  * @property {string | null} standard_input the Estimators panel's input its task names
  * @property {'plots' | 'stability' | 'estimators' | null} panel where on the Lab its task is done
+ * @property {string | null} baseline what its claim is shown against, in words ("α = 0, …")
  * @property {string} title
  * @property {string} question
  * @property {string[]} choices
@@ -105,6 +106,9 @@
  * @property {string | null} id
  * @property {boolean} done
  * @property {string} observation
+ * @property {number | null} value the student's number beside the baseline's, once done
+ * @property {number | null} baseline the same set-up without the lesson's term (null: none, or the weight did not move)
+ * @property {string | null} unit their unit
  */
 
 /**

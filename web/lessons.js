@@ -162,7 +162,12 @@ function checkLesson() {
   // The banner keeps its place (it emptied under the student's pointer before, and the scene
   // jumped up by its height mid-drag).
   if ($('lesson-task').textContent) $('lesson-task').textContent = `✓ ${l.title}: done. The result is in the lesson panel.`;
-  $('lesson-panel').replaceChildren(el('h2', `✓ ${l.title}`), el('p', r.observation, 'observation'),
+  const observation = el('p', r.observation, 'observation');
+  // The student's number and the baseline's, for a reader and the tests.
+  if (r.value !== null) observation.dataset.value = String(r.value);
+  if (r.baseline !== null) observation.dataset.baseline = String(r.baseline);
+  if (r.unit !== null) observation.dataset.unit = r.unit;
+  $('lesson-panel').replaceChildren(el('h2', `✓ ${l.title}`), observation,
     el('p', verdict, 'verdict'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
     el('p', `Now try: ${l.now_try}`, 'note'));
   renderLessonList();

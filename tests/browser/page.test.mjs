@@ -638,6 +638,17 @@ test('every lesson can be walked: predict, do the task, check, see the observati
     if (l.id === 'arm-collision') assert.match(obs, /tip would read 0\.00 N/);
     assert.ok(!/NaN|undefined/.test(obs), obs);
     if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
+    // A claim is shown against its baseline: the same set-up without the lesson's term, with
+    // the student's own hand replayed or the same protocol.
+    if (l.baseline) {
+      assert.ok(obs.includes(`The same with ${l.baseline}`), `${l.id}: ${obs}`);
+      const data = await page.evaluate(() => ({ ...document.querySelector('#lesson-panel .observation').dataset }));
+      assert.ok(Number.isFinite(Number(data.value)) && data.unit, `${l.id}: ${JSON.stringify(data)}`);
+      // The lessons' own checks: the gain halves the student's force; α speeds the start.
+      if (l.id === 'constant-gain') assert.ok(Number(data.baseline) > 1.4 * Number(data.value), `${l.id}: ${JSON.stringify(data)}`);
+      if (l.id === 'inertia') assert.ok(Number(data.value) > 1.5 * Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
+      if (l.id === 'gravity-coulomb') assert.equal(data.baseline, undefined, 'without γ the weight does not move');
+    }
     assert.match(await page.textContent('#lesson-panel .verdict'), /answer|predicted it/);
     if (l.id === 'feel-the-hand') await shot(page, '10-lesson-done');
     // Every lesson's finished panel passes axe-core too.

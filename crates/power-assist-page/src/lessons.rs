@@ -87,6 +87,29 @@ pub struct Lesson {
     pub figure: &'static str,
     /// One change to try next.
     pub now_try: &'static str,
+    /// What the lesson's claim is shown against: the same set-up without the compensation it
+    /// is about, with the student's own hand (replayed) or the same protocol.
+    pub baseline: Option<Baseline>,
+}
+
+/// A lesson's baseline: the set-up changed in one respect.
+#[derive(Debug, Clone, Copy)]
+pub struct Baseline {
+    /// What differs, in words ("α = 0").
+    pub what: &'static str,
+    /// The lesson's settings changed to the baseline's.
+    pub apply: fn(&mut Settings),
+    /// What is compared (a pull lesson always compares the hand's mean force).
+    pub measure: Measure,
+}
+
+/// The number a protocol lesson compares with its baseline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// The preset's first reading (Fig. 7's initial rate, Fig. 9's overshoot).
+    FirstReading,
+    /// The fastest true speed of the run (a runaway has no final velocity to read).
+    TopSpeed,
 }
 
 /// A value in three significant digits, plain notation, trailing zeros of a fraction kept
@@ -132,6 +155,22 @@ fn wrong_coulomb_hat(s: &mut Settings) {
 
 fn free(_: &mut Settings) {}
 
+fn no_gamma(s: &mut Settings) {
+    s.gamma = 0.0;
+}
+
+fn no_beta(s: &mut Settings) {
+    s.beta = 0.0;
+}
+
+fn no_alpha(s: &mut Settings) {
+    s.alpha = 0.0;
+}
+
+fn gain_one(s: &mut Settings) {
+    s.gain = 1.0;
+}
+
 /// The estimators' lesson: Fig. 7(b)'s gains (β = 0.5), a stable assist to drag against.
 fn arena_start(s: &mut Settings) {
     s.beta = 0.5;
@@ -162,6 +201,7 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eq. (5): T̂_o = Ĵθ̈ + F̂_bθ̇ + F̂_c + ĝ(θ) − T̂_m(I)",
         figure: "Sec. 2.2, Fig. 2",
         now_try: "Pull faster: the detected arrow lags a little (the 10 Hz filter).",
+        baseline: None,
     },
     Lesson {
         id: "blind-spot",
@@ -176,6 +216,7 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eq. (3): at θ̇ = 0 the friction is static, |F_c| ≤ F_s",
         figure: "Sec. 2.1, the exception after eq. (4)",
         now_try: "Switch γ back on: the same push now moves the weight, and the detector sees it.",
+        baseline: None,
     },
     Lesson {
         id: "gravity-coulomb",
@@ -190,6 +231,11 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eqs. (24), (25): θ̈(0) = T_o/((1−α)J), θ̇(∞) = T_o/((1−β)F_b)",
         figure: "Fig. 7(a)",
         now_try: "Turn δ off in the Lab: the weight falls by itself.",
+        baseline: Some(Baseline {
+            what: "γ = 0, no Coulomb compensation",
+            apply: no_gamma,
+            measure: Measure::FirstReading,
+        }),
     },
     Lesson {
         id: "viscous-runaway",
@@ -204,6 +250,11 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eq. (23) with β = 1: θ̇(t) = T_o t/((1−α)J)",
         figure: "Fig. 7(c)",
         now_try: "In the Lab set β = 0.8, as the paper advised for positioning.",
+        baseline: Some(Baseline {
+            what: "β = 0, no viscous compensation",
+            apply: no_beta,
+            measure: Measure::TopSpeed,
+        }),
     },
     Lesson {
         id: "inertia",
@@ -214,10 +265,15 @@ pub const LESSONS: [Lesson; 13] = [
         setup: Setup::Preset("fig7d"),
         task: "Watch the step test with α = 0.5 to its end (2 s).",
         goal: Goal::Protocol,
-        explain: "α removes a share of the inertia the hand feels, so the same pull accelerates the weight 1/(1−α) = 2 times faster; the 10 Hz filter's lag trims it to about 111 of the theory's 122 rad/s².",
+        explain: "α removes a share of the inertia the hand feels, so the same pull accelerates the weight 1/(1−α) = 2 times faster; the 10 Hz filter's lag trims it to about 110 of the theory's 121 rad/s².",
         equation: "eq. (24): θ̈(0) = T_o/((1−α)J)",
         figure: "Fig. 7(d), Fig. 8(c)",
         now_try: "Try α = 0.85 and 0.92 in the Lab (Fig. 9).",
+        baseline: Some(Baseline {
+            what: "α = 0, no inertia compensation",
+            apply: no_alpha,
+            measure: Measure::FirstReading,
+        }),
     },
     Lesson {
         id: "hunting",
@@ -232,10 +288,15 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eq. (22): the denominator (1−α)Js + (1−β)F_b nears zero",
         figure: "Fig. 9(c), Sec. 4.4",
         now_try: "Run Fig. 9(a) (α = 0.85): a large overshoot, no ringing.",
+        baseline: Some(Baseline {
+            what: "α = 0",
+            apply: no_alpha,
+            measure: Measure::FirstReading,
+        }),
     },
     Lesson {
         id: "constant-gain",
-        title: "Constant gain G is α = β = γ = 1 − 1/G",
+        title: "Constant gain G: which compensation is it?",
         question: "Double your force with G = 2 (eq. 7). Which compensation is that?",
         choices: ["α = β = γ = 0.5", "α = β = γ = 2", "only gravity"],
         answer: 0,
@@ -246,6 +307,11 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eqs. (7), (13): T_m = (1 − 1/G)(Ĵθ̈ + F̂_bθ̇ + F̂_c) + ĝ",
         figure: "Sec. 3.1, Figs. 3, 4",
         now_try: "Compare in the Lab with eq. (16) and α = β = γ = 0.5.",
+        baseline: Some(Baseline {
+            what: "G = 1, no gain",
+            apply: gain_one,
+            measure: Measure::FirstReading,
+        }),
     },
     Lesson {
         id: "wrong-hats",
@@ -260,6 +326,7 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eq. (15): T̂_o − T_o = (Ĵ − J)θ̈ + (F̂_b − F_b)θ̇ + (F̂_c − F_c) + …",
         figure: "Sec. 3.2",
         now_try: "In the Lab try a K̂_t error instead.",
+        baseline: None,
     },
     Lesson {
         id: "root-locus",
@@ -274,6 +341,7 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eq. (16) through the filter, for slow swings: (√2αJ/ω_c) ω̈ + (1 − α)J ω̇ + (1 − β)F_b ω = T_o",
         figure: "Sec. 4.4, Fig. 9",
         now_try: "Raise β to 0.5: the crossing moves a little and the pair slows down.",
+        baseline: None,
     },
     Lesson {
         id: "mismatch-hunting",
@@ -288,6 +356,7 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "D(s) = k s / ((τ s + 1)(s/ω_d + 1)), ω_d = 2π × roll-off",
         figure: "Sec. 4.4",
         now_try: "Put a hand on it: set the hand mass to 1 kg. Ringing now needs α above 1.1: why α = 0.85 felt fine by hand.",
+        baseline: None,
     },
     Lesson {
         id: "which-detector",
@@ -304,6 +373,7 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "r = K (p − ∫(T̂_m + Cᵀθ̇ − ĝ − F̂ + r) dt), p = M(θ) θ̇",
         figure: "beyond the paper: its Sec. 5, future work",
         now_try: "Run \"a push of half the static friction at rest\": every detector misses it by the whole push.",
+        baseline: None,
     },
     Lesson {
         id: "arm-collision",
@@ -318,6 +388,7 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eq. (6): T̂_oi = Σ_j Ĵ_ij θ̈_j + Σ_jk D̂_ijk θ̇_j θ̇_k + F̂_bi θ̇_i + F̂_ci + ĝ_i − T̂_mi",
         figure: "Sec. 2.3",
         now_try: "Drag link 2 instead: now both joints feel it.",
+        baseline: None,
     },
     Lesson {
         id: "virtual-manipulator",
@@ -332,6 +403,7 @@ pub const LESSONS: [Lesson; 13] = [
         equation: "eq. (18): T_m = (Ĵ − J')θ̈ + (D̂ − D')θ̇θ̇ + (ĝ − g') + β F̂_b θ̇ + γ F̂_c",
         figure: "Sec. 3.2, eqs. (18)-(20)",
         now_try: "Pick the guiding preset (gravity only) and drag again: feel the difference.",
+        baseline: None,
     },
 ];
 

@@ -3,6 +3,7 @@
 //! returns `Result<_, JsError>` where input can be bad, converts errors in one place, and
 //! never panics; a panic would still be reported on the page by the hook [`start`] installs.
 
+mod baseline;
 mod equations;
 mod feed;
 mod scene;
@@ -105,6 +106,9 @@ pub struct Lab {
     detectors_seen: Option<String>,
     /// Counts the changes of `settings` (see [`Lab::settings_revision`]).
     revision: u32,
+    /// The hand's input of every free-play slice since the lesson started, for its baseline's
+    /// replay ([`baseline`]).
+    hand_log: Vec<(Hand, f64)>,
 }
 
 fn scenario_for(id: &str) -> Option<Scenario> {
@@ -161,16 +165,7 @@ impl Lab {
     /// Loads a preset (the paper's protocol, gains and rig) and restarts the run from its
     /// initial state. Unknown ids are refused.
     pub fn load_preset(&mut self, id: &JsValue) -> Result<(), JsError> {
-        let id = text_arg(id, "id")?;
-        let id = id.as_str();
-        let s = Settings::preset(id).map_err(js)?;
-        let mut next = Self::build(s).map_err(js)?;
-        next.camera = self.camera;
-        next.frozen = self.frozen.take();
-        next.map = self.map.take();
-        next.keep_panel_state_of(self);
-        *self = next;
-        Ok(())
+        self.load_preset_text(&text_arg(id, "id")?).map_err(js)
     }
 
     /// The guided lessons as JSON `[{"id", "title", "question", "choices", "task", "explain",
@@ -190,7 +185,8 @@ impl Lab {
                 serde_json::json!({"id": l.id, "screen": l.screen(), "preset": preset, "title": l.title,
                     "question": l.question, "choices": l.choices, "answer": l.answer, "task": l.task, "explain": l.explain,
                     "equation": l.equation, "figure": l.figure, "now_try": l.now_try,
-                    "standard_input": standard_input, "panel": l.panel()})
+                    "standard_input": standard_input, "panel": l.panel(),
+                    "baseline": l.baseline.map(|b| b.what)})
             })
             .collect();
         serde_json::Value::Array(items).to_string()
@@ -198,31 +194,7 @@ impl Lab {
 
     /// Starts a lesson: sets the winch up as the lesson says and restarts the run.
     pub fn start_lesson(&mut self, id: &JsValue) -> Result<(), JsError> {
-        let id = text_arg(id, "id")?;
-        let id = id.as_str();
-        let l = lessons::lesson(id).ok_or_else(|| {
-            js(format!(
-                "unknown lesson '{}'",
-                power_assist::error::echo(id)
-            ))
-        })?;
-        match l.setup {
-            lessons::Setup::Preset(p) => self.load_preset(&JsValue::from_str(p))?,
-            lessons::Setup::ArmPreset(_) => {
-                return Err(js(format!("lesson '{id}' is on the arm scene")));
-            }
-            lessons::Setup::Custom(f) => {
-                let mut s = Settings::default();
-                f(&mut s);
-                let mut next = Self::build(s).map_err(js)?;
-                next.camera = self.camera;
-                next.frozen = self.frozen.take();
-                next.keep_panel_state_of(self);
-                *self = next;
-            }
-        }
-        self.lesson = Some(LessonRun { lesson: l });
-        Ok(())
+        self.start_lesson_text(&text_arg(id, "id")?).map_err(js)
     }
 
     /// Takes up a lesson after a reload: its goal is measured from now on, with the settings as
@@ -246,11 +218,24 @@ impl Lab {
     /// the observation is measured from the student's own run.
     pub fn lesson_progress(&self) -> String {
         let Some(run) = self.lesson else {
-            return serde_json::json!({"id": null, "done": false, "observation": ""}).to_string();
+            return serde_json::json!({"id": null, "done": false, "observation": "",
+                "value": null, "baseline": null, "unit": null})
+            .to_string();
         };
-        let (done, observation) = self.observe(&run);
-        serde_json::json!({"id": run.lesson.id, "done": done, "observation": observation})
-            .to_string()
+        let (done, mut observation) = self.observe(&run);
+        // The claim beside its baseline, once the task is done (a replay costs a few ms).
+        let compared = if done {
+            self.compared(run.lesson)
+        } else {
+            None
+        };
+        if let (Some(c), Some(b)) = (compared, run.lesson.baseline) {
+            observation.push_str(&baseline::sentence(&b, &c));
+        }
+        serde_json::json!({"id": run.lesson.id, "done": done, "observation": observation,
+            "value": compared.map(|c| c.value), "baseline": compared.and_then(|c| c.baseline),
+            "unit": compared.map(|c| c.unit)})
+        .to_string()
     }
 
     /// The presets of the model's registry for the page's menu, as JSON
@@ -581,6 +566,42 @@ fn preset_bands(sc: &Scenario) -> Vec<Option<(f64, f64)>> {
 }
 
 impl Lab {
+    /// [`Lab::load_preset`] by its id's text (what native code and tests call).
+    pub(crate) fn load_preset_text(&mut self, id: &str) -> Result<(), String> {
+        let s = Settings::preset(id)?;
+        let mut next = Self::build(s)?;
+        next.camera = self.camera;
+        next.frozen = self.frozen.take();
+        next.map = self.map.take();
+        next.keep_panel_state_of(self);
+        *self = next;
+        Ok(())
+    }
+
+    /// [`Lab::start_lesson`] by its id's text.
+    pub(crate) fn start_lesson_text(&mut self, id: &str) -> Result<(), String> {
+        let l = lessons::lesson(id)
+            .ok_or_else(|| format!("unknown lesson '{}'", power_assist::error::echo(id)))?;
+        match l.setup {
+            lessons::Setup::Preset(p) => self.load_preset_text(p)?,
+            lessons::Setup::ArmPreset(_) => {
+                return Err(format!("lesson '{id}' is on the arm scene"))
+            }
+            lessons::Setup::Custom(f) => {
+                let mut s = Settings::default();
+                f(&mut s);
+                let mut next = Self::build(s)?;
+                next.camera = self.camera;
+                next.frozen = self.frozen.take();
+                next.keep_panel_state_of(self);
+                *self = next;
+            }
+        }
+        self.lesson = Some(LessonRun { lesson: l });
+        self.hand_log.clear();
+        Ok(())
+    }
+
     /// A line on saturations and limits, empty when none applies.
     fn status(&self) -> String {
         let s = self.lp.sample();
@@ -733,6 +754,7 @@ impl Lab {
             tap: None,
             detectors_seen: None,
             revision: 0,
+            hand_log: Vec::new(),
         };
         lab.clear_records();
         lab.run = lab.protocol_of(lab.scenario.as_ref());
@@ -795,6 +817,7 @@ impl Lab {
             let h = left.min(ANCHOR_SLICE_S);
             left -= h;
             let hand = self.hand(h);
+            self.log_hand(hand, h);
             let (rec, hist, dropped) = (&mut self.recording, &mut self.history, &mut self.dropped);
             let tap = &mut self.tap;
             self.lp.step_recording(hand, h, |s| {
@@ -1057,5 +1080,73 @@ mod tests {
         // On again: nothing handed over twice.
         lab.set_estimator_feed(true);
         assert!(lab.take_signals().is_empty());
+    }
+
+    /// Runs a lesson's preset to its end and returns its number beside its baseline's.
+    fn protocol_lesson(id: &str) -> baseline::Compared {
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        lab.start_lesson_text(id).unwrap();
+        assert!(
+            (0..40).any(|_| lab.advance(0.5).map_err(|_| ()).unwrap()),
+            "{id} ran to its end"
+        );
+        let l = lessons::lesson(id).unwrap();
+        assert!(
+            lab.observe(&LessonRun { lesson: l }).0,
+            "{id} is done at its end"
+        );
+        lab.compared(l)
+            .unwrap_or_else(|| panic!("{id} has a baseline"))
+    }
+
+    /// Each experiment lesson's claim against the same protocol without its term (issue 23):
+    /// the numbers the student's result shows beside each other.
+    #[test]
+    fn each_experiment_lessons_claim_holds_against_its_baseline() {
+        // Fig. 7(a): with γ = δ = 1 the weight starts at 61 rad/s²; without Coulomb
+        // compensation static friction (1.18 N at the cord) holds the 0.98 N pull: no start.
+        let c = protocol_lesson("gravity-coulomb");
+        assert!((c.value - 61.0).abs() < 0.05 * 61.0, "{c:?}");
+        assert_eq!(c.baseline, None, "{c:?}");
+        // β = 1 runs away to the A/D's limit and past it (93 rad/s in 3 s); β = 0 settles at
+        // Fig. 7(a)'s 28 rad/s.
+        let c = protocol_lesson("viscous-runaway");
+        assert!(c.value > 85.0, "{c:?}");
+        let b = c.baseline.unwrap();
+        assert!((b - 28.0).abs() < 0.05 * 28.0, "{c:?}");
+        // α = 0.5 starts 1/(1 − α) = 2 times faster, less the 10 Hz filter's lag (an added
+        // inertia): between 1.5 and 2 times.
+        let c = protocol_lesson("inertia");
+        let ratio = c.value / c.baseline.unwrap();
+        assert!((1.5..2.0).contains(&ratio), "{c:?}: {ratio}");
+        // α = 0.92 overshoots by 45 %; α = 0 does not overshoot.
+        let c = protocol_lesson("hunting");
+        assert!(c.value > 0.4, "{c:?}");
+        assert!(c.baseline.unwrap() < 0.05, "{c:?}");
+    }
+
+    /// The constant-gain lesson with a scripted hand: the pointer drawn down 0.3 m at
+    /// 0.1 m/s. Its claim: with G = 2 the hand's force halves, so the same hand under G = 1
+    /// needs about twice as much (within a quarter: the spring and the start are the same
+    /// path, not the same force).
+    #[test]
+    fn the_same_hand_needs_about_twice_the_force_without_the_gain() {
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        lab.start_lesson_text("constant-gain").unwrap();
+        let start = lab.lp.plant().depth_m();
+        for k in 0..=180 {
+            lab.grip = Grip::Pointer {
+                anchor_depth_m: start + 0.1 * f64::from(k) / 60.0,
+            };
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        let l = lessons::lesson("constant-gain").unwrap();
+        let (done, observation) = lab.observe(&LessonRun { lesson: l });
+        assert!(done, "{observation}");
+        let c = lab.compared(l).unwrap();
+        let ratio = c.baseline.unwrap() / c.value;
+        assert!((1.5..2.5).contains(&ratio), "{c:?}: {ratio}");
+        // The replay is deterministic: the same hand, the same baseline.
+        assert_eq!(lab.compared(l), Some(c));
     }
 }

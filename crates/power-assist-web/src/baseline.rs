@@ -1,0 +1,135 @@
+//! A lesson's claim against its baseline (issue 23): the same set-up without the compensation
+//! the lesson is about, with the student's own hand replayed (free play: the hand's input of
+//! every slice since the lesson started, through the baseline law) or the same protocol (a
+//! preset). The same code natively and in wasm; deterministic.
+
+use power_assist::closed_loop::Sample;
+use power_assist::closed_loop::{ClosedLoop, Hand};
+use power_assist::experiments as ex;
+use power_assist_page::lessons::{self, Baseline, Lesson, Measure};
+use power_assist_page::settings::Settings;
+
+use crate::Lab;
+
+/// At most this many slices of the hand's input are kept for a replay (a slice is at most
+/// [`power_assist_page::pointer::ANCHOR_SLICE_S`]; 200,000 is minutes of play).
+pub(crate) const HAND_LOG_CAP: usize = 200_000;
+
+/// A number measured in the student's run beside the same under the baseline.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Compared {
+    /// The student's run's value.
+    pub value: f64,
+    /// The baseline's value, `None` where it has none (a weight that never moved).
+    pub baseline: Option<f64>,
+    /// Its unit (`1` for a ratio).
+    pub unit: &'static str,
+}
+
+impl Lab {
+    /// Keeps one slice of the hand's input while a lesson runs.
+    pub(crate) fn log_hand(&mut self, hand: Hand, dt_s: f64) {
+        if self.lesson.is_some() && self.hand_log.len() < HAND_LOG_CAP {
+            self.hand_log.push((hand, dt_s));
+        }
+    }
+
+    /// The settings the lesson started from, changed to its baseline's.
+    fn baseline_settings(l: &Lesson, b: &Baseline) -> Result<Settings, String> {
+        let mut s = match l.setup {
+            lessons::Setup::Preset(p) => Settings::preset(p)?,
+            lessons::Setup::Custom(f) => {
+                let mut s = Settings::default();
+                f(&mut s);
+                s
+            }
+            lessons::Setup::ArmPreset(_) => return Err("an arm lesson".into()),
+        };
+        (b.apply)(&mut s);
+        Ok(s)
+    }
+
+    /// The preset's measure under the baseline: the same protocol with one term changed.
+    fn protocol_baseline(l: &Lesson, b: &Baseline, id: &str) -> Result<Option<f64>, String> {
+        let s = Self::baseline_settings(l, b)?;
+        let mut sc = ex::preset(id).ok_or("no such preset")?;
+        let omega0 = sc.params.initial_omega_rad_s;
+        sc.params = s.loop_params();
+        sc.params.initial_omega_rad_s = omega0;
+        let rec = sc.run().map_err(|e| e.to_string())?;
+        Ok(measured(b.measure, &sc, &rec).map(|m| m.0))
+    }
+
+    /// The student's hand, replayed slice by slice through the baseline: its mean force at the
+    /// cord while the weight moved (as [`ex::hand_pull`] reads the student's run).
+    fn replayed_baseline(&self, l: &Lesson, b: &Baseline) -> Result<Option<f64>, String> {
+        let s = Self::baseline_settings(l, b)?;
+        let p = s.loop_params();
+        let (r, aux) = (p.winch.drum_radius_m, p.winch.aux_weight_torque_nm());
+        let mut lp = ClosedLoop::new(p).map_err(|e| e.to_string())?;
+        let mut rec = Vec::new();
+        for &(hand, dt) in &self.hand_log {
+            lp.step_recording(hand, dt, |x| rec.push(*x));
+        }
+        let moved = rec.iter().any(|x| x.omega_rad_s.abs() > 0.5);
+        Ok(moved.then(|| ex::hand_pull(&rec, r, aux).mean_n))
+    }
+
+    /// The lesson's number beside its baseline's, once its goal holds; `None` for a lesson
+    /// without a baseline.
+    pub(crate) fn compared(&self, l: &Lesson) -> Option<Compared> {
+        let b = l.baseline?;
+        match (l.setup, l.goal) {
+            (lessons::Setup::Preset(id), lessons::Goal::Protocol) => {
+                let sc = self.scenario.filter(|sc| sc.id == id)?;
+                let (value, unit) = measured(b.measure, &sc, &self.record())?;
+                Some(Compared {
+                    value,
+                    baseline: Self::protocol_baseline(l, &b, id).ok()?,
+                    unit,
+                })
+            }
+            (_, lessons::Goal::PullDown { .. }) => {
+                let p = self.lp.params();
+                let h = ex::hand_pull(
+                    &self.record(),
+                    p.winch.drum_radius_m,
+                    p.winch.aux_weight_torque_nm(),
+                );
+                Some(Compared {
+                    value: h.mean_n,
+                    baseline: self.replayed_baseline(l, &b).ok()?,
+                    unit: "N",
+                })
+            }
+            _ => None,
+        }
+    }
+}
+
+/// A protocol's measure of a record, with its unit; `None` where the record has none.
+fn measured(m: Measure, sc: &ex::Scenario, rec: &[Sample]) -> Option<(f64, &'static str)> {
+    match m {
+        Measure::FirstReading => {
+            let first = ex::metrics(sc, rec).into_iter().next()?;
+            Some((first.model?, first.unit))
+        }
+        Measure::TopSpeed => {
+            let top = rec.iter().map(|x| x.omega_rad_s).fold(0.0, f64::max);
+            Some((top, "rad/s"))
+        }
+    }
+}
+
+/// The sentence that puts the two numbers side by side.
+pub(crate) fn sentence(b: &Baseline, c: &Compared) -> String {
+    let unit = lessons::unit_text(c.unit);
+    match c.baseline {
+        Some(v) => format!(
+            " The same with {}: {}{unit}.",
+            b.what,
+            lessons::significant(v)
+        ),
+        None => format!(" The same with {}: the weight did not move.", b.what),
+    }
+}
