@@ -97,10 +97,19 @@ pub struct Lesson {
 pub struct Baseline {
     /// What differs, in words ("α = 0").
     pub what: &'static str,
-    /// The lesson's settings changed to the baseline's.
-    pub apply: fn(&mut Settings),
+    /// The baseline's set-up.
+    pub setup: BaselineSetup,
     /// What is compared (a pull lesson always compares the hand's mean force).
     pub measure: Measure,
+}
+
+/// How a baseline differs from its lesson's set-up.
+#[derive(Debug, Clone, Copy)]
+pub enum BaselineSetup {
+    /// The winch lesson's settings changed by this function.
+    Winch(fn(&mut Settings)),
+    /// Another of the arm's presets.
+    ArmPreset(&'static str),
 }
 
 /// The number a protocol lesson compares with its baseline.
@@ -233,7 +242,7 @@ pub const LESSONS: [Lesson; 13] = [
         now_try: "Turn δ off in the Lab: the weight falls by itself.",
         baseline: Some(Baseline {
             what: "γ = 0, no Coulomb compensation",
-            apply: no_gamma,
+            setup: BaselineSetup::Winch(no_gamma),
             measure: Measure::FirstReading,
         }),
     },
@@ -252,7 +261,7 @@ pub const LESSONS: [Lesson; 13] = [
         now_try: "In the Lab set β = 0.8, as the paper advised for positioning.",
         baseline: Some(Baseline {
             what: "β = 0, no viscous compensation",
-            apply: no_beta,
+            setup: BaselineSetup::Winch(no_beta),
             measure: Measure::TopSpeed,
         }),
     },
@@ -271,7 +280,7 @@ pub const LESSONS: [Lesson; 13] = [
         now_try: "Try α = 0.85 and 0.92 in the Lab (Fig. 9).",
         baseline: Some(Baseline {
             what: "α = 0, no inertia compensation",
-            apply: no_alpha,
+            setup: BaselineSetup::Winch(no_alpha),
             measure: Measure::FirstReading,
         }),
     },
@@ -290,7 +299,7 @@ pub const LESSONS: [Lesson; 13] = [
         now_try: "Run Fig. 9(a) (α = 0.85): a large overshoot, no ringing.",
         baseline: Some(Baseline {
             what: "α = 0",
-            apply: no_alpha,
+            setup: BaselineSetup::Winch(no_alpha),
             measure: Measure::FirstReading,
         }),
     },
@@ -309,7 +318,7 @@ pub const LESSONS: [Lesson; 13] = [
         now_try: "Compare in the Lab with eq. (16) and α = β = γ = 0.5.",
         baseline: Some(Baseline {
             what: "G = 1, no gain",
-            apply: gain_one,
+            setup: BaselineSetup::Winch(gain_one),
             measure: Measure::FirstReading,
         }),
     },
@@ -393,17 +402,21 @@ pub const LESSONS: [Lesson; 13] = [
     Lesson {
         id: "virtual-manipulator",
         title: "The virtual manipulator: a lighter arm in your hand",
-        question: "The motors make the arm feel like one with 30 % of its link masses. How much less force does guiding take?",
-        choices: ["About the same", "Less, but only at the start", "Much less, all the way"],
+        question: "The motors make the arm feel like one with 30 % of its link masses and less friction. Does the same drag load your hand less?",
+        choices: ["Yes, always: a lighter arm is always easier", "No: the motors add their own load", "It depends on the drag: less for a short, slow one; more where the arm swings against your hand"],
         answer: 2,
         setup: Setup::ArmPreset("guiding-virtual"),
         task: "Drag the arm's tip 15 cm, sideways.",
         goal: Goal::ArmTipMoved { metres: 0.15 },
-        explain: "The motors supply the difference between the real arm's dynamics and those of a virtual arm with lighter links (α_l), less friction (β, γ) and the gravity you choose (δ_l); your hand meets only the virtual arm.",
+        explain: "The motors supply the difference between the real arm's dynamics and those of a virtual arm with lighter links (α_l), less friction (β, γ) and the gravity you choose (δ_l); your hand meets only the virtual arm. In this model a short sideways drag of the tip loads joint 1 a tenth to a third less than plain guiding (0.4 to 0.05 m/s: 11 % to 31 %). A long sweep of link 1 loads it more (0.65 against 0.20 N·m at 0.1 m/s): with the friction and most of the inertia cancelled, little is left to damp the arm against your hand's spring, and the lighter arm swings past your hand and back (joint 1 at up to 3 rad/s), the compensation seeing it through the 10 Hz filter's lag, as the winch's stiff hands did in Sec. 4.5. Friction compensation alone already loads the sweep more (0.29 N·m). Your result replays your own drag through both arms.",
         equation: "eq. (18): T_m = (Ĵ − J')θ̈ + (D̂ − D')θ̇θ̇ + (ĝ − g') + β F̂_b θ̇ + γ F̂_c",
         figure: "Sec. 3.2, eqs. (18)-(20)",
         now_try: "Pick the guiding preset (gravity only) and drag again: feel the difference.",
-        baseline: None,
+        baseline: Some(Baseline {
+            what: "plain guiding, the real arm's weight held only",
+            setup: BaselineSetup::ArmPreset("guiding"),
+            measure: Measure::FirstReading,
+        }),
     },
 ];
 

@@ -60,7 +60,13 @@ pub struct ArmLab {
     tap: Option<Vec<f64>>,
     /// The momentum observer's curve from the estimators (`ArmArena`): (t, r₁, r₂) triples.
     observer_curve: Vec<f64>,
+    /// The loads of every slice since the lesson started (the hand, the post), for its
+    /// baseline's replay.
+    load_log: Vec<(Vec<Load>, f64)>,
 }
+
+/// At most this many slices of loads are kept for a lesson's replay (minutes of play).
+const LOAD_LOG_CAP: usize = 100_000;
 
 #[wasm_bindgen]
 impl ArmLab {
@@ -104,6 +110,7 @@ impl ArmLab {
             self.load_preset_id(p)?;
         }
         self.lesson = Some((l, self.tip()));
+        self.load_log.clear();
         Ok(())
     }
 
@@ -120,6 +127,7 @@ impl ArmLab {
                 ))
             })?;
         self.lesson = Some((l, self.tip()));
+        self.load_log.clear();
         Ok(())
     }
 
@@ -127,10 +135,29 @@ impl ArmLab {
     /// the observation measured from the run.
     pub fn lesson_progress(&self) -> String {
         let Some((l, tip0)) = self.lesson else {
-            return serde_json::json!({"id": null, "done": false, "observation": ""}).to_string();
+            return serde_json::json!({"id": null, "done": false, "observation": "",
+                "value": null, "baseline": null, "unit": null})
+            .to_string();
         };
-        let (done, observation) = self.observe(l, tip0);
-        serde_json::json!({"id": l.id, "done": done, "observation": observation}).to_string()
+        let (done, mut observation) = self.observe(l, tip0);
+        // The claim beside its baseline, once the task is done: the student's hand replayed
+        // through the arm as set and through the baseline's preset.
+        let compared = match (done, l.baseline) {
+            (true, Some(b)) => self.replayed_against(&b).ok(),
+            _ => None,
+        };
+        if let (Some((value, base)), Some(b)) = (compared, l.baseline) {
+            observation.push_str(&format!(
+                " Replayed, your hand's drag loads joint 1 with {} N·m (RMS) on this arm. The same with {}: {} N·m.",
+                lessons::significant(value),
+                b.what,
+                lessons::significant(base)
+            ));
+        }
+        serde_json::json!({"id": l.id, "done": done, "observation": observation,
+            "value": compared.map(|c| c.0), "baseline": compared.map(|c| c.1),
+            "unit": compared.map(|_| "N·m")})
+        .to_string()
     }
 
     /// The law's settings as JSON, for the page's controls.
@@ -175,6 +202,9 @@ impl ArmLab {
             let h = left.min(ANCHOR_SLICE_S);
             left -= h;
             let loads = self.loads(h);
+            if self.lesson.is_some() && self.load_log.len() < LOAD_LOG_CAP {
+                self.load_log.push((loads.clone(), h));
+            }
             let (hist, tap) = (&mut self.history, &mut self.tap);
             let period = self.lp.params().sensors.control_period_s;
             let keep = (WINDOW_S / period) as u64 / DECIMATION;
@@ -500,6 +530,7 @@ impl ArmLab {
             scale: (520.0 / VIEW_M, 260.0, 156.0),
             tap: None,
             observer_curve: Vec::new(),
+            load_log: Vec::new(),
         })
     }
 
@@ -527,6 +558,37 @@ impl ArmLab {
     }
 
     /// The tip's position now.
+    /// The logged loads replayed from the lesson's start through an arm with these settings:
+    /// joint 1's RMS external torque over the whole replay.
+    fn replay_rms(&self, settings: &ArmSettings) -> Result<f64, String> {
+        let mut lab = Self::build()?;
+        lab.lp.set_law(settings.law()).map_err(|e| e.to_string())?;
+        lab.lp.reset();
+        let (mut sum, mut n) = (0.0_f64, 0.0_f64);
+        for (loads, h) in &self.load_log {
+            lab.lp.step_recording(loads, *h, |s| {
+                sum += s.external[0] * s.external[0];
+                n += 1.0;
+            });
+        }
+        Ok((sum / n.max(1.0)).sqrt())
+    }
+
+    /// The student's drag replayed through the arm as set and through the baseline's preset.
+    fn replayed_against(&self, b: &lessons::Baseline) -> Result<(f64, f64), String> {
+        let lessons::BaselineSetup::ArmPreset(id) = b.setup else {
+            return Err("a winch baseline".into());
+        };
+        let mut other = Self::build()?;
+        other
+            .load_preset_id(id)
+            .map_err(|_| format!("unknown arm preset '{id}'"))?;
+        Ok((
+            self.replay_rms(&self.settings)?,
+            self.replay_rms(&other.settings)?,
+        ))
+    }
+
     fn tip(&self) -> Vector2<f64> {
         self.arm().tip(&self.lp.plant().state().q)
     }
@@ -726,5 +788,84 @@ mod tests {
             let r: serde_json::Value = serde_json::from_str(&lab.readouts()).unwrap();
             assert!(r["detected"][0].as_f64().is_some_and(f64::is_finite));
         }
+    }
+
+    /// The virtual-manipulator lesson's claim, with a scripted hand: the tip dragged 0.15 m
+    /// sideways at 0.1 m/s. Replayed through the virtual arm and through plain guiding, the
+    /// same drag loads joint 1 about a fifth less (0.154 against 0.196 N·m RMS when this was
+    /// written; asserted: at least 10 % less). The lesson had claimed "much less, all the way"
+    /// and shown no baseline; a student's own drags found no difference (see the next test).
+    #[test]
+    fn the_same_drag_loads_joint_1_less_on_the_virtual_arm() {
+        let mut lab = ArmLab::build().unwrap();
+        lab.load_preset_id("guiding-virtual")
+            .map_err(|_| ())
+            .unwrap();
+        lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
+        let tip = lab.tip();
+        let l2 = lab.arm().params().links[1].length_m;
+        for k in 0..120 {
+            let d = (0.1 * f64::from(k) / 60.0).min(0.16);
+            lab.grip = Grip::Pointer {
+                link: 1,
+                s_m: l2,
+                anchor: tip + Vector2::new(d, 0.0),
+                offset: Vector2::zeros(),
+            };
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        let r: serde_json::Value = serde_json::from_str(&lab.lesson_progress()).unwrap();
+        assert_eq!(r["done"], true, "{r}");
+        let (value, baseline) = (
+            r["value"].as_f64().unwrap(),
+            r["baseline"].as_f64().unwrap(),
+        );
+        assert!(value < 0.9 * baseline, "{r}");
+        // The replay is deterministic: asked again, the same numbers.
+        let again: serde_json::Value = serde_json::from_str(&lab.lesson_progress()).unwrap();
+        assert_eq!(r, again);
+    }
+
+    /// The other half of the lesson's answer: a long sweep of link 1 (the tip drawn 0.55 m at
+    /// 0.1 m/s across the base-to-tip line, then held 0.4 s) loads joint 1 more on the virtual
+    /// arm than on plain guiding (0.65 against 0.20 N·m RMS when this was written; asserted:
+    /// more than 1.5 times), and the light arm swings (joint 1 past 2 rad/s), where plain
+    /// guiding stays under 1 rad/s.
+    #[test]
+    fn a_long_sweep_loads_joint_1_more_on_the_virtual_arm() {
+        let sweep = |preset: &str| {
+            let mut lab = ArmLab::build().unwrap();
+            lab.load_preset_id(preset).map_err(|_| ()).unwrap();
+            lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
+            let q = lab.lp.plant().state().q;
+            let pts = lab.arm().joint_positions(&q);
+            let (base, tip) = (pts[0], pts[pts.len() - 1]);
+            let d = tip - base;
+            let across = Vector2::new(-d.y, d.x).normalize();
+            let l2 = lab.arm().params().links[1].length_m;
+            let mut peak: f64 = 0.0;
+            for k in 0..(0.55 / 0.1 * 60.0) as u32 + 24 {
+                let s = (0.1 * f64::from(k) / 60.0).min(0.55);
+                lab.grip = Grip::Pointer {
+                    link: 1,
+                    s_m: l2,
+                    anchor: tip + across * s,
+                    offset: Vector2::zeros(),
+                };
+                lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+                peak = peak.max(lab.lp.plant().state().qd[0].abs());
+            }
+            let r: serde_json::Value = serde_json::from_str(&lab.lesson_progress()).unwrap();
+            (r, peak)
+        };
+        let (r, peak) = sweep("guiding-virtual");
+        let (value, baseline) = (
+            r["value"].as_f64().unwrap(),
+            r["baseline"].as_f64().unwrap(),
+        );
+        assert!(value > 1.5 * baseline, "{r}");
+        assert!(peak > 2.0, "the light arm swings: {peak} rad/s");
+        let (_, guided) = sweep("guiding");
+        assert!(guided < 1.0, "plain guiding: {guided} rad/s");
     }
 }

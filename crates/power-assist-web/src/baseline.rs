@@ -6,7 +6,7 @@
 use power_assist::closed_loop::Sample;
 use power_assist::closed_loop::{ClosedLoop, Hand};
 use power_assist::experiments as ex;
-use power_assist_page::lessons::{self, Baseline, Lesson, Measure};
+use power_assist_page::lessons::{self, Baseline, BaselineSetup, Lesson, Measure};
 use power_assist_page::settings::Settings;
 
 use crate::Lab;
@@ -45,7 +45,10 @@ impl Lab {
             }
             lessons::Setup::ArmPreset(_) => return Err("an arm lesson".into()),
         };
-        (b.apply)(&mut s);
+        match b.setup {
+            BaselineSetup::Winch(apply) => apply(&mut s),
+            BaselineSetup::ArmPreset(_) => return Err("an arm baseline".into()),
+        }
         Ok(s)
     }
 
