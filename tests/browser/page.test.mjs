@@ -648,8 +648,8 @@ test('every lesson can be walked: predict, do the task, check, see the observati
       if (l.id === 'constant-gain') assert.ok(Number(data.baseline) > 1.4 * Number(data.value), `${l.id}: ${JSON.stringify(data)}`);
       if (l.id === 'inertia') assert.ok(Number(data.value) > 1.5 * Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
       if (l.id === 'gravity-coulomb') assert.equal(data.baseline, undefined, 'without γ the weight does not move');
-      // The walker's drag is a long sweep of link 1 across the base-to-tip line: the lighter
-      // arm swings against the pointer and loads joint 1 more (the lesson's answer says so).
+      // The walker's drag sweeps the tip across the base-to-tip line past the arm's reach: the
+      // straightened arm swings and loads joint 1 more (the lesson's answer says so).
       if (l.id === 'virtual-manipulator') assert.ok(Number(data.value) > Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
     }
     assert.match(await page.textContent('#lesson-panel .verdict'), /answer|predicted it/);

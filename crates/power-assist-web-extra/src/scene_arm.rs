@@ -826,13 +826,17 @@ mod tests {
         assert_eq!(r, again);
     }
 
-    /// The other half of the lesson's answer: a long sweep of link 1 (the tip drawn 0.55 m at
-    /// 0.1 m/s across the base-to-tip line, then held 0.4 s) loads joint 1 more on the virtual
-    /// arm than on plain guiding (0.65 against 0.20 N·m RMS when this was written; asserted:
-    /// more than 1.5 times), and the light arm swings (joint 1 past 2 rad/s), where plain
-    /// guiding stays under 1 rad/s.
+    /// The other half of the lesson's answer: a sweep that pulls the arm out straight (the tip
+    /// drawn 0.55 m at 0.1 m/s across the base-to-tip line, ending 0.74 m from the base, past
+    /// the 0.7 m reach, then held 0.4 s) loads joint 1 more on the virtual arm than on plain
+    /// guiding (0.65 against 0.20 N·m RMS when this was written; asserted: more than 1.5
+    /// times), and the arm swings (joint 1 past 2 rad/s), where plain guiding stays under
+    /// 1 rad/s. An independent model found why: beyond the reach the hand cannot damp the
+    /// straightened arm's elbow mode, friction compensation removes its only damping, and the
+    /// lagged inertia compensation makes it grow; within the reach the virtual arm loads the
+    /// hand less.
     #[test]
-    fn a_long_sweep_loads_joint_1_more_on_the_virtual_arm() {
+    fn a_sweep_out_of_reach_loads_joint_1_more_on_the_virtual_arm() {
         let sweep = |preset: &str| {
             let mut lab = ArmLab::build().unwrap();
             lab.load_preset_id(preset).map_err(|_| ()).unwrap();
@@ -843,6 +847,11 @@ mod tests {
             let d = tip - base;
             let across = Vector2::new(-d.y, d.x).normalize();
             let l2 = lab.arm().params().links[1].length_m;
+            let reach: f64 = lab.arm().params().links.iter().map(|l| l.length_m).sum();
+            assert!(
+                (tip + across * 0.55 - base).norm() > reach,
+                "the sweep ends out of reach"
+            );
             let mut peak: f64 = 0.0;
             for k in 0..(0.55 / 0.1 * 60.0) as u32 + 24 {
                 let s = (0.1 * f64::from(k) / 60.0).min(0.55);
