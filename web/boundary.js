@@ -89,6 +89,7 @@
  * @property {string | null} standard_input the Estimators panel's input its task names
  * @property {'plots' | 'stability' | 'estimators' | null} panel where on the Lab its task is done
  * @property {string | null} baseline what its claim is shown against, in words ("α = 0, …")
+ * @property {string | null} arm_preset the Arm screen's scenario it sets up
  * @property {string} title
  * @property {string} question
  * @property {string[]} choices

@@ -35,7 +35,7 @@ const saveProgress = (p) => store(KEYS.lessons, JSON.stringify(p));
 
 /** The open lesson, kept for a reload. */
 function keepOpen() {
-  if (current) store(KEYS.openLesson, JSON.stringify({ id: current.lesson.id, started: current.started }));
+  if (current) store(KEYS.openLesson, JSON.stringify({ id: current.lesson.id, started: current.started, screen: app.screen }));
   else forget(KEYS.openLesson);
 }
 
@@ -106,6 +106,8 @@ function startLesson(l) {
     return;
   }
   if (l.screen === 'arm') writeArmControls(); else showSettings();
+  // The scenario menu names what the lesson set up (it still named the last one chosen).
+  if (l.arm_preset) select('arm-preset').value = l.arm_preset;
   showStarted(l, prediction);
 }
 
@@ -203,6 +205,8 @@ export function resumeLesson() {
   const open = readOpenLesson(stored(KEYS.openLesson), ids());
   const l = open && lessonList.find((q) => q.id === open.id);
   if (!open || !l) { forget(KEYS.openLesson); return; }
+  // Back on the screen it was on (an Intro lesson came back on the Lab).
+  if (open.screen && open.screen !== app.screen) showScene(open.screen);
   openLesson(l);
   if (!open.started) return;
   const resume = () => {

@@ -840,6 +840,16 @@ test('a reload mid-lesson resumes it with its prediction, on its screen', async 
   assert.ok((await page.textContent('#lesson-panel .note')).includes(l.choices[2]), 'the prediction kept');
   assert.equal(JSON.parse(await page.evaluate(() => window.__lab.lesson_progress())).id, 'root-locus');
   assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).alpha), alpha, 'the student\'s α kept');
+  // A lesson started on the Intro comes back on the Intro (it came back on the Lab).
+  await page.click('#all-lessons');
+  await page.click('#tab-intro');
+  await page.click('[data-lesson="feel-the-hand"] button');
+  await page.check('#lesson-panel input[name=prediction][value="0"]');
+  await page.click('#lesson-start');
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.getAttribute('#tab-intro', 'aria-pressed'), 'true', 'back on the Intro');
+  assert.ok(await page.isVisible('#lesson-check'));
   // Closing it forgets it: the next reload opens no lesson.
   await page.click('#all-lessons');
   await page.reload();

@@ -55,14 +55,15 @@ export function readProgress(raw, ids) {
  * null when none was, or when what is stored is not a lesson of this build.
  * @param {string | null} raw
  * @param {Set<string>} ids
- * @returns {{ id: string, started: boolean } | null}
+ * @returns {{ id: string, started: boolean, screen: 'intro' | 'winch' | 'arm' | null } | null}
  */
 export function readOpenLesson(raw, ids) {
   if (raw === null) return null;
   let v;
   try { v = JSON.parse(raw); } catch (_) { return null; }
   if (!isRecord(v) || typeof v.id !== 'string' || !ids.has(v.id) || typeof v.started !== 'boolean') return null;
-  return { id: v.id, started: v.started };
+  const screen = v.screen === 'intro' || v.screen === 'winch' || v.screen === 'arm' ? v.screen : null;
+  return { id: v.id, started: v.started, screen };
 }
 
 /**

@@ -147,12 +147,14 @@ impl ArmLab {
             _ => None,
         };
         if let (Some((value, base)), Some(b)) = (compared, l.baseline) {
-            observation.push_str(&format!(
-                " Replayed, your hand's drag loads joint 1 with {} N·m (RMS) on this arm. The same with {}: {} N·m.",
+            // Two numbers, both from the whole task's replay (the live one was a 5 s window,
+            // and three numbers left the student unsure which two to compare).
+            observation = format!(
+                "Your drag loaded joint 1 with {} N·m (RMS, the whole task) on the virtual arm. The same drag with {}: {} N·m.",
                 lessons::significant(value),
                 b.what,
                 lessons::significant(base)
-            ));
+            );
         }
         serde_json::json!({"id": l.id, "done": done, "observation": observation,
             "value": compared.map(|c| c.0), "baseline": compared.map(|c| c.1),

@@ -178,6 +178,10 @@ impl Lab {
                     lessons::Setup::Preset(p) => Some(p),
                     _ => None,
                 };
+                let arm_preset = match l.setup {
+                    lessons::Setup::ArmPreset(p) => Some(p),
+                    _ => None,
+                };
                 let standard_input = match l.goal {
                     lessons::Goal::DetectorsCompared { scenario } => Some(scenario),
                     _ => None,
@@ -186,7 +190,7 @@ impl Lab {
                     "question": l.question, "choices": l.choices, "answer": l.answer, "task": l.task, "explain": l.explain,
                     "equation": l.equation, "figure": l.figure, "now_try": l.now_try,
                     "standard_input": standard_input, "panel": l.panel(),
-                    "baseline": l.baseline.map(|b| b.what)})
+                    "baseline": l.baseline.map(|b| b.what), "arm_preset": arm_preset})
             })
             .collect();
         serde_json::Value::Array(items).to_string()
@@ -634,10 +638,24 @@ impl Lab {
             lessons::Goal::PullDown { metres } => {
                 let rec = self.record();
                 let h = ex::hand_pull(&rec, r, aux);
-                // Only the way the hand was on it counts: a weight that runs down by itself
-                // (a wrong F̂_c drives it) does not do the student's task.
-                let done = h.pulled_m >= metres;
-                (done, format!("You pulled the weight {:.2} m down with {:.2} N on average (peak {:.2} N); the detector saw {:.2} N.", h.pulled_m, h.mean_n, h.peak_n, h.detected_n))
+                // The weight's way down since the task started, as the ruler shows it (it
+                // catches up with the pointer after a release), of which the hand must have
+                // moved at least half: a weight that runs down by itself (a wrong F̂_c drives
+                // it) does not do the student's task. (Counting only the hand's share failed
+                // a pull of exactly 20 cm on the ruler: 0.18 m, with no reason given.)
+                let went_m = match (rec.first(), rec.last()) {
+                    (Some(a), Some(b)) => (b.theta_rad - a.theta_rad) * r,
+                    _ => 0.0,
+                };
+                let done = went_m >= metres - 0.005 && h.pulled_m >= 0.5 * metres;
+                let text = if done {
+                    format!("You pulled the weight {:.2} m down with {:.2} N on average (peak {:.2} N); the detector saw {:.2} N.", went_m, h.mean_n, h.peak_n, h.detected_n)
+                } else if went_m >= metres - 0.005 {
+                    format!("The weight went {went_m:.2} m down, but your hand moved only {:.2} m of it: pull it yourself.", h.pulled_m)
+                } else {
+                    format!("The weight is {:.2} m below where the task started, of the {metres:.2} m; your hand moved {:.2} m of it.", went_m.max(0.0), h.pulled_m)
+                };
+                (done, text)
             }
             lessons::Goal::PushAtRest { seconds } => {
                 let rec = self.record();
@@ -1148,5 +1166,37 @@ mod tests {
         assert!((1.5..2.5).contains(&ratio), "{c:?}: {ratio}");
         // The replay is deterministic: the same hand, the same baseline.
         assert_eq!(lab.compared(l), Some(c));
+    }
+
+    /// "Pull the weight down 20 cm": a pull of exactly 20 cm on the ruler does it (the weight
+    /// catches up with the pointer after the release; counting only the hand's share gave
+    /// 0.18 m and no reason), and a weight that runs down by itself does not (what a wrong
+    /// F̂_c does once completed in 2 s untouched).
+    #[test]
+    fn a_pull_of_20_cm_on_the_ruler_does_the_task_and_a_runaway_does_not() {
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        lab.start_lesson_text("feel-the-hand").unwrap();
+        let start = lab.lp.plant().depth_m();
+        for k in 0..=60 {
+            lab.grip = Grip::Pointer {
+                anchor_depth_m: start + 0.2 * f64::from(k) / 60.0,
+            };
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        lab.release();
+        lab.advance(1.0).map_err(|_| ()).unwrap();
+        let l = lessons::lesson("feel-the-hand").unwrap();
+        let (done, text) = lab.observe(&LessonRun { lesson: l });
+        assert!(done, "{text}");
+
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        lab.start_lesson_text("wrong-hats").unwrap();
+        lab.advance(1.0).map_err(|_| ()).unwrap();
+        lab.advance(1.0).map_err(|_| ()).unwrap();
+        lab.advance(1.0).map_err(|_| ()).unwrap();
+        let l = lessons::lesson("wrong-hats").unwrap();
+        let (done, text) = lab.observe(&LessonRun { lesson: l });
+        assert!(!done, "untouched: {text}");
+        assert!(text.contains("pull it yourself"), "the weight ran the 20 cm by itself: {text}");
     }
 }

@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import test from 'node:test';
 import fc from 'fast-check';
 import { SEED } from './seed.mjs';
-import { importedSettings, linkSettings, mergeSaved, readProgress, settingsQuery } from '../../../web/lib/stored.js';
+import { importedSettings, linkSettings, mergeSaved, readOpenLesson, readProgress, settingsQuery } from '../../../web/lib/stored.js';
 
 const IDS = new Set(['fig7a', 'root-locus', 'which-detector']);
 
@@ -105,4 +105,15 @@ test('an imported file: JSON or a refusal that says why, never a throw; its buil
     return 'settings' in r || (typeof r.error === 'string' && r.error.startsWith('not JSON'));
   }), { seed: SEED, numRuns: 2000 });
   assert.deepEqual(importedSettings('{"build":"x","alpha":1}'), { settings: { alpha: 1 } });
+});
+
+test('the open lesson comes back on its screen, or not at all when what is stored is junk', () => {
+  assert.deepEqual(readOpenLesson('{"id":"fig7a","started":true,"screen":"intro"}', IDS), { id: 'fig7a', started: true, screen: 'intro' });
+  assert.deepEqual(readOpenLesson('{"id":"fig7a","started":false}', IDS), { id: 'fig7a', started: false, screen: null });
+  assert.equal(readOpenLesson('{"id":"fig7a","started":true,"screen":"moon"}', IDS).screen, null);
+  for (const raw of [null, 'junk', '[]', '{"id":"gone","started":true}', '{"id":"fig7a"}']) assert.equal(readOpenLesson(raw, IDS), null, raw);
+  fc.assert(fc.property(storedText, (raw) => {
+    const r = readOpenLesson(raw, IDS);
+    return r === null || (IDS.has(r.id) && typeof r.started === 'boolean');
+  }), { seed: SEED, numRuns: 2000 });
 });
