@@ -1197,6 +1197,9 @@ mod tests {
         let l = lessons::lesson("wrong-hats").unwrap();
         let (done, text) = lab.observe(&LessonRun { lesson: l });
         assert!(!done, "untouched: {text}");
-        assert!(text.contains("pull it yourself"), "the weight ran the 20 cm by itself: {text}");
+        assert!(
+            text.contains("pull it yourself"),
+            "the weight ran the 20 cm by itself: {text}"
+        );
     }
 }
