@@ -150,7 +150,7 @@ impl ArmLab {
             // Two numbers, both from the whole task's replay (the live one was a 5 s window,
             // and three numbers left the student unsure which two to compare).
             observation = format!(
-                "Your drag loaded joint 1 with {} N·m (RMS, the whole task) on the virtual arm. The same drag with {}: {} N·m.",
+                "Your drag loaded joint 1 with {} N·m (RMS, the whole task) on the virtual arm. The same with {} (the same drag): {} N·m.",
                 lessons::significant(value),
                 b.what,
                 lessons::significant(base)
