@@ -102,7 +102,8 @@
  */
 
 /**
- * The lesson under way (`Lab.lesson_progress`, `ArmLab.lesson_progress`).
+ * The lesson under way (`lesson_progress`, and `lesson_result` with the baseline, on both
+ * handles).
  * @typedef {object} LessonProgress
  * @property {string | null} id
  * @property {boolean} done

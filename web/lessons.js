@@ -133,19 +133,23 @@ function showStarted(l, prediction) {
   $(l.panel ? PANEL_TARGET[l.panel] : l.screen === 'arm' ? 'arm-scene' : 'scene').scrollIntoView({ block: 'nearest' });
 }
 
-/** The lesson under way, as its model measures it from the student's run so far. */
-function lessonNow() {
+/**
+ * The lesson under way, as its model measures it from the student's run so far; with
+ * `result`, also the claim beside its baseline (a replay: at Check only, not every poll).
+ * @param {boolean} result
+ */
+function lessonNow(result) {
   const l = current?.started ? current.lesson : null;
   const h = l && handle(l);
   if (!l || !h) return null;
   /** @type {import('./boundary.js').LessonProgress} */
-  const r = decode(h.lesson_progress());
+  const r = decode(result ? h.lesson_result() : h.lesson_progress());
   return r.id === l.id ? { l, r } : null;
 }
 
 /** The student says the task is done: the goal is checked now, from the run and the settings as they are. */
 function checkLesson() {
-  const now = lessonNow();
+  const now = lessonNow(true);
   if (!now) return;
   const { l, r } = now;
   const status = document.querySelector('#lesson-panel .lesson-status');
@@ -177,11 +181,16 @@ function checkLesson() {
 
 /** Every 30 frames: what the run shows so far, under the task (never the end of it). */
 export function updateLesson() {
-  const now = lessonNow();
-  const status = document.querySelector('#lesson-panel .lesson-status');
+  const now = lessonNow(false);
+  const status = /** @type {HTMLElement | null} */ (document.querySelector('#lesson-panel .lesson-status'));
   if (!now || !status) return;
   const text = now.r.done ? 'Done? Press Check.' : `So far: ${now.r.observation}`;
-  if (status.textContent !== text.replaceAll(/_(?=[A-Za-z0-9])/g, '') && !status.textContent?.startsWith('Not yet')) status.replaceChildren(...typeset(text));
+  // Written only when it changes (the typeset text is not the source text), and never over
+  // the answer to a Check.
+  if (status.dataset.source !== text && !status.textContent?.startsWith('Not yet')) {
+    status.dataset.source = text;
+    status.replaceChildren(...typeset(text));
+  }
 }
 
 /** Whether a lesson is open: its box stays open on every screen. */

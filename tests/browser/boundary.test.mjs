@@ -68,6 +68,7 @@ test('every JSON shape the page reads is declared once, as the Rust writes it', 
   for (const l of JSON.parse(m.Lab.lessons_json())) check(l, 'Lesson', `lesson ${l.id}`);
   lab.start_lesson('which-detector');
   check(JSON.parse(lab.lesson_progress()), 'LessonProgress');
+  check(JSON.parse(lab.lesson_result()), 'LessonProgress');
   lab.load_preset('fig7a');
   for (let k = 0; k < 60; k += 1) lab.advance(1 / 60);
   check(JSON.parse(lab.readouts()), 'Readouts');

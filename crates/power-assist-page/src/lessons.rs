@@ -429,6 +429,20 @@ impl Lesson {
         }
     }
 
+    /// The winch's settings the lesson starts from: its preset's, or the defaults changed by
+    /// its set-up; an error for an arm lesson.
+    pub fn winch_settings(&self) -> Result<Settings, String> {
+        match self.setup {
+            Setup::Preset(p) => Settings::preset(p),
+            Setup::Custom(f) => {
+                let mut s = Settings::default();
+                f(&mut s);
+                Ok(s)
+            }
+            Setup::ArmPreset(_) => Err(format!("lesson '{}' is on the arm scene", self.id)),
+        }
+    }
+
     /// Where on the Lab screen the task is done, which the page opens and brings into view
     /// from whichever screen the lesson was started: the experiment's plots, the stability
     /// lab or the estimators; none for a task on the scene itself (any winch screen will do).

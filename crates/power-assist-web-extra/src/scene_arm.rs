@@ -131,9 +131,23 @@ impl ArmLab {
         Ok(())
     }
 
-    /// The arm lesson under way as JSON `{"id", "done", "observation"}` (`id` null when none),
-    /// the observation measured from the run.
+    /// The arm lesson under way as JSON `{"id", "done", "observation", "value", "baseline",
+    /// "unit"}` (`id` null when none), the observation measured from the run. Cheap, for the
+    /// page's status: `value`, `baseline` and `unit` are null here (see
+    /// [`ArmLab::lesson_result`]).
     pub fn lesson_progress(&self) -> String {
+        self.progress_json(false)
+    }
+
+    /// [`ArmLab::lesson_progress`] with the student's drag replayed through the arm as set and
+    /// through the baseline once the task is done: asked when the student presses Check.
+    pub fn lesson_result(&self) -> String {
+        self.progress_json(true)
+    }
+}
+
+impl ArmLab {
+    fn progress_json(&self, compare: bool) -> String {
         let Some((l, tip0)) = self.lesson else {
             return serde_json::json!({"id": null, "done": false, "observation": "",
                 "value": null, "baseline": null, "unit": null})
@@ -142,7 +156,7 @@ impl ArmLab {
         let (done, mut observation) = self.observe(l, tip0);
         // The claim beside its baseline, once the task is done: the student's hand replayed
         // through the arm as set and through the baseline's preset.
-        let compared = match (done, l.baseline) {
+        let compared = match (done && compare, l.baseline) {
             (true, Some(b)) => self.replayed_against(&b).ok(),
             _ => None,
         };
@@ -161,7 +175,10 @@ impl ArmLab {
             "unit": compared.map(|_| "N·m")})
         .to_string()
     }
+}
 
+#[wasm_bindgen]
+impl ArmLab {
     /// The law's settings as JSON, for the page's controls.
     pub fn settings_json(&self) -> String {
         self.settings.to_json()
@@ -816,7 +833,7 @@ mod tests {
             };
             lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
         }
-        let r: serde_json::Value = serde_json::from_str(&lab.lesson_progress()).unwrap();
+        let r: serde_json::Value = serde_json::from_str(&lab.lesson_result()).unwrap();
         assert_eq!(r["done"], true, "{r}");
         let (value, baseline) = (
             r["value"].as_f64().unwrap(),
@@ -824,7 +841,7 @@ mod tests {
         );
         assert!(value < 0.9 * baseline, "{r}");
         // The replay is deterministic: asked again, the same numbers.
-        let again: serde_json::Value = serde_json::from_str(&lab.lesson_progress()).unwrap();
+        let again: serde_json::Value = serde_json::from_str(&lab.lesson_result()).unwrap();
         assert_eq!(r, again);
     }
 
@@ -866,7 +883,7 @@ mod tests {
                 lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
                 peak = peak.max(lab.lp.plant().state().qd[0].abs());
             }
-            let r: serde_json::Value = serde_json::from_str(&lab.lesson_progress()).unwrap();
+            let r: serde_json::Value = serde_json::from_str(&lab.lesson_result()).unwrap();
             (r, peak)
         };
         let (r, peak) = sweep("guiding-virtual");

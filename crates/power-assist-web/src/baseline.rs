@@ -3,8 +3,7 @@
 //! every slice since the lesson started, through the baseline law) or the same protocol (a
 //! preset). The same code natively and in wasm; deterministic.
 
-use power_assist::closed_loop::Sample;
-use power_assist::closed_loop::{ClosedLoop, Hand};
+use power_assist::closed_loop::{ClosedLoop, Hand, Sample};
 use power_assist::experiments as ex;
 use power_assist_page::lessons::{self, Baseline, BaselineSetup, Lesson, Measure};
 use power_assist_page::settings::Settings;
@@ -36,15 +35,7 @@ impl Lab {
 
     /// The settings the lesson started from, changed to its baseline's.
     fn baseline_settings(l: &Lesson, b: &Baseline) -> Result<Settings, String> {
-        let mut s = match l.setup {
-            lessons::Setup::Preset(p) => Settings::preset(p)?,
-            lessons::Setup::Custom(f) => {
-                let mut s = Settings::default();
-                f(&mut s);
-                s
-            }
-            lessons::Setup::ArmPreset(_) => return Err("an arm lesson".into()),
-        };
+        let mut s = l.winch_settings()?;
         match b.setup {
             BaselineSetup::Winch(apply) => apply(&mut s),
             BaselineSetup::ArmPreset(_) => return Err("an arm baseline".into()),

@@ -218,9 +218,24 @@ impl Lab {
         Ok(())
     }
 
-    /// The lesson under way as JSON `{"id", "done", "observation"}` (`id` null when none):
-    /// the observation is measured from the student's own run.
+    /// The lesson under way as JSON `{"id", "done", "observation", "value", "baseline",
+    /// "unit"}` (`id` null when none): the observation is measured from the student's own
+    /// run. Cheap, for the page's status every half second: `value`, `baseline` and `unit`
+    /// are null here (see [`Lab::lesson_result`]).
     pub fn lesson_progress(&self) -> String {
+        self.progress_json(false)
+    }
+
+    /// [`Lab::lesson_progress`] with the claim beside its baseline once the task is done: the
+    /// student's hand replayed, or the protocol run again (milliseconds to a second for a
+    /// long lesson: asked when the student presses Check, not every frame).
+    pub fn lesson_result(&self) -> String {
+        self.progress_json(true)
+    }
+}
+
+impl Lab {
+    fn progress_json(&self, compare: bool) -> String {
         let Some(run) = self.lesson else {
             return serde_json::json!({"id": null, "done": false, "observation": "",
                 "value": null, "baseline": null, "unit": null})
@@ -228,7 +243,7 @@ impl Lab {
         };
         let (done, mut observation) = self.observe(&run);
         // The claim beside its baseline, once the task is done (a replay costs a few ms).
-        let compared = if done {
+        let compared = if done && compare {
             self.compared(run.lesson)
         } else {
             None
@@ -241,7 +256,10 @@ impl Lab {
             "unit": compared.map(|c| c.unit)})
         .to_string()
     }
+}
 
+#[wasm_bindgen]
+impl Lab {
     /// The presets of the model's registry for the page's menu, as JSON
     /// `[{"id", "menu", "title"}]` in the paper's order.
     pub fn presets_json() -> String {
@@ -586,20 +604,14 @@ impl Lab {
     pub(crate) fn start_lesson_text(&mut self, id: &str) -> Result<(), String> {
         let l = lessons::lesson(id)
             .ok_or_else(|| format!("unknown lesson '{}'", power_assist::error::echo(id)))?;
-        match l.setup {
-            lessons::Setup::Preset(p) => self.load_preset_text(p)?,
-            lessons::Setup::ArmPreset(_) => {
-                return Err(format!("lesson '{id}' is on the arm scene"))
-            }
-            lessons::Setup::Custom(f) => {
-                let mut s = Settings::default();
-                f(&mut s);
-                let mut next = Self::build(s)?;
-                next.camera = self.camera;
-                next.frozen = self.frozen.take();
-                next.keep_panel_state_of(self);
-                *self = next;
-            }
+        if let lessons::Setup::Preset(p) = l.setup {
+            self.load_preset_text(p)?;
+        } else {
+            let mut next = Self::build(l.winch_settings()?)?;
+            next.camera = self.camera;
+            next.frozen = self.frozen.take();
+            next.keep_panel_state_of(self);
+            *self = next;
         }
         self.lesson = Some(LessonRun { lesson: l });
         self.hand_log.clear();
@@ -1143,6 +1155,17 @@ mod tests {
         assert!(c.baseline.unwrap() < 0.05, "{c:?}");
     }
 
+    /// A scripted hand: the pointer drawn down at `speed_m_s` for `frames` + 1 frames of 1/60 s.
+    fn pull_down(lab: &mut Lab, speed_m_s: f64, frames: u32) {
+        let start = lab.lp.plant().depth_m();
+        for k in 0..=frames {
+            lab.grip = Grip::Pointer {
+                anchor_depth_m: start + speed_m_s * f64::from(k) / 60.0,
+            };
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+    }
+
     /// The constant-gain lesson with a scripted hand: the pointer drawn down 0.3 m at
     /// 0.1 m/s. Its claim: with G = 2 the hand's force halves, so the same hand under G = 1
     /// needs about twice as much (within a quarter: the spring and the start are the same
@@ -1151,13 +1174,7 @@ mod tests {
     fn the_same_hand_needs_about_twice_the_force_without_the_gain() {
         let mut lab = Lab::build(Settings::default()).unwrap();
         lab.start_lesson_text("constant-gain").unwrap();
-        let start = lab.lp.plant().depth_m();
-        for k in 0..=180 {
-            lab.grip = Grip::Pointer {
-                anchor_depth_m: start + 0.1 * f64::from(k) / 60.0,
-            };
-            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
-        }
+        pull_down(&mut lab, 0.1, 180);
         let l = lessons::lesson("constant-gain").unwrap();
         let (done, observation) = lab.observe(&LessonRun { lesson: l });
         assert!(done, "{observation}");
@@ -1176,13 +1193,7 @@ mod tests {
     fn a_pull_of_20_cm_on_the_ruler_does_the_task_and_a_runaway_does_not() {
         let mut lab = Lab::build(Settings::default()).unwrap();
         lab.start_lesson_text("feel-the-hand").unwrap();
-        let start = lab.lp.plant().depth_m();
-        for k in 0..=60 {
-            lab.grip = Grip::Pointer {
-                anchor_depth_m: start + 0.2 * f64::from(k) / 60.0,
-            };
-            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
-        }
+        pull_down(&mut lab, 0.2, 60);
         lab.release();
         lab.advance(1.0).map_err(|_| ()).unwrap();
         let l = lessons::lesson("feel-the-hand").unwrap();
