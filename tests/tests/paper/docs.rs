@@ -40,6 +40,40 @@ fn named_paths(text: &str, base: &str) -> Vec<String> {
     out
 }
 
+/// The build's outputs, as `.gitignore` lists them (`/web/pkg`, `/dist`, ...): the docs may
+/// name them, and they exist only after a build, so a fresh clone (CI's) has none of them.
+fn generated_roots() -> Vec<String> {
+    read(".gitignore")
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix('/'))
+        .map(|l| l.trim_end_matches('/').to_string())
+        .filter(|l| !l.is_empty())
+        .collect()
+}
+
+/// Whether a named path is in the repository or is one of the build's outputs.
+fn is_present(path: &str, generated: &[String]) -> bool {
+    let p = path.trim_end_matches('/');
+    root().join(p).exists()
+        || generated
+            .iter()
+            .any(|g| p == g || p.starts_with(&format!("{g}/")))
+}
+
+#[test]
+fn a_build_output_counts_as_named_but_a_missing_file_does_not() {
+    // CI's clean clone failed on ARCHITECTURE.md's `web/pkg/`, which only a build makes.
+    let generated = generated_roots();
+    assert!(is_present("web/pkg/", &generated));
+    assert!(is_present(
+        "web/pkg-extra/power_assist_web_extra.js",
+        &generated
+    ));
+    assert!(is_present("web/index.html", &generated));
+    assert!(!is_present("web/pkgs/", &generated));
+    assert!(!is_present("web/no-such-module.js", &generated));
+}
+
 #[test]
 fn the_readme_is_a_front_page() {
     let lines = read("README.md").lines().count();
@@ -51,11 +85,12 @@ fn the_readme_is_a_front_page() {
 
 #[test]
 fn every_path_the_readme_and_architecture_name_exists() {
+    let generated = generated_roots();
     let mut checked = 0;
     for (file, base) in [("README.md", ""), ("ARCHITECTURE.md", "")] {
         for p in named_paths(&read(file), base) {
             assert!(
-                root().join(&p).exists(),
+                is_present(&p, &generated),
                 "{file} names {p}, which does not exist"
             );
             checked += 1;
@@ -66,8 +101,8 @@ fn every_path_the_readme_and_architecture_name_exists() {
         if name.ends_with(".md") {
             for p in named_paths(&read(&format!("docs/{name}")), "docs/") {
                 // A link in docs/ is relative to docs/; a code span names a path from the root.
-                let ok =
-                    root().join(&p).exists() || root().join(p.trim_start_matches("docs/")).exists();
+                let ok = is_present(&p, &generated)
+                    || is_present(p.trim_start_matches("docs/"), &generated);
                 assert!(ok, "docs/{name} names {p}, which does not exist");
                 checked += 1;
             }
