@@ -5,9 +5,10 @@
 // the screen and panel its task needs; the open lesson and the progress stay in localStorage.
 import { Lab } from './pkg/power_assist_web.js';
 import { decode } from './boundary.js';
-import { $, el, plainButton, select, typeset } from './lib/dom.js';
+import { $, download, el, plainButton, reveal, select, typeset } from './lib/dom.js';
+import { summaryEntries, summaryText } from './lib/format.js';
 import { readOpenLesson, readProgress } from './lib/stored.js';
-import { showScene } from './scenes.js';
+import { placeLessons, showScene } from './scenes.js';
 import { ensureArm, writeArmControls } from './screens/arm.js';
 import { showSettings } from './settings.js';
 import { app, forget, KEYS, noteStorage, showMessage, store, stored } from './state.js';
@@ -45,6 +46,7 @@ function renderLessonList() {
   $('lesson-progress').textContent = done === 0
     ? `${lessonList.length} lessons. Start here: "${lessonList[0]?.title ?? ''}".`
     : `${done} of ${lessonList.length} done.`;
+  renderSummary(p, done);
   $('lessons').replaceChildren(...lessonList.map((l) => {
     const li = el('li');
     li.dataset.lesson = l.id;
@@ -54,6 +56,47 @@ function renderLessonList() {
     li.append(b);
     return li;
   }));
+}
+
+/**
+ * The student's predictions and results so far, under the list; open once every lesson is done.
+ * @param {import('./lib/stored.js').Progress} p
+ * @param {number} done
+ */
+function renderSummary(p, done) {
+  const entries = summaryEntries(lessonList, p);
+  $('summary-count').textContent = entries.length === 0 ? 'none yet' : `${done} of ${lessonList.length} done`;
+  $('summary-list').replaceChildren(...entries.flatMap((e) => [
+    el('h3', e.title),
+    el('p', `You predicted: ${e.prediction ?? '(nothing)'}`),
+    ...(e.observation === null ? [el('p', 'Not done yet.')] : [el('p', `Your run: ${e.observation}`), el('p', `The answer: ${e.answer}`)]),
+  ]));
+  /** @type {HTMLButtonElement} */ ($('summary-save')).disabled = entries.length === 0;
+  if (done === lessonList.length && lessonList.length > 0) /** @type {HTMLDetailsElement} */ ($('lesson-summary')).open = true;
+}
+
+/**
+ * The glossary's words that a lesson's text uses, each a definition to tap open (or hover:
+ * its title): the glossary's own entry, so that each word is defined once.
+ * @param {string} text the lesson's question, choices and task
+ */
+function wordsOf(text) {
+  const words = el('div', '', 'lesson-words');
+  for (const dt of document.querySelectorAll('#glossary dt[data-match]')) {
+    const tokens = /** @type {HTMLElement} */ (dt).dataset.match?.split(',') ?? [];
+    if (!tokens.some((t) => text.includes(t))) continue;
+    const dd = dt.nextElementSibling;
+    const d = el('details');
+    const s = el('summary');
+    s.append(...[...dt.childNodes].map((n) => n.cloneNode(true)));
+    s.title = dd?.textContent ?? '';
+    const p = el('p');
+    p.append(...[...(dd?.childNodes ?? [])].map((n) => n.cloneNode(true)));
+    d.append(s, p);
+    words.append(d);
+  }
+  if (words.childElementCount > 0) words.prepend(el('span', 'Words (tap one):', 'note'));
+  return words;
 }
 
 /** The handle a lesson runs on (the arm's is null until the Arm loads). @param {Lesson} l */
@@ -66,8 +109,13 @@ function openLesson(l) {
   const box = /** @type {HTMLDetailsElement} */ ($('lessons-box'));
   box.classList.add('in-lesson'); // one lesson at a time: the list folds away
   box.open = true;
+  // The page's layout for a lesson (on a phone: the weight, the force and a small plot first,
+  // the task and Check in a strip at the bottom), and where the lesson's task is done.
+  document.body.classList.add('lesson-open');
+  document.body.dataset.lessonPanel = l.panel ?? (l.screen === 'arm' ? 'arm' : 'scene');
   if (l.screen === 'arm' && app.scene !== 'arm') showScene('arm');
   if (l.screen !== 'arm' && app.scene === 'arm') showScene('winch');
+  placeLessons();
   const form = el('fieldset');
   form.append(el('legend', 'Your prediction'));
   const before = progress()[l.id]?.prediction;
@@ -86,8 +134,9 @@ function openLesson(l) {
   form.addEventListener('change', () => { start.disabled = false; });
   start.addEventListener('click', () => startLesson(l));
   const panel = $('lesson-panel');
-  panel.replaceChildren(el('h2', l.title), el('p', l.question, 'question'), form, start);
-  panel.scrollIntoView({ block: 'nearest' });
+  panel.replaceChildren(el('h2', l.title), el('p', l.question, 'question'), form, start,
+    wordsOf([l.question, ...l.choices, l.task].join(' ')));
+  reveal(panel, start);
 }
 
 /** Where a lesson's task is done, brought into view. @type {Record<string, string>} */
@@ -128,9 +177,19 @@ function showStarted(l, prediction) {
   keepOpen();
   const check = plainButton('Check my result', 'lesson-check');
   check.addEventListener('click', checkLesson);
-  $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${prediction}`, 'note'),
-    el('p', l.task, 'task'), check, el('p', 'Do the task, then press Check.', 'lesson-status'));
-  $(l.panel ? PANEL_TARGET[l.panel] : l.screen === 'arm' ? 'arm-scene' : 'scene').scrollIntoView({ block: 'nearest' });
+  // The task, Check and the progress in one strip: on a phone it stays at the bottom of the
+  // screen wherever the task is done.
+  const dock = el('div', '', 'lesson-dock');
+  dock.setAttribute('role', 'region');
+  dock.setAttribute('aria-label', 'Your task');
+  const row = el('div', '', 'dock-row');
+  row.append(check, el('p', 'Do the task, then press Check.', 'lesson-status'));
+  dock.append(el('p', l.task, 'task'), row);
+  $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${prediction}`, 'note'), dock,
+    wordsOf([l.question, l.task].join(' ')));
+  if (l.panel) reveal($(PANEL_TARGET[l.panel]));
+  else if (l.screen === 'arm') reveal($('arm-scene'));
+  else reveal($('scene-panel'), $('scene')); // the force cards (sticky on a phone) at its top
 }
 
 /**
@@ -177,6 +236,8 @@ function checkLesson() {
     el('p', verdict, 'verdict'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
     el('p', `Now try: ${l.now_try}`, 'note'));
   renderLessonList();
+  // On a phone the result is below the weight and its plot: brought into view.
+  reveal($('lesson-panel'), observation);
 }
 
 /** Every 30 frames: what the run shows so far, under the task (never the end of it). */
@@ -198,15 +259,20 @@ export const inLesson = () => $('lessons-box').classList.contains('in-lesson');
 
 function closeLesson() {
   $('lessons-box').classList.remove('in-lesson');
+  document.body.classList.remove('lesson-open');
+  delete document.body.dataset.lessonPanel;
   current = null;
   keepOpen();
   $('lesson-panel').replaceChildren();
   $('lesson-task').textContent = '';
+  placeLessons();
 }
 
 export function wireLessons() {
   renderLessonList();
   $('all-lessons').addEventListener('click', closeLesson);
+  $('summary-save').addEventListener('click', () => download('power-assist-results.txt', 'text/plain',
+    summaryText(summaryEntries(lessonList, progress()), lessonList.length)));
 }
 
 /** After a reload: the lesson that was open opens again; a started task is taken up where the settings were saved (nothing is reset). */

@@ -28,10 +28,19 @@ export function showScene(name) {
   // controls come first.
   const box = /** @type {HTMLDetailsElement} */ ($('lessons-box'));
   box.open = name === 'intro' || inLesson();
-  if (name === 'intro') $('intro-switches').after(box);
-  else $(name === 'arm' ? 'arm-controls' : 'controls').prepend(box);
+  placeLessons();
   if (name === 'intro') writeIntro();
   restartClock();
+}
+
+/**
+ * The lessons' box on the shown screen: at the top of its controls, but after the Intro's
+ * switches while no lesson is open (the list is long; an open lesson is short and goes first).
+ */
+export function placeLessons() {
+  const box = $('lessons-box');
+  if (app.screen === 'intro' && !inLesson()) $('intro-switches').after(box);
+  else $(app.screen === 'arm' ? 'arm-controls' : 'controls').prepend(box);
 }
 
 /** The shown screen's model advanced by `dt` s: true when a preset's protocol ended. @param {number} dt */

@@ -132,3 +132,17 @@ export function showOutputs(root, show) {
     if (target instanceof HTMLInputElement) o.textContent = show(target.value);
   }
 }
+
+/**
+ * Brings `from` to `to` (both elements, `to` below `from`; the same when one) into view, at
+ * the viewport's top, unless all of it is in view already: a lesson shows what its task
+ * needs without moving what the student already sees.
+ * @param {Element} from
+ * @param {Element} [to]
+ */
+export function reveal(from, to = from) {
+  const top = from.getBoundingClientRect().top;
+  const bottom = to.getBoundingClientRect().bottom;
+  if (top >= 0 && bottom <= window.innerHeight) return;
+  from.scrollIntoView({ block: 'start' });
+}

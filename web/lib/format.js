@@ -24,6 +24,17 @@ export function newtons(f) {
 }
 
 /**
+ * `decimals` decimals, never a negative zero (a velocity of −0.04 rad/s read "-0.0").
+ * @param {number} x
+ * @param {number} decimals
+ */
+export function fixed(x, decimals) {
+  if (!Number.isFinite(x)) return '—';
+  const t = x.toFixed(decimals);
+  return /^-[0.]+$/.test(t) ? t.slice(1) : t;
+}
+
+/**
  * `digits` significant digits, plain notation; 0 below 5e-4, a dash for what is not a number.
  * @param {number} x
  * @param {number} [digits]
@@ -109,3 +120,48 @@ export function subscriptParts(text) {
  * @param {string} note
  */
 export const noteText = (note) => note.replaceAll('_hat', '̂').replaceAll('+-', '±');
+
+/**
+ * @typedef {object} SummaryEntry
+ * @property {string} title
+ * @property {string | null} prediction what the student predicted, or null
+ * @property {string} answer
+ * @property {string | null} observation the student's own result, or null before Check
+ */
+
+/**
+ * The student's results, lesson by lesson in the lessons' order: each lesson with a
+ * prediction or a result (a lesson never opened is left out).
+ * @param {{ title: string, choices: string[], answer: number, id: string }[]} lessons
+ * @param {Record<string, { done?: boolean, prediction?: string | null, observation?: string }>} progress
+ * @returns {SummaryEntry[]}
+ */
+export function summaryEntries(lessons, progress) {
+  return lessons.flatMap((l) => {
+    const p = Object.hasOwn(progress, l.id) ? progress[l.id] : undefined;
+    if (!p || (!p.done && !p.prediction)) return [];
+    return [{
+      title: l.title,
+      prediction: p.prediction ?? null,
+      answer: l.choices[l.answer] ?? '',
+      observation: p.done && p.observation ? p.observation : null,
+    }];
+  });
+}
+
+/**
+ * The results as plain text, to save or hand in.
+ * @param {SummaryEntry[]} entries
+ * @param {number} total how many lessons there are
+ */
+export function summaryText(entries, total) {
+  const done = entries.filter((e) => e.observation !== null).length;
+  const lines = [`Power Assist Lab: my results (${done} of ${total} lessons done)`, ''];
+  for (const e of entries) {
+    lines.push(e.title, `  I predicted: ${e.prediction ?? '(nothing)'}`);
+    if (e.observation === null) lines.push('  not done yet');
+    else lines.push(`  My run: ${e.observation}`, `  The answer: ${e.answer}${e.prediction === e.answer ? ' (as I predicted)' : ''}`);
+    lines.push('');
+  }
+  return lines.join('\n');
+}

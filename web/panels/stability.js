@@ -4,7 +4,7 @@
 import { Lab } from '../pkg/power_assist_web.js';
 import { decode } from '../boundary.js';
 import { $, button, canvas, input, markPoints, sizeCanvas } from '../lib/dom.js';
-import { fmt3 } from '../lib/format.js';
+import { fixed, fmt3 } from '../lib/format.js';
 import { apply, readControls } from '../settings.js';
 import { app, onSettings, showMessage } from '../state.js';
 
@@ -30,8 +30,8 @@ const DOES = { settles: 'settles', rings: 'rings, then settles', hunts: 'hunts: 
 function showAnalysis(st) {
   const panel = $('stability-panel');
   const d = st.dominant;
-  $('stab-frequency').textContent = d ? d.frequency_hz.toFixed(2) : '–';
-  $('stab-damping').textContent = d ? d.damping_ratio.toFixed(3) : '–';
+  $('stab-frequency').textContent = d ? fixed(d.frequency_hz, 2) : '–';
+  $('stab-damping').textContent = d ? fixed(d.damping_ratio, 3) : '–';
   panel.dataset.damping = d ? String(d.damping_ratio) : '';
   panel.dataset.frequency = d ? String(d.frequency_hz) : '';
   // "Settles" by the ringing criterion, but a swing past the final speed is told (Fig. 9(c)'s
@@ -42,13 +42,13 @@ function showAnalysis(st) {
   $('stab-ringing').textContent = fmt3(st.ringing_alpha);
   $('stab-limit').textContent = st.alpha_limit === null ? 'no (up to 2)'
     : st.alpha_limit === 0 ? 'any α (β above 1: the motor cancels more drag than there is)'
-      : `${fmt3(st.alpha_limit)} at ${(st.limit_frequency_hz ?? 0).toFixed(2)} Hz`;
-  const a = st.alpha.toFixed(2);
-  const hz = d ? d.frequency_hz.toFixed(2) : '–';
+      : `${fmt3(st.alpha_limit)} at ${fixed(st.limit_frequency_hz ?? 0, 2)} Hz`;
+  const a = fixed(st.alpha, 2);
+  const hz = d ? fixed(d.frequency_hz, 2) : '–';
   $('stability-note').textContent = {
     rings: `At α = ${a} the loop rings: a pull or a stop makes it swing at ${hz} Hz a few times before it settles.`,
     hunts: `At α = ${a} the loop hunts: its swing at ${hz} Hz grows until something limits it.`,
-    'runs away': `At α = ${a}, β = ${st.beta.toFixed(2)} the loop runs away: the weight speeds off without swinging.`,
+    'runs away': `At α = ${a}, β = ${fixed(st.beta, 2)} the loop runs away: the weight speeds off without swinging.`,
     settles: '',
   }[st.state];
   const poles = canvas('poles-plot');

@@ -4,7 +4,7 @@
 import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
 import { $, canvas, markPoints, pixelRatio, sizeCanvas, typeset } from '../lib/dom.js';
-import { fmt, newtons, noteText, REPORT_CAPTION, reportCells } from '../lib/format.js';
+import { fixed, fmt, newtons, noteText, REPORT_CAPTION, reportCells } from '../lib/format.js';
 import { app } from '../state.js';
 
 /** @typedef {import('../boundary.js').Readouts} Readouts */
@@ -62,8 +62,8 @@ function smoothReadouts(r) {
 
 /** @param {Readouts} r */
 function showReadouts(r) {
-  $('time').textContent = r.time_s.toFixed(2);
-  $('velocity').textContent = r.velocity_rad_s.toFixed(1);
+  $('time').textContent = fixed(r.time_s, 2);
+  $('velocity').textContent = fixed(r.velocity_rad_s, 1);
   // Human units: N at the hand (T_o / r), mN·m at the drum, 3 significant digits.
   $('hand-force').textContent = newtons(shown.hand);
   $('detected-force').textContent = newtons(shown.detected);

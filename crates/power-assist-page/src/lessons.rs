@@ -121,6 +121,17 @@ pub enum Measure {
     TopSpeed,
 }
 
+/// `x` with `decimals` decimals and never a negative zero ("-0.00" reads "0.00").
+pub fn fixed(x: f64, decimals: usize) -> String {
+    let s = format!("{x:.decimals$}");
+    // A small negative number rounds to "-0.00": a minus on nothing, which a student reads
+    // as a sign to explain.
+    match s.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.into(),
+        _ => s,
+    }
+}
+
 /// A value in three significant digits, plain notation, trailing zeros of a fraction kept
 /// (0.449, 28.0, 110, 0.00312): how the lessons' observations write a measured number.
 pub fn significant(x: f64) -> String {
@@ -344,7 +355,7 @@ pub const LESSONS: [Lesson; 13] = [
         choices: ["Left: more compensation, more damping", "Right, towards the red line: it loses its damping", "Nowhere: α only changes the feel"],
         answer: 1,
         setup: Setup::Custom(locus_start),
-        task: "Scroll down to the Stability lab (below the equations) and raise α (its slider there or in Assist law) from 0.5 to 0.95, watching the circled mode.",
+        task: "In the Stability lab (the page brings it into view), raise α (its slider there or in Assist law) from 0.5 to 0.95, watching the circled mode.",
         goal: Goal::AlphaReached { alpha: 0.95 },
         explain: "The motor adds αĴ times the filtered, differentiated velocity. The 10 Hz filter delays that push. Written for the speed ω (not the position), a delayed push acts like an extra mass on the speed, and the drag F_b like a spring pulling the speed back: together a new swinging mode near 1.5 Hz. The only thing that damps it is the inertia left uncompensated, (1 − α)J: as α nears 1 that damping goes to zero, the slow pair's damping ratio falls towards zero and the grey locus crosses the red line at α ≈ 1.03.",
         equation: "eq. (16) through the filter, for slow swings: (√2αJ/ω_c) ω̈ + (1 − α)J ω̇ + (1 − β)F_b ω = T_o",
@@ -359,7 +370,7 @@ pub const LESSONS: [Lesson; 13] = [
         choices: ["A heavier weight on the cord", "A slower differentiator", "A faster computer"],
         answer: 1,
         setup: Setup::Custom(paper_hunting),
-        task: "Scroll down to the Stability lab (below the equations), set the differentiator roll-off between 10 and 20 Hz and watch the frequency of the circled mode.",
+        task: "In the Stability lab (the page brings it into view), set the differentiator roll-off between 10 and 20 Hz and watch the frequency of the circled mode.",
         goal: Goal::HuntsInBand { lo_hz: 0.7, hi_hz: 1.3 },
         explain: "A real analogue differentiator is rolled off to keep tacho ripple out. Its lag adds to the filter's, and a delayed push acts like an extra mass on the speed: a longer delay, a larger mass, and the swing it makes with the drag as its spring is slower. The hunting frequency falls into the paper's range while the α where it starts hardly moves.",
         equation: "D(s) = k s / ((τ s + 1)(s/ω_d + 1)), ω_d = 2π × roll-off",
@@ -374,7 +385,7 @@ pub const LESSONS: [Lesson; 13] = [
         choices: ["Eq. (5): the paper's, subtracting the model from the motor torque", "The momentum observer: no acceleration signal, and fast", "The Kalman filter: the quickest on a step"],
         answer: 1,
         setup: Setup::Custom(arena_start),
-        task: "Scroll down to the Estimators panel (below the Stability lab), drag the weight and watch the four curves; then run the standard input \"the arm: link 1 falls onto a post\".",
+        task: "In the Estimators panel (the page brings it into view), run the standard input \"the arm: link 1 falls onto a post\".",
         goal: Goal::DetectorsCompared {
             scenario: "arm-collision",
         },
@@ -464,6 +475,17 @@ pub fn lesson(id: &str) -> Option<&'static Lesson> {
 
 #[cfg(test)]
 mod tests {
+
+    /// The defect: a detector's -0.001 N read "-0.00 N" in an observation.
+    #[test]
+    fn a_fixed_number_never_reads_minus_zero() {
+        assert_eq!(fixed(-0.001, 2), "0.00");
+        assert_eq!(fixed(-0.0, 1), "0.0");
+        assert_eq!(fixed(-0.006, 2), "-0.01");
+        assert_eq!(fixed(1.234, 2), "1.23");
+        assert_eq!(fixed(-12.0, 0), "-12");
+    }
+
     use super::*;
 
     #[test]

@@ -29,3 +29,19 @@ where
         None => (target, target * 0.0),
     }
 }
+
+/// The pointer's target at `fraction` (0 to 1) of a frame: a straight line from the last
+/// frame's target `from` to this frame's `to` (`to` itself on the frame a grip starts).
+/// Pointer events move the target once a frame; a step there made the smoothed anchor's
+/// velocity, and the damper's force with it, a 60 Hz sawtooth of 1 N peak to peak in a
+/// steady 0.15 m/s pull, whose trough (0.03 N for a mean of 0.52 N) the readout showed.
+/// The price is one frame of latency.
+pub fn frame_target<V>(from: Option<V>, to: V, fraction: f64) -> V
+where
+    V: Copy
+        + std::ops::Add<Output = V>
+        + std::ops::Sub<Output = V>
+        + std::ops::Mul<f64, Output = V>,
+{
+    from.map_or(to, |f| f + (to - f) * fraction.clamp(0.0, 1.0))
+}

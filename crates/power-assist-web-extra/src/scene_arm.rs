@@ -12,8 +12,10 @@ use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 
 use crate::numbers_arg;
+use power_assist_page::lessons::fixed;
 use power_assist_page::pointer::{
-    smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
+    frame_target, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M,
+    POINTER_STIFFNESS_N_PER_M,
 };
 use power_assist_page::settings::{arm_preset, ArmSettings, ARM_PRESETS};
 use power_assist_page::{
@@ -53,6 +55,8 @@ pub struct ArmLab {
     post: Option<(Vector2<f64>, f64)>,
     grip: Grip,
     anchor_prev: Option<(Vector2<f64>, Vector2<f64>)>,
+    /// The pointer's target at the end of the last frame (see [`frame_target`]).
+    target_from: Option<Vector2<f64>>,
     history: VecDeque<ArmSample>,
     scale: (f64, f64, f64),
     /// The Estimators panel's feed (every control period, see [`power_assist_page::tap`]),
@@ -214,13 +218,13 @@ impl ArmLab {
                 power_assist::error::number(dt_s)
             )));
         }
-        // The pointer's anchor is smoothed in slices of ANCHOR_SLICE_S so that it ramps
-        // within a frame instead of stepping once per frame.
+        // The pointer's target ramps across the frame from the last frame's, and the anchor
+        // follows it smoothed in slices of ANCHOR_SLICE_S.
         let mut left = dt_s;
         while left > 0.0 {
             let h = left.min(ANCHOR_SLICE_S);
             left -= h;
-            let loads = self.loads(h);
+            let loads = self.loads(h, 1.0 - left / dt_s);
             if self.lesson.is_some() && self.load_log.len() < LOAD_LOG_CAP {
                 self.load_log.push((loads.clone(), h));
             }
@@ -236,6 +240,13 @@ impl ArmLab {
                     }
                 }
             });
+        }
+        // A frame of no time moves no target: the next frame ramps from where this one began.
+        if dt_s > 0.0 {
+            self.target_from = match self.grip {
+                Grip::Pointer { anchor, .. } => Some(anchor),
+                _ => None,
+            };
         }
         Ok(())
     }
@@ -309,6 +320,7 @@ impl ArmLab {
     pub fn release(&mut self) {
         self.grip = Grip::Free;
         self.anchor_prev = None;
+        self.target_from = None;
     }
 
     /// What the page shows as numbers, as JSON: per joint the true external torque
@@ -494,15 +506,17 @@ impl ArmLab {
         self.lp.plant().arm()
     }
 
-    /// The loads for the next `dt_s`: the hand (pointer spring or key force) and the post.
-    fn loads(&mut self, dt_s: f64) -> Vec<Load> {
+    /// The loads for the next `dt_s`, which ends at `fraction` of the frame: the hand
+    /// (pointer spring or key force) and the post.
+    fn loads(&mut self, dt_s: f64, fraction: f64) -> Vec<Load> {
         let mut loads = Vec::with_capacity(2);
         match self.grip {
             Grip::Free => {}
             Grip::Pointer {
                 link, s_m, anchor, ..
             } => {
-                let (anchor, v) = smooth_anchor(self.anchor_prev, anchor, dt_s);
+                let target = frame_target(self.target_from, anchor, fraction);
+                let (anchor, v) = smooth_anchor(self.anchor_prev, target, dt_s);
                 self.anchor_prev = Some((anchor, v));
                 loads.push(Load::Spring {
                     link,
@@ -545,6 +559,7 @@ impl ArmLab {
             post: None,
             grip: Grip::Free,
             anchor_prev: None,
+            target_from: None,
             history: VecDeque::new(),
             scale: (520.0 / VIEW_M, 260.0, 156.0),
             tap: None,
@@ -624,14 +639,14 @@ impl ArmLab {
         match l.goal {
             lessons::Goal::ArmRuns { seconds } => (
                 t >= seconds,
-                format!("Resting on the post, joint 1 felt {e1:.2} N·m and its detector saw {d1:.2} N·m; joint 2 felt {e2:.2} N·m and saw {d2:.2} N·m; a force sensor at the tip would read {tip_n:.2} N."),
+                format!("Resting on the post, joint 1 felt {} N·m and its detector saw {} N·m; joint 2 felt {} N·m and saw {} N·m; a force sensor at the tip would read {} N.", fixed(e1, 2), fixed(d1, 2), fixed(e2, 2), fixed(d2, 2), fixed(tip_n, 2)),
             ),
             lessons::Goal::ArmTipMoved { metres } => {
                 let all = self.history.len().max(1) as f64;
                 let rms = |i: usize| (self.history.iter().map(|s| s.external[i].powi(2)).sum::<f64>() / all).sqrt();
                 (
                     (self.tip() - tip0).norm() >= metres,
-                    format!("Guiding the lighter virtual arm, your hand loaded joint 1 with {:.2} N·m and joint 2 with {:.2} N·m (RMS).", rms(0), rms(1)),
+                    format!("Guiding the lighter virtual arm, your hand loaded joint 1 with {} N·m and joint 2 with {} N·m (RMS).", fixed(rms(0), 2), fixed(rms(1), 2)),
                 )
             }
             _ => (false, "This lesson is on the winch.".into()),

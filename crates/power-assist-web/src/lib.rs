@@ -17,8 +17,10 @@ use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
+use power_assist_page::lessons::fixed;
 use power_assist_page::pointer::{
-    smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M, POINTER_STIFFNESS_N_PER_M,
+    frame_target, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M,
+    POINTER_STIFFNESS_N_PER_M,
 };
 pub use power_assist_page::settings;
 use power_assist_page::{
@@ -74,6 +76,18 @@ struct Frozen {
     rows: Vec<ReportRow>,
 }
 
+/// A hand force beyond this, either way, counts as a side of a wobble (noise and rounding
+/// stay far below it: ±0.1 N with nobody touching).
+const WOBBLE_N: f64 = 0.3;
+/// A detected force beyond this on average with nobody touching is worth a cue (the
+/// converters' noise averages to a few hundredths of a newton; a 50 % wrong F̂_c reads
+/// about 0.5 N).
+const GHOST_N: f64 = 0.3;
+/// The wobble's cue: a 1 mm jump of the pointer's target gives at once 20 N·s/m × 1 mm over
+/// the anchor's 50 ms smoothing, 0.4 N, falling to the spring's 300 N/m × 1 mm = 0.3 N.
+const WOBBLE_CUE: &str =
+    "your force wobbles: your hand is a spring and a damper from the pointer to the weight, and each millimetre the pointer jumps is about 0.4 N";
+
 /// Ringing is called hunting only with this much inertia compensation and no hand on the
 /// weight (a jerky drag rings too, for other reasons); Fig. 9's is at 0.85 and above.
 const HUNTING_CUE_ALPHA: f64 = 0.8;
@@ -96,6 +110,8 @@ pub struct Lab {
     ever_held: bool,
     lesson: Option<LessonRun>,
     anchor_prev: Option<(f64, f64)>,
+    /// The pointer's target at the end of the last frame (see [`frame_target`]).
+    target_from: Option<f64>,
     grab_offset_m: f64,
     camera: Camera,
     map: Option<stability::MapState>,
@@ -344,6 +360,7 @@ impl Lab {
     pub fn release(&mut self) {
         self.grip = Grip::Free;
         self.anchor_prev = None;
+        self.target_from = None;
     }
 
     /// Simulated time since the run started.
@@ -661,11 +678,11 @@ impl Lab {
                 };
                 let done = went_m >= metres - 0.005 && h.pulled_m >= 0.5 * metres;
                 let text = if done {
-                    format!("You pulled the weight {:.2} m down with {:.2} N on average (peak {:.2} N); the detector saw {:.2} N.", went_m, h.mean_n, h.peak_n, h.detected_n)
+                    format!("You pulled the weight {} m down with {} N on average (peak {} N); the detector saw {} N.", fixed(went_m, 2), fixed(h.mean_n, 2), fixed(h.peak_n, 2), fixed(h.detected_n, 2))
                 } else if went_m >= metres - 0.005 {
-                    format!("The weight went {went_m:.2} m down, but your hand moved only {:.2} m of it: pull it yourself.", h.pulled_m)
+                    format!("The weight went {} m down, but your hand moved only {} m of it: pull it yourself.", fixed(went_m, 2), fixed(h.pulled_m, 2))
                 } else {
-                    format!("The weight is {:.2} m below where the task started, of the {metres:.2} m; your hand moved {:.2} m of it.", went_m.max(0.0), h.pulled_m)
+                    format!("The weight is {} m below where the task started, of the {metres:.2} m; your hand moved {} m of it.", fixed(went_m.max(0.0), 2), fixed(h.pulled_m, 2))
                 };
                 (done, text)
             }
@@ -673,7 +690,7 @@ impl Lab {
                 let rec = self.record();
                 let h = ex::rest_push(&rec, r, aux, p.sensors.control_period_s);
                 let fs = p.winch.coulomb_static_nm / r;
-                (h.held_s >= seconds, format!("You pushed with {:.2} N for {:.1} s and the weight did not move; the detector read {:.2} N (static friction holds up to {fs:.2} N at the cord).", h.push_n, h.held_s, h.detected_n))
+                (h.held_s >= seconds, format!("You pushed with {} N for {:.1} s and the weight did not move; the detector read {} N (static friction holds up to {fs:.2} N at the cord).", fixed(h.push_n, 2), h.held_s, fixed(h.detected_n, 2)))
             }
             lessons::Goal::ArmRuns { .. } | lessons::Goal::ArmTipMoved { .. } => {
                 (false, "This lesson is on the arm scene.".into())
@@ -725,13 +742,19 @@ impl Lab {
         } else if s.current_saturated {
             "current limit reached: the motor gives all it has (9.8 A)"
         } else if self.lp.contact() == power_assist::plant::Contact::AtFloor {
-            "on the floor: the cord has run out; press Reset"
+            // The floor holds the weight, and the detector's model has no floor: it reads the
+            // floor's push as a hand (-8.6 N with nobody touching, motor off).
+            "on the floor: the cord has run out, and the detector takes the floor's push for a hand; press Reset"
         } else if alpha >= HUNTING_CUE_ALPHA && self.grip == Grip::Free && self.hunting_now() {
             "hunting: the filter's lag against the inertia compensation (α near 1)"
         } else if beta >= 1.0 && moving {
             "runaway: β ≥ 1 removes all damping, nothing slows the weight"
         } else if s.at_rest && hand_n.abs() > 0.05 && s.detected_manual_torque_nm == 0.0 {
             "below static friction: the detector cannot see this force"
+        } else if matches!(self.grip, Grip::Pointer { .. }) && self.wobbling(hand_n) {
+            WOBBLE_CUE
+        } else if self.grip == Grip::Free && self.ghost_reading() {
+            "nobody is touching it: the detector takes its model's error (a wrong hat, say) for a hand"
         } else if self.run == Run::Free
             && (self.recording.is_empty() || (self.grip == Grip::Free && !self.ever_held))
         {
@@ -739,6 +762,47 @@ impl Lab {
         } else {
             ""
         }
+    }
+
+    /// The hand's force changed sign at least twice in the last second of a drag (each time
+    /// beyond [`WOBBLE_N`]): the spring between the pointer and the weight turns the pointer's
+    /// uneven steps into force. `hand_n` is the force now, which the history may not hold yet.
+    fn wobbling(&self, hand_n: f64) -> bool {
+        let p = self.lp.params();
+        let (r, aux) = (p.winch.drum_radius_m, p.winch.aux_weight_torque_nm());
+        let t = self.time_s();
+        let forces = self
+            .history
+            .iter()
+            .filter(|s| s.t_s >= t - 1.0)
+            .map(|s| (s.manual_torque_nm - aux) / r)
+            .chain([hand_n]);
+        let mut side = 0.0_f64;
+        let mut flips = 0;
+        for f in forces.filter(|f| f.abs() > WOBBLE_N) {
+            if side != 0.0 && f.signum() != side {
+                flips += 1;
+            }
+            side = f.signum();
+        }
+        flips >= 2
+    }
+
+    /// Nobody has touched the weight for the last half second, yet the detector read more
+    /// than [`GHOST_N`] on average: the error of eq. 5's model (a wrong hat; a floor is cued
+    /// before this) reads as a hand.
+    fn ghost_reading(&self) -> bool {
+        let p = self.lp.params();
+        let (r, aux) = (p.winch.drum_radius_m, p.winch.aux_weight_torque_nm());
+        let t = self.time_s();
+        let tail = self.history.iter().filter(|s| s.t_s >= t - 0.5);
+        let (mut n, mut sum, mut touched) = (0.0, 0.0, false);
+        for s in tail {
+            touched |= ((s.manual_torque_nm - aux) / r).abs() > 0.05;
+            sum += s.detected_manual_torque_nm / r;
+            n += 1.0;
+        }
+        !touched && n >= 10.0 && (sum / n).abs() > GHOST_N
     }
 
     /// The recorded velocity reverses at least 4 times by more than 2 rad/s in the last 2 s:
@@ -778,6 +842,7 @@ impl Lab {
             ever_held: false,
             lesson: None,
             anchor_prev: None,
+            target_from: None,
             grab_offset_m: 0.0,
             camera: Camera::new(360.0, 520.0),
             map: None,
@@ -835,8 +900,8 @@ impl Lab {
         true
     }
 
-    /// Free play: the pointer's anchor is smoothed in slices of ANCHOR_SLICE_S so that it ramps
-    /// within a frame instead of stepping once per frame; the plots roll.
+    /// Free play: the pointer's target ramps across the frame from the last frame's, and the
+    /// anchor follows it smoothed in slices of ANCHOR_SLICE_S; the plots roll.
     fn advance_free(&mut self, dt_s: f64) {
         let start = self.run_start_s;
         let period = self.lp.params().sensors.control_period_s;
@@ -846,7 +911,7 @@ impl Lab {
         while left > 0.0 {
             let h = left.min(ANCHOR_SLICE_S);
             left -= h;
-            let hand = self.hand(h);
+            let hand = self.hand(h, 1.0 - left / dt_s);
             self.log_hand(hand, h);
             let (rec, hist, dropped) = (&mut self.recording, &mut self.history, &mut self.dropped);
             let tap = &mut self.tap;
@@ -860,6 +925,13 @@ impl Lab {
                 keep(rec, hist, &s, Some(window), period);
                 power_assist_page::tap::push(tap, &s);
             });
+        }
+        // A frame of no time moves no target: the next frame ramps from where this one began.
+        if dt_s > 0.0 {
+            self.target_from = match self.grip {
+                Grip::Pointer { anchor_depth_m } => Some(anchor_depth_m),
+                _ => None,
+            };
         }
     }
 
@@ -880,7 +952,8 @@ impl Lab {
         self.dropped = false;
     }
 
-    fn hand(&mut self, dt_s: f64) -> Hand {
+    /// The hand for the next `dt_s`, which ends at `fraction` of the frame.
+    fn hand(&mut self, dt_s: f64, fraction: f64) -> Hand {
         let r = self.lp.params().winch.drum_radius_m;
         match self.grip {
             Grip::Free => Hand::Free,
@@ -888,7 +961,8 @@ impl Lab {
                 torque_nm: force_n * r,
             },
             Grip::Pointer { anchor_depth_m } => {
-                let (pos, v) = smooth_anchor(self.anchor_prev, anchor_depth_m, dt_s);
+                let target = frame_target(self.target_from, anchor_depth_m, fraction);
+                let (pos, v) = smooth_anchor(self.anchor_prev, target, dt_s);
                 self.anchor_prev = Some((pos, v));
                 let anchor_depth_m = pos;
                 Hand::Spring {
@@ -1164,6 +1238,167 @@ mod tests {
             };
             lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
         }
+    }
+
+    /// The defect: the pointer's target stepped once a frame, so the smoothed anchor's
+    /// velocity, and the damper's force, ran a 60 Hz sawtooth of 1 N peak to peak, and the
+    /// readout (the frame's last sample, the trough) showed 0.03 N in a steady 0.15 m/s pull
+    /// that took 0.52 N on average (the viscous load F_b θ̇ / r, β = 0). With the target
+    /// ramped across the frame, the reading is the mean, and the detector agrees with both.
+    #[test]
+    fn a_steady_pull_reads_the_force_it_takes() {
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        let p = *lab.lp.params();
+        let r = p.winch.drum_radius_m;
+        let start = lab.lp.plant().depth_m();
+        pull_down(&mut lab, 0.15, 180);
+        let mut shown = Vec::new();
+        let n0 = lab.recording.len();
+        for k in 181..=240_u32 {
+            lab.grip = Grip::Pointer {
+                anchor_depth_m: start + 0.15 * f64::from(k) / 60.0,
+            };
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            shown.push(lab.lp.sample().manual_torque_nm / r);
+        }
+        let tail: Vec<&Sample> = lab.recording.iter().skip(n0).collect();
+        let mean =
+            |f: &dyn Fn(&Sample) -> f64| tail.iter().map(|s| f(s)).sum::<f64>() / tail.len() as f64;
+        let true_n = mean(&|s| s.manual_torque_nm / r);
+        let detected_n = mean(&|s| s.detected_manual_torque_nm / r);
+        let viscous_n = p.winch.viscous_nm_s_per_rad * 15.0 / r;
+        assert!(
+            (true_n - viscous_n).abs() < 0.05,
+            "{true_n} vs F_b θ̇ / r = {viscous_n}"
+        );
+        assert!(
+            (detected_n - true_n).abs() < 0.05,
+            "{detected_n} vs {true_n}"
+        );
+        let worst = shown.iter().map(|f| (f - true_n).abs()).fold(0.0, f64::max);
+        assert!(
+            worst < 0.1,
+            "a frame's reading is {worst} N off the mean {true_n}"
+        );
+    }
+
+    /// The cues that explain what a student saw without a reason: a force that wobbles and
+    /// flips sign in a pull (this one: its number), and a detected force with nobody touching.
+    #[test]
+    fn a_pointer_jump_of_1_mm_is_about_0_4_n() {
+        // The wobble's number: the weight held by static friction, the pointer's target
+        // jumps 1 mm; the hand's force rises by about 0.4 N (the damper through the
+        // anchor's smoothing), then settles at the spring's 0.3 N.
+        assert!(WOBBLE_CUE.contains("about 0.4 N"));
+        // (γ = 0: the Coulomb compensation would help the weight break away.)
+        let held = Settings {
+            gamma: 0.0,
+            ..Settings::default()
+        };
+        let mut lab = Lab::build(held).unwrap();
+        let start = lab.lp.plant().depth_m();
+        let r = lab.lp.params().winch.drum_radius_m;
+        lab.grip = Grip::Pointer {
+            anchor_depth_m: start,
+        };
+        lab.advance(0.5).map_err(|_| ()).unwrap();
+        let before = lab.lp.sample().manual_torque_nm / r;
+        lab.grip = Grip::Pointer {
+            anchor_depth_m: start + 1e-3,
+        };
+        let mut peak = 0.0_f64;
+        for _ in 0..30 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            peak = peak.max(lab.lp.sample().manual_torque_nm / r - before);
+        }
+        let settled = lab.lp.sample().manual_torque_nm / r - before;
+        assert!(lab.lp.sample().at_rest, "static friction holds the weight");
+        assert!((0.3..0.5).contains(&peak), "{peak}");
+        assert!(
+            (settled - POINTER_STIFFNESS_N_PER_M * 1e-3).abs() < 0.02,
+            "{settled}"
+        );
+    }
+
+    /// The wobble's cue shows in an uneven drag, not in a smooth one.
+    #[test]
+    fn an_uneven_drag_wobbles_and_a_smooth_one_does_not() {
+        // A pointer drawn down at 0.2 m/s with ±5 mm of unevenness each frame (a real
+        // mouse's steps): the hand's force flips sign, and the cue says why.
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        let start = lab.lp.plant().depth_m();
+        let mut seed = 12_345_u64;
+        let mut wobbled = 0;
+        for k in 0..120_u32 {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            let uneven = ((seed >> 33) as f64 / 2_f64.powi(31) - 0.5) * 0.01;
+            lab.grip = Grip::Pointer {
+                anchor_depth_m: start + 0.2 * f64::from(k) / 60.0 + uneven,
+            };
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            wobbled += usize::from(lab.cue() == WOBBLE_CUE);
+        }
+        assert!(wobbled > 30, "{wobbled} of 120 frames");
+        // The same pull, smooth: no wobble (the force rises and settles, never flips).
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        let mut cues = Vec::new();
+        let start = lab.lp.plant().depth_m();
+        for k in 0..120_u32 {
+            lab.grip = Grip::Pointer {
+                anchor_depth_m: start + 0.2 * f64::from(k) / 60.0,
+            };
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            cues.push(lab.cue());
+        }
+        assert!(!cues.contains(&WOBBLE_CUE), "{cues:?}");
+    }
+
+    /// A detected force with nobody touching: on the floor, and with a wrong F̂_c.
+    #[test]
+    fn a_reading_nobody_makes_is_cued() {
+        // The motor off, the weight let fall to the floor: the floor holds it, the detector
+        // has no floor in its model and reads the weight's 9.81 N less the 1.18 N static
+        // friction may carry (at rest it reports the least hand that fits), -8.63 N, with
+        // nobody touching; the cue says so.
+        let s = Settings {
+            law: "off".into(),
+            ..Settings::default()
+        };
+        let mut lab = Lab::build(s).unwrap();
+        for _ in 0..(15 * 60) {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        assert_eq!(lab.lp.contact(), power_assist::plant::Contact::AtFloor);
+        let r = lab.lp.params().winch.drum_radius_m;
+        let detected_n = lab.lp.sample().detected_manual_torque_nm / r;
+        assert!(
+            (detected_n + 8.63).abs() < 0.4,
+            "{detected_n}: the current monitor's noise is ±0.13 N"
+        );
+        assert!(
+            lab.cue().contains("takes the floor's push for a hand"),
+            "{}",
+            lab.cue()
+        );
+        // A wrong F̂_c (the wrong-hats lesson) with nobody touching after a push: the
+        // weight moves under the wrong γ and the detector reads a force no hand makes.
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        lab.start_lesson_text("wrong-hats").unwrap();
+        pull_down(&mut lab, 0.2, 30);
+        lab.release();
+        let mut ghost = 0;
+        let mut ghost_n = 0.0;
+        for _ in 0..120 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            ghost += usize::from(lab.cue().starts_with("nobody is touching it"));
+            let r = lab.lp.params().winch.drum_radius_m;
+            // (F̂_c − F_c) / r: the law's extra push is what the detector reads.
+            ghost_n = lab.lp.sample().detected_manual_torque_nm / r;
+        }
+        assert!(ghost > 30, "{ghost} of 120 frames: {}", lab.cue());
+        assert!((ghost_n - 0.49).abs() < 0.25, "{ghost_n}");
     }
 
     /// The constant-gain lesson with a scripted hand: the pointer drawn down 0.3 m at

@@ -168,8 +168,10 @@ pub fn draw(
         draw_hand_spring(&ctx, cam, weight, a);
     }
     draw_force_arrows(&ctx, cam, s, weight);
-    draw_cue(&ctx, cam, s, weight);
     draw_drum_inset(&ctx, cam, s);
+    // Last, on its backing: on a short scene (a phone's lesson) the cue reaches the drum's
+    // inset, whose label once showed through it.
+    draw_cue(&ctx, cam, s, weight);
     Ok(())
 }
 

@@ -8,6 +8,7 @@ use power_assist::experiments::Protocol;
 use power_assist::stability::{
     alpha_limit, ringing_alpha_on, CellRun, LinearLoop, StabilityMap, MAP_SCAN, MAP_STEPS,
 };
+use power_assist_page::lessons::fixed;
 use power_assist_page::measured::MeasuredCanvas;
 use power_assist_plot::stability::{draw_map, draw_poles, map_plot, pole_plot};
 use wasm_bindgen::prelude::*;
@@ -259,11 +260,11 @@ impl Lab {
         let zeta = |a: f64| l.at_alpha(a).dominant().map_or(1.0, |m| m.damping_ratio);
         let text = match l.dominant() {
             Ok(m) if m.frequency_hz > 0.0 => format!(
-                "At α = {:.2} the slowest mode swings at {:.2} Hz with damping ratio ζ = {:.2} (at α = 0.5 it was {:.2}: {}).",
+                "At α = {:.2} the slowest mode swings at {:.2} Hz with damping ratio ζ = {} (at α = 0.5 it was {}: {}).",
                 l.alpha,
                 m.frequency_hz,
-                m.damping_ratio,
-                zeta(0.5),
+                fixed(m.damping_ratio, 2),
+                fixed(zeta(0.5), 2),
                 if zeta(0.5) >= 1.0 { "no swing at all" } else { "a swing" }
             ),
             _ => format!("At α = {:.2} the slowest mode does not swing yet (ζ = 1).", l.alpha),
@@ -285,12 +286,12 @@ impl Lab {
             Some(m) => {
                 let inside = (lo_hz..=hi_hz).contains(&m.frequency_hz);
                 let text = format!(
-                    "At α = {:.2}, roll-off {} the loop {} at {:.2} Hz (ζ = {:.2}); the paper saw {lo_hz}-{hi_hz} Hz.",
+                    "At α = {:.2}, roll-off {} the loop {} at {:.2} Hz (ζ = {}); the paper saw {lo_hz}-{hi_hz} Hz.",
                     l.alpha,
                     if self.settings.rolloff_hz > 0.0 { format!("{:.0} Hz", self.settings.rolloff_hz) } else { "none".into() },
                     if rings { "rings" } else { "settles" },
                     m.frequency_hz,
-                    m.damping_ratio
+                    fixed(m.damping_ratio, 2)
                 );
                 (rings && inside, text)
             }

@@ -3,7 +3,7 @@ import assert from 'node:assert/strict';
 import test from 'node:test';
 import fc from 'fast-check';
 import { SEED } from './seed.mjs';
-import { fmt, newtons, noteText, reportCells, sliderText, storageMessage, subscriptParts } from '../../../web/lib/format.js';
+import { fixed, fmt, newtons, noteText, reportCells, sliderText, storageMessage, subscriptParts, summaryEntries, summaryText } from '../../../web/lib/format.js';
 
 test('a slider reads in three significant digits, its zeros before the point kept', () => {
   // 300 once read as 3: a regex that ate trailing zeros also ate those of an integer.
@@ -20,6 +20,19 @@ test('the big force readouts keep their width: two decimals below 10 N, one abov
   assert.equal(newtons(1.234), '1.23');
   assert.equal(newtons(12.34), '12.3');
   assert.equal(newtons(Number.NaN), '—');
+});
+
+test('fixed never writes a negative zero', () => {
+  // A velocity of −0.04 rad/s read "-0.0" on the Lab's readouts.
+  assert.equal(fixed(-0.04, 1), '0.0');
+  assert.equal(fixed(-0.004, 2), '0.00');
+  assert.equal(fixed(-0.06, 1), '-0.1');
+  assert.equal(fixed(2.345, 2), (2.345).toFixed(2));
+  assert.equal(fixed(Number.NaN, 2), '—');
+  fc.assert(fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), fc.integer({ min: 0, max: 6 }), (x, d) => {
+    const t = fixed(x, d);
+    return !/^-[0.]+$/.test(t) && Math.abs(Number(t) - x) <= 0.5 * 10 ** -d + 1e-9 * Math.abs(x);
+  }), { seed: SEED, numRuns: 2000 });
 });
 
 test('fmt gives significant digits in plain notation, a dash for what is not a number', () => {
@@ -73,4 +86,23 @@ test('subscripts are typeset, never shown as underscores', () => {
     const back = subscriptParts(t).map((p) => (p.sub ? `_${p.text}` : p.text)).join('');
     return back === t;
   }), { seed: SEED, numRuns: 2000 });
+});
+
+test('the summary lists each lesson the student predicted or did, in order, with the answer once done', () => {
+  const lessons = [
+    { id: 'a', title: 'A', choices: ['x', 'y'], answer: 1 },
+    { id: 'b', title: 'B', choices: ['p', 'q'], answer: 0 },
+    { id: 'c', title: 'C', choices: ['m', 'n'], answer: 0 },
+  ];
+  const progress = { c: { prediction: 'n' }, a: { done: true, prediction: 'y', observation: 'You pulled 0.20 m.' } };
+  const e = summaryEntries(lessons, progress);
+  assert.deepEqual(e.map((x) => x.title), ['A', 'C'], 'B was never opened');
+  assert.deepEqual(e[0], { title: 'A', prediction: 'y', answer: 'y', observation: 'You pulled 0.20 m.' });
+  assert.equal(e[1].observation, null);
+  const t = summaryText(e, 3);
+  assert.match(t, /1 of 3 lessons done/);
+  assert.match(t, /My run: You pulled 0\.20 m\.\n {2}The answer: y \(as I predicted\)/);
+  assert.match(t, /C\n {2}I predicted: n\n {2}not done yet/);
+  // A record named like an Object property is not a lesson's.
+  assert.deepEqual(summaryEntries([{ id: 'toString', title: 'T', choices: ['a'], answer: 0 }], {}), []);
 });

@@ -1,0 +1,296 @@
+// Every lesson walked as a student would, at a projector's size with the mouse and the keys
+// and on a touch phone with a finger: predict, start, do the task, Check, see the observation
+// beside its baseline. Each lesson is started from another screen at each size, and every
+// lesson opens its task's screen and panel from each of the three screens.
+// The defects these hold: lessons that completed untouched ("what a wrong F̂_c does" in 2 s,
+// the wrong term drove the weight down), "match the paper's hunting frequency" recording the
+// first in-range value the slider crossed, dead ends from the Intro (a task in a panel it does
+// not show), and on a phone the task, Check and the force 1-3 screens away from the weight.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startServer, launch, openPage, shot, grabWeight, injectAxe } from './harness.mjs';
+
+let server;
+let browser;
+before(async () => { server = await startServer(); browser = await launch(); });
+after(async () => { await browser?.close(); server?.stop(); });
+
+const SCREENS = ['intro', 'winch', 'arm'];
+const PROJECTOR = { width: 1280, height: 720 };
+const PHONE = { width: 390, height: 844 };
+
+/** A phone: touch, a small screen, no mouse or keyboard used. */
+async function openPhone() {
+  const context = await browser.newContext({ viewport: PHONE, hasTouch: true, isMobile: true });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  await page.goto(server.url);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  return { page, errors, context };
+}
+
+/** A finger's drag from (x, y) by (dx, dy) viewport px in `steps` moves of 25 ms (touch events). */
+async function touchDrag(page, x, y, dx, dy, steps = 60) {
+  const cdp = await page.context().newCDPSession(page);
+  const at = (i) => [{ x: x + (dx * i) / steps, y: y + (dy * i) / steps }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(0) });
+  for (let i = 1; i <= steps; i += 1) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(i) });
+    await page.waitForTimeout(25);
+  }
+  await page.waitForTimeout(400);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+}
+
+/** A finger held on an element for `ms`. */
+async function touchHold(page, selector, ms) {
+  const box = await page.locator(selector).boundingBox();
+  const cdp = await page.context().newCDPSession(page);
+  const point = [{ x: box.x + box.width / 2, y: box.y + box.height / 2 }];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: point });
+  await page.waitForTimeout(ms);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+}
+
+/** A tap on a slider where `value` sits on its track. */
+async function tapSlider(page, selector, value) {
+  const s = page.locator(selector);
+  await s.scrollIntoViewIfNeeded();
+  const box = await s.boundingBox();
+  const [min, max] = [Number(await s.getAttribute('min')), Number(await s.getAttribute('max'))];
+  await page.touchscreen.tap(box.x + (box.width * (value - min)) / (max - min), box.y + box.height / 2);
+}
+
+/** Whether an element is on screen, wholly: in the viewport and, unless it is in the task's strip, above it. */
+const inView = (page, selector) => page.evaluate((sel) => {
+  const e = document.querySelector(sel);
+  const r = e?.getBoundingClientRect();
+  const dock = document.querySelector('#lesson-panel .lesson-dock');
+  const bottom = dock && !dock.contains(e) ? dock.getBoundingClientRect().top : window.innerHeight;
+  return Boolean(r) && r.height > 0 && r.top >= -1 && r.bottom <= bottom + 1;
+}, selector);
+
+/** Opens the lesson from `screen`'s list, as a student finds it there. */
+async function openFrom(page, screen, id, touch) {
+  const press = (sel) => (touch ? page.tap(sel) : page.click(sel));
+  await press(`#tab-${screen}`);
+  if (await page.isVisible('#all-lessons')) await press('#all-lessons');
+  const item = `#lessons li[data-lesson="${id}"] button`;
+  if (!(await page.isVisible(item))) await press('#lessons-box > summary'); // folded on the Lab and Arm
+  await press(item);
+}
+
+/** Presses Check until the lesson is done (an experiment runs to its end first). */
+async function checkUntilDone(page, id, touch) {
+  for (let k = 0; k < 60; k += 1) {
+    await (touch ? page.tap('#lesson-check') : page.click('#lesson-check'));
+    if (await page.locator(`#lessons li[data-lesson="${id}"][data-done="true"]`).count()) return;
+    await page.waitForTimeout(500);
+  }
+  assert.fail(`${id}: not done after its task: ${await page.textContent('#lesson-panel')}`);
+}
+
+/** The lesson's task, done as its text says, with the mouse and keys or with a finger. */
+async function doTask(page, task, touch) {
+  if (/Pull the weight down|pull the weight down/.test(task)) {
+    if (touch) {
+      const scene = page.locator('#scene');
+      const box = await scene.boundingBox();
+      const x = box.x + Number(await scene.getAttribute('data-weight-x'));
+      const y = box.y + Number(await scene.getAttribute('data-weight-y'));
+      const pxPerM = await page.evaluate(() => JSON.parse(window.__lab.readouts()).px_per_m);
+      await touchDrag(page, x, y, 0, 0.3 * pxPerM);
+    } else {
+      const { x, y, pxPerM } = await grabWeight(page);
+      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(x, y + 0.005 * pxPerM * i); await page.waitForTimeout(25); }
+      await page.waitForTimeout(400);
+      await page.mouse.up();
+    }
+  } else if (/Drag the arm's tip/.test(task)) {
+    const c = page.locator('#arm-scene');
+    await c.scrollIntoViewIfNeeded();
+    await page.waitForTimeout(300);
+    const box = await c.boundingBox();
+    const at = async (n) => Number(await c.getAttribute(`data-${n}`));
+    const [bx, by, tx, ty] = [await at('base-x'), await at('base-y'), await at('tip-x'), await at('tip-y')];
+    const len = Math.hypot(tx - bx, ty - by);
+    // Across the base-to-tip line, 180 CSS px on the projector's 520 px scene, as far in
+    // proportion on the phone's.
+    const reach = (180 * box.width) / 520;
+    const [dx, dy] = [(reach * (ty - by)) / len, (-reach * (tx - bx)) / len];
+    if (touch) await touchDrag(page, box.x + tx, box.y + ty, dx, dy);
+    else {
+      await page.mouse.move(box.x + tx, box.y + ty);
+      await page.mouse.down();
+      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(box.x + tx + (dx * i) / 60, box.y + ty + (dy * i) / 60); await page.waitForTimeout(25); }
+      await page.waitForTimeout(400);
+      await page.mouse.up();
+    }
+  } else if (/raise α/.test(task)) {
+    if (touch) await tapSlider(page, '#stab-alpha', 0.97);
+    else {
+      // The keyboard on the stability lab's α slider, 0.01 a press.
+      await page.focus('#stab-alpha');
+      for (let i = 0; i < 45; i += 1) await page.keyboard.press('ArrowRight');
+    }
+  } else if (/roll-off between 10 and 20 Hz/.test(task)) {
+    if (touch) await tapSlider(page, '#rolloff', 15);
+    else {
+      await page.focus('#rolloff');
+      for (let i = 0; i < 15; i += 1) await page.keyboard.press('ArrowRight');
+    }
+  } else if (/run the standard input "the arm: link 1 falls onto a post"/.test(task)) {
+    // The Estimators panel loads its module when it comes on screen; the lesson chose the input.
+    await page.waitForSelector('#estimators-panel[data-loaded=true]', { timeout: 20_000 });
+    assert.equal(await page.inputValue('#arena-scenario'), 'arm-collision', 'the lesson chose the input its task names');
+    await (touch ? page.tap('#arena-run') : page.click('#arena-run'));
+  } else if (/hold ↓/.test(task)) {
+    if (touch) await touchHold(page, '#push-down', 3000);
+    else {
+      await page.focus('#scene');
+      await page.keyboard.down('ArrowDown');
+      await page.waitForTimeout(3000);
+      await page.keyboard.up('ArrowDown');
+    }
+  }
+}
+
+/** The observation's numbers against the lesson's own check. */
+async function checkObservation(page, l) {
+  const obs = await page.textContent('#lesson-panel .observation');
+  assert.match(obs, /\d/, `${l.id}: the observation has the student's numbers: ${obs}`);
+  assert.ok(!/NaN|undefined|-0\.0+\b/.test(obs), `${l.id}: ${obs}`);
+  if (l.id === 'arm-collision') assert.match(obs, /tip would read 0\.00 N/);
+  if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
+  // A claim is shown against its baseline: the same set-up without the lesson's term, with
+  // the student's own hand replayed or the same protocol.
+  if (l.baseline) {
+    assert.ok(obs.includes(`The same with ${l.baseline}`), `${l.id}: ${obs}`);
+    const data = await page.evaluate(() => ({ ...document.querySelector('#lesson-panel .observation').dataset }));
+    assert.ok(Number.isFinite(Number(data.value)) && data.unit, `${l.id}: ${JSON.stringify(data)}`);
+    // The lessons' own checks: the gain halves the student's force; α speeds the start.
+    if (l.id === 'constant-gain') assert.ok(Number(data.baseline) > 1.4 * Number(data.value), `${l.id}: ${JSON.stringify(data)}`);
+    if (l.id === 'inertia') assert.ok(Number(data.value) > 1.5 * Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
+    if (l.id === 'gravity-coulomb') assert.equal(data.baseline, undefined, 'without γ the weight does not move');
+    // The walker's drag sweeps the tip across the base-to-tip line past the arm's reach: the
+    // straightened arm swings and loads joint 1 more (the lesson's answer says so).
+    if (l.id === 'virtual-manipulator') assert.ok(Number(data.value) > Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
+  }
+  assert.match(await page.textContent('#lesson-panel .verdict'), /answer|predicted it/);
+}
+
+/**
+ * Walks every lesson, lesson i started from screen `SCREENS[(i + shift) % 3]`.
+ * @param {import('playwright-core').Page} page
+ * @param {boolean} touch
+ * @param {number} shift
+ * @param {string} size for the screenshots' names
+ */
+async function walkEveryLesson(page, touch, shift, size) {
+  const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
+  assert.ok(lessons.length >= 13);
+  await injectAxe(page);
+  const press = (sel) => (touch ? page.tap(sel) : page.click(sel));
+  for (const [i, l] of lessons.entries()) {
+    await openFrom(page, SCREENS[(i + shift) % 3], l.id, touch);
+    assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
+    await press('#lesson-panel input[name=prediction][value="1"]');
+    await press('#lesson-start');
+    const task = await page.textContent('#lesson-panel .task');
+    // The task and Check are on screen (on a phone: the strip at the bottom), and so is
+    // what the task is done on.
+    assert.ok(await inView(page, '#lesson-check'), `${l.id} at ${size}: Check in view`);
+    // Untouched, no lesson is done: 3 s of the run, then Check (an experiment to watch, at
+    // once: it is not over yet).
+    if (l.preset === null && !/^Watch/.test(task)) await page.waitForTimeout(3000);
+    await press('#lesson-check');
+    assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${l.id} was done untouched`);
+    assert.match(await page.textContent('#lesson-panel .lesson-status'), /^Not yet/, l.id);
+    await doTask(page, task, touch);
+    await checkUntilDone(page, l.id, touch);
+    await checkObservation(page, l);
+    assert.ok(await inView(page, '#lesson-panel .observation'), `${l.id} at ${size}: the result in view`);
+    if (l.id === 'feel-the-hand' || l.id === 'virtual-manipulator') await shot(page, `10-lesson-done-${l.id}-${size}`);
+    const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
+    assert.deepEqual(v, [], `axe on the finished lesson ${l.id} at ${size}`);
+  }
+  assert.equal(await page.textContent('#lesson-progress'), `${lessons.length} of ${lessons.length} done.`);
+  // The summary at the end, under the list: every prediction and result, open once all are done.
+  await press('#all-lessons');
+  assert.ok(await page.isVisible('#summary-list'), 'the summary is open');
+  assert.equal(await page.locator('#summary-list h3').count(), lessons.length);
+  assert.match(await page.textContent('#summary-count'), new RegExp(`${lessons.length} of ${lessons.length} done`));
+  return lessons;
+}
+
+test('every lesson at 1280×720 with the mouse and keys, each from another screen', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: PROJECTOR });
+  const lessons = await walkEveryLesson(page, false, 1, '1280x720');
+  // The results as a file to hand in.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#summary-save')]);
+  const text = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
+  assert.match(text, new RegExp(`${lessons.length} of ${lessons.length} lessons done`));
+  // Progress survives a reload; Reset all clears it and every setting.
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.locator('#lessons li[data-done="true"]').count(), lessons.length);
+  page.once('dialog', (d) => d.accept());
+  if (!(await page.isVisible('#reset-all'))) await page.click('#lessons-box > summary');
+  await page.click('#reset-all');
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.locator('#lessons li[data-done="true"]').count(), 0);
+  assert.equal(await page.getAttribute('#tab-intro', 'aria-pressed'), 'true', 'a fresh start opens on the Intro');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('every lesson on a 390×844 touch phone with a finger, each from another screen', async () => {
+  const { page, errors, context } = await openPhone();
+  await walkEveryLesson(page, true, 2, '390x844');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// From each screen, at each size: a lesson opens where its task is done, with the task, Check
+// and what the task needs in view (a winch lesson: the force cards and the weight; on a phone
+// also the small force plot).
+for (const [size, viewport, touch] of [['1280x720', PROJECTOR, false], ['390x844', PHONE, true]]) {
+  test(`every lesson opens its task's screen and panel from every screen at ${size}`, async () => {
+    const { page, errors, context } = touch ? await openPhone() : await openPage(browser, server.url, { viewport, screen: 'intro' });
+    const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
+    const press = (sel) => (touch ? page.tap(sel) : page.click(sel));
+    const target = { stability: '#stability-panel h2', estimators: '#estimators-panel h2', plots: '#velocity-plot' };
+    for (const screen of SCREENS) {
+      for (const l of lessons) {
+        await openFrom(page, screen, l.id, touch);
+        await press('#lesson-panel input[name=prediction][value="0"]');
+        await press('#lesson-start');
+        await page.waitForTimeout(150);
+        const shown = await page.evaluate(() => document.body.dataset.screen);
+        const where = `${l.id} from ${screen} at ${size}`;
+        if (l.screen === 'arm') assert.equal(shown, 'arm', where);
+        else if (l.panel) assert.equal(shown, 'winch', `${where}: its panel is on the Lab`);
+        else assert.notEqual(shown, 'arm', where);
+        assert.ok(await inView(page, '#lesson-check'), `${where}: Check in view`);
+        if (l.panel) assert.ok(await inView(page, target[l.panel]), `${where}: ${l.panel} in view`);
+        else if (l.screen === 'arm') assert.ok(await inView(page, '#arm-scene'), `${where}: the arm in view`);
+        else {
+          assert.ok(await inView(page, '#scene-panel .forces') && await inView(page, '#scene'), `${where}: the weight and the force cards in view`);
+          if (touch && !(await inView(page, '#torque-plot'))) {
+            const info = JSON.stringify(await page.evaluate(() => ({ y: window.scrollY, h: innerHeight, ...Object.fromEntries(['torque-plot', 'scene-panel', 'scene', 'controls', 'plots'].map((id) => [id, Math.round(document.getElementById(id).getBoundingClientRect().top)])), dock: document.querySelector('.lesson-dock').getBoundingClientRect().top })));
+            assert.fail(`${where}: the force plot in view: ${info}`);
+          }
+        }
+        if (touch && screen === 'intro' && l.id === 'feel-the-hand') await shot(page, '11-phone-lesson-started');
+        await press('#lesson-check');
+        assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${where}: done untouched`);
+      }
+    }
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+}
