@@ -161,6 +161,7 @@
  * @property {number[]} external
  * @property {number[]} detected
  * @property {string} apparent_mass
+ * @property {string} cue what the physics does that a student would not expect, or empty
  * @property {boolean} has_post
  * @property {number} time_s
  */

@@ -84,6 +84,8 @@ test('the keyboard pushes the tip and every arm preset runs, with the ellipse te
   assert.ok(Math.abs(ext[0]) > 0.1, `the key force loads joint 1: ${ext}`);
   for (const id of ['guiding-virtual', 'collision', 'apparent-mass']) {
     await page.selectOption('#arm-preset', id);
+    // Link 1 falling onto the post: the detector overshoots at the bump, and the cue says why.
+    if (id === 'collision') await page.waitForFunction(() => /^a bump/.test(document.getElementById('arm-cue').textContent), null, { timeout: 5_000 });
     await page.waitForTimeout(id === 'collision' ? 2500 : 500);
     await shot(page, `12-arm-${id}`);
     if (id === 'collision') {
@@ -92,7 +94,7 @@ test('the keyboard pushes the tip and every arm preset runs, with the ellipse te
       assert.ok(Math.abs(post[0]) > 0.3 && post[1] === 0, `post torques: ${post}`);
     }
   }
-  assert.match(await page.textContent('#apparent-mass'), /real .* kg × .* kg; assisted .* kg/);
+  assert.match(await page.textContent('#apparent-mass'), /hardest to easiest direction\): real .* kg to .* kg; assisted .* kg/);
   assert.deepEqual(errors, []);
   await context.close();
 });

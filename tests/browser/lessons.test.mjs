@@ -166,6 +166,8 @@ async function checkObservation(page, l) {
   assert.ok(!/NaN|undefined|-0\.0+\b/.test(obs), `${l.id}: ${obs}`);
   if (l.id === 'arm-collision') assert.match(obs, /tip would read 0\.00 N/);
   if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
+  // The third choice has its numbers too: the Kalman filter's quick step and its scatter.
+  if (l.id === 'which-detector') assert.match(obs, /the Kalman filter met 63 % of the paper's step after [\d.]+ ms .* scattered by [\d.]+ N/);
   // A claim is shown against its baseline: the same set-up without the lesson's term, with
   // the student's own hand replayed or the same protocol.
   if (l.baseline) {

@@ -84,6 +84,7 @@ export function renderArm(draw) {
     $('joint2-true').textContent = fmt(r.external[1]);
     $('joint2-detected').textContent = fmt(r.detected[1]);
     $('apparent-mass').textContent = r.apparent_mass;
+    if ($('arm-cue').textContent !== r.cue) $('arm-cue').textContent = r.cue;
   }
 }
 

@@ -21,6 +21,7 @@ use power_assist::error::ParamError;
 use power_assist::estimators::{self as est, ArenaScenario, Bank, EstimatorKind};
 use power_assist::identification::{self as ident, Excitation, Experiment};
 use power_assist::sensors::SensorParams;
+use power_assist_page::lessons::significant;
 use power_assist_page::settings::Settings;
 use power_assist_page::{canvas_arg, draw_chart, js, pixel_ratio, tap, text_arg, PLOT_DECIMATION};
 use power_assist_plot::{Chart, Series, Style};
@@ -183,8 +184,23 @@ fn arena_table_json_text(scenario: &str, settings_json: &str) -> Result<String, 
     let sc = ArenaScenario::from_id(scenario)
         .ok_or_else(|| js("scenario must be one of fig7a, drag, below-static, arm-collision"))?;
     let s = Settings::from_json(settings_json).map_err(js)?;
-    let t = est::table(sc, &s.estimator_settings(), s.loop_params().sensors).map_err(js)?;
-    Ok(table_json(&t))
+    let (es, sensors) = (s.estimator_settings(), s.loop_params().sensors);
+    let t = est::table(sc, &es, sensors).map_err(js)?;
+    // The lesson "Which detector beside people?" asks about the Kalman filter too, which
+    // only the winch has: its step and its rest, from the same settings, beside the arm's.
+    let observation = if sc == ArenaScenario::ArmCollision {
+        let step = est::table(ArenaScenario::Fig7aStep, &es, sensors).map_err(js)?;
+        let rest = est::table(ArenaScenario::Drag, &es, sensors).map_err(js)?;
+        let r = s.loop_params().winch.drum_radius_m;
+        Some(format!(
+            "{} {}",
+            detection_sentence(&t),
+            kalman_sentence(&step, &rest, r)
+        ))
+    } else {
+        None
+    };
+    Ok(table_json(&t, observation))
 }
 
 /// Identifies the page's rig (without its auxiliary weight) by the excitation (`multisine`
@@ -308,7 +324,7 @@ fn truth_of(x: &Experiment) -> [f64; 4] {
     })
 }
 
-fn table_json(t: &est::ArenaTable) -> String {
+fn table_json(t: &est::ArenaTable, observation: Option<String>) -> String {
     let rows: Vec<serde_json::Value> = t
         .rows
         .iter()
@@ -323,7 +339,7 @@ fn table_json(t: &est::ArenaTable) -> String {
     serde_json::json!({"scenario": t.scenario.id(), "title": t.scenario.title(),
         "applies": {"lag": t.applies[0], "noise": t.applies[1], "bias": t.applies[2], "detection": t.applies[3]},
         "threshold_nm": est::COLLISION_THRESHOLD_NM, "rows": rows,
-        "observation": (t.scenario == ArenaScenario::ArmCollision).then(|| detection_sentence(t))})
+        "observation": observation})
     .to_string()
 }
 
@@ -347,6 +363,36 @@ fn detection_sentence(t: &est::ArenaTable) -> String {
         ms("momentum-joint1"),
         ms("eq6-joint2"),
         ms("momentum-joint2")
+    )
+}
+
+/// The lesson's sentence for the Kalman filter, which only the winch has: its lag on the
+/// Fig. 7(a) step and its scatter at rest before the drag, beside eq. (5)'s and the momentum
+/// observer's, in N at the hand (drum radius `r`).
+fn kalman_sentence(step: &est::ArenaTable, rest: &est::ArenaTable, r: f64) -> String {
+    let find = |t: &est::ArenaTable,
+                id: &str,
+                f: fn(&est::Metrics) -> Option<f64>,
+                scale: f64,
+                unit: &str| {
+        t.rows
+            .iter()
+            .find(|row| row.id == id)
+            .and_then(|row| f(&row.metrics))
+            .map_or("?".to_string(), |v| {
+                format!("{} {unit}", significant(v * scale))
+            })
+    };
+    let lag = |id| find(step, id, |m| m.lag_63_s, 1e3, "ms");
+    let noise = |id| find(rest, id, |m| m.noise_rms_nm, 1.0 / r, "N");
+    format!(
+        "On the winch, the Kalman filter met 63 % of the paper's step after {} (eq. (5): {}, the momentum observer: {}), but at rest its reading scattered by {} (eq. (5): {}, the momentum observer: {}).",
+        lag("kalman"),
+        lag("eq5"),
+        lag("momentum"),
+        noise("kalman"),
+        noise("eq5"),
+        noise("momentum")
     )
 }
 
@@ -505,6 +551,18 @@ mod tests {
         .unwrap();
         let o = t["observation"].as_str().unwrap();
         assert!(o.contains("at joint 1") && o.contains(" ms"), "{o}");
+        // The Kalman filter, the lesson's third choice, with its numbers from the winch
+        // (at the defaults: 5.2 ms against 15.3 ms, and 0.132 N against 0.0512 N).
+        assert!(
+            o.contains(
+                "the Kalman filter met 63 % of the paper's step after 5.20 ms (eq. (5): 15.3 ms"
+            ) && o.contains("scattered by 0.132 N (eq. (5): 0.0512 N"),
+            "{o}"
+        );
+        assert!(
+            o.chars().count() <= 600,
+            "the page's note_detectors takes at most 600: {o}"
+        );
         let t: serde_json::Value = serde_json::from_str(
             &arena_table_json_text("fig7a", &SETTINGS())
                 .map_err(|_| ())

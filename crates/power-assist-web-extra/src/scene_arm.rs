@@ -47,6 +47,10 @@ enum Grip {
 }
 
 /// The arm simulator behind the page's second scene.
+/// A detected torque this far from the true one (N·m, at either joint) is worth a cue: the
+/// detector's noise at rest is a few hundredths.
+const ARM_SPIKE_NM: f64 = 0.5;
+
 #[wasm_bindgen]
 pub struct ArmLab {
     lp: ArmLoop,
@@ -335,8 +339,29 @@ impl ArmLab {
             "detected": s.detected.as_slice()[..n].to_vec(),
             "has_post": self.post.is_some(),
             "apparent_mass": self.apparent_mass_text(),
+            "cue": self.cue(),
         })
         .to_string()
+    }
+
+    /// What the physics is doing that a student would not expect, or empty: a detected torque
+    /// far from the true one in the last 0.3 s with nobody's hand on the arm. On a bump eq.
+    /// (6) subtracts M(θ) θ̈ with θ̈ through the 10 Hz filter, which smooths the sudden stop:
+    /// for a moment the detector reads a large torque no one applies (4.9 N·m against the
+    /// post's 0.41 N·m, link 1 falling onto the post).
+    fn cue(&self) -> &'static str {
+        let t = self.history.back().map_or(0.0, |s| s.t_s);
+        let off = self
+            .history
+            .iter()
+            .filter(|s| s.t_s >= t - 0.3)
+            .flat_map(|s| (0..2).map(move |j| (s.detected[j] - s.external[j]).abs()))
+            .fold(0.0, f64::max);
+        if matches!(self.grip, Grip::Free) && off > ARM_SPIKE_NM {
+            "a bump: the detector needs the acceleration, which its 10 Hz filter smooths, so the sudden stop reads for a moment as a large torque"
+        } else {
+            ""
+        }
     }
 
     /// Mean true and detected torques per joint over the last `seconds` of the plot history,
@@ -582,13 +607,17 @@ impl ArmLab {
                         format!("{} kg", power_assist_plot::sig3(m))
                     }
                 };
-                format!("{} × {}", kg(major_kg), kg(minor_kg))
+                format!("{} to {}", kg(major_kg), kg(minor_kg))
             }
             ApparentMass::Singular => {
                 "singular (the arm cannot move its tip in some direction)".into()
             }
         };
-        format!("tip apparent mass: real {}; assisted {}", f(real), f(virt))
+        format!(
+            "the tip feels as heavy as (hardest to easiest direction): real {}; assisted {}",
+            f(real),
+            f(virt)
+        )
     }
 
     /// The tip's position now.
@@ -811,6 +840,29 @@ mod tests {
     fn the_shipped_arm_is_the_models_two_link_arm() {
         let p: ArmParams = serde_json::from_str(TWO_LINK_JSON).unwrap();
         assert_eq!(p, ArmParams::two_link());
+    }
+
+    /// Link 1 falling onto the post with nobody touching: the detector overshoots at the
+    /// bump and the cue says why; guiding untouched never shows it.
+    #[test]
+    fn a_bump_is_cued_and_rest_is_not() {
+        let mut lab = ArmLab::build().unwrap();
+        lab.load_preset_id("collision").map_err(|_| ()).unwrap();
+        let mut bumped = 0;
+        for _ in 0..90 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            bumped += usize::from(lab.cue().starts_with("a bump"));
+        }
+        assert!(bumped > 0, "no frame of the fall showed the cue");
+        lab.advance(1.0).map_err(|_| ()).unwrap();
+        lab.advance(1.0).map_err(|_| ()).unwrap();
+        assert_eq!(lab.cue(), "", "resting on the post, the detector agrees");
+        let mut lab = ArmLab::build().unwrap();
+        lab.load_preset_id("guiding").map_err(|_| ()).unwrap();
+        for _ in 0..180 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            assert_eq!(lab.cue(), "");
+        }
     }
 
     #[test]
