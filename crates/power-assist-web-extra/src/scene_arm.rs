@@ -46,11 +46,11 @@ enum Grip {
     },
 }
 
-/// The arm simulator behind the page's second scene.
 /// A detected torque this far from the true one (N·m, at either joint) is worth a cue: the
 /// detector's noise at rest is a few hundredths.
 const ARM_SPIKE_NM: f64 = 0.5;
 
+/// The arm simulator behind the page's second scene.
 #[wasm_bindgen]
 pub struct ArmLab {
     lp: ArmLoop,
