@@ -197,12 +197,18 @@ async function walkEveryLesson(page, touch, shift, size) {
   assert.ok(lessons.length >= 13);
   await injectAxe(page);
   const press = (sel) => (touch ? page.tap(sel) : page.click(sel));
+  const axe = async (state) => {
+    const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
+    assert.deepEqual(v, [], `axe on ${state} at ${size}`);
+  };
   for (const [i, l] of lessons.entries()) {
     await openFrom(page, SCREENS[(i + shift) % 3], l.id, touch);
     assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
     await press('#lesson-panel input[name=prediction][value="1"]');
+    await axe(`the opened lesson ${l.id}`);
     await press('#lesson-start');
     const task = await page.textContent('#lesson-panel .task');
+    await axe(`the started lesson ${l.id}`);
     // The task and Check are on screen (on a phone: the strip at the bottom), and so is
     // what the task is done on.
     assert.ok(await inView(page, '#lesson-check'), `${l.id} at ${size}: Check in view`);
@@ -217,8 +223,7 @@ async function walkEveryLesson(page, touch, shift, size) {
     await checkObservation(page, l);
     assert.ok(await inView(page, '#lesson-panel .observation'), `${l.id} at ${size}: the result in view`);
     if (l.id === 'feel-the-hand' || l.id === 'virtual-manipulator') await shot(page, `10-lesson-done-${l.id}-${size}`);
-    const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
-    assert.deepEqual(v, [], `axe on the finished lesson ${l.id} at ${size}`);
+    await axe(`the finished lesson ${l.id}`);
   }
   assert.equal(await page.textContent('#lesson-progress'), `${lessons.length} of ${lessons.length} done.`);
   // The summary at the end, under the list: every prediction and result, open once all are done.

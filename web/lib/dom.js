@@ -143,6 +143,9 @@ export function showOutputs(root, show) {
 export function reveal(from, to = from) {
   const top = from.getBoundingClientRect().top;
   const bottom = to.getBoundingClientRect().bottom;
-  if (top >= 0 && bottom <= window.innerHeight) return;
+  // The task's strip, fixed at the bottom of the screen, covers what is under it.
+  const dock = document.querySelector('#lesson-panel .lesson-dock');
+  const limit = dock && !dock.contains(to) ? dock.getBoundingClientRect().top : window.innerHeight;
+  if (top >= 0 && bottom <= limit) return;
   from.scrollIntoView({ block: 'start' });
 }

@@ -235,7 +235,7 @@ pub const LESSONS: [Lesson; 13] = [
         explain: "At rest the friction can be anything up to its static level, so the detector cannot tell your push from friction and reports the smallest force that fits: zero. Every sensorless detector shares this.",
         equation: "eq. (3): at θ̇ = 0 the friction is static, |F_c| ≤ F_s",
         figure: "Sec. 2.1, the exception after eq. (4)",
-        now_try: "Switch γ back on: the same push now moves the weight, and the detector sees it.",
+        now_try: "Switch γ back on (the Intro's brush-friction switch, or γ under the Lab's Assist law): the same push now moves the weight, and the detector sees it.",
         baseline: None,
     },
     Lesson {
@@ -389,7 +389,7 @@ pub const LESSONS: [Lesson; 13] = [
         goal: Goal::DetectorsCompared {
             scenario: "arm-collision",
         },
-        explain: "Eq. (5) and eq. (6) need θ̈, which only the 10 Hz filter makes usable, so they wait for it. The momentum observer integrates the motor torque against the change of momentum instead: no θ̈, its own bandwidth K, and on an arm the coupling between the joints is in its model, so a bump on link 1 shows at joint 1 only. The Kalman filter is quick on a step but only as its noise model is right, and at its default it is the noisiest. None of them sees a push below static friction.",
+        explain: "Eq. (6) needs θ̈, which only the 10 Hz filter makes usable, and that filter starts slowly: on the arm, eq. (6) crosses the threshold several milliseconds after the momentum observer (your result gives both times). The momentum observer integrates the motor torque against the change of momentum instead: no θ̈, its own bandwidth K (a first-order lag, which answers at once), and the coupling between the joints is in its model, so a bump on link 1 shows at joint 1 only. The Kalman filter is quick on the winch's step only because its default drift makes it about 6 times wider: it pays with about 2.5 times the scatter, and tuned to the same lag it is no better. None of them sees a push below static friction.",
         equation: "r = K (p − ∫(T̂_m + Cᵀθ̇ − ĝ − F̂ + r) dt), p = M(θ) θ̇",
         figure: "beyond the paper: its Sec. 5, future work",
         now_try: "Run \"a push of half the static friction at rest\": every detector misses it by the whole push.",
@@ -412,12 +412,14 @@ pub const LESSONS: [Lesson; 13] = [
     },
     Lesson {
         id: "virtual-manipulator",
-        title: "The virtual manipulator: a lighter arm in your hand",
+        title: "The virtual manipulator: does a lighter arm feel lighter?",
         question: "The motors make the arm feel like one with 30 % of its link masses and less friction. Does the same drag load your hand less?",
-        choices: ["Yes, always: a lighter arm is always easier", "No: the motors add their own load", "It depends on the drag: at most a little less within reach, far more once the arm is pulled out straight"],
+        // Three answers as specific as each other (the right one alone was specific, and a
+        // student read the answer from that).
+        choices: ["Yes: about 70 % less on any drag, as the links weigh 30 %", "No: the motors' extra torque loads your hand more on any drag", "It depends on the drag: the same or a little less within reach, far more once the arm is pulled out straight"],
         answer: 2,
         setup: Setup::ArmPreset("guiding-virtual"),
-        task: "Drag the arm's tip 15 cm sideways (the arm reaches 70 cm: a fifth of that), then press Check.",
+        task: "Drag the arm's tip 15 cm sideways (the 10 cm bar under the arm shows the scale; the arm reaches 70 cm), then press Check.",
         goal: Goal::ArmTipMoved { metres: 0.15 },
         explain: "The motors supply the difference between the real arm's dynamics and those of a virtual arm with lighter links (α_l), less friction (β, γ) and the gravity you choose (δ_l); your hand meets only the virtual arm. In this model a drag within the arm's reach loads joint 1 about as much as plain guiding, or less: a slow sideways drag up to a third less (31 % at 0.05 m/s, 11 % at 0.4 m/s); a student's 15 cm drags came out even. A sweep that pulls the arm out straight, your hand beyond its 0.7 m reach, loads it more (0.65 against 0.20 N·m at 0.1 m/s): your hand can no longer damp the straightened arm's elbow swing, the friction compensation takes away its only damping, and the inertia compensation, seen through the 10 Hz filter's lag, makes it grow (joint 1 at up to 3 rad/s). Your result replays your own drag through both arms.",
         equation: "eq. (18): T_m = (Ĵ − J')θ̈ + (D̂ − D')θ̇θ̇ + (ĝ − g') + β F̂_b θ̇ + γ F̂_c",

@@ -541,6 +541,29 @@ mod tests {
         assert_ne!(a.design.hats.inertia_kg_m2, before.hats.inertia_kg_m2);
     }
 
+    /// The lesson's explanation of the Kalman filter, held to numbers: at its default drift it
+    /// is quick on the step and pays with over twice the scatter at rest; tuned to the
+    /// momentum observer's lag (a drift of 0.01 N·m/√s) it is no quieter than the observer.
+    #[test]
+    fn the_kalman_filter_is_quick_only_because_it_is_wider() {
+        let metric = |drift: f64, sc, id: &str, f: fn(&est::Metrics) -> Option<f64>| {
+            let s = Settings {
+                kalman_drift_nm_per_sqrt_s: drift,
+                ..Settings::default()
+            };
+            let t = est::table(sc, &s.estimator_settings(), s.loop_params().sensors).unwrap();
+            f(&t.rows.iter().find(|r| r.id == id).unwrap().metrics).unwrap()
+        };
+        let lag = |drift, id| metric(drift, ArenaScenario::Fig7aStep, id, |m| m.lag_63_s);
+        let noise = |drift, id| metric(drift, ArenaScenario::Drag, id, |m| m.noise_rms_nm);
+        let d = Settings::default().kalman_drift_nm_per_sqrt_s;
+        assert!(lag(d, "kalman") < 0.5 * lag(d, "momentum"));
+        assert!(noise(d, "kalman") > 2.0 * noise(d, "momentum"));
+        let (l, n) = (lag(0.01, "kalman"), noise(0.01, "kalman"));
+        assert!((l / lag(d, "momentum") - 1.0).abs() < 0.2, "{l}");
+        assert!(n > 0.9 * noise(d, "momentum"), "{n}");
+    }
+
     #[test]
     fn the_arm_table_carries_the_lessons_sentence() {
         let t: serde_json::Value = serde_json::from_str(

@@ -61,6 +61,8 @@ pub struct ArmLab {
     anchor_prev: Option<(Vector2<f64>, Vector2<f64>)>,
     /// The pointer's target at the end of the last frame (see [`frame_target`]).
     target_from: Option<Vector2<f64>>,
+    /// When the hand last let go (the plot history's clock): the cue reads only after it.
+    free_since_s: f64,
     history: VecDeque<ArmSample>,
     scale: (f64, f64, f64),
     /// The Estimators panel's feed (every control period, see [`power_assist_page::tap`]),
@@ -325,6 +327,7 @@ impl ArmLab {
         self.grip = Grip::Free;
         self.anchor_prev = None;
         self.target_from = None;
+        self.free_since_s = self.history.back().map_or(0.0, |s| s.t_s);
     }
 
     /// What the page shows as numbers, as JSON: per joint the true external torque
@@ -344,23 +347,32 @@ impl ArmLab {
         .to_string()
     }
 
-    /// What the physics is doing that a student would not expect, or empty: a detected torque
-    /// far from the true one in the last 0.3 s with nobody's hand on the arm. On a bump eq.
-    /// (6) subtracts M(θ) θ̈ with θ̈ through the 10 Hz filter, which smooths the sudden stop:
-    /// for a moment the detector reads a large torque no one applies (4.9 N·m against the
-    /// post's 0.41 N·m, link 1 falling onto the post).
+    /// What the physics is doing that a student would not expect, or empty: with nobody's
+    /// hand on the arm since at least the window's start (the last 0.3 s, from the release at
+    /// most), a detected torque more than [`ARM_SPIKE_NM`] from the true one at either joint.
+    /// Two cases, told apart by whether the post pushes in the window:
+    /// - a bump: the post's push lasts about 55 ms (a contact spring of 800 N·m/rad against
+    ///   0.27 kg·m²), and the detector sees it through the 10 Hz filter on θ̈ about 25 ms late
+    ///   and a fifth lower (4.9 N·m at 0.994 s against the true 6.3 N·m at 0.968 s);
+    /// - a swing after a release: the arm moves on, and M̂(θ̈_f − θ̈) reads as a torque no one
+    ///   applies (−4.6 N·m 20 ms after a 20 N push is let go).
     fn cue(&self) -> &'static str {
         let t = self.history.back().map_or(0.0, |s| s.t_s);
-        let off = self
-            .history
-            .iter()
-            .filter(|s| s.t_s >= t - 0.3)
+        // A release later than now is from before a reset, whose clock started again.
+        let from = (t - 0.3).max(if self.free_since_s > t {
+            0.0
+        } else {
+            self.free_since_s
+        });
+        let window = || self.history.iter().filter(move |s| s.t_s >= from);
+        let off = window()
             .flat_map(|s| (0..2).map(move |j| (s.detected[j] - s.external[j]).abs()))
             .fold(0.0, f64::max);
-        if matches!(self.grip, Grip::Free) && off > ARM_SPIKE_NM {
-            "a bump: the detector needs the acceleration, which its 10 Hz filter smooths, so the sudden stop reads for a moment as a large torque"
-        } else {
-            ""
+        let post = window().any(|s| s.external[0].abs() + s.external[1].abs() > 0.05);
+        match (matches!(self.grip, Grip::Free) && off > ARM_SPIKE_NM, post) {
+            (false, _) => "",
+            (true, true) => "a bump: the post's push lasts about 50 ms, and the detector sees it through its 10 Hz filter, late and lower, so it still reads the push after the link bounced off",
+            (true, false) => "the arm swings on after your hand let go: the detector needs the acceleration, which its 10 Hz filter delays, so it reads a torque no one applies",
         }
     }
 
@@ -419,6 +431,17 @@ impl ArmLab {
             8.0,
             h - 10.0,
         );
+        // A scale: the lessons ask for drags in centimetres (a student could not tell 15 cm).
+        let (x0, y0, bar) = (8.0, h - 34.0, 0.1 * k);
+        ctx.set_stroke_style_str("#333");
+        ctx.set_line_width(2.0);
+        ctx.begin_path();
+        ctx.move_to(x0, y0 - 6.0);
+        ctx.line_to(x0, y0);
+        ctx.line_to(x0 + bar, y0);
+        ctx.line_to(x0 + bar, y0 - 6.0);
+        ctx.stroke();
+        let _ = ctx.fill_text("10 cm", x0 + bar + 6.0, y0 + 4.0);
         let mid = self.px(self
             .arm()
             .point(&q, 0, 0.5 * self.arm().params().links[0].length_m));
@@ -585,6 +608,7 @@ impl ArmLab {
             grip: Grip::Free,
             anchor_prev: None,
             target_from: None,
+            free_since_s: 0.0,
             history: VecDeque::new(),
             scale: (520.0 / VIEW_M, 260.0, 156.0),
             tap: None,
@@ -863,6 +887,24 @@ mod tests {
             lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
             assert_eq!(lab.cue(), "");
         }
+        // A 20 N push held 0.5 s and let go: the arm swings on, and the detector reads a
+        // torque no one applies (the physicist's model: -4.6 N·m 20 ms after the release).
+        // While the push is on, and in the window's samples from before the release, no cue.
+        lab.push_key(1.0, 0.0, 20.0).map_err(|_| ()).unwrap();
+        for _ in 0..30 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            assert_eq!(lab.cue(), "", "a hand is on the arm");
+        }
+        lab.release();
+        let mut swung = 0;
+        for _ in 0..30 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            swung += usize::from(lab.cue().starts_with("the arm swings on"));
+        }
+        assert!(
+            swung > 0,
+            "no frame after the release showed the swing's cue"
+        );
     }
 
     #[test]

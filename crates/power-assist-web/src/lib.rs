@@ -86,7 +86,7 @@ const GHOST_N: f64 = 0.3;
 /// The wobble's cue: a 1 mm jump of the pointer's target gives at once 20 N·s/m × 1 mm over
 /// the anchor's 50 ms smoothing, 0.4 N, falling to the spring's 300 N/m × 1 mm = 0.3 N.
 const WOBBLE_CUE: &str =
-    "your force wobbles: your hand is a spring and a damper from the pointer to the weight, and each millimetre the pointer jumps is about 0.4 N";
+    "your force wobbles: the page pulls the weight through a springy link from your pointer, and each millimetre the pointer jumps is about 0.4 N";
 
 /// Ringing is called hunting only with this much inertia compensation and no hand on the
 /// weight (a jerky drag rings too, for other reasons); Fig. 9's is at 0.85 and above.

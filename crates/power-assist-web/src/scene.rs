@@ -335,7 +335,10 @@ fn draw_cue(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: Wei
             _ => lines.push(word.to_string()),
         }
     }
-    let top = (b.top + 0.5 * b.h - 10.0 * lines.len() as f64).max(74.0);
+    // Beside the weight, but below the drum's inset and its label (on a short scene, a
+    // phone's or a lesson's, the weight's middle is level with them and the cue covered them).
+    let (_, cy, rr) = drum_inset(cam);
+    let top = (b.top + 0.5 * b.h - 10.0 * lines.len() as f64).max(cy + rr + 46.0);
     ctx.set_fill_style_str("rgba(251, 250, 247, 0.92)");
     ctx.fill_rect(
         x - 4.0,
@@ -349,12 +352,17 @@ fn draw_cue(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: Wei
     }
 }
 
+/// Where the magnified drum is drawn: its centre and radius (CSS px). Top right, under the
+/// legend; its label ends 24 px below it.
+fn drum_inset(cam: &Camera) -> (f64, f64, f64) {
+    let k = cam.px_per_m;
+    let rr = 0.01 * k * 8.0_f64.max(40.0 / (0.01 * k));
+    (cam.width_px - 12.0 - rr, 84.0 + rr, rr)
+}
+
 /// Magnified drum (×8) with a spoke showing θ.
 fn draw_drum_inset(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
-    let k = cam.px_per_m;
-    // Top right, under the legend: clear of the weight and its cue, which stay mid-height.
-    let rr = 0.01 * k * 8.0_f64.max(40.0 / (0.01 * k));
-    let (cx, cy) = (cam.width_px - 12.0 - rr, 84.0 + rr);
+    let (cx, cy, rr) = drum_inset(cam);
     ctx.set_stroke_style_str("#555");
     ctx.set_line_width(2.0);
     ctx.begin_path();

@@ -269,7 +269,14 @@ impl Lab {
             ),
             _ => format!("At α = {:.2} the slowest mode does not swing yet (ζ = 1).", l.alpha),
         };
-        (l.alpha >= alpha - 1e-9, text)
+        let done = l.alpha >= alpha - 1e-9;
+        // Not yet: what is missing ("Not yet" alone left a student at 0.91 guessing).
+        let text = if done {
+            text
+        } else {
+            format!("{text} Raise α to {alpha:.2}.")
+        };
+        (done, text)
     }
 
     /// The mismatch lesson: done once the loop rings (the report's rule on the linear step

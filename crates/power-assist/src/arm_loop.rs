@@ -806,8 +806,9 @@ pub fn collision_load(params: &ArmLoopParams) -> Result<Load, ParamError> {
     })
 }
 
-/// Scenario (b): released from rest, link 1 falls onto a post at its middle and comes to
-/// rest on it. Nothing touches the tip.
+/// Scenario (b): released from rest, link 1 falls onto a post at its middle and bounces on
+/// it (five contacts of about 55 ms in 2 s: a stiff contact spring with little damping).
+/// Nothing touches the tip.
 pub fn collision() -> Result<Vec<ArmSample>, ParamError> {
     let params = ArmLoopParams::two_link(collision_law());
     let post = collision_load(&params)?;
