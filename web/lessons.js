@@ -170,7 +170,6 @@ function showStarted(l, prediction) {
   // estimators) is done on the Lab, whichever screen the lesson was started from: the Intro
   // runs the same winch but shows none of them.
   if (l.panel && app.screen !== 'winch') showScene('winch');
-  $('lesson-task').replaceChildren(...typeset(l.screen === 'arm' ? '' : l.task));
   if (l.standard_input) select('arena-scenario').value = l.standard_input; // the input its task names
   app.playing = true;
   current = { lesson: l, started: true };
@@ -224,9 +223,8 @@ function checkLesson() {
   const answer = l.choices[l.answer];
   const predicted = p[l.id].prediction;
   const verdict = predicted === answer ? `You predicted it: ${answer}.` : `The answer: ${answer} (you predicted: ${predicted}).`;
-  // The banner keeps its place (it emptied under the student's pointer before, and the scene
-  // jumped up by its height mid-drag).
-  if ($('lesson-task').textContent) $('lesson-task').textContent = `✓ ${l.title}: done. The result is in the lesson panel.`;
+  // (The task is in the strip, fixed at the bottom of the screen: a banner above the scene
+  // once emptied here under the student's pointer, and the weight jumped up by its height.)
   const observation = el('p', r.observation, 'observation');
   // The student's number and the baseline's, for a reader and the tests.
   if (r.value !== null) observation.dataset.value = String(r.value);
@@ -264,7 +262,6 @@ function closeLesson() {
   current = null;
   keepOpen();
   $('lesson-panel').replaceChildren();
-  $('lesson-task').textContent = '';
   placeLessons();
 }
 

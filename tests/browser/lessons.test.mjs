@@ -212,9 +212,14 @@ async function walkEveryLesson(page, touch, shift, size) {
     // The task and Check are on screen (on a phone: the strip at the bottom), and so is
     // what the task is done on.
     assert.ok(await inView(page, '#lesson-check'), `${l.id} at ${size}: Check in view`);
+    const dockHeight = () => page.evaluate(() => document.querySelector('#lesson-panel .lesson-dock').getBoundingClientRect().height);
+    const startHeight = await dockHeight();
     // Untouched, no lesson is done: 3 s of the run, then Check (an experiment to watch, at
     // once: it is not over yet).
     if (l.preset === null && !/^Watch/.test(task)) await page.waitForTimeout(3000);
+    // The strip keeps its height as its progress line changes: one that grew covered what
+    // the lesson had brought into view.
+    assert.equal(await dockHeight(), startHeight, `${l.id} at ${size}: the strip's height`);
     await press('#lesson-check');
     assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${l.id} was done untouched`);
     assert.match(await page.textContent('#lesson-panel .lesson-status'), /^Not yet/, l.id);
@@ -287,6 +292,7 @@ for (const [size, viewport, touch] of [['1280x720', PROJECTOR, false], ['390x844
         else if (l.screen === 'arm') assert.ok(await inView(page, '#arm-scene'), `${where}: the arm in view`);
         else {
           assert.ok(await inView(page, '#scene-panel .forces') && await inView(page, '#scene'), `${where}: the weight and the force cards in view`);
+          assert.ok(await inView(page, '#push-down'), `${where}: the push buttons in view (a task asks to hold one)`);
           if (touch && !(await inView(page, '#torque-plot'))) {
             const info = JSON.stringify(await page.evaluate(() => ({ y: window.scrollY, h: innerHeight, ...Object.fromEntries(['torque-plot', 'scene-panel', 'scene', 'controls', 'plots'].map((id) => [id, Math.round(document.getElementById(id).getBoundingClientRect().top)])), dock: document.querySelector('.lesson-dock').getBoundingClientRect().top })));
             assert.fail(`${where}: the force plot in view: ${info}`);

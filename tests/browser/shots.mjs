@@ -14,6 +14,13 @@ try {
     await page.waitForSelector('body[data-ready=true]');
     await page.waitForTimeout(600);
     await page.screenshot({ path: path.join(out, `intro-${size}.png`) });
+    // A lesson under way: its task strip, the weight and the force.
+    await page.click('#lessons li[data-lesson="blind-spot"] button');
+    await page.check('#lesson-panel input[name=prediction][value="1"]');
+    await page.click('#lesson-start');
+    await page.waitForTimeout(1500);
+    await page.screenshot({ path: path.join(out, `lesson-${size}.png`) });
+    await page.click('#all-lessons');
     await page.click('#tab-winch');
     await page.selectOption('#preset', 'fig7b');
     await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });

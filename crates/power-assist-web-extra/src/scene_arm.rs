@@ -482,7 +482,7 @@ impl ArmLab {
                 min_span: 0.01,
                 series: [
                     series("true (Jᵀ F)", false, 0),
-                    series("detected T̂_o", true, 2),
+                    series("detected T̂ₒ", true, 2),
                 ]
                 .into_iter()
                 .chain((!observer.points.is_empty()).then_some(observer))
