@@ -123,8 +123,9 @@ pub fn draw_poles<DB: DrawingBackend>(
     // crosses in its corners.
     let x_desc = match p.poles.iter().filter(|(x, y)| !inside(*x, *y)).count() {
         0 => "real part (1/s): left decays faster".to_string(),
-        1 => "real part (1/s): left decays faster; 1 fast mode off the chart, left".to_string(),
-        off => format!("real part (1/s): left decays faster; {off} fast modes off the chart, left"),
+        // Short enough for a phone's 356 px (the longer words were cut at "off the cha").
+        1 => "real part (1/s), left decays faster (+1 mode far left)".to_string(),
+        off => format!("real part (1/s), left decays faster (+{off} modes far left)"),
     };
     let mut ctx = axes(
         &titled,
@@ -170,11 +171,24 @@ fn draw_regions<DB: DrawingBackend>(
                 BAND_FILL.filled(),
             )))?;
         }
-        // Above the band, so that a label by a mode near the real axis does not meet it.
+        // Above the band, so that a label by a mode near the real axis does not meet it;
+        // below it when the circled mode's label would sit on it there (a mode ringing just
+        // above the band, 1.52 Hz, wrote its label over this one).
+        let line = font.get_size() * 1.2 / f64::from(ctx.plotting_area().dim_in_pixel().1.max(1))
+            * (y1 - y0);
+        let label_y = p
+            .dominant
+            .as_ref()
+            .map(|(_, y, _)| dominant_label_y(*y, (y0, y1)));
+        let (y, v) = if band_label_above(label_y, (lo, hi), line) {
+            (hi, VPos::Bottom)
+        } else {
+            (lo, VPos::Top)
+        };
         ctx.draw_series(std::iter::once(Text::new(
             format!("the paper's hunting, {}-{} Hz", sig3(lo), sig3(hi)),
-            (x0 + 0.02 * (x1 - x0), hi),
-            TextStyle::from(font.clone()).pos(Pos::new(HPos::Left, VPos::Bottom)),
+            (x0 + 0.02 * (x1 - x0), y),
+            TextStyle::from(font.clone()).pos(Pos::new(HPos::Left, v)),
         )))?;
     }
     // The stability boundary: the imaginary axis.
@@ -191,6 +205,18 @@ fn draw_regions<DB: DrawingBackend>(
             .pos(Pos::new(HPos::Left, VPos::Bottom)),
     )))?;
     Ok(())
+}
+
+/// Where the circled mode's label goes: a little above the mode (its text hangs below it).
+fn dominant_label_y(y: f64, (y0, y1): (f64, f64)) -> f64 {
+    y + 0.06 * (y1 - y0)
+}
+
+/// Whether the band's label goes above the band (else below): above unless the circled
+/// mode's label, from `label_y` down by a `line` (data units), would meet the band label's
+/// line above `hi`.
+fn band_label_above(label_y: Option<f64>, (_lo, hi): (f64, f64), line: f64) -> bool {
+    label_y.is_none_or(|t| t - line >= hi + line || t <= hi)
 }
 
 /// The dominant mode circled with its state, and the crossing labelled.
@@ -225,7 +251,7 @@ fn draw_pole_labels<DB: DrawingBackend>(
             let tx = (*x - 0.45 * (x1 - x0)).max(x0);
             ctx.draw_series(std::iter::once(Text::new(
                 text,
-                (tx, *y + 0.06 * (y1 - y0)),
+                (tx, dominant_label_y(*y, (y0, y1))),
                 font.clone().color(&color),
             )))?;
         }
@@ -613,6 +639,24 @@ pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>, stale: bool) -> M
 
 #[cfg(test)]
 mod tests {
+
+    /// The defect: a mode ringing at 1.52 Hz, just above the paper's 0.7-1.3 Hz band, wrote
+    /// its label over the band's (a student's phone: a plane of ±8 Hz, 280 px tall, where a
+    /// line of 16 px type is 1.1 Hz).
+    #[test]
+    fn the_bands_label_moves_below_when_the_modes_label_would_meet_it() {
+        let line = 1.1;
+        let at = |hz: f64| Some(dominant_label_y(hz, (-8.0, 8.0)));
+        let band = (0.7, 1.3);
+        assert!(
+            !band_label_above(at(1.52), band, line),
+            "just above the band"
+        );
+        assert!(!band_label_above(at(1.0), band, line), "in the band");
+        assert!(band_label_above(at(5.0), band, line), "far above");
+        assert!(band_label_above(at(0.0), band, line), "near the real axis");
+        assert!(band_label_above(None, band, line));
+    }
     use super::*;
 
     /// The defect: Fig. 7(b) and 8(b) sit at the same (α, β), and their two labels were drawn
