@@ -6,7 +6,7 @@
 import { Lab } from './pkg/power_assist_web.js';
 import { decode } from './boundary.js';
 import { $, download, el, plainButton, reveal, select, typeset } from './lib/dom.js';
-import { summaryEntries, summaryText } from './lib/format.js';
+import { runText, summaryEntries, summaryText } from './lib/format.js';
 import { readOpenLesson, readProgress } from './lib/stored.js';
 import { placeLessons, showScene } from './scenes.js';
 import { ensureArm, writeArmControls } from './screens/arm.js';
@@ -69,7 +69,7 @@ function renderSummary(p, done) {
   $('summary-list').replaceChildren(...entries.flatMap((e) => [
     el('h3', e.title),
     el('p', `You predicted: ${e.prediction ?? '(nothing)'}`),
-    ...(e.observation === null ? [el('p', 'Not done yet.')] : [el('p', `Your run: ${e.observation}`), el('p', `The answer: ${e.answer}`)]),
+    ...(e.observation === null ? [el('p', 'Not done yet.')] : [el('p', runText(e.observation, 'Your run')), el('p', `The answer: ${e.answer}`)]),
   ]));
   /** @type {HTMLButtonElement} */ ($('summary-save')).disabled = entries.length === 0;
   if (done === lessonList.length && lessonList.length > 0) /** @type {HTMLDetailsElement} */ ($('lesson-summary')).open = true;
@@ -186,7 +186,8 @@ function showStarted(l, prediction) {
   dock.append(el('p', l.task, 'task'), row);
   $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${prediction}`, 'note'), dock,
     wordsOf([l.question, l.task].join(' ')));
-  if (l.panel) reveal($(PANEL_TARGET[l.panel]));
+  if (l.panel === 'estimators') reveal(/** @type {Element} */ ($('arena-run').closest('fieldset'))); // its task: run the input
+  else if (l.panel) reveal($(PANEL_TARGET[l.panel]));
   else if (l.screen === 'arm') reveal($('arm-scene'));
   else reveal($('scene-panel'), $('scene')); // the force cards (sticky on a phone) at its top
 }

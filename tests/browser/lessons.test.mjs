@@ -275,7 +275,7 @@ for (const [size, viewport, touch] of [['1280x720', PROJECTOR, false], ['390x844
     const { page, errors, context } = touch ? await openPhone() : await openPage(browser, server.url, { viewport, screen: 'intro' });
     const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
     const press = (sel) => (touch ? page.tap(sel) : page.click(sel));
-    const target = { stability: '#stability-panel h2', estimators: '#estimators-panel h2', plots: '#velocity-plot' };
+    const target = { stability: '#stability-panel h2', estimators: '#arena-run', plots: '#velocity-plot' };
     for (const screen of SCREENS) {
       for (const l of lessons) {
         await openFrom(page, screen, l.id, touch);

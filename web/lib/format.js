@@ -150,6 +150,16 @@ export function summaryEntries(lessons, progress) {
 }
 
 /**
+ * A result under a heading, without saying it twice (an observation of a preset already
+ * begins "Your run:", which read "Your run: Your run:").
+ * @param {string} observation
+ * @param {string} heading
+ */
+export function runText(observation, heading) {
+  return /^Your run\b/.test(observation) ? observation : `${heading}: ${observation}`;
+}
+
+/**
  * The results as plain text, to save or hand in.
  * @param {SummaryEntry[]} entries
  * @param {number} total how many lessons there are
@@ -160,7 +170,7 @@ export function summaryText(entries, total) {
   for (const e of entries) {
     lines.push(e.title, `  I predicted: ${e.prediction ?? '(nothing)'}`);
     if (e.observation === null) lines.push('  not done yet');
-    else lines.push(`  My run: ${e.observation}`, `  The answer: ${e.answer}${e.prediction === e.answer ? ' (as I predicted)' : ''}`);
+    else lines.push(`  ${runText(e.observation, 'My run')}`, `  The answer: ${e.answer}${e.prediction === e.answer ? ' (as I predicted)' : ''}`);
     lines.push('');
   }
   return lines.join('\n');

@@ -118,12 +118,38 @@ fn measured(m: Measure, sc: &ex::Scenario, rec: &[Sample]) -> Option<(f64, &'sta
 /// The sentence that puts the two numbers side by side.
 pub(crate) fn sentence(b: &Baseline, c: &Compared) -> String {
     let unit = lessons::unit_text(c.unit);
+    // Both numbers, this run's first: the observation before it may state another quantity
+    // (the runaway's reads its acceleration; its comparison is the top speed, 92.9 against
+    // 28.0 rad/s, and a student saw an acceleration set against a speed).
+    let this = format!(" This run: {}{unit}.", lessons::significant(c.value));
     match c.baseline {
         Some(v) => format!(
-            " The same with {}: {}{unit}.",
+            "{this} The same with {}: {}{unit}.",
             b.what,
             lessons::significant(v)
         ),
-        None => format!(" The same with {}: the weight did not move.", b.what),
+        None => format!("{this} The same with {}: the weight did not move.", b.what),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The defect: the runaway's result set its acceleration (the observation's reading)
+    /// against the baseline's top speed; the sentence now states this run's compared value too.
+    #[test]
+    fn the_comparison_states_both_numbers() {
+        let l = lessons::lesson("viscous-runaway").unwrap();
+        let b = l.baseline.as_ref().unwrap();
+        let c = Compared {
+            value: 92.9,
+            baseline: Some(28.0),
+            unit: "rad/s",
+        };
+        let s = sentence(b, &c);
+        assert!(s.contains("This run: 92.9 rad/s.") && s.contains(": 28.0 rad/s."), "{s}");
+        let none = sentence(b, &Compared { baseline: None, ..c });
+        assert!(none.contains("This run: 92.9 rad/s.") && none.contains("did not move"), "{none}");
     }
 }

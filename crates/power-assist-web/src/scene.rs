@@ -338,7 +338,13 @@ fn draw_cue(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: Wei
     // Beside the weight, but below the drum's inset and its label (on a short scene, a
     // phone's or a lesson's, the weight's middle is level with them and the cue covered them).
     let (_, cy, rr) = drum_inset(cam);
-    let top = (b.top + 0.5 * b.h - 10.0 * lines.len() as f64).max(cy + rr + 46.0);
+    // And inside the scene: on a short one a long cue ran off its bottom edge; there it may
+    // cover the inset (it is drawn last, on its backing).
+    let lowest = cam.height_px - 20.0 * lines.len() as f64 + 8.0;
+    let top = (b.top + 0.5 * b.h - 10.0 * lines.len() as f64)
+        .max(cy + rr + 46.0)
+        .min(lowest)
+        .max(24.0);
     ctx.set_fill_style_str("rgba(251, 250, 247, 0.92)");
     ctx.fill_rect(
         x - 4.0,

@@ -103,6 +103,10 @@ test('the summary lists each lesson the student predicted or did, in order, with
   assert.match(t, /1 of 3 lessons done/);
   assert.match(t, /My run: You pulled 0\.20 m\.\n {2}The answer: y \(as I predicted\)/);
   assert.match(t, /C\n {2}I predicted: n\n {2}not done yet/);
+  // A preset's observation begins "Your run:" already: not said twice.
+  const preset = summaryText([{ title: 'P', prediction: 'a', answer: 'a', observation: 'Your run: 57.5 rad/s².' }], 1);
+  assert.match(preset, /\n {2}Your run: 57\.5/);
+  assert.ok(!/My run: Your run/.test(preset), preset);
   // A record named like an Object property is not a lesson's.
   assert.deepEqual(summaryEntries([{ id: 'toString', title: 'T', choices: ['a'], answer: 0 }], {}), []);
 });
