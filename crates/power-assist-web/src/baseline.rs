@@ -148,8 +148,20 @@ mod tests {
             unit: "rad/s",
         };
         let s = sentence(b, &c);
-        assert!(s.contains("This run: 92.9 rad/s.") && s.contains(": 28.0 rad/s."), "{s}");
-        let none = sentence(b, &Compared { baseline: None, ..c });
-        assert!(none.contains("This run: 92.9 rad/s.") && none.contains("did not move"), "{none}");
+        assert!(
+            s.contains("This run: 92.9 rad/s.") && s.contains(": 28.0 rad/s."),
+            "{s}"
+        );
+        let none = sentence(
+            b,
+            &Compared {
+                baseline: None,
+                ..c
+            },
+        );
+        assert!(
+            none.contains("This run: 92.9 rad/s.") && none.contains("did not move"),
+            "{none}"
+        );
     }
 }
