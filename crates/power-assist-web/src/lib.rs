@@ -730,8 +730,7 @@ impl Lab {
     fn cue(&self) -> &'static str {
         let s = self.lp.sample();
         let p = self.lp.params();
-        let r = p.winch.drum_radius_m;
-        let hand_n = (s.manual_torque_nm - p.winch.aux_weight_torque_nm()) / r;
+        let hand_n = self.hand_n(s);
         let moving = s.omega_meas_rad_s.abs() > 0.5;
         let (alpha, beta) = match p.law {
             power_assist::assist::AssistLaw::Variable(c) => (c.alpha, c.beta),
@@ -768,15 +767,7 @@ impl Lab {
     /// beyond [`WOBBLE_N`]): the spring between the pointer and the weight turns the pointer's
     /// uneven steps into force. `hand_n` is the force now, which the history may not hold yet.
     fn wobbling(&self, hand_n: f64) -> bool {
-        let p = self.lp.params();
-        let (r, aux) = (p.winch.drum_radius_m, p.winch.aux_weight_torque_nm());
-        let t = self.time_s();
-        let forces = self
-            .history
-            .iter()
-            .filter(|s| s.t_s >= t - 1.0)
-            .map(|s| (s.manual_torque_nm - aux) / r)
-            .chain([hand_n]);
+        let forces = self.recent(1.0).map(|s| self.hand_n(s)).chain([hand_n]);
         let mut side = 0.0_f64;
         let mut flips = 0;
         for f in forces.filter(|f| f.abs() > WOBBLE_N) {
@@ -792,13 +783,10 @@ impl Lab {
     /// than [`GHOST_N`] on average: the error of eq. 5's model (a wrong hat; a floor is cued
     /// before this) reads as a hand.
     fn ghost_reading(&self) -> bool {
-        let p = self.lp.params();
-        let (r, aux) = (p.winch.drum_radius_m, p.winch.aux_weight_torque_nm());
-        let t = self.time_s();
-        let tail = self.history.iter().filter(|s| s.t_s >= t - 0.5);
+        let r = self.lp.params().winch.drum_radius_m;
         let (mut n, mut sum, mut touched) = (0.0, 0.0, false);
-        for s in tail {
-            touched |= ((s.manual_torque_nm - aux) / r).abs() > 0.05;
+        for s in self.recent(0.5) {
+            touched |= self.hand_n(s).abs() > 0.05;
             sum += s.detected_manual_torque_nm / r;
             n += 1.0;
         }
@@ -808,14 +796,20 @@ impl Lab {
     /// The recorded velocity reverses at least 4 times by more than 2 rad/s in the last 2 s:
     /// the Fig. 9 criterion of visible ringing.
     fn hunting_now(&self) -> bool {
-        let t = self.time_s();
-        let tail: Vec<Sample> = self
-            .history
-            .iter()
-            .filter(|s| s.t_s >= t - 2.0)
-            .copied()
-            .collect();
+        let tail: Vec<Sample> = self.recent(2.0).copied().collect();
         ex::ringing(&tail).is_some()
+    }
+
+    /// The plots' history over the last `seconds` of the run: what the cues read.
+    fn recent(&self, seconds: f64) -> impl Iterator<Item = &Sample> + '_ {
+        let from = self.time_s() - seconds;
+        self.history.iter().filter(move |s| s.t_s >= from)
+    }
+
+    /// A sample's force at the hand (N, the auxiliary weight's pull taken out).
+    fn hand_n(&self, s: &Sample) -> f64 {
+        let p = self.lp.params();
+        (s.manual_torque_nm - p.winch.aux_weight_torque_nm()) / p.winch.drum_radius_m
     }
 
     fn build(settings: Settings) -> Result<Self, String> {
