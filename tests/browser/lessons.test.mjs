@@ -110,23 +110,29 @@ async function doTask(page, task, touch) {
       await page.waitForTimeout(400);
       await page.mouse.up();
     }
-  } else if (/Drag the arm's tip/.test(task)) {
+  } else if (/Catch it with your hand/.test(task)) {
+    // Caught and held a second, then let go (Check, pressed until done, waits out the 3 s).
+    if (touch) await touchHold(page, '#push-up', 1000);
+    else {
+      await grabWeight(page);
+      await page.waitForTimeout(1000);
+      await page.mouse.up();
+    }
+  } else if (/Grab the arm's tip and drag it/.test(task)) {
     const c = page.locator('#arm-scene');
     await c.scrollIntoViewIfNeeded();
     await page.waitForTimeout(300);
     const box = await c.boundingBox();
     const at = async (n) => Number(await c.getAttribute(`data-${n}`));
-    const [bx, by, tx, ty] = [await at('base-x'), await at('base-y'), await at('tip-x'), await at('tip-y')];
-    const len = Math.hypot(tx - bx, ty - by);
-    // Across the base-to-tip line, 180 CSS px on the projector's 520 px scene, as far in
-    // proportion on the phone's.
-    const reach = (180 * box.width) / 520;
-    const [dx, dy] = [(reach * (ty - by)) / len, (-reach * (tx - bx)) / len];
-    if (touch) await touchDrag(page, box.x + tx, box.y + ty, dx, dy);
+    const [tx, ty] = [await at('tip-x'), await at('tip-y')];
+    // 15 cm to the right, as the task says, within the arm's reach (the scene shows 1.7 m
+    // across its width), in 1.5 s, and held 0.4 s.
+    const dx = (0.155 * box.width) / 1.7;
+    if (touch) await touchDrag(page, box.x + tx, box.y + ty, dx, 0);
     else {
       await page.mouse.move(box.x + tx, box.y + ty);
       await page.mouse.down();
-      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(box.x + tx + (dx * i) / 60, box.y + ty + (dy * i) / 60); await page.waitForTimeout(25); }
+      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(box.x + tx + (dx * i) / 60, box.y + ty); await page.waitForTimeout(25); }
       await page.waitForTimeout(400);
       await page.mouse.up();
     }
@@ -171,16 +177,20 @@ async function checkObservation(page, l) {
   // A claim is shown against its baseline: the same set-up without the lesson's term, with
   // the student's own hand replayed or the same protocol.
   if (l.baseline) {
-    assert.ok(obs.includes(`The same with ${l.baseline}`), `${l.id}: ${obs}`);
+    // (The page typesets F̂_c as F̂ with a subscript c: its text has no underscore.)
+    assert.ok(obs.includes(`The same with ${l.baseline.replaceAll('_', '')}`), `${l.id}: ${obs}`);
     const data = await page.evaluate(() => ({ ...document.querySelector('#lesson-panel .observation').dataset }));
     assert.ok(Number.isFinite(Number(data.value)) && data.unit, `${l.id}: ${JSON.stringify(data)}`);
     // The lessons' own checks: the gain halves the student's force; α speeds the start.
     if (l.id === 'constant-gain') assert.ok(Number(data.baseline) > 1.4 * Number(data.value), `${l.id}: ${JSON.stringify(data)}`);
     if (l.id === 'inertia') assert.ok(Number(data.value) > 1.5 * Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
     if (l.id === 'gravity-coulomb') assert.equal(data.baseline, undefined, 'without γ the weight does not move');
-    // The walker's drag sweeps the tip across the base-to-tip line past the arm's reach: the
-    // straightened arm swings and loads joint 1 more (the lesson's answer says so).
-    if (l.id === 'virtual-manipulator') assert.ok(Number(data.value) > Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
+    // The wrong F̂_c reads as a hand of (F̂_c − F_c) / r = 0.49 N with nobody touching; the
+    // true one reads nothing.
+    if (l.id === 'wrong-hats') assert.ok(Number(data.value) > 0.3 && Number(data.baseline) < 0.05, `${l.id}: ${JSON.stringify(data)}`);
+    // The walker's drag is the task's, 15 cm sideways within the reach: the lighter virtual
+    // arm loads joint 1 less than plain guiding (the lesson's answer says so).
+    if (l.id === 'virtual-manipulator') assert.ok(Number(data.value) < Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
   }
   assert.match(await page.textContent('#lesson-panel .verdict'), /answer|predicted it/);
 }

@@ -23,6 +23,12 @@ pub enum Goal {
         /// Metres.
         metres: f64,
     },
+    /// The hand has been on the weight (at least [`LET_GO_HELD_S`]) and let go, and the
+    /// weight has run this long since with nobody's hand on it.
+    LetGo {
+        /// Seconds since the release.
+        watch_s: f64,
+    },
     /// The hand has pushed this long while the weight stayed put.
     PushAtRest {
         /// Seconds.
@@ -119,7 +125,14 @@ pub enum Measure {
     FirstReading,
     /// The fastest true speed of the run (a runaway has no final velocity to read).
     TopSpeed,
+    /// The detected force in the last second with nobody's hand on the weight (a
+    /// [`Goal::LetGo`] lesson, the student's hand replayed).
+    Untouched,
 }
+
+/// A [`Goal::LetGo`] task needs the hand on the weight this long (s) before it lets go: a
+/// task the student does, not one that completes untouched.
+pub const LET_GO_HELD_S: f64 = 0.3;
 
 /// `x` with `decimals` decimals and never a negative zero ("-0.00" reads "0.00").
 pub fn fixed(x: f64, decimals: usize) -> String {
@@ -171,6 +184,10 @@ fn gain_two(s: &mut Settings) {
 
 fn wrong_coulomb_hat(s: &mut Settings) {
     s.hat_fc = 0.5;
+}
+
+fn true_coulomb_hat(s: &mut Settings) {
+    s.hat_fc = 0.0;
 }
 
 fn free(_: &mut Settings) {}
@@ -336,17 +353,23 @@ pub const LESSONS: [Lesson; 13] = [
     Lesson {
         id: "wrong-hats",
         title: "What a wrong F̂_c does",
-        question: "The identified friction F̂_c is 50 % too high. What does the detector report while you pull?",
-        choices: ["Your true force", "More than your force", "Less than your force"],
+        question: "The identified Coulomb friction F̂_c is 50 % too high, and the motor cancels friction with it (γ = 1). What does the weight do when nobody holds it?",
+        choices: ["It stays where it is: friction holds it", "It moves off by itself, then keeps a steady speed", "It moves off by itself, faster and faster"],
         answer: 1,
         setup: Setup::Custom(wrong_coulomb_hat),
-        task: "Pull the weight down 20 cm and compare the arrows.",
-        goal: Goal::PullDown { metres: 0.2 },
-        explain: "The detector subtracts a model; a model term that is too large shows up in full in T̂_o (eq. 15's mismatch), and the γ compensation now pushes with the wrong friction too.",
+        task: "The weight may already be moving. Catch it with your hand (drag it, or hold a push button) for a moment, then let go and watch it for 3 s without touching; press Check.",
+        goal: Goal::LetGo { watch_s: 3.0 },
+        // The numbers (the model, untouched): 14.4 rad/s, 0.144 m/s at the cord, and 0.49 N
+        // detected; with the true F̂_c the weight stays put and the detector reads 0.
+        explain: "The motor pushes with γF̂_c = 1.5 F_c in the direction the weight last moved, more than the 1.2 F_c of static friction: the weight breaks away by itself. It speeds up until the uncompensated viscous friction takes the excess, F_b θ̇ = 0.5 F_c: about 14 rad/s, 0.14 m/s at the cord, a steady speed. The detector subtracts the same wrong model (eq. 15): its error, F̂_c − F_c = 0.5 F_c, reads in full as a hand, about 0.49 N with nobody touching. Your result replays your own hand with the true F̂_c: the weight stays where you leave it, and the detector reads nothing.",
         equation: "eq. (15): T̂_o − T_o = (Ĵ − J)θ̈ + (F̂_b − F_b)θ̇ + (F̂_c − F_c) + …",
         figure: "Sec. 3.2",
-        now_try: "In the Lab try a K̂_t error instead.",
-        baseline: None,
+        now_try: "In Sensors and identification set the F̂_c error to −50 %: the weight stays put, and your pull reads less than it is.",
+        baseline: Some(Baseline {
+            what: "the true F̂_c (the same hand)",
+            setup: BaselineSetup::Winch(true_coulomb_hat),
+            measure: Measure::Untouched,
+        }),
     },
     Lesson {
         id: "root-locus",
@@ -416,15 +439,19 @@ pub const LESSONS: [Lesson; 13] = [
         question: "The motors make the arm feel like one with 30 % of its link masses and less friction. Does the same drag load your hand less?",
         // Three answers as specific as each other (the right one alone was specific, and a
         // student read the answer from that).
-        choices: ["Yes: about 70 % less on any drag, as the links weigh 30 %", "No: the motors' extra torque loads your hand more on any drag", "It depends on the drag: the same or a little less within reach, far more once the arm is pulled out straight"],
+        choices: ["Yes, on any drag: about 70 % less, as the links weigh 30 %", "No, on any drag: the motors' extra torque loads your hand more", "Within its reach yes, by up to two-thirds (less on a quick flick); pulled out straight, no: far more"],
         answer: 2,
         setup: Setup::ArmPreset("guiding-virtual"),
-        task: "Drag the arm's tip 15 cm sideways (the 10 cm bar under the arm shows the scale; the arm reaches 70 cm), then press Check.",
+        task: "Grab the arm's tip and drag it 15 cm sideways in about a second (the 10 cm bar under the arm shows the scale; the arm reaches 70 cm), hold it there, then press Check.",
         goal: Goal::ArmTipMoved { metres: 0.15 },
-        explain: "The motors supply the difference between the real arm's dynamics and those of a virtual arm with lighter links (α_l), less friction (β, γ) and the gravity you choose (δ_l); your hand meets only the virtual arm. In this model a drag within the arm's reach loads joint 1 about as much as plain guiding, or less: a slow sideways drag up to a third less (31 % at 0.05 m/s, 11 % at 0.4 m/s); a student's 15 cm drags came out even. A sweep that pulls the arm out straight, your hand beyond its 0.7 m reach, loads it more (0.65 against 0.20 N·m at 0.1 m/s): your hand can no longer damp the straightened arm's elbow swing, the friction compensation takes away its only damping, and the inertia compensation, seen through the 10 Hz filter's lag, makes it grow (joint 1 at up to 3 rad/s). Your result replays your own drag through both arms.",
+        // The numbers: 15 cm drags of a smooth (minimum-jerk) hand in T s, then 1 s held,
+        // joint 1's RMS hand torque virtual / plain: T = 0.3: 0.80, 0.4: 0.52, 0.7: 0.34,
+        // 1: 0.33, 3: 0.42; 30 cm out past the reach in 0.5 s: 2.9 (11.9 against 4.1 N·m).
+        // An independent model (its own code) found the same within 3 % and the modes below.
+        explain: "The motors supply the difference between the real arm and a virtual one with 30 % of its link masses (α_l = 0.7), a fifth of its viscous friction (β = 0.8), no Coulomb friction (γ = 1) and its weight held (δ_l = 1). Within the reach, a smooth 15 cm drag of a second loads joint 1 a third as much as plain guiding; a quick or jerky one gains less (four-fifths on a smooth 0.3 s flick): the inertia compensation uses θ̈ through the 10 Hz filter, about 23 ms late, so at each sudden start your hand still pushes the whole inertia, and the late push makes the hand-and-arm swing ring. Pulled out straight, past the 0.7 m reach, the elbow swings sideways with almost nothing to damp it, and the late compensation feeds that swing (it grows e-fold every 0.3 s): a 30 cm pull loads joint 1 about 3 times more. Let go of a moving arm and it coasts on, slowing only over tens of seconds (its weight held, its friction compensated); it does not swing up by itself. Your result replays your own hand through both arms.",
         equation: "eq. (18): T_m = (Ĵ − J')θ̈ + (D̂ − D')θ̇θ̇ + (ĝ − g') + β F̂_b θ̇ + γ F̂_c",
         figure: "Sec. 3.2, eqs. (18)-(20)",
-        now_try: "Pick the guiding preset (gravity only) and drag again: feel the difference.",
+        now_try: "Press Start the task again and pull the tip out past the arm's reach: the light arm shakes. Then pick the guiding preset (gravity only) and do the same.",
         baseline: Some(Baseline {
             what: "plain guiding, the real arm's weight held only",
             setup: BaselineSetup::ArmPreset("guiding"),

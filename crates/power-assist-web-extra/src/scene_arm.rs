@@ -46,6 +46,13 @@ enum Grip {
     },
 }
 
+/// The arm canvas's scale and where the base is drawn, `(px per m, x, y)` for a `w` × `h`
+/// CSS px canvas: the base at the centre, so that the arm is on the canvas in every pose (at
+/// 30 % of the height, an arm that swung up left the canvas).
+fn layout(w: f64, h: f64) -> (f64, f64, f64) {
+    (w.min(h) / VIEW_M, 0.5 * w, 0.5 * h)
+}
+
 /// A detected torque this far from the true one (N·m, at either joint) is worth a cue: the
 /// detector's noise at rest is a few hundredths.
 const ARM_SPIKE_NM: f64 = 0.5;
@@ -73,6 +80,9 @@ pub struct ArmLab {
     /// The loads of every slice since the lesson started (the hand, the post), for its
     /// baseline's replay.
     load_log: Vec<(Vec<Load>, f64)>,
+    /// The tip's farthest distance from the base since the lesson started (m): a drag that
+    /// pulled the arm out straight is told so.
+    farthest_m: f64,
 }
 
 /// At most this many slices of loads are kept for a lesson's replay (minutes of play).
@@ -121,6 +131,7 @@ impl ArmLab {
         }
         self.lesson = Some((l, self.tip()));
         self.load_log.clear();
+        self.farthest_m = self.reach_now();
         Ok(())
     }
 
@@ -138,6 +149,7 @@ impl ArmLab {
             })?;
         self.lesson = Some((l, self.tip()));
         self.load_log.clear();
+        self.farthest_m = self.reach_now();
         Ok(())
     }
 
@@ -174,16 +186,39 @@ impl ArmLab {
             // Two numbers, both from the whole task's replay (the live one was a 5 s window,
             // and three numbers left the student unsure which two to compare).
             observation = format!(
-                "Your drag loaded joint 1 with {} N·m (RMS, the whole task) on the virtual arm. The same with {} (the same drag): {} N·m.",
+                "Your drag loaded joint 1 with {} N·m (RMS, the whole task) on the virtual arm. The same with {} (the same drag): {} N·m.{}",
                 lessons::significant(value),
                 b.what,
-                lessons::significant(base)
+                lessons::significant(base),
+                self.why_so(value, base)
             );
         }
         serde_json::json!({"id": l.id, "done": done, "observation": observation,
             "value": compared.map(|c| c.0), "baseline": compared.map(|c| c.1),
             "unit": compared.map(|_| "N·m")})
         .to_string()
+    }
+}
+
+impl ArmLab {
+    /// The sentence after the virtual arm's two numbers, from the student's own drag: pulled
+    /// out nearly straight (the tip past 95 % of the reach), within the reach and lighter
+    /// (below 60 %: a smooth drag of half a second or more), lighter by less (a quick or
+    /// jerky drag), or too quick to gain.
+    fn why_so(&self, value: f64, base: f64) -> String {
+        let reach: f64 = self.arm().params().links.iter().map(|l| l.length_m).sum();
+        if self.farthest_m > 0.95 * reach {
+            format!(" Your hand pulled the arm out nearly straight (its tip {} cm from the base, of the {:.0} cm it reaches): there the light arm's elbow swings with nothing to damp it, and it loads you more.", fixed(100.0 * self.farthest_m, 0), 100.0 * reach)
+        } else if value < 0.6 * base {
+            format!(
+                " Within its reach the lighter arm needed {} % of plain guiding's torque.",
+                fixed(100.0 * value / base, 0)
+            )
+        } else if value < base {
+            format!(" Within its reach the lighter arm needed {} % of plain guiding's torque: a quick or jerky drag gains less, as the inertia compensation comes about 23 ms late, through the 10 Hz filter.", fixed(100.0 * value / base, 0))
+        } else {
+            " Within its reach, but a drag this quick or jerky gains nothing: the inertia compensation comes about 23 ms late, through the 10 Hz filter.".into()
+        }
     }
 }
 
@@ -233,6 +268,7 @@ impl ArmLab {
             let loads = self.loads(h, 1.0 - left / dt_s);
             if self.lesson.is_some() && self.load_log.len() < LOAD_LOG_CAP {
                 self.load_log.push((loads.clone(), h));
+                self.farthest_m = self.farthest_m.max(self.reach_now());
             }
             let (hist, tap) = (&mut self.history, &mut self.tap);
             let period = self.lp.params().sensors.control_period_s;
@@ -407,8 +443,8 @@ impl ArmLab {
         let dpr = pixel_ratio(dpr)?;
         let canvas = &canvas_arg(canvas, "canvas")?;
         let (w, h) = css_size(canvas, dpr, "canvas")?;
-        let k = w.min(h) / VIEW_M;
-        self.scale = (k, 0.5 * w, 0.3 * h);
+        self.scale = layout(w, h);
+        let k = self.scale.0;
         let ctx = cleared(canvas, dpr, (w, h)).map_err(js)?;
         let q = self.lp.plant().state().q;
         let pts: Vec<(f64, f64)> = self
@@ -614,6 +650,7 @@ impl ArmLab {
             tap: None,
             observer_curve: Vec::new(),
             load_log: Vec::new(),
+            farthest_m: 0.0,
         })
     }
 
@@ -644,16 +681,36 @@ impl ArmLab {
         )
     }
 
-    /// The tip's position now.
     /// The logged loads replayed from the lesson's start through an arm with these settings:
-    /// joint 1's RMS external torque over the whole replay.
+    /// joint 1's RMS external torque over the whole replay. Each grip's hand path is replayed
+    /// from where the replayed link is when it grabs: after a release the two arms have moved
+    /// apart, and the logged anchor would have pulled the other arm from centimetres away
+    /// (a student who let go and grabbed again was compared with a hand no one had).
     fn replay_rms(&self, settings: &ArmSettings) -> Result<f64, String> {
         let mut lab = Self::build()?;
         lab.lp.set_law(settings.law()).map_err(|e| e.to_string())?;
         lab.lp.reset();
         let (mut sum, mut n) = (0.0_f64, 0.0_f64);
+        let mut shift: Option<Vector2<f64>> = None;
         for (loads, h) in &self.load_log {
-            lab.lp.step_recording(loads, *h, |s| {
+            let mut loads = loads.clone();
+            let mut held = false;
+            for load in &mut loads {
+                if let Load::Spring {
+                    link, s_m, anchor, ..
+                } = load
+                {
+                    held = true;
+                    let q = lab.lp.plant().state().q;
+                    let d =
+                        *shift.get_or_insert_with(|| lab.arm().point(&q, *link, *s_m) - *anchor);
+                    *anchor += d;
+                }
+            }
+            if !held {
+                shift = None;
+            }
+            lab.lp.step_recording(&loads, *h, |s| {
                 sum += s.external[0] * s.external[0];
                 n += 1.0;
             });
@@ -676,6 +733,13 @@ impl ArmLab {
         ))
     }
 
+    /// The tip's distance from the base now.
+    fn reach_now(&self) -> f64 {
+        let q = self.lp.plant().state().q;
+        let pts = self.arm().joint_positions(&q);
+        (pts[pts.len() - 1] - pts[0]).norm()
+    }
+
     fn tip(&self) -> Vector2<f64> {
         self.arm().tip(&self.lp.plant().state().q)
     }
@@ -695,10 +759,16 @@ impl ArmLab {
                 format!("Resting on the post, joint 1 felt {} N·m and its detector saw {} N·m; joint 2 felt {} N·m and saw {} N·m; a force sensor at the tip would read {} N.", fixed(e1, 2), fixed(d1, 2), fixed(e2, 2), fixed(d2, 2), fixed(tip_n, 2)),
             ),
             lessons::Goal::ArmTipMoved { metres } => {
+                // Within 5 mm, as the winch's pull: the hand's spring holds the tip a little
+                // short of the pointer.
+                let moved = (self.tip() - tip0).norm();
+                if moved < metres - 0.005 {
+                    return (false, format!("The tip is {} cm from where the task started, of the {:.0} cm.", fixed(100.0 * moved, 1), 100.0 * metres));
+                }
                 let all = self.history.len().max(1) as f64;
                 let rms = |i: usize| (self.history.iter().map(|s| s.external[i].powi(2)).sum::<f64>() / all).sqrt();
                 (
-                    (self.tip() - tip0).norm() >= metres,
+                    true,
                     format!("Guiding the lighter virtual arm, your hand loaded joint 1 with {} N·m and joint 2 with {} N·m (RMS).", fixed(rms(0), 2), fixed(rms(1), 2)),
                 )
             }
@@ -907,6 +977,25 @@ mod tests {
         );
     }
 
+    /// The defect: the base sat at 30 % of the canvas's height, and an arm that swung up
+    /// (it coasts on after a release) left the canvas. Every pose within the reach is on it,
+    /// at the projector's 520 px and a phone's 358 px.
+    #[test]
+    fn every_pose_of_the_arm_is_on_its_canvas() {
+        let lab = ArmLab::build().unwrap();
+        let reach: f64 = lab.arm().params().links.iter().map(|l| l.length_m).sum();
+        for side in [520.0, 358.0] {
+            let (k, x, y) = layout(side, side);
+            for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
+                let (px, py) = (x + k * reach * dx, y - k * reach * dy);
+                assert!(
+                    (0.0..=side).contains(&px) && (0.0..=side).contains(&py),
+                    "{side} px: ({px}, {py})"
+                );
+            }
+        }
+    }
+
     #[test]
     fn presets_load_and_run() {
         let mut lab = ArmLab::build().unwrap();
@@ -954,6 +1043,108 @@ mod tests {
         assert_eq!(r, again);
     }
 
+    /// The lesson's answer within the reach, with a smooth (minimum-jerk) hand: the tip drawn
+    /// 15 cm along +x in `seconds`, then held 1 s. The ratio of joint 1's RMS hand torque,
+    /// virtual to plain guiding, from an independent model (its own code, the same arm, law,
+    /// sensor chain and hand): 0.330 at 1 s and 0.801 at 0.3 s, which this model matched
+    /// within 3 %; asserted within 0.05 (the two models' smoothing of static friction and
+    /// their filters' discretisations differ).
+    #[test]
+    fn a_drag_within_reach_loads_joint_1_less_the_less_quick_it_is() {
+        const INDEPENDENT_RATIO_1_S: f64 = 0.330;
+        const INDEPENDENT_RATIO_0_3_S: f64 = 0.801;
+        let ratio = |seconds: f64| {
+            let mut lab = ArmLab::build().unwrap();
+            lab.load_preset_id("guiding-virtual")
+                .map_err(|_| ())
+                .unwrap();
+            lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
+            let from = lab.tip();
+            let l2 = lab.arm().params().links[1].length_m;
+            for k in 1..=((seconds + 1.0) * 60.0) as u32 {
+                let s = (f64::from(k) / 60.0 / seconds).min(1.0);
+                let d = 0.15 * s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+                lab.grip = Grip::Pointer {
+                    link: 1,
+                    s_m: l2,
+                    anchor: from + Vector2::new(d, 0.0),
+                    offset: Vector2::zeros(),
+                };
+                lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            }
+            let r: serde_json::Value = serde_json::from_str(&lab.lesson_result()).unwrap();
+            assert_eq!(r["done"], true, "{r}");
+            let text = r["observation"].as_str().unwrap().to_string();
+            (
+                r["value"].as_f64().unwrap() / r["baseline"].as_f64().unwrap(),
+                text,
+            )
+        };
+        let (slow, text) = ratio(1.0);
+        assert!(
+            (slow - INDEPENDENT_RATIO_1_S).abs() < 0.05,
+            "{slow}: {text}"
+        );
+        assert!(
+            text.contains("Within its reach the lighter arm needed 3"),
+            "{text}"
+        );
+        let (quick, text) = ratio(0.3);
+        assert!(
+            (quick - INDEPENDENT_RATIO_0_3_S).abs() < 0.05,
+            "{quick}: {text}"
+        );
+    }
+
+    /// The defect: a replay re-used the logged anchor of a second grip, and after a release
+    /// the replayed arms had moved apart, so the baseline's hand pulled its arm from
+    /// centimetres away. Scripted: a quick drag (10 cm in 0.4 s), let go for 1 s while both arms
+    /// coast apart, then the tip grabbed where it is and drawn 5 cm in 1 s and held. Replayed
+    /// from where each arm's tip is at the second grab, the virtual arm needs less than plain
+    /// guiding, as the lesson says of a drag within reach; with the logged anchors the
+    /// baseline's second grip started stretched, and joint 1's RMS said otherwise.
+    #[test]
+    fn a_second_grip_is_replayed_from_where_the_replayed_arm_is() {
+        let mut lab = ArmLab::build().unwrap();
+        lab.load_preset_id("guiding-virtual")
+            .map_err(|_| ())
+            .unwrap();
+        lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
+        let l2 = lab.arm().params().links[1].length_m;
+        let drag = |lab: &mut ArmLab, d: Vector2<f64>, seconds: f64, hold: f64| {
+            let from = lab.tip();
+            let frames = (seconds * 60.0) as u32;
+            for k in 1..=frames + (hold * 60.0) as u32 {
+                let s = (f64::from(k) / f64::from(frames)).min(1.0);
+                lab.grip = Grip::Pointer {
+                    link: 1,
+                    s_m: l2,
+                    anchor: from + d * (s * s * (3.0 - 2.0 * s)),
+                    offset: Vector2::zeros(),
+                };
+                lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            }
+        };
+        drag(&mut lab, Vector2::new(0.1, 0.0), 0.4, 0.0);
+        lab.release();
+        for _ in 0..60 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        drag(&mut lab, Vector2::new(0.05, 0.0), 1.0, 0.5);
+        let (value, baseline) = lab
+            .replayed_against(
+                &lessons::lesson("virtual-manipulator")
+                    .unwrap()
+                    .baseline
+                    .unwrap(),
+            )
+            .unwrap();
+        // 0.21 against 0.47 N·m when this was written (0.45); with the logged anchors the
+        // baseline read 3.1 N·m (0.065).
+        let ratio = value / baseline;
+        assert!((0.2..0.8).contains(&ratio), "{value} against {baseline}");
+    }
+
     /// The other half of the lesson's answer: a sweep that pulls the arm out straight (the tip
     /// drawn 0.55 m at 0.1 m/s across the base-to-tip line, ending 0.74 m from the base, past
     /// the 0.7 m reach, then held 0.4 s) loads joint 1 more on the virtual arm than on plain
@@ -961,8 +1152,9 @@ mod tests {
     /// times), and the arm swings (joint 1 past 2 rad/s), where plain guiding stays under
     /// 1 rad/s. An independent model found why: beyond the reach the hand cannot damp the
     /// straightened arm's elbow mode, friction compensation removes its only damping, and the
-    /// lagged inertia compensation makes it grow; within the reach the virtual arm loads the
-    /// hand less.
+    /// lagged inertia compensation makes it grow (linearised at the held straight pose: 2.34 Hz,
+    /// growing e-fold every 0.32 s; plain guiding's 1.58 Hz mode decays); within the reach the
+    /// virtual arm loads the hand less.
     #[test]
     fn a_sweep_out_of_reach_loads_joint_1_more_on_the_virtual_arm() {
         let sweep = |preset: &str| {
@@ -1001,6 +1193,14 @@ mod tests {
             r["baseline"].as_f64().unwrap(),
         );
         assert!(value > 1.5 * baseline, "{r}");
+        // The result tells the student why: the drag pulled the arm out straight.
+        assert!(
+            r["observation"]
+                .as_str()
+                .unwrap()
+                .contains("pulled the arm out nearly straight"),
+            "{r}"
+        );
         assert!(peak > 2.0, "the light arm swings: {peak} rad/s");
         let (_, guided) = sweep("guiding");
         assert!(guided < 1.0, "plain guiding: {guided} rad/s");

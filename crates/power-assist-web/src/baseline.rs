@@ -15,7 +15,7 @@ use crate::Lab;
 pub(crate) const HAND_LOG_CAP: usize = 200_000;
 
 /// A number measured in the student's run beside the same under the baseline.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub(crate) struct Compared {
     /// The student's run's value.
     pub value: f64,
@@ -23,6 +23,8 @@ pub(crate) struct Compared {
     pub baseline: Option<f64>,
     /// Its unit (`1` for a ratio).
     pub unit: &'static str,
+    /// A sentence after the two numbers, or none.
+    pub detail: Option<String>,
 }
 
 impl Lab {
@@ -69,6 +71,23 @@ impl Lab {
         Ok(moved.then(|| ex::hand_pull(&rec, r, aux).mean_n))
     }
 
+    /// The student's hand, replayed slice by slice through the baseline: the weight with
+    /// nobody's hand on it after the release, as [`untouched_after_release`] reads it.
+    pub(crate) fn replayed_untouched(
+        &self,
+        l: &Lesson,
+        b: &Baseline,
+    ) -> Result<ex::Untouched, String> {
+        let p = Self::baseline_settings(l, b)?.loop_params();
+        let r = p.winch.drum_radius_m;
+        let mut lp = ClosedLoop::new(p).map_err(|e| e.to_string())?;
+        let mut rec = Vec::new();
+        for &(hand, dt) in &self.hand_log {
+            lp.step_recording(hand, dt, |x| rec.push(*x));
+        }
+        Ok(untouched_after_release(&rec, r, &self.hand_log))
+    }
+
     /// The lesson's number beside its baseline's, once its goal holds; `None` for a lesson
     /// without a baseline.
     pub(crate) fn compared(&self, l: &Lesson) -> Option<Compared> {
@@ -81,6 +100,7 @@ impl Lab {
                     value,
                     baseline: Self::protocol_baseline(l, &b, id).ok()?,
                     unit,
+                    detail: None,
                 })
             }
             (_, lessons::Goal::PullDown { .. }) => {
@@ -94,11 +114,61 @@ impl Lab {
                     value: h.mean_n,
                     baseline: self.replayed_baseline(l, &b).ok()?,
                     unit: "N",
+                    detail: None,
+                })
+            }
+            (_, lessons::Goal::LetGo { .. }) => {
+                let r = self.lp.params().winch.drum_radius_m;
+                let u = untouched_after_release(&self.record(), r, &self.hand_log);
+                let base = self.replayed_untouched(l, &b).ok()?;
+                // Magnitudes: the weight runs off either way, in the direction it last moved.
+                Some(Compared {
+                    value: u.detected_n.abs(),
+                    baseline: Some(base.detected_n.abs()),
+                    unit: "N",
+                    detail: Some(if base.velocity_m_s.abs() < 0.001 {
+                        " With the true F̂_c the weight stayed where your hand left it.".into()
+                    } else {
+                        format!(
+                            " With the true F̂_c your hand left the weight moving at {} m/s.",
+                            lessons::significant(base.velocity_m_s.abs())
+                        )
+                    }),
                 })
             }
             _ => None,
         }
     }
+}
+
+/// The weight in the second from 1 s to 2 s after the hand last let go (the steady speed is
+/// reached within 10 % after 1 s: J / F_b = 0.43 s; before it, 2 s, the weight reaches a stop
+/// seldom), in a record of the lesson's `log`.
+pub(crate) fn untouched_after_release(
+    rec: &[Sample],
+    drum_radius_m: f64,
+    log: &[(Hand, f64)],
+) -> ex::Untouched {
+    let (_, free_s) = held_and_free_s(log);
+    let released = rec.last().map_or(0.0, |s| s.t_s) - free_s;
+    ex::untouched(rec, drum_radius_m, released + 1.0, released + 2.0)
+}
+
+/// How long the hand was on the weight in a lesson's log, and how long it has been off it
+/// since it last let go (0 while it holds), seconds.
+pub(crate) fn held_and_free_s(log: &[(Hand, f64)]) -> (f64, f64) {
+    let held = log
+        .iter()
+        .filter(|(h, _)| *h != Hand::Free)
+        .map(|(_, dt)| dt)
+        .sum();
+    let free = log
+        .iter()
+        .rev()
+        .take_while(|(h, _)| *h == Hand::Free)
+        .map(|(_, dt)| dt)
+        .sum();
+    (held, free)
 }
 
 /// A protocol's measure of a record, with its unit; `None` where the record has none.
@@ -112,6 +182,8 @@ fn measured(m: Measure, sc: &ex::Scenario, rec: &[Sample]) -> Option<(f64, &'sta
             let top = rec.iter().map(|x| x.omega_rad_s).fold(0.0, f64::max);
             Some((top, "rad/s"))
         }
+        // A hand's lesson, not a protocol's.
+        Measure::Untouched => None,
     }
 }
 
@@ -122,14 +194,16 @@ pub(crate) fn sentence(b: &Baseline, c: &Compared) -> String {
     // (the runaway's reads its acceleration; its comparison is the top speed, 92.9 against
     // 28.0 rad/s, and a student saw an acceleration set against a speed).
     let this = format!(" This run: {}{unit}.", lessons::significant(c.value));
-    match c.baseline {
+    let detail = c.detail.as_deref().unwrap_or("");
+    let both = match c.baseline {
         Some(v) => format!(
             "{this} The same with {}: {}{unit}.",
             b.what,
             lessons::significant(v)
         ),
         None => format!("{this} The same with {}: the weight did not move.", b.what),
-    }
+    };
+    both + detail
 }
 
 #[cfg(test)]
@@ -146,6 +220,7 @@ mod tests {
             value: 92.9,
             baseline: Some(28.0),
             unit: "rad/s",
+            detail: None,
         };
         let s = sentence(b, &c);
         assert!(
@@ -156,7 +231,7 @@ mod tests {
             b,
             &Compared {
                 baseline: None,
-                ..c
+                ..c.clone()
             },
         );
         assert!(

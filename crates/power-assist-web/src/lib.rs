@@ -264,12 +264,13 @@ impl Lab {
         } else {
             None
         };
-        if let (Some(c), Some(b)) = (compared, run.lesson.baseline) {
-            observation.push_str(&baseline::sentence(&b, &c));
+        if let (Some(c), Some(b)) = (&compared, run.lesson.baseline) {
+            observation.push_str(&baseline::sentence(&b, c));
         }
         serde_json::json!({"id": run.lesson.id, "done": done, "observation": observation,
-            "value": compared.map(|c| c.value), "baseline": compared.and_then(|c| c.baseline),
-            "unit": compared.map(|c| c.unit)})
+            "value": compared.as_ref().map(|c| c.value),
+            "baseline": compared.as_ref().and_then(|c| c.baseline),
+            "unit": compared.as_ref().map(|c| c.unit)})
         .to_string()
     }
 }
@@ -686,6 +687,7 @@ impl Lab {
                 };
                 (done, text)
             }
+            lessons::Goal::LetGo { watch_s } => self.observe_let_go(watch_s),
             lessons::Goal::PushAtRest { seconds } => {
                 let rec = self.record();
                 let h = ex::rest_push(&rec, r, aux, p.sensors.control_period_s);
@@ -804,6 +806,30 @@ impl Lab {
     fn recent(&self, seconds: f64) -> impl Iterator<Item = &Sample> + '_ {
         let from = self.time_s() - seconds;
         self.history.iter().filter(move |s| s.t_s >= from)
+    }
+
+    /// A [`lessons::Goal::LetGo`] task: done once the hand has been on the weight and then
+    /// off it for `watch_s`; the observation reads the last second, nobody touching.
+    fn observe_let_go(&self, watch_s: f64) -> (bool, String) {
+        let (held_s, free_s) = baseline::held_and_free_s(&self.hand_log);
+        if held_s < lessons::LET_GO_HELD_S {
+            return (
+                false,
+                "Catch the weight with your hand first: drag it, or hold a push button.".into(),
+            );
+        }
+        if free_s < watch_s {
+            let text = if free_s == 0.0 {
+                "Now let go, and watch the weight for 3 s without touching it.".to_string()
+            } else {
+                format!("Watching, nobody touching: {free_s:.1} of {watch_s:.0} s.")
+            };
+            return (false, text);
+        }
+        let r = self.lp.params().winch.drum_radius_m;
+        let u = baseline::untouched_after_release(&self.record(), r, &self.hand_log);
+        let way = |x: f64| if x >= 0.0 { "down" } else { "up" };
+        (true, format!("From 1 s to 2 s after you let go, with nobody's hand on it, the weight ran {} by itself at {} m/s, and the detector read {} N (pulling {}).", way(u.velocity_m_s), lessons::significant(u.velocity_m_s.abs()), lessons::significant(u.detected_n.abs()), way(u.detected_n)))
     }
 
     /// A sample's force at the hand (N, the auxiliary weight's pull taken out).
@@ -1429,17 +1455,78 @@ mod tests {
         let (done, text) = lab.observe(&LessonRun { lesson: l });
         assert!(done, "{text}");
 
-        let mut lab = Lab::build(Settings::default()).unwrap();
-        lab.start_lesson_text("wrong-hats").unwrap();
+        // The same pull lesson with F̂_c 50 % too high: the weight runs the 20 cm by itself.
+        let mut lab = Lab::build(Settings {
+            hat_fc: 0.5,
+            ..Settings::default()
+        })
+        .unwrap();
+        lab.lesson = Some(LessonRun { lesson: l });
         lab.advance(1.0).map_err(|_| ()).unwrap();
         lab.advance(1.0).map_err(|_| ()).unwrap();
         lab.advance(1.0).map_err(|_| ()).unwrap();
-        let l = lessons::lesson("wrong-hats").unwrap();
         let (done, text) = lab.observe(&LessonRun { lesson: l });
         assert!(!done, "untouched: {text}");
         assert!(
             text.contains("pull it yourself"),
             "the weight ran the 20 cm by itself: {text}"
         );
+    }
+
+    /// What a wrong F̂_c does, with a scripted hand (issue 23: the lesson completed untouched
+    /// and counted the runaway as the student's pull). F̂_c 50 % high and γ = 1: untouched,
+    /// the weight runs off by itself, and the task is not done; the hand catches it and holds
+    /// it 1 s, lets go, and 3 s later the weight runs at the steady speed where F_b θ̇ takes
+    /// the excess 0.5 F_c (0.5 · 0.981 N · 0.01 m / F_b = 13.8 rad/s, 0.138 m/s; the model's
+    /// D/A rounds γF̂_c up a little: asserted 0.12 to 0.16 m/s), and the detector reads
+    /// (F̂_c − F_c) / r = 0.49 N (within 0.1 N: the current monitor's ripple and the
+    /// filters). The same hand replayed with the true F̂_c: the weight stays put (under
+    /// 0.005 m/s) and the detector reads nothing (under 0.05 N).
+    #[test]
+    fn a_wrong_coulomb_hat_runs_the_weight_off_and_reads_as_a_hand() {
+        let mut lab = Lab::build(Settings::default()).unwrap();
+        lab.start_lesson_text("wrong-hats").unwrap();
+        let l = lessons::lesson("wrong-hats").unwrap();
+        for _ in 0..180 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        let (done, text) = lab.observe(&LessonRun { lesson: l });
+        assert!(!done, "untouched: {text}");
+        assert!(
+            lab.lp.plant().state().omega_rad_s > 5.0,
+            "it runs off by itself"
+        );
+        let held_at = lab.lp.plant().depth_m();
+        for _ in 0..60 {
+            lab.grip = Grip::Pointer {
+                anchor_depth_m: held_at,
+            };
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        lab.release();
+        for _ in 0..150 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        let (done, text) = lab.observe(&LessonRun { lesson: l });
+        assert!(!done, "2.5 s after the release: {text}");
+        for _ in 0..40 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+        }
+        let (done, text) = lab.observe(&LessonRun { lesson: l });
+        assert!(done, "{text}");
+        let r = lab.lp.params().winch.drum_radius_m;
+        let u = baseline::untouched_after_release(&lab.record(), r, &lab.hand_log);
+        // Either way: the weight runs off in the direction it last moved.
+        assert!((0.12..0.16).contains(&u.velocity_m_s.abs()), "{u:?}");
+        assert_eq!(u.velocity_m_s.signum(), u.detected_n.signum(), "{u:?}");
+        assert!(text.contains("by itself at 0.1"), "{text}");
+        let c = lab.compared(l).unwrap();
+        assert!((c.value - 0.49).abs() < 0.1, "{c:?}");
+        let base = c.baseline.unwrap();
+        assert!(base.abs() < 0.05, "{c:?}");
+        let b = l.baseline.unwrap();
+        let replayed = lab.replayed_untouched(l, &b).unwrap();
+        assert!(replayed.velocity_m_s.abs() < 0.005, "{replayed:?}");
+        assert_eq!(lab.compared(l), Some(c));
     }
 }

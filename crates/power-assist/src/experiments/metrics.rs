@@ -330,3 +330,32 @@ pub fn rest_push(
             / n,
     }
 }
+
+/// The weight with nobody's hand on it, over a window of a record: how fast it moved by
+/// itself and what the detector read (a model error reads as a hand, eq. 15).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Untouched {
+    /// Mean velocity at the cord, m/s (positive down).
+    pub velocity_m_s: f64,
+    /// Mean detected force T̂_o / r, N (positive down).
+    pub detected_n: f64,
+}
+
+/// The [`Untouched`] of a record's samples from `from_s` to `to_s` (the caller knows no hand
+/// was on the weight then).
+pub fn untouched(samples: &[Sample], drum_radius_m: f64, from_s: f64, to_s: f64) -> Untouched {
+    let window: Vec<&Sample> = samples
+        .iter()
+        .filter(|s| (from_s..=to_s).contains(&s.t_s))
+        .collect();
+    let n = window.len().max(1) as f64;
+    Untouched {
+        velocity_m_s: window.iter().map(|s| s.omega_rad_s).sum::<f64>() * drum_radius_m / n,
+        detected_n: window
+            .iter()
+            .map(|s| s.detected_manual_torque_nm)
+            .sum::<f64>()
+            / drum_radius_m
+            / n,
+    }
+}
