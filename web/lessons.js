@@ -134,6 +134,7 @@ function openLesson(l) {
   form.addEventListener('change', () => { start.disabled = false; });
   start.addEventListener('click', () => startLesson(l));
   const panel = $('lesson-panel');
+  $('lesson-dock-host').replaceChildren();
   panel.replaceChildren(el('h2', l.title), el('p', l.question, 'question'), form, start,
     wordsOf([l.question, ...l.choices, l.task].join(' ')));
   reveal(panel, start);
@@ -184,8 +185,10 @@ function showStarted(l, prediction) {
   const row = el('div', '', 'dock-row');
   row.append(check, el('p', 'Do the task, then press Check.', 'lesson-status'));
   dock.append(el('p', l.task, 'task'), row);
-  $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${prediction}`, 'note'), dock,
+  // The strip lives outside the Lessons box: a student who folds the box keeps the task.
+  $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${prediction}`, 'note'),
     wordsOf([l.question, l.task].join(' ')));
+  $('lesson-dock-host').replaceChildren(dock);
   if (l.panel === 'estimators') reveal(/** @type {Element} */ ($('arena-run').closest('fieldset'))); // its task: run the input
   else if (l.panel) reveal($(PANEL_TARGET[l.panel]));
   else if (l.screen === 'arm') reveal($('arm-scene'));
@@ -211,7 +214,7 @@ function checkLesson() {
   const now = lessonNow(true);
   if (!now) return;
   const { l, r } = now;
-  const status = document.querySelector('#lesson-panel .lesson-status');
+  const status = document.querySelector('.lesson-dock .lesson-status');
   if (!r.done) {
     if (status) status.replaceChildren(...typeset(`Not yet: ${r.observation}`));
     return;
@@ -231,6 +234,8 @@ function checkLesson() {
   if (r.value !== null) observation.dataset.value = String(r.value);
   if (r.baseline !== null) observation.dataset.baseline = String(r.baseline);
   if (r.unit !== null) observation.dataset.unit = r.unit;
+  $('lesson-dock-host').replaceChildren();
+  /** @type {HTMLDetailsElement} */ ($('lessons-box')).open = true; // a student may have folded it
   $('lesson-panel').replaceChildren(el('h2', `✓ ${l.title}`), observation,
     el('p', verdict, 'verdict'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
     el('p', `Now try: ${l.now_try}`, 'note'));
@@ -242,7 +247,7 @@ function checkLesson() {
 /** Every 30 frames: what the run shows so far, under the task (never the end of it). */
 export function updateLesson() {
   const now = lessonNow(false);
-  const status = /** @type {HTMLElement | null} */ (document.querySelector('#lesson-panel .lesson-status'));
+  const status = /** @type {HTMLElement | null} */ (document.querySelector('.lesson-dock .lesson-status'));
   if (!now || !status) return;
   const text = now.r.done ? 'Done? Press Check.' : `So far: ${now.r.observation}`;
   // Written only when it changes (the typeset text is not the source text), and never over
@@ -263,14 +268,22 @@ function closeLesson() {
   current = null;
   keepOpen();
   $('lesson-panel').replaceChildren();
+  $('lesson-dock-host').replaceChildren();
   placeLessons();
 }
 
 export function wireLessons() {
   renderLessonList();
   $('all-lessons').addEventListener('click', closeLesson);
+  const name = /** @type {HTMLInputElement} */ ($('summary-name'));
+  name.value = stored(KEYS.name) ?? '';
+  name.addEventListener('input', () => store(KEYS.name, name.value));
   $('summary-save').addEventListener('click', () => download('power-assist-results.txt', 'text/plain',
-    summaryText(summaryEntries(lessonList, progress()), lessonList.length)));
+    summaryText(summaryEntries(lessonList, progress()), lessonList.length, {
+      name: name.value.trim(),
+      saved: new Date().toLocaleString(undefined, { dateStyle: 'medium', timeStyle: 'short' }),
+      build: $('build-label').textContent ?? '',
+    })));
 }
 
 /** After a reload: the lesson that was open opens again; a started task is taken up where the settings were saved (nothing is reset). */

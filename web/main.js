@@ -63,7 +63,9 @@ try {
   reportStorage();
   startClock({ advance: advanceShown, render: renderShown, busy: () => winchHand() || armHand(), every30: updateLesson });
   wireOffline();
-  Object.assign(window, { __lab: app.lab }); // for the end-to-end tests' measurements
+  // For the end-to-end tests' measurements, and their model time without a hand (the lesson
+  // walker's "10 s untouched" in model seconds, not wall-clock ones).
+  Object.assign(window, { __lab: app.lab, __shown: () => (app.scene === 'arm' ? app.armLab : app.lab) });
   document.body.dataset.ready = 'true';
 } catch (e) {
   bootFailed(e);

@@ -41,6 +41,7 @@ export function placeLessons() {
   const box = $('lessons-box');
   if (app.screen === 'intro' && !inLesson()) $('intro-switches').after(box);
   else $(app.screen === 'arm' ? 'arm-controls' : 'controls').prepend(box);
+  box.after($('lesson-dock-host')); // the task's strip, outside the box: folding it keeps the strip
 }
 
 /** The shown screen's model advanced by `dt` s: true when a preset's protocol ended. @param {number} dt */

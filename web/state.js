@@ -11,6 +11,7 @@ export const KEYS = {
   lessons: 'power-assist-lab.lessons',
   openLesson: 'power-assist-lab.lesson-open',
   visited: 'power-assist-lab.visited',
+  name: 'power-assist-lab.name',
 };
 
 // prefers-reduced-motion: nothing moves until the student presses Play (or drags).

@@ -62,7 +62,11 @@ export async function runFig7a(page) {
 }
 
 export async function shot(page, name) {
+  // A full-page screenshot scrolls the page (on a phone it left the weight 630 px above the
+  // screen for the drag after it): the student's scroll position is put back.
+  const y = await page.evaluate(() => window.scrollY);
   await page.screenshot({ path: path.join(ARTIFACTS, `${name}.png`), fullPage: true });
+  await page.evaluate((top) => window.scrollTo(0, top), y);
 }
 
 export const simTime = (page) => page.evaluate(() => window.__lab.time_s());

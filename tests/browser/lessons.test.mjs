@@ -1,7 +1,7 @@
 // Every lesson walked as a student would, at a projector's size with the mouse and the keys
 // and on a touch phone with a finger: predict, start, do the task, Check, see the observation
-// beside its baseline. Each lesson is started from another screen at each size, and every
-// lesson opens its task's screen and panel from each of the three screens.
+// beside its baseline. Three walks at each size start each lesson from each of the three
+// screens, and each start checks that its task's screen and panel are open and in view.
 // The defects these hold: lessons that completed untouched ("what a wrong F̂_c does" in 2 s,
 // the wrong term drove the weight down), "match the paper's hunting frequency" recording the
 // first in-range value the slider crossed, dead ends from the Intro (a task in a panel it does
@@ -69,7 +69,7 @@ async function tapSlider(page, selector, value) {
 const inView = (page, selector) => page.evaluate((sel) => {
   const e = document.querySelector(sel);
   const r = e?.getBoundingClientRect();
-  const dock = document.querySelector('#lesson-panel .lesson-dock');
+  const dock = document.querySelector('.lesson-dock');
   const bottom = dock && !dock.contains(e) ? dock.getBoundingClientRect().top : window.innerHeight;
   return Boolean(r) && r.height > 0 && r.top >= -1 && r.bottom <= bottom + 1;
 }, selector);
@@ -91,7 +91,7 @@ async function checkUntilDone(page, id, touch) {
     if (await page.locator(`#lessons li[data-lesson="${id}"][data-done="true"]`).count()) return;
     await page.waitForTimeout(500);
   }
-  assert.fail(`${id}: not done after its task: ${await page.textContent('#lesson-panel')}`);
+  assert.fail(`${id}: not done after its task: ${await page.textContent('#lesson-panel')} ${await page.textContent('.lesson-dock')}`);
 }
 
 /** The lesson's task, done as its text says, with the mouse and keys or with a finger. */
@@ -196,6 +196,33 @@ async function checkObservation(page, l) {
 }
 
 /**
+ * A started lesson is where its task is done, from whichever screen it was started, with the
+ * task, Check and what the task needs in view (a winch lesson: the force cards, the weight and
+ * the push buttons; on a phone also the small force plot).
+ */
+async function inViewAfterStart(page, l, screen, size, touch) {
+  const target = { stability: '#stability-panel h2', estimators: '#arena-run', plots: '#velocity-plot' };
+  await page.waitForTimeout(150);
+  const shown = await page.evaluate(() => document.body.dataset.screen);
+  const where = `${l.id} from ${screen} at ${size}`;
+  if (l.screen === 'arm') assert.equal(shown, 'arm', where);
+  else if (l.panel) assert.equal(shown, 'winch', `${where}: its panel is on the Lab`);
+  else assert.notEqual(shown, 'arm', where);
+  assert.ok(await inView(page, '#lesson-check'), `${where}: Check in view`);
+  if (l.panel) assert.ok(await inView(page, target[l.panel]), `${where}: ${l.panel} in view`);
+  else if (l.screen === 'arm') assert.ok(await inView(page, '#arm-scene'), `${where}: the arm in view`);
+  else {
+    assert.ok(await inView(page, '#scene-panel .forces') && await inView(page, '#scene'), `${where}: the weight and the force cards in view`);
+    assert.ok(await inView(page, '#push-down'), `${where}: the push buttons in view (a task asks to hold one)`);
+    if (touch && !(await inView(page, '#torque-plot'))) {
+      const info = JSON.stringify(await page.evaluate(() => ({ y: window.scrollY, h: innerHeight, ...Object.fromEntries(['torque-plot', 'scene-panel', 'scene', 'controls', 'plots'].map((id) => [id, Math.round(document.getElementById(id).getBoundingClientRect().top)])), dock: document.querySelector('.lesson-dock').getBoundingClientRect().top })));
+      assert.fail(`${where}: the force plot in view: ${info}`);
+    }
+  }
+  if (touch && screen === 'intro' && l.id === 'feel-the-hand') await shot(page, '11-phone-lesson-started');
+}
+
+/**
  * Walks every lesson, lesson i started from screen `SCREENS[(i + shift) % 3]`.
  * @param {import('playwright-core').Page} page
  * @param {boolean} touch
@@ -212,28 +239,38 @@ async function walkEveryLesson(page, touch, shift, size) {
     assert.deepEqual(v, [], `axe on ${state} at ${size}`);
   };
   for (const [i, l] of lessons.entries()) {
-    await openFrom(page, SCREENS[(i + shift) % 3], l.id, touch);
+    const screen = SCREENS[(i + shift) % 3];
+    await openFrom(page, screen, l.id, touch);
     assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
     await press('#lesson-panel input[name=prediction][value="1"]');
     await axe(`the opened lesson ${l.id}`);
     await press('#lesson-start');
-    const task = await page.textContent('#lesson-panel .task');
+    const task = await page.textContent('.lesson-dock .task');
     await axe(`the started lesson ${l.id}`);
     // The task and Check are on screen (on a phone: the strip at the bottom), and so is
     // what the task is done on.
     assert.ok(await inView(page, '#lesson-check'), `${l.id} at ${size}: Check in view`);
-    const dockHeight = () => page.evaluate(() => document.querySelector('#lesson-panel .lesson-dock').getBoundingClientRect().height);
+    const dockHeight = () => page.evaluate(() => document.querySelector('.lesson-dock').getBoundingClientRect().height);
     const startHeight = await dockHeight();
-    // Untouched, no lesson is done: 3 s of the run, then Check (an experiment to watch, at
-    // once: it is not over yet).
-    if (l.preset === null && !/^Watch/.test(task)) await page.waitForTimeout(3000);
+    await inViewAfterStart(page, l, screen, size, touch);
+    // Untouched, no lesson is done: 10 s of the model's time with no hand, then Check (an
+    // experiment to watch, at once: it is not over yet). The model is advanced through the
+    // page's handle, as fast as it runs: the frames that run meanwhile carry no hand either.
+    if (l.preset === null && !/^Watch/.test(task)) {
+      await page.evaluate(() => { const h = window.__shown(); for (let k = 0; k < 10; k += 1) h.advance(1); });
+      await page.waitForTimeout(100);
+    }
     // The strip keeps its height as its progress line changes: one that grew covered what
     // the lesson had brought into view.
     assert.equal(await dockHeight(), startHeight, `${l.id} at ${size}: the strip's height`);
     await press('#lesson-check');
     assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${l.id} was done untouched`);
-    assert.match(await page.textContent('#lesson-panel .lesson-status'), /^Not yet/, l.id);
+    assert.match(await page.textContent('.lesson-dock .lesson-status'), /^Not yet/, l.id);
     await doTask(page, task, touch);
+    // Folding the Lessons box keeps the task's strip (it lived inside the box and went with
+    // it), and the result opens the box again.
+    await press('#lessons-box > summary');
+    assert.ok(await inView(page, '#lesson-check'), `${l.id} at ${size}: Check in view with the Lessons box folded`);
     await checkUntilDone(page, l.id, touch);
     await checkObservation(page, l);
     assert.ok(await inView(page, '#lesson-panel .observation'), `${l.id} at ${size}: the result in view`);
@@ -249,70 +286,37 @@ async function walkEveryLesson(page, touch, shift, size) {
   return lessons;
 }
 
-test('every lesson at 1280×720 with the mouse and keys, each from another screen', async () => {
-  const { page, errors, context } = await openPage(browser, server.url, { viewport: PROJECTOR });
-  const lessons = await walkEveryLesson(page, false, 1, '1280x720');
-  // The results as a file to hand in.
-  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#summary-save')]);
-  const text = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
-  assert.match(text, new RegExp(`${lessons.length} of ${lessons.length} lessons done`));
-  // Progress survives a reload; Reset all clears it and every setting.
-  await page.reload();
-  await page.waitForSelector('body[data-ready=true]');
-  assert.equal(await page.locator('#lessons li[data-done="true"]').count(), lessons.length);
-  page.once('dialog', (d) => d.accept());
-  if (!(await page.isVisible('#reset-all'))) await page.click('#lessons-box > summary');
-  await page.click('#reset-all');
-  await page.waitForSelector('body[data-ready=true]');
-  assert.equal(await page.locator('#lessons li[data-done="true"]').count(), 0);
-  assert.equal(await page.getAttribute('#tab-intro', 'aria-pressed'), 'true', 'a fresh start opens on the Intro');
-  assert.deepEqual(errors, []);
-  await context.close();
-});
-
-test('every lesson on a 390×844 touch phone with a finger, each from another screen', async () => {
-  const { page, errors, context } = await openPhone();
-  await walkEveryLesson(page, true, 2, '390x844');
-  assert.deepEqual(errors, []);
-  await context.close();
-});
-
-// From each screen, at each size: a lesson opens where its task is done, with the task, Check
-// and what the task needs in view (a winch lesson: the force cards and the weight; on a phone
-// also the small force plot).
-for (const [size, viewport, touch] of [['1280x720', PROJECTOR, false], ['390x844', PHONE, true]]) {
-  test(`every lesson opens its task's screen and panel from every screen at ${size}`, async () => {
-    const { page, errors, context } = touch ? await openPhone() : await openPage(browser, server.url, { viewport, screen: 'intro' });
-    const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
-    const press = (sel) => (touch ? page.tap(sel) : page.click(sel));
-    const target = { stability: '#stability-panel h2', estimators: '#arena-run', plots: '#velocity-plot' };
-    for (const screen of SCREENS) {
-      for (const l of lessons) {
-        await openFrom(page, screen, l.id, touch);
-        await press('#lesson-panel input[name=prediction][value="0"]');
-        await press('#lesson-start');
-        await page.waitForTimeout(150);
-        const shown = await page.evaluate(() => document.body.dataset.screen);
-        const where = `${l.id} from ${screen} at ${size}`;
-        if (l.screen === 'arm') assert.equal(shown, 'arm', where);
-        else if (l.panel) assert.equal(shown, 'winch', `${where}: its panel is on the Lab`);
-        else assert.notEqual(shown, 'arm', where);
-        assert.ok(await inView(page, '#lesson-check'), `${where}: Check in view`);
-        if (l.panel) assert.ok(await inView(page, target[l.panel]), `${where}: ${l.panel} in view`);
-        else if (l.screen === 'arm') assert.ok(await inView(page, '#arm-scene'), `${where}: the arm in view`);
-        else {
-          assert.ok(await inView(page, '#scene-panel .forces') && await inView(page, '#scene'), `${where}: the weight and the force cards in view`);
-          assert.ok(await inView(page, '#push-down'), `${where}: the push buttons in view (a task asks to hold one)`);
-          if (touch && !(await inView(page, '#torque-plot'))) {
-            const info = JSON.stringify(await page.evaluate(() => ({ y: window.scrollY, h: innerHeight, ...Object.fromEntries(['torque-plot', 'scene-panel', 'scene', 'controls', 'plots'].map((id) => [id, Math.round(document.getElementById(id).getBoundingClientRect().top)])), dock: document.querySelector('.lesson-dock').getBoundingClientRect().top })));
-            assert.fail(`${where}: the force plot in view: ${info}`);
-          }
-        }
-        if (touch && screen === 'intro' && l.id === 'feel-the-hand') await shot(page, '11-phone-lesson-started');
-        await press('#lesson-check');
-        assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${where}: done untouched`);
-      }
+// Three walks at each size, lesson i started from screen (i + shift) mod 3: every lesson's
+// whole task from every screen, at both sizes.
+for (const shift of [0, 1, 2]) {
+  const from = SCREENS.map((_, i) => SCREENS[(i + shift) % 3]).join(', ');
+  test(`every lesson at 1280×720 with the mouse and keys, started from ${from}, …`, async () => {
+    const { page, errors, context } = await openPage(browser, server.url, { viewport: PROJECTOR });
+    const lessons = await walkEveryLesson(page, false, shift, '1280x720');
+    if (shift === 1) {
+      // The results as a file to hand in, with the student's name and the build.
+      await page.fill('#summary-name', 'A. Student');
+      const [download] = await Promise.all([page.waitForEvent('download'), page.click('#summary-save')]);
+      const text = await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString('utf8'));
+      assert.match(text, new RegExp(`${lessons.length} of ${lessons.length} lessons done\\)\\nName: A\\. Student\\nSaved: .+\\nBuild: Power Assist Lab`));
+      // Progress survives a reload; Reset all clears it and every setting.
+      await page.reload();
+      await page.waitForSelector('body[data-ready=true]');
+      assert.equal(await page.locator('#lessons li[data-done="true"]').count(), lessons.length);
+      page.once('dialog', (d) => d.accept());
+      if (!(await page.isVisible('#reset-all'))) await page.click('#lessons-box > summary');
+      await page.click('#reset-all');
+      await page.waitForSelector('body[data-ready=true]');
+      assert.equal(await page.locator('#lessons li[data-done="true"]').count(), 0);
+      assert.equal(await page.getAttribute('#tab-intro', 'aria-pressed'), 'true', 'a fresh start opens on the Intro');
     }
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+
+  test(`every lesson on a 390×844 touch phone with a finger, started from ${from}, …`, async () => {
+    const { page, errors, context } = await openPhone();
+    await walkEveryLesson(page, true, shift, '390x844');
     assert.deepEqual(errors, []);
     await context.close();
   });

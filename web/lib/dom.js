@@ -144,7 +144,7 @@ export function reveal(from, to = from) {
   const top = from.getBoundingClientRect().top;
   const bottom = to.getBoundingClientRect().bottom;
   // The task's strip, fixed at the bottom of the screen, covers what is under it.
-  const dock = document.querySelector('#lesson-panel .lesson-dock');
+  const dock = document.querySelector('.lesson-dock');
   const limit = dock && !dock.contains(to) ? dock.getBoundingClientRect().top : window.innerHeight;
   if (top >= 0 && bottom <= limit) return;
   from.scrollIntoView({ block: 'start' });

@@ -163,10 +163,17 @@ export function runText(observation, heading) {
  * The results as plain text, to save or hand in.
  * @param {SummaryEntry[]} entries
  * @param {number} total how many lessons there are
+ * @param {{ name?: string, saved?: string, build?: string }} [about] the student's name, when it
+ *   was saved and the page's build, each written when given
  */
-export function summaryText(entries, total) {
+export function summaryText(entries, total, about = {}) {
   const done = entries.filter((e) => e.observation !== null).length;
-  const lines = [`Power Assist Lab: my results (${done} of ${total} lessons done)`, ''];
+  const lines = [`Power Assist Lab: my results (${done} of ${total} lessons done)`];
+  // Who, when and which build: a record handed in says whose it is and what produced it.
+  if (about.name) lines.push(`Name: ${about.name}`);
+  if (about.saved) lines.push(`Saved: ${about.saved}`);
+  if (about.build) lines.push(`Build: ${about.build}`);
+  lines.push('');
   for (const e of entries) {
     lines.push(e.title, `  I predicted: ${e.prediction ?? '(nothing)'}`);
     if (e.observation === null) lines.push('  not done yet');

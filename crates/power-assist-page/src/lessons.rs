@@ -405,7 +405,7 @@ pub const LESSONS: [Lesson; 13] = [
         id: "which-detector",
         title: "Which detector beside people?",
         question: "A robot works beside people and must notice a bump at once, without a force sensor. Which detector would you put on it?",
-        choices: ["Eq. (5): the paper's, subtracting the model from the motor torque", "The momentum observer: no acceleration signal, and fast", "The Kalman filter: the quickest on a step"],
+        choices: ["The paper's, eq. (6) on an arm (eq. 5 on the winch): the model subtracted from the motor torque", "The momentum observer: no acceleration signal, and fast", "The Kalman filter: the quickest on a step"],
         answer: 1,
         setup: Setup::Custom(arena_start),
         task: "In the Estimators panel (the page brings it into view), run the standard input \"the arm: link 1 falls onto a post\".",
@@ -439,16 +439,18 @@ pub const LESSONS: [Lesson; 13] = [
         question: "The motors make the arm feel like one with 30 % of its link masses and less friction. Does the same drag load your hand less?",
         // Three answers as specific as each other (the right one alone was specific, and a
         // student read the answer from that).
-        choices: ["Yes, on any drag: about 70 % less, as the links weigh 30 %", "No, on any drag: the motors' extra torque loads your hand more", "Within its reach yes, by up to two-thirds (less on a quick flick); pulled out straight, no: far more"],
+        choices: ["Yes, on any drag: about 70 % less, as the links weigh 30 %", "No, on any drag: the motors' extra torque loads your hand more", "Within its reach yes: a third to a half of the effort; pulled out straight, no: more"],
         answer: 2,
         setup: Setup::ArmPreset("guiding-virtual"),
         task: "Grab the arm's tip and drag it 15 cm sideways in about a second (the 10 cm bar under the arm shows the scale; the arm reaches 70 cm), hold it there, then press Check.",
         goal: Goal::ArmTipMoved { metres: 0.15 },
         // The numbers: 15 cm drags of a smooth (minimum-jerk) hand in T s, then 1 s held,
-        // joint 1's RMS hand torque virtual / plain: T = 0.3: 0.80, 0.4: 0.52, 0.7: 0.34,
-        // 1: 0.33, 3: 0.42; 30 cm out past the reach in 0.5 s: 2.9 (11.9 against 4.1 N·m).
-        // An independent model (its own code) found the same within 3 % and the modes below.
-        explain: "The motors supply the difference between the real arm and a virtual one with 30 % of its link masses (α_l = 0.7), a fifth of its viscous friction (β = 0.8), no Coulomb friction (γ = 1) and its weight held (δ_l = 1). Within the reach, a smooth 15 cm drag of a second loads joint 1 a third as much as plain guiding; a quick or jerky one gains less (four-fifths on a smooth 0.3 s flick): the inertia compensation uses θ̈ through the 10 Hz filter, about 23 ms late, so at each sudden start your hand still pushes the whole inertia, and the late push makes the hand-and-arm swing ring. Pulled out straight, past the 0.7 m reach, the elbow swings sideways with almost nothing to damp it, and the late compensation feeds that swing (it grows e-fold every 0.3 s): a 30 cm pull loads joint 1 about 3 times more. Let go of a moving arm and it coasts on, slowing only over tens of seconds (its weight held, its friction compensated); it does not swing up by itself. Your result replays your own hand through both arms.",
+        // joint 1's hand effort (its torque smoothed above 2 Hz, RMS) virtual / plain: T = 0.3:
+        // 0.49, 0.5: 0.32, 1: 0.31, 2: 0.31; in whole-pixel steps about the same (0.31-0.48),
+        // where the unsmoothed RMS (0.80, 0.38, 0.33, 0.43) rose to 0.76 at 2 s: the steps
+        // ring the light arm; 30 cm out past the reach in 0.5 s: 1.53 (unsmoothed 2.88). An
+        // independent model (its own code) found all of these within 15 %, and the modes.
+        explain: "The motors supply the difference between the real arm and a virtual one with 30 % of its link masses (α_l = 0.7), a fifth of its viscous friction (β = 0.8), no Coulomb friction (γ = 1) and its weight held (δ_l = 1). Within the reach a 15 cm drag takes a third to a half of plain guiding's effort: a third for a drag of half a second or more, a half on a 0.3 s flick, as the inertia compensation uses θ̈ through the 10 Hz filter and comes about 23 ms late. Not the full 70 %: that late push also leaves the hand-and-arm swing lightly damped (ζ = 0.13 against 0.45), so the light arm rings at each of the pointer's pixel steps (your result smooths that ripple out of your effort). Pulled out straight, past the 0.7 m reach, the elbow swings sideways with almost nothing to damp it, and the late compensation feeds that swing (it grows e-fold every 0.3 s): a pull out past the reach takes about 1.5 times plain guiding's effort, and the arm shakes. Let go of a moving arm and it coasts on, slowing only over tens of seconds (its weight held, its friction compensated); it does not swing up by itself. Your result replays your own hand through both arms.",
         equation: "eq. (18): T_m = (Ĵ − J')θ̈ + (D̂ − D')θ̇θ̇ + (ĝ − g') + β F̂_b θ̇ + γ F̂_c",
         figure: "Sec. 3.2, eqs. (18)-(20)",
         now_try: "Press Start the task again and pull the tip out past the arm's reach: the light arm shakes. Then pick the guiding preset (gravity only) and do the same.",

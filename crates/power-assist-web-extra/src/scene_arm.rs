@@ -85,6 +85,19 @@ pub struct ArmLab {
     farthest_m: f64,
 }
 
+/// The virtual-manipulator lesson compares the hand's effort: joint 1's hand torque through
+/// a 2nd-order low-pass (two first-order stages) at this frequency, then its RMS. The pointer
+/// moves in whole CSS pixels (3.2 mm of the arm's plane at 1280×720, 4.7 mm on a phone), and
+/// each step rings the light arm's hand-and-arm swing (3.76 Hz, damping ratio 0.13 through the
+/// filter's lag, against plain guiding's 1.90 Hz, 0.45): on a slow drag that ripple, which no
+/// hand makes, outweighed the drag itself (a smooth 2 s drag, virtual / plain: 0.43
+/// unsmoothed, 0.76 in pixel steps; smoothed 0.31 and 0.39; a steady 0.1 m/s drag in pixel
+/// steps 0.81 and 0.41; a browser's uneven mouse events up to 1.1 unsmoothed). An independent
+/// model found the same within 15 % (0.40, 0.78-0.90, 0.32, 0.34-0.38). A drag of 0.3 s or
+/// longer has most of its force below 2 Hz; a 0.3 s flick's smoothed ratio (0.49) is lower
+/// than its unsmoothed one (0.80).
+const EFFORT_CUTOFF_HZ: f64 = 2.0;
+
 /// At most this many slices of loads are kept for a lesson's replay (minutes of play).
 const LOAD_LOG_CAP: usize = 100_000;
 
@@ -186,7 +199,7 @@ impl ArmLab {
             // Two numbers, both from the whole task's replay (the live one was a 5 s window,
             // and three numbers left the student unsure which two to compare).
             observation = format!(
-                "Your drag loaded joint 1 with {} N·m (RMS, the whole task) on the virtual arm. The same with {} (the same drag): {} N·m.{}",
+                "Your drag loaded joint 1 with {} N·m on the virtual arm (your effort: RMS over the whole task, its ripple above 2 Hz smoothed out). The same with {} (the same drag): {} N·m.{}",
                 lessons::significant(value),
                 b.what,
                 lessons::significant(base),
@@ -211,11 +224,11 @@ impl ArmLab {
             format!(" Your hand pulled the arm out nearly straight (its tip {} cm from the base, of the {:.0} cm it reaches): there the light arm's elbow swings with nothing to damp it, and it loads you more.", fixed(100.0 * self.farthest_m, 0), 100.0 * reach)
         } else if value < 0.6 * base {
             format!(
-                " Within its reach the lighter arm needed {} % of plain guiding's torque.",
+                " Within its reach the lighter arm needed {} % of plain guiding's effort.",
                 fixed(100.0 * value / base, 0)
             )
         } else if value < base {
-            format!(" Within its reach the lighter arm needed {} % of plain guiding's torque: a quick or jerky drag gains less, as the inertia compensation comes about 23 ms late, through the 10 Hz filter.", fixed(100.0 * value / base, 0))
+            format!(" Within its reach the lighter arm needed {} % of plain guiding's effort: a quick or jerky drag gains less, as the inertia compensation comes about 23 ms late, through the 10 Hz filter.", fixed(100.0 * value / base, 0))
         } else {
             " Within its reach, but a drag this quick or jerky gains nothing: the inertia compensation comes about 23 ms late, through the 10 Hz filter.".into()
         }
@@ -682,7 +695,8 @@ impl ArmLab {
     }
 
     /// The logged loads replayed from the lesson's start through an arm with these settings:
-    /// joint 1's RMS external torque over the whole replay. Each grip's hand path is replayed
+    /// joint 1's RMS hand torque over the whole replay, smoothed as the hand's effort (see
+    /// [`EFFORT_CUTOFF_HZ`]). Each grip's hand path is replayed
     /// from where the replayed link is when it grabs: after a release the two arms have moved
     /// apart, and the logged anchor would have pulled the other arm from centimetres away
     /// (a student who let go and grabbed again was compared with a hand no one had).
@@ -691,6 +705,15 @@ impl ArmLab {
         lab.lp.set_law(settings.law()).map_err(|e| e.to_string())?;
         lab.lp.reset();
         let (mut sum, mut n) = (0.0_f64, 0.0_f64);
+        // The hand's effort: joint 1's torque through two first-order stages at
+        // EFFORT_CUTOFF_HZ, exact for the control period.
+        let a = 1.0
+            - (-2.0
+                * std::f64::consts::PI
+                * EFFORT_CUTOFF_HZ
+                * lab.lp.params().sensors.control_period_s)
+                .exp();
+        let (mut y1, mut y2) = (0.0_f64, 0.0_f64);
         let mut shift: Option<Vector2<f64>> = None;
         for (loads, h) in &self.load_log {
             let mut loads = loads.clone();
@@ -711,7 +734,9 @@ impl ArmLab {
                 shift = None;
             }
             lab.lp.step_recording(&loads, *h, |s| {
-                sum += s.external[0] * s.external[0];
+                y1 += a * (s.external[0] - y1);
+                y2 += a * (y1 - y2);
+                sum += y2 * y2;
                 n += 1.0;
             });
         }
@@ -1007,11 +1032,13 @@ mod tests {
         }
     }
 
-    /// The virtual-manipulator lesson's claim, with a scripted hand: the tip dragged 0.15 m
-    /// sideways at 0.1 m/s. Replayed through the virtual arm and through plain guiding, the
-    /// same drag loads joint 1 about a fifth less (0.154 against 0.196 N·m RMS when this was
-    /// written; asserted: at least 10 % less). The lesson had claimed "much less, all the way"
-    /// and shown no baseline; a student's own drags found no difference (see the next test).
+    /// The virtual-manipulator lesson's claim, with a scripted hand as the page's pointer
+    /// moves: the tip dragged 0.15 m sideways at 0.1 m/s in whole CSS pixels (3.2 mm steps at
+    /// 1280×720). Replayed through the virtual arm and through plain guiding, the same drag
+    /// takes about two-fifths of the effort (0.41 when this was written; asserted: below 0.6,
+    /// the lesson's "a third to a half"). The defect: the unsmoothed RMS counted the ripple
+    /// each pixel step rings out of the light arm, and put the two arms near even (0.81 here,
+    /// up to 1.15 on a 2 s drag), as students' drags found.
     #[test]
     fn the_same_drag_loads_joint_1_less_on_the_virtual_arm() {
         let mut lab = ArmLab::build().unwrap();
@@ -1021,12 +1048,13 @@ mod tests {
         lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
         let tip = lab.tip();
         let l2 = lab.arm().params().links[1].length_m;
+        let pixel = VIEW_M / 520.0;
         for k in 0..120 {
             let d = (0.1 * f64::from(k) / 60.0).min(0.16);
             lab.grip = Grip::Pointer {
                 link: 1,
                 s_m: l2,
-                anchor: tip + Vector2::new(d, 0.0),
+                anchor: tip + Vector2::new((d / pixel).round() * pixel, 0.0),
                 offset: Vector2::zeros(),
             };
             lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
@@ -1037,22 +1065,23 @@ mod tests {
             r["value"].as_f64().unwrap(),
             r["baseline"].as_f64().unwrap(),
         );
-        assert!(value < 0.9 * baseline, "{r}");
+        assert!(value < 0.6 * baseline, "{r}");
         // The replay is deterministic: asked again, the same numbers.
         let again: serde_json::Value = serde_json::from_str(&lab.lesson_result()).unwrap();
         assert_eq!(r, again);
     }
 
     /// The lesson's answer within the reach, with a smooth (minimum-jerk) hand: the tip drawn
-    /// 15 cm along +x in `seconds`, then held 1 s. The ratio of joint 1's RMS hand torque,
-    /// virtual to plain guiding, from an independent model (its own code, the same arm, law,
-    /// sensor chain and hand): 0.330 at 1 s and 0.801 at 0.3 s, which this model matched
-    /// within 3 %; asserted within 0.05 (the two models' smoothing of static friction and
-    /// their filters' discretisations differ).
+    /// 15 cm along +x in `seconds`, then held 1 s. The ratio of the hand's effort (see
+    /// [`EFFORT_CUTOFF_HZ`]), virtual to plain guiding, from an independent model (its own
+    /// code, the same arm, law, sensor chain and hand): 0.31 at 1 s and 0.49 at 0.3 s (0.308
+    /// and 0.488 here when this was written); asserted within 0.05 (the two models' smoothing
+    /// of static friction and their filters' discretisations differ). The lesson's answer,
+    /// "a third to a half", is this band.
     #[test]
     fn a_drag_within_reach_loads_joint_1_less_the_less_quick_it_is() {
-        const INDEPENDENT_RATIO_1_S: f64 = 0.330;
-        const INDEPENDENT_RATIO_0_3_S: f64 = 0.801;
+        const INDEPENDENT_RATIO_1_S: f64 = 0.31;
+        const INDEPENDENT_RATIO_0_3_S: f64 = 0.49;
         let ratio = |seconds: f64| {
             let mut lab = ArmLab::build().unwrap();
             lab.load_preset_id("guiding-virtual")
@@ -1147,9 +1176,9 @@ mod tests {
 
     /// The other half of the lesson's answer: a sweep that pulls the arm out straight (the tip
     /// drawn 0.55 m at 0.1 m/s across the base-to-tip line, ending 0.74 m from the base, past
-    /// the 0.7 m reach, then held 0.4 s) loads joint 1 more on the virtual arm than on plain
-    /// guiding (0.65 against 0.20 N·m RMS when this was written; asserted: more than 1.5
-    /// times), and the arm swings (joint 1 past 2 rad/s), where plain guiding stays under
+    /// the 0.7 m reach, then held 0.4 s) takes more effort on the virtual arm than on plain
+    /// guiding (0.238 against 0.142 N·m smoothed, 0.65 against 0.20 unsmoothed, when this was
+    /// written; asserted: more than 1.5 times), and the arm swings (joint 1 past 2 rad/s), where plain guiding stays under
     /// 1 rad/s. An independent model found why: beyond the reach the hand cannot damp the
     /// straightened arm's elbow mode, friction compensation removes its only damping, and the
     /// lagged inertia compensation makes it grow (linearised at the held straight pose: 2.34 Hz,

@@ -107,6 +107,10 @@ test('the summary lists each lesson the student predicted or did, in order, with
   const preset = summaryText([{ title: 'P', prediction: 'a', answer: 'a', observation: 'Your run: 57.5 rad/s².' }], 1);
   assert.match(preset, /\n {2}Your run: 57\.5/);
   assert.ok(!/My run: Your run/.test(preset), preset);
+  // The record handed in says whose it is, when it was saved and which build made it.
+  const signed = summaryText(e, 3, { name: 'A. Student', saved: '20 Dec 2026, 22:40', build: 'Power Assist Lab 0.1.0+abc' });
+  assert.match(signed, /^Power Assist Lab: my results \(1 of 3 lessons done\)\nName: A\. Student\nSaved: 20 Dec 2026, 22:40\nBuild: Power Assist Lab 0\.1\.0\+abc\n\n/);
+  assert.ok(!/Name:/.test(t), 'no name line without a name');
   // A record named like an Object property is not a lesson's.
   assert.deepEqual(summaryEntries([{ id: 'toString', title: 'T', choices: ['a'], answer: 0 }], {}), []);
 });
