@@ -210,6 +210,11 @@ async function inViewAfterStart(page, l, screen, size, touch) {
   else assert.notEqual(shown, 'arm', where);
   assert.ok(await inView(page, '#lesson-check'), `${where}: Check in view`);
   if (l.panel) assert.ok(await inView(page, target[l.panel]), `${where}: ${l.panel} in view`);
+  // A stability task moves a slider while watching the poles: on a phone too, both in view.
+  if (l.panel === 'stability') {
+    const slider = /roll-off/.test(l.task) ? '#rolloff' : '#stab-alpha';
+    assert.ok(await inView(page, '#poles-plot') && await inView(page, slider), `${where}: the poles and ${slider} in view`);
+  }
   else if (l.screen === 'arm') assert.ok(await inView(page, '#arm-scene'), `${where}: the arm in view`);
   else {
     assert.ok(await inView(page, '#scene-panel .forces') && await inView(page, '#scene'), `${where}: the weight and the force cards in view`);
@@ -243,7 +248,9 @@ async function walkEveryLesson(page, touch, shift, size) {
     await openFrom(page, screen, l.id, touch);
     assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
     await press('#lesson-panel input[name=prediction][value="1"]');
-    await axe(`the opened lesson ${l.id}`);
+    // axe on every started lesson (the screen it was started from differs per walk); on the
+    // opened and finished ones in the first walk at each size (the same panel from any screen).
+    if (shift === 0) await axe(`the opened lesson ${l.id}`);
     await press('#lesson-start');
     const task = await page.textContent('.lesson-dock .task');
     await axe(`the started lesson ${l.id}`);
@@ -275,7 +282,7 @@ async function walkEveryLesson(page, touch, shift, size) {
     await checkObservation(page, l);
     assert.ok(await inView(page, '#lesson-panel .observation'), `${l.id} at ${size}: the result in view`);
     if (l.id === 'feel-the-hand' || l.id === 'virtual-manipulator') await shot(page, `10-lesson-done-${l.id}-${size}`);
-    await axe(`the finished lesson ${l.id}`);
+    if (shift === 0) await axe(`the finished lesson ${l.id}`);
   }
   assert.equal(await page.textContent('#lesson-progress'), `${lessons.length} of ${lessons.length} done.`);
   // The summary at the end, under the list: every prediction and result, open once all are done.
