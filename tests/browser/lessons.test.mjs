@@ -187,7 +187,7 @@ async function checkObservation(page, l) {
     if (l.id === 'gravity-coulomb') assert.equal(data.baseline, undefined, 'without γ the weight does not move');
     // The wrong F̂_c reads as a hand of (F̂_c − F_c) / r = 0.49 N with nobody touching; the
     // true one reads nothing.
-    if (l.id === 'wrong-hats') assert.ok(Number(data.value) > 0.3 && Number(data.baseline) < 0.05, `${l.id}: ${JSON.stringify(data)}`);
+    if (l.id === 'wrong-hats') assert.ok(Math.abs(Number(data.value)) > 0.3 && Math.abs(Number(data.baseline)) < 0.05, `${l.id}: ${JSON.stringify(data)}`);
     // The walker's drag is the task's, 15 cm sideways within the reach: the lighter virtual
     // arm loads joint 1 less than plain guiding (the lesson's answer says so).
     if (l.id === 'virtual-manipulator') assert.ok(Number(data.value) < Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
@@ -209,12 +209,12 @@ async function inViewAfterStart(page, l, screen, size, touch) {
   else if (l.panel) assert.equal(shown, 'winch', `${where}: its panel is on the Lab`);
   else assert.notEqual(shown, 'arm', where);
   assert.ok(await inView(page, '#lesson-check'), `${where}: Check in view`);
-  if (l.panel) assert.ok(await inView(page, target[l.panel]), `${where}: ${l.panel} in view`);
   // A stability task moves a slider while watching the poles: on a phone too, both in view.
   if (l.panel === 'stability') {
     const slider = /roll-off/.test(l.task) ? '#rolloff' : '#stab-alpha';
     assert.ok(await inView(page, '#poles-plot') && await inView(page, slider), `${where}: the poles and ${slider} in view`);
   }
+  if (l.panel) assert.ok(await inView(page, target[l.panel]), `${where}: ${l.panel} in view`);
   else if (l.screen === 'arm') assert.ok(await inView(page, '#arm-scene'), `${where}: the arm in view`);
   else {
     assert.ok(await inView(page, '#scene-panel .forces') && await inView(page, '#scene'), `${where}: the weight and the force cards in view`);

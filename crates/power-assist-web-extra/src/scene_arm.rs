@@ -214,23 +214,22 @@ impl ArmLab {
 }
 
 impl ArmLab {
-    /// The sentence after the virtual arm's two numbers, from the student's own drag: pulled
-    /// out nearly straight (the tip past 95 % of the reach), within the reach and lighter
-    /// (below 60 %: a smooth drag of half a second or more), lighter by less (a quick or
-    /// jerky drag), or too quick to gain.
+    /// The sentence after the virtual arm's two numbers, from the student's own numbers first
+    /// (lighter or not), then from how far the hand took the arm (nearly straight: the tip
+    /// past 95 % of the reach). A student's pull to 66.6 cm came out lighter (64 %) while the
+    /// sentence, chosen by the reach alone, said it loaded more.
     fn why_so(&self, value: f64, base: f64) -> String {
         let reach: f64 = self.arm().params().links.iter().map(|l| l.length_m).sum();
-        if self.farthest_m > 0.95 * reach {
-            format!(" Your hand pulled the arm out nearly straight (its tip {} cm from the base, of the {:.0} cm it reaches): there the light arm's elbow swings with nothing to damp it, and it loads you more.", fixed(100.0 * self.farthest_m, 0), 100.0 * reach)
-        } else if value < 0.6 * base {
-            format!(
-                " Within its reach the lighter arm needed {} % of plain guiding's effort.",
-                fixed(100.0 * value / base, 0)
-            )
-        } else if value < base {
-            format!(" Within its reach the lighter arm needed {} % of plain guiding's effort: a quick or jerky drag gains less, as the inertia compensation comes about 23 ms late, through the 10 Hz filter.", fixed(100.0 * value / base, 0))
+        let far = self.farthest_m > 0.95 * reach;
+        let pct = fixed(100.0 * value / base, 0);
+        if value >= base && far {
+            format!(" Your hand pulled the arm out nearly straight (its tip {} cm from the base, of the {:.0} cm it reaches): there the light arm's elbow swings with nothing to damp it, and it took more effort ({pct} % of plain guiding's).", fixed(100.0 * self.farthest_m, 0), 100.0 * reach)
+        } else if value >= base {
+            format!(" Within its reach, but this drag gained nothing ({pct} % of plain guiding's effort): the inertia compensation comes about 23 ms late, through the 10 Hz filter.")
+        } else if far {
+            format!(" The lighter arm needed {pct} % of plain guiding's effort, though your hand took it nearly straight (its tip {} cm from the base): the swing that grows there had not yet set in.", fixed(100.0 * self.farthest_m, 0))
         } else {
-            " Within its reach, but a drag this quick or jerky gains nothing: the inertia compensation comes about 23 ms late, through the 10 Hz filter.".into()
+            format!(" Within its reach the lighter arm needed {pct} % of plain guiding's effort.")
         }
     }
 }
@@ -1123,6 +1122,30 @@ mod tests {
             (quick - INDEPENDENT_RATIO_0_3_S).abs() < 0.05,
             "{quick}: {text}"
         );
+    }
+
+    /// The defect: the sentence after the two numbers was chosen by the reach alone, and a
+    /// student's pull to 66.6 cm (past 95 % of the 70 cm reach) that came out lighter (0.0531
+    /// against 0.0829 N·m) was told it "loads you more". The numbers choose first.
+    #[test]
+    fn the_result_follows_the_students_numbers_before_the_reach() {
+        let mut lab = ArmLab::build().unwrap();
+        lab.farthest_m = 0.666;
+        let lighter = lab.why_so(0.0531, 0.0829);
+        assert!(
+            lighter.contains("needed 64 %") && !lighter.contains("took more"),
+            "{lighter}"
+        );
+        let heavier = lab.why_so(0.958, 0.230);
+        assert!(
+            heavier.contains("pulled the arm out nearly straight") && heavier.contains("417 %"),
+            "{heavier}"
+        );
+        lab.farthest_m = 0.5;
+        assert!(lab.why_so(0.1, 0.09).contains("gained nothing"));
+        assert!(lab
+            .why_so(0.03, 0.09)
+            .starts_with(" Within its reach the lighter arm needed 33 %"));
     }
 
     /// The defect: a replay re-used the logged anchor of a second grip, and after a release

@@ -25,6 +25,8 @@ pub(crate) struct Compared {
     pub unit: &'static str,
     /// A sentence after the two numbers, or none.
     pub detail: Option<String>,
+    /// What the value is, where the observation before it does not say ("top speed").
+    pub label: &'static str,
 }
 
 impl Lab {
@@ -101,6 +103,10 @@ impl Lab {
                     baseline: Self::protocol_baseline(l, &b, id).ok()?,
                     unit,
                     detail: None,
+                    label: match b.measure {
+                        Measure::TopSpeed => "top speed",
+                        _ => "",
+                    },
                 })
             }
             (_, lessons::Goal::PullDown { .. }) => {
@@ -115,17 +121,20 @@ impl Lab {
                     baseline: self.replayed_baseline(l, &b).ok()?,
                     unit: "N",
                     detail: None,
+                    label: "mean force at your hand while the weight moved",
                 })
             }
             (_, lessons::Goal::LetGo { .. }) => {
                 let r = self.lp.params().winch.drum_radius_m;
                 let u = untouched_after_release(&self.record(), r, &self.hand_log);
                 let base = self.replayed_untouched(l, &b).ok()?;
-                // Magnitudes: the weight runs off either way, in the direction it last moved.
+                // Signed, as the force cards show it: the weight runs off either way, in the
+                // direction it last moved.
                 Some(Compared {
-                    value: u.detected_n.abs(),
-                    baseline: Some(base.detected_n.abs()),
+                    value: u.detected_n,
+                    baseline: Some(base.detected_n),
                     unit: "N",
+                    label: "detected force with no hand, 1 s to 2 s after the release",
                     detail: Some(if base.velocity_m_s.abs() < 0.001 {
                         " With the true F̂_c the weight stayed where your hand left it.".into()
                     } else {
@@ -187,13 +196,20 @@ fn measured(m: Measure, sc: &ex::Scenario, rec: &[Sample]) -> Option<(f64, &'sta
     }
 }
 
-/// The sentence that puts the two numbers side by side.
-pub(crate) fn sentence(b: &Baseline, c: &Compared) -> String {
+/// The sentence that puts the two numbers side by side, after the `observation`: this run's
+/// number first unless the observation already states it, named when the observation does
+/// not ("This run: 61.0 rad/s²" right after "Your run: initial rate 61.0 rad/s²" read as two
+/// numbers, and "This run: 92.9 rad/s" after an acceleration had no name).
+pub(crate) fn sentence(b: &Baseline, c: &Compared, observation: &str) -> String {
     let unit = lessons::unit_text(c.unit);
-    // Both numbers, this run's first: the observation before it may state another quantity
-    // (the runaway's reads its acceleration; its comparison is the top speed, 92.9 against
-    // 28.0 rad/s, and a student saw an acceleration set against a speed).
-    let this = format!(" This run: {}{unit}.", lessons::significant(c.value));
+    let value = lessons::significant(c.value);
+    let this = if observation.contains(&format!("{value}{unit}")) {
+        String::new()
+    } else if c.label.is_empty() {
+        format!(" This run: {value}{unit}.")
+    } else {
+        format!(" This run's {}: {value}{unit}.", c.label)
+    };
     let detail = c.detail.as_deref().unwrap_or("");
     let both = match c.baseline {
         Some(v) => format!(
@@ -211,7 +227,8 @@ mod tests {
     use super::*;
 
     /// The defect: the runaway's result set its acceleration (the observation's reading)
-    /// against the baseline's top speed; the sentence now states this run's compared value too.
+    /// against the baseline's top speed; the sentence now states this run's compared value
+    /// too, named. And a number the observation states already is not said twice.
     #[test]
     fn the_comparison_states_both_numbers() {
         let l = lessons::lesson("viscous-runaway").unwrap();
@@ -221,10 +238,11 @@ mod tests {
             baseline: Some(28.0),
             unit: "rad/s",
             detail: None,
+            label: "top speed",
         };
-        let s = sentence(b, &c);
+        let s = sentence(b, &c, "Your run: it accelerated at 20.1 rad/s².");
         assert!(
-            s.contains("This run: 92.9 rad/s.") && s.contains(": 28.0 rad/s."),
+            s.contains("This run's top speed: 92.9 rad/s.") && s.contains(": 28.0 rad/s."),
             "{s}"
         );
         let none = sentence(
@@ -233,10 +251,14 @@ mod tests {
                 baseline: None,
                 ..c.clone()
             },
+            "",
         );
         assert!(
-            none.contains("This run: 92.9 rad/s.") && none.contains("did not move"),
+            none.contains("This run's top speed: 92.9 rad/s.") && none.contains("did not move"),
             "{none}"
         );
+        let said = sentence(b, &c, "Your run: top speed 92.9 rad/s.");
+        assert!(!said.contains("This run"), "{said}");
+        assert!(said.starts_with(" The same with"), "{said}");
     }
 }

@@ -265,7 +265,8 @@ impl Lab {
             None
         };
         if let (Some(c), Some(b)) = (&compared, run.lesson.baseline) {
-            observation.push_str(&baseline::sentence(&b, c));
+            let then = baseline::sentence(&b, c, &observation);
+            observation.push_str(&then);
         }
         serde_json::json!({"id": run.lesson.id, "done": done, "observation": observation,
             "value": compared.as_ref().map(|c| c.value),
@@ -829,7 +830,14 @@ impl Lab {
         let r = self.lp.params().winch.drum_radius_m;
         let u = baseline::untouched_after_release(&self.record(), r, &self.hand_log);
         let way = |x: f64| if x >= 0.0 { "down" } else { "up" };
-        (true, format!("From 1 s to 2 s after you let go, with nobody's hand on it, the weight ran {} by itself at {} m/s, and the detector read {} N (pulling {}).", way(u.velocity_m_s), lessons::significant(u.velocity_m_s.abs()), lessons::significant(u.detected_n.abs()), way(u.detected_n)))
+        // Signed as the force cards show it (down positive): "0.492 N (pulling up)" beside a
+        // card at −0.50 N read as a contradiction.
+        let since = match self.lp.contact() {
+            power_assist::plant::Contact::AtTop => " It has since run up to the top stop.",
+            power_assist::plant::Contact::AtFloor => " It has since run down to the floor.",
+            _ => "",
+        };
+        (true, format!("From 1 s to 2 s after you let go, with nobody's hand on it, the weight ran {} by itself at {} m/s, and the detector read {} N (a pull {}, with no hand).{since}", way(u.velocity_m_s), lessons::significant(u.velocity_m_s.abs()), lessons::significant(u.detected_n), way(u.detected_n)))
     }
 
     /// A sample's force at the hand (N, the auxiliary weight's pull taken out).
@@ -1521,7 +1529,7 @@ mod tests {
         assert_eq!(u.velocity_m_s.signum(), u.detected_n.signum(), "{u:?}");
         assert!(text.contains("by itself at 0.1"), "{text}");
         let c = lab.compared(l).unwrap();
-        assert!((c.value - 0.49).abs() < 0.1, "{c:?}");
+        assert!((c.value.abs() - 0.49).abs() < 0.1, "{c:?}");
         let base = c.baseline.unwrap();
         assert!(base.abs() < 0.05, "{c:?}");
         let b = l.baseline.unwrap();
