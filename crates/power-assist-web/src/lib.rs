@@ -810,7 +810,8 @@ impl Lab {
     }
 
     /// A [`lessons::Goal::LetGo`] task: done once the hand has been on the weight and then
-    /// off it for `watch_s`; the observation reads the last second, nobody touching.
+    /// off it for `watch_s`; the observation reads the second from 1 s to 2 s after the
+    /// release, nobody touching (see [`baseline::untouched_after_release`]).
     fn observe_let_go(&self, watch_s: f64) -> (bool, String) {
         let (held_s, free_s) = baseline::held_and_free_s(&self.hand_log);
         if held_s < lessons::LET_GO_HELD_S {
@@ -821,7 +822,7 @@ impl Lab {
         }
         if free_s < watch_s {
             let text = if free_s == 0.0 {
-                "Now let go, and watch the weight for 3 s without touching it.".to_string()
+                format!("Now let go, and watch the weight for {watch_s:.0} s without touching it.")
             } else {
                 format!("Watching, nobody touching: {free_s:.1} of {watch_s:.0} s.")
             };
