@@ -219,7 +219,7 @@ impl ArmLab {
     /// past 95 % of the reach). A student's pull to 66.6 cm came out lighter (64 %) while the
     /// sentence, chosen by the reach alone, said it loaded more.
     fn why_so(&self, value: f64, base: f64) -> String {
-        let reach: f64 = self.arm().params().links.iter().map(|l| l.length_m).sum();
+        let reach = self.reach();
         let far = self.farthest_m > 0.95 * reach;
         let pct = fixed(100.0 * value / base, 0);
         if value >= base && far {
@@ -757,6 +757,11 @@ impl ArmLab {
         ))
     }
 
+    /// How far the tip can be from the base: the links' lengths together.
+    fn reach(&self) -> f64 {
+        self.arm().params().links.iter().map(|l| l.length_m).sum()
+    }
+
     /// The tip's distance from the base now.
     fn reach_now(&self) -> f64 {
         let q = self.lp.plant().state().q;
@@ -1007,7 +1012,7 @@ mod tests {
     #[test]
     fn every_pose_of_the_arm_is_on_its_canvas() {
         let lab = ArmLab::build().unwrap();
-        let reach: f64 = lab.arm().params().links.iter().map(|l| l.length_m).sum();
+        let reach = lab.reach();
         for side in [520.0, 358.0] {
             let (k, x, y) = layout(side, side);
             for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)] {
@@ -1018,6 +1023,26 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// A lab on `preset` with the virtual-manipulator lesson started where the tip is.
+    fn lesson_lab(preset: &str) -> ArmLab {
+        let mut lab = ArmLab::build().unwrap();
+        lab.load_preset_id(preset).map_err(|_| ()).unwrap();
+        lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
+        lab
+    }
+
+    /// One frame (1/60 s) of the hand holding link 2's tip with its anchor at `anchor`.
+    fn hand_at_tip(lab: &mut ArmLab, anchor: Vector2<f64>) {
+        let l2 = lab.arm().params().links[1].length_m;
+        lab.grip = Grip::Pointer {
+            link: 1,
+            s_m: l2,
+            anchor,
+            offset: Vector2::zeros(),
+        };
+        lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
     }
 
     #[test]
@@ -1035,28 +1060,20 @@ mod tests {
     /// moves: the tip dragged 0.15 m sideways at 0.1 m/s in whole CSS pixels (3.2 mm steps at
     /// 1280×720). Replayed through the virtual arm and through plain guiding, the same drag
     /// takes about two-fifths of the effort (0.41 when this was written; asserted: below 0.6,
-    /// the lesson's "a third to a half"). The defect: the unsmoothed RMS counted the ripple
+    /// inside the lesson's measured 31-57 %). The defect: the unsmoothed RMS counted the ripple
     /// each pixel step rings out of the light arm, and put the two arms near even (0.81 here,
     /// up to 1.15 on a 2 s drag), as students' drags found.
     #[test]
     fn the_same_drag_loads_joint_1_less_on_the_virtual_arm() {
-        let mut lab = ArmLab::build().unwrap();
-        lab.load_preset_id("guiding-virtual")
-            .map_err(|_| ())
-            .unwrap();
-        lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
+        let mut lab = lesson_lab("guiding-virtual");
         let tip = lab.tip();
-        let l2 = lab.arm().params().links[1].length_m;
         let pixel = VIEW_M / 520.0;
         for k in 0..120 {
             let d = (0.1 * f64::from(k) / 60.0).min(0.16);
-            lab.grip = Grip::Pointer {
-                link: 1,
-                s_m: l2,
-                anchor: tip + Vector2::new((d / pixel).round() * pixel, 0.0),
-                offset: Vector2::zeros(),
-            };
-            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            hand_at_tip(
+                &mut lab,
+                tip + Vector2::new((d / pixel).round() * pixel, 0.0),
+            );
         }
         let r: serde_json::Value = serde_json::from_str(&lab.lesson_result()).unwrap();
         assert_eq!(r["done"], true, "{r}");
@@ -1075,30 +1092,19 @@ mod tests {
     /// [`EFFORT_CUTOFF_HZ`]), virtual to plain guiding, from an independent model (its own
     /// code, the same arm, law, sensor chain and hand): 0.31 at 1 s and 0.49 at 0.3 s (0.308
     /// and 0.488 here when this was written); asserted within 0.05 (the two models' smoothing
-    /// of static friction and their filters' discretisations differ). The lesson's answer,
-    /// "a third to a half", is this band.
+    /// of static friction and their filters' discretisations differ). The lesson's explanation
+    /// quotes this band, 31 to 49 %, for a smooth hand.
     #[test]
     fn a_drag_within_reach_loads_joint_1_less_the_less_quick_it_is() {
         const INDEPENDENT_RATIO_1_S: f64 = 0.31;
         const INDEPENDENT_RATIO_0_3_S: f64 = 0.49;
         let ratio = |seconds: f64| {
-            let mut lab = ArmLab::build().unwrap();
-            lab.load_preset_id("guiding-virtual")
-                .map_err(|_| ())
-                .unwrap();
-            lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
+            let mut lab = lesson_lab("guiding-virtual");
             let from = lab.tip();
-            let l2 = lab.arm().params().links[1].length_m;
             for k in 1..=((seconds + 1.0) * 60.0) as u32 {
                 let s = (f64::from(k) / 60.0 / seconds).min(1.0);
                 let d = 0.15 * s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
-                lab.grip = Grip::Pointer {
-                    link: 1,
-                    s_m: l2,
-                    anchor: from + Vector2::new(d, 0.0),
-                    offset: Vector2::zeros(),
-                };
-                lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+                hand_at_tip(&mut lab, from + Vector2::new(d, 0.0));
             }
             let r: serde_json::Value = serde_json::from_str(&lab.lesson_result()).unwrap();
             assert_eq!(r["done"], true, "{r}");
@@ -1157,24 +1163,13 @@ mod tests {
     /// baseline's second grip started stretched, and joint 1's RMS said otherwise.
     #[test]
     fn a_second_grip_is_replayed_from_where_the_replayed_arm_is() {
-        let mut lab = ArmLab::build().unwrap();
-        lab.load_preset_id("guiding-virtual")
-            .map_err(|_| ())
-            .unwrap();
-        lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
-        let l2 = lab.arm().params().links[1].length_m;
+        let mut lab = lesson_lab("guiding-virtual");
         let drag = |lab: &mut ArmLab, d: Vector2<f64>, seconds: f64, hold: f64| {
             let from = lab.tip();
             let frames = (seconds * 60.0) as u32;
             for k in 1..=frames + (hold * 60.0) as u32 {
                 let s = (f64::from(k) / f64::from(frames)).min(1.0);
-                lab.grip = Grip::Pointer {
-                    link: 1,
-                    s_m: l2,
-                    anchor: from + d * (s * s * (3.0 - 2.0 * s)),
-                    offset: Vector2::zeros(),
-                };
-                lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+                hand_at_tip(lab, from + d * (s * s * (3.0 - 2.0 * s)));
             }
         };
         drag(&mut lab, Vector2::new(0.1, 0.0), 0.4, 0.0);
@@ -1201,8 +1196,8 @@ mod tests {
     /// drawn 0.55 m at 0.1 m/s across the base-to-tip line, ending 0.74 m from the base, past
     /// the 0.7 m reach, then held 0.4 s) takes more effort on the virtual arm than on plain
     /// guiding (0.238 against 0.142 N·m smoothed, 0.65 against 0.20 unsmoothed, when this was
-    /// written; asserted: more than 1.5 times), and the arm swings (joint 1 past 2 rad/s), where plain guiding stays under
-    /// 1 rad/s. An independent model found why: beyond the reach the hand cannot damp the
+    /// written; asserted: more than 1.5 times), and the arm swings (joint 1 past 2 rad/s),
+    /// where plain guiding stays under 1 rad/s. An independent model found why: beyond the reach the hand cannot damp the
     /// straightened arm's elbow mode, friction compensation removes its only damping, and the
     /// lagged inertia compensation makes it grow (linearised at the held straight pose: 2.34 Hz,
     /// growing e-fold every 0.32 s; plain guiding's 1.58 Hz mode decays); within the reach the
@@ -1210,16 +1205,13 @@ mod tests {
     #[test]
     fn a_sweep_out_of_reach_loads_joint_1_more_on_the_virtual_arm() {
         let sweep = |preset: &str| {
-            let mut lab = ArmLab::build().unwrap();
-            lab.load_preset_id(preset).map_err(|_| ()).unwrap();
-            lab.lesson = Some((lessons::lesson("virtual-manipulator").unwrap(), lab.tip()));
+            let mut lab = lesson_lab(preset);
             let q = lab.lp.plant().state().q;
             let pts = lab.arm().joint_positions(&q);
             let (base, tip) = (pts[0], pts[pts.len() - 1]);
             let d = tip - base;
             let across = Vector2::new(-d.y, d.x).normalize();
-            let l2 = lab.arm().params().links[1].length_m;
-            let reach: f64 = lab.arm().params().links.iter().map(|l| l.length_m).sum();
+            let reach = lab.reach();
             assert!(
                 (tip + across * 0.55 - base).norm() > reach,
                 "the sweep ends out of reach"
@@ -1227,13 +1219,7 @@ mod tests {
             let mut peak: f64 = 0.0;
             for k in 0..(0.55 / 0.1 * 60.0) as u32 + 24 {
                 let s = (0.1 * f64::from(k) / 60.0).min(0.55);
-                lab.grip = Grip::Pointer {
-                    link: 1,
-                    s_m: l2,
-                    anchor: tip + across * s,
-                    offset: Vector2::zeros(),
-                };
-                lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+                hand_at_tip(&mut lab, tip + across * s);
                 peak = peak.max(lab.lp.plant().state().qd[0].abs());
             }
             let r: serde_json::Value = serde_json::from_str(&lab.lesson_result()).unwrap();

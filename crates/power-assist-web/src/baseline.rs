@@ -3,7 +3,7 @@
 //! every slice since the lesson started, through the baseline law) or the same protocol (a
 //! preset). The same code natively and in wasm; deterministic.
 
-use power_assist::closed_loop::{ClosedLoop, Hand, Sample};
+use power_assist::closed_loop::{ClosedLoop, Hand, LoopParams, Sample};
 use power_assist::experiments as ex;
 use power_assist_page::lessons::{self, Baseline, BaselineSetup, Lesson, Measure};
 use power_assist_page::settings::Settings;
@@ -58,36 +58,40 @@ impl Lab {
         Ok(measured(b.measure, &sc, &rec).map(|m| m.0))
     }
 
-    /// The student's hand, replayed slice by slice through the baseline: its mean force at the
-    /// cord while the weight moved (as [`ex::hand_pull`] reads the student's run).
-    fn replayed_baseline(&self, l: &Lesson, b: &Baseline) -> Result<Option<f64>, String> {
-        let s = Self::baseline_settings(l, b)?;
-        let p = s.loop_params();
-        let (r, aux) = (p.winch.drum_radius_m, p.winch.aux_weight_torque_nm());
+    /// The student's hand, replayed slice by slice through the baseline: the replay's
+    /// parameters and record.
+    fn replayed(&self, l: &Lesson, b: &Baseline) -> Result<(LoopParams, Vec<Sample>), String> {
+        let p = Self::baseline_settings(l, b)?.loop_params();
         let mut lp = ClosedLoop::new(p).map_err(|e| e.to_string())?;
         let mut rec = Vec::new();
         for &(hand, dt) in &self.hand_log {
             lp.step_recording(hand, dt, |x| rec.push(*x));
         }
+        Ok((p, rec))
+    }
+
+    /// The student's hand through the baseline: its mean force at the cord while the weight
+    /// moved (as [`ex::hand_pull`] reads the student's run).
+    fn replayed_baseline(&self, l: &Lesson, b: &Baseline) -> Result<Option<f64>, String> {
+        let (p, rec) = self.replayed(l, b)?;
+        let (r, aux) = (p.winch.drum_radius_m, p.winch.aux_weight_torque_nm());
         let moved = rec.iter().any(|x| x.omega_rad_s.abs() > 0.5);
         Ok(moved.then(|| ex::hand_pull(&rec, r, aux).mean_n))
     }
 
-    /// The student's hand, replayed slice by slice through the baseline: the weight with
-    /// nobody's hand on it after the release, as [`untouched_after_release`] reads it.
+    /// The student's hand through the baseline: the weight with nobody's hand on it after the
+    /// release, as [`untouched_after_release`] reads it.
     pub(crate) fn replayed_untouched(
         &self,
         l: &Lesson,
         b: &Baseline,
     ) -> Result<ex::Untouched, String> {
-        let p = Self::baseline_settings(l, b)?.loop_params();
-        let r = p.winch.drum_radius_m;
-        let mut lp = ClosedLoop::new(p).map_err(|e| e.to_string())?;
-        let mut rec = Vec::new();
-        for &(hand, dt) in &self.hand_log {
-            lp.step_recording(hand, dt, |x| rec.push(*x));
-        }
-        Ok(untouched_after_release(&rec, r, &self.hand_log))
+        let (p, rec) = self.replayed(l, b)?;
+        Ok(untouched_after_release(
+            &rec,
+            p.winch.drum_radius_m,
+            &self.hand_log,
+        ))
     }
 
     /// The lesson's number beside its baseline's, once its goal holds; `None` for a lesson
