@@ -786,11 +786,15 @@ impl Lab {
     /// than [`GHOST_N`] on average: the error of eq. 5's model (a wrong hat; a floor is cued
     /// before this) reads as a hand.
     fn ghost_reading(&self) -> bool {
-        let r = self.lp.params().winch.drum_radius_m;
+        let p = self.lp.params();
+        let (r, aux) = (p.winch.drum_radius_m, p.winch.aux_weight_torque_nm());
         let (mut n, mut sum, mut touched) = (0.0, 0.0, false);
         for s in self.recent(0.5) {
             touched |= self.hand_n(s).abs() > 0.05;
-            sum += s.detected_manual_torque_nm / r;
+            // The detector sees the auxiliary weight's pull as the paper's operator: taken out,
+            // as `hand_n` takes it out of the true force (Fig. 7(a)'s 0.98 N, the weight's own
+            // pull read right, was cued as a ghost).
+            sum += (s.detected_manual_torque_nm - aux) / r;
             n += 1.0;
         }
         !touched && n >= 10.0 && (sum / n).abs() > GHOST_N
@@ -1428,6 +1432,22 @@ mod tests {
         }
         assert!(ghost > 30, "{ghost} of 120 frames: {}", lab.cue());
         assert!((ghost_n - 0.49).abs() < 0.25, "{ghost_n}");
+    }
+
+    /// The defect: the ghost cue compared the detected force, the auxiliary weight's pull in
+    /// it, with nobody's hand, and a Fig. 7(a) run (0.98 N detected: the 0.1 kg weight, read
+    /// right) said "nobody is touching it: the detector takes its model's error for a hand".
+    #[test]
+    fn the_auxiliary_weight_read_right_is_no_ghost() {
+        let mut lab = Lab::build(Settings::preset("fig7a").unwrap()).unwrap();
+        for _ in 0..120 {
+            lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+            assert!(
+                !lab.cue().starts_with("nobody is touching it"),
+                "{}",
+                lab.cue()
+            );
+        }
     }
 
     /// The constant-gain lesson with a scripted hand: the pointer drawn down 0.3 m at
