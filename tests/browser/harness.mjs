@@ -38,8 +38,8 @@ export async function launch() {
 }
 
 // A page with its console errors collected; resolves once the wasm module is running.
-export async function openPage(browser, url, { viewport = { width: 1600, height: 1000 }, screen = 'winch' } = {}) {
-  const context = await browser.newContext({ viewport, acceptDownloads: true });
+export async function openPage(browser, url, { viewport = { width: 1600, height: 1000 }, screen = 'winch', touch = false } = {}) {
+  const context = await browser.newContext({ viewport, acceptDownloads: true, ...(touch ? { hasTouch: true, isMobile: true } : {}) });
   const page = await context.newPage();
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });

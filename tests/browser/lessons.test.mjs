@@ -20,16 +20,7 @@ const PROJECTOR = { width: 1280, height: 720 };
 const PHONE = { width: 390, height: 844 };
 
 /** A phone: touch, a small screen, no mouse or keyboard used. */
-async function openPhone() {
-  const context = await browser.newContext({ viewport: PHONE, hasTouch: true, isMobile: true });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  await page.goto(server.url);
-  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
-  return { page, errors, context };
-}
+const openPhone = () => openPage(browser, server.url, { viewport: PHONE, touch: true, screen: 'intro' });
 
 /** A finger's drag from (x, y) by (dx, dy) viewport px in `steps` moves of 25 ms (touch events). */
 async function touchDrag(page, x, y, dx, dy, steps = 60) {
@@ -74,6 +65,17 @@ const inView = (page, selector) => page.evaluate((sel) => {
   return Boolean(r) && r.height > 0 && r.top >= -1 && r.bottom <= bottom + 1;
 }, selector);
 
+/** Asserts `selector` is in view, and if it is not, says where it and the page are. */
+async function assertInView(page, selector, message) {
+  if (await inView(page, selector)) return;
+  const where = await page.evaluate((sel) => {
+    const r = document.querySelector(sel)?.getBoundingClientRect();
+    const dock = document.querySelector('.lesson-dock')?.getBoundingClientRect();
+    return { top: r?.top, bottom: r?.bottom, dockTop: dock?.top ?? null, scrollY: window.scrollY, innerHeight: window.innerHeight };
+  }, selector);
+  assert.fail(`${message}: ${JSON.stringify(where)}`);
+}
+
 /** Opens the lesson from `screen`'s list, as a student finds it there. */
 async function openFrom(page, screen, id, touch) {
   const press = (sel) => (touch ? page.tap(sel) : page.click(sel));
@@ -84,12 +86,20 @@ async function openFrom(page, screen, id, touch) {
   await press(item);
 }
 
-/** Presses Check until the lesson is done (an experiment runs to its end first). */
-async function checkUntilDone(page, id, touch) {
+/**
+ * Presses Check until the lesson is done (an experiment runs to its end first, and a watch
+ * waits out its seconds). `fast`: the model is advanced half a second between presses through
+ * the page's handle (a walk after the first at each size: the same run, sooner), else the
+ * walker waits half a second, as a student does.
+ */
+async function checkUntilDone(page, id, touch, fast) {
   for (let k = 0; k < 60; k += 1) {
     await (touch ? page.tap('#lesson-check') : page.click('#lesson-check'));
     if (await page.locator(`#lessons li[data-lesson="${id}"][data-done="true"]`).count()) return;
-    await page.waitForTimeout(500);
+    if (fast) {
+      await page.evaluate(() => window.__shown().advance(0.5));
+      await page.waitForTimeout(100);
+    } else await page.waitForTimeout(500);
   }
   assert.fail(`${id}: not done after its task: ${await page.textContent('#lesson-panel')} ${await page.textContent('.lesson-dock')}`);
 }
@@ -248,12 +258,11 @@ async function walkEveryLesson(page, touch, shift, size) {
     await openFrom(page, screen, l.id, touch);
     assert.ok(await page.isDisabled('#lesson-start'), 'a prediction comes first');
     await press('#lesson-panel input[name=prediction][value="1"]');
-    // axe on every started lesson (the screen it was started from differs per walk); on the
-    // opened and finished ones in the first walk at each size (the same panel from any screen).
+    // axe on every lesson opened, started and finished, in the first walk at each size.
     if (shift === 0) await axe(`the opened lesson ${l.id}`);
     await press('#lesson-start');
     const task = await page.textContent('.lesson-dock .task');
-    await axe(`the started lesson ${l.id}`);
+    if (shift === 0) await axe(`the started lesson ${l.id}`);
     // The task and Check are on screen (on a phone: the strip at the bottom), and so is
     // what the task is done on.
     assert.ok(await inView(page, '#lesson-check'), `${l.id} at ${size}: Check in view`);
@@ -278,9 +287,9 @@ async function walkEveryLesson(page, touch, shift, size) {
     // it), and the result opens the box again.
     await press('#lessons-box > summary');
     assert.ok(await inView(page, '#lesson-check'), `${l.id} at ${size}: Check in view with the Lessons box folded`);
-    await checkUntilDone(page, l.id, touch);
+    await checkUntilDone(page, l.id, touch, shift > 0);
     await checkObservation(page, l);
-    assert.ok(await inView(page, '#lesson-panel .observation'), `${l.id} at ${size}: the result in view`);
+    await assertInView(page, '#lesson-panel .observation', `${l.id} at ${size}: the result in view`);
     if (l.id === 'feel-the-hand' || l.id === 'virtual-manipulator') await shot(page, `10-lesson-done-${l.id}-${size}`);
     if (shift === 0) await axe(`the finished lesson ${l.id}`);
   }

@@ -403,8 +403,14 @@ test('a preset link with a changed setting runs as custom, without the paper tab
 // table freezes, and each number equals `power-assist reproduce --json` (the same crate in
 // wasm: equal to the printed 6 decimals).
 test('every preset runs its protocol to the end and freezes the table reproduce prints', async () => {
-  const native = JSON.parse(execFileSync('cargo', ['run', '--release', '-q', '-p', 'power-assist-cli', '--', 'reproduce', '--json'],
-    { cwd: ROOT, encoding: 'utf8', maxBuffer: 1 << 24 })).rows;
+  // `cargo xtask test` names the CLI its native tests just built (a `cargo run` of the CLI
+  // alone resolves other features than the workspace's tests, and on a clean clone rebuilt
+  // half the model: 28 s).
+  const cli = process.env.POWER_ASSIST_CLI;
+  const args = ['reproduce', '--json'];
+  const native = JSON.parse(cli
+    ? execFileSync(cli, args, { cwd: ROOT, encoding: 'utf8', maxBuffer: 1 << 24 })
+    : execFileSync('cargo', ['run', '--release', '-q', '-p', 'power-assist-cli', '--', ...args], { cwd: ROOT, encoding: 'utf8', maxBuffer: 1 << 24 })).rows;
   const { page, errors, context } = await openPage(browser, server.url);
   const presets = await page.evaluate(() => JSON.parse(window.__lab.constructor.presets_json()));
   let checked = 0;

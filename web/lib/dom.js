@@ -149,3 +149,23 @@ export function reveal(from, to = from) {
   if (top >= 0 && bottom <= limit) return;
   from.scrollIntoView({ block: 'start' });
 }
+
+/**
+ * Writes a cue (or empty), and keeps the room of the tallest cue shown at this width: a cue of
+ * two or three lines that came and went pushed what is below it (on a phone, a lesson's
+ * result) up and down under the student's eyes and finger. The room is measured again when
+ * the width has changed.
+ * @param {HTMLElement} node
+ * @param {string} text
+ */
+export function setCue(node, text) {
+  if (node.textContent === text) return;
+  node.textContent = text;
+  const width = String(node.clientWidth);
+  if (node.dataset.roomFor !== width) {
+    node.style.minHeight = '';
+    node.dataset.roomFor = width;
+  }
+  const h = node.getBoundingClientRect().height;
+  if (h > (parseFloat(node.style.minHeight) || 0)) node.style.minHeight = `${h}px`;
+}

@@ -3,7 +3,7 @@
 // first opens. Its controls go through ArmLab.apply_settings, which refuses bad values by name.
 import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
-import { $, canvas, input, markPoints, pixelRatio, select, showOutputs, sizeCanvas } from '../lib/dom.js';
+import { $, canvas, input, markPoints, pixelRatio, select, setCue, showOutputs, sizeCanvas } from '../lib/dom.js';
 import { fmt, sliderText } from '../lib/format.js';
 import { loadExtra } from '../loader.js';
 import { app, showMessage, wake } from '../state.js';
@@ -84,7 +84,7 @@ export function renderArm(draw) {
     $('joint2-true').textContent = fmt(r.external[1]);
     $('joint2-detected').textContent = fmt(r.detected[1]);
     $('apparent-mass').textContent = r.apparent_mass;
-    if ($('arm-cue').textContent !== r.cue) $('arm-cue').textContent = r.cue;
+    setCue($('arm-cue'), r.cue);
   }
 }
 

@@ -3,7 +3,7 @@
 // the plots' text alternatives, the preset's report and the equations.
 import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
-import { $, canvas, markPoints, pixelRatio, sizeCanvas, typeset } from '../lib/dom.js';
+import { $, canvas, markPoints, pixelRatio, setCue, sizeCanvas, typeset } from '../lib/dom.js';
 import { fixed, fmt, newtons, noteText, REPORT_CAPTION, reportCells } from '../lib/format.js';
 import { app } from '../state.js';
 
@@ -71,7 +71,7 @@ function showReadouts(r) {
   $('detected-manual-torque').textContent = fmt(1e3 * r.detected_torque_nm, 3);
   $('motor-torque').textContent = fmt(1e3 * r.motor_torque_nm, 3);
   $('status').textContent = r.status;
-  if ($('cue').textContent !== r.cue) $('cue').textContent = r.cue;
+  setCue($('cue'), r.cue);
 }
 
 const plotIds = ['velocity-plot', 'accel-plot', 'torque-plot', 'motor-plot'];

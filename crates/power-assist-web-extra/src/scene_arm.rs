@@ -57,6 +57,14 @@ fn layout(w: f64, h: f64) -> (f64, f64, f64) {
 /// detector's noise at rest is a few hundredths.
 const ARM_SPIKE_NM: f64 = 0.5;
 
+/// A cue stays this long (the plot history's clock) after its cause was last seen, while the
+/// hand stays off the arm. Shown only while the cause lasts, a bump's cue was on screen for
+/// about 0.35 s, and a ringing arm's swing cue came and went with each swing: no one can read
+/// a sentence in that time, a screen reader announced it again each time, and on a phone each
+/// of its two or three lines pushed what is below it (a lesson's result) up and down by
+/// 42 px under the student's eyes.
+const CUE_HOLD_S: f64 = 3.0;
+
 /// The arm simulator behind the page's second scene.
 #[wasm_bindgen]
 pub struct ArmLab {
@@ -83,6 +91,8 @@ pub struct ArmLab {
     /// The tip's farthest distance from the base since the lesson started (m): a drag that
     /// pulled the arm out straight is told so.
     farthest_m: f64,
+    /// The last cue whose cause was seen, and when (see [`CUE_HOLD_S`]).
+    held_cue: Option<(&'static str, f64)>,
 }
 
 /// The virtual-manipulator lesson compares the hand's effort: joint 1's hand torque through
@@ -246,6 +256,7 @@ impl ArmLab {
         self.lp.reset();
         self.history.clear();
         self.observer_curve.clear();
+        self.held_cue = None;
         self.release();
     }
 
@@ -294,6 +305,10 @@ impl ArmLab {
                     }
                 }
             });
+        }
+        let cause = self.cue_cause();
+        if !cause.is_empty() {
+            self.held_cue = Some((cause, self.time_s()));
         }
         // A frame of no time moves no target: the next frame ramps from where this one began.
         if dt_s > 0.0 {
@@ -395,6 +410,24 @@ impl ArmLab {
         .to_string()
     }
 
+    /// The cue shown: its cause now, or the last one seen less than [`CUE_HOLD_S`] ago with
+    /// the hand off the arm since.
+    fn cue(&self) -> &'static str {
+        let cause = self.cue_cause();
+        if !cause.is_empty() || !matches!(self.grip, Grip::Free) {
+            return cause;
+        }
+        let t = self.time_s();
+        match self.held_cue {
+            Some((cue, seen_s))
+                if seen_s <= t && t - seen_s < CUE_HOLD_S && seen_s >= self.free_since_s =>
+            {
+                cue
+            }
+            _ => "",
+        }
+    }
+
     /// What the physics is doing that a student would not expect, or empty: with nobody's
     /// hand on the arm since at least the window's start (the last 0.3 s, from the release at
     /// most), a detected torque more than [`ARM_SPIKE_NM`] from the true one at either joint.
@@ -404,7 +437,7 @@ impl ArmLab {
     ///   and a fifth lower (4.9 N·m at 0.994 s against the true 6.3 N·m at 0.968 s);
     /// - a swing after a release: the arm moves on, and M̂(θ̈_f − θ̈) reads as a torque no one
     ///   applies (−4.6 N·m 20 ms after a 20 N push is let go).
-    fn cue(&self) -> &'static str {
+    fn cue_cause(&self) -> &'static str {
         let t = self.history.back().map_or(0.0, |s| s.t_s);
         // A release later than now is from before a reset, whose clock started again.
         let from = (t - 0.3).max(if self.free_since_s > t {
@@ -663,6 +696,7 @@ impl ArmLab {
             observer_curve: Vec::new(),
             load_log: Vec::new(),
             farthest_m: 0.0,
+            held_cue: None,
         })
     }
 
@@ -977,8 +1011,15 @@ mod tests {
             bumped += usize::from(lab.cue().starts_with("a bump"));
         }
         assert!(bumped > 0, "no frame of the fall showed the cue");
+        // The cue stays to be read, and goes once the arm rests on the post.
         lab.advance(1.0).map_err(|_| ()).unwrap();
-        lab.advance(1.0).map_err(|_| ()).unwrap();
+        assert!(
+            lab.cue().starts_with("a bump"),
+            "gone a second after the bump"
+        );
+        for _ in 0..3 {
+            lab.advance(1.0).map_err(|_| ()).unwrap();
+        }
         assert_eq!(lab.cue(), "", "resting on the post, the detector agrees");
         let mut lab = ArmLab::build().unwrap();
         lab.load_preset_id("guiding").map_err(|_| ()).unwrap();
@@ -1004,6 +1045,48 @@ mod tests {
             swung > 0,
             "no frame after the release showed the swing's cue"
         );
+    }
+
+    /// The defect: the cue was shown only while its cause lasted. After a drag let go, the
+    /// virtual manipulator's light arm rings, and the swing's cue came and went with it:
+    /// unreadable, announced again each time, and on a phone each appearance pushed the
+    /// lesson's result 42 px down. Shown, it stays until the arm has been quiet for
+    /// CUE_HOLD_S, and a hand on the arm takes it away at once.
+    #[test]
+    fn a_cue_stays_to_be_read() {
+        for preset in ["guiding", "guiding-virtual"] {
+            let mut lab = ArmLab::build().unwrap();
+            lab.load_preset_id(preset).map_err(|_| ()).unwrap();
+            lab.push_key(1.0, 0.0, 20.0).map_err(|_| ()).unwrap();
+            lab.advance(0.5).map_err(|_| ()).unwrap();
+            lab.release();
+            let shown: Vec<bool> = (0..240)
+                .map(|_| {
+                    lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
+                    !lab.cue().is_empty()
+                })
+                .collect();
+            let first = shown.iter().position(|&s| s).expect("the swing is cued");
+            let last = shown.iter().rposition(|&s| s).unwrap();
+            assert!(
+                shown[first..=last].iter().all(|&s| s),
+                "{preset}: the cue went and came back: {shown:?}"
+            );
+            assert!(
+                (last - first) as f64 / 60.0 >= CUE_HOLD_S - 0.05,
+                "{preset}: shown {} frames",
+                last - first + 1
+            );
+        }
+        let mut lab = ArmLab::build().unwrap();
+        lab.load_preset_id("guiding").map_err(|_| ()).unwrap();
+        lab.push_key(1.0, 0.0, 20.0).map_err(|_| ()).unwrap();
+        lab.advance(0.5).map_err(|_| ()).unwrap();
+        lab.release();
+        lab.advance(0.1).map_err(|_| ()).unwrap();
+        assert!(!lab.cue().is_empty());
+        lab.push_key(1.0, 0.0, 1.0).map_err(|_| ()).unwrap();
+        assert_eq!(lab.cue(), "", "a hand on the arm again takes the cue away");
     }
 
     /// The defect: the base sat at 30 % of the canvas's height, and an arm that swung up

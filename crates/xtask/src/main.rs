@@ -170,10 +170,13 @@ fn test(args: &[String]) -> Result<(), String> {
         // browser, every test of the folder (these included).
         let only_units = ["--test", "--test-concurrency=1", "unit/"];
         let all = ["--test", "--test-concurrency=1"];
-        run_in(
+        // The CLI the native tests built, for the page's comparison with `reproduce`.
+        let cli = target_dir().join("release/power-assist");
+        run_with(
             &root().join("tests/browser"),
             "node",
             if browser { &all[..] } else { &only_units[..] },
+            &[("POWER_ASSIST_CLI", &cli.to_string_lossy())],
         )?;
     }
     eprintln!("xtask: all checks passed");
@@ -206,12 +209,15 @@ fn native_checks() -> Result<(), String> {
     )
 }
 
+/// Cargo's target folder (`CARGO_TARGET_DIR`, else `target/`).
+fn target_dir() -> PathBuf {
+    std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from)
+}
+
 /// The property-based tests' figures (cases tried, accepted, refused; panics, NaN), which each
 /// writes to `target/tmp/reliability/` (docs/reliability.md records them).
 fn print_reliability_figures() {
-    let target =
-        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root().join("target"), PathBuf::from);
-    let dir = target.join("tmp/reliability");
+    let dir = target_dir().join("tmp/reliability");
     let Ok(entries) = std::fs::read_dir(&dir) else {
         return;
     };
