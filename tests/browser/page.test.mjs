@@ -606,8 +606,11 @@ test('prefers-reduced-motion: nothing runs until the student presses Play', asyn
 
 // Real phones and projector laptops have a device pixel ratio of 2 or 3: the Intro (which hides
 // three plots) must run there too. (It stopped on "plot canvas must be at least 1 × 1 CSS px".)
-for (const dpr of [2, 3]) {
-  test(`the Intro runs at a device pixel ratio of ${dpr}`, async () => {
+// A browser zoomed to 500 % on a dense screen reports more than the model's 16 (17 stopped the
+// simulator until a reload), and a plot squeezed to a third of a pixel made a canvas of half a
+// CSS pixel, which stopped it too.
+for (const dpr of [2, 3, 17]) {
+  test(`the Intro runs at a device pixel ratio of ${dpr}, and the Lab with a plot squeezed to nothing`, async () => {
     const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: dpr, hasTouch: true, isMobile: true });
     const page = await context.newPage();
     const errors = [];
@@ -617,6 +620,10 @@ for (const dpr of [2, 3]) {
     await page.waitForFunction(() => window.__lab.time_s() > 0.3, null, { timeout: 10_000 });
     assert.equal(await page.isVisible('#panic'), false, await page.textContent('#panic'));
     await page.click('#tab-winch');
+    await page.evaluate(() => { document.getElementById('velocity-plot').style.cssText = 'width: 0.3px; height: 0.3px'; });
+    const t = await page.evaluate(() => window.__lab.time_s());
+    await page.waitForFunction((t0) => window.__lab.time_s() > t0 + 0.2, t, { timeout: 10_000 });
+    assert.equal(await page.isVisible('#panic'), false, await page.textContent('#panic'));
     await page.click('#tab-intro');
     await page.waitForTimeout(300);
     assert.equal(await page.isVisible('#panic'), false, await page.textContent('#panic'));

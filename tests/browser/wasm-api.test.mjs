@@ -1,7 +1,10 @@
-// The page's wasm API fuzzed from node (issue 28): every exported method that does not draw,
-// called with wrong types, NaN, infinities and extremes. Each call returns or throws an Error
-// with a message; none traps (a Rust panic is a WebAssembly.RuntimeError), and afterwards the
-// handle still answers with finite numbers. The figures go to the test's output.
+// The page's wasm API fuzzed from node (issue 28): every exported method, called with wrong
+// types, NaN, infinities and extremes. Each call returns or throws an Error with a message;
+// none traps (a Rust panic is a WebAssembly.RuntimeError), and afterwards the handle still
+// answers with finite numbers. Node has no canvas: there the drawing methods are fuzzed with
+// everything that is not one (a plain object shaped like a canvas among them), and each must
+// refuse it by name; the browser tests draw on real canvases, zero-sized ones and with ranges
+// that overflow. The figures go to the test's output.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
@@ -38,6 +41,26 @@ const one = ARGS.map((a) => [a]);
 const two = ARGS.flatMap((a) => [[a, 0.5], [0.5, a]]);
 const three = ARGS.flatMap((a) => [[a, 0, 1], [0, a, 1], [0, 1, a]]);
 
+// Something shaped like a canvas that is not one, and argument lists for a drawing method of
+// `canvases` canvas arguments then `numbers` numbers (a device pixel ratio, a time axis).
+const FAKE_CANVAS = { width: 300, height: 150, getContext: () => null, getBoundingClientRect: () => ({ width: 300, height: 150 }) };
+const drawing = (canvases, numbers) => [...ARGS, FAKE_CANVAS].flatMap((a) => [
+  [...Array(canvases).fill(a), ...Array(numbers).fill(1)],
+  [...Array(canvases).fill(FAKE_CANVAS), ...Array(numbers).fill(a)],
+]);
+
+// Fuzzes drawing methods, each of which must refuse every call (node has no canvas) and say
+// what was wrong with its canvas or number; but for `skips`, the calls that draw nothing
+// (the live plots take null for a plot the page does not show).
+function fuzzDrawing(name, fn, argLists, counts, skips = () => false) {
+  const before = counts.refused;
+  fuzz(name, fn, argLists, counts);
+  const expected = argLists.filter((a) => !skips(a)).length;
+  assert.equal(counts.refused - before, expected, `${name} drew on something that is not a canvas`);
+}
+
+const nullish = (v) => v === null || v === undefined;
+
 test('the winch module\'s API refuses what it cannot take and never traps', async () => {
   const m = await import(path.join(ROOT, 'web/pkg/power_assist_web.js'));
   await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_bg.wasm')) });
@@ -54,6 +77,11 @@ test('the winch module\'s API refuses what it cannot take and never traps', asyn
     assert.ok(finiteJson(lab.settings_json()), `after ${name}`);
   }
   fuzz('Lab.set_chart_text_scale', (s) => m.Lab.set_chart_text_scale(s), one, counts);
+  fuzzDrawing('Lab.draw_scene', (...a) => lab.draw_scene(...a), drawing(1, 1), counts);
+  fuzzDrawing('Lab.draw_plots', (...a) => lab.draw_plots(...a), drawing(4, 1), counts, (a) => a.slice(0, 4).every(nullish) && a[4] === 1);
+  fuzzDrawing('Lab.draw_poles', (...a) => lab.draw_poles(...a), drawing(1, 1), counts);
+  fuzzDrawing('Lab.draw_map', (...a) => lab.draw_map(...a), drawing(1, 1), counts);
+  assert.ok(finiteJson(lab.readouts()), 'after drawing');
   // The handle still runs: a preset from the start, to its end.
   lab.apply_settings(new m.Lab('').settings_json());
   lab.load_preset('fig7a');
@@ -76,7 +104,14 @@ test('the extra module\'s API refuses what it cannot take and never traps', asyn
     fuzz(`ArmLab.${name}`, (...a) => arm[name](...a), lists, counts);
     assert.ok(finiteJson(arm.readouts()), `after ${name}: ${arm.readouts()}`);
   }
+  fuzzDrawing('ArmLab.draw_scene', (...a) => arm.draw_scene(...a), drawing(1, 1), counts);
+  fuzzDrawing('ArmLab.draw_plots', (...a) => arm.draw_plots(...a), drawing(2, 1), counts);
+  assert.ok(finiteJson(arm.readouts()), 'after drawing');
   fuzz('new Arena', (s) => new m.Arena(s), one, counts);
+  const winch = await import(path.join(ROOT, 'web/pkg/power_assist_web.js'));
+  await winch.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_bg.wasm')) });
+  const arena = new m.Arena(new winch.Lab('').settings_json());
+  fuzzDrawing('Arena.draw', (...a) => arena.draw(...a), [...drawing(1, 3), [FAKE_CANVAS, 1, -1e308, 1e308]], counts);
   fuzz('arena_table_json', (a, b) => m.arena_table_json(a, b), two, counts);
   fuzz('identify_json', (a, b) => m.identify_json(a, b), two, counts);
   console.log(`wasm API (extra module): ${counts.calls} calls with wrong types and extremes, ${counts.refused} refused with a message, 0 traps`);

@@ -90,17 +90,25 @@ export function download(name, type, text) {
 }
 
 /** The device's pixels per CSS pixel. */
-export const pixelRatio = () => window.devicePixelRatio || 1;
+/**
+ * The device pixel ratio the canvases are drawn at: the screen's, at most 16 (what the model
+ * draws at; a browser zoomed to 500 % on a dense screen reports more, and a refused ratio
+ * once stopped the simulator until a reload).
+ */
+export const pixelRatio = () => Math.min(16, window.devicePixelRatio || 1);
 
 /**
- * Sizes a canvas's pixels to its box on screen; returns the device pixel ratio it drew at.
+ * Sizes a canvas's pixels to its box on screen, at least one CSS pixel each way (a box of a
+ * third of a pixel, in a layout squeezed to nothing, made a canvas the model refuses); returns
+ * the device pixel ratio it drew at.
  * @param {HTMLCanvasElement} c
  */
 export function sizeCanvas(c) {
   const dpr = pixelRatio();
   const r = c.getBoundingClientRect();
-  const w = Math.max(1, Math.round(r.width * dpr));
-  const h = Math.max(1, Math.round(r.height * dpr));
+  const least = Math.ceil(dpr);
+  const w = Math.max(least, Math.round(r.width * dpr));
+  const h = Math.max(least, Math.round(r.height * dpr));
   if (c.width !== w || c.height !== h) { c.width = w; c.height = h; }
   return dpr;
 }

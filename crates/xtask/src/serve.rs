@@ -42,9 +42,13 @@ pub fn mime(path: &Path) -> &'static str {
 pub const CONTENT_SECURITY_POLICY: &str = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; style-src-attr 'unsafe-inline'; img-src 'self' data:; connect-src 'self'; worker-src 'self'; object-src 'none'; base-uri 'none'; form-action 'none'; frame-ancestors 'self'";
 
 /// Maps a request path to a file under `dir`, refusing `..`, absolute components and
-/// dotfiles (`.git`, `.env`: nothing the page has); `.` components are dropped.
+/// dotfiles (`.git`, `.env`: nothing the page has); `.` components are dropped. The path is
+/// percent-decoded first (a folder or file with a space in its name is `%20` in the address),
+/// and the names are checked after the decoding, so that `%2e%2e` is `..` and refused.
 pub fn resolve(dir: &Path, request_path: &str) -> Option<PathBuf> {
-    let clean = request_path.split(['?', '#']).next().unwrap_or("/");
+    let raw = request_path.split(['?', '#']).next().unwrap_or("/");
+    let clean = percent_decoded(raw)?;
+    let clean = clean.as_str();
     let rel: PathBuf = relative(clean)?;
     // A folder's address (ending in '/') is its index.html, as on any static host.
     Some(if clean.ends_with('/') {
@@ -52,6 +56,30 @@ pub fn resolve(dir: &Path, request_path: &str) -> Option<PathBuf> {
     } else {
         dir.join(rel)
     })
+}
+
+/// The path with each `%XX` replaced by its byte, or `None` when an escape is not two hex
+/// digits, the bytes are not UTF-8, or a decoded byte would change how the path splits into
+/// names (`%2F` and `%5C`, a separator inside a name) or end a C string (`%00`).
+fn percent_decoded(path: &str) -> Option<String> {
+    let bytes = path.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
+            let b = u8::from_str_radix(hex, 16).ok()?;
+            if matches!(b, b'/' | b'\\' | 0) {
+                return None;
+            }
+            out.push(b);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    String::from_utf8(out).ok()
 }
 
 /// The request path's names, in order: `.` dropped, `..`, a root or prefix inside it and any
@@ -437,6 +465,32 @@ mod tests {
         );
         assert_eq!(resolve(d, "/../etc/passwd"), None);
         assert_eq!(mime(Path::new("x.wasm")), "application/wasm");
+    }
+
+    /// The defect: the path was not percent-decoded, so a file or folder with a space in its
+    /// name (`%20` in every browser's request) answered 404. The names are checked after the
+    /// decoding: an encoded `..`, dotfile or separator stays refused.
+    #[test]
+    fn paths_are_percent_decoded_before_they_are_checked() {
+        let d = Path::new("/srv/web");
+        assert_eq!(
+            resolve(d, "/physics%20lab/index%2Ehtml"),
+            Some(d.join("physics lab/index.html"))
+        );
+        assert_eq!(resolve(d, "/caf%C3%A9/"), Some(d.join("café/index.html")));
+        for refused in [
+            "/%2e%2e/etc/passwd",
+            "/sub/%2E%2E/%2E%2E/x",
+            "/%2eenv",
+            "/a%2Fb",
+            "/a%5Cb",
+            "/a%00b",
+            "/a%zzb",
+            "/a%2",
+            "/%ff",
+        ] {
+            assert_eq!(resolve(d, refused), None, "{refused}");
+        }
     }
 
     /// A server on an ephemeral loopback port over a fresh folder with `index.html`, and a
