@@ -39,16 +39,10 @@ fn cargo_tool(programs: &[&str], krate: &str, version: &str, extra: &[&str]) -> 
 pub fn web_tools() -> Result<(), String> {
     rust_target()?;
     cargo_tool(
-        &["wasm-bindgen", "wasm-bindgen-test-runner"],
+        &["wasm-bindgen"],
         "wasm-bindgen-cli",
         WASM_BINDGEN_VERSION,
-        &[
-            "--no-default-features",
-            "--bin",
-            "wasm-bindgen",
-            "--bin",
-            "wasm-bindgen-test-runner",
-        ],
+        &["--no-default-features", "--bin", "wasm-bindgen"],
     )?;
     cargo_tool(
         &["wasm-pack"],

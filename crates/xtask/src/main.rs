@@ -1,7 +1,8 @@
 //! `cargo xtask`: the project's automation, written in Rust with no dependencies.
 //!
 //! - `cargo xtask test`: installs what is missing, then runs every check: format, clippy,
-//!   native tests, the model's wasm32 build, the web crate's wasm tests and the browser tests.
+//!   native tests, the model's wasm32 build (the page's two modules) and the browser tests
+//!   (among them the modules' exports driven from node, `tests/browser/wasm-*.test.mjs`).
 //! - `cargo xtask serve [--port N]`: installs what is missing, builds the page into `dist/`
 //!   and serves it on 127.0.0.1.
 //! - `cargo xtask dist`: builds `dist/`, the static site for any web host, with the
@@ -152,13 +153,6 @@ fn test(args: &[String]) -> Result<(), String> {
         build_web()?;
         dist::dist(&["--no-build".to_owned()])?;
         install::chromium_wait(apt)?;
-        for (krate, _) in MODULES {
-            run_in(
-                &root().join(krate),
-                "wasm-pack",
-                &["test", "--node", "--release", "--mode", "no-install"],
-            )?;
-        }
     }
     if root().join("tests/browser/package.json").exists() {
         install::npm_packages()?;
