@@ -6,7 +6,7 @@
 // the wrong term drove the weight down), "match the paper's hunting frequency" recording the
 // first in-range value the slider crossed, dead ends from the Intro (a task in a panel it does
 // not show), and on a phone the task, Check and the force 1-3 screens away from the weight.
-import { test, before, after } from 'node:test';
+import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { startServer, launch, openPage, shot, grabWeight, injectAxe } from './harness.mjs';
 
@@ -303,7 +303,12 @@ async function walkEveryLesson(page, touch, shift, size) {
 }
 
 // Three walks at each size, lesson i started from screen (i + shift) mod 3: every lesson's
-// whole task from every screen, at both sizes.
+// whole task from every screen, at both sizes. The two sizes' walks of a shift run side by
+// side, in two browser contexts: a walk waits on its page far more than it computes (two side
+// by side took 167 s for the six walks against 358 s one at a time, each walk as long as
+// alone; three at once took 220 s, each walk twice as long). The lessons' results replay the
+// student's own hand, so a slower frame changes no claim.
+describe('every lesson, walked at both sizes side by side', { concurrency: 2 }, () => {
 for (const shift of [0, 1, 2]) {
   const from = SCREENS.map((_, i) => SCREENS[(i + shift) % 3]).join(', ');
   test(`every lesson at 1280×720 with the mouse and keys, started from ${from}, …`, async () => {
@@ -337,3 +342,4 @@ for (const shift of [0, 1, 2]) {
     await context.close();
   });
 }
+});
