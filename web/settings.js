@@ -151,9 +151,14 @@ export function bootSettings() {
       lab = new Lab(JSON.stringify(fromUrl));
       // Compared as JavaScript writes them (the model writes 5.0 where JSON.stringify writes 5).
       const now = JSON.stringify(settingsOf(lab));
+      // Settings already kept aside are the student's own, from before an earlier link they
+      // have not answered: a second link keeps offering those (it once set the first link's
+      // aside in their place, and the student's own were gone).
       const aside = stored(KEYS.beforeLink);
-      if (savedText && now !== savedText) offerSavedBack(savedText);
-      else if (aside && now !== aside) offerSavedBack(aside);
+      if (aside) {
+        if (now !== aside) offerSavedBack(aside);
+        else forget(KEYS.beforeLink);
+      } else if (savedText && now !== savedText) offerSavedBack(savedText);
     } catch (e) {
       showMessage(`Link settings refused: ${e instanceof Error ? e.message : e}. Your last good settings are used instead.`);
     }

@@ -65,15 +65,44 @@ const settingsListeners = new Set();
 export function onSettings(f) { settingsListeners.add(f); }
 export function settingsChanged() { for (const f of settingsListeners) f(); }
 
-/** localStorage, or nothing in private mode. @param {string} key */
+// What the browser would not store (its storage for the page full, as another app on the same
+// host can make it, or turned off): kept here for the rest of the visit, and said once for
+// each thing. It was dropped without a word, and a finished lesson was lost on the spot.
+/** @type {Map<string, string>} */
+const unstored = new Map();
+/** What each key holds, in the student's words (null: nothing worth a message). */
+const HOLDS = {
+  [KEYS.settings]: 'your settings', [KEYS.beforeLink]: 'the settings kept aside', [KEYS.lessons]: 'your lesson progress',
+  [KEYS.openLesson]: 'the open lesson', [KEYS.visited]: null, [KEYS.name]: 'your name',
+};
+/** @type {Set<string>} */
+const told = new Set();
+
+/** localStorage (or what it would not take, this visit), or nothing. @param {string} key */
 export function stored(key) {
+  if (unstored.has(key)) return unstored.get(key) ?? null;
   try { return localStorage.getItem(key); } catch (_) { return null; }
 }
 /** @param {string} key @param {string} value */
 export function store(key, value) {
-  try { localStorage.setItem(key, value); } catch (_) { /* private mode: the URL still holds them */ }
+  try {
+    localStorage.setItem(key, value);
+    unstored.delete(key);
+  } catch (_) {
+    unstored.set(key, value);
+    const what = HOLDS[key];
+    if (what && !told.has(what)) {
+      told.add(what);
+      const all = [...told];
+      const list = all.length > 1 ? `${all.slice(0, -1).join(', ')} and ${all[all.length - 1]}` : all[0];
+      // A line of its own: the message line is cleared by the next action (a lesson's start).
+      $('storage-note').textContent = `This browser would not keep ${list} on this device (its storage for this page is full or turned off): kept until the page closes. `
+        + '"Save my results" in the Lessons box keeps your results as a file; the address keeps the settings.';
+    }
+  }
 }
 /** @param {string} key */
 export function forget(key) {
-  try { localStorage.removeItem(key); } catch (_) { /* private mode */ }
+  unstored.delete(key);
+  try { localStorage.removeItem(key); } catch (_) { /* storage turned off */ }
 }

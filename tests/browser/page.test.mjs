@@ -635,6 +635,34 @@ for (const dpr of [2, 3, 17]) {
 // Stored state is read through validating readers (issue 28): a corrupted lesson record once
 // stopped the page from starting ('null'), lost every completion ('[]') or made "Start the
 // task" throw (5, "x"); a saved setting the model refuses dropped the whole saved record.
+// The defect: with the browser's storage for the page full (another app on the same host can
+// fill it), a prediction, a started lesson and a finished one were dropped without a word.
+// Now what the browser would not keep stays for the visit, and the page says so once.
+test('a full storage loses nothing unseen: the page says what it could not keep, and keeps it for the visit', async () => {
+  const { page, errors, context } = await openPage(browser, server.url);
+  await page.evaluate(() => {
+    let size = 1 << 22;
+    const s = 'x'.repeat(size);
+    for (let n = 0; size > 16; n += 1) {
+      try { localStorage.setItem(`another-app.${n}`, s.slice(0, size)); } catch (_) { size >>= 1; }
+    }
+  });
+  await page.evaluate(() => { document.getElementById('lessons-box').open = true; });
+  await page.click('#lessons li[data-lesson="feel-the-hand"] button');
+  await page.click('#lesson-panel input[name=prediction][value="0"]');
+  await page.click('#lesson-start');
+  assert.match(await page.textContent('#storage-note'), /^This browser would not keep (the open lesson and )?your lesson progress on this device \(its storage for this page is full or turned off\): kept until the page closes\./);
+  assert.equal(await page.evaluate(() => localStorage.getItem('power-assist-lab.lessons')), null, 'the storage is full');
+  // The visit goes on with it: back to the list and into the lesson again, the prediction is there.
+  await page.click('#all-lessons');
+  await page.click('#lessons li[data-lesson="feel-the-hand"] button');
+  assert.equal(await page.isChecked('#lesson-panel input[name=prediction][value="0"]'), true);
+  const note = await page.textContent('#storage-note');
+  assert.ok(note.includes('your lesson progress') && note.match(/This browser would not keep/g).length === 1, `said once: ${note}`);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('a corrupted lesson record or a stale saved setting never stops the page or loses the rest', async () => {
   const { page, errors, context } = await openPage(browser, server.url);
   const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
@@ -685,6 +713,12 @@ test('a link offers the saved settings back, and a refused import can be chosen 
   await page.reload();
   await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
   assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).beta), 0.7);
+  // A second link before the student answered keeps offering the student's own (it once set
+  // the first link's settings aside in their place).
+  await page.goto(`${server.url}?gamma=0.5`);
+  await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+  assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).gamma), 0.5);
+  assert.match(await page.textContent('#message'), /settings you had saved are kept aside/);
   await page.click('#restore-saved');
   assert.equal(await page.evaluate(() => JSON.parse(window.__lab.settings_json()).beta), 0.3);
   const notJson = { name: 'settings.json', mimeType: 'application/json', buffer: Buffer.from('{ not json') };
