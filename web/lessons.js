@@ -226,7 +226,8 @@ function checkLesson() {
   keepOpen();
   const answer = l.choices[l.answer];
   const predicted = p[l.id].prediction;
-  const verdict = predicted === answer ? `You predicted it: ${answer}.` : `The answer: ${answer} (you predicted: ${predicted}).`;
+  const verdict = predicted === answer ? `You predicted it: ${answer}.`
+    : predicted ? `The answer: ${answer} (you predicted: ${predicted}).` : `The answer: ${answer}.`;
   // (The task is in the strip, fixed at the bottom of the screen: a banner above the scene
   // once emptied here under the student's pointer, and the weight jumped up by its height.)
   const observation = el('p', r.observation, 'observation');
@@ -294,7 +295,9 @@ export function resumeLesson() {
   // Back on the screen it was on (an Intro lesson came back on the Lab).
   if (open.screen && open.screen !== app.screen) showScene(open.screen);
   openLesson(l);
-  if (!open.started) return;
+  // A task is started only after a prediction: a record that says started without one (or
+  // with one that is not a choice) opens at the prediction ("You predicted: undefined" once).
+  if (!open.started || !l.choices.includes(progress()[l.id]?.prediction ?? '')) return;
   const resume = () => {
     try { handle(l)?.resume_lesson(l.id); } catch (e) { showMessage(`Lesson refused: ${e instanceof Error ? e.message : e}`); return; }
     showStarted(l, progress()[l.id]?.prediction);

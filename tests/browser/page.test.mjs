@@ -683,6 +683,19 @@ test('a corrupted lesson record or a stale saved setting never stops the page or
     const saved = await page.evaluate(() => JSON.parse(localStorage.getItem('power-assist-lab.lessons')));
     assert.ok(saved && !Array.isArray(saved) && typeof saved[first].prediction === 'string', `${record}: ${JSON.stringify(saved)}`);
   }
+  // A started lesson with no prediction on record (or one that is not a choice) opens at its
+  // prediction, not at its task ("You predicted: undefined" once).
+  for (const prediction of [undefined, 'not a choice']) {
+    await page.evaluate((p) => {
+      localStorage.setItem('power-assist-lab.lessons', JSON.stringify(p === undefined ? {} : { inertia: { prediction: p } }));
+      localStorage.setItem('power-assist-lab.lesson-open', JSON.stringify({ id: 'inertia', started: true, screen: 'winch' }));
+    }, prediction);
+    await page.reload();
+    await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
+    assert.equal(await page.locator('#lesson-panel input[name=prediction]').count() > 0, true, `${prediction}: the prediction first`);
+    assert.equal(await page.locator('.lesson-dock').count(), 0, `${prediction}: no task under way`);
+    assert.ok(!/undefined/.test(await page.textContent('#lessons-box')), prediction);
+  }
   // A saved setting the model refuses is dropped by name; the other saved settings are kept.
   const good = await page.evaluate(() => JSON.parse(window.__lab.settings_json()));
   await page.evaluate((s) => localStorage.setItem('power-assist-lab.settings', JSON.stringify(s)),

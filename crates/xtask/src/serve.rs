@@ -5,8 +5,9 @@
 //! and `no-cache` for the rest, and the page's Content-Security-Policy. It is bounded: a
 //! request head of at most 8 KiB that must arrive whole within 5 s (a deadline for the whole
 //! head, not per read, so that a client trickling a byte at a time cannot hold a connection),
-//! a 10 s write timeout, 64 connections at once, no file outside the folder (symlinks
-//! resolved) and no dotfile.
+//! a 10 s write timeout, 64 connections at once (when all are taken, the oldest one that has
+//! not yet sent its request is let go for the new one), no file outside the folder (symlinks
+//! resolved, the path percent-decoded before it is checked) and no dotfile.
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
@@ -315,17 +316,25 @@ fn redirect_to_folder(stream: &mut TcpStream, path: &str) {
         .split_once('?')
         .map(|(_, q)| format!("?{}", q.split('#').next().unwrap_or("")))
         .unwrap_or_default();
-    let to = format!("/{}/{query}", names.to_string_lossy());
+    // The root's names are none: `/.` is sent to `/`, not to `//` (an address with no host).
+    let to = if names.as_os_str().is_empty() {
+        format!("/{query}")
+    } else {
+        format!("/{}/{query}", names.to_string_lossy())
+    };
     let _ = write!(
         stream,
         "HTTP/1.1 301 Moved Permanently\r\nLocation: {to}\r\nContent-Length: 0\r\nX-Content-Type-Options: nosniff\r\nContent-Security-Policy: {CONTENT_SECURITY_POLICY}\r\nConnection: close\r\n\r\n"
     );
 }
 
-fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
+/// Answers one request; `head_read` is called once its head has been read (or given up on).
+fn respond(mut stream: TcpStream, dir: &Path, limits: Limits, head_read: impl FnOnce()) {
     let until = std::time::Instant::now() + limits.head_deadline;
     let _ = stream.set_write_timeout(Some(limits.write_timeout));
-    let req = match read_head(&stream, limits.max_request_bytes, until) {
+    let head = read_head(&stream, limits.max_request_bytes, until);
+    head_read();
+    let req = match head {
         Ok(Some(req)) => req,
         Ok(None) => {
             let msg = b"request head too large or incomplete";
@@ -375,11 +384,57 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits) {
     }
 }
 
+/// The connections still reading their request head, oldest first: when every connection is
+/// taken, the oldest of these is let go for the new one. A client that opens connections and
+/// sends nothing held every one of the 64 (each cut at the head's deadline, and opened again at
+/// once, 13 a second), and every other client was answered 503; a browser's head arrives in
+/// a millisecond, so it is never the oldest for long.
+#[derive(Default)]
+struct Waiting {
+    next_id: u64,
+    streams: std::collections::VecDeque<(u64, TcpStream)>,
+}
+
+impl Waiting {
+    /// Registers a connection (a handle to it, to close it by); its id, or `None` when no
+    /// handle could be made (it is then never let go early).
+    fn add(&mut self, stream: &TcpStream) -> Option<u64> {
+        let handle = stream.try_clone().ok()?;
+        self.next_id += 1;
+        self.streams.push_back((self.next_id, handle));
+        Some(self.next_id)
+    }
+
+    fn remove(&mut self, id: Option<u64>) {
+        self.streams.retain(|(i, _)| Some(*i) != id);
+    }
+
+    /// Closes the oldest connection still waiting for its head; false when there is none.
+    fn let_go_oldest(&mut self) -> bool {
+        match self.streams.pop_front() {
+            Some((_, s)) => {
+                let _ = s.shutdown(std::net::Shutdown::Both);
+                true
+            }
+            None => false,
+        }
+    }
+}
+
+/// The waiting list, whatever a thread that panicked holding it left (a list of handles
+/// stays a list).
+fn lock(w: &std::sync::Mutex<Waiting>) -> std::sync::MutexGuard<'_, Waiting> {
+    w.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
 /// Serves `dir` on `listener` until the process ends, within `limits`.
 pub fn run_server(listener: TcpListener, dir: PathBuf, limits: Limits) {
     let active = Arc::new(AtomicUsize::new(0));
+    let waiting = Arc::new(std::sync::Mutex::new(Waiting::default()));
     for mut stream in listener.incoming().flatten() {
-        if active.load(Ordering::SeqCst) >= limits.max_connections {
+        if active.load(Ordering::SeqCst) >= limits.max_connections
+            && !lock(&waiting).let_go_oldest()
+        {
             let _ = stream.set_write_timeout(Some(limits.write_timeout));
             write_response(
                 &mut stream,
@@ -391,9 +446,11 @@ pub fn run_server(listener: TcpListener, dir: PathBuf, limits: Limits) {
             continue;
         }
         active.fetch_add(1, Ordering::SeqCst);
-        let (dir, active) = (dir.clone(), Arc::clone(&active));
+        let id = lock(&waiting).add(&stream);
+        let (dir, active, waiting) = (dir.clone(), Arc::clone(&active), Arc::clone(&waiting));
         std::thread::spawn(move || {
-            respond(stream, &dir, limits);
+            respond(stream, &dir, limits, || lock(&waiting).remove(id));
+            lock(&waiting).remove(id);
             active.fetch_sub(1, Ordering::SeqCst);
         });
     }
@@ -606,19 +663,43 @@ mod tests {
         let _ = std::fs::remove_dir_all(base);
     }
 
+    /// The defect: a client that opened connections and sent nothing, opening each again as
+    /// soon as it was cut, held every one and every other client was answered 503. At the
+    /// cap the oldest silent connection is let go for a new one; a connection that is being
+    /// answered is never let go, and beyond those the new one is refused without a thread.
     #[test]
-    fn connections_beyond_the_cap_are_refused_without_a_thread() {
+    fn at_the_cap_a_silent_connection_is_let_go_and_a_busy_one_is_not() {
         let limits = Limits {
             max_connections: 3,
             head_deadline: Duration::from_secs(5),
             ..Limits::default()
         };
         let (addr, base) = server(limits);
-        let idle: Vec<TcpStream> = (0..3).map(|_| TcpStream::connect(addr).unwrap()).collect();
+        let mut idle: Vec<TcpStream> = (0..3).map(|_| TcpStream::connect(addr).unwrap()).collect();
         std::thread::sleep(Duration::from_millis(200));
         let r = request(addr, b"GET / HTTP/1.1\r\n\r\n");
-        assert!(r.starts_with("HTTP/1.1 503"), "{r}");
+        assert!(r.starts_with("HTTP/1.1 200"), "{r}");
+        // The oldest silent one was closed: its read ends at once.
+        idle[0]
+            .set_read_timeout(Some(Duration::from_secs(2)))
+            .unwrap();
+        assert_eq!(idle[0].read(&mut [0u8; 8]).unwrap_or(0), 0);
         drop(idle);
+        // Three connections each being sent a file larger than the socket's buffers, by a
+        // client that does not read: all busy, so a fourth is refused.
+        std::fs::write(base.join("web/big.bin"), vec![7u8; 32 << 20]).unwrap();
+        std::thread::sleep(Duration::from_millis(200));
+        let busy: Vec<TcpStream> = (0..3)
+            .map(|_| {
+                let mut s = TcpStream::connect(addr).unwrap();
+                s.write_all(b"GET /big.bin HTTP/1.1\r\n\r\n").unwrap();
+                s
+            })
+            .collect();
+        std::thread::sleep(Duration::from_millis(500));
+        let r = request(addr, b"GET / HTTP/1.1\r\n\r\n");
+        assert!(r.starts_with("HTTP/1.1 503"), "{r}");
+        drop(busy);
         let _ = std::fs::remove_dir_all(base);
     }
 
@@ -672,6 +753,10 @@ mod tests {
             r.starts_with("HTTP/1.1 301") && r.contains("Location: /sub/\r\n"),
             "{r}"
         );
+        for (path, to) in [("/.", "/"), ("/.?x=1", "/?x=1")] {
+            let r = request(addr, format!("GET {path} HTTP/1.1\r\n\r\n").as_bytes());
+            assert!(r.contains(&format!("Location: {to}\r\n")), "{path}: {r}");
+        }
         let r = request(addr, b"GET /sub//./ HTTP/1.1\r\n\r\n");
         assert!(r.ends_with("<p>sub</p>"), "{r}");
         let r = request(addr, b"GET /./index.html HTTP/1.1\r\n\r\n");
