@@ -223,7 +223,10 @@ export function wireSettings() {
     file.value = '';
     const read = importedSettings(text);
     if ('error' in read) { showMessage(`Imported file refused: ${read.error}. The last good settings are kept.`); return; }
-    apply(read.settings, 'Imported file');
+    // A file may name only some settings, as a link may: laid over the settings in force.
+    const over = read.settings !== null && typeof read.settings === 'object' && !Array.isArray(read.settings)
+      ? { ...settingsOf(app.lab), ...read.settings } : read.settings;
+    apply(over, 'Imported file');
   });
 }
 

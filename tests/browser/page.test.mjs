@@ -741,6 +741,13 @@ test('a link offers the saved settings back, and a refused import can be chosen 
   await page.evaluate(() => { document.getElementById('message').textContent = ''; });
   await page.setInputFiles('#import-json', notJson);
   await page.waitForFunction(() => /not JSON/.test(document.getElementById('message').textContent));
+  // A file that names some settings, with the byte-order mark Windows Notepad writes, is laid
+  // over the settings in force (it was refused whole, and the mark as "not JSON").
+  const was = await page.evaluate(() => JSON.parse(window.__lab.settings_json()));
+  await page.setInputFiles('#import-json', { name: 'mine.json', mimeType: 'application/json', buffer: Buffer.from('\uFEFF{"beta": 0.6}') });
+  await page.waitForFunction(() => JSON.parse(window.__lab.settings_json()).beta === 0.6);
+  const now = await page.evaluate(() => JSON.parse(window.__lab.settings_json()));
+  assert.deepEqual({ ...now, beta: was.beta }, was, 'only beta changed');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -124,7 +124,8 @@ export function linkSettings(search, base) {
  */
 export function importedSettings(text) {
   let s;
-  try { s = JSON.parse(text); } catch (e) {
+  // A byte-order mark (Windows Notepad writes one) is not part of the JSON.
+  try { s = JSON.parse(text.replace(/^\uFEFF/, '')); } catch (e) {
     return { error: `not JSON (${e instanceof Error ? e.message : String(e)})` };
   }
   if (isRecord(s)) delete s.build;

@@ -105,6 +105,7 @@ test('an imported file: JSON or a refusal that says why, never a throw; its buil
     return 'settings' in r || (typeof r.error === 'string' && r.error.startsWith('not JSON'));
   }), { seed: SEED, numRuns: 2000 });
   assert.deepEqual(importedSettings('{"build":"x","alpha":1}'), { settings: { alpha: 1 } });
+  assert.deepEqual(importedSettings('\uFEFF{"alpha":1}'), { settings: { alpha: 1 } }, 'a byte-order mark is not JSON');
 });
 
 test('the open lesson comes back on its screen, or not at all when what is stored is junk', () => {
