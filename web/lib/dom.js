@@ -89,7 +89,6 @@ export function download(name, type, text) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
-/** The device's pixels per CSS pixel. */
 /**
  * The device pixel ratio the canvases are drawn at: the screen's, at most 16 (what the model
  * draws at; a browser zoomed to 500 % on a dense screen reports more, and a refused ratio

@@ -57,7 +57,7 @@ fn layout(w: f64, h: f64) -> (f64, f64, f64) {
 /// detector's noise at rest is a few hundredths.
 const ARM_SPIKE_NM: f64 = 0.5;
 
-/// A cue stays this long (the plot history's clock) after its cause was last seen, while the
+/// A cue stays this long (of the model's time) after its cause was last seen, while the
 /// hand stays off the arm. Shown only while the cause lasts, a bump's cue was on screen for
 /// about 0.35 s, and a ringing arm's swing cue came and went with each swing: no one can read
 /// a sentence in that time, a screen reader announced it again each time, and on a phone each

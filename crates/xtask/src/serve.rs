@@ -68,8 +68,12 @@ fn percent_decoded(path: &str) -> Option<String> {
     let mut i = 0;
     while i < bytes.len() {
         if bytes[i] == b'%' {
-            let hex = std::str::from_utf8(bytes.get(i + 1..i + 3)?).ok()?;
-            let b = u8::from_str_radix(hex, 16).ok()?;
+            let hex = bytes.get(i + 1..i + 3)?;
+            // Two hex digits exactly (`from_str_radix` would take "+1").
+            if !hex.iter().all(u8::is_ascii_hexdigit) {
+                return None;
+            }
+            let b = u8::from_str_radix(std::str::from_utf8(hex).ok()?, 16).ok()?;
             if matches!(b, b'/' | b'\\' | 0) {
                 return None;
             }
@@ -544,6 +548,7 @@ mod tests {
             "/a%00b",
             "/a%zzb",
             "/a%2",
+            "/a%+1",
             "/%ff",
         ] {
             assert_eq!(resolve(d, refused), None, "{refused}");
