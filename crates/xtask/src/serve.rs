@@ -5,9 +5,10 @@
 //! and `no-cache` for the rest, and the page's Content-Security-Policy. It is bounded: a
 //! request head of at most 8 KiB that must arrive whole within 5 s (a deadline for the whole
 //! head, not per read, so that a client trickling a byte at a time cannot hold a connection),
-//! a 10 s write timeout, 64 connections at once (when all are taken, the oldest one that has
-//! not yet sent its request is let go for the new one), no file outside the folder (symlinks
-//! resolved, the path percent-decoded before it is checked) and no dotfile.
+//! an answer given up after 10 s in which the client took none of it, 64 connections at once
+//! (when all are taken, the one that has moved no data longest is let go for the new one), no
+//! file outside the folder (symlinks resolved, the path percent-decoded before it is checked)
+//! and no dotfile (nor a symlink to one).
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{TcpListener, TcpStream};
@@ -131,7 +132,13 @@ fn file_inside(dir: &Path, request_path: &str) -> Option<PathBuf> {
     let f = resolve(dir, request_path)?;
     let real = f.canonicalize().ok()?;
     let root = dir.canonicalize().ok()?;
-    (real.starts_with(&root) && real.is_file()).then_some(real)
+    // A symlink inside the folder to one of its dotfiles (`envlink` to `.env`) is a dotfile.
+    let dotted = real
+        .strip_prefix(&root)
+        .ok()?
+        .components()
+        .any(|c| c.as_os_str().to_string_lossy().starts_with('.'));
+    (!dotted && real.is_file()).then_some(real)
 }
 
 /// The `Cache-Control` header for a file: content-hashed names never change, so a browser may
@@ -170,6 +177,32 @@ fn is_folder(dir: &Path, request_path: &str) -> bool {
 }
 
 fn write_response(stream: &mut TcpStream, status: &str, h: &Head, body: &[u8], head_only: bool) {
+    write_response_idle(
+        stream,
+        status,
+        h,
+        body,
+        head_only,
+        Duration::from_secs(10),
+        &|_| {},
+    );
+}
+
+/// How long a write may block before its connection counts as idle (see [`Waiting`]).
+const STALL: Duration = Duration::from_secs(1);
+
+/// [`write_response`], telling `idle` when the client stops taking the answer (a piece of it
+/// waited [`STALL`]) and when it takes it again (at least 16 KiB a second); given up after
+/// `give_up` without that.
+fn write_response_idle(
+    stream: &mut TcpStream,
+    status: &str,
+    h: &Head,
+    body: &[u8],
+    head_only: bool,
+    give_up: Duration,
+    idle: &dyn Fn(bool),
+) {
     let encoding = h
         .encoding
         .map(|e| format!("Content-Encoding: {e}\r\nVary: Accept-Encoding\r\n"))
@@ -180,9 +213,35 @@ fn write_response(stream: &mut TcpStream, status: &str, h: &Head, body: &[u8], h
         body.len(),
         h.cache,
     );
-    let _ = stream.write_all(head.as_bytes());
+    let mut out = head.into_bytes();
     if !head_only {
-        let _ = stream.write_all(body);
+        out.extend_from_slice(body);
+    }
+    // In pieces of CHUNK, so that a call returns as soon as the client has taken one: a call
+    // that waits STALL (with part of a piece sent or none) is a client not taking the answer.
+    const CHUNK: usize = 16 << 10;
+    let _ = stream.set_write_timeout(Some(STALL));
+    let (mut done, mut moved, mut stalled) = (0, std::time::Instant::now(), false);
+    while done < out.len() {
+        let t0 = std::time::Instant::now();
+        let end = out.len().min(done + CHUNK);
+        match stream.write(&out[done..end]) {
+            Ok(0) | Err(_) if t0.elapsed() < STALL => break, // gone
+            Ok(n) => done += n,
+            Err(_) => {}
+        }
+        if t0.elapsed() < STALL {
+            moved = std::time::Instant::now();
+            if stalled {
+                stalled = false;
+                idle(false);
+            }
+        } else if moved.elapsed() >= give_up {
+            break;
+        } else if !stalled {
+            stalled = true;
+            idle(true);
+        }
     }
 }
 
@@ -315,16 +374,21 @@ fn linger(stream: &mut TcpStream) {
 /// is kept, so that a shared link to the folder without its '/' still sets the lab up.
 fn redirect_to_folder(stream: &mut TcpStream, path: &str) {
     let clean = path.split(['?', '#']).next().unwrap_or(path);
-    let names = relative(clean).unwrap_or_default();
+    // The names as the request wrote them (still percent-encoded, as a Location must be),
+    // without the empty and `.` ones (`%2e` among them).
+    let names: Vec<&str> = clean
+        .split('/')
+        .filter(|n| !n.is_empty() && percent_decoded(n).is_some_and(|d| d != "."))
+        .collect();
     let query = path
         .split_once('?')
         .map(|(_, q)| format!("?{}", q.split('#').next().unwrap_or("")))
         .unwrap_or_default();
     // The root's names are none: `/.` is sent to `/`, not to `//` (an address with no host).
-    let to = if names.as_os_str().is_empty() {
+    let to = if names.is_empty() {
         format!("/{query}")
     } else {
-        format!("/{}/{query}", names.to_string_lossy())
+        format!("/{}/{query}", names.join("/"))
     };
     let _ = write!(
         stream,
@@ -332,15 +396,17 @@ fn redirect_to_folder(stream: &mut TcpStream, path: &str) {
     );
 }
 
-/// Answers one request; `head_read` is called once its head has been read (or given up on).
-fn respond(mut stream: TcpStream, dir: &Path, limits: Limits, head_read: impl FnOnce()) {
+/// Answers one request. `idle(true)` says the connection is moving no data (its head not yet
+/// read, a refusal's linger, a client that stopped taking the answer), `idle(false)` that it
+/// is again; it starts idle.
+fn respond(mut stream: TcpStream, dir: &Path, limits: Limits, idle: &dyn Fn(bool)) {
     let until = std::time::Instant::now() + limits.head_deadline;
-    let _ = stream.set_write_timeout(Some(limits.write_timeout));
-    let head = read_head(&stream, limits.max_request_bytes, until);
-    head_read();
-    let req = match head {
+    let req = match read_head(&stream, limits.max_request_bytes, until) {
         Ok(Some(req)) => req,
         Ok(None) => {
+            // Refused, then lingering: still idle, so it is let go under pressure (96
+            // clients each sending a head too long and reopening held the server through
+            // their linger).
             let msg = b"request head too large or incomplete";
             write_response(
                 &mut stream,
@@ -354,9 +420,21 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits, head_read: impl Fn
         }
         Err(_) => return, // not whole by the deadline, or gone
     };
+    idle(false);
     let mut parts = req.line.split_whitespace();
     let (method, path) = (parts.next().unwrap_or(""), parts.next().unwrap_or("/"));
     let head_only = method == "HEAD";
+    let mut answer = |status: &str, h: &Head, body: &[u8]| {
+        write_response_idle(
+            &mut stream,
+            status,
+            h,
+            body,
+            head_only,
+            limits.write_timeout,
+            idle,
+        );
+    };
     match (method, file_inside(dir, path)) {
         ("GET" | "HEAD", Some(f)) => match body_for(&f, &req.accept_encoding) {
             Ok((b, encoding)) => {
@@ -366,62 +444,71 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits, head_read: impl Fn
                     cache: cache_control(name),
                     encoding,
                 };
-                write_response(&mut stream, "200 OK", &h, &b, head_only)
+                answer("200 OK", &h, &b);
             }
-            Err(_) => write_response(
-                &mut stream,
-                "500 Internal Server Error",
-                &PLAIN,
-                b"read error",
-                head_only,
-            ),
+            Err(_) => answer("500 Internal Server Error", &PLAIN, b"read error"),
         },
         ("GET" | "HEAD", None) if is_folder(dir, path) => redirect_to_folder(&mut stream, path),
-        ("GET" | "HEAD", None) => write_response(
-            &mut stream,
-            "404 Not Found",
-            &PLAIN,
-            b"not found",
-            head_only,
-        ),
-        _ => write_response(&mut stream, "405 Method Not Allowed", &PLAIN, b"", false),
+        ("GET" | "HEAD", None) => answer("404 Not Found", &PLAIN, b"not found"),
+        _ => {
+            let _ = stream.set_write_timeout(Some(limits.write_timeout));
+            write_response(&mut stream, "405 Method Not Allowed", &PLAIN, b"", false);
+        }
     }
 }
 
-/// The connections still reading their request head, oldest first: when every connection is
-/// taken, the oldest of these is let go for the new one. A client that opens connections and
-/// sends nothing held every one of the 64 (each cut at the head's deadline, and opened again at
-/// once, 13 a second), and every other client was answered 503; a browser's head arrives in
-/// a millisecond, so it is never the oldest for long.
+/// The open connections, and those of them moving no data, longest idle first: when every
+/// connection is taken, the one idle longest is let go for the new one. A connection is idle
+/// until its request head has been read, while it lingers after a refusal, and while its
+/// client takes none of the answer (a write blocked for [`STALL`]). Clients that opened
+/// connections and sent nothing, reopening each as the head's deadline cut it (13 a second),
+/// held all 64, and so did clients that sent a head too long and reopened after each linger,
+/// or asked for a large file and never read it; every other client was answered 503. A
+/// browser's head arrives and its answer is taken within milliseconds, so it is never the
+/// longest idle for long.
 #[derive(Default)]
 struct Waiting {
     next_id: u64,
-    streams: std::collections::VecDeque<(u64, TcpStream)>,
+    handles: std::collections::HashMap<u64, TcpStream>,
+    idle: std::collections::VecDeque<u64>,
 }
 
 impl Waiting {
-    /// Registers a connection (a handle to it, to close it by); its id, or `None` when no
-    /// handle could be made (it is then never let go early).
+    /// Registers a connection, idle (a handle to it, to close it by); its id, or `None` when
+    /// no handle could be made (it is then never let go early).
     fn add(&mut self, stream: &TcpStream) -> Option<u64> {
         let handle = stream.try_clone().ok()?;
         self.next_id += 1;
-        self.streams.push_back((self.next_id, handle));
+        self.handles.insert(self.next_id, handle);
+        self.idle.push_back(self.next_id);
         Some(self.next_id)
     }
 
-    fn remove(&mut self, id: Option<u64>) {
-        self.streams.retain(|(i, _)| Some(*i) != id);
+    /// Marks a connection idle (at the back: idle the shortest) or moving.
+    fn set_idle(&mut self, id: Option<u64>, idle: bool) {
+        let Some(id) = id else { return };
+        self.idle.retain(|&i| i != id);
+        if idle && self.handles.contains_key(&id) {
+            self.idle.push_back(id);
+        }
     }
 
-    /// Closes the oldest connection still waiting for its head; false when there is none.
-    fn let_go_oldest(&mut self) -> bool {
-        match self.streams.pop_front() {
-            Some((_, s)) => {
-                let _ = s.shutdown(std::net::Shutdown::Both);
-                true
-            }
-            None => false,
+    fn remove(&mut self, id: Option<u64>) {
+        self.set_idle(id, false);
+        if let Some(id) = id {
+            self.handles.remove(&id);
         }
+    }
+
+    /// Closes the connection idle longest; false when none is idle.
+    fn let_go_oldest(&mut self) -> bool {
+        let Some(id) = self.idle.pop_front() else {
+            return false;
+        };
+        if let Some(s) = self.handles.remove(&id) {
+            let _ = s.shutdown(std::net::Shutdown::Both);
+        }
+        true
     }
 }
 
@@ -453,7 +540,9 @@ pub fn run_server(listener: TcpListener, dir: PathBuf, limits: Limits) {
         let id = lock(&waiting).add(&stream);
         let (dir, active, waiting) = (dir.clone(), Arc::clone(&active), Arc::clone(&waiting));
         std::thread::spawn(move || {
-            respond(stream, &dir, limits, || lock(&waiting).remove(id));
+            respond(stream, &dir, limits, &|idle| {
+                lock(&waiting).set_idle(id, idle)
+            });
             lock(&waiting).remove(id);
             active.fetch_sub(1, Ordering::SeqCst);
         });
@@ -668,44 +757,89 @@ mod tests {
         let _ = std::fs::remove_dir_all(base);
     }
 
-    /// The defect: a client that opened connections and sent nothing, opening each again as
-    /// soon as it was cut, held every one and every other client was answered 503. At the
-    /// cap the oldest silent connection is let go for a new one; a connection that is being
-    /// answered is never let go, and beyond those the new one is refused without a thread.
+    /// The defects: clients that opened connections and sent nothing (reopening each as it
+    /// was cut), sent a head too long (reopening after each linger), or asked for a large
+    /// file and never read it, held every connection, and every other client was answered
+    /// 503. At the cap the connection idle longest is let go for a new one; one whose client
+    /// is taking its answer never is, and beyond those the new one is refused.
     #[test]
-    fn at_the_cap_a_silent_connection_is_let_go_and_a_busy_one_is_not() {
+    fn at_the_cap_an_idle_connection_is_let_go_and_a_moving_one_is_not() {
         let limits = Limits {
             max_connections: 3,
             head_deadline: Duration::from_secs(5),
             ..Limits::default()
         };
         let (addr, base) = server(limits);
-        let mut idle: Vec<TcpStream> = (0..3).map(|_| TcpStream::connect(addr).unwrap()).collect();
+        std::fs::write(base.join("web/big.bin"), vec![7u8; 32 << 20]).unwrap();
+        let ok = |what: &str| {
+            let r = request(addr, b"GET / HTTP/1.1\r\n\r\n");
+            assert!(r.starts_with("HTTP/1.1 200"), "{what}: {r}");
+        };
+        // Silent: the oldest is closed, its read ends at once.
+        let mut silent: Vec<TcpStream> =
+            (0..3).map(|_| TcpStream::connect(addr).unwrap()).collect();
         std::thread::sleep(Duration::from_millis(200));
-        let r = request(addr, b"GET / HTTP/1.1\r\n\r\n");
-        assert!(r.starts_with("HTTP/1.1 200"), "{r}");
-        // The oldest silent one was closed: its read ends at once.
-        idle[0]
+        ok("three silent connections");
+        silent[0]
             .set_read_timeout(Some(Duration::from_secs(2)))
             .unwrap();
-        assert_eq!(idle[0].read(&mut [0u8; 8]).unwrap_or(0), 0);
-        drop(idle);
-        // Three connections each being sent a file larger than the socket's buffers, by a
-        // client that does not read: all busy, so a fourth is refused.
-        std::fs::write(base.join("web/big.bin"), vec![7u8; 32 << 20]).unwrap();
+        assert_eq!(silent[0].read(&mut [0u8; 8]).unwrap_or(0), 0);
+        drop(silent);
         std::thread::sleep(Duration::from_millis(200));
-        let busy: Vec<TcpStream> = (0..3)
+        // Lingering after a head too long.
+        let long: Vec<TcpStream> = (0..3)
             .map(|_| {
                 let mut s = TcpStream::connect(addr).unwrap();
-                s.write_all(b"GET /big.bin HTTP/1.1\r\n\r\n").unwrap();
+                let _ = s.write_all(&[b'a'; 9000]);
                 s
             })
             .collect();
-        std::thread::sleep(Duration::from_millis(500));
+        std::thread::sleep(Duration::from_millis(300));
+        ok("three lingering connections");
+        drop(long);
+        std::thread::sleep(Duration::from_millis(1200));
+        // Asking for 32 MB and reading none of it: idle once a write has blocked STALL (the
+        // write that filled the buffers returns what it wrote after STALL, the next one
+        // nothing after another).
+        let unread: Vec<TcpStream> = (0..3).map(|_| get_big(addr)).collect();
+        std::thread::sleep(2 * STALL + Duration::from_millis(700));
+        ok("three clients that read nothing");
+        drop(unread);
+        let _ = std::fs::remove_dir_all(base);
+    }
+
+    /// A connection whose client takes its answer is never let go: with one allowed and a
+    /// client reading a large file steadily, a new one is refused.
+    #[test]
+    fn a_connection_taking_its_answer_is_not_let_go() {
+        let limits = Limits {
+            max_connections: 1,
+            ..Limits::default()
+        };
+        let (addr, base) = server(limits);
+        std::fs::write(base.join("web/big.bin"), vec![7u8; 64 << 20]).unwrap();
+        let mut reader = get_big(addr);
+        let stop = Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let stopped = Arc::clone(&stop);
+        let t = std::thread::spawn(move || {
+            let mut buf = vec![0u8; 64 << 10];
+            while !stopped.load(Ordering::SeqCst) && reader.read(&mut buf).is_ok_and(|n| n > 0) {
+                std::thread::sleep(Duration::from_millis(20));
+            }
+        });
+        std::thread::sleep(STALL + Duration::from_millis(500));
         let r = request(addr, b"GET / HTTP/1.1\r\n\r\n");
         assert!(r.starts_with("HTTP/1.1 503"), "{r}");
-        drop(busy);
+        stop.store(true, Ordering::SeqCst);
+        let _ = t.join();
         let _ = std::fs::remove_dir_all(base);
+    }
+
+    /// A request for the 32 MB file, whose answer is not read.
+    fn get_big(addr: std::net::SocketAddr) -> TcpStream {
+        let mut s = TcpStream::connect(addr).unwrap();
+        s.write_all(b"GET /big.bin HTTP/1.1\r\n\r\n").unwrap();
+        s
     }
 
     /// The defect: the 10 s timeout counted per read, so 64 clients sending a byte every 5 s
@@ -758,7 +892,12 @@ mod tests {
             r.starts_with("HTTP/1.1 301") && r.contains("Location: /sub/\r\n"),
             "{r}"
         );
-        for (path, to) in [("/.", "/"), ("/.?x=1", "/?x=1")] {
+        for (path, to) in [
+            ("/.", "/"),
+            ("/.?x=1", "/?x=1"),
+            ("/%2e", "/"),
+            ("/sub/%2e", "/sub/"),
+        ] {
             let r = request(addr, format!("GET {path} HTTP/1.1\r\n\r\n").as_bytes());
             assert!(r.contains(&format!("Location: {to}\r\n")), "{path}: {r}");
         }
@@ -769,7 +908,9 @@ mod tests {
             r.starts_with("HTTP/1.1 200") && r.ends_with("<p>hi</p>"),
             "{r}"
         );
-        for path in ["/.env", "/sub/../.env", "/./.env"] {
+        // A symlink inside the folder to its dotfile is a dotfile too.
+        std::os::unix::fs::symlink(web.join(".env"), web.join("envlink")).unwrap();
+        for path in ["/.env", "/sub/../.env", "/./.env", "/envlink"] {
             let r = request(addr, format!("GET {path} HTTP/1.1\r\n\r\n").as_bytes());
             assert!(r.starts_with("HTTP/1.1 404"), "{path}: {r}");
         }
