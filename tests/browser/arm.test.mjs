@@ -150,21 +150,21 @@ test('arm controls that do nothing under the present law are disabled, with the 
 
 // The defect: a cue was on screen only while its cause lasted, and its two or three lines came
 // and went, pushing what is below it up and down (on a phone, a lesson's result 42 px out of
-// view). The bump's cue now stays to be read (3 s of the model's time), and its room stays
-// when it goes: nothing under it moves.
-test('the bump\'s cue stays to be read, and nothing under it moves when it goes', async () => {
+// view). The bump's cue now stays to be read (3 s of the model's time), and the room of the
+// arm's longest cue is kept from the start: nothing under it moves when a cue comes or goes.
+test('the bump\'s cue stays to be read, and nothing under it moves when it comes or goes', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 390, height: 844 }, touch: true, screen: 'arm' });
-  await page.selectOption('#arm-preset', 'collision');
   const hintTop = () => page.evaluate(() => Math.round(document.querySelector('#arm-panel .hint').getBoundingClientRect().top + window.scrollY));
+  await page.waitForTimeout(300);
   const first = await hintTop();
+  await page.selectOption('#arm-preset', 'collision');
   await page.waitForFunction(() => document.getElementById('arm-cue').textContent.startsWith('a bump'), null, { timeout: 10_000 });
   const shownAt = await page.evaluate(() => window.__armLab.time_s());
-  const during = await hintTop();
-  assert.ok(during > first, `the cue takes its room: the hint at ${first}, then ${during}`);
+  assert.equal(await hintTop(), first, 'the cue came without moving the hint');
   await page.waitForFunction(() => document.getElementById('arm-cue').textContent === '', null, { timeout: 10_000 });
   const goneAt = await page.evaluate(() => window.__armLab.time_s());
   assert.ok(goneAt - shownAt > 2.5, `shown ${goneAt - shownAt} s of the model's time`);
-  assert.equal(await hintTop(), during, 'the hint stays where the cue put it');
+  assert.equal(await hintTop(), first, 'the cue went without moving the hint');
   assert.deepEqual(errors, []);
   await context.close();
 });

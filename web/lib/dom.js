@@ -158,21 +158,31 @@ export function reveal(from, to = from) {
 }
 
 /**
- * Writes a cue (or empty), and keeps the room of the tallest cue shown at this width: a cue of
- * two or three lines that came and went pushed what is below it (on a phone, a lesson's
- * result) up and down under the student's eyes and finger. The room is measured again when
- * the width has changed.
+ * Writes a cue (or empty), and keeps the room of the tallest cue at this width: a cue of two or
+ * three lines that came and went pushed what is below it (on a phone, a lesson's result out of
+ * view) up and down under the student's eyes and finger. With `all`, every cue the model can
+ * show, the room is the tallest of them from the first frame, so that even a cue's first
+ * appearance moves nothing; without, the tallest shown so far. Measured again when the
+ * window's width or the present mode changes.
  * @param {HTMLElement} node
  * @param {string} text
+ * @param {string[]} [all]
  */
-export function setCue(node, text) {
-  if (node.textContent === text) return;
-  node.textContent = text;
-  const width = String(node.clientWidth);
-  if (node.dataset.roomFor !== width) {
+export function setCue(node, text, all = []) {
+  // The window's width and the present mode's large type (read without a layout).
+  const width = `${window.innerWidth} ${document.documentElement.className}`;
+  const measure = node.dataset.roomFor !== width;
+  if (node.textContent === text && !measure) return;
+  let room = measure ? 0 : (parseFloat(node.style.minHeight) || 0);
+  if (measure) {
     node.style.minHeight = '';
     node.dataset.roomFor = width;
+    for (const t of all) {
+      node.textContent = t;
+      room = Math.max(room, node.getBoundingClientRect().height);
+    }
   }
-  const h = node.getBoundingClientRect().height;
-  if (h > (parseFloat(node.style.minHeight) || 0)) node.style.minHeight = `${h}px`;
+  node.textContent = text;
+  room = Math.max(room, node.getBoundingClientRect().height);
+  node.style.minHeight = `${room}px`;
 }

@@ -52,11 +52,15 @@ function applyArm() {
   writeArmControls();
 }
 
+/** Every cue the arm can show (its room is kept from the start). @type {string[]} */
+let armCues = [];
+
 /** The Arm screen's model, created when the screen first opens. */
 export function ensureArm() {
   return loadExtra('arm-status', 'the arm').then((extra) => {
     if (app.armLab) return;
     app.armLab = new extra.ArmLab();
+    armCues = extra.ArmLab.cue_texts();
     Object.assign(window, { __armLab: app.armLab }); // for the end-to-end tests' measurements
     writeArmControls();
     $('arm-panel').dataset.loaded = 'true';
@@ -84,7 +88,7 @@ export function renderArm(draw) {
     $('joint2-true').textContent = fmt(r.external[1]);
     $('joint2-detected').textContent = fmt(r.detected[1]);
     $('apparent-mass').textContent = r.apparent_mass;
-    setCue($('arm-cue'), r.cue);
+    setCue($('arm-cue'), r.cue, armCues);
   }
 }
 

@@ -65,6 +65,11 @@ const ARM_SPIKE_NM: f64 = 0.5;
 /// 42 px under the student's eyes.
 const CUE_HOLD_S: f64 = 3.0;
 
+/// The cue of a bump on the post (see [`ArmLab::cue_cause`]).
+const BUMP_CUE: &str = "a bump: the post's push lasts about 50 ms, and the detector sees it through its 10 Hz filter, late and lower, so it still reads the push after the link bounced off";
+/// The cue of the arm swinging on after a release (see [`ArmLab::cue_cause`]).
+const SWING_CUE: &str = "the arm swings on after your hand let go: the detector needs the acceleration, which its 10 Hz filter delays, so it reads a torque no one applies";
+
 /// The arm simulator behind the page's second scene.
 #[wasm_bindgen]
 pub struct ArmLab {
@@ -385,6 +390,12 @@ impl ArmLab {
         Ok(())
     }
 
+    /// Every cue the arm can show: the page keeps room for the longest from the start, so that
+    /// a cue's first appearance moves nothing below it (a lesson's result on a phone).
+    pub fn cue_texts() -> Vec<String> {
+        [BUMP_CUE, SWING_CUE].map(String::from).to_vec()
+    }
+
     /// Lets go.
     pub fn release(&mut self) {
         self.grip = Grip::Free;
@@ -452,8 +463,8 @@ impl ArmLab {
         let post = window().any(|s| s.external[0].abs() + s.external[1].abs() > 0.05);
         match (matches!(self.grip, Grip::Free) && off > ARM_SPIKE_NM, post) {
             (false, _) => "",
-            (true, true) => "a bump: the post's push lasts about 50 ms, and the detector sees it through its 10 Hz filter, late and lower, so it still reads the push after the link bounced off",
-            (true, false) => "the arm swings on after your hand let go: the detector needs the acceleration, which its 10 Hz filter delays, so it reads a torque no one applies",
+            (true, true) => BUMP_CUE,
+            (true, false) => SWING_CUE,
         }
     }
 

@@ -127,18 +127,22 @@ impl Default for Limits {
     }
 }
 
+/// Whether a resolved path is outside `root`, or a dotfile or inside a dot-folder there (a
+/// symlink inside the folder to its `.env` or `.git` is one: it served the dotfile, and a
+/// folder's redirect showed that the dot-folder exists).
+fn hidden(real: &Path, root: &Path) -> bool {
+    real.strip_prefix(root).map_or(true, |rel| {
+        rel.components()
+            .any(|c| c.as_os_str().to_string_lossy().starts_with('.'))
+    })
+}
+
 /// The file for a request, if it lies inside `dir` once every symlink is resolved.
 fn file_inside(dir: &Path, request_path: &str) -> Option<PathBuf> {
     let f = resolve(dir, request_path)?;
     let real = f.canonicalize().ok()?;
     let root = dir.canonicalize().ok()?;
-    // A symlink inside the folder to one of its dotfiles (`envlink` to `.env`) is a dotfile.
-    let dotted = real
-        .strip_prefix(&root)
-        .ok()?
-        .components()
-        .any(|c| c.as_os_str().to_string_lossy().starts_with('.'));
-    (!dotted && real.is_file()).then_some(real)
+    (!hidden(&real, &root) && real.is_file()).then_some(real)
 }
 
 /// The `Cache-Control` header for a file: content-hashed names never change, so a browser may
@@ -172,7 +176,7 @@ fn is_folder(dir: &Path, request_path: &str) -> bool {
             f.canonicalize()
                 .ok()
                 .zip(dir.canonicalize().ok())
-                .is_some_and(|(real, root)| real.starts_with(root) && real.is_dir())
+                .is_some_and(|(real, root)| !hidden(&real, &root) && real.is_dir())
         })
 }
 
@@ -213,34 +217,36 @@ fn write_response_idle(
         body.len(),
         h.cache,
     );
-    let mut out = head.into_bytes();
-    if !head_only {
-        out.extend_from_slice(body);
-    }
+    // The head, then the body as it is (not copied behind the head: a file's bytes are in
+    // memory once per connection).
+    let parts: [&[u8]; 2] = [head.as_bytes(), if head_only { &[] } else { body }];
     // In pieces of CHUNK, so that a call returns as soon as the client has taken one: a call
     // that waits STALL (with part of a piece sent or none) is a client not taking the answer.
     const CHUNK: usize = 16 << 10;
     let _ = stream.set_write_timeout(Some(STALL));
-    let (mut done, mut moved, mut stalled) = (0, std::time::Instant::now(), false);
-    while done < out.len() {
-        let t0 = std::time::Instant::now();
-        let end = out.len().min(done + CHUNK);
-        match stream.write(&out[done..end]) {
-            Ok(0) | Err(_) if t0.elapsed() < STALL => break, // gone
-            Ok(n) => done += n,
-            Err(_) => {}
-        }
-        if t0.elapsed() < STALL {
-            moved = std::time::Instant::now();
-            if stalled {
-                stalled = false;
-                idle(false);
+    let (mut moved, mut stalled) = (std::time::Instant::now(), false);
+    for part in parts {
+        let mut done = 0;
+        while done < part.len() {
+            let t0 = std::time::Instant::now();
+            let end = part.len().min(done + CHUNK);
+            match stream.write(&part[done..end]) {
+                Ok(0) | Err(_) if t0.elapsed() < STALL => return, // gone
+                Ok(n) => done += n,
+                Err(_) => {}
             }
-        } else if moved.elapsed() >= give_up {
-            break;
-        } else if !stalled {
-            stalled = true;
-            idle(true);
+            if t0.elapsed() < STALL {
+                moved = std::time::Instant::now();
+                if stalled {
+                    stalled = false;
+                    idle(false);
+                }
+            } else if moved.elapsed() >= give_up {
+                return;
+            } else if !stalled {
+                stalled = true;
+                idle(true);
+            }
         }
     }
 }
@@ -910,7 +916,9 @@ mod tests {
         );
         // A symlink inside the folder to its dotfile is a dotfile too.
         std::os::unix::fs::symlink(web.join(".env"), web.join("envlink")).unwrap();
-        for path in ["/.env", "/sub/../.env", "/./.env", "/envlink"] {
+        std::fs::create_dir_all(web.join(".hid")).unwrap();
+        std::os::unix::fs::symlink(web.join(".hid"), web.join("hidlink")).unwrap();
+        for path in ["/.env", "/sub/../.env", "/./.env", "/envlink", "/hidlink"] {
             let r = request(addr, format!("GET {path} HTTP/1.1\r\n\r\n").as_bytes());
             assert!(r.starts_with("HTTP/1.1 404"), "{path}: {r}");
         }
