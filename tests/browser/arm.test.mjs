@@ -154,17 +154,21 @@ test('arm controls that do nothing under the present law are disabled, with the 
 // arm's longest cue is kept from the start: nothing under it moves when a cue comes or goes.
 test('the bump\'s cue stays to be read, and nothing under it moves when it comes or goes', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 390, height: 844 }, touch: true, screen: 'arm' });
-  const hintTop = () => page.evaluate(() => Math.round(document.querySelector('#arm-panel .hint').getBoundingClientRect().top + window.scrollY));
+  // What is under the cue (the hint shares its room and is read there while no cue shows).
+  const hintTop = () => page.evaluate(() => Math.round(document.querySelector('#arm-panel .readouts').getBoundingClientRect().top + window.scrollY));
+  const hintShown = () => page.evaluate(() => getComputedStyle(document.querySelector('#arm-panel .hint')).visibility === 'visible');
+  assert.equal(await hintShown(), true, 'the hint is read while no cue shows');
   await page.waitForTimeout(300);
   const first = await hintTop();
   await page.selectOption('#arm-preset', 'collision');
   await page.waitForFunction(() => document.getElementById('arm-cue').textContent.startsWith('a bump'), null, { timeout: 10_000 });
   const shownAt = await page.evaluate(() => window.__armLab.time_s());
-  assert.equal(await hintTop(), first, 'the cue came without moving the hint');
+  assert.equal(await hintTop(), first, 'the cue came without moving what is under it');
+  assert.equal(await hintShown(), false, 'the cue in the hint\'s place');
   await page.waitForFunction(() => document.getElementById('arm-cue').textContent === '', null, { timeout: 10_000 });
   const goneAt = await page.evaluate(() => window.__armLab.time_s());
   assert.ok(goneAt - shownAt > 2.5, `shown ${goneAt - shownAt} s of the model's time`);
-  assert.equal(await hintTop(), first, 'the cue went without moving the hint');
+  assert.equal(await hintTop(), first, 'the cue went without moving what is under it');
   assert.deepEqual(errors, []);
   await context.close();
 });

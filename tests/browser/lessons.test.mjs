@@ -280,6 +280,10 @@ async function walkEveryLesson(page, touch, shift, size) {
     // the lesson had brought into view.
     assert.equal(await dockHeight(), startHeight, `${l.id} at ${size}: the strip's height`);
     await press('#lesson-check');
+    // A tap's click may reach the page after the tap returns (CI once read the status before
+    // it): the answer to Check is waited for, a done lesson or a "Not yet".
+    await page.waitForFunction((id) => document.querySelector(`#lessons li[data-lesson="${id}"]`)?.dataset.done === 'true'
+      || /^Not yet/.test(document.querySelector('.lesson-dock .lesson-status')?.textContent ?? ''), l.id, { timeout: 5000 }).catch(() => {});
     assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${l.id} was done untouched`);
     assert.match(await page.textContent('.lesson-dock .lesson-status'), /^Not yet/, l.id);
     await doTask(page, task, touch);
