@@ -169,6 +169,19 @@ test('the bump\'s cue stays to be read, and nothing under it moves when it comes
   const goneAt = await page.evaluate(() => window.__armLab.time_s());
   assert.ok(goneAt - shownAt > 2.5, `shown ${goneAt - shownAt} s of the model's time`);
   assert.equal(await hintTop(), first, 'the cue went without moving what is under it');
+  // The readouts keep their height whatever their values: a value column sized by its content
+  // narrowed the names' column for "−0.000788", two names wrapped, and a phone's lesson result
+  // moved 42 px out of view. (Paused, and written and measured within one task: no frame
+  // writes the model's values in between.)
+  await page.tap('#pause');
+  const heights = await page.evaluate(() => {
+    const dl = document.querySelector('#arm-panel .readouts');
+    return ['0', '2.44', '\u22120.000788', '\u22120.0000123', '\u2212123'].map((v) => {
+      for (const id of ['joint1-true', 'joint1-detected', 'joint2-true', 'joint2-detected']) document.getElementById(id).textContent = v;
+      return Math.round(dl.getBoundingClientRect().height);
+    });
+  });
+  assert.equal(new Set(heights).size, 1, `the readouts' height changed with their values: ${heights}`);
   assert.deepEqual(errors, []);
   await context.close();
 });
