@@ -456,10 +456,7 @@ fn respond(mut stream: TcpStream, dir: &Path, limits: Limits, idle: &dyn Fn(bool
         },
         ("GET" | "HEAD", None) if is_folder(dir, path) => redirect_to_folder(&mut stream, path),
         ("GET" | "HEAD", None) => answer("404 Not Found", &PLAIN, b"not found"),
-        _ => {
-            let _ = stream.set_write_timeout(Some(limits.write_timeout));
-            write_response(&mut stream, "405 Method Not Allowed", &PLAIN, b"", false);
-        }
+        _ => answer("405 Method Not Allowed", &PLAIN, b""),
     }
 }
 
@@ -532,7 +529,6 @@ pub fn run_server(listener: TcpListener, dir: PathBuf, limits: Limits) {
         if active.load(Ordering::SeqCst) >= limits.max_connections
             && !lock(&waiting).let_go_oldest()
         {
-            let _ = stream.set_write_timeout(Some(limits.write_timeout));
             write_response(
                 &mut stream,
                 "503 Service Unavailable",
