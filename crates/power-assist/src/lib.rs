@@ -2,20 +2,23 @@
 //! assistance of a direct-drive manipulator" (Figs. 1-5) in code, with the experiments of its
 //! Sec. 4 and their theory.
 //!
-//! - [`plant`]: the winch, eqs. (1)-(3) (Fig. 1).
-//! - [`sensors`]: tacho, differentiator, A/D, low-pass, D/A, servo amplifier (Sec. 2.4, 4.1).
-//! - [`detector`]: the manual torque detector, eq. (5) (Fig. 2).
-//! - [`assist`]: the assist laws, eqs. (7), (11), (13), (16) (Figs. 3-5).
-//! - [`closed_loop`]: everything wired as in Fig. 5.
-//! - [`theory`]: eqs. (21)-(26) and the linearised loop with its filters.
-//! - [`experiments`]: Sec. 4's protocols and metrics; [`report`]: the paper-versus-model table.
-//! - [`calibration`]: J and F_b solved from Fig. 7(a) through the model's own D/A.
-//! - [`params`]: one definition (name, unit, range, default) per user-settable parameter.
-//! - [`estimators`]: eq. (5) beside the disturbance observer, the momentum observer and a
-//!   Kalman filter on the same signals, with the arena's test inputs and metrics.
-//! - [`identification`]: an excitation experiment and least squares for the hats.
+//! The source is grouped by role; each module is also re-exported at the root, the path the
+//! other crates use (`power_assist::closed_loop`, `power_assist::sensors`, ...):
+//!
+//! - [`blocks`]: what the winch and the arm share: [`sensors`] (tacho, differentiator, A/D,
+//!   low-pass, D/A, servo amplifier; Sec. 2.4, 4.1), [`detector`] (eq. 5, Fig. 2), [`assist`]
+//!   (eqs. 7, 11, 13, 16; Figs. 3-5) and the operator's hand.
+//! - [`winch`]: [`plant`] (eqs. 1-3, Fig. 1), [`closed_loop`] (Fig. 5 wired up), [`theory`]
+//!   (eqs. 21-26 and the linearised loop with its filters), [`calibration`] (J and F_b solved
+//!   from Fig. 7(a) through the model's own D/A).
 //! - [`arm`]: the n-link arm of eqs. (6), (19) and its plant; [`arm_loop`]: per-joint detection
 //!   (eq. 6), constant gain per joint (eq. 14) and the virtual manipulator (eqs. 18-20).
+//! - [`analysis`]: [`stability`] (the stability lab), [`estimators`] (eq. 5 beside the
+//!   disturbance observer, the momentum observer and a Kalman filter on the same signals) and
+//!   [`identification`] (an excitation experiment and least squares for the hats).
+//! - [`experiments`]: Sec. 4's protocols and metrics; [`report`]: the paper-versus-model table.
+//! - [`params`]: one definition (name, unit, range, default) per user-settable parameter;
+//!   [`paper`]: every number the paper reports; [`shared`]: numerics and friction helpers.
 //!
 //! The crate has no I/O, no clock and no OS randomness; it builds for wasm32 unchanged.
 //!
@@ -36,21 +39,21 @@
 //! Equations are the corrected forms listed in docs/equations.md (the recovered text of the
 //! paper lost the dots over θ̈).
 
+pub mod analysis;
 pub mod arm;
-pub mod arm_loop;
-pub mod assist;
-pub mod calibration;
-pub mod closed_loop;
-pub mod detector;
+pub mod blocks;
 pub mod error;
-pub mod estimators;
 pub mod experiments;
-pub mod identification;
 pub mod paper;
 pub mod parallel;
 pub mod params;
-pub mod plant;
 pub mod report;
-pub mod sensors;
-pub mod stability;
-pub mod theory;
+pub mod shared;
+pub mod winch;
+
+// The flat paths the CLI, the page, the tests and the docs use: each module is one block of
+// the paper's diagrams or one analysis, wherever its role puts its source.
+pub use analysis::{estimators, identification, stability};
+pub use arm::closed_loop as arm_loop;
+pub use blocks::{assist, detector, sensors};
+pub use winch::{calibration, closed_loop, plant, theory};

@@ -15,6 +15,7 @@
 #![allow(clippy::needless_range_loop)]
 
 mod apparent;
+pub mod closed_loop;
 mod dynamics;
 mod kinematics;
 mod plant;

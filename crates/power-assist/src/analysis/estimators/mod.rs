@@ -71,14 +71,7 @@ impl Signals {
     }
 }
 
-/// The sign of a velocity reading, 0 inside the rest band.
-pub fn coulomb_direction(omega_rad_s: f64, rest_band_rad_s: f64) -> f64 {
-    if omega_rad_s.abs() < rest_band_rad_s {
-        0.0
-    } else {
-        omega_rad_s.signum()
-    }
-}
+pub use crate::shared::friction::coulomb_direction;
 
 /// At rest, the smallest manual torque consistent with an estimate `x` when static friction
 /// may hold anything within ±`static_nm`: x less ±static_nm, zero inside (eq. 5's rule).

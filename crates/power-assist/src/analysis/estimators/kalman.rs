@@ -7,7 +7,7 @@ use crate::detector::{Identified, TorqueSource};
 use crate::error::ParamError;
 use crate::params;
 use crate::sensors::{Converter, SensorParams, CURRENT_AD_RANGE};
-use crate::stability::expm;
+use crate::shared::math::expm;
 
 /// The filter's encoder noise: the model's encoder is exact, but the filter is designed for a
 /// real one, a 2^16-count encoder (hardware assumption), whose rounding has σ = LSB/√12 =

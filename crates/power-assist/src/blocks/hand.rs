@@ -1,0 +1,81 @@
+//! The operator's hand as a load on the weight or the arm's tip: a mass with a
+//! spring-damper towards a target motion (Sec. 4.5's manual handling, the arm's guiding).
+
+/// The operator's hand in Sec. 4.5's manual handling: a mass carried with the weight and a
+/// spring-damper pulling it towards a target motion. The controller does not know the hand:
+/// its Ĵ is the rig's identified inertia, so the hand's mass lowers the effective α.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HandModel {
+    /// Hand and forearm mass moving with the weight (assumption: 1.0 kg; human hand
+    /// impedance studies, e.g. Tsuji et al. 1995, report endpoint inertia of 0.5-2 kg).
+    pub mass_kg: f64,
+    /// Arm endpoint stiffness (assumption: 300 N/m, mid-range of the 200-800 N/m reported for
+    /// maintained posture in the same studies).
+    pub stiffness_n_per_m: f64,
+    /// Arm endpoint damping (assumption: 20 N s/m, mid-range of the 10-30 N s/m reported).
+    pub damping_n_s_per_m: f64,
+    /// Stroke of each move (0.2 m, keeping the speed under the A/D's 66 rad/s).
+    pub stroke_m: f64,
+    /// Duration of each move (1 s, minimum jerk).
+    pub move_s: f64,
+    /// Pause after each move: the operator holds the weight still at the end (2 s, long
+    /// enough to see ringing on stopping at the filter mode's 1-1.5 Hz).
+    pub hold_s: f64,
+    /// Down-and-up cycles.
+    pub cycles: u32,
+}
+
+/// The stated range of human hand impedance the handling results are shown over (the same
+/// studies): mass, stiffness and damping, low and high.
+pub const HAND_MASS_RANGE_KG: (f64, f64) = (0.5, 2.0);
+/// Endpoint stiffness range.
+pub const HAND_STIFFNESS_RANGE_N_PER_M: (f64, f64) = (200.0, 800.0);
+/// Endpoint damping range.
+pub const HAND_DAMPING_RANGE_N_S_PER_M: (f64, f64) = (10.0, 30.0);
+
+impl Default for HandModel {
+    fn default() -> Self {
+        Self {
+            mass_kg: 1.0,
+            stiffness_n_per_m: 300.0,
+            damping_n_s_per_m: 20.0,
+            stroke_m: 0.2,
+            move_s: 1.0,
+            hold_s: 2.0,
+            cycles: 2,
+        }
+    }
+}
+
+impl HandModel {
+    /// Target depth offset and velocity at `t_s`: minimum-jerk moves down, hold, up, hold.
+    pub fn target(&self, t_s: f64) -> (f64, f64) {
+        let cycle = 2.0 * (self.move_s + self.hold_s);
+        let tc = t_s.rem_euclid(cycle);
+        let mj = |u: f64| {
+            let u = u.clamp(0.0, 1.0);
+            (
+                10.0 * u.powi(3) - 15.0 * u.powi(4) + 6.0 * u.powi(5),
+                (30.0 * u.powi(2) - 60.0 * u.powi(3) + 30.0 * u.powi(4)) / self.move_s,
+            )
+        };
+        let half = self.move_s + self.hold_s;
+        let (p, v) = if tc < half {
+            mj(tc / self.move_s)
+        } else {
+            let (p, v) = mj((tc - half) / self.move_s);
+            (1.0 - p, -v)
+        };
+        (p * self.stroke_m, v * self.stroke_m)
+    }
+
+    /// Whether the target is moving at `t_s` (inside a move, not a hold).
+    pub fn moving(&self, t_s: f64) -> bool {
+        t_s.rem_euclid(self.move_s + self.hold_s) < self.move_s
+    }
+
+    /// Total duration of the handling task.
+    pub fn duration_s(&self) -> f64 {
+        f64::from(self.cycles) * 2.0 * (self.move_s + self.hold_s)
+    }
+}
