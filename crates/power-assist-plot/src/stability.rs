@@ -596,10 +596,10 @@ pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>, stale: bool) -> M
         runs
     };
     let mut points: Vec<(f64, f64, String)> = Vec::new();
-    for p in PRESETS.iter().filter(|p| {
-        p.id.starts_with("fig9") || p.id == "fig7a" || p.id == "fig7b" || p.id == "fig8b"
-    }) {
-        let label = p.id.trim_start_matches("fig");
+    for (p, label) in PRESETS
+        .iter()
+        .filter_map(|p| p.map_label.map(|label| (p, label)))
+    {
         // Presets at the same (α, β) share one marker and one label ("7b/8b"): two labels
         // drawn on one spot could not be read.
         match points

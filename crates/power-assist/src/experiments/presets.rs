@@ -72,6 +72,11 @@ pub struct Preset {
     pub readout: Readout,
     /// The figure it is drawn in.
     pub figure: Option<Figure>,
+    /// Its label on the stability lab's α-β map, or `None` when the map does not mark it. The
+    /// map marks the points its text and lessons visit: the calibration (7a), viscous
+    /// compensation at β = 0.5 (7b, 8b) and Fig. 9's overshoot and hunting; presets at one
+    /// (α, β) share a marker.
+    pub map_label: Option<&'static str>,
 }
 
 #[allow(clippy::too_many_arguments)] // a table row: each argument is a column
@@ -94,6 +99,17 @@ const fn entry(
         duration_s,
         readout,
         figure,
+        map_label: None,
+    }
+}
+
+impl Preset {
+    /// The same entry, marked on the stability lab's α-β map with `label`.
+    const fn on_map(self, label: &'static str) -> Self {
+        Self {
+            map_label: Some(label),
+            ..self
+        }
     }
 }
 
@@ -123,7 +139,8 @@ pub const PRESETS: [Preset; 14] = [
         4.0,
         Readout::Fig7a,
         Some(Figure::Fig7),
-    ),
+    )
+    .on_map("7a"),
     entry(
         "fig7b",
         "Fig. 7(b) step: + viscous β = 0.5",
@@ -133,7 +150,8 @@ pub const PRESETS: [Preset; 14] = [
         7.0,
         Readout::Fig7b,
         Some(Figure::Fig7),
-    ),
+    )
+    .on_map("7b"),
     entry(
         "fig7c",
         "Fig. 7(c) step: β = 1",
@@ -173,7 +191,8 @@ pub const PRESETS: [Preset; 14] = [
         4.0,
         Readout::Fig8,
         Some(Figure::Fig8),
-    ),
+    )
+    .on_map("8b"),
     entry(
         "fig8c",
         "Fig. 8(c) damping: α = β = 0.5",
@@ -203,7 +222,8 @@ pub const PRESETS: [Preset; 14] = [
         4.0,
         Readout::Fig9Step,
         Some(Figure::Fig9),
-    ),
+    )
+    .on_map("9a"),
     entry(
         "fig9b",
         "Fig. 9(b) damping, α = 0.85",
@@ -213,7 +233,8 @@ pub const PRESETS: [Preset; 14] = [
         4.0,
         Readout::Fig9Damping,
         Some(Figure::Fig9),
-    ),
+    )
+    .on_map("9b"),
     entry(
         "fig9c",
         "Fig. 9(c) step, α = 0.92",
@@ -223,7 +244,8 @@ pub const PRESETS: [Preset; 14] = [
         4.0,
         Readout::Fig9Step,
         Some(Figure::Fig9),
-    ),
+    )
+    .on_map("9c"),
     entry(
         "fig9d",
         "Fig. 9(d) damping, α = 0.92",
@@ -233,7 +255,8 @@ pub const PRESETS: [Preset; 14] = [
         4.0,
         Readout::Fig9Damping,
         Some(Figure::Fig9),
-    ),
+    )
+    .on_map("9d"),
     entry(
         "free-handling",
         "free handling (Sec. 4.5)",
