@@ -20,77 +20,6 @@ use serde_json::{Map, Value};
 /// The laws by their page names.
 pub const LAWS: [&str; 4] = ["off", "gain-current", "gain-voltage", "variable"];
 
-/// The winch scene's settings.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Settings {
-    /// Assist law: one of [`LAWS`].
-    pub law: String,
-    /// The detector's motor-torque source: `current` or `voltage`.
-    pub torque_source: String,
-    /// The preset these settings came from (an id of the model's registry), or `custom`.
-    pub preset: String,
-    /// α of eq. (16).
-    pub alpha: f64,
-    /// β of eq. (16).
-    pub beta: f64,
-    /// γ of eq. (16).
-    pub gamma: f64,
-    /// δ of eq. (16).
-    pub delta: f64,
-    /// G of eqs. (7), (13).
-    pub gain: f64,
-    /// Low-pass cut-off.
-    pub cutoff_hz: f64,
-    /// Tacho ripple fraction.
-    pub tacho_ripple: f64,
-    /// Velocity-channel noise (the acceleration channel gets ten times as much, in rad/s²).
-    pub noise_rad_s: f64,
-    /// Relative error of Ĵ.
-    pub hat_j: f64,
-    /// Relative error of F̂_b.
-    pub hat_fb: f64,
-    /// Relative error of F̂_c.
-    pub hat_fc: f64,
-    /// Relative error of K̂_t.
-    pub hat_kt: f64,
-    /// Stiffness of the home potential.
-    pub home_stiffness: f64,
-    /// Force of the arrow keys.
-    pub key_force_n: f64,
-    /// α switched on.
-    pub alpha_on: bool,
-    /// β switched on.
-    pub beta_on: bool,
-    /// γ switched on.
-    pub gamma_on: bool,
-    /// δ switched on.
-    pub delta_on: bool,
-    /// The 0.1 kg auxiliary weight hangs.
-    pub aux_weight: bool,
-    /// Ideal sensors.
-    pub ideal_sensors: bool,
-    /// The low-pass filter's order, 2 or 4 (stability lab).
-    pub filter_order: f64,
-    /// A second roll-off of the differentiator, 0 for none (stability lab).
-    pub rolloff_hz: f64,
-    /// Computation delay in control periods (stability lab).
-    pub delay_samples: f64,
-    /// Mass of a hand holding the weight in the linear picture, 0 for none (stability lab).
-    pub hand_mass_kg: f64,
-    /// Its stiffness.
-    pub hand_stiffness: f64,
-    /// Its damping.
-    pub hand_damping: f64,
-    /// Relative error of ĝ (the detector's gravity), as identification may leave it.
-    pub hat_g: f64,
-    /// The disturbance observer's bandwidth g (estimator arena).
-    pub dob_bandwidth_rad_s: f64,
-    /// The momentum observer's gain K (estimator arena).
-    pub momentum_gain_per_s: f64,
-    /// The Kalman filter's random-walk rate of T_o (estimator arena).
-    pub kalman_drift_nm_per_sqrt_s: f64,
-}
-
 /// A number setting of the page: its key (JSON, URL and the slider's `data-key`) and the one
 /// definition of its range.
 pub struct NumberSetting {
@@ -125,55 +54,179 @@ const fn later(key: &'static str, spec: &'static Spec, whole: bool) -> NumberSet
     }
 }
 
-/// The winch scene's number settings.
-pub const NUMBERS: [NumberSetting; 24] = [
-    num("alpha", &params::ALPHA),
-    num("beta", &params::BETA),
-    num("gamma", &params::GAMMA),
-    num("delta", &params::DELTA),
-    num("gain", &params::GAIN),
-    num("cutoff_hz", &params::CUTOFF_HZ),
-    num("tacho_ripple", &params::TACHO_RIPPLE),
-    num("noise_rad_s", &params::VELOCITY_NOISE),
-    num("hat_j", &params::HAT_J),
-    num("hat_fb", &params::HAT_FB),
-    num("hat_fc", &params::HAT_FC),
-    num("hat_kt", &params::HAT_KT),
-    num("home_stiffness", &params::HOME_STIFFNESS),
-    num("key_force_n", &params::KEY_FORCE),
-    later("filter_order", &params::FILTER_ORDER, true),
-    later("rolloff_hz", &params::DIFF_ROLLOFF_HZ, false),
-    later("delay_samples", &params::DELAY_SAMPLES, true),
-    later("hand_mass_kg", &params::HAND_MASS, false),
-    later("hand_stiffness", &params::HAND_STIFFNESS, false),
-    later("hand_damping", &params::HAND_DAMPING, false),
-    later("hat_g", &params::HAT_G, false),
-    later("dob_bandwidth_rad_s", &params::DOB_BANDWIDTH, false),
-    later("momentum_gain_per_s", &params::MOMENTUM_GAIN, false),
-    later("kalman_drift_nm_per_sqrt_s", &params::KALMAN_DRIFT, false),
-];
+const fn later_whole(key: &'static str, spec: &'static Spec) -> NumberSetting {
+    later(key, spec, true)
+}
 
-/// The winch scene's flags.
-pub const FLAGS: [&str; 6] = [
-    "alpha_on",
-    "beta_on",
-    "gamma_on",
-    "delta_on",
-    "aux_weight",
-    "ideal_sensors",
-];
+const fn later_real(key: &'static str, spec: &'static Spec) -> NumberSetting {
+    later(key, spec, false)
+}
 
-/// The arm scene's number settings (α and δ per link, β and γ and G for both joints).
-pub const ARM_NUMBERS: [NumberSetting; 8] = [
-    num("alpha1", &params::ALPHA),
-    num("alpha2", &params::ALPHA),
-    num("delta1", &params::DELTA),
-    num("delta2", &params::DELTA),
-    num("beta", &params::BETA),
-    num("gamma", &params::GAMMA),
-    num("gain", &params::GAIN),
-    later("momentum_gain_per_s", &params::MOMENTUM_GAIN, false),
-];
+/// Declares a scene's settings once: each entry is the struct's field (its name is the JSON
+/// and URL key and the HTML control's `data-key`), its doc, and for a number the one
+/// definition of its range ([`Spec`]), how a file without it is read (`num`: refused;
+/// `later_real`, `later_whole`: the default, for a setting added after the first release)
+/// and its default. The macro writes the struct, its `Default`, the table of its numbers
+/// (`$numbers`, which the slider test reads) and the strict reader; adding a setting is one
+/// entry here plus its control in web/index.html.
+macro_rules! settings {
+    (
+        $(#[$doc:meta])*
+        $name:ident, $numbers:ident;
+        choices { $( $(#[$cdoc:meta])* $c:ident in $choices:expr, default $cdefault:expr; )* }
+        numbers { $( $(#[$ndoc:meta])* $n:ident: $kind:ident($spec:expr) = $ndefault:expr; )* }
+        flags { $( $(#[$fdoc:meta])* $f:ident = $fdefault:expr; )* }
+    ) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, PartialEq, Serialize)]
+        pub struct $name {
+            $( $(#[$cdoc])* pub $c: String, )*
+            $( $(#[$ndoc])* pub $n: f64, )*
+            $( $(#[$fdoc])* pub $f: bool, )*
+        }
+
+        impl Default for $name {
+            fn default() -> Self {
+                Self {
+                    $( $c: $cdefault.into(), )*
+                    $( $n: $ndefault, )*
+                    $( $f: $fdefault, )*
+                }
+            }
+        }
+
+        #[doc = concat!("The number settings of [`", stringify!($name), "`], in its order.")]
+        pub const $numbers: [NumberSetting; [$(stringify!($n)),*].len()] =
+            [$( $kind(stringify!($n), &$spec), )*];
+
+        impl $name {
+            /// Every key a file may hold.
+            fn keys() -> Vec<&'static str> {
+                vec![$(stringify!($c),)* $(stringify!($n),)* $(stringify!($f),)*]
+            }
+
+            /// Reads every setting strictly (see [`Reader`]).
+            fn read(r: &Reader<'_>) -> Result<Self, String> {
+                Ok(Self {
+                    $( $c: r.choice(stringify!($c), &$choices)?, )*
+                    $( $n: r.number(&$kind(stringify!($n), &$spec))?, )*
+                    $( $f: r.flag(stringify!($f))?, )*
+                })
+            }
+        }
+    };
+}
+
+settings! {
+    /// The winch scene's settings.
+    Settings, NUMBERS;
+    choices {
+        /// Assist law: one of [`LAWS`].
+        law in LAWS, default "variable";
+        /// The detector's motor-torque source: `current` or `voltage`.
+        torque_source in TORQUE_SOURCES, default "current";
+        /// The preset these settings came from (an id of the model's registry), or `custom`.
+        preset in preset_ids(), default "custom";
+    }
+    numbers {
+        /// α of eq. (16).
+        alpha: num(params::ALPHA) = 0.0;
+        /// β of eq. (16).
+        beta: num(params::BETA) = 0.0;
+        /// γ of eq. (16).
+        gamma: num(params::GAMMA) = 1.0;
+        /// δ of eq. (16).
+        delta: num(params::DELTA) = 1.0;
+        /// G of eqs. (7), (13).
+        gain: num(params::GAIN) = params::GAIN.default;
+        /// Low-pass cut-off.
+        cutoff_hz: num(params::CUTOFF_HZ) = params::CUTOFF_HZ.default;
+        /// Tacho ripple fraction.
+        tacho_ripple: num(params::TACHO_RIPPLE) = 0.0;
+        /// Velocity-channel noise (the acceleration channel gets ten times as much, in rad/s²).
+        noise_rad_s: num(params::VELOCITY_NOISE) = 0.0;
+        /// Relative error of Ĵ.
+        hat_j: num(params::HAT_J) = 0.0;
+        /// Relative error of F̂_b.
+        hat_fb: num(params::HAT_FB) = 0.0;
+        /// Relative error of F̂_c.
+        hat_fc: num(params::HAT_FC) = 0.0;
+        /// Relative error of K̂_t.
+        hat_kt: num(params::HAT_KT) = 0.0;
+        /// Stiffness of the home potential.
+        home_stiffness: num(params::HOME_STIFFNESS) = 0.0;
+        /// Force of the arrow keys.
+        key_force_n: num(params::KEY_FORCE) = params::KEY_FORCE.default;
+        /// The low-pass filter's order, 2 or 4 (stability lab).
+        filter_order: later_whole(params::FILTER_ORDER) = params::FILTER_ORDER.default;
+        /// A second roll-off of the differentiator, 0 for none (stability lab).
+        rolloff_hz: later_real(params::DIFF_ROLLOFF_HZ) = params::DIFF_ROLLOFF_HZ.default;
+        /// Computation delay in control periods (stability lab).
+        delay_samples: later_whole(params::DELAY_SAMPLES) = params::DELAY_SAMPLES.default;
+        /// Mass of a hand holding the weight in the linear picture, 0 for none (stability lab).
+        hand_mass_kg: later_real(params::HAND_MASS) = params::HAND_MASS.default;
+        /// Its stiffness.
+        hand_stiffness: later_real(params::HAND_STIFFNESS) = params::HAND_STIFFNESS.default;
+        /// Its damping.
+        hand_damping: later_real(params::HAND_DAMPING) = params::HAND_DAMPING.default;
+        /// Relative error of ĝ (the detector's gravity), as identification may leave it.
+        hat_g: later_real(params::HAT_G) = 0.0;
+        /// The disturbance observer's bandwidth g (estimator arena).
+        dob_bandwidth_rad_s: later_real(params::DOB_BANDWIDTH) = params::DOB_BANDWIDTH.default;
+        /// The momentum observer's gain K (estimator arena).
+        momentum_gain_per_s: later_real(params::MOMENTUM_GAIN) = params::MOMENTUM_GAIN.default;
+        /// The Kalman filter's random-walk rate of T_o (estimator arena).
+        kalman_drift_nm_per_sqrt_s: later_real(params::KALMAN_DRIFT) = params::KALMAN_DRIFT.default;
+    }
+    flags {
+        /// α switched on.
+        alpha_on = true;
+        /// β switched on.
+        beta_on = true;
+        /// γ switched on.
+        gamma_on = true;
+        /// δ switched on.
+        delta_on = true;
+        /// The 0.1 kg auxiliary weight hangs.
+        aux_weight = false;
+        /// Ideal sensors.
+        ideal_sensors = false;
+    }
+}
+
+/// The detector's motor-torque sources by their page names.
+pub const TORQUE_SOURCES: [&str; 2] = ["current", "voltage"];
+
+settings! {
+    /// The arm scene's settings.
+    ArmSettings, ARM_NUMBERS;
+    choices {
+        /// One of [`ARM_LAWS`].
+        law in ARM_LAWS, default "gravity";
+    }
+    numbers {
+        /// α of link 1 (eq. 18).
+        alpha1: num(params::ALPHA) = 0.0;
+        /// α of link 2.
+        alpha2: num(params::ALPHA) = 0.0;
+        /// δ of link 1.
+        delta1: num(params::DELTA) = 1.0;
+        /// δ of link 2.
+        delta2: num(params::DELTA) = 1.0;
+        /// β of both joints.
+        beta: num(params::BETA) = 0.0;
+        /// γ of both joints.
+        gamma: num(params::GAMMA) = 0.0;
+        /// G of both joints (eq. 14).
+        gain: num(params::GAIN) = params::GAIN.default;
+        /// The Estimators panel's momentum observer gain K (it watches; it does not control).
+        momentum_gain_per_s: later_real(params::MOMENTUM_GAIN) = params::MOMENTUM_GAIN.default;
+    }
+    flags {
+        /// Compensate the coupling terms (Sec. 3.2).
+        coupling = true;
+    }
+}
 
 /// One of the Arm screen's scenarios: the law and gains it sets, and whether the post stands.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -339,116 +392,14 @@ pub fn preset_ids() -> Vec<&'static str> {
     ex::PRESETS.iter().map(|p| p.id).chain(["custom"]).collect()
 }
 
-impl Default for Settings {
-    /// Fig. 7(a)'s gains without the auxiliary weight: a light weight to drag by hand.
-    fn default() -> Self {
-        Self {
-            law: "variable".into(),
-            torque_source: "current".into(),
-            preset: "custom".into(),
-            alpha: 0.0,
-            beta: 0.0,
-            gamma: 1.0,
-            delta: 1.0,
-            gain: params::GAIN.default,
-            cutoff_hz: params::CUTOFF_HZ.default,
-            tacho_ripple: 0.0,
-            noise_rad_s: 0.0,
-            hat_j: 0.0,
-            hat_fb: 0.0,
-            hat_fc: 0.0,
-            hat_kt: 0.0,
-            home_stiffness: 0.0,
-            key_force_n: params::KEY_FORCE.default,
-            alpha_on: true,
-            beta_on: true,
-            gamma_on: true,
-            delta_on: true,
-            aux_weight: false,
-            ideal_sensors: false,
-            filter_order: params::FILTER_ORDER.default,
-            rolloff_hz: params::DIFF_ROLLOFF_HZ.default,
-            delay_samples: params::DELAY_SAMPLES.default,
-            hand_mass_kg: params::HAND_MASS.default,
-            hand_stiffness: params::HAND_STIFFNESS.default,
-            hand_damping: params::HAND_DAMPING.default,
-            hat_g: 0.0,
-            dob_bandwidth_rad_s: params::DOB_BANDWIDTH.default,
-            momentum_gain_per_s: params::MOMENTUM_GAIN.default,
-            kalman_drift_nm_per_sqrt_s: params::KALMAN_DRIFT.default,
-        }
-    }
-}
-
 impl Settings {
-    fn number_mut(&mut self, key: &str) -> Option<&mut f64> {
-        Some(match key {
-            "alpha" => &mut self.alpha,
-            "beta" => &mut self.beta,
-            "gamma" => &mut self.gamma,
-            "delta" => &mut self.delta,
-            "gain" => &mut self.gain,
-            "cutoff_hz" => &mut self.cutoff_hz,
-            "tacho_ripple" => &mut self.tacho_ripple,
-            "noise_rad_s" => &mut self.noise_rad_s,
-            "hat_j" => &mut self.hat_j,
-            "hat_fb" => &mut self.hat_fb,
-            "hat_fc" => &mut self.hat_fc,
-            "hat_kt" => &mut self.hat_kt,
-            "home_stiffness" => &mut self.home_stiffness,
-            "key_force_n" => &mut self.key_force_n,
-            "filter_order" => &mut self.filter_order,
-            "rolloff_hz" => &mut self.rolloff_hz,
-            "delay_samples" => &mut self.delay_samples,
-            "hand_mass_kg" => &mut self.hand_mass_kg,
-            "hand_stiffness" => &mut self.hand_stiffness,
-            "hand_damping" => &mut self.hand_damping,
-            "hat_g" => &mut self.hat_g,
-            "dob_bandwidth_rad_s" => &mut self.dob_bandwidth_rad_s,
-            "momentum_gain_per_s" => &mut self.momentum_gain_per_s,
-            "kalman_drift_nm_per_sqrt_s" => &mut self.kalman_drift_nm_per_sqrt_s,
-            _ => return None,
-        })
-    }
-
-    fn flag_mut(&mut self, key: &str) -> Option<&mut bool> {
-        Some(match key {
-            "alpha_on" => &mut self.alpha_on,
-            "beta_on" => &mut self.beta_on,
-            "gamma_on" => &mut self.gamma_on,
-            "delta_on" => &mut self.delta_on,
-            "aux_weight" => &mut self.aux_weight,
-            "ideal_sensors" => &mut self.ideal_sensors,
-            _ => return None,
-        })
-    }
-
     /// Parses a JSON object holding every setting. Unknown or missing keys are errors.
     pub fn from_json(text: &str) -> Result<Self, String> {
-        let known: Vec<&str> = ["law", "torque_source", "preset"]
-            .into_iter()
-            .chain(NUMBERS.iter().map(|n| n.key))
-            .chain(FLAGS)
-            .collect();
-        let obj = Reader::parse(text, &known)?;
-        let r = Reader { obj: &obj };
-        let mut s = Self {
-            law: r.choice("law", &LAWS)?,
-            torque_source: r.choice("torque_source", &["current", "voltage"])?,
-            preset: r.choice("preset", &preset_ids())?,
-            ..Self::default()
-        };
-        for n in &NUMBERS {
-            let v = r.number(n)?;
-            *s.number_mut(n.key)
-                .ok_or("internal: a number setting without a field")? = v;
-        }
-        for f in FLAGS {
-            let v = r.flag(f)?;
-            *s.flag_mut(f).ok_or("internal: a flag without a field")? = v;
-        }
+        let obj = Reader::parse(text, &Self::keys())?;
+        let s = Self::read(&Reader { obj: &obj })?;
         // The whole run must be buildable too (cross-parameter rules).
         power_assist::closed_loop::ClosedLoop::new(s.loop_params()).map_err(|e| e.to_string())?;
+        let mut s = s;
         // A preset with changed settings is no longer the paper's experiment: it is custom,
         // so that the paper's table is never shown beside a run it does not describe.
         if s.preset != "custom" && Self::preset(&s.preset)?.loop_params() != s.loop_params() {
@@ -566,71 +517,11 @@ impl Settings {
     }
 }
 
-/// The arm scene's settings.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ArmSettings {
-    /// One of [`ARM_LAWS`].
-    pub law: String,
-    /// α of link 1 (eq. 18).
-    pub alpha1: f64,
-    /// α of link 2.
-    pub alpha2: f64,
-    /// δ of link 1.
-    pub delta1: f64,
-    /// δ of link 2.
-    pub delta2: f64,
-    /// β of both joints.
-    pub beta: f64,
-    /// γ of both joints.
-    pub gamma: f64,
-    /// G of both joints (eq. 14).
-    pub gain: f64,
-    /// Compensate the coupling terms (Sec. 3.2).
-    pub coupling: bool,
-    /// The Estimators panel's momentum observer gain K (it watches; it does not control).
-    pub momentum_gain_per_s: f64,
-}
-
-impl Default for ArmSettings {
-    /// Gravity compensated, nothing else.
-    fn default() -> Self {
-        Self {
-            law: "gravity".into(),
-            alpha1: 0.0,
-            alpha2: 0.0,
-            delta1: 1.0,
-            delta2: 1.0,
-            beta: 0.0,
-            gamma: 0.0,
-            gain: params::GAIN.default,
-            coupling: true,
-            momentum_gain_per_s: params::MOMENTUM_GAIN.default,
-        }
-    }
-}
-
 impl ArmSettings {
     /// Parses a JSON object holding every arm setting, strictly.
     pub fn from_json(text: &str) -> Result<Self, String> {
-        let known: Vec<&str> = ["law", "coupling"]
-            .into_iter()
-            .chain(ARM_NUMBERS.iter().map(|n| n.key))
-            .collect();
-        let obj = Reader::parse(text, &known)?;
-        let r = Reader { obj: &obj };
-        let n = |i: usize| r.number(&ARM_NUMBERS[i]);
-        Ok(Self {
-            law: r.choice("law", &ARM_LAWS)?,
-            alpha1: n(0)?,
-            alpha2: n(1)?,
-            delta1: n(2)?,
-            delta2: n(3)?,
-            beta: n(4)?,
-            gamma: n(5)?,
-            gain: n(6)?,
-            momentum_gain_per_s: n(7)?,
-            coupling: r.flag("coupling")?,
-        })
+        let obj = Reader::parse(text, &Self::keys())?;
+        Self::read(&Reader { obj: &obj })
     }
 
     /// The settings as JSON.
@@ -660,6 +551,37 @@ impl ArmSettings {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// One table entry is the field, its JSON key, its reader and its default: what the JSON
+    /// holds is what the reader knows, each default lies in its range, and a file written is
+    /// read back as the same settings.
+    #[test]
+    fn each_setting_is_one_entry_of_its_table() {
+        let keys_of = |json: &str| -> Vec<String> {
+            let v: Value = serde_json::from_str(json).unwrap();
+            v.as_object().unwrap().keys().cloned().collect()
+        };
+        let sorted = |mut k: Vec<&str>| {
+            k.sort_unstable();
+            k.into_iter().map(String::from).collect::<Vec<_>>()
+        };
+        let winch = Settings::default();
+        assert_eq!(keys_of(&winch.to_json()), sorted(Settings::keys()));
+        assert_eq!(Settings::from_json(&winch.to_json()), Ok(winch));
+        let arm = ArmSettings::default();
+        assert_eq!(keys_of(&arm.to_json()), sorted(ArmSettings::keys()));
+        assert_eq!(ArmSettings::from_json(&arm.to_json()), Ok(arm));
+        for (numbers, json) in [
+            (&NUMBERS[..], Settings::default().to_json()),
+            (&ARM_NUMBERS[..], ArmSettings::default().to_json()),
+        ] {
+            let v: Value = serde_json::from_str(&json).unwrap();
+            for n in numbers {
+                let x = v.get(n.key).and_then(Value::as_f64).unwrap();
+                assert!(n.spec.contains(x), "{}'s default {x}", n.key);
+            }
+        }
+    }
 
     /// The defect this guards against: `?preset=fig7a&alpha=1.1` ran α = 1.1 beside Fig. 7(a)'s
     /// paper table.
