@@ -7,7 +7,6 @@
 /** @typedef {import('./pkg/power_assist_web.js').Lab} Lab */
 /** @typedef {import('./pkg-extra/power_assist_web_extra.js').ArmLab} ArmLab */
 /** @typedef {import('./pkg-extra/power_assist_web_extra.js').Arena} Arena */
-/** @typedef {import('./pkg-extra/power_assist_web_extra.js').ArmArena} ArmArena */
 /** @typedef {typeof import('./pkg-extra/power_assist_web_extra.js')} Extra */
 
 /**
@@ -199,8 +198,8 @@
  */
 
 /**
- * The arm observer's live values (`ArmArena.live_json`).
- * @typedef {object} ArmArenaLive
+ * The arm observer's live values (`ArmLab.observer_live_json`).
+ * @typedef {object} ArmObserverLive
  * @property {ArmJointLive[]} joints
  */
 

@@ -97,11 +97,9 @@ test('every JSON shape the page reads is declared once, as the Rust writes it', 
   lab.advance(0.2);
   arena.feed(lab.take_signals(), lab.plot_window()[0]);
   check(JSON.parse(arena.live_json()), 'ArenaLive');
-  const armArena = new x.ArmArena(arm.observer_design_json());
-  arm.set_estimator_feed(true);
+  arm.set_observer(true);
   arm.advance(0.2);
-  armArena.feed(arm.take_signals(), arm.plot_window()[0]);
-  check(JSON.parse(armArena.live_json()), 'ArmArenaLive');
+  check(JSON.parse(arm.observer_live_json()), 'ArmObserverLive');
   for (const scenario of ['fig7a', 'arm-collision']) check(JSON.parse(x.arena_table_json(scenario, settings)), 'ArenaTable', scenario);
   check(JSON.parse(x.identify_json('multisine', settings)), 'Identification');
   const lessons = JSON.parse(m.Lab.lessons_json());

@@ -97,12 +97,12 @@ test('the extra module\'s API refuses what it cannot take and never traps', asyn
   const arm = new m.ArmLab();
   const calls = {
     apply_settings: one, load_preset: one, start_lesson: one, resume_lesson: one, advance: one, grab_at: two,
-    push_key: three, recent_means: one, set_estimator_feed: one,
-    set_observer_curve: [...one, [new Float64Array(3000).fill(1e308)], [new Float64Array(7).fill(Number.NaN)]],
+    push_key: three, recent_means: one, set_observer: one,
   };
   for (const [name, lists] of Object.entries(calls)) {
     fuzz(`ArmLab.${name}`, (...a) => arm[name](...a), lists, counts);
     assert.ok(finiteJson(arm.readouts()), `after ${name}: ${arm.readouts()}`);
+    assert.ok(finiteJson(arm.observer_live_json()), `after ${name}: ${arm.observer_live_json()}`);
   }
   fuzzDrawing('ArmLab.draw_scene', (...a) => arm.draw_scene(...a), drawing(1, 1), counts);
   fuzzDrawing('ArmLab.draw_plots', (...a) => arm.draw_plots(...a), drawing(2, 1), counts);

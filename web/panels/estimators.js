@@ -177,44 +177,27 @@ export function wireEstimators() {
   $('ident-use').addEventListener('click', useIdentifiedHats);
 }
 
-// The arm's momentum observer, drawn on the joint plots while its switch is on.
-/** @type {import('../boundary.js').ArmArena | null} */
-let armArena = null;
-let armDesign = '';
-
+// The arm's momentum observer, drawn on the joint plots while its switch is on: the ArmLab
+// owns and feeds it inside the extra module; the page reads only its live values.
 /** @param {boolean} on */
 function setArmObserver(on) {
   const arm = app.armLab;
   if (!arm) return;
-  if (!on) {
-    arm.set_estimator_feed(false);
-    armArena = null;
-    $('arm-estimators').dataset.loaded = 'false';
-    for (const td of document.querySelectorAll('#arm-estimators-live td')) td.textContent = '–';
-    wake();
+  try { arm.set_observer(on); } catch (e) {
+    $('arm-arena-status').textContent = `The momentum observer cannot run: ${why(e)}`;
+    input('arm-observer').checked = false;
     return;
   }
-  loadExtra('arm-arena-status', 'the estimators').then((extra) => {
-    if (!input('arm-observer').checked) return;
-    armDesign = arm.observer_design_json();
-    armArena = new extra.ArmArena(armDesign);
-    arm.set_estimator_feed(true);
-    $('arm-estimators').dataset.loaded = 'true';
-  }).catch(() => { input('arm-observer').checked = false; });
+  $('arm-estimators').dataset.loaded = String(on);
+  if (!on) for (const td of document.querySelectorAll('#arm-estimators-live td')) td.textContent = '–';
+  wake();
 }
 
 export function renderArmEstimators() {
   const arm = app.armLab;
-  if (!armArena || !arm) return;
-  const d = arm.observer_design_json();
-  if (d !== armDesign) {
-    try { armArena.follow(d); armDesign = d; } catch (e) { showMessage(`Estimators: ${why(e)}`); }
-  }
-  armArena.feed(arm.take_signals(), arm.plot_window()[0]);
-  arm.set_observer_curve(armArena.curve());
-  if (app.frame % 15 !== 0) return;
-  /** @type {import('../boundary.js').ArmArenaLive} */
-  const live = decode(armArena.live_json());
+  if (!arm || !input('arm-observer').checked || app.frame % 15 !== 0) return;
+  /** @type {import('../boundary.js').ArmObserverLive} */
+  const live = decode(arm.observer_live_json());
   for (const j of live.joints) {
     const cells = document.querySelectorAll(`[data-arm-joint="${j.joint}"] td`);
     [j.true_now, j.eq6_now, j.momentum_now, j.eq6_rms_error, j.momentum_rms_error]

@@ -1,24 +1,25 @@
 //! The arm's side of the Estimators panel: De Luca's momentum observer per joint beside the
-//! arm's own detector, eq. (6), on the signals the page module's arm loop measured.
+//! arm's own detector, eq. (6), on the signals the arm's loop measured. `ArmLab` owns it and
+//! feeds it inside the module: nothing of it crosses to JavaScript but its live values.
 
 use std::collections::VecDeque;
 
 use power_assist::arm::{Arm, ArmParams};
 use power_assist::estimators::ArmMomentumObserver;
-use power_assist_page::{js, tap, text_arg, PLOT_DECIMATION};
-use wasm_bindgen::prelude::*;
+use power_assist_page::{tap, PLOT_DECIMATION};
 
-use crate::{numbers_arg, opt};
+use crate::opt;
 
 /// The joints the panel shows (the page's arm has two).
 const JOINTS: usize = 2;
 
-/// What the observer is built on (`ArmLab.observer_design_json()`).
-#[derive(Debug, Clone, PartialEq, serde::Deserialize)]
-struct Design {
-    arm: ArmParams,
-    period_s: f64,
-    momentum_gain_per_s: f64,
+/// What the observer is built on: the detector's identified arm (eq. 6's hats), the control
+/// period and the gain K of the settings.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Design {
+    pub(crate) arm: ArmParams,
+    pub(crate) period_s: f64,
+    pub(crate) momentum_gain_per_s: f64,
 }
 
 /// One plotted period: t, then per joint the true external torque, eq. (6)'s estimate and
@@ -26,9 +27,8 @@ struct Design {
 type Point = (f64, [f64; JOINTS], [f64; JOINTS], [f64; JOINTS]);
 
 /// The momentum observer beside the page's arm.
-#[wasm_bindgen]
 #[derive(Debug, Clone)]
-pub struct ArmArena {
+pub(crate) struct ArmArena {
     observer: ArmMomentumObserver,
     design: Design,
     /// (t, true external torques, eq. 6, momentum observer), every
@@ -37,9 +37,7 @@ pub struct ArmArena {
     last_t_s: f64,
 }
 
-fn design_of(json: &str) -> Result<(Design, ArmMomentumObserver), String> {
-    let d: Design =
-        serde_json::from_str(json).map_err(|e| format!("the arm observer's design: {e}"))?;
+fn observer_of(d: Design) -> Result<(Design, ArmMomentumObserver), String> {
     let arm = Arm::new(d.arm.clone()).map_err(|e| e.to_string())?;
     if arm.joints() != JOINTS {
         return Err(format!(
@@ -52,31 +50,9 @@ fn design_of(json: &str) -> Result<(Design, ArmMomentumObserver), String> {
     Ok((d, o))
 }
 
-#[wasm_bindgen]
 impl ArmArena {
-    /// The observer for `ArmLab.observer_design_json()`.
-    #[wasm_bindgen(constructor)]
-    pub fn new(design_json: &JsValue) -> Result<ArmArena, JsError> {
-        Self::of_design(&text_arg(design_json, "design_json")?)
-    }
-
-    /// Follows a new design (a new K): rebuilt, from zero, only if it changed. On error
-    /// nothing changes.
-    pub fn follow(&mut self, design_json: &JsValue) -> Result<(), JsError> {
-        self.follow_design(&text_arg(design_json, "design_json")?)
-    }
-
-    /// Steps the observer through the periods `ArmLab.take_signals()` gave and forgets what
-    /// is older than `from_s`; a period earlier than the last starts a new run. Refused, with
-    /// nothing done, unless whole rows of finite numbers.
-    pub fn feed(&mut self, rows: &JsValue, from_s: f64) -> Result<(), JsError> {
-        let rows = numbers_arg(rows, "rows")?;
-        let rows = rows.as_slice();
-        self.feed_rows(rows, from_s).map_err(js)
-    }
-
-    /// The observer's curve for `ArmLab.set_observer_curve`: (t, r₁, r₂) triples.
-    pub fn curve(&self) -> Vec<f64> {
+    /// The observer's curve for the joint plots: (t, r₁, r₂) triples.
+    pub(crate) fn curve(&self) -> Vec<f64> {
         self.history
             .iter()
             .flat_map(|(t, _, _, r)| [*t, r[0], r[1]])
@@ -85,7 +61,7 @@ impl ArmArena {
 
     /// Per joint over the window, in N·m, as JSON `{"joints": [{"joint", "eq6_rms_error",
     /// "momentum_rms_error", "true_now", "eq6_now", "momentum_now"}]}`.
-    pub fn live_json(&self) -> String {
+    pub(crate) fn live_json(&self) -> String {
         let h = &self.history;
         let n = h.len().max(1) as f64;
         let joints: Vec<serde_json::Value> = (0..JOINTS)
@@ -107,8 +83,10 @@ impl ArmArena {
 }
 
 impl ArmArena {
-    /// [`ArmArena::feed`], its refusal a message.
-    fn feed_rows(&mut self, rows: &[f64], from_s: f64) -> Result<(), String> {
+    /// Steps the observer through the periods the arm's tap kept and forgets what is older
+    /// than `from_s`; a period earlier than the last starts a new run. Refused, with nothing
+    /// done, unless whole rows of finite numbers.
+    pub(crate) fn feed_rows(&mut self, rows: &[f64], from_s: f64) -> Result<(), String> {
         tap::check_rows(rows, tap::ARM_WIDTH, from_s)?;
         for r in rows.chunks_exact(tap::ARM_WIDTH) {
             let s = tap::arm_sample(r.try_into().expect("a chunk of ARM_WIDTH"));
@@ -132,9 +110,9 @@ impl ArmArena {
 }
 
 impl ArmArena {
-    /// [`ArmArena::new`] on the design's text (what native code and tests call).
-    pub(crate) fn of_design(design_json: &str) -> Result<ArmArena, JsError> {
-        let (design, observer) = design_of(design_json).map_err(js)?;
+    /// The observer for `design`, from zero.
+    pub(crate) fn new(design: Design) -> Result<ArmArena, String> {
+        let (design, observer) = observer_of(design)?;
         Ok(Self {
             observer,
             design,
@@ -143,18 +121,20 @@ impl ArmArena {
         })
     }
 
-    /// [`ArmArena::follow`] on the design's text.
-    pub(crate) fn follow_design(&mut self, design_json: &str) -> Result<(), JsError> {
-        let (design, observer) = design_of(design_json).map_err(js)?;
-        if design != self.design {
-            *self = Self {
-                observer,
-                design,
-                history: VecDeque::new(),
-                last_t_s: f64::NEG_INFINITY,
-            };
+    /// Follows a new design (a new K): rebuilt, from zero, only if it changed. On error
+    /// nothing changes.
+    pub(crate) fn follow(&mut self, design: &Design) -> Result<(), String> {
+        if *design != self.design {
+            *self = Self::new(design.clone())?;
         }
         Ok(())
+    }
+
+    /// Forgets the curve (a reset of the arm).
+    pub(crate) fn clear(&mut self) {
+        self.observer.reset();
+        self.history.clear();
+        self.last_t_s = f64::NEG_INFINITY;
     }
 }
 
@@ -163,10 +143,12 @@ mod tests {
     use super::*;
     use power_assist::arm_loop::{ArmLoop, ArmLoopParams};
 
-    fn design(lp: &ArmLoop, k: f64) -> String {
-        serde_json::json!({"arm": lp.hat_arm().params(), "period_s": lp.params().sensors.control_period_s,
-            "momentum_gain_per_s": k})
-        .to_string()
+    fn design(lp: &ArmLoop, k: f64) -> Design {
+        Design {
+            arm: lp.hat_arm().params().clone(),
+            period_s: lp.params().sensors.control_period_s,
+            momentum_gain_per_s: k,
+        }
     }
 
     /// Fed the arena's arm-collision run through the page's rows, the observer gives the
@@ -180,9 +162,7 @@ mod tests {
         let (samples, residuals) =
             power_assist::estimators::arm_collision_run(62.8, lp.params().sensors).unwrap();
         let rows: Vec<f64> = samples.iter().flat_map(tap::arm_row).collect();
-        let mut a = ArmArena::of_design(&design(&lp, 62.8))
-            .map_err(|_| ())
-            .unwrap();
+        let mut a = ArmArena::new(design(&lp, 62.8)).unwrap();
         a.feed_rows(&rows, 0.0).unwrap();
         assert!(a.history.len() > 50);
         for (t, truth, _, r) in &a.history {
@@ -201,9 +181,7 @@ mod tests {
         assert_eq!(a.curve().len(), 3 * a.history.len());
         assert!(a.feed_rows(&rows[..5], 0.0).is_err());
         // A new K rebuilds it from zero.
-        a.follow_design(&design(&lp, 100.0))
-            .map_err(|_| ())
-            .unwrap();
+        a.follow(&design(&lp, 100.0)).unwrap();
         assert!(a.history.is_empty());
     }
 }

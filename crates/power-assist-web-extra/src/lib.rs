@@ -1,7 +1,7 @@
 //! The page's extra wasm module, loaded when the student first opens the Arm screen or the
 //! Estimators panel, so that the page's first load does not carry it.
 //!
-//! - [`scene_arm::ArmLab`]: the Arm screen's model.
+//! - [`arm_lab::ArmLab`]: the Arm screen's model.
 //! - [`Arena`]: the four estimators on the signals the page module's loop measured (handed
 //!   over per frame, see [`power_assist_page::tap`]), drawn over the true force, with the live
 //!   errors; [`arena_table_json`] (the standard inputs), [`identify_json`] (the excitation) and
@@ -11,7 +11,7 @@
 //! Its settings are the page's own JSON, read by the same code as the page module's.
 
 mod arm;
-pub mod scene_arm;
+pub mod arm_lab;
 
 use std::collections::VecDeque;
 

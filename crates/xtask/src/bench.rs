@@ -421,7 +421,8 @@ pub fn bench_wasm(args: &[String]) -> Result<(), String> {
         return Err(format!("bench-wasm takes no arguments, got {args:?}"));
     }
     crate::install::web_tools()?;
-    crate::build_web()?;
+    // Lab.benchmark is a test hook: the shipped page does not carry it.
+    crate::build_web_with(true)?;
     let script = root().join("crates/xtask/bench/wasm_loop.mjs");
     let pkg = root().join("web/pkg");
     let mut pairs = Vec::new();

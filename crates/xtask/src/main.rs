@@ -34,10 +34,10 @@ fn main() -> ExitCode {
         Some("test") => test(&args[1..]),
         Some("serve") => serve::serve(&args[1..]),
         Some("dist") => dist::dist(&args[1..]),
-        Some("build-web") => install::web_tools().and_then(|()| build_web()),
+        Some("build-web") => build_web_command(&args[1..]),
         Some("bench-anchors") => bench::bench_anchors(&args[1..]),
         Some("bench-wasm") => bench::bench_wasm(&args[1..]),
-        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] | build-web | bench-anchors | bench-wasm".into()),
+        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] | build-web [--test-hooks] | bench-anchors | bench-wasm".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -97,10 +97,35 @@ pub const MODULES: [(&str, &str); 2] = [
 
 /// Builds the page's wasm modules into `web/pkg/` and `web/pkg-extra/` with wasm-pack
 /// (`--target web`, wasm-opt off), in the workspace's `wasm-release` profile (whole-program
-/// LTO, the model optimised for speed, the rest for size).
+/// LTO, the model optimised for speed, the rest for size), as the page ships them.
 pub fn build_web() -> Result<(), String> {
+    build_web_with(false)
+}
+
+/// `cargo xtask build-web [--test-hooks]`: the page's modules as shipped, or with the test
+/// hooks as `cargo xtask test` builds them (then `dist --no-build` and the browser tests).
+fn build_web_command(args: &[String]) -> Result<(), String> {
+    let hooks = match args {
+        [] => false,
+        [a] if a == "--test-hooks" => true,
+        _ => return Err(format!("build-web takes only --test-hooks, got {args:?}")),
+    };
+    install::web_tools()?;
+    build_web_with(hooks)
+}
+
+/// [`build_web`], with the exports only the end-to-end tests call when `test_hooks` (the
+/// crates' `test-hooks` feature: `recorded_samples`, `benchmark`, `recent_means`). Only
+/// `cargo xtask test` builds them; the 250 KB first-load budget is checked on that build, the
+/// larger of the two.
+pub fn build_web_with(test_hooks: bool) -> Result<(), String> {
     install::build_tools()?;
     for (krate, dir) in MODULES {
+        let features: &[&str] = if test_hooks {
+            &["--", "--features", "test-hooks"]
+        } else {
+            &[]
+        };
         run(
             "wasm-pack",
             &[
@@ -115,7 +140,11 @@ pub fn build_web() -> Result<(), String> {
                 "--no-pack",
                 "--out-dir",
                 &format!("../../web/{dir}"),
-            ],
+            ]
+            .iter()
+            .chain(features)
+            .copied()
+            .collect::<Vec<_>>(),
         )?;
         wasm_opt(&root().join("web").join(dir).join(format!(
             "{}_bg.wasm",
@@ -150,7 +179,7 @@ fn test(args: &[String]) -> Result<(), String> {
     let apt = browser.then(install::chromium_in_background);
     native_checks()?;
     if web {
-        build_web()?;
+        build_web_with(true)?;
         dist::dist(&["--no-build".to_owned()])?;
         install::chromium_wait(apt)?;
     }
@@ -188,6 +217,8 @@ fn native_checks() -> Result<(), String> {
             "clippy",
             "--workspace",
             "--all-targets",
+            "--features",
+            "power-assist-web/test-hooks,power-assist-web-extra/test-hooks",
             "--release",
             "--",
             "-D",
