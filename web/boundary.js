@@ -4,10 +4,10 @@
 // wasm-bindgen's (web/pkg*/**.d.ts, generated from the Rust); a browser test checks each shape
 // below against what the Rust writes (tests/browser/boundary.test.mjs).
 
-/** @typedef {import('./pkg/power_assist_web.js').Lab} Lab */
-/** @typedef {import('./pkg-extra/power_assist_web_extra.js').ArmLab} ArmLab */
-/** @typedef {import('./pkg-extra/power_assist_web_extra.js').Arena} Arena */
-/** @typedef {typeof import('./pkg-extra/power_assist_web_extra.js')} Extra */
+/** @typedef {import('./pkg/power_assist_web_main.js').Lab} Lab */
+/** @typedef {import('./pkg-on-demand/power_assist_web_on_demand.js').ArmLab} ArmLab */
+/** @typedef {import('./pkg-on-demand/power_assist_web_on_demand.js').Arena} Arena */
+/** @typedef {typeof import('./pkg-on-demand/power_assist_web_on_demand.js')} Extra */
 
 /**
  * The winch's settings (`Lab.settings_json`): the fields the page reads by name (a subset of

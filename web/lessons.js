@@ -3,7 +3,7 @@
 // observation from your own run, then the explanation. A lesson ends when the student presses
 // Check and its goal holds (never by itself, so that a task nobody did is not done); it opens
 // the screen and panel its task needs; the open lesson and the progress stay in localStorage.
-import { Lab } from './pkg/power_assist_web.js';
+import { Lab } from './pkg/power_assist_web_main.js';
 import { decode } from './boundary.js';
 import { $, download, el, plainButton, reveal, select, typeset } from './lib/dom.js';
 import { runText, summaryEntries, summaryText } from './lib/format.js';

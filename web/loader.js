@@ -1,8 +1,8 @@
 // @ts-check
 // Loads the page's two wasm modules: the first (web/pkg: the winch, its plots, the stability
-// lab) before the page starts; the second (web/pkg-extra: the Arm screen and the estimators)
+// lab) before the page starts; the second (web/pkg-on-demand: the Arm screen and the estimators)
 // when one of them first shows. A module of another build than the page is refused.
-import init, { Lab } from './pkg/power_assist_web.js';
+import init, { Lab } from './pkg/power_assist_web_main.js';
 import { $ } from './lib/dom.js';
 import { app, wake } from './state.js';
 
@@ -67,7 +67,7 @@ export async function loadModel() {
 let extraLoading = null;
 
 /**
- * Loads the extra module once (a failed load is tried again next time); `status` names the
+ * Loads the on-demand module once (a failed load is tried again next time); `status` names the
  * element that shows the progress.
  * @param {string} status
  * @param {string} what

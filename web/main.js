@@ -1,5 +1,5 @@
 // @ts-check
-// Power Assist Lab page: HTML owns the controls, the Rust crates (web/pkg, web/pkg-extra) own
+// Power Assist Lab page: HTML owns the controls, the Rust crates (web/pkg, web/pkg-on-demand) own
 // the model and the drawing. This file is the boot order only; ARCHITECTURE.md maps the rest.
 import { startClock } from './clock.js';
 import { $, plainButton } from './lib/dom.js';

@@ -2,7 +2,7 @@
 // The winch's settings: the HTML controls (data-key) and the Intro's switches both ways, the
 // link and localStorage, import and export. The model validates every value (Lab refuses a bad
 // one by name); this module never keeps a setting the model has not taken.
-import { Lab } from './pkg/power_assist_web.js';
+import { Lab } from './pkg/power_assist_web_main.js';
 import { decode, settingsOf } from './boundary.js';
 import { $, download, input, plainButton, select, showOutputs } from './lib/dom.js';
 import { sliderText } from './lib/format.js';

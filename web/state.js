@@ -19,7 +19,7 @@ export const reducedMotion = window.matchMedia('(prefers-reduced-motion: reduce)
 
 /**
  * The page's shared state. `lab` is set by `settings.bootSettings` once the model has loaded,
- * before any other module reads it; the Arm's handle and the extra module arrive when first
+ * before any other module reads it; the Arm's handle and the on-demand module arrive when first
  * needed. `screen` is the screen shown; `scene` the model it runs (the Intro and the Lab
  * share the winch's).
  */

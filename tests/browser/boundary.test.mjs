@@ -58,10 +58,10 @@ function check(v, name, where = name) {
 }
 
 test('every JSON shape the page reads is declared once, as the Rust writes it', async () => {
-  const m = await import(path.join(ROOT, 'web/pkg/power_assist_web.js'));
-  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_bg.wasm')) });
-  const x = await import(path.join(ROOT, 'web/pkg-extra/power_assist_web_extra.js'));
-  await x.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-extra/power_assist_web_extra_bg.wasm')) });
+  const m = await import(path.join(ROOT, 'web/pkg/power_assist_web_main.js'));
+  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_main_bg.wasm')) });
+  const x = await import(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand.js'));
+  await x.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand_bg.wasm')) });
   const lab = new m.Lab('');
   check(JSON.parse(lab.settings_json()), 'Settings');
   for (const p of JSON.parse(m.Lab.presets_json())) check(p, 'Preset');

@@ -152,7 +152,7 @@ test('a new build waits until the student reloads, then replaces the old cache w
 test('a page and a wasm from different builds are refused with a message, not run', async () => {
   install('build-a');
   // A host that mixed the two builds: A's page and names, B's wasm bytes.
-  const pageWasm = (f) => /^power_assist_web_bg\.[0-9a-f]{16}\.wasm$/.test(f);
+  const pageWasm = (f) => /^power_assist_web_main_bg\.[0-9a-f]{16}\.wasm$/.test(f);
   const wasmA = readdirSync(LAB).find(pageWasm);
   const wasmB = readdirSync(build('build-b')).find(pageWasm);
   for (const ext of ['', '.gz', '.br']) cpSync(path.join(build('build-b'), wasmB + ext), path.join(LAB, wasmA + ext));

@@ -14,7 +14,7 @@ const rules = {
 };
 
 export default [
-  { ignores: ['web/pkg/**', 'web/pkg-extra/**', 'dist/**', '**/node_modules/**', 'target/**', 'artifacts/**'] },
+  { ignores: ['web/pkg/**', 'web/pkg-on-demand/**', 'dist/**', '**/node_modules/**', 'target/**', 'artifacts/**'] },
   js.configs.recommended,
   {
     files: ['web/**/*.js'],

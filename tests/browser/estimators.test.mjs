@@ -39,11 +39,11 @@ test('the module loads when the panel comes on screen, and each estimator is dra
   page.on('request', (r) => requested.push(r.url()));
   await page.waitForTimeout(500);
   // Not part of the first load: nothing of the estimator module is fetched until the panel shows.
-  assert.ok(!requested.some((u) => u.includes('power_assist_web_extra')), requested.join('\n'));
+  assert.ok(!requested.some((u) => u.includes('power_assist_web_on_demand')), requested.join('\n'));
   // Fig. 7(a): the weight is hung at t = 0, a step of the true force to follow.
   await page.selectOption('#preset', 'fig7a');
   await openPanel(page);
-  assert.ok(requested.some((u) => /power_assist_web_extra_bg\.[0-9a-f]{16}\.wasm$/.test(u)), requested.join('\n'));
+  assert.ok(requested.some((u) => /power_assist_web_on_demand_bg\.[0-9a-f]{16}\.wasm$/.test(u)), requested.join('\n'));
   await page.waitForTimeout(1500);
   for (const id of Object.keys(COLOURS)) {
     for (const other of Object.keys(COLOURS)) {

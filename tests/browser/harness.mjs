@@ -49,7 +49,7 @@ export async function openPage(browser, url, { viewport = { width: 1600, height:
   await page.waitForSelector('body[data-ready=true]', { timeout: 20_000 });
   // A first visit opens on the Intro; most tests work on the Lab.
   if (screen !== 'intro') await page.click(`#tab-${screen}`);
-  // The Arm screen's model comes with the extra module, loaded when the screen first opens.
+  // The Arm screen's model comes with the on-demand module, loaded when the screen first opens.
   if (screen === 'arm') await page.waitForSelector('#arm-panel[data-loaded=true]', { timeout: 20_000 });
   return { page, errors, context };
 }

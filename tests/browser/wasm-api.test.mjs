@@ -62,8 +62,8 @@ function fuzzDrawing(name, fn, argLists, counts, skips = () => false) {
 const nullish = (v) => v === null || v === undefined;
 
 test('the winch module\'s API refuses what it cannot take and never traps', async () => {
-  const m = await import(path.join(ROOT, 'web/pkg/power_assist_web.js'));
-  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_bg.wasm')) });
+  const m = await import(path.join(ROOT, 'web/pkg/power_assist_web_main.js'));
+  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_main_bg.wasm')) });
   const counts = { calls: 0, refused: 0 };
   fuzz('new Lab', (s) => new m.Lab(s), one, counts);
   const lab = new m.Lab('');
@@ -90,9 +90,9 @@ test('the winch module\'s API refuses what it cannot take and never traps', asyn
   console.log(`wasm API (winch module): ${counts.calls} calls with wrong types and extremes, ${counts.refused} refused with a message, 0 traps`);
 });
 
-test('the extra module\'s API refuses what it cannot take and never traps', async () => {
-  const m = await import(path.join(ROOT, 'web/pkg-extra/power_assist_web_extra.js'));
-  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-extra/power_assist_web_extra_bg.wasm')) });
+test('the on-demand module\'s API refuses what it cannot take and never traps', async () => {
+  const m = await import(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand.js'));
+  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand_bg.wasm')) });
   const counts = { calls: 0, refused: 0 };
   const arm = new m.ArmLab();
   const calls = {
@@ -108,11 +108,11 @@ test('the extra module\'s API refuses what it cannot take and never traps', asyn
   fuzzDrawing('ArmLab.draw_plots', (...a) => arm.draw_plots(...a), drawing(2, 1), counts);
   assert.ok(finiteJson(arm.readouts()), 'after drawing');
   fuzz('new Arena', (s) => new m.Arena(s), one, counts);
-  const winch = await import(path.join(ROOT, 'web/pkg/power_assist_web.js'));
-  await winch.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_bg.wasm')) });
+  const winch = await import(path.join(ROOT, 'web/pkg/power_assist_web_main.js'));
+  await winch.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_main_bg.wasm')) });
   const arena = new m.Arena(new winch.Lab('').settings_json());
   fuzzDrawing('Arena.draw', (...a) => arena.draw(...a), [...drawing(1, 3), [FAKE_CANVAS, 1, -1e308, 1e308]], counts);
   fuzz('arena_table_json', (a, b) => m.arena_table_json(a, b), two, counts);
   fuzz('identify_json', (a, b) => m.identify_json(a, b), two, counts);
-  console.log(`wasm API (extra module): ${counts.calls} calls with wrong types and extremes, ${counts.refused} refused with a message, 0 traps`);
+  console.log(`wasm API (on-demand module): ${counts.calls} calls with wrong types and extremes, ${counts.refused} refused with a message, 0 traps`);
 });

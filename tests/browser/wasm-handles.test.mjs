@@ -1,4 +1,4 @@
-// The page's two wasm modules as shipped (web/pkg, web/pkg-extra), driven from node as the
+// The page's two wasm modules as shipped (web/pkg, web/pkg-on-demand), driven from node as the
 // page drives them: bad input is refused with a message and leaves the run as it was; a preset
 // gives the paper's Fig. 7(a) rates; a pull is detected and exported; the settings' revision
 // follows every change; the estimators and identification run. (These were wasm-bindgen tests
@@ -13,10 +13,10 @@ import { ROOT } from './harness.mjs';
 let winch;
 let extra;
 before(async () => {
-  winch = await import(path.join(ROOT, 'web/pkg/power_assist_web.js'));
-  await winch.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_bg.wasm')) });
-  extra = await import(path.join(ROOT, 'web/pkg-extra/power_assist_web_extra.js'));
-  await extra.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-extra/power_assist_web_extra_bg.wasm')) });
+  winch = await import(path.join(ROOT, 'web/pkg/power_assist_web_main.js'));
+  await winch.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_main_bg.wasm')) });
+  extra = await import(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand.js'));
+  await extra.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand_bg.wasm')) });
 });
 
 /** The message of what `f` throws (it must throw an Error with one). */

@@ -1,7 +1,7 @@
 // @ts-check
 // The estimator arena: four estimates of the hand's force beside the true one, the standard
 // inputs' table and identification (the winch), and the momentum observer on the arm's joint
-// plots. All from the extra module, loaded when the panel first comes on screen; while loaded,
+// plots. All from the on-demand module, loaded when the panel first comes on screen; while loaded,
 // the page's loop hands it every control period's signals.
 import { decode, settingsOf } from '../boundary.js';
 import { $, button, canvas, cell, input, pixelRatio, select, sizeCanvas, typeset } from '../lib/dom.js';
@@ -178,7 +178,7 @@ export function wireEstimators() {
 }
 
 // The arm's momentum observer, drawn on the joint plots while its switch is on: the ArmLab
-// owns and feeds it inside the extra module; the page reads only its live values.
+// owns and feeds it inside the on-demand module; the page reads only its live values.
 /** @param {boolean} on */
 function setArmObserver(on) {
   const arm = app.armLab;

@@ -1,7 +1,7 @@
 // @ts-check
 // The stability lab: the poles and the map follow the settings, a little after the last
 // change (a slider drag moves them several times a second), and only once on screen.
-import { Lab } from '../pkg/power_assist_web.js';
+import { Lab } from '../pkg/power_assist_web_main.js';
 import { decode } from '../boundary.js';
 import { $, button, canvas, input, markPoints, sizeCanvas } from '../lib/dom.js';
 import { fixed, fmt3 } from '../lib/format.js';

@@ -1,5 +1,5 @@
 // @ts-check
-// The Arm screen: the two-link arm of Sec. 2.3 and 3.3, from the extra module once the screen
+// The Arm screen: the two-link arm of Sec. 2.3 and 3.3, from the on-demand module once the screen
 // first opens. Its controls go through ArmLab.apply_settings, which refuses bad values by name.
 import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';

@@ -1,6 +1,6 @@
 //! One definition per user-settable parameter: its name, unit, valid range, default and what
 //! it is. The model's validation, the CLI's parser and help, the page's settings and the HTML
-//! sliders' bounds all read these (power-assist-page's tests check the sliders against them), so
+//! sliders' bounds all read these (power-assist-web-common's tests check the sliders against them), so
 //! they cannot drift apart.
 
 use crate::error::{check_range, ParamError};

@@ -1,11 +1,11 @@
 //! `cargo xtask dist`: the page as a static site for any web host, and as one HTML file.
 //!
-//! From `web/` (the sources) and `web/pkg/` and `web/pkg-extra/` (wasm-pack's output of the
-//! page module and the extra module) it writes `dist/`:
+//! From `web/` (the sources) and `web/pkg/` and `web/pkg-on-demand/` (wasm-pack's output of the
+//! main module and the on-demand module) it writes `dist/`:
 //!
 //! - `index.html` and `sw.js` under fixed names (a host serves them with `no-cache`), and
 //!   each wasm, the page's script (`app.<hash>.js`: web/main.js and every module it imports,
-//!   the page module's glue included, bundled by esbuild), the extra module's glue and
+//!   the main module's glue included, bundled by esbuild), the on-demand module's glue and
 //!   `style.css` under content-hashed names
 //!   (`name.<16 hex>.ext`, cacheable for ever). Every reference is relative, so the folder
 //!   works under any sub-path of a host.
@@ -15,8 +15,8 @@
 //! - `power-assist-lab.html`: the same page with the CSS, the JS and the wasm (base64)
 //!   inlined, to open from `file://`;
 //! - a `.gz` and a `.br` beside each file (Node's zlib), and the sizes per file. A first load
-//!   over [`BUDGET_GZIP_BYTES`] fails the build, and so does an extra module over it. The
-//!   extra module (the Arm screen and the Estimators panel) is not part of the first load:
+//!   over [`BUDGET_GZIP_BYTES`] fails the build, and so does an on-demand module over it. The
+//!   on-demand module (the Arm screen and the Estimators panel) is not part of the first load:
 //!   the page imports it when the student first opens either, and the service worker fetches
 //!   it for offline use
 //!   after the page has started.
@@ -29,7 +29,7 @@ use crate::{build_web, install, root, run};
 
 /// The first load's transfer budget: index.html, the stylesheet, both scripts, the page
 /// module's wasm and the service worker, gzip-compressed, at most 250 KB (1 KB = 1000 bytes).
-/// The extra module (its glue and wasm), loaded on demand, has the same budget of its own.
+/// The on-demand module (its glue and wasm), loaded on demand, has the same budget of its own.
 pub const BUDGET_GZIP_BYTES: u64 = 250_000;
 
 /// The wasm custom section that carries the build label.
@@ -275,14 +275,14 @@ pub struct Report {
     pub label: String,
     /// The first load's files.
     pub served: Vec<Sized>,
-    /// The extra module's files, loaded when the Arm screen or the Estimators panel opens.
+    /// The on-demand module's files, loaded when the Arm screen or the Estimators panel opens.
     pub extra: Vec<Sized>,
     /// The single-file page.
     pub single: Sized,
 }
 
 /// The sizes as a table: the first load's files and total against the budget, the
-/// extra module's, then the single file.
+/// on-demand module's, then the single file.
 pub fn size_table(r: &Report) -> String {
     let mut s = format!(
         "{:<48} {:>9} {:>9} {:>9}\n",
@@ -347,9 +347,12 @@ struct Assets {
 /// Reads `web/` and `web/pkg/` and hashes them in chain order: the wasm (with the label in
 /// its custom section), then the page's script (whose glue names the wasm).
 fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
-    let (wasm, wasm_name) = labelled_wasm(&web.join("pkg"), "power_assist_web", label)?;
-    let (extra_wasm, extra_wasm_name, extra_glue, extra_glue_name) =
-        module(&web.join("pkg-extra"), "power_assist_web_extra", label)?;
+    let (wasm, wasm_name) = labelled_wasm(&web.join("pkg"), "power_assist_web_main", label)?;
+    let (extra_wasm, extra_wasm_name, extra_glue, extra_glue_name) = module(
+        &web.join("pkg-on-demand"),
+        "power_assist_web_on_demand",
+        label,
+    )?;
     let app_full = bundle(&web.join("main.js"), &wasm_name)?;
     let app = minify(&app_full, "the page's script")?;
     let app_name = hashed_name("app", "js", app.as_bytes());
@@ -420,7 +423,7 @@ fn module(
     Ok((wasm, wasm_name, glue, glue_name))
 }
 
-/// `entry` and every module it imports, the page module's glue included (its default wasm
+/// `entry` and every module it imports, the main module's glue included (its default wasm
 /// name made `wasm_name`), as one ES module: esbuild, pinned in crates/xtask/minify, run by
 /// its `bundle.mjs`.
 fn bundle(entry: &Path, wasm_name: &str) -> Result<String, String> {
@@ -485,7 +488,7 @@ fn pages(
     );
     let html = replace_once(
         html_src,
-        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_bg.wasm\" data-extra-glue=\"pkg-extra/power_assist_web_extra.js\" data-extra-wasm=\"pkg-extra/power_assist_web_extra_bg.wasm\">",
+        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_main_bg.wasm\" data-extra-glue=\"pkg-on-demand/power_assist_web_on_demand.js\" data-extra-wasm=\"pkg-on-demand/power_assist_web_on_demand_bg.wasm\">",
         &build_meta,
         "web/index.html",
     )?;
@@ -558,7 +561,7 @@ fn page_policy() -> String {
 
 /// The single file's policy: its one inline module and one inline stylesheet by their SHA-256
 /// (nothing else inline runs: the wasm and the extra glue are data blocks), the wasm compiled
-/// from those bytes, the extra module imported from a `blob:` of its glue, style attributes
+/// from those bytes, the on-demand module imported from a `blob:` of its glue, style attributes
 /// (plotters' label measurement, as on the hosted page); no network at all.
 fn single_file_policy(module: &str, style: &str) -> String {
     let hash = |text: &str| {
@@ -575,14 +578,14 @@ fn single_file_policy(module: &str, style: &str) -> String {
 }
 
 /// The single file: the stylesheet inline, the page's bundled script as one inline module,
-/// the wasm as base64; the extra module's glue as text (the page imports it from a blob) and
+/// the wasm as base64; the on-demand module's glue as text (the page imports it from a blob) and
 /// its wasm as base64.
 fn single_file(a: &Assets) -> Result<String, String> {
     let (script, css, html, wasm) = (&a.app_full, &a.css, &a.html, &a.wasm);
     let css_text = String::from_utf8_lossy(css);
     for (what, text) in [
         ("the script", script.as_str()),
-        ("the extra module's glue", a.extra_glue.as_str()),
+        ("the on-demand module's glue", a.extra_glue.as_str()),
         ("the stylesheet", &css_text),
     ] {
         if text.contains("</script") || text.contains("</style") {
@@ -620,8 +623,8 @@ fn single_file(a: &Assets) -> Result<String, String> {
 pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     let web = root().join("web");
     for m in [
-        "pkg/power_assist_web_bg.wasm",
-        "pkg-extra/power_assist_web_extra_bg.wasm",
+        "pkg/power_assist_web_main_bg.wasm",
+        "pkg-on-demand/power_assist_web_on_demand_bg.wasm",
     ] {
         if !web.join(m).exists() {
             return Err(format!(
@@ -637,7 +640,7 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     let sw = service_worker(&web, &a)?;
     let single = single_file(&a)?;
     const SINGLE: &str = "power-assist-lab.html";
-    // The first load's files in the size table's order, then the extra module's.
+    // The first load's files in the size table's order, then the on-demand module's.
     let served: [(&str, &[u8]); 5] = [
         ("index.html", a.served_html.as_bytes()),
         ("sw.js", sw.as_bytes()),
@@ -675,10 +678,10 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     Ok(report)
 }
 
-/// An error with the sizes per file when the first load's or the extra module's gzip
+/// An error with the sizes per file when the first load's or the on-demand module's gzip
 /// total exceeds `budget`.
 pub fn within_budget(r: &Report, budget: u64) -> Result<(), String> {
-    for (files, what) in [(&r.served, "first load"), (&r.extra, "extra module")] {
+    for (files, what) in [(&r.served, "first load"), (&r.extra, "on-demand module")] {
         let gzip: u64 = files.iter().map(|f| f.gzip).sum();
         if gzip > budget {
             return Err(format!(
@@ -746,10 +749,10 @@ mod tests {
             e.contains("index.html") && e.contains("app.wasm") && e.contains("200000"),
             "{e}"
         );
-        // The extra module is not part of the first load, but has the same budget.
+        // The on-demand module is not part of the first load, but has the same budget.
         let e = within_budget(&report(203_500), 204_000).unwrap_err();
         assert!(
-            e.contains("extra module is 204500 bytes gzip") && e.contains("extra.wasm"),
+            e.contains("on-demand module is 204500 bytes gzip") && e.contains("extra.wasm"),
             "{e}"
         );
     }

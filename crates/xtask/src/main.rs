@@ -88,14 +88,14 @@ fn run_with(dir: &Path, program: &str, args: &[&str], env: &[(&str, &str)]) -> R
 }
 
 /// The page's two wasm modules: the crate and the folder of `web/` wasm-pack writes it to.
-/// The page module loads with the page; the extra module only when a student first opens the
+/// The main module loads with the page; the on-demand module only when a student first opens the
 /// Estimators panel.
 pub const MODULES: [(&str, &str); 2] = [
-    ("crates/power-assist-web", "pkg"),
-    ("crates/power-assist-web-extra", "pkg-extra"),
+    ("crates/power-assist-web-main", "pkg"),
+    ("crates/power-assist-web-on-demand", "pkg-on-demand"),
 ];
 
-/// Builds the page's wasm modules into `web/pkg/` and `web/pkg-extra/` with wasm-pack
+/// Builds the page's wasm modules into `web/pkg/` and `web/pkg-on-demand/` with wasm-pack
 /// (`--target web`, wasm-opt off), in the workspace's `wasm-release` profile (whole-program
 /// LTO, the model optimised for speed, the rest for size), as the page ships them.
 pub fn build_web() -> Result<(), String> {
@@ -170,7 +170,7 @@ fn wasm_opt(wasm: &Path) -> Result<(), String> {
 fn test(args: &[String]) -> Result<(), String> {
     let browser = !args.iter().any(|a| a == "--no-browser");
     install::rust_target()?;
-    let web = root().join("crates/power-assist-web").exists();
+    let web = root().join("crates/power-assist-web-main").exists();
     if web {
         install::web_tools()?;
     }
@@ -218,7 +218,7 @@ fn native_checks() -> Result<(), String> {
             "--workspace",
             "--all-targets",
             "--features",
-            "power-assist-web/test-hooks,power-assist-web-extra/test-hooks",
+            "power-assist-web-main/test-hooks,power-assist-web-on-demand/test-hooks",
             "--release",
             "--",
             "-D",

@@ -66,7 +66,7 @@ fn a_build_output_counts_as_named_but_a_missing_file_does_not() {
     let generated = generated_roots();
     assert!(is_present("web/pkg/", &generated));
     assert!(is_present(
-        "web/pkg-extra/power_assist_web_extra.js",
+        "web/pkg-on-demand/power_assist_web_on_demand.js",
         &generated
     ));
     assert!(is_present("web/index.html", &generated));

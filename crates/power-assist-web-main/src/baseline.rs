@@ -5,13 +5,13 @@
 
 use power_assist::closed_loop::{ClosedLoop, Hand, LoopParams, Sample};
 use power_assist::experiments as ex;
-use power_assist_page::lessons::{self, Baseline, BaselineSetup, Lesson, Measure};
-use power_assist_page::settings::Settings;
+use power_assist_web_common::lessons::{self, Baseline, BaselineSetup, Lesson, Measure};
+use power_assist_web_common::settings::Settings;
 
 use crate::Lab;
 
 /// At most this many slices of the hand's input are kept for a replay (a slice is at most
-/// [`power_assist_page::pointer::ANCHOR_SLICE_S`]; 200,000 is minutes of play).
+/// [`power_assist_web_common::pointer::ANCHOR_SLICE_S`]; 200,000 is minutes of play).
 pub(crate) const HAND_LOG_CAP: usize = 200_000;
 
 /// A number measured in the student's run beside the same under the baseline.

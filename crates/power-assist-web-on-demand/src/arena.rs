@@ -1,5 +1,5 @@
 //! The estimator arena beside the winch: the four estimators on the signals the page
-//! module's loop measured (handed over per frame, see [`power_assist_page::tap`]), drawn over
+//! module's loop measured (handed over per frame, see [`power_assist_web_common::tap`]), drawn over
 //! the true force, with their live errors.
 
 use super::*;
@@ -20,7 +20,7 @@ pub(crate) struct Design {
 }
 
 impl Design {
-    /// The design for the page's settings, validated as the page module's loop is.
+    /// The design for the page's settings, validated as the main module's loop is.
     fn of(settings_json: &str) -> Result<Self, String> {
         let s = Settings::from_json(settings_json)?;
         let lp = ClosedLoop::new(s.loop_params()).map_err(|e| e.to_string())?;

@@ -163,7 +163,7 @@ impl Lab {
                 let mut s = *s;
                 s.t_s -= start;
                 keep(rec, hist, &s, None, period);
-                power_assist_page::tap::push(tap, &s);
+                power_assist_web_common::tap::push(tap, &s);
             });
         }
         if self.recording.len() < periods {
@@ -203,7 +203,7 @@ impl Lab {
                     *dropped = true;
                 }
                 keep(rec, hist, &s, Some(window), period);
-                power_assist_page::tap::push(tap, &s);
+                power_assist_web_common::tap::push(tap, &s);
             });
         }
         // A frame of no time moves no target: the next frame ramps from where this one began.

@@ -2,14 +2,14 @@
 //! Estimators panel, so that the page's first load does not carry it.
 //!
 //! - [`arm_lab::ArmLab`]: the Arm screen's model.
-//! - [`Arena`]: the four estimators on the signals the page module's loop measured (handed
-//!   over per frame, see [`power_assist_page::tap`]), drawn over the true force, with the live
+//! - [`Arena`]: the four estimators on the signals the main module's loop measured (handed
+//!   over per frame, see [`power_assist_web_common::tap`]), drawn over the true force, with the live
 //!   errors; [`arena_table_json`] (the standard inputs), [`identify_json`] (the excitation) and
 //!   [`identify_drag_json`] (the student's own run).
 //! - `ArmArena` (`arm.rs`): the momentum observer per joint beside eq. (6), owned and fed by
 //!   the `ArmLab` (only its live values cross to the page).
 //!
-//! Its settings are the page's own JSON, read by the same code as the page module's.
+//! Its settings are the page's own JSON, read by the same code as the main module's.
 
 mod arena;
 mod arm;
@@ -29,23 +29,25 @@ use power_assist::error::ParamError;
 use power_assist::estimators::{self as est, ArenaScenario, Bank, EstimatorKind};
 use power_assist::identification::{self as ident, Excitation, Experiment};
 use power_assist::sensors::SensorParams;
-use power_assist_page::lessons::significant;
-use power_assist_page::settings::Settings;
-use power_assist_page::{canvas_arg, draw_chart, js, pixel_ratio, tap, text_arg, PLOT_DECIMATION};
 use power_assist_plot::{Chart, Series, Style};
+use power_assist_web_common::lessons::significant;
+use power_assist_web_common::settings::Settings;
+use power_assist_web_common::{
+    canvas_arg, draw_chart, js, pixel_ratio, tap, text_arg, PLOT_DECIMATION,
+};
 use wasm_bindgen::prelude::*;
 
 /// Installs the panic hook that shows the message on the page.
 #[wasm_bindgen(start)]
 pub fn start() {
-    power_assist_page::install_panic_hook();
+    power_assist_web_common::install_panic_hook();
 }
 
 /// Sets the charts' text size to `scale` times the usual (the page's present mode). Refused
 /// by name outside [1, 2].
 #[wasm_bindgen]
 pub fn set_chart_text_scale(scale: f64) -> Result<(), JsError> {
-    power_assist_page::set_text_scale(scale)
+    power_assist_web_common::set_text_scale(scale)
 }
 
 /// A metric for JSON: a number, or null where it does not apply or was never reached.

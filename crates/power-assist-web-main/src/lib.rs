@@ -25,16 +25,16 @@ use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 use web_sys::HtmlCanvasElement;
 
-use power_assist_page::lessons::fixed;
-use power_assist_page::pointer::{
+use power_assist_web_common::lessons::fixed;
+use power_assist_web_common::pointer::{
     frame_target, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M,
     POINTER_STIFFNESS_N_PER_M,
 };
-pub use power_assist_page::settings;
-use power_assist_page::{
+pub use power_assist_web_common::settings;
+use power_assist_web_common::{
     canvas_arg, css_size, draw_chart, hit, js, lessons, pixel_ratio, text_arg,
 };
-pub use power_assist_page::{PLOT_DECIMATION, PLOT_WINDOW_S};
+pub use power_assist_web_common::{PLOT_DECIMATION, PLOT_WINDOW_S};
 use protocol::{preset_bands, ReportRow};
 use scene::{Camera, SceneState};
 use settings::Settings;
@@ -48,7 +48,7 @@ pub const MAX_ADVANCE_S: f64 = 1.0;
 /// console.
 #[wasm_bindgen(start)]
 pub fn start() {
-    power_assist_page::install_panic_hook();
+    power_assist_web_common::install_panic_hook();
 }
 
 /// How the hand is on the weight.
@@ -109,9 +109,9 @@ pub struct Lab {
     camera: Camera,
     map: Option<stability::MapState>,
     /// The Estimators panel's feed (every control period's measured signals, see
-    /// [`power_assist_page::tap`]), kept only while the panel asks for it.
+    /// [`power_assist_web_common::tap`]), kept only while the panel asks for it.
     tap: Option<Vec<f64>>,
-    /// The lesson's observation from the extra module's last arm-collision table.
+    /// The lesson's observation from the on-demand module's last arm-collision table.
     detectors_seen: Option<String>,
     /// Counts the changes of `settings` (see [`Lab::settings_revision`]).
     revision: u32,
@@ -188,7 +188,7 @@ impl Lab {
     /// Sets the charts' text size to `scale` times the usual (the page's present mode). Refused
     /// by name outside [1, 2]; then nothing changes.
     pub fn set_chart_text_scale(scale: f64) -> Result<(), JsError> {
-        power_assist_page::set_text_scale(scale)
+        power_assist_web_common::set_text_scale(scale)
     }
 }
 

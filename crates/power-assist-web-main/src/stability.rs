@@ -8,9 +8,9 @@ use power_assist::experiments::Protocol;
 use power_assist::stability::{
     alpha_limit, ringing_alpha_on, CellRun, LinearLoop, StabilityMap, MAP_SCAN, MAP_STEPS,
 };
-use power_assist_page::lessons::fixed;
-use power_assist_page::measured::MeasuredCanvas;
 use power_assist_plot::stability::{draw_map, draw_poles, map_plot, pole_plot};
+use power_assist_web_common::lessons::fixed;
+use power_assist_web_common::measured::MeasuredCanvas;
 use wasm_bindgen::prelude::*;
 
 use crate::settings::Settings;
@@ -112,7 +112,7 @@ impl Lab {
         draw_poles(
             &backend.into_drawing_area(),
             &plot,
-            power_assist_page::chart_font_px(13.0, dpr),
+            power_assist_web_common::chart_font_px(13.0, dpr),
         )
         .map_err(js)
     }
@@ -239,7 +239,7 @@ impl Lab {
         let at = draw_map(
             &backend.into_drawing_area(),
             &plot,
-            power_assist_page::chart_font_px(13.0, dpr),
+            power_assist_web_common::chart_font_px(13.0, dpr),
         )
         .map_err(js)?;
         Ok(at.map_or_else(Vec::new, |(x, y)| {

@@ -6,7 +6,7 @@ use std::collections::VecDeque;
 
 use power_assist::arm::{Arm, ArmParams};
 use power_assist::estimators::ArmMomentumObserver;
-use power_assist_page::{tap, PLOT_DECIMATION};
+use power_assist_web_common::{tap, PLOT_DECIMATION};
 
 use crate::opt;
 

@@ -27,7 +27,7 @@ fn the_estimator_feed_starts_with_the_run_on_the_plots() {
     let (from_s, to_s) = lab.window();
     lab.set_estimator_feed(true);
     let rows = lab.take_signals();
-    let width = power_assist_page::tap::WIDTH;
+    let width = power_assist_web_common::tap::WIDTH;
     let periods = (to_s - from_s) / lab.lp.params().sensors.control_period_s;
     assert!(
         rows.len() / width + 2 >= periods as usize,

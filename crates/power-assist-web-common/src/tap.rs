@@ -1,7 +1,7 @@
-//! The control periods' signals, as the page module hands them to the extra module: a
+//! The control periods' signals, as the main module hands them to the on-demand module: a
 //! flat list of numbers, [`WIDTH`] per period, so that one typed array crosses JavaScript
-//! per frame. Encoding and decoding are exact (f64 throughout), so the extra module's
-//! estimators see what [`Signals::of`] would give them inside the page module.
+//! per frame. Encoding and decoding are exact (f64 throughout), so the on-demand module's
+//! estimators see what [`Signals::of`] would give them inside the main module.
 
 use power_assist::arm::{JointVector, MAX_LINKS};
 use power_assist::arm_loop::ArmSample;

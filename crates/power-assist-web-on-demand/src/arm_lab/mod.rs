@@ -21,13 +21,13 @@ use power_assist::arm_loop::{self as al, ArmLaw, ArmLoop, ArmLoopParams, ArmSamp
 use power_assist_plot::{Chart, Series, Style};
 use wasm_bindgen::prelude::*;
 
-use power_assist_page::lessons::fixed;
-use power_assist_page::pointer::{
+use power_assist_web_common::lessons::fixed;
+use power_assist_web_common::pointer::{
     frame_target, smooth_anchor, ANCHOR_SLICE_S, POINTER_DAMPING_N_S_PER_M,
     POINTER_STIFFNESS_N_PER_M,
 };
-use power_assist_page::settings::{arm_preset, ArmSettings, ARM_PRESETS};
-use power_assist_page::{
+use power_assist_web_common::settings::{arm_preset, ArmSettings, ARM_PRESETS};
+use power_assist_web_common::{
     canvas_arg, cleared, css_size, draw_chart, hit, js, lessons, pixel_ratio, text_arg,
 };
 use web_sys::CanvasRenderingContext2d;
@@ -70,7 +70,7 @@ pub struct ArmLab {
     free_since_s: f64,
     history: VecDeque<ArmSample>,
     scale: (f64, f64, f64),
-    /// The Estimators panel's feed (every control period, see [`power_assist_page::tap`]),
+    /// The Estimators panel's feed (every control period, see [`power_assist_web_common::tap`]),
     /// kept only while the panel asks for it.
     tap: Option<Vec<f64>>,
     /// The Estimators panel's momentum observer, while it is on (see `feed.rs`).
@@ -154,7 +154,7 @@ impl ArmLab {
             let period = self.lp.params().sensors.control_period_s;
             let keep = (WINDOW_S / period) as u64 / DECIMATION;
             self.lp.step_recording(&loads, h, |s| {
-                power_assist_page::tap::push_arm(tap, s);
+                power_assist_web_common::tap::push_arm(tap, s);
                 if ((s.t_s / period).round() as u64).is_multiple_of(DECIMATION) {
                     hist.push_back(*s);
                     while hist.len() as u64 > keep {

@@ -2,7 +2,7 @@
 //! file, the browser's storage or a link (whose values arrive as text) is refused with a
 //! message or accepted whole, and an accepted one writes and reads back unchanged.
 
-use power_assist_page::settings::Settings;
+use power_assist_web_common::settings::Settings;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 

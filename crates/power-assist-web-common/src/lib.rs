@@ -1,5 +1,5 @@
-//! What the page's two wasm modules share. The page module (`power-assist-web`: the winch,
-//! the stability lab, the lessons' list) and the extra module (`power-assist-web-extra`: the
+//! What the page's two wasm modules share. The main module (`power-assist-web-main`: the winch,
+//! the stability lab, the lessons' list) and the on-demand module (`power-assist-web-on-demand`: the
 //! Arm screen and the estimators, loaded when the student first opens either) each link their
 //! own copy of the model; they agree because
 //! they read the same settings with the same code, draw with the same chart code and keep

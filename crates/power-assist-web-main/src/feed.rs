@@ -1,12 +1,12 @@
-//! The page module's side of the Estimators panel. The estimators themselves live in the
-//! extra module (`power-assist-web-extra`), which the page loads only when the student first
+//! The main module's side of the Estimators panel. The estimators themselves live in the
+//! on-demand module (`power-assist-web-on-demand`), which the page loads only when the student first
 //! opens the panel or the Arm screen; this side hands it every control period's measured signals and keeps
 //! what the lesson needs from it.
 
 use wasm_bindgen::prelude::*;
 
 use crate::{js, Lab};
-use power_assist_page::text_arg;
+use power_assist_web_common::text_arg;
 
 #[wasm_bindgen]
 impl Lab {
@@ -21,13 +21,13 @@ impl Lab {
             let (from_s, _) = self.window();
             let mut tap = Some(Vec::new());
             for s in self.recording.iter().filter(|s| s.t_s >= from_s) {
-                power_assist_page::tap::push(&mut tap, s);
+                power_assist_web_common::tap::push(&mut tap, s);
             }
             self.tap = tap;
         }
     }
 
-    /// The signals kept since the last call, [`power_assist_page::tap::WIDTH`] numbers per
+    /// The signals kept since the last call, [`power_assist_web_common::tap::WIDTH`] numbers per
     /// control period (empty if the feed is off).
     pub fn take_signals(&mut self) -> Vec<f64> {
         self.tap.as_mut().map(std::mem::take).unwrap_or_default()
@@ -45,14 +45,16 @@ impl Lab {
     pub fn drag_record(&self) -> Vec<f64> {
         let period = self.lp.params().sensors.control_period_s;
         // Streamed from the recording: a copy of 60 s of samples would be 35 MB of wasm memory.
-        power_assist_page::tap::record_pairs(&power_assist::identification::Record::of_samples(
-            &self.recording,
-            period,
-            self.lp.hats().torque_constant_nm_per_a,
-        ))
+        power_assist_web_common::tap::record_pairs(
+            &power_assist::identification::Record::of_samples(
+                &self.recording,
+                period,
+                self.lp.hats().torque_constant_nm_per_a,
+            ),
+        )
     }
 
-    /// Records, for the lesson "Which detector beside people?", what the extra module
+    /// Records, for the lesson "Which detector beside people?", what the on-demand module
     /// found in its arm-collision table (a sentence of at most 600 characters).
     pub fn note_detectors(&mut self, observation: &JsValue) -> Result<(), JsError> {
         let observation = text_arg(observation, "observation")?;

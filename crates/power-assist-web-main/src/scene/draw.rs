@@ -3,7 +3,7 @@
 
 use std::f64::consts::TAU;
 
-use power_assist_page::cleared;
+use power_assist_web_common::cleared;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use super::*;
