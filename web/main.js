@@ -35,6 +35,16 @@ function bootFailed(e) {
   p.hidden = false;
 }
 
+// The wasm modules' panic hook hands its message here (Rust writes to no element but its
+// canvases).
+Object.assign(globalThis, {
+  powerAssistPanic: (/** @type {string} */ message) => {
+    const p = $('panic');
+    p.textContent = message;
+    p.hidden = false;
+  },
+});
+
 // A first visit starts on the Intro; a returning student or a shared link, on the Lab (read
 // before the settings are written into the address).
 const firstVisit = !location.search && stored(KEYS.visited) === null;

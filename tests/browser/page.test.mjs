@@ -604,6 +604,18 @@ test('prefers-reduced-motion: nothing runs until the student presses Play', asyn
   await context.close();
 });
 
+// A panic in the model is shown on the page with its message: the panic hook hands it to
+// the page's powerAssistPanic, since Rust writes to no element but its canvases (issue 22).
+test('a panic in the model is shown on the page with its message', async () => {
+  const { page, context } = await openPage(browser, server.url);
+  assert.equal(await page.isVisible('#panic'), false);
+  const thrown = await page.evaluate(() => { try { window.__lab.constructor.panic_for_test(); return ''; } catch (e) { return String(e); } });
+  assert.notEqual(thrown, '', 'the panic reaches JavaScript as an exception');
+  assert.equal(await page.isVisible('#panic'), true);
+  assert.match(await page.textContent('#panic'), /internal error \(a bug\): [^]*a panic the end-to-end test asked for/);
+  await context.close();
+});
+
 // Real phones and projector laptops have a device pixel ratio of 2 or 3: the Intro (which hides
 // three plots) must run there too. (It stopped on "plot canvas must be at least 1 × 1 CSS px".)
 // A browser zoomed to 500 % on a dense screen reports more than the model's 16 (17 stopped the

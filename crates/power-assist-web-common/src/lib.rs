@@ -112,18 +112,21 @@ pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result
     .map_err(js)
 }
 
-/// Installs a panic hook that shows the message on the page (`#panic`) as well as the console.
+#[wasm_bindgen]
+extern "C" {
+    /// The page's `globalThis.powerAssistPanic(message)` (web/main.js), which shows the
+    /// message in `#panic`: Rust writes to no DOM element but its canvases.
+    #[wasm_bindgen(catch, js_namespace = globalThis, js_name = powerAssistPanic)]
+    fn show_panic(message: &str) -> Result<(), JsValue>;
+}
+
+/// Installs a panic hook that logs the message to the console and hands it to the page to
+/// show (a page without `powerAssistPanic`, node say, only logs it).
 pub fn install_panic_hook() {
     std::panic::set_hook(Box::new(|info| {
         let msg = format!("The simulator stopped on an internal error (a bug): {info}. Reload the page; your settings are kept in the address.");
         web_sys::console::error_1(&msg.clone().into());
-        if let Some(el) = web_sys::window()
-            .and_then(|w| w.document())
-            .and_then(|d| d.get_element_by_id("panic"))
-        {
-            el.set_text_content(Some(&msg));
-            let _ = el.remove_attribute("hidden");
-        }
+        let _ = show_panic(&msg);
     }));
 }
 

@@ -24,4 +24,9 @@ impl Lab {
         lp.step(Hand::Free, seconds);
         Ok(lp.sample().omega_rad_s)
     }
+
+    /// Panics, for the test that the page shows a panic's message (`#panic`).
+    pub fn panic_for_test() {
+        panic!("a panic the end-to-end test asked for");
+    }
 }
