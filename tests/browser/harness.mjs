@@ -29,6 +29,18 @@ export async function startServer({ dir = null, slot = 0 } = {}) {
   return { url, stop: () => proc.kill() };
 }
 
+// The two sizes a page is judged at: a projector and a touch phone.
+export const JUDGED_SIZES = [['1280x720', { width: 1280, height: 720 }, false], ['390x844', { width: 390, height: 844 }, true]];
+
+// A page of the server at one of JUDGED_SIZES, ready (for the screenshot scripts).
+export async function readyPageAt(browser, url, viewport, touch) {
+  const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready=true]');
+  return { context, page };
+}
+
 export async function launch() {
   return chromium.launch({
     executablePath: '/usr/bin/chromium',

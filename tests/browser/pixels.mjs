@@ -3,7 +3,7 @@
 // with the model advanced through its handle by fixed steps, so two runs of the same build
 // give the same pixels: node pixels.mjs OUT-DIR, then compare two folders with
 // node pixels.mjs --compare A B.
-import { startServer, launch } from './harness.mjs';
+import { startServer, launch, JUDGED_SIZES, readyPageAt } from './harness.mjs';
 import { readdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
 
@@ -21,23 +21,22 @@ if (process.argv[2] === '--compare') {
 const out = process.argv[2] || '/tmp/pixels';
 const server = await startServer();
 const browser = await launch();
-/** Lets the page draw a second of frames while paused (every 30th frame's text included). */
+/** Lets the page draw two seconds of frames while paused (every 30th frame's text included,
+ * the winch's camera settled), with nothing focused. */
 const settle = async (page) => {
+  await page.evaluate(() => /** @type {HTMLElement | null} */ (document.activeElement)?.blur());
   await page.mouse.move(1, 1);
-  await page.waitForTimeout(1000);
+  await page.waitForTimeout(2000);
 };
 // The link's address names the server's port and the footer the build's commit: both masked.
-const snap = (page, file) => page.screenshot({ path: path.join(out, file), fullPage: true, mask: [page.locator('#share-url'), page.locator('#site-footer')] });
+const snap = (page, file) => page.screenshot({ path: path.join(out, file), fullPage: true, animations: 'disabled', caret: 'hide', mask: [page.locator('#share-url'), page.locator('#site-footer')] });
 const advance = (page, seconds) => page.evaluate((s) => {
   const lab = window.__shown();
   for (let left = s; left > 1e-9; left -= 0.25) lab.advance(Math.min(0.25, left));
 }, seconds);
 try {
-  for (const [size, viewport, touch] of [['1280x720', { width: 1280, height: 720 }, false], ['390x844', { width: 390, height: 844 }, true]]) {
-    const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch, deviceScaleFactor: 1 });
-    const page = await context.newPage();
-    await page.goto(server.url);
-    await page.waitForSelector('body[data-ready=true]');
+  for (const [size, viewport, touch] of JUDGED_SIZES) {
+    const { context, page } = await readyPageAt(browser, server.url, viewport, touch);
     await page.click('#pause');
     await page.evaluate(() => window.__lab.reset());
     await settle(page);

@@ -1,17 +1,14 @@
 // Screenshots of each screen at a projector's and a phone's size, for the docs and for a
 // person to look at (not a test): node shots.mjs [out-dir]
-import { startServer, launch } from './harness.mjs';
+import { startServer, launch, JUDGED_SIZES, readyPageAt } from './harness.mjs';
 import path from 'node:path';
 
 const out = process.argv[2] || '/tmp/shots';
 const server = await startServer();
 const browser = await launch();
 try {
-  for (const [size, viewport, touch] of [['1280x720', { width: 1280, height: 720 }, false], ['390x844', { width: 390, height: 844 }, true]]) {
-    const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch, deviceScaleFactor: 1 });
-    const page = await context.newPage();
-    await page.goto(server.url);
-    await page.waitForSelector('body[data-ready=true]');
+  for (const [size, viewport, touch] of JUDGED_SIZES) {
+    const { context, page } = await readyPageAt(browser, server.url, viewport, touch);
     await page.waitForTimeout(600);
     await page.screenshot({ path: path.join(out, `intro-${size}.png`) });
     // A lesson under way: its task strip, the weight and the force.
