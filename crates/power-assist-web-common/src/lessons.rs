@@ -519,6 +519,19 @@ mod tests {
 
     use super::*;
 
+    /// The README names the number of lessons (twice); adding one must change both.
+    #[test]
+    fn the_readme_counts_the_lessons() {
+        let readme = include_str!("../../../README.md");
+        let n = LESSONS.len();
+        for phrase in [format!("and {n} lessons"), format!("{n} of them")] {
+            assert!(
+                readme.contains(&phrase),
+                "README.md should say \"{phrase}\": there are {n} lessons in LESSONS"
+            );
+        }
+    }
+
     #[test]
     fn observations_write_three_significant_digits_and_no_unit_for_a_ratio() {
         for (x, text) in [

@@ -68,7 +68,8 @@ const fn later_real(key: &'static str, spec: &'static Spec) -> NumberSetting {
 /// `later_real`, `later_whole`: the default, for a setting added after the first release)
 /// and its default. The macro writes the struct, its `Default`, the table of its numbers
 /// (`$numbers`, which the slider test reads) and the strict reader; adding a setting is one
-/// entry here plus its control in web/index.html.
+/// entry here (after its `Spec` in `power_assist::params`) plus its control in
+/// web/index.html.
 macro_rules! settings {
     (
         $(#[$doc:meta])*
@@ -665,6 +666,7 @@ mod tests {
             tag[start..].split('"').next()?.parse().ok()
         };
         let mut checked = 0;
+        let mut seen: Vec<String> = Vec::new();
         for tag in html
             .split('<')
             .filter(|t| t.starts_with("input") && t.contains("type=\"range\""))
@@ -675,8 +677,10 @@ mod tests {
                     .map(|i| tag[i + k.len()..].split('"').next().unwrap_or(""))
             };
             let spec = if let Some(k) = key("data-key") {
+                seen.push(k.to_string());
                 NUMBERS.iter().find(|n| n.key == k).map(|n| n.spec)
             } else if let Some(k) = key("data-arm") {
+                seen.push(format!("arm {k}"));
                 ARM_NUMBERS.iter().find(|n| n.key == k).map(|n| n.spec)
             } else if key("id") == Some("arm-key-force") {
                 Some(&params::ARM_KEY_FORCE)
@@ -688,10 +692,20 @@ mod tests {
             assert_eq!(attr(tag, "max"), Some(spec.max), "max of <{tag}");
             checked += 1;
         }
+        let missing: Vec<String> = NUMBERS
+            .iter()
+            .map(|n| n.key.to_string())
+            .chain(ARM_NUMBERS.iter().map(|n| format!("arm {}", n.key)))
+            .filter(|k| !seen.contains(k))
+            .collect();
+        assert!(
+            missing.is_empty(),
+            "settings without a slider in web/index.html (data-key, or data-arm for the arm): {missing:?}"
+        );
         assert_eq!(
             checked,
             NUMBERS.len() + ARM_NUMBERS.len() + 1,
-            "every setting has its slider"
+            "every setting has one slider"
         );
     }
 

@@ -8,7 +8,8 @@ use crate::error::{check_range, ParamError};
 /// A user-settable number.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Spec {
-    /// The name a message uses (the model's field name).
+    /// The name a message uses: the model's field name, or for a setting only the page has,
+    /// its settings key.
     pub name: &'static str,
     /// SI unit, `1` for a plain ratio.
     pub unit: &'static str,
