@@ -1,8 +1,10 @@
 // @ts-check
-// The texts a lesson shows beside its task: the glossary's words its text uses, and the
-// summary of the student's predictions and results under the list.
-import { $, el } from './lib/dom.js';
-import { runText, summaryEntries } from './lib/format.js';
+// The texts a lesson shows beside its task: the glossary's words its text uses, the summary of
+// the student's predictions and results under the list, and the record a student hands in
+// (download it, print it; a teacher opens a student's file here).
+import { $, download, el, input, plainButton } from './lib/dom.js';
+import { fmt, runText, summaryEntries } from './lib/format.js';
+import { progressFile, readProgressFile, taskTime } from './lib/progress.js';
 
 /**
  * The student's predictions and results so far, under the list; open once every lesson is done.
@@ -19,6 +21,7 @@ export function renderSummary(lessonList, p, done) {
     ...(e.observation === null ? [el('p', 'Not done yet.')] : [el('p', runText(e.observation, 'Your run')), el('p', `The answer: ${e.answer}`)]),
   ]));
   /** @type {HTMLButtonElement} */ ($('summary-save')).disabled = entries.length === 0;
+  /** @type {HTMLButtonElement} */ ($('print-summary')).disabled = entries.length === 0;
   if (done === lessonList.length && lessonList.length > 0) /** @type {HTMLDetailsElement} */ ($('lesson-summary')).open = true;
 }
 
@@ -44,4 +47,65 @@ export function wordsOf(text) {
   }
   if (words.childElementCount > 0) words.prepend(el('span', 'Words (tap one):', 'note'));
   return words;
+}
+
+/**
+ * One lesson of a progress file, as the teacher's view and the printed sheet show it.
+ * @param {import('./lib/progress.js').ProgressEntry} e
+ */
+function entryLines(e) {
+  const lines = [el('h3', `${e.done ? '✓ ' : ''}${e.title}`), el('p', `Predicted: ${e.prediction ?? '(nothing)'}`)];
+  if (!e.done) return [...lines, el('p', 'Not done yet.')];
+  const unit = (e.unit ?? '').replace('^2', '²');
+  const numbers = e.value !== null && e.unit !== null
+    ? ` (${fmt(e.value)} ${unit}${e.baseline !== null ? ` against ${fmt(e.baseline)} ${unit} without the effect` : ''})` : '';
+  return [...lines, el('p', `${runText(e.observation ?? '', 'The run')}${numbers}`),
+    el('p', `The answer: ${e.answer}${e.prediction === e.answer ? ' (as predicted)' : ''}${e.task_s !== null ? ` · time on the task: ${taskTime(e.task_s)}` : ''}`)];
+}
+
+/**
+ * A progress file's heading and lessons.
+ * @param {import('./lib/progress.js').ProgressFile} f
+ */
+function fileView(f) {
+  const saved = new Date(f.saved);
+  const when = Number.isNaN(saved.getTime()) ? f.saved : saved.toLocaleString(undefined, { dateStyle: 'medium', timeStyle: 'short' });
+  return [el('h2', `${f.name || '(no name)'}: ${f.done} of ${f.total} lessons done`), el('p', `Saved ${when} · ${f.build}`, 'note'),
+    ...f.lessons.flatMap(entryLines)];
+}
+
+/**
+ * The record a student hands in, its print, and a teacher's view of a student's file.
+ * @param {() => import('./boundary.js').Lesson[]} lessons
+ * @param {() => import('./lib/stored.js').Progress} progress
+ */
+export function wireProgress(lessons, progress) {
+  const now = () => progressFile(lessons(), progress(), {
+    name: input('summary-name').value.trim(),
+    build: $('build-label').textContent ?? '',
+    saved: new Date(),
+  });
+  $('download-progress').addEventListener('click', () => {
+    const f = now();
+    const who = f.name.replace(/[^\p{L}\p{N}]+/gu, '-').replace(/^-|-$/g, '') || 'my';
+    download(`power-assist-progress-${who}.json`, 'application/json', JSON.stringify(f, null, 1));
+  });
+  $('print-summary').addEventListener('click', () => {
+    $('print-sheet').replaceChildren(el('p', 'Power Assist Lab: my progress', 'note'), ...fileView(now()));
+    document.documentElement.classList.add('print-summary');
+    window.addEventListener('afterprint', () => document.documentElement.classList.remove('print-summary'), { once: true });
+    window.print();
+  });
+  const file = input('open-progress');
+  file.addEventListener('change', async () => {
+    const f = file.files?.[0];
+    if (!f) return;
+    const read = readProgressFile(await f.text());
+    file.value = '';
+    const view = $('progress-view');
+    const close = plainButton('Close this file', 'close-progress');
+    close.addEventListener('click', () => { view.hidden = true; view.replaceChildren(); });
+    view.replaceChildren(...('error' in read ? [el('p', `This file cannot be shown: ${read.error}.`)] : [...fileView(read.file), close]));
+    view.hidden = false;
+  });
 }

@@ -7,7 +7,7 @@ import { Lab } from './pkg/power_assist_web_main.js';
 import { decode } from './boundary.js';
 import { $, download, el, plainButton, reveal, select, typeset } from './lib/dom.js';
 import { summaryEntries, summaryText } from './lib/format.js';
-import { renderSummary, wordsOf } from './lesson-text.js';
+import { renderSummary, wireProgress, wordsOf } from './lesson-text.js';
 import { readOpenLesson, readProgress } from './lib/stored.js';
 import { placeLessons, showScene } from './scenes.js';
 import { ensureArm, writeArmControls } from './screens/arm.js';
@@ -109,7 +109,7 @@ function startLesson(l) {
   const choice = /** @type {HTMLInputElement | null} */ (document.querySelector('input[name=prediction]:checked'));
   const p = progress();
   const prediction = choice ? l.choices[Number(choice.value)] : null;
-  p[l.id] = { ...p[l.id], prediction };
+  p[l.id] = { ...p[l.id], prediction, started_at: Date.now() };
   saveProgress(p);
   try { handle(l)?.start_lesson(l.id); showMessage(''); } catch (e) {
     showMessage(`Lesson refused: ${e instanceof Error ? e.message : e}`);
@@ -180,7 +180,9 @@ function checkLesson() {
     return;
   }
   const p = progress();
-  p[l.id] = { ...p[l.id], done: true, observation: r.observation };
+  const started = p[l.id]?.started_at;
+  p[l.id] = { ...p[l.id], done: true, observation: r.observation, value: r.value, baseline: r.baseline, unit: r.unit,
+    ...(started === undefined ? {} : { task_s: Math.max(0, (Date.now() - started) / 1000) }) };
   saveProgress(p);
   current = null;
   keepOpen();
@@ -219,6 +221,24 @@ export function updateLesson() {
   }
 }
 
+/** The id of the lesson open now, or null (for a class link). */
+export const openLessonId = () => current?.lesson.id ?? null;
+
+/**
+ * Opens a lesson a link names, at its question; an id of no lesson is refused by name.
+ * @param {string} id
+ */
+export function openLessonById(id) {
+  const l = lessonList.find((x) => x.id === id);
+  if (!l) {
+    const text = `Part of the link was refused: lesson must be one of ${lessonList.map((x) => x.id).join(', ')}, got ${JSON.stringify(id.slice(0, 40))}.`;
+    // After what the link's other parts said (the message may hold buttons: appended to).
+    if ($('message').textContent) $('message').append(` ${text}`); else showMessage(text);
+    return;
+  }
+  openLesson(l);
+}
+
 /** Whether a lesson is open: its box stays open on every screen. */
 export const inLesson = () => $('lessons-box').classList.contains('in-lesson');
 
@@ -245,6 +265,7 @@ export function wireLessons() {
       saved: new Date().toLocaleString(undefined, { dateStyle: 'medium', timeStyle: 'short' }),
       build: $('build-label').textContent ?? '',
     })));
+  wireProgress(() => lessonList, progress);
 }
 
 /** After a reload: the lesson that was open opens again; a started task is taken up where the settings were saved (nothing is reset). */

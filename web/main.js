@@ -3,7 +3,7 @@
 // the model and the drawing. This file is the boot order only; ARCHITECTURE.md maps the rest.
 import { startClock } from './clock.js';
 import { $, plainButton } from './lib/dom.js';
-import { loadLessons, resumeLesson, updateLesson, wireLessons } from './lessons.js';
+import { loadLessons, openLessonById, resumeLesson, updateLesson, wireLessons } from './lessons.js';
 import { applyTextScale, loadModel } from './loader.js';
 import { wireOffline } from './offline.js';
 import { wireEstimators, wireArmObserver } from './panels/estimators.js';
@@ -11,7 +11,8 @@ import { wireStability } from './panels/stability.js';
 import { advanceShown, renderShown, showScene, wireScenes } from './scenes.js';
 import { wireArm } from './screens/arm.js';
 import { updateReport, wireWinch } from './screens/winch.js';
-import { bootSettings, wirePresetMenu, wireSettings } from './settings.js';
+import { bootSettings, persist, wirePresetMenu, wireSettings } from './settings.js';
+import { wireShare } from './share.js';
 import { app, forget, KEYS, reportStorage, store, stored } from './state.js';
 
 // Forgets what this browser saved and starts again with every default. Wired before anything
@@ -54,11 +55,22 @@ try {
   loadLessons(); // the lessons, and what of the stored progress is valid for them
   bootSettings();
   const present = /** @type {HTMLInputElement} */ ($('present-mode'));
-  present.addEventListener('change', () => {
-    document.documentElement.classList.toggle('present', present.checked);
+  const setPresent = (/** @type {boolean} */ on) => {
+    present.checked = on;
+    document.documentElement.classList.toggle('present', on);
     applyTextScale();
+  };
+  // Present mode is remembered, and a link may set it (`?present=1`), which is remembered too.
+  if (app.link.present !== undefined) store(KEYS.present, app.link.present ? '1' : '0');
+  setPresent(app.link.present ?? stored(KEYS.present) === '1');
+  persist(); // the address says present=1 while it is on
+  present.addEventListener('change', () => {
+    setPresent(present.checked);
+    store(KEYS.present, present.checked ? '1' : '0');
+    persist();
   });
   wireSettings();
+  wireShare();
   wirePresetMenu(updateReport);
   wireScenes();
   const winchHand = wireWinch();
@@ -68,8 +80,9 @@ try {
   wireArmObserver();
   wireLessons();
   updateReport();
-  showScene(firstVisit ? 'intro' : 'winch');
+  showScene(app.link.screen ?? (firstVisit ? 'intro' : 'winch'));
   resumeLesson();
+  if (app.link.lesson !== undefined) openLessonById(app.link.lesson); // a link's lesson wins
   reportStorage();
   startClock({ advance: advanceShown, render: renderShown, busy: () => winchHand() || armHand(), every30: updateLesson });
   wireOffline();

@@ -89,6 +89,8 @@ export function wireScenes() {
   $('reset').addEventListener('click', reset);
   const keys = /** @type {HTMLDialogElement} */ ($('keys-dialog'));
   $('keys-help').addEventListener('click', () => keys.showModal());
+  const about = /** @type {HTMLDialogElement} */ ($('about-dialog'));
+  $('about-open').addEventListener('click', () => about.showModal());
   /** @type {Record<string, () => void>} */
   const act = {
     ' ': () => { app.playing = !app.playing; },

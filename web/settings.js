@@ -6,7 +6,7 @@ import { Lab } from './pkg/power_assist_web_main.js';
 import { decode, settingsOf } from './boundary.js';
 import { $, download, input, plainButton, select, showOutputs } from './lib/dom.js';
 import { sliderText } from './lib/format.js';
-import { importedSettings, linkSettings, mergeSaved, settingsQuery } from './lib/stored.js';
+import { importedSettings, linkSettings, mergeSaved, settingsQuery, splitLink } from './lib/stored.js';
 import { app, forget, KEYS, noteStorage, settingsChanged, showMessage, store, stored } from './state.js';
 import { buildLine } from './loader.js';
 
@@ -76,7 +76,9 @@ function disableIdleControls(law) {
 /** The settings in force into the address, the share box and localStorage; then the listeners. */
 export function persist() {
   const json = app.lab.settings_json();
-  history.replaceState(null, '', `${location.pathname}?${settingsQuery(settingsOf(app.lab))}`);
+  // Present mode rides in the address too, so that a reload keeps it where storage is blocked.
+  const present = document.documentElement.classList.contains('present') ? '&present=1' : '';
+  history.replaceState(null, '', `${location.pathname}?${settingsQuery(settingsOf(app.lab))}${present}`);
   input('share-url').value = location.href;
   store(KEYS.settings, json);
   app.shownRevision = app.lab.settings_revision();
@@ -122,20 +124,46 @@ function fillPresetMenu() {
  * are kept aside and offered back until they choose (a valid link used to replace them with
  * no way back).
  * @param {string} saved
+ * @param {string[]} [notes] what else the link's message must say
  */
-function offerSavedBack(saved) {
+function offerSavedBack(saved, notes = []) {
   store(KEYS.beforeLink, saved);
   const mine = plainButton('Use my saved settings instead', 'restore-saved');
   mine.addEventListener('click', () => { forget(KEYS.beforeLink); apply(decode(saved), 'Your saved settings'); });
   const keep = plainButton("Keep the link's", 'keep-link');
   keep.addEventListener('click', () => { forget(KEYS.beforeLink); showMessage(''); });
-  $('message').replaceChildren('This link changed the settings it names; the settings you had saved are kept aside. ', mine, ' ', keep);
+  $('message').replaceChildren(...notes.map((n) => `${n} `), 'This link changed the settings it names; the settings you had saved are kept aside. ', mine, ' ', keep);
 }
 
 /** The model's validation of a settings text: the settings it holds, or its refusal thrown. @param {string} text */
 const validated = (text) => /** @type {Record<string, unknown>} */ (decode(new Lab(text).settings_json()));
 
-/** Creates the winch's model from the link, else the saved settings, else the defaults. */
+/**
+ * The settings of a preset a link names (`?preset=fig9c`, the short form), as the base the
+ * link's other keys are laid over: the preset's own gains and rig, not this browser's saved
+ * settings (over which the preset's id alone ran as custom, without a word). Null when the
+ * link names no preset; an unknown one is left to the model, which refuses it by name.
+ * @param {string} settings the link's settings query
+ * @returns {Record<string, unknown> | null}
+ */
+function presetBase(settings) {
+  const id = new URLSearchParams(settings).get('preset');
+  if (!id || id === 'custom') return null;
+  const l = new Lab('');
+  try {
+    l.load_preset(id);
+    return /** @type {Record<string, unknown>} */ (decode(l.settings_json()));
+  } catch (_) {
+    return null;
+  } finally {
+    l.free();
+  }
+}
+
+/**
+ * Creates the winch's model from the link, else the saved settings, else the defaults; the
+ * link's page keys (screen, lesson, present) are left in `app.link` for the boot to act on.
+ */
 export function bootSettings() {
   fillPresetMenu();
   const defaults = validated('');
@@ -143,26 +171,35 @@ export function bootSettings() {
   noteStorage(merged.dropped);
   const saved = merged.settings;
   const savedText = saved ? JSON.stringify(saved) : null;
-  const fromUrl = linkSettings(location.search, saved ?? defaults);
+  const link = splitLink(location.search);
+  app.link = link.page;
+  const named = new URLSearchParams(link.settings).get('preset');
+  const fromUrl = linkSettings(link.settings, presetBase(link.settings) ?? saved ?? defaults);
   /** @type {Lab | null} */
   let lab = null;
+  /** @type {string[]} */
+  const notes = link.errors.length ? [`Part of the link was refused: ${link.errors.join('; ')}.`] : [];
   if (fromUrl) {
     try {
       lab = new Lab(JSON.stringify(fromUrl));
       // Compared as JavaScript writes them (the model writes 5.0 where JSON.stringify writes 5).
       const now = JSON.stringify(settingsOf(lab));
+      if (named && named !== 'custom' && settingsOf(lab).preset === 'custom') {
+        notes.push(`This link changes settings of the preset "${named}", so it runs as custom settings, without the paper's table.`);
+      }
       // Settings already kept aside are the student's own, from before an earlier link they
       // have not answered: a second link keeps offering those (it once set the first link's
       // aside in their place, and the student's own were gone).
       const aside = stored(KEYS.beforeLink);
       if (aside) {
-        if (now !== aside) offerSavedBack(aside);
+        if (now !== aside) offerSavedBack(aside, notes);
         else forget(KEYS.beforeLink);
-      } else if (savedText && now !== savedText) offerSavedBack(savedText);
+      } else if (savedText && now !== savedText) offerSavedBack(savedText, notes);
+      else if (notes.length) showMessage(notes.join(' '));
     } catch (e) {
-      showMessage(`Link settings refused: ${e instanceof Error ? e.message : e}. Your last good settings are used instead.`);
+      showMessage(`${notes.join(' ')} Link settings refused: ${e instanceof Error ? e.message : e}. Your last good settings are used instead.`.trim());
     }
-  }
+  } else if (notes.length) showMessage(notes.join(' '));
   if (!lab && savedText) {
     try { lab = new Lab(savedText); } catch (_) { lab = null; }
   }

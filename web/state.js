@@ -12,6 +12,7 @@ export const KEYS = {
   openLesson: 'power-assist-lab.lesson-open',
   visited: 'power-assist-lab.visited',
   name: 'power-assist-lab.name',
+  present: 'power-assist-lab.present',
 };
 
 // prefers-reduced-motion: nothing moves until the student presses Play (or drags).
@@ -41,6 +42,8 @@ export const app = {
   frame: 0,
   /** Frames still to draw on a paused page (any input draws the next few). */
   redraw: 2,
+  /** What the page's link asked for besides settings (a teacher's link: screen, lesson, present). @type {import('./lib/stored.js').LinkPage} */
+  link: {},
 };
 
 /** Draw the next few frames, even on a paused page. */

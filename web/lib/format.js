@@ -76,7 +76,8 @@ export const REPORT_CAPTION = {
   done: (t) => `${t}: complete, the table is frozen. Reset runs it again; any control makes it custom.`,
   /** @param {string} t */
   last: (t) => `Last completed run: ${t}. The settings are now custom.`,
-  free: () => 'Your own run: the hand force you used.',
+  /** @param {string} t */
+  free: (t) => (t ? `${t}: your own run, the hand force you used.` : 'Your own run: the hand force you used.'),
 };
 
 /**

@@ -4,7 +4,8 @@
 // None of them throws on any input: a corrupted record once stopped the page from starting.
 
 /**
- * @typedef {{ done?: boolean, prediction?: string | null, observation?: string }} LessonRecord
+ * @typedef {{ done?: boolean, prediction?: string | null, observation?: string, started_at?: number,
+ *   task_s?: number, value?: number | null, baseline?: number | null, unit?: string | null }} LessonRecord
  * @typedef {Record<string, LessonRecord>} Progress
  * @typedef {Record<string, unknown>} SettingsObject
  */
@@ -45,6 +46,20 @@ export function readProgress(raw, ids) {
     else if (v.prediction !== undefined) dropped.push(`your prediction for lesson "${id}"`);
     if (typeof v.observation === 'string') e.observation = v.observation;
     else if (v.observation !== undefined) dropped.push(`your result for lesson "${id}"`);
+    // The task's timing and the result's numbers (for the progress file), each kept only
+    // when it is what it should be; a record saved before they existed has none.
+    for (const k of /** @type {const} */ (['started_at', 'task_s'])) {
+      const x = v[k];
+      if (typeof x === 'number' && Number.isFinite(x) && x >= 0) e[k] = x;
+      else if (x !== undefined) dropped.push(`the time on lesson "${id}"`);
+    }
+    for (const k of /** @type {const} */ (['value', 'baseline'])) {
+      const x = v[k];
+      if (x === null || (typeof x === 'number' && Number.isFinite(x))) e[k] = x;
+      else if (x !== undefined) dropped.push(`your result's numbers for lesson "${id}"`);
+    }
+    if (typeof v.unit === 'string' || v.unit === null) e.unit = v.unit;
+    else if (v.unit !== undefined) dropped.push(`your result's unit for lesson "${id}"`);
     progress[id] = e;
   }
   return { progress, dropped };
@@ -114,6 +129,61 @@ export function linkSettings(search, base) {
   // model then refuses by name (plain assignment would change the object's prototype instead).
   for (const [k, v] of q) Object.defineProperty(s, k, { value: v, enumerable: true, writable: true, configurable: true });
   return s;
+}
+
+/** What a link's `screen` may be, and the page's name of each screen. */
+const LINK_SCREENS = /** @type {const} */ ({ intro: 'intro', lab: 'winch', arm: 'arm' });
+
+/**
+ * @typedef {{ screen?: 'intro' | 'winch' | 'arm', lesson?: string, present?: boolean }} LinkPage
+ */
+
+/**
+ * A link's query split into what sets the page up (`screen`, `lesson`, `present`: a teacher's
+ * link) and the settings, everything else, which the model validates (an unknown key is still
+ * refused there, by name). A page key with a value it cannot take is named in `errors` and left
+ * out; the rest of the link still applies.
+ * @param {string} search
+ * @returns {{ page: LinkPage, settings: string, errors: string[] }}
+ */
+export function splitLink(search) {
+  const q = new URLSearchParams(search);
+  const rest = new URLSearchParams();
+  /** @type {LinkPage} */
+  const page = {};
+  /** @type {string[]} */
+  const errors = [];
+  const shown = (/** @type {string} */ v) => JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}…` : v);
+  for (const [k, v] of q) {
+    if (k === 'screen') {
+      if (Object.hasOwn(LINK_SCREENS, v)) page.screen = LINK_SCREENS[/** @type {keyof typeof LINK_SCREENS} */ (v)];
+      else errors.push(`screen must be one of intro, lab, arm, got ${shown(v)}`);
+    } else if (k === 'present') {
+      if (v === '1' || v === 'true') page.present = true;
+      else if (v === '0' || v === 'false') page.present = false;
+      else errors.push(`present must be 1 or 0, got ${shown(v)}`);
+    } else if (k === 'lesson') {
+      page.lesson = v;
+    } else rest.append(k, v);
+  }
+  const settings = rest.toString();
+  return { page, settings: settings ? `?${settings}` : '', errors };
+}
+
+/**
+ * The link for a class: the screen, the open lesson, present mode and the settings; a preset
+ * the settings have not left is named alone (`preset=fig7d`), the short form a teacher can
+ * read.
+ * @param {{ base: string, screen: string, lesson: string | null, present: boolean, settings: SettingsObject }} at
+ */
+export function classLink({ base, screen, lesson, present, settings }) {
+  const q = new URLSearchParams();
+  q.set('screen', screen === 'winch' ? 'lab' : screen);
+  if (lesson) q.set('lesson', lesson);
+  if (present) q.set('present', '1');
+  if (typeof settings.preset === 'string' && settings.preset !== 'custom') q.set('preset', settings.preset);
+  else for (const [k, v] of Object.entries(settings)) q.set(k, String(v));
+  return `${base}?${q}`;
 }
 
 /**

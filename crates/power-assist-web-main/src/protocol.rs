@@ -116,6 +116,12 @@ impl Lab {
                 ("running", sc.id, sc.title, self.metric_rows(sc, false))
             }
             (_, Run::Done, Some(f)) => ("done", f.preset, f.title, f.rows.clone()),
+            // A preset with no protocol (Sec. 4.5's free handling) is the student's own run
+            // under its gains: their effort, not the last completed table "now custom".
+            (Some(sc), Run::Free, _) if sc.readout == ex::Readout::None => {
+                let rec = self.record();
+                ("free", sc.id, sc.title, self.effort_rows(&rec))
+            }
             (_, _, Some(f)) => ("last", f.preset, f.title, f.rows.clone()),
             _ => {
                 let rec = self.record();

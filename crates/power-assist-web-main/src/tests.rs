@@ -14,6 +14,28 @@ fn presets_build_and_run() {
     }
 }
 
+/// The defect (issue 24): after Fig. 7(d), choosing "free handling (Sec. 4.5)" said "the
+/// settings are now custom" and kept 7(d)'s table, while the menu and the link said
+/// free-handling. A preset without a protocol reports the student's own effort under its name.
+#[test]
+fn free_handling_after_a_protocol_reports_its_own_run() {
+    let mut lab = Lab::build(Settings::preset("fig7d").unwrap()).unwrap();
+    while !lab.advance(0.25).map_err(|_| ()).unwrap() {}
+    let done: serde_json::Value = serde_json::from_str(&lab.preset_report()).unwrap();
+    assert_eq!(done["state"], "done");
+    lab.load_preset_text("free-handling").unwrap();
+    lab.advance(0.5).map_err(|_| ()).unwrap();
+    let r: serde_json::Value = serde_json::from_str(&lab.preset_report()).unwrap();
+    assert_eq!(r["state"], "free", "{r}");
+    assert_eq!(r["preset"], "free-handling");
+    let rows = r["rows"].as_array().unwrap();
+    assert!(
+        !rows.is_empty() && rows.iter().all(|row| row["paper"].is_null()),
+        "{r}"
+    );
+    assert_eq!(lab.settings.preset, "free-handling");
+}
+
 /// The defect: the panel's feed started empty when it was switched on, so Estimators
 /// opened after a preset had ended showed no curve at all.
 #[test]

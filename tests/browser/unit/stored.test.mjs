@@ -5,7 +5,7 @@ import assert from 'node:assert/strict';
 import test from 'node:test';
 import fc from 'fast-check';
 import { SEED } from './seed.mjs';
-import { importedSettings, linkSettings, mergeSaved, readOpenLesson, readProgress, settingsQuery } from '../../../web/lib/stored.js';
+import { classLink, importedSettings, linkSettings, mergeSaved, readOpenLesson, readProgress, settingsQuery, splitLink } from '../../../web/lib/stored.js';
 
 const IDS = new Set(['fig7a', 'root-locus', 'which-detector']);
 
@@ -117,4 +117,53 @@ test('the open lesson comes back on its screen, or not at all when what is store
     const r = readOpenLesson(raw, IDS);
     return r === null || (IDS.has(r.id) && typeof r.started === 'boolean');
   }), { seed: SEED, numRuns: 2000 });
+});
+
+// A teacher's link (issue 24): the page's keys are split off, the settings left to the model.
+test('a teacher\'s link sets the screen, the lesson and present mode, and leaves the settings to the model', () => {
+  const r = splitLink('?screen=lab&lesson=hunting&present=1&alpha=0.5&preset=fig7d');
+  assert.deepEqual(r.page, { screen: 'winch', lesson: 'hunting', present: true });
+  assert.deepEqual(Object.fromEntries(new URLSearchParams(r.settings)), { alpha: '0.5', preset: 'fig7d' });
+  assert.deepEqual(r.errors, []);
+  assert.deepEqual(splitLink('?screen=arm&present=0').page, { screen: 'arm', present: false });
+  assert.deepEqual(splitLink('').page, {});
+  assert.equal(splitLink('?screen=intro').settings, '', 'no settings: the saved ones stay');
+  // A value the page cannot take is named, left out, and the rest of the link still applies.
+  const bad = splitLink('?screen=lab2&present=yes&beta=1');
+  assert.deepEqual(bad.page, {});
+  assert.deepEqual(bad.errors, ['screen must be one of intro, lab, arm, got "lab2"', 'present must be 1 or 0, got "yes"']);
+  assert.equal(bad.settings, '?beta=1');
+  // An unknown key is a setting's name for the model to refuse by name, not dropped here.
+  assert.equal(splitLink('?colour=red').settings, '?colour=red');
+});
+
+test('any link splits without throwing, and what it keeps for the page is valid', () => {
+  fc.assert(fc.property(fc.array(fc.tuple(fc.constantFrom('screen', 'present', 'lesson', 'alpha', 'x'), fc.string()), { maxLength: 6 }), (pairs) => {
+    const q = new URLSearchParams(pairs).toString();
+    const { page, errors } = splitLink(`?${q}`);
+    return (page.screen === undefined || ['intro', 'winch', 'arm'].includes(page.screen))
+      && (page.present === undefined || typeof page.present === 'boolean')
+      && errors.every((e) => typeof e === 'string' && e.length < 120);
+  }), { seed: SEED, numRuns: 2000 });
+});
+
+test('the class link names a preset alone, and custom settings in full', () => {
+  const base = 'https://example.org/lab/';
+  assert.equal(classLink({ base, screen: 'winch', lesson: 'inertia', present: true, settings: { preset: 'fig7d', alpha: 0.5 } }),
+    `${base}?screen=lab&lesson=inertia&present=1&preset=fig7d`);
+  const custom = classLink({ base, screen: 'intro', lesson: null, present: false, settings: { preset: 'custom', alpha: 0.3, alpha_on: true } });
+  assert.equal(custom, `${base}?screen=intro&preset=custom&alpha=0.3&alpha_on=true`);
+  // What the page writes, it reads back.
+  const back = splitLink(new URL(custom).search);
+  assert.deepEqual(back.page, { screen: 'intro' });
+  assert.deepEqual(Object.fromEntries(new URLSearchParams(back.settings)), { preset: 'custom', alpha: '0.3', alpha_on: 'true' });
+});
+
+test('a lesson record keeps its timing and numbers when they are what they should be, and names what it drops', () => {
+  const raw = JSON.stringify({ 'root-locus': { done: true, observation: 'x', started_at: 1000, task_s: 12.5, value: 0.3, baseline: null, unit: 'Hz' },
+    fig7a: { started_at: 'noon', task_s: -1, value: 'big', unit: 7 } });
+  const { progress, dropped } = readProgress(raw, IDS);
+  assert.deepEqual(progress['root-locus'], { done: true, observation: 'x', started_at: 1000, task_s: 12.5, value: 0.3, baseline: null, unit: 'Hz' });
+  assert.deepEqual(progress.fig7a, {});
+  assert.deepEqual(dropped, ['the time on lesson "fig7a"', 'the time on lesson "fig7a"', 'your result\'s numbers for lesson "fig7a"', 'your result\'s unit for lesson "fig7a"']);
 });

@@ -1,0 +1,189 @@
+// A teacher can adopt the page (issue 24): links that set a class up, a link made from what the
+// page shows, and the record a student hands in (downloaded, opened by the teacher, printed on
+// one page).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { startServer, launch, injectAxe } from './harness.mjs';
+
+let server;
+let browser;
+before(async () => { server = await startServer(); browser = await launch(); });
+after(async () => { await browser?.close(); server?.stop(); });
+
+/** The page at `query`, ready, at a projector's size. */
+async function open(query, viewport = { width: 1280, height: 720 }) {
+  const context = await browser.newContext({ viewport, acceptDownloads: true });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(`${server.url}${query}`);
+  await page.waitForSelector('body[data-ready=true]');
+  return { context, page, errors };
+}
+
+const settings = (page) => page.evaluate(() => JSON.parse(window.__lab.settings_json()));
+const shownScreen = (page) => page.evaluate(() => ['intro', 'winch', 'arm'].find((s) => document.getElementById(`tab-${s}`).getAttribute('aria-pressed') === 'true'));
+
+// The defect: `?preset=fig9c` was laid over this browser's saved settings, so it opened as
+// custom settings (α = 0) without a word. The short form now runs the paper's experiment.
+test('a link naming a preset alone runs that experiment, with its table', async () => {
+  const { context, page, errors } = await open('?preset=fig9c');
+  const s = await settings(page);
+  assert.equal(s.preset, 'fig9c');
+  assert.equal(s.alpha, 0.92);
+  assert.equal(await page.inputValue('#preset'), 'fig9c');
+  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+  assert.equal(await page.textContent('#message'), '');
+  // A preset with a changed setting runs as custom, and now says so.
+  const changed = await open('?preset=fig7a&alpha=1.1');
+  assert.equal((await settings(changed.page)).preset, 'custom');
+  assert.match(await changed.page.textContent('#message'), /changes settings of the preset "fig7a", so it runs as custom settings/);
+  await changed.context.close();
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a link sets the screen, opens a lesson and present mode, and present mode stays after a reload', async () => {
+  const { context, page, errors } = await open('?screen=lab&lesson=hunting&present=1');
+  assert.equal(await shownScreen(page), 'winch');
+  assert.match(await page.textContent('#lesson-panel h2'), /Why α near 1 hunts/);
+  assert.ok(await page.isVisible('#lesson-start'), 'the lesson opens at its question');
+  assert.equal(await page.evaluate(() => document.documentElement.classList.contains('present')), true);
+  assert.equal(await page.isChecked('#present-mode'), true);
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.evaluate(() => document.documentElement.classList.contains('present')), true, 'present mode is remembered');
+  await page.uncheck('#present-mode');
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.isChecked('#present-mode'), false);
+  for (const [query, screen] of [['?screen=arm', 'arm'], ['?screen=intro', 'intro']]) {
+    const o = await open(query);
+    assert.equal(await shownScreen(o.page), screen, query);
+    await o.context.close();
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a link\'s bad page key and unknown lesson are refused by name, and the rest of it applies', async () => {
+  const { context, page } = await open('?screen=lab2&present=yes&alpha=0.3&lesson=nope');
+  const message = await page.textContent('#message');
+  assert.match(message, /screen must be one of intro, lab, arm, got "lab2"/);
+  assert.match(message, /lesson must be one of feel-the-hand, .*got "nope"/);
+  assert.equal((await settings(page)).alpha, 0.3);
+  const unknown = await open('?colour=red');
+  assert.match(await unknown.page.textContent('#message'), /unknown setting 'colour'/);
+  await unknown.context.close();
+  await context.close();
+});
+
+test('"Share with your class" makes the link of what the page shows, and it opens the same', async () => {
+  const { context, page } = await open('?preset=fig7d&lesson=inertia&screen=lab');
+  await page.click('#share-class');
+  const url = await page.inputValue('#class-url');
+  const q = new URL(url).searchParams;
+  assert.deepEqual([q.get('screen'), q.get('lesson'), q.get('preset'), q.get('present')], ['lab', 'inertia', 'fig7d', null]);
+  assert.equal([...q.keys()].length, 3, `the short form: ${url}`);
+  const again = await open(new URL(url).search);
+  assert.equal((await settings(again.page)).preset, 'fig7d');
+  assert.match(await again.page.textContent('#lesson-panel h2'), /Inertia/);
+  await again.context.close();
+  await context.close();
+});
+
+/** Every lesson of the build, done, with an observation as long as a real one. */
+const doneEverything = (page) => page.evaluate(() => {
+  const lessons = JSON.parse(window.__lab.constructor.lessons_json());
+  const p = {};
+  for (const l of lessons) {
+    p[l.id] = { done: true, prediction: l.choices[0], started_at: 1, task_s: 75, value: 1.234, baseline: 2.345, unit: 'N',
+      observation: 'Your run: a steady pull of 0.52 N read 0.51 N on the detector; the same hand without the term took 1.04 N. '.repeat(2) };
+  }
+  localStorage.setItem('power-assist-lab.lessons', JSON.stringify(p));
+  localStorage.setItem('power-assist-lab.name', 'Aiko Tanaka');
+  return lessons.length;
+});
+
+test('a student\'s progress downloads with its numbers and time on task, and a teacher opens it', async () => {
+  const { context, page, errors } = await open('?lesson=inertia&screen=lab');
+  // One lesson done for real: its numbers and time come from the run.
+  await page.check('#lesson-panel input[name=prediction][value="0"]');
+  await page.click('#lesson-start');
+  await page.evaluate(() => { for (let i = 0; i < 12; i += 1) window.__lab.advance(0.25); });
+  await page.click('#lesson-check');
+  await page.waitForSelector('#lessons li[data-lesson="inertia"][data-done="true"]', { state: 'attached', timeout: 10_000 });
+  await page.click('#all-lessons'); // back to the list, where the results are
+  await page.click('#lesson-summary > summary');
+  await page.fill('#summary-name', 'Aiko Tanaka');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download-progress')]);
+  assert.equal(download.suggestedFilename(), 'power-assist-progress-Aiko-Tanaka.json');
+  const file = JSON.parse(readFileSync(await download.path(), 'utf8'));
+  assert.equal(file.kind, 'power-assist-lab progress');
+  assert.equal(file.name, 'Aiko Tanaka');
+  assert.match(file.build, /Power Assist Lab/);
+  assert.ok(!Number.isNaN(Date.parse(file.saved)));
+  const inertia = file.lessons.find((l) => l.id === 'inertia');
+  assert.equal(inertia.done, true);
+  assert.equal(inertia.prediction, 'Twice as fast');
+  assert.equal(inertia.unit, 'rad/s^2');
+  // Fig. 7(d)'s initial rate against Fig. 7(a)'s, the lesson's baseline (about 110 and 61).
+  assert.ok(inertia.value > 100 && inertia.value < 120, `${inertia.value}`);
+  assert.ok(inertia.baseline > 55 && inertia.baseline < 65, `${inertia.baseline}`);
+  assert.ok(inertia.task_s > 0 && inertia.task_s < 120, `${inertia.task_s}`);
+  assert.equal(file.done, 1);
+  // The teacher's page opens the student's file, read-only, beside nothing of the teacher's.
+  const teacher = await open('?screen=lab');
+  await teacher.page.evaluate(() => { document.getElementById('lessons-box').open = true; document.getElementById('lesson-summary').open = true; });
+  await teacher.page.setInputFiles('#open-progress', await download.path());
+  await teacher.page.waitForSelector('#progress-view:not([hidden])');
+  const view = await teacher.page.textContent('#progress-view');
+  assert.match(view, /Aiko Tanaka: 1 of \d+ lessons done/);
+  assert.match(view, /Inertia α[^]*Predicted: Twice as fast[^]*time on the task: \d+ s/);
+  await teacher.page.setInputFiles('#open-progress', { name: 'x.json', mimeType: 'application/json', buffer: Buffer.from('{"kind":"other"}') });
+  await teacher.page.waitForFunction(() => document.getElementById('progress-view').textContent.includes('cannot be shown'));
+  assert.match(await teacher.page.textContent('#progress-view'), /cannot be shown: not a Power Assist Lab progress file/);
+  await teacher.context.close();
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('"Print my summary" prints every lesson of a full record on one page', async () => {
+  const { context, page } = await open('?screen=lab');
+  const n = await doneEverything(page);
+  await page.reload();
+  await page.waitForSelector('body[data-ready=true]');
+  await page.evaluate(() => { window.print = () => {}; document.getElementById('lessons-box').open = true; document.getElementById('lesson-summary').open = true; });
+  await page.click('#print-summary');
+  assert.equal(await page.locator('#print-sheet h3').count(), n);
+  await page.emulateMedia({ media: 'print' });
+  const pdf = (await page.pdf({ preferCSSPageSize: true })).toString('latin1');
+  const pages = (pdf.match(/\/Type\s*\/Page[^s]/g) ?? []).length;
+  assert.equal(pages, 1, `the summary of ${n} lessons printed on ${pages} pages`);
+  await context.close();
+});
+
+/** axe-core's violations on the page as it is now. */
+const axeViolations = async (page) => {
+  await injectAxe(page);
+  return page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
+};
+
+test('the About dialog cites the paper and points to the teacher\'s guide, and the new controls are axe-clean', async () => {
+  for (const viewport of [{ width: 1280, height: 720 }, { width: 390, height: 844 }]) {
+    const { context, page } = await open('?screen=lab', viewport);
+    await page.click('#share-class');
+    await page.evaluate(() => { document.getElementById('lessons-box').open = true; document.getElementById('lesson-summary').open = true; });
+    assert.deepEqual(await axeViolations(page), [], `the Lab at ${viewport.width} px`);
+    await page.click('#about-open');
+    const about = await page.textContent('#about-dialog');
+    assert.match(about, /Force detection and active power\s+assistance of a direct-drive manipulator/);
+    assert.match(about, /Journal of the Robotics Society of Japan,\s+vol\. 4, no\. 3, p\. 209, 1986/);
+    assert.match(about, /docs\/teaching\//);
+    assert.deepEqual(await axeViolations(page), [], `the About dialog at ${viewport.width} px`);
+    await page.keyboard.press('Escape');
+    assert.equal(await page.isVisible('#about-dialog'), false, 'Escape closes it');
+    await context.close();
+  }
+});
