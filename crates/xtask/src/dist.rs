@@ -264,7 +264,15 @@ pub fn dist(args: &[String]) -> Result<(), String> {
     let out = o.out.clone().unwrap_or_else(|| root().join("dist"));
     let report = build(&out, o.stamp.as_deref())?;
     eprintln!("{}", size_table(&report));
-    eprintln!("dist: {} ({})", out.display(), report.label);
+    // The folder as one zip beside it (`dist.zip`), for a host a teacher uploads to.
+    let zip = out.with_extension("zip");
+    crate::zip::zip_folder(&out, "power-assist-lab", &zip)?;
+    eprintln!(
+        "dist: {} ({}), and {}",
+        out.display(),
+        report.label,
+        zip.display()
+    );
     Ok(())
 }
 

@@ -19,6 +19,7 @@ mod dist;
 mod install;
 mod serve;
 mod sha256;
+mod zip;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
