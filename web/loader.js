@@ -50,12 +50,28 @@ async function compileWasm(inlineId, path) {
   return module;
 }
 
+const NO_WASM = 'This browser runs no WebAssembly, which the lab needs: it may be turned off by a security policy (in Chrome and Edge, "JavaScript optimisation" off or a JIT-less policy does it). Ask your school to allow WebAssembly for this page, or open it in another browser or on another device.';
+
+/** A page that cannot run keeps no live-looking controls (Reset all stays: the way out). */
+function disableControls() {
+  for (const c of /** @type {NodeListOf<HTMLButtonElement | HTMLInputElement | HTMLSelectElement>} */ (document.querySelectorAll('button, input, select'))) {
+    if (c.id !== 'reset-all') c.disabled = true;
+  }
+  document.body.dataset.failed = 'true';
+}
+
 /** The first module, before anything else runs; a failure says why on the page. */
 export async function loadModel() {
   let module;
-  try { module = await compileWasm('wasm-inline', buildMeta.dataset.wasm ?? ''); } catch (e) {
-    $('panic').textContent = `The page cannot run: ${e instanceof Error ? e.message : e}.`;
+  try {
+    // A browser with WebAssembly turned off (a hardened school policy disables the JIT, and
+    // WebAssembly with it) is told what to do, in plain words.
+    if (typeof WebAssembly === 'undefined') throw new Error(NO_WASM);
+    module = await compileWasm('wasm-inline', buildMeta.dataset.wasm ?? '');
+  } catch (e) {
+    $('panic').textContent = e instanceof Error && e.message === NO_WASM ? NO_WASM : `The page cannot run: ${e instanceof Error ? e.message : e}.`;
     $('panic').hidden = false;
+    disableControls();
     throw e;
   }
   await init({ module_or_path: module });

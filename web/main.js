@@ -28,6 +28,7 @@ $('reset-all').addEventListener('click', () => {
 /** A start that fails says so once, with the way out, instead of leaving live-looking controls. @param {unknown} e */
 function bootFailed(e) {
   const p = $('panic');
+  if (typeof WebAssembly === 'undefined') return; // its message says what to do; a reset cannot help
   const b = plainButton('Reset all and start again');
   b.addEventListener('click', resetAll);
   // The model's own refusal (a wrong build, no WebAssembly) has already said why.

@@ -99,8 +99,15 @@ export function store(key, value) {
       const all = [...told];
       const list = all.length > 1 ? `${all.slice(0, -1).join(', ')} and ${all[all.length - 1]}` : all[0];
       // A line of its own: the message line is cleared by the next action (a lesson's start).
-      $('storage-note').textContent = `This browser would not keep ${list} on this device (its storage for this page is full or turned off): kept until the page closes. `
-        + '"Save my results" in the Lessons box keeps your results as a file; the address keeps the settings.';
+      const note = $('storage-note');
+      note.textContent = `This browser would not keep ${list} on this device (its storage for this page is full or turned off): kept until the page closes. `
+        + 'Your progress is not saved: download it before you close the page (the address keeps the settings). ';
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.id = 'storage-download';
+      b.textContent = 'Download my progress';
+      b.addEventListener('click', () => $('download-progress').click());
+      note.append(b);
     }
   }
 }

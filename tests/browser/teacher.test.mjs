@@ -4,6 +4,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
+import { chromium } from 'playwright-core';
 import { startServer, launch, injectAxe } from './harness.mjs';
 
 let server;
@@ -186,4 +187,73 @@ test('the About dialog cites the paper and points to the teacher\'s guide, and t
     assert.equal(await page.isVisible('#about-dialog'), false, 'Escape closes it');
     await context.close();
   }
+});
+
+// The defect: with the JIT off, as hardened school policies set it, the page said only "The
+// page cannot run: WebAssembly is not defined." while every control still looked live.
+test('without WebAssembly the page says what to do, in plain words, and its controls are off', async () => {
+  const jitless = await chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--js-flags=--jitless'],
+  });
+  try {
+    const page = await jitless.newPage();
+    await page.goto(server.url);
+    await page.waitForSelector('#panic:not([hidden])');
+    assert.equal(await page.evaluate(() => typeof WebAssembly), 'undefined', 'the JIT-less browser has no WebAssembly');
+    const text = await page.textContent('#panic');
+    assert.match(text, /This browser runs no WebAssembly, which the lab needs/);
+    assert.match(text, /Ask your school to allow WebAssembly for this page, or open it in another browser/);
+    assert.doesNotMatch(text, /is not defined/);
+    assert.equal(await page.isDisabled('#play'), true);
+    assert.equal(await page.isDisabled('#preset'), true);
+    assert.equal(await page.isEnabled('#reset-all'), true, 'the way out stays');
+  } finally {
+    await jitless.close();
+  }
+});
+
+// Storage blocked (a sandboxed frame, a school policy): the page warns at once that progress is
+// not saved and offers the download of it.
+test('with storage blocked the page warns that progress is not saved and offers its download', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 }, acceptDownloads: true });
+  await context.addInitScript(() => {
+    const refuse = () => { throw new DOMException('The operation is insecure.', 'SecurityError'); };
+    Storage.prototype.setItem = refuse;
+    Storage.prototype.getItem = refuse;
+    Storage.prototype.removeItem = refuse;
+  });
+  const page = await context.newPage();
+  await page.goto(`${server.url}?screen=lab`);
+  await page.waitForSelector('body[data-ready=true]');
+  assert.match(await page.textContent('#storage-note'), /would not keep .*Your progress is not saved: download it before you close the page/);
+  assert.ok(await page.isVisible('#storage-download'));
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#storage-download')]);
+  assert.equal(JSON.parse(readFileSync(await download.path(), 'utf8')).kind, 'power-assist-lab progress');
+  await context.close();
+});
+
+// The defect: in a sandboxed frame the CSV download needs `allow-downloads`, and without it the
+// file was dropped without a word. Everything else works there; a download says what the host
+// must allow.
+test('in a sandboxed frame the page runs, and a download says what the host must allow', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+  const page = await context.newPage();
+  // The host page is of the lab's own origin (the server allows framing by 'self' only, as a
+  // course platform on the same host would frame it): a plain document of that origin.
+  await page.goto(`${server.url}sw.js`);
+  await page.evaluate((src) => {
+    const f = document.createElement('iframe');
+    f.id = 'lab';
+    f.setAttribute('sandbox', 'allow-scripts allow-same-origin');
+    f.src = src;
+    f.style.cssText = 'width:1200px;height:850px';
+    document.body.replaceChildren(f);
+  }, `${server.url}?screen=lab`);
+  const frame = await (await page.waitForSelector('#lab')).contentFrame();
+  await frame.waitForSelector('body[data-ready=true]');
+  await frame.waitForFunction(() => window.__lab.time_s() > 0.2);
+  await frame.click('#export-csv');
+  assert.match(await frame.textContent('#message'), /power-assist-run\.csv did not arrive: the lab is inside another page, which must allow downloads .*allow-downloads/);
+  await context.close();
 });

@@ -87,6 +87,12 @@ export function download(name, type, text) {
   a.click();
   a.remove();
   setTimeout(() => URL.revokeObjectURL(url), 1000);
+  // Inside another page (a course platform's frame), a sandbox without allow-downloads drops
+  // the file without a word, and nothing here can tell: the student is told what to ask for.
+  if (window.self !== window.top) {
+    const m = document.getElementById('message');
+    if (m) m.textContent = `If ${name} did not arrive: the lab is inside another page, which must allow downloads (its frame's sandbox needs "allow-downloads"). Or open the lab in a tab of its own.`;
+  }
 }
 
 /**
