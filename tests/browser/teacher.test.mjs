@@ -257,3 +257,16 @@ test('in a sandboxed frame the page runs, and a download says what the host must
   assert.match(await frame.textContent('#message'), /power-assist-run\.csv did not arrive: the lab is inside another page, which must allow downloads .*allow-downloads/);
   await context.close();
 });
+
+// The defect: on a phone after Fig. 7(b) the force card's label read "you + 0.1 kg (+ dow".
+for (const [size, viewport, touch, present] of [['a phone', { width: 390, height: 844 }, true, ''], ['a projector in present mode', { width: 1280, height: 720 }, false, '&present=1']]) test(`on ${size} the force cards' labels are whole, the auxiliary weight's too`, async () => {
+  const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch });
+  const page = await context.newPage();
+  await page.goto(`${server.url}?screen=lab&preset=fig7b${present}`);
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.textContent('#hand-who'), 'you + 0.1 kg');
+  const cut = await page.evaluate(() => [...document.querySelectorAll('.forces div')]
+    .filter((d) => d.scrollWidth > d.clientWidth).map((d) => `${d.textContent.trim()}: ${d.scrollWidth} > ${d.clientWidth}`));
+  assert.deepEqual(cut, []);
+  await context.close();
+});
