@@ -270,3 +270,58 @@ for (const [size, viewport, touch, present] of [['a phone', { width: 390, height
   assert.deepEqual(cut, []);
   await context.close();
 });
+
+// The defect: in present mode at 1280×720 the frozen table began at y = 813, below the fold and
+// never on screen with its plot, and its theory column was cut (431 px of table in a 397 px
+// box). Now it sits under the caption, whole, in the first screen beside the velocity plot.
+test('in present mode at 1280x720 each preset\'s frozen table is whole and on one screen with its plot', async () => {
+  for (const preset of ['fig7b', 'fig7d', 'fig9c']) {
+    const { context, page } = await open(`?screen=lab&preset=${preset}&present=1`);
+    await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+    await page.waitForTimeout(300);
+    const at = await page.evaluate(() => {
+      window.scrollTo(0, 0);
+      const t = document.getElementById('preset-report');
+      const rows = t.querySelectorAll('tbody tr').length;
+      const tb = t.getBoundingClientRect();
+      const pb = document.getElementById('velocity-plot').getBoundingClientRect();
+      return { rows, clipped: t.scrollWidth - t.clientWidth, tableTop: tb.top, tableBottom: tb.bottom, plotTop: pb.top, plotBottom: pb.bottom };
+    });
+    assert.ok(at.rows >= 1, `${preset}: ${JSON.stringify(at)}`);
+    assert.ok(at.clipped <= 0, `${preset}: the table is cut by ${at.clipped} px`);
+    assert.ok(at.tableTop >= 0 && at.tableBottom <= 720 && at.plotTop >= 0 && at.plotBottom <= 720, `${preset}: ${JSON.stringify(at)}`);
+    await context.close();
+  }
+});
+
+// The defect: the winch scene's labels stayed at 16 and 14 px in present mode while every other
+// text grew. The fonts the scene's canvas is given, read as it draws.
+test('the winch scene\'s labels grow with present mode, and shrink back', async () => {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  await context.addInitScript(() => {
+    const d = Object.getOwnPropertyDescriptor(CanvasRenderingContext2D.prototype, 'font');
+    window.__sceneFonts = new Set();
+    Object.defineProperty(CanvasRenderingContext2D.prototype, 'font', {
+      set(v) { if (this.canvas.id === 'scene') window.__sceneFonts.add(v); d.set.call(this, v); },
+      get() { return d.get.call(this); },
+      configurable: true,
+    });
+  });
+  const page = await context.newPage();
+  await page.goto(`${server.url}?screen=lab`);
+  await page.waitForSelector('body[data-ready=true]');
+  const fonts = async () => {
+    await page.evaluate(() => window.__sceneFonts.clear());
+    await page.mouse.move(5, 5);
+    await page.waitForTimeout(400);
+    return page.evaluate(() => [...window.__sceneFonts].map((f) => Number(/(\d+)px/.exec(f)[1])).sort((a, b) => a - b));
+  };
+  const small = await fonts();
+  assert.ok(small.length > 0 && small.every((px) => px <= 16), `usual: ${small}`);
+  await page.check('#present-mode');
+  const big = await fonts();
+  assert.ok(big.length > 0 && big.every((px) => px >= 20), `present mode: ${big}`);
+  await page.uncheck('#present-mode');
+  assert.ok((await fonts()).every((px) => px <= 16));
+  await context.close();
+});

@@ -93,6 +93,12 @@ pub fn set_text_scale(scale: f64) -> Result<(), JsError> {
     Ok(())
 }
 
+/// The text scale in force (1, or present mode's larger text): the scenes scale their labels
+/// and the room around them by it, as the charts do.
+pub fn text_scale() -> f64 {
+    TEXT_SCALE.with(std::cell::Cell::get)
+}
+
 /// A chart's text size in canvas pixels: `css_px` CSS px at the present text scale.
 pub fn chart_font_px(css_px: f64, dpr: f64) -> u32 {
     (css_px * TEXT_SCALE.with(std::cell::Cell::get) * dpr).round() as u32

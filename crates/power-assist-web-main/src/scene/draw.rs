@@ -64,7 +64,7 @@ fn draw_ruler(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
     ctx.set_stroke_style_str("#888");
     ctx.set_fill_style_str("#444");
     ctx.set_line_width(1.0);
-    ctx.set_font(SCENE_FONT);
+    ctx.set_font(&scene_font(16.0, false));
     let first = (cam.top_m * 10.0).floor() as i64;
     let last = (cam.depth_at(cam.height_px) * 10.0).ceil() as i64;
     for i in first..=last {
@@ -116,7 +116,7 @@ fn draw_weights(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) ->
     ctx.set_fill_style_str("#3b5b7a");
     ctx.fill_rect(x - 0.5 * w, top, w, h);
     ctx.set_fill_style_str("#fff");
-    ctx.set_font("bold 16px sans-serif");
+    ctx.set_font(&scene_font(16.0, true));
     ctx.set_text_align("center");
     let _ = ctx.fill_text("1 kg", x, top + 0.5 * h + 4.0);
     if s.aux {
@@ -124,7 +124,7 @@ fn draw_weights(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) ->
         ctx.set_fill_style_str("#a0522d");
         ctx.fill_rect(x - 0.5 * aw, top + h + 2.0, aw, ah);
         ctx.set_fill_style_str("#fff");
-        ctx.set_font("bold 14px sans-serif");
+        ctx.set_font(&scene_font(14.0, true));
         let _ = ctx.fill_text("0.1", x, top + h + 2.0 + 0.5 * ah + 4.0);
     }
     ctx.set_text_align("start");
@@ -176,15 +176,16 @@ fn draw_force_arrows(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneStat
     // On a light backing, so that the legend reads where the top stop's bar or the ruler
     // passes under it.
     ctx.set_fill_style_str("rgba(251, 250, 247, 0.9)");
-    ctx.fill_rect(cam.width_px - 170.0, 4.0, 168.0, 68.0);
-    ctx.set_font("bold 16px sans-serif");
+    let t = power_assist_web_common::text_scale();
+    ctx.fill_rect(cam.width_px - 170.0 * t, 4.0, 168.0 * t, 68.0 * t);
+    ctx.set_font(&scene_font(16.0, true));
     ctx.set_fill_style_str(TRUE_COLOUR);
-    let _ = ctx.fill_text("your force (true)", cam.width_px - 165.0, 22.0);
+    let _ = ctx.fill_text("your force (true)", cam.width_px - 165.0 * t, 22.0 * t);
     ctx.set_fill_style_str(DETECTED_COLOUR);
-    let _ = ctx.fill_text("detected force", cam.width_px - 165.0, 44.0);
+    let _ = ctx.fill_text("detected force", cam.width_px - 165.0 * t, 44.0 * t);
     ctx.set_fill_style_str("#444");
-    ctx.set_font(SCENE_FONT);
-    let _ = ctx.fill_text("weights not to scale", cam.width_px - 165.0, 66.0);
+    ctx.set_font(&scene_font(16.0, false));
+    let _ = ctx.fill_text("weights not to scale", cam.width_px - 165.0 * t, 66.0 * t);
 }
 
 /// The cue beside the weight, wrapped into lines that fit right of the cord, on a light
@@ -195,7 +196,9 @@ fn draw_cue(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: Wei
     }
     let x = cam.cord_x() + 0.5 * b.w + 12.0;
     let width = (cam.width_px - x - 8.0).max(80.0);
-    ctx.set_font("bold 16px sans-serif");
+    let t = power_assist_web_common::text_scale();
+    let line_px = 20.0 * t;
+    ctx.set_font(&scene_font(16.0, true));
     let mut lines: Vec<String> = Vec::new();
     for word in s.cue.split(' ') {
         match lines.last_mut() {
@@ -216,21 +219,21 @@ fn draw_cue(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: Wei
     let (_, cy, rr) = drum_inset(cam);
     // And inside the scene: on a short one a long cue ran off its bottom edge; there it may
     // cover the inset (it is drawn last, on its backing).
-    let lowest = cam.height_px - 20.0 * lines.len() as f64 + 8.0;
-    let top = (b.top + 0.5 * b.h - 10.0 * lines.len() as f64)
-        .max(cy + rr + 46.0)
+    let lowest = cam.height_px - line_px * lines.len() as f64 + 8.0;
+    let top = (b.top + 0.5 * b.h - 0.5 * line_px * lines.len() as f64)
+        .max(cy + rr + 28.0 + line_px - 2.0)
         .min(lowest)
-        .max(24.0);
+        .max(24.0 * t);
     ctx.set_fill_style_str("rgba(251, 250, 247, 0.92)");
     ctx.fill_rect(
         x - 4.0,
-        top - 16.0,
+        top - 16.0 * t,
         width + 8.0,
-        20.0 * lines.len() as f64 + 8.0,
+        line_px * lines.len() as f64 + 8.0,
     );
     ctx.set_fill_style_str("#5a2d00");
     for (i, l) in lines.iter().enumerate() {
-        let _ = ctx.fill_text(l, x, top + 20.0 * i as f64);
+        let _ = ctx.fill_text(l, x, top + line_px * i as f64);
     }
 }
 
@@ -239,7 +242,8 @@ fn draw_cue(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: Wei
 fn drum_inset(cam: &Camera) -> (f64, f64, f64) {
     let k = cam.px_per_m;
     let rr = 0.01 * k * 8.0_f64.max(40.0 / (0.01 * k));
-    (cam.width_px - 12.0 - rr, 84.0 + rr, rr)
+    let t = power_assist_web_common::text_scale();
+    (cam.width_px - 12.0 - rr, 16.0 + 68.0 * t + rr, rr)
 }
 
 /// Magnified drum (×8) with a spoke showing θ.
@@ -258,8 +262,12 @@ fn draw_drum_inset(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState)
         cy + rr * s.theta_rad.sin(),
     );
     ctx.set_fill_style_str("#444");
-    ctx.set_font(SCENE_FONT);
+    ctx.set_font(&scene_font(16.0, false));
     ctx.set_text_align("center");
-    let _ = ctx.fill_text("drum ×8", cx, cy + rr + 18.0);
+    let _ = ctx.fill_text(
+        "drum ×8",
+        cx,
+        cy + rr + 18.0 * power_assist_web_common::text_scale(),
+    );
     ctx.set_text_align("start");
 }

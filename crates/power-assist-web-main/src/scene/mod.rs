@@ -25,7 +25,12 @@ pub const DETECTED_COLOUR: &str = "#007a5a";
 /// The hand's spring (a darker Okabe-Ito vermilion, 4.9:1).
 const HAND_COLOUR: &str = "#b34f00";
 /// Scene text size (CSS px): 16 px reads from the back of a classroom.
-const SCENE_FONT: &str = "16px sans-serif";
+/// The scene's font at `px` CSS px times the text scale (present mode's larger text), bold or
+/// not.
+fn scene_font(px: f64, bold: bool) -> String {
+    let size = px * power_assist_web_common::text_scale();
+    format!("{}{size:.0}px sans-serif", if bold { "bold " } else { "" })
+}
 
 /// What the scene needs from the model each frame.
 #[derive(Debug, Clone, Copy)]
