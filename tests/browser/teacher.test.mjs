@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { chromium } from 'playwright-core';
 import { startServer, launch, injectAxe } from './harness.mjs';
+import { labelFaults, labelsNow, recordLabels } from './labels.mjs';
 
 let server;
 let browser;
@@ -325,3 +326,33 @@ test('the winch scene\'s labels grow with present mode, and shrink back', async 
   assert.ok((await fonts()).every((px) => px <= 16));
   await context.close();
 });
+
+// No chart label over another, none off its canvas (the labels' boxes, read as the page draws
+// them). The defects this holds: the root locus's "hunts, the swing grows: …" ran off the
+// plane's right edge past α = 1, "unstable →" ran off a phone's, and the Arm's plot titles
+// were cut at both ends in present mode.
+for (const [size, viewport, touch, present] of [['1280x720 in present mode', { width: 1280, height: 720 }, false, '&present=1'], ['390x844', { width: 390, height: 844 }, true, '']]) {
+  test(`at ${size} no chart label overlaps another or leaves its canvas`, async () => {
+    const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch });
+    await recordLabels(context);
+    const page = await context.newPage();
+    await page.goto(`${server.url}?screen=lab&preset=fig9c${present}`);
+    await page.waitForSelector('body[data-ready=true]');
+    await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+    const faults = labelFaults(await labelsNow(page));
+    await page.locator('#stability-panel').scrollIntoViewIfNeeded();
+    for (const alpha of ['0.5', '0.9', '0.96', '1.05']) {
+      const labels = await labelsNow(page, async () => { await page.fill('#stab-alpha', alpha); await page.dispatchEvent('#stab-alpha', 'input'); });
+      assert.ok(labels['poles-plot']?.boxes.length > 0, `the root locus drew its labels at α = ${alpha}`);
+      faults.push(...labelFaults(labels).map((f) => `α = ${alpha}: ${f}`));
+    }
+    await page.click('#tab-arm');
+    await page.waitForSelector('#arm-panel[data-loaded=true]', { timeout: 20_000 });
+    await page.click('#play');
+    const arm = await labelsNow(page);
+    assert.ok(arm['joint1-plot']?.boxes.some((b) => /Joint 1/.test(b.text)), 'the arm\'s plot has its title');
+    faults.push(...labelFaults(arm));
+    assert.deepEqual(faults, []);
+    await context.close();
+  });
+}

@@ -218,6 +218,25 @@ fn draw_legend<DB: DrawingBackend>(
     Ok(())
 }
 
+/// `area` under its title, the title's type shrunk (to 8 px at least) until it fits the width:
+/// a phone's chart is narrower than its title at the text size.
+pub(crate) fn titled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    font_px: u32,
+) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let width = area.dim_in_pixel().0;
+    let mut px = font_px;
+    while px > 8 {
+        let font = ("sans-serif", px).into_font();
+        match area.estimate_text_size(title, &TextStyle::from(font)) {
+            Ok((w, _)) if w > width => px -= 1,
+            _ => break,
+        }
+    }
+    area.titled(title, ("sans-serif", px).into_font())
+}
+
 /// Draws `chart` on `area` with text of `font_px` pixels.
 pub fn draw<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -227,7 +246,7 @@ pub fn draw<DB: DrawingBackend>(
     area.fill(&WHITE)?;
     let ((x0, x1), (y0, y1)) = chart.ranges();
     let font = ("sans-serif", font_px).into_font();
-    let titled = area.titled(&chart.title, font.clone())?;
+    let titled = titled(area, &chart.title, font_px)?;
     let (layout, lines) = legend_layout(&titled, chart, &font, font_px);
     let strip = u32::try_from(lines).unwrap_or(0) * font_px * 3 / 2;
     let (legend, plot) = titled.split_vertically(strip);

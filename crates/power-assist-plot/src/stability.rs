@@ -10,7 +10,7 @@ use power_assist::stability::{
     alpha_limit, root_locus, Behaviour, LinearLoop, StabilityError, StabilityMap, MAP_ALPHA_MAX,
 };
 
-use crate::{sig3, PALETTE};
+use crate::{sig3, titled, PALETTE};
 
 /// Sec. 4.4's reported hunting frequencies, drawn as the target band.
 pub const PAPER_HUNTING_HZ: (f64, f64) = (0.7, 1.3);
@@ -47,25 +47,6 @@ pub struct PolePlot {
 const UNSTABLE_FILL: RGBColor = RGBColor(250, 224, 214);
 const BAND_FILL: RGBColor = RGBColor(214, 234, 248);
 const LOCUS: RGBColor = RGBColor(150, 150, 150);
-
-/// `area` under its title, the title's type shrunk (to 8 px at least) until it fits the width:
-/// a phone's chart is narrower than its title at the text size.
-fn titled<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    title: &str,
-    font_px: u32,
-) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let width = area.dim_in_pixel().0;
-    let mut px = font_px;
-    while px > 8 {
-        let font = ("sans-serif", px).into_font();
-        match area.estimate_text_size(title, &TextStyle::from(font)) {
-            Ok((w, _)) if w > width => px -= 1,
-            _ => break,
-        }
-    }
-    area.titled(title, ("sans-serif", px).into_font())
-}
 
 /// A chart's plotting context on f64 axes.
 type Plane<'a, DB> = ChartContext<
@@ -196,13 +177,21 @@ fn draw_regions<DB: DrawingBackend>(
         vec![(0.0, y0), (0.0, y1)],
         ShapeStyle::from(&RGBColor(213, 94, 0)).stroke_width(2),
     )))?;
-    // Bottom-anchored above the axis's tick labels, a little right of the boundary line.
+    // Bottom-anchored above the axis's tick labels, a little right of the boundary line; on a
+    // narrow plane (a phone's) where the unstable half is narrower than the words, ending at
+    // its right edge instead (it ran off the canvas there).
+    let room = x1 - 0.01 * (x1 - x0);
+    let (x, h) = if 0.01 * (x1 - x0) + text_width(ctx, "unstable →", font, x1 - x0) <= room {
+        (0.01 * (x1 - x0), HPos::Left)
+    } else {
+        (room, HPos::Right)
+    };
     ctx.draw_series(std::iter::once(Text::new(
         "unstable →",
-        (0.01 * (x1 - x0), y0 + 0.03 * (y1 - y0)),
+        (x, y0 + 0.03 * (y1 - y0)),
         font.clone()
             .color(&RGBColor(150, 50, 0))
-            .pos(Pos::new(HPos::Left, VPos::Bottom)),
+            .pos(Pos::new(h, VPos::Bottom)),
     )))?;
     Ok(())
 }
@@ -247,8 +236,10 @@ fn draw_pole_labels<DB: DrawingBackend>(
                 "runs away" => format!("runs away: {label}"),
                 _ => label.clone(),
             };
-            // Label left of the pole near the axis, where the plane is empty.
-            let tx = (*x - 0.45 * (x1 - x0)).max(x0);
+            // Label left of the pole near the axis, where the plane is empty, and ending inside
+            // the plane (a long "hunts, the swing grows: …" ran off its right edge).
+            let width = text_width(ctx, &text, font, x1 - x0);
+            let tx = (*x - 0.45 * (x1 - x0)).min(x1 - width).max(x0);
             ctx.draw_series(std::iter::once(Text::new(
                 text,
                 (tx, dominant_label_y(*y, (y0, y1))),
@@ -268,6 +259,20 @@ fn draw_pole_labels<DB: DrawingBackend>(
         }
     }
     Ok(())
+}
+
+/// The width of `text` in `font` on the plane, in its x units (`span` of them across it); 0 where
+/// the backend cannot measure text.
+fn text_width<DB: DrawingBackend>(
+    ctx: &Plane<'_, DB>,
+    text: &str,
+    font: &FontDesc,
+    span: f64,
+) -> f64 {
+    let area = ctx.plotting_area();
+    let px = f64::from(area.dim_in_pixel().0.max(1));
+    area.estimate_text_size(text, &TextStyle::from(font.clone()))
+        .map_or(0.0, |(w, _)| f64::from(w) / px * span)
 }
 
 /// One category of the map's cells: a name and a colour.

@@ -247,3 +247,44 @@ fn a_sweep_out_of_reach_loads_joint_1_more_on_the_virtual_arm() {
     let (_, guided) = sweep("guiding");
     assert!(guided < 1.0, "plain guiding: {guided} rad/s");
 }
+
+#[test]
+fn explore_drag_far_right() {
+    for (preset, secs) in [
+        ("guiding-virtual", 0.2),
+        ("guiding-virtual", 1.0),
+        ("guiding", 0.2),
+    ] {
+        let mut lab = ArmLab::build().unwrap();
+        lab.load_preset_id(preset).map_err(|_| ()).unwrap();
+        let tip = lab.tip();
+        let pixel = VIEW_M / 520.0;
+        let mut hist = Vec::new();
+        for k in 0..300 {
+            let d = (f64::from(k) / 60.0 / secs).min(1.0) * 400.0 * pixel;
+            hand_at_tip(
+                &mut lab,
+                tip + Vector2::new((d / pixel).round() * pixel, 0.0),
+            );
+            let s = *lab.lp.sample();
+            hist.push(s);
+        }
+        let late: Vec<_> = hist[120..].iter().collect();
+        let span = |f: &dyn Fn(&ArmSample) -> f64| {
+            let v: Vec<f64> = late.iter().map(|s| f(s)).collect();
+            (
+                v.iter().cloned().fold(f64::INFINITY, f64::min),
+                v.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+            )
+        };
+        println!(
+            "{preset} {secs}: det0 {:?} det1 {:?} ext0 {:?} motor0 {:?} motor1 {:?} q2 {:?}",
+            span(&|s| s.detected[0]),
+            span(&|s| s.detected[1]),
+            span(&|s| s.external[0]),
+            span(&|s| s.motor[0]),
+            span(&|s| s.motor[1]),
+            span(&|s| s.q[1])
+        );
+    }
+}
