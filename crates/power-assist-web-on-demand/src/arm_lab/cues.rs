@@ -21,12 +21,22 @@ pub(crate) const BUMP_CUE: &str = "a bump: the post's push lasts about 50 ms, an
 /// The cue of the arm swinging on after a release (see [`ArmLab::cue_cause`]).
 pub(crate) const SWING_CUE: &str = "the arm swings on after your hand let go: the detector needs the acceleration, which its 10 Hz filter delays, so it reads a torque no one applies";
 
+/// The cue of the arm pulled out straight under the virtual manipulator, its elbow swaying
+/// (see [`ArmLab::straight_sway`]).
+pub(crate) const STRAIGHT_CUE: &str = "pulled out straight, the elbow sways sideways: nothing damps that sway, and the inertia compensation, late through its 10 Hz filter, feeds it (eq. 18 at the edge of the reach)";
+
+/// The arm counts as pulled out straight while its elbow stays within this of straight (rad):
+/// |sin q₂| < 0.34, where the sway's stiffness is the hand's tension alone.
+const STRAIGHT_Q2_RAD: f64 = 0.35;
+
 #[wasm_bindgen]
 impl ArmLab {
     /// Every cue the arm can show: the page keeps room for the longest from the start, so that
     /// a cue's first appearance moves nothing below it (a lesson's result on a phone).
     pub fn cue_texts() -> Vec<String> {
-        [BUMP_CUE, SWING_CUE].map(String::from).to_vec()
+        [BUMP_CUE, SWING_CUE, STRAIGHT_CUE]
+            .map(String::from)
+            .to_vec()
     }
 }
 
@@ -59,6 +69,9 @@ impl ArmLab {
     /// - a swing after a release: the arm moves on, and M̂(θ̈_f − θ̈) reads as a torque no one
     ///   applies (−4.6 N·m 20 ms after a 20 N push is let go).
     pub(crate) fn cue_cause(&self) -> &'static str {
+        if self.straight_sway() {
+            return STRAIGHT_CUE;
+        }
         let t = self.history.back().map_or(0.0, |s| s.t_s);
         // A release later than now is from before a reset, whose clock started again.
         let from = (t - 0.3).max(if self.free_since_s > t {
@@ -76,6 +89,42 @@ impl ArmLab {
             (true, true) => BUMP_CUE,
             (true, false) => SWING_CUE,
         }
+    }
+}
+
+impl ArmLab {
+    /// The arm held by the hand and pulled out straight under the virtual manipulator, its
+    /// elbow swaying: over the last 0.5 s the elbow stays within [`STRAIGHT_Q2_RAD`] of
+    /// straight, swings more than 0.1 rad and turns back at least twice. The mechanism, which an
+    /// independent model found (docs/arm.md): held straight with tension T, the elbow's
+    /// sideways mode has the stiffness T (1/l₁ + 1/l₂) alone, the hand's damper barely reaches
+    /// it, and the inertia compensation through the 10 Hz filter is a negative damper that
+    /// needs c/k > √2 α / ((1 − α) ω_c) = 52.5 ms to be outweighed: it sways at 3-5 Hz.
+    /// Plain guiding, with no inertia compensation, settles straight.
+    pub(crate) fn straight_sway(&self) -> bool {
+        if matches!(self.grip, Grip::Free) || self.settings.law != "virtual" {
+            return false;
+        }
+        let t = self.history.back().map_or(0.0, |s| s.t_s);
+        let q2: Vec<(f64, f64)> = self
+            .history
+            .iter()
+            .filter(|s| s.t_s >= t - 0.5)
+            .map(|s| (s.q[1], s.qd[1]))
+            .collect();
+        if q2.len() < 20 || q2.iter().any(|(q, _)| q.abs() >= STRAIGHT_Q2_RAD) {
+            return false;
+        }
+        let (lo, hi) = q2
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (q, _)| {
+                (lo.min(*q), hi.max(*q))
+            });
+        let turns = q2
+            .windows(2)
+            .filter(|w| w[0].1.signum() != w[1].1.signum() && w[1].1.abs() > 0.05)
+            .count();
+        hi - lo > 0.1 && turns >= 2
     }
 }
 

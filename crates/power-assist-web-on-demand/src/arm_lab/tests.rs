@@ -1,6 +1,7 @@
 //! The arm handle's native tests: the presets run, the lessons' claims hold against their
 //! replayed baselines, and every pose is on the canvas.
 
+use super::cues::STRAIGHT_CUE;
 use super::view::layout;
 use super::*;
 
@@ -248,43 +249,39 @@ fn a_sweep_out_of_reach_loads_joint_1_more_on_the_virtual_arm() {
     assert!(guided < 1.0, "plain guiding: {guided} rad/s");
 }
 
+/// The defect (issue 24): dragging the tip 400 px (1.3 m) past the 0.7 m reach under the
+/// virtual manipulator, the torques chattered by ±30-60 N·m and the elbow swung ±0.5 rad. An
+/// independent model (docs/arm.md) found the sway genuine, the paper's law at full stretch,
+/// and its size set by a fault of the hand: the loads' 200 N cap applied to the pointer's
+/// spring and damper together, so a hand pulling at the limit lost its damping. With the cap
+/// on the pull alone the elbow sways ±0.2 rad, and the page says why; plain guiding settles
+/// straight and says nothing.
 #[test]
-fn explore_drag_far_right() {
-    for (preset, secs) in [
-        ("guiding-virtual", 0.2),
-        ("guiding-virtual", 1.0),
-        ("guiding", 0.2),
-    ] {
+fn a_far_drag_sways_the_straight_virtual_arm_by_little_and_says_why() {
+    for (preset, sways) in [("guiding-virtual", true), ("guiding", false)] {
         let mut lab = ArmLab::build().unwrap();
         lab.load_preset_id(preset).map_err(|_| ()).unwrap();
         let tip = lab.tip();
         let pixel = VIEW_M / 520.0;
-        let mut hist = Vec::new();
+        let (mut lo, mut hi, mut cued) = (f64::INFINITY, f64::NEG_INFINITY, 0);
         for k in 0..300 {
-            let d = (f64::from(k) / 60.0 / secs).min(1.0) * 400.0 * pixel;
-            hand_at_tip(
-                &mut lab,
-                tip + Vector2::new((d / pixel).round() * pixel, 0.0),
-            );
-            let s = *lab.lp.sample();
-            hist.push(s);
+            let d = (f64::from(k) / 12.0).min(1.0) * (400.0 * pixel / pixel).round() * pixel;
+            hand_at_tip(&mut lab, tip + Vector2::new(d, 0.0));
+            if k >= 120 {
+                let q2 = lab.lp.sample().q[1];
+                (lo, hi) = (lo.min(q2), hi.max(q2));
+                cued += usize::from(lab.cue() == STRAIGHT_CUE);
+            }
         }
-        let late: Vec<_> = hist[120..].iter().collect();
-        let span = |f: &dyn Fn(&ArmSample) -> f64| {
-            let v: Vec<f64> = late.iter().map(|s| f(s)).collect();
-            (
-                v.iter().cloned().fold(f64::INFINITY, f64::min),
-                v.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
-            )
-        };
-        println!(
-            "{preset} {secs}: det0 {:?} det1 {:?} ext0 {:?} motor0 {:?} motor1 {:?} q2 {:?}",
-            span(&|s| s.detected[0]),
-            span(&|s| s.detected[1]),
-            span(&|s| s.external[0]),
-            span(&|s| s.motor[0]),
-            span(&|s| s.motor[1]),
-            span(&|s| s.q[1])
-        );
+        if sways {
+            assert!(
+                lo > -0.3 && hi < 0.3 && hi - lo > 0.1,
+                "{preset}: the elbow between {lo} and {hi} rad"
+            );
+            assert!(cued > 60, "{preset}: the cue shown {cued} of 180 frames");
+        } else {
+            assert!(hi - lo < 0.01, "{preset}: {lo}..{hi}");
+            assert_eq!(cued, 0, "{preset}");
+        }
     }
 }

@@ -214,8 +214,12 @@ fn load_forces(
             let s = s_m.clamp(0.0, arm.params().links[link].length_m);
             let p = arm.point(q, link, s);
             let v = arm.point_jacobian(q, link, s) * qd;
-            let f = stiffness_n_per_m * (anchor - p) + damping_n_s_per_m * (anchor_velocity - v);
-            out.push((link, s, clamp_force(f)));
+            // The limit is the hand's pull, its muscles' (the spring); its viscosity is not
+            // cut by it (a cap on the sum took the damping away from a hand pulling at the
+            // limit, and the arm pulled out straight swayed twice as far).
+            let pull = clamp_force(stiffness_n_per_m * (anchor - p));
+            let damper = clamp_force(damping_n_s_per_m * (anchor_velocity - v));
+            out.push((link, s, pull + damper));
         }
         Load::Force { link, s_m, force_n } => {
             if link < n {
