@@ -245,7 +245,9 @@ export function wireSettings() {
       writeIntro();
     });
   }
-  $('export-csv').addEventListener('click', () => download('power-assist-run.csv', 'text/csv', `# ${buildLine()}\n${app.lab.csv()}`));
+  // The run's settings ride along as a comment line, so that a CSV handed in says what made it.
+  $('export-csv').addEventListener('click', () => download('power-assist-run.csv', 'text/csv',
+    `# ${buildLine()}\n# settings: ${app.lab.settings_json()}\n${app.lab.csv()}`));
   $('export-json').addEventListener('click', () => {
     const s = { build: buildLine(), ...settingsOf(app.lab) };
     download('power-assist-settings.json', 'application/json', JSON.stringify(s, null, 1));

@@ -152,7 +152,10 @@ test('CSV export contains the run with the CLI columns', async () => {
   const label = await page.getAttribute('meta[name="power-assist-build"]', 'content');
   assert.match(label, /^\d+\.\d+\.\d+\+[0-9a-f]{12}/);
   assert.equal(lines[0], `# Power Assist Lab ${label}`);
-  assert.equal(lines[1], 't_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm');
+  // The second, the settings that made it, as the settings file holds them (issue 24).
+  assert.ok(lines[1].startsWith('# settings: '), lines[1]);
+  assert.deepEqual(JSON.parse(lines[1].slice('# settings: '.length)), JSON.parse(await page.evaluate(() => window.__lab.settings_json())));
+  assert.equal(lines[2], 't_s,theta_rad,omega_rad_s,omega_meas_rad_s,accel_meas_rad_s2,motor_torque_nm,manual_torque_nm,detected_manual_torque_nm');
   // At least 0.5 s of 0.26 ms control periods.
   assert.ok(lines.length > 1900, `${lines.length} lines`);
   await context.close();

@@ -24,6 +24,19 @@ async function open(query, viewport = { width: 1280, height: 720 }) {
   return { context, page, errors };
 }
 
+/**
+ * Runs the preset's protocol to its end through the model's handle (the page's own frames would
+ * take its seconds in real time), paused, then lets the page show the frozen table.
+ */
+async function finishPreset(page) {
+  // Paused first: the page's clock pauses itself when a protocol ends, and here the handle's
+  // answer that it ended goes to the test, so a playing page would play on past it.
+  await page.click('#pause');
+  await page.evaluate(() => { const lab = window.__lab; for (let i = 0; i < 400 && !lab.advance(0.25); i += 1); });
+  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+  await page.waitForFunction(() => document.querySelectorAll('#preset-report tbody tr').length > 0 && /complete/.test(document.getElementById('report-caption').textContent));
+}
+
 const settings = (page) => page.evaluate(() => JSON.parse(window.__lab.settings_json()));
 const shownScreen = (page) => page.evaluate(() => ['intro', 'winch', 'arm'].find((s) => document.getElementById(`tab-${s}`).getAttribute('aria-pressed') === 'true'));
 
@@ -35,7 +48,7 @@ test('a link naming a preset alone runs that experiment, with its table', async 
   assert.equal(s.preset, 'fig9c');
   assert.equal(s.alpha, 0.92);
   assert.equal(await page.inputValue('#preset'), 'fig9c');
-  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+  await finishPreset(page);
   assert.equal(await page.textContent('#message'), '');
   // A preset with a changed setting runs as custom, and now says so.
   const changed = await open('?preset=fig7a&alpha=1.1');
@@ -278,7 +291,7 @@ for (const [size, viewport, touch, present] of [['a phone', { width: 390, height
 test('in present mode at 1280x720 each preset\'s frozen table is whole and on one screen with its plot', async () => {
   for (const preset of ['fig7b', 'fig7d', 'fig9c']) {
     const { context, page } = await open(`?screen=lab&preset=${preset}&present=1`);
-    await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+    await finishPreset(page);
     await page.waitForTimeout(300);
     const at = await page.evaluate(() => {
       window.scrollTo(0, 0);
@@ -338,7 +351,7 @@ for (const [size, viewport, touch, present] of [['1280x720 in present mode', { w
     const page = await context.newPage();
     await page.goto(`${server.url}?screen=lab&preset=fig9c${present}`);
     await page.waitForSelector('body[data-ready=true]');
-    await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'done', null, { timeout: 30_000 });
+    await finishPreset(page);
     const faults = labelFaults(await labelsNow(page));
     await page.locator('#stability-panel').scrollIntoViewIfNeeded();
     for (const alpha of ['0.5', '0.9', '0.96', '1.05']) {
@@ -356,3 +369,36 @@ for (const [size, viewport, touch, present] of [['1280x720 in present mode', { w
     await context.close();
   });
 }
+
+// The defect, on the page: after Fig. 7(d), choosing "free handling (Sec. 4.5)" said "the
+// settings are now custom" and kept 7(d)'s table while the menu and the link said free-handling.
+test('free handling chosen after a finished experiment reports its own run under its name', async () => {
+  const { context, page } = await open('?screen=lab&preset=fig7d');
+  await finishPreset(page);
+  await page.selectOption('#preset', 'free-handling');
+  await page.waitForFunction(() => JSON.parse(window.__lab.preset_report()).state === 'free');
+  const caption = await page.textContent('#report-caption');
+  assert.doesNotMatch(caption, /now custom/);
+  assert.match(caption, /your own run/);
+  assert.equal((await settings(page)).preset, 'free-handling');
+  assert.equal(new URL(page.url()).searchParams.get('preset'), 'free-handling');
+  await context.close();
+});
+
+// The defect, on the page: the arm pulled 400 px past its reach under the virtual manipulator.
+// It sways (the paper's law at full stretch, docs/arm.md), and the page now says why.
+test('the arm dragged far past its reach says why its elbow sways', async () => {
+  const { context, page } = await open('?screen=arm');
+  await page.waitForSelector('#arm-panel[data-loaded=true]', { timeout: 20_000 });
+  await page.selectOption('#arm-preset', 'guiding-virtual');
+  const scene = page.locator('#arm-scene');
+  const box = await scene.boundingBox();
+  const x = box.x + Number(await scene.getAttribute('data-tip-x'));
+  const y = box.y + Number(await scene.getAttribute('data-tip-y'));
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 30; i += 1) { await page.mouse.move(x + (400 * i) / 30, y); await page.waitForTimeout(16); }
+  await page.waitForFunction(() => /pulled out straight, the elbow sways sideways/.test(document.getElementById('arm-cue').textContent), null, { timeout: 10_000 });
+  await page.mouse.up();
+  await context.close();
+});
