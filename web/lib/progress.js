@@ -2,6 +2,7 @@
 // The record a student hands in: the lessons' progress as one JSON file (name, build, date,
 // and per lesson the prediction, what the run measured beside its baseline, and the time on
 // the task), and the reader a teacher's page opens such a file with. Pure: no DOM, no storage.
+import { isRecord } from './stored.js';
 
 /** What a progress file says it is (its `kind`), and the version of its shape. */
 export const PROGRESS_KIND = 'power-assist-lab progress';
@@ -68,8 +69,6 @@ export function progressFile(lessons, progress, about) {
   };
 }
 
-/** @param {unknown} v @returns {v is Record<string, unknown>} */
-const isRecord = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 /** @param {unknown} v */
 const textOrNull = (v) => typeof v === 'string' || v === null;
 /** @param {unknown} v */

@@ -11,7 +11,7 @@
  */
 
 /** @param {unknown} v @returns {v is Record<string, unknown>} */
-const isRecord = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
+export const isRecord = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 
 /**
  * The lesson record as stored: an object of lesson id to { done, prediction, observation }.

@@ -48,6 +48,11 @@ impl ArmLab {
     /// Steps the observer through the periods since the last frame (following the settings'
     /// K first) and forgets what left the plots' window.
     pub(crate) fn feed_observer(&mut self) -> Result<(), String> {
+        // Off, nothing to do: the design (a copy of the arm's description) is not made each
+        // frame for nothing.
+        if self.observer.is_none() {
+            return Ok(());
+        }
         let design = self.observer_design();
         let from_s = self.window().0;
         let rows = self.tap.as_mut().map(std::mem::take).unwrap_or_default();
