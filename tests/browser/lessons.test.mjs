@@ -262,6 +262,12 @@ async function walkEveryLesson(page, touch, shift, size) {
     if (shift === 0) await axe(`the opened lesson ${l.id}`);
     await press('#lesson-start');
     const task = await page.textContent('.lesson-dock .task');
+    // An experiment to watch is paused at once, so that its untouched Check below comes
+    // before its end however slow the machine is (CI once took 3 s of wall time from here to
+    // Check, and the arm's collision had ended). Pause is the page's own control; Play
+    // resumes it before the task.
+    const watch = l.preset !== null || /^Watch/.test(task);
+    if (watch) await page.evaluate(() => document.getElementById('pause')?.click());
     if (shift === 0) await axe(`the started lesson ${l.id}`);
     // The task and Check are on screen (on a phone: the strip at the bottom), and so is
     // what the task is done on.
@@ -272,7 +278,7 @@ async function walkEveryLesson(page, touch, shift, size) {
     // Untouched, no lesson is done: 10 s of the model's time with no hand, then Check (an
     // experiment to watch, at once: it is not over yet). The model is advanced through the
     // page's handle, as fast as it runs: the frames that run meanwhile carry no hand either.
-    if (l.preset === null && !/^Watch/.test(task)) {
+    if (!watch) {
       await page.evaluate(() => { const h = window.__shown(); for (let k = 0; k < 10; k += 1) h.advance(1); });
       await page.waitForTimeout(100);
     }
@@ -286,6 +292,7 @@ async function walkEveryLesson(page, touch, shift, size) {
       || /^Not yet/.test(document.querySelector('.lesson-dock .lesson-status')?.textContent ?? ''), l.id, { timeout: 5000 }).catch(() => {});
     assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${l.id} was done untouched`);
     assert.match(await page.textContent('.lesson-dock .lesson-status'), /^Not yet/, l.id);
+    if (watch) await page.evaluate(() => document.getElementById('play')?.click());
     await doTask(page, task, touch);
     // Folding the Lessons box keeps the task's strip (it lived inside the box and went with
     // it), and the result opens the box again.
