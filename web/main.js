@@ -1,6 +1,7 @@
 // @ts-check
 // Power Assist Lab page: HTML owns the controls, the Rust crates (web/pkg, web/pkg-on-demand) own
 // the model and the drawing. This file is the boot order only; ARCHITECTURE.md maps the rest.
+import { language, languageProblem, wireLanguagePicker } from './lib/i18n.js'; // first: it fills the page's texts
 import { startClock } from './clock.js';
 import { $, plainButton } from './lib/dom.js';
 import { loadLessons, openLessonById, resumeLesson, updateLesson, wireLessons } from './lessons.js';
@@ -13,7 +14,7 @@ import { wireArm } from './screens/arm.js';
 import { updateReport, wireWinch } from './screens/winch.js';
 import { bootSettings, persist, wirePresetMenu, wireSettings } from './settings.js';
 import { wireShare } from './share.js';
-import { app, forget, KEYS, reportStorage, store, stored } from './state.js';
+import { app, forget, KEYS, reportStorage, showMessage, store, stored } from './state.js';
 
 // Forgets what this browser saved and starts again with every default. Wired before anything
 // that can fail, so that it is the way out of any start-up failure.
@@ -55,6 +56,10 @@ try {
   await loadModel();
   loadLessons(); // the lessons, and what of the stored progress is valid for them
   bootSettings();
+  wireLanguagePicker(/** @type {HTMLSelectElement} */ ($('language')), () => app.lab.recorded_force());
+  if (languageProblem) showMessage(languageProblem);
+  // A link's language is remembered, as the picker's choice is.
+  if (app.link.lang !== undefined) store(KEYS.language, language);
   const present = /** @type {HTMLInputElement} */ ($('present-mode'));
   const setPresent = (/** @type {boolean} */ on) => {
     present.checked = on;

@@ -6,6 +6,7 @@ import { Lab } from './pkg/power_assist_web_main.js';
 import { decode, settingsOf } from './boundary.js';
 import { $, download, input, plainButton, select, showOutputs } from './lib/dom.js';
 import { sliderText } from './lib/format.js';
+import { language } from './lib/i18n.js';
 import { importedSettings, linkSettings, mergeSaved, settingsQuery, splitLink } from './lib/stored.js';
 import { app, forget, KEYS, noteStorage, settingsChanged, showMessage, store, stored } from './state.js';
 import { buildLine } from './loader.js';
@@ -78,7 +79,9 @@ export function persist() {
   const json = app.lab.settings_json();
   // Present mode rides in the address too, so that a reload keeps it where storage is blocked.
   const present = document.documentElement.classList.contains('present') ? '&present=1' : '';
-  history.replaceState(null, '', `${location.pathname}?${settingsQuery(settingsOf(app.lab))}${present}`);
+  // So does a language other than English (a link in Japanese stays in Japanese).
+  const lang = language === 'en' ? '' : `&lang=${language}`;
+  history.replaceState(null, '', `${location.pathname}?${settingsQuery(settingsOf(app.lab))}${present}${lang}`);
   input('share-url').value = location.href;
   store(KEYS.settings, json);
   app.shownRevision = app.lab.settings_revision();

@@ -3,6 +3,7 @@
 // lesson, present mode and the settings; a preset by its id alone), for a teacher to hand out.
 import { settingsOf } from './boundary.js';
 import { $, input } from './lib/dom.js';
+import { language } from './lib/i18n.js';
 import { classLink } from './lib/stored.js';
 import { openLessonId } from './lessons.js';
 import { app } from './state.js';
@@ -14,6 +15,7 @@ export function shareWithClass() {
     screen: app.screen,
     lesson: openLessonId(),
     present: document.documentElement.classList.contains('present'),
+    lang: language,
     settings: settingsOf(app.lab),
   });
   const box = input('class-url');

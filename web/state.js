@@ -13,6 +13,7 @@ export const KEYS = {
   visited: 'power-assist-lab.visited',
   name: 'power-assist-lab.name',
   present: 'power-assist-lab.present',
+  language: 'power-assist-lab.language',
 };
 
 // prefers-reduced-motion: nothing moves until the student presses Play (or drags).

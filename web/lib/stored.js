@@ -2,6 +2,7 @@
 // The validating readers of what a browser stored or a link carries. Pure: the model's
 // validation comes in as a function, so that node's tests (and fast-check) can drive them.
 // None of them throws on any input: a corrupted record once stopped the page from starting.
+import { isLanguage, LANGUAGES } from './languages.js';
 
 /**
  * @typedef {{ done?: boolean, prediction?: string | null, observation?: string, started_at?: number,
@@ -135,7 +136,7 @@ export function linkSettings(search, base) {
 const LINK_SCREENS = /** @type {const} */ ({ intro: 'intro', lab: 'winch', arm: 'arm' });
 
 /**
- * @typedef {{ screen?: 'intro' | 'winch' | 'arm', lesson?: string, present?: boolean }} LinkPage
+ * @typedef {{ screen?: 'intro' | 'winch' | 'arm', lesson?: string, present?: boolean, lang?: string }} LinkPage
  */
 
 /**
@@ -164,6 +165,9 @@ export function splitLink(search) {
       else errors.push(`present must be 1 or 0, got ${shown(v)}`);
     } else if (k === 'lesson') {
       page.lesson = v;
+    } else if (k === 'lang') {
+      if (isLanguage(v)) page.lang = v;
+      else errors.push(`lang must be one of ${Object.keys(LANGUAGES).join(', ')}, got ${shown(v)}`);
     } else rest.append(k, v);
   }
   const settings = rest.toString();
@@ -174,13 +178,14 @@ export function splitLink(search) {
  * The link for a class: the screen, the open lesson, present mode and the settings; a preset
  * the settings have not left is named alone (`preset=fig7d`), the short form a teacher can
  * read.
- * @param {{ base: string, screen: string, lesson: string | null, present: boolean, settings: SettingsObject }} at
+ * @param {{ base: string, screen: string, lesson: string | null, present: boolean, lang?: string, settings: SettingsObject }} at
  */
-export function classLink({ base, screen, lesson, present, settings }) {
+export function classLink({ base, screen, lesson, present, lang, settings }) {
   const q = new URLSearchParams();
   q.set('screen', screen === 'winch' ? 'lab' : screen);
   if (lesson) q.set('lesson', lesson);
   if (present) q.set('present', '1');
+  if (lang && lang !== 'en') q.set('lang', lang);
   if (typeof settings.preset === 'string' && settings.preset !== 'custom') q.set('preset', settings.preset);
   else for (const [k, v] of Object.entries(settings)) q.set(k, String(v));
   return `${base}?${q}`;

@@ -224,7 +224,7 @@ fn paper_hunting(s: &mut Settings) {
 }
 
 /// The lessons, in teaching order.
-pub const LESSONS: [Lesson; 13] = [
+pub static LESSONS: [Lesson; 13] = [
     Lesson {
         id: "feel-the-hand",
         title: "How can the motor feel your hand?",

@@ -248,7 +248,7 @@ pub struct ArmPreset {
 
 /// The Arm screen's scenarios, in the menu's order: a typed registry, as the winch's presets
 /// are (nothing dispatches on an id).
-pub const ARM_PRESETS: [ArmPreset; 4] = [
+pub static ARM_PRESETS: [ArmPreset; 4] = [
     ArmPreset {
         id: "guiding",
         law: "gravity",

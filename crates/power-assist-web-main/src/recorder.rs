@@ -14,6 +14,12 @@ impl Lab {
         }
         out
     }
+
+    /// Whether the recorded run holds a force on the weight (a hand's or a hung weight's): a
+    /// run a reload would lose, so the page asks before it reloads in another language.
+    pub fn recorded_force(&self) -> bool {
+        self.recording.iter().any(|s| s.manual_torque_nm != 0.0)
+    }
 }
 
 impl Lab {

@@ -25,7 +25,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use crate::{build_web, install, root, run};
+use crate::{build_web, catalog, install, root, run};
 
 /// The first load's transfer budget: index.html, the stylesheet, both scripts, the page
 /// module's wasm and the service worker, gzip-compressed, at most 250 KB (1 KB = 1000 bytes).
@@ -285,6 +285,8 @@ pub struct Report {
     pub served: Vec<Sized>,
     /// The on-demand module's files, loaded when the Arm screen or the Estimators panel opens.
     pub extra: Vec<Sized>,
+    /// Each language's catalog, loaded with the page in that language only.
+    pub catalogs: Vec<Sized>,
     /// The single-file page.
     pub single: Sized,
 }
@@ -313,6 +315,16 @@ pub fn size_table(r: &Report) -> String {
             total(|f| f.gzip),
             total(|f| f.brotli),
             &format!("  (budget {BUDGET_GZIP_BYTES} gzip)"),
+        );
+    }
+    let first: u64 = r.served.iter().map(|f| f.gzip).sum();
+    for f in &r.catalogs {
+        row(
+            &f.name,
+            f.raw,
+            f.gzip,
+            f.brotli,
+            &format!("  (first load in its language: {} gzip)", first + f.gzip),
         );
     }
     let f = &r.single;
@@ -350,6 +362,8 @@ struct Assets {
     html: String,
     /// index.html as served, naming the hashed files.
     served_html: String,
+    /// Each language: its code, its catalog as compact JSON and its file's name.
+    catalogs: Vec<(String, String, String)>,
 }
 
 /// Reads `web/` and `web/pkg/` and hashes them in chain order: the wasm (with the label in
@@ -367,6 +381,18 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
     let css = without_indentation(&read_text(&web.join("style.css"))?).into_bytes();
     let css_name = hashed_name("style", "css", &css);
 
+    let catalogs: Vec<(String, String, String)> = catalog::all(web)?
+        .into_iter()
+        .map(|(lang, c)| {
+            let json = catalog::to_json(&c);
+            let name = hashed_name(&format!("catalog-{lang}"), "json", json.as_bytes());
+            (lang, json, name)
+        })
+        .collect();
+    let catalog_names: Vec<String> = catalogs
+        .iter()
+        .map(|(lang, _, name)| format!("{lang}={name}"))
+        .collect();
     let (html, served_html) = pages(
         &read_text(&web.join("index.html"))?,
         label,
@@ -377,6 +403,7 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
             &app_name,
             &extra_glue_name,
             &extra_wasm_name,
+            &catalog_names.join(" "),
         ],
     )?;
 
@@ -394,6 +421,7 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
         css_name,
         html,
         served_html,
+        catalogs,
     })
 }
 
@@ -489,14 +517,14 @@ fn pages(
     html_src: &str,
     label: &str,
     date: &str,
-    [wasm_name, css_name, app_name, extra_glue, extra_wasm]: [&str; 5],
+    [wasm_name, css_name, app_name, extra_glue, extra_wasm, catalogs]: [&str; 6],
 ) -> Result<(String, String), String> {
     let build_meta = format!(
-        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\" data-extra-glue=\"{extra_glue}\" data-extra-wasm=\"{extra_wasm}\">"
+        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\" data-extra-glue=\"{extra_glue}\" data-extra-wasm=\"{extra_wasm}\" data-catalogs=\"{catalogs}\">"
     );
     let html = replace_once(
         html_src,
-        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_main_bg.wasm\" data-extra-glue=\"pkg-on-demand/power_assist_web_on_demand.js\" data-extra-wasm=\"pkg-on-demand/power_assist_web_on_demand_bg.wasm\">",
+        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_main_bg.wasm\" data-extra-glue=\"pkg-on-demand/power_assist_web_on_demand.js\" data-extra-wasm=\"pkg-on-demand/power_assist_web_on_demand_bg.wasm\" data-catalogs=\"\">",
         &build_meta,
         "web/index.html",
     )?;
@@ -542,6 +570,8 @@ fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
     ];
     let list = assets
         .iter()
+        .copied()
+        .chain(a.catalogs.iter().map(|(_, _, name)| name.as_str()))
         .map(|a| format!("'{a}'"))
         .collect::<Vec<_>>()
         .join(", ");
@@ -618,10 +648,17 @@ fn single_file(a: &Assets) -> Result<String, String> {
         )?,
         "<script type=\"module\" src=\"main.js\"></script>",
         &format!(
-            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"extra-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"extra-glue-inline\">{}</script>\n<script type=\"module\">{module}</script>",
+            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"extra-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"extra-glue-inline\">{}</script>\n{}<script type=\"module\">{module}</script>",
             base64(wasm),
             base64(&a.extra_wasm),
-            a.extra_glue
+            a.extra_glue,
+            a.catalogs
+                .iter()
+                .map(|(lang, json, _)| format!(
+                    "<script type=\"application/json\" id=\"catalog-{lang}-inline\">{}</script>\n",
+                    json.replace("</", "<\\/")
+                ))
+                .collect::<String>()
         ),
         "web/index.html",
     )?;
@@ -647,43 +684,65 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     let a = assets(&web, &label, &date)?;
     let sw = service_worker(&web, &a)?;
     let single = single_file(&a)?;
-    const SINGLE: &str = "power-assist-lab.html";
-    // The first load's files in the size table's order, then the on-demand module's.
-    let served: [(&str, &[u8]); 5] = [
+    // The first load's files in the size table's order, then the on-demand module's, then
+    // each language's catalog.
+    let served: Vec<(&str, &[u8])> = vec![
         ("index.html", a.served_html.as_bytes()),
         ("sw.js", sw.as_bytes()),
         (&a.css_name, &a.css),
         (&a.app_name, a.app.as_bytes()),
         (&a.wasm_name, &a.wasm),
     ];
-    let extra: [(&str, &[u8]); 2] = [
+    let extra: Vec<(&str, &[u8])> = vec![
         (&a.extra_glue_name, a.extra_glue.as_bytes()),
         (&a.extra_wasm_name, &a.extra_wasm),
     ];
-    for (name, bytes) in served.iter().chain(&extra) {
-        write(&out.join(name), bytes)?;
-    }
-    write(&out.join(SINGLE), single.as_bytes())?;
-    let names = |files: &[(&str, &[u8])]| files.iter().map(|(n, _)| n.to_string()).collect();
-    let (served_names, extra_names): (Vec<String>, Vec<String>) = (names(&served), names(&extra));
-    compress(
-        out,
-        &[&served_names[..], &extra_names[..], &[SINGLE.to_string()]].concat(),
-    )?;
-    let sized_all = |names: &[String]| {
-        names
-            .iter()
-            .map(|f| sized(out, f))
-            .collect::<Result<Vec<_>, _>>()
-    };
+    let catalogs: Vec<(&str, &[u8])> = a
+        .catalogs
+        .iter()
+        .map(|(_, json, name)| (name.as_str(), json.as_bytes()))
+        .collect();
+    let single_file: Vec<(&str, &[u8])> = vec![(SINGLE, single.as_bytes())];
+    let [served, extra, catalogs, single] =
+        written(out, [&served, &extra, &catalogs, &single_file])?;
     let report = Report {
         label,
-        served: sized_all(&served_names)?,
-        extra: sized_all(&extra_names)?,
-        single: sized(out, SINGLE)?,
+        served,
+        extra,
+        catalogs,
+        single: single.into_iter().next().ok_or("dist: no single file")?,
     };
     within_budget(&report, BUDGET_GZIP_BYTES)?;
     Ok(report)
+}
+
+/// The single-file page's name.
+const SINGLE: &str = "power-assist-lab.html";
+
+/// Writes each group's files into `out` with their compressed copies, and gives their sizes.
+fn written<const N: usize>(
+    out: &Path,
+    groups: [&[(&str, &[u8])]; N],
+) -> Result<[Vec<Sized>; N], String> {
+    for (name, bytes) in groups.iter().flat_map(|g| g.iter()) {
+        write(&out.join(name), bytes)?;
+    }
+    let names: Vec<String> = groups
+        .iter()
+        .flat_map(|g| g.iter().map(|(n, _)| (*n).to_string()))
+        .collect();
+    compress(out, &names)?;
+    let mut sizes = Vec::with_capacity(N);
+    for g in groups {
+        sizes.push(
+            g.iter()
+                .map(|(n, _)| sized(out, n))
+                .collect::<Result<Vec<_>, _>>()?,
+        );
+    }
+    sizes
+        .try_into()
+        .map_err(|_| "dist: the groups' sizes".to_string())
 }
 
 /// An error with the sizes per file when the first load's or the on-demand module's gzip
@@ -694,6 +753,17 @@ pub fn within_budget(r: &Report, budget: u64) -> Result<(), String> {
         if gzip > budget {
             return Err(format!(
                 "dist: the {what} is {gzip} bytes gzip, over the budget of {budget}:\n{}",
+                size_table(r)
+            ));
+        }
+    }
+    let first: u64 = r.served.iter().map(|f| f.gzip).sum();
+    for f in &r.catalogs {
+        if first + f.gzip > budget {
+            return Err(format!(
+                "dist: the first load with {} is {} bytes gzip, over the budget of {budget}:\n{}",
+                f.name,
+                first + f.gzip,
                 size_table(r)
             ));
         }
@@ -745,9 +815,16 @@ mod tests {
             label: "0.1.0+test".into(),
             served: vec![f("index.html", 4_000), f("app.wasm", 200_000)],
             extra: vec![f("extra.js", 1_000), f("extra.wasm", extra)],
+            catalogs: vec![f("catalog-ja.json", 20_000)],
             single: f("one.html", 300_000),
         };
-        assert!(within_budget(&report(100_000), 204_000).is_ok());
+        assert!(within_budget(&report(100_000), 224_000).is_ok());
+        // A language's first load is the page's and its catalog.
+        let e = within_budget(&report(100_000), 223_999).unwrap_err();
+        assert!(
+            e.contains("first load with catalog-ja.json is 224000 bytes gzip"),
+            "{e}"
+        );
         let e = within_budget(&report(100_000), 203_999).unwrap_err();
         assert!(
             e.contains("first load is 204000 bytes gzip, over the budget of 203999"),

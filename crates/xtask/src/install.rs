@@ -52,17 +52,25 @@ pub fn web_tools() -> Result<(), String> {
     )
 }
 
-/// Starts `apt-get install chromium` in the background if Chromium is missing, so that it
-/// overlaps the compiles. `None` when nothing needs installing.
+/// A Japanese font for the browser tests (the page in Japanese uses the system's fonts; a
+/// fresh Debian has none, and Chromium would draw boxes). IPA Gothic, Debian's
+/// `fonts-ipafont-gothic`, 3.5 MB.
+const JAPANESE_FONT: &str = "/usr/share/fonts/opentype/ipafont-gothic/ipag.ttf";
+
+/// Starts `apt-get install chromium fonts-ipafont-gothic` in the background if Chromium or the
+/// Japanese font is missing, so that it overlaps the compiles. `None` when nothing needs
+/// installing.
 pub fn chromium_in_background() -> Option<Child> {
-    if Path::new("/usr/bin/chromium").exists() {
+    if Path::new("/usr/bin/chromium").exists() && Path::new(JAPANESE_FONT).exists() {
         return None;
     }
-    eprintln!("$ apt-get update && apt-get install -y chromium (in the background)");
+    eprintln!(
+        "$ apt-get update && apt-get install -y chromium fonts-ipafont-gothic (in the background)"
+    );
     Command::new("sh")
         .args([
             "-c",
-            "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver",
+            "apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver fonts-ipafont-gothic",
         ])
         .stdout(Stdio::null())
         .spawn()

@@ -15,6 +15,7 @@
 //! Every install step is idempotent: a tool already present at the pinned version is used.
 
 mod bench;
+mod catalog;
 mod dist;
 mod install;
 mod serve;

@@ -137,6 +137,21 @@ test('a teacher\'s link sets the screen, the lesson and present mode, and leaves
   assert.equal(splitLink('?colour=red').settings, '?colour=red');
 });
 
+// The page's language (issue 25) is a page key too: a code the picker offers, or named.
+test('a link\'s language is one the page offers, and any other is named and left out', () => {
+  assert.deepEqual(splitLink('?lang=ja&screen=lab&alpha=0.5').page, { lang: 'ja', screen: 'winch' });
+  assert.equal(splitLink('?lang=ja&alpha=0.5').settings, '?alpha=0.5');
+  const bad = splitLink('?lang=fr&beta=1');
+  assert.deepEqual(bad.page, {});
+  assert.deepEqual(bad.errors, ['lang must be one of en, ja, got "fr"']);
+  assert.equal(bad.settings, '?beta=1');
+  const base = 'https://example.org/lab/';
+  assert.equal(classLink({ base, screen: 'winch', lesson: null, present: false, lang: 'ja', settings: { preset: 'fig7d' } }),
+    `${base}?screen=lab&lang=ja&preset=fig7d`);
+  assert.equal(classLink({ base, screen: 'winch', lesson: null, present: false, lang: 'en', settings: { preset: 'fig7d' } }),
+    `${base}?screen=lab&preset=fig7d`, 'English, the default, is not written');
+});
+
 test('any link splits without throwing, and what it keeps for the page is valid', () => {
   fc.assert(fc.property(fc.array(fc.tuple(fc.constantFrom('screen', 'present', 'lesson', 'alpha', 'x'), fc.string()), { maxLength: 6 }), (pairs) => {
     const q = new URLSearchParams(pairs).toString();

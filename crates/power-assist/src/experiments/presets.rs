@@ -119,7 +119,7 @@ const A85: f64 = paper::FIG9_ALPHA_OVERSHOOT;
 const A92: f64 = paper::FIG9_ALPHA_HUNTING;
 
 /// Every preset, in the paper's order.
-pub const PRESETS: [Preset; 14] = [
+pub static PRESETS: [Preset; 14] = [
     entry(
         "gravity-only",
         "gravity only (Sec. 4.2)",

@@ -37,7 +37,7 @@ pub enum ArenaScenario {
 }
 
 /// Every scenario, in table order.
-pub const ARENA_SCENARIOS: [ArenaScenario; 4] = [
+pub static ARENA_SCENARIOS: [ArenaScenario; 4] = [
     ArenaScenario::Fig7aStep,
     ArenaScenario::Drag,
     ArenaScenario::BelowStatic,

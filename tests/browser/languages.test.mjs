@@ -1,0 +1,143 @@
+// The page in Japanese as well as English (issue 25): `?lang=ja` fills every text of the page
+// from the Japanese catalog, `<html lang>` follows, the picker switches and remembers, and the
+// page stays axe-clean and without sideways scroll at a projector's and a phone's size.
+// (What is still English in the page's scripts and the model's texts is the issue's next part.)
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { startServer, launch, injectAxe } from './harness.mjs';
+
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+const catalog = (lang) => JSON.parse(readFileSync(path.join(ROOT, `web/i18n/${lang}.json`), 'utf8'));
+const PROJECTOR = { width: 1280, height: 720 };
+const PHONE = { width: 390, height: 844 };
+
+let server;
+let browser;
+before(async () => { server = await startServer(); browser = await launch(); });
+after(async () => { await browser?.close(); server?.stop(); });
+
+/** The page at `url`, ready. */
+async function open(url, viewport = PROJECTOR, touch = false) {
+  const context = await browser.newContext({ viewport, hasTouch: touch, isMobile: touch });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready=true]');
+  return { context, page, errors };
+}
+
+/** Each marked element's text (or markup, or attribute) against the catalog's message: the keys whose differ. */
+function unlike(page, messages) {
+  return page.evaluate((m) => {
+    const norm = (s) => s.replace(/\s+/g, ' ').trim();
+    const scratch = document.createElement('div');
+    const asHtml = (s) => { scratch.innerHTML = s; return norm(scratch.innerHTML); };
+    const bad = [];
+    for (const e of document.querySelectorAll('[data-i18n]')) {
+      const k = e.getAttribute('data-i18n');
+      // A few marked texts are the page's first words, which its scripts then replace with live ones.
+      if (!e.closest('[aria-live], #build-label, #summary-count, #hand-who') && norm(e.textContent) !== norm(m[k])) bad.push(k);
+    }
+    for (const e of document.querySelectorAll('[data-i18n-html]')) {
+      const k = e.getAttribute('data-i18n-html');
+      if (!e.matches('[aria-live]') && !e.querySelector('#summary-count, [data-intro-value], [data-swing], #estimators-true') && norm(e.innerHTML) !== asHtml(m[k])) bad.push(k);
+    }
+    for (const a of ['title', 'aria-label', 'placeholder', 'alt', 'data-match']) {
+      for (const e of document.querySelectorAll(`[data-i18n-${a}]`)) {
+        const k = e.getAttribute(`data-i18n-${a}`);
+        // The live plots' labels are rewritten each frame with what they show.
+        if (!(a === 'aria-label' && e.matches('canvas[id$="-plot"]')) && e.getAttribute(a) !== m[k]) bad.push(`${k} (${a})`);
+      }
+    }
+    return bad;
+  }, messages);
+}
+
+for (const [size, viewport, touch] of [['1280×720', PROJECTOR, false], ['390×844 touch', PHONE, true]]) {
+  test(`?lang=ja shows the page's own texts in Japanese at ${size}, axe-clean, no sideways scroll`, async () => {
+    const { context, page, errors } = await open(`${server.url}?lang=ja&screen=lab`, viewport, touch);
+    assert.equal(await page.getAttribute('html', 'lang'), 'ja');
+    assert.equal(await page.inputValue('#language'), 'ja');
+    assert.deepEqual(await unlike(page, catalog('ja')), []);
+    assert.equal(await page.textContent('#tab-winch'), '実験室');
+    assert.match(await page.getAttribute('#scene', 'aria-label'), /ウインチ/);
+    await injectAxe(page);
+    for (const screen of ['intro', 'winch', 'arm']) {
+      await page.click(`#tab-${screen}`);
+      const v = await page.evaluate(async () => (await window.axe.run(document)).violations.map((x) => `${x.id}: ${x.help}`));
+      assert.deepEqual(v, [], `axe on ${screen} in Japanese at ${size}`);
+      const wide = await page.evaluate(() => document.scrollingElement.scrollWidth - window.innerWidth);
+      assert.ok(wide <= 0, `${screen} in Japanese at ${size} scrolls sideways by ${wide} px`);
+    }
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+}
+
+test('English is the default: without a link or a choice the page is in English, from the English catalog', async () => {
+  const { context, page, errors } = await open(`${server.url}?screen=lab`);
+  assert.equal(await page.getAttribute('html', 'lang'), 'en');
+  assert.equal(await page.inputValue('#language'), 'en');
+  assert.deepEqual(await unlike(page, catalog('en')), []);
+  assert.equal(await page.textContent('#tab-winch'), 'Lab');
+  assert.doesNotMatch(page.url(), /lang=/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the picker reloads the page in the chosen language, the address and storage remember it, and English comes back', async () => {
+  const { context, page, errors } = await open(`${server.url}?screen=lab&alpha=0.4&preset=custom`);
+  await Promise.all([page.waitForNavigation(), page.selectOption('#language', 'ja')]);
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.getAttribute('html', 'lang'), 'ja');
+  assert.match(page.url(), /lang=ja/);
+  assert.equal(JSON.parse(await page.evaluate(() => window.__lab.settings_json())).alpha, 0.4, 'the settings are kept');
+  // A later visit without the link's key: the choice is remembered.
+  await page.goto(`${server.url}?screen=lab`);
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.getAttribute('html', 'lang'), 'ja');
+  await Promise.all([page.waitForNavigation(), page.selectOption('#language', 'en')]);
+  await page.waitForSelector('body[data-ready=true]');
+  assert.equal(await page.getAttribute('html', 'lang'), 'en');
+  assert.doesNotMatch(page.url(), /lang=/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a run with a force on the weight is not lost to a language change without asking', async () => {
+  const { context, page, errors } = await open(`${server.url}?screen=lab`);
+  await page.click('#pause');
+  await page.evaluate(() => { window.__lab.push_key(1); window.__lab.advance(0.5); });
+  let asked = '';
+  page.once('dialog', (d) => { asked = d.message(); d.dismiss(); });
+  await page.selectOption('#language', 'ja');
+  await page.waitForTimeout(300);
+  assert.match(asked, /Export run \(CSV\)/);
+  assert.equal(await page.inputValue('#language'), 'en', 'Cancel keeps the language');
+  assert.equal(await page.getAttribute('html', 'lang'), 'en');
+  assert.ok(await page.evaluate(() => window.__lab.recorded_force()), 'and the run');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('an unknown language in a link is named, and the page stays in English', async () => {
+  const { context, page, errors } = await open(`${server.url}?lang=fr&screen=lab`);
+  assert.equal(await page.getAttribute('html', 'lang'), 'en');
+  assert.match(await page.textContent('#message'), /lang must be one of en, ja, got "fr"/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the single file carries the Japanese catalog inline: ?lang=ja works from file:// with no request', async () => {
+  const file = pathToFileURL(path.join(ROOT, 'dist/power-assist-lab.html')).href;
+  const { context, page, errors } = await open(`${file}?lang=ja`);
+  assert.equal(await page.getAttribute('html', 'lang'), 'ja');
+  assert.equal(await page.textContent('#tab-winch'), '実験室');
+  assert.deepEqual(await unlike(page, catalog('ja')), []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
