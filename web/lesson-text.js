@@ -87,7 +87,8 @@ export function wireProgress(lessons, progress) {
   });
   $('download-progress').addEventListener('click', () => {
     const f = now();
-    const who = f.name.replace(/[^\p{L}\p{N}]+/gu, '-').replace(/^-|-$/g, '') || 'my';
+    // Without a name, the time it was saved (sixty files named "my" would overwrite each other).
+    const who = f.name.replace(/[^\p{L}\p{N}]+/gu, '-').replace(/^-|-$/g, '') || `unnamed-${f.saved.slice(0, 16).replace(/[:T]/g, '-')}`;
     download(`power-assist-progress-${who}.json`, 'application/json', JSON.stringify(f, null, 1));
   });
   $('print-summary').addEventListener('click', () => {

@@ -280,6 +280,9 @@ export function resumeLesson() {
   // with one that is not a choice) opens at the prediction ("You predicted: undefined" once).
   if (!open.started || !l.choices.includes(progress()[l.id]?.prediction ?? '')) return;
   const resume = () => {
+    // The Arm's module arrives after a link's own lesson may have opened (main.js opens it
+    // right after this): the stored lesson then stays closed instead of taking its place.
+    if (current?.lesson !== l) return;
     try { handle(l)?.resume_lesson(l.id); } catch (e) { showMessage(`Lesson refused: ${e instanceof Error ? e.message : e}`); return; }
     showStarted(l, progress()[l.id]?.prediction);
   };

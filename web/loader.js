@@ -4,6 +4,7 @@
 // when one of them first shows. A module of another build than the page is refused.
 import init, { Lab } from './pkg/power_assist_web_main.js';
 import { $ } from './lib/dom.js';
+import { t } from './lib/messages.js';
 import { app, wake } from './state.js';
 
 // Which build this page is: `cargo xtask dist` writes the label (version from Cargo.toml and the
@@ -38,19 +39,20 @@ async function compileWasm(inlineId, path) {
     try { module = await WebAssembly.compileStreaming(fetch(url)); } catch (_) {
       // A host that serves .wasm without application/wasm: compile from the bytes instead.
       const r = await fetch(url);
-      if (!r.ok) throw new Error(`the model ${url.pathname} could not be loaded (${r.status})`);
+      if (!r.ok) throw new Error(t('loader.model-missing', { path: url.pathname, status: r.status }));
       module = await WebAssembly.compile(await r.arrayBuffer());
     }
   }
   const section = WebAssembly.Module.customSections(module, 'power-assist-build')[0];
   const built = section ? new TextDecoder().decode(section) : 'dev';
   if (built !== BUILD.label) {
-    throw new Error(`this page (build ${BUILD.label}) and its model (build ${built}) come from different builds. Reload the page; if this stays, clear the site's data`);
+    throw new Error(t('loader.other-build', { page: BUILD.label, model: built }));
   }
   return module;
 }
 
-const NO_WASM = 'This browser runs no WebAssembly, which the lab needs: it may be turned off by a security policy (in Chrome and Edge, "JavaScript optimisation" off or a JIT-less policy does it). Ask your school to allow WebAssembly for this page, or open it in another browser or on another device.';
+/** The message of a browser without WebAssembly. */
+const noWasm = () => t('loader.no-wasm');
 
 /** A page that cannot run keeps no live-looking controls (Reset all stays: the way out). */
 function disableControls() {
@@ -66,17 +68,17 @@ export async function loadModel() {
   try {
     // A browser with WebAssembly turned off (a hardened school policy disables the JIT, and
     // WebAssembly with it) is told what to do, in plain words.
-    if (typeof WebAssembly === 'undefined') throw new Error(NO_WASM);
+    if (typeof WebAssembly === 'undefined') throw new Error(noWasm());
     module = await compileWasm('wasm-inline', buildMeta.dataset.wasm ?? '');
   } catch (e) {
-    $('panic').textContent = e instanceof Error && e.message === NO_WASM ? NO_WASM : `The page cannot run: ${e instanceof Error ? e.message : e}.`;
+    $('panic').textContent = e instanceof Error && e.message === noWasm() ? noWasm() : t('loader.cannot-run', { reason: e instanceof Error ? e.message : String(e) });
     $('panic').hidden = false;
     disableControls();
     throw e;
   }
   await init({ module_or_path: module });
-  $('build-label').textContent = BUILD.label === 'dev' ? 'Power Assist Lab, unbuilt sources'
-    : `Power Assist Lab ${BUILD.label}${BUILD.date ? `, ${BUILD.date}` : ''}`;
+  $('build-label').textContent = BUILD.label === 'dev' ? t('page.build-label')
+    : BUILD.date ? t('loader.build-dated', { label: BUILD.label, date: BUILD.date }) : t('loader.build', { label: BUILD.label });
 }
 
 /** @type {Promise<void> | null} */
@@ -86,11 +88,11 @@ let extraLoading = null;
  * Loads the on-demand module once (a failed load is tried again next time); `status` names the
  * element that shows the progress.
  * @param {string} status
- * @param {string} what
+ * @param {{ loading: string, failed: (reason: string) => string }} says what the status shows
  * @returns {Promise<import('./boundary.js').Extra>}
  */
-export function loadExtra(status, what) {
-  $(status).textContent = `Loading ${what}…`;
+export function loadExtra(status, says) {
+  $(status).textContent = says.loading;
   extraLoading ??= (async () => {
     const glue = document.getElementById('extra-glue-inline');
     const url = glue ? URL.createObjectURL(new Blob([glue.textContent ?? ''], { type: 'text/javascript' }))
@@ -104,7 +106,7 @@ export function loadExtra(status, what) {
     $(status).textContent = '';
     return /** @type {import('./boundary.js').Extra} */ (app.extra);
   }, (e) => {
-    $(status).textContent = `${what[0].toUpperCase()}${what.slice(1)} could not be loaded: ${e.message}.`;
+    $(status).textContent = says.failed(e.message);
     throw e;
   });
 }

@@ -1,7 +1,7 @@
 // @ts-check
 // Power Assist Lab page: HTML owns the controls, the Rust crates (web/pkg, web/pkg-on-demand) own
 // the model and the drawing. This file is the boot order only; ARCHITECTURE.md maps the rest.
-import { language, languageProblem, wireLanguagePicker } from './lib/i18n.js'; // first: it fills the page's texts
+import { language, languageProblem, t, wireLanguagePicker } from './lib/i18n.js'; // first: it fills the page's texts
 import { startClock } from './clock.js';
 import { $, plainButton } from './lib/dom.js';
 import { loadLessons, openLessonById, resumeLesson, updateLesson, wireLessons } from './lessons.js';
@@ -23,17 +23,17 @@ function resetAll() {
   location.href = location.pathname; // every default, no settings in the address
 }
 $('reset-all').addEventListener('click', () => {
-  if (window.confirm('Reset every setting and forget which lessons are done?')) resetAll();
+  if (window.confirm(t('main.reset-confirm'))) resetAll();
 });
 
 /** A start that fails says so once, with the way out, instead of leaving live-looking controls. @param {unknown} e */
 function bootFailed(e) {
   const p = $('panic');
   if (typeof WebAssembly === 'undefined') return; // its message says what to do; a reset cannot help
-  const b = plainButton('Reset all and start again');
+  const b = plainButton(t('main.reset-again'));
   b.addEventListener('click', resetAll);
   // The model's own refusal (a wrong build, no WebAssembly) has already said why.
-  if (p.hidden) p.replaceChildren(`The lab could not start: ${e instanceof Error ? e.message : e}. `, b);
+  if (p.hidden) p.replaceChildren(`${t('main.could-not-start', { reason: e instanceof Error ? e.message : String(e) })} `, b);
   else p.append(' ', b);
   p.hidden = false;
 }

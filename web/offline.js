@@ -2,13 +2,14 @@
 // Offline after the first visit (served pages only: a file:// page is already on the disk):
 // the service worker (sw.js) keeps this build; a newer build is offered, never forced.
 import { $, button } from './lib/dom.js';
+import { t } from './lib/messages.js';
 import { BUILD } from './loader.js';
 import { persist } from './settings.js';
 import { showMessage } from './state.js';
 
 export function wireOffline() {
   const net = $('net-state');
-  const showNet = () => { net.textContent = navigator.onLine ? '' : 'Offline: running from the copy saved on this device.'; };
+  const showNet = () => { net.textContent = navigator.onLine ? '' : t('offline.running'); };
   window.addEventListener('online', showNet);
   window.addEventListener('offline', showNet);
   showNet();
@@ -42,5 +43,5 @@ export function wireOffline() {
     const check = () => { if (navigator.onLine && navigator.serviceWorker.controller) reg.update().catch(() => { /* offline */ }); };
     setTimeout(check, 2000);
     setInterval(check, 600_000);
-  }).catch((e) => { if (navigator.onLine) showMessage(`Offline use is not available here: ${e.message}`); });
+  }).catch((e) => { if (navigator.onLine) showMessage(t('offline.unavailable', { reason: e.message })); });
 }

@@ -3,7 +3,7 @@
 // lesson, present mode and the settings; a preset by its id alone), for a teacher to hand out.
 import { settingsOf } from './boundary.js';
 import { $, input } from './lib/dom.js';
-import { language } from './lib/i18n.js';
+import { language, t } from './lib/i18n.js';
 import { classLink } from './lib/stored.js';
 import { openLessonId } from './lessons.js';
 import { app } from './state.js';
@@ -22,8 +22,11 @@ export function shareWithClass() {
   box.value = url;
   box.hidden = false;
   box.select();
-  navigator.clipboard?.writeText(url).then(() => { $('class-url-note').textContent = 'Copied: paste it where your class will find it.'; },
-    () => { $('class-url-note').textContent = 'Select the link and copy it.'; });
+  const note = $('class-url-note');
+  // A page opened from a file makes a link to this computer's disk, which no student can open.
+  if (location.protocol === 'file:') { note.textContent = t('share.from-file'); return; }
+  navigator.clipboard?.writeText(url).then(() => { note.textContent = t('share.copied'); },
+    () => { note.textContent = t('share.copy-it'); });
 }
 
 

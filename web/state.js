@@ -3,6 +3,7 @@
 // message line, and a change event for the settings (modules listen instead of polling).
 import { $ } from './lib/dom.js';
 import { storageMessage } from './lib/format.js';
+import { listText, t } from './lib/messages.js';
 
 /** The keys of this page in localStorage (Reset all forgets every one). */
 export const KEYS = {
@@ -75,10 +76,10 @@ export function settingsChanged() { for (const f of settingsListeners) f(); }
 /** @type {Map<string, string>} */
 const unstored = new Map();
 /** What each key holds, in the student's words (null: nothing worth a message). */
-const HOLDS = {
-  [KEYS.settings]: 'your settings', [KEYS.beforeLink]: 'the settings kept aside', [KEYS.lessons]: 'your lesson progress',
-  [KEYS.openLesson]: 'the open lesson', [KEYS.visited]: null, [KEYS.name]: 'your name',
-};
+const HOLDS = () => ({
+  [KEYS.settings]: t('state.holds-settings'), [KEYS.beforeLink]: t('state.holds-kept-aside'), [KEYS.lessons]: t('state.holds-lessons'),
+  [KEYS.openLesson]: t('state.holds-open-lesson'), [KEYS.visited]: null, [KEYS.name]: t('state.holds-name'),
+});
 /** @type {Set<string>} */
 const told = new Set();
 
@@ -94,19 +95,17 @@ export function store(key, value) {
     unstored.delete(key);
   } catch (_) {
     unstored.set(key, value);
-    const what = HOLDS[key];
+    const what = /** @type {Record<string, string | null>} */ (HOLDS())[key];
     if (what && !told.has(what)) {
       told.add(what);
       const all = [...told];
-      const list = all.length > 1 ? `${all.slice(0, -1).join(', ')} and ${all[all.length - 1]}` : all[0];
       // A line of its own: the message line is cleared by the next action (a lesson's start).
       const note = $('storage-note');
-      note.textContent = `This browser would not keep ${list} on this device (its storage for this page is full or turned off): kept until the page closes. `
-        + 'Your progress is not saved: download it before you close the page (the address keeps the settings). ';
+      note.textContent = `${t('state.not-kept', { list: listText(all) })} `;
       const b = document.createElement('button');
       b.type = 'button';
       b.id = 'storage-download';
-      b.textContent = 'Download my progress';
+      b.textContent = t('state.download');
       b.addEventListener('click', () => $('download-progress').click());
       note.append(b);
     }

@@ -4,10 +4,13 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { startServer, launch, injectAxe } from './harness.mjs';
 import { labelFaults, labelsNow, recordLabels } from './labels.mjs';
 
+const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 let server;
 let browser;
 before(async () => { server = await startServer(); browser = await launch(); });
@@ -105,6 +108,55 @@ test('"Share with your class" makes the link of what the page shows, and it open
   assert.equal((await settings(again.page)).preset, 'fig7d');
   assert.match(await again.page.textContent('#lesson-panel h2'), /Inertia/);
   await again.context.close();
+  await context.close();
+});
+
+// Found by a lecturer's fresh try: from the single file the class link pointed at the
+// teacher's own disk and the page still said "Copied: paste it where your class will find it".
+test('"Share with your class" from the single file says the link works only on this computer', async () => {
+  const file = new URL(`file://${path.resolve(ROOT, 'dist/power-assist-lab.html')}`).href;
+  const context = await browser.newContext({ viewport: { width: 1280, height: 720 } });
+  const page = await context.newPage();
+  await page.goto(`${file}?screen=lab`);
+  await page.waitForSelector('body[data-ready=true]');
+  await page.click('#share-class');
+  const note = await page.textContent('#class-url-note');
+  assert.match(note, /opens only here, not on a student's device/);
+  assert.doesNotMatch(note, /Copied/);
+  await context.close();
+});
+
+// Found by a lecturer's fresh try: a started Arm lesson, stored, resumed when the Arm's module
+// arrived, after a link's own lesson had opened, and took its place (the link's lesson never
+// showed; the Arm's task strip stayed, on the Lab).
+test('a link\'s lesson opens even when an Arm lesson was left started', async () => {
+  const { context, page, errors } = await open('?lesson=arm-collision');
+  await page.check('#lesson-panel input[name=prediction][value="0"]');
+  await page.click('#lesson-start');
+  await page.waitForSelector('.lesson-dock .task');
+  await page.goto(`${server.url}?lesson=hunting`);
+  await page.waitForSelector('body[data-ready=true]');
+  // The Arm's module loads on its own time: wait until it has (and its resume has run), then look.
+  await page.waitForSelector('#arm-panel[data-loaded=true]', { state: 'attached', timeout: 30_000 });
+  await page.waitForTimeout(300);
+  assert.equal(await page.getAttribute('#tab-winch', 'aria-pressed'), 'true');
+  assert.match(await page.textContent('#lesson-panel h2'), /hunts/);
+  assert.equal(await page.$('.lesson-dock'), null, 'no task strip: the hunting lesson is at its prediction');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// Found by a lecturer's fresh try: in present mode at 1280×720 the blind spot's progress line
+// (five lines) ran under the task strip's bottom edge.
+test('in present mode at 1280×720 the task strip holds its whole progress line', async () => {
+  const { context, page, errors } = await open('?lesson=blind-spot&present=1');
+  await page.check('#lesson-panel input[name=prediction][value="0"]');
+  await page.click('#lesson-start');
+  await page.evaluate(() => { window.__lab.push_key(1); for (let i = 0; i < 6; i += 1) window.__lab.advance(0.25); });
+  await page.waitForFunction(() => /So far/.test(document.querySelector('.lesson-dock .lesson-status')?.textContent ?? ''));
+  const fit = await page.evaluate(() => { const d = document.querySelector('.lesson-dock'); return { scroll: d.scrollHeight, client: d.clientHeight }; });
+  assert.ok(fit.scroll <= fit.client, `the strip's content is ${fit.scroll} px in ${fit.client} px`);
+  assert.deepEqual(errors, []);
   await context.close();
 });
 

@@ -1,5 +1,6 @@
 // @ts-check
 // Numbers and messages as the page writes them. Pure: no DOM, no model (unit-tested from node).
+import { t } from './messages.js';
 
 /**
  * A slider's value in three significant digits without trailing zeros after the point
@@ -7,8 +8,8 @@
  * @param {string | number} value
  */
 export function sliderText(value) {
-  const t = Number(value).toPrecision(3);
-  const plain = t.includes('e') ? String(Number(t)) : t;
+  const p = Number(value).toPrecision(3);
+  const plain = p.includes('e') ? String(Number(p)) : p;
   return plain.includes('.') ? plain.replace(/0+$/, '').replace(/\.$/, '') : plain;
 }
 
@@ -30,8 +31,8 @@ export function newtons(f) {
  */
 export function fixed(x, decimals) {
   if (!Number.isFinite(x)) return '—';
-  const t = x.toFixed(decimals);
-  return /^-[0.]+$/.test(t) ? t.slice(1) : t;
+  const p = x.toFixed(decimals);
+  return /^-[0.]+$/.test(p) ? p.slice(1) : p;
 }
 
 /**
@@ -42,15 +43,15 @@ export function fixed(x, decimals) {
 export function fmt(x, digits = 3) {
   if (!Number.isFinite(x)) return '—';
   if (Math.abs(x) < 5e-4) return '0';
-  const t = x.toPrecision(digits);
-  return t.includes('e') ? String(Number(t)) : t;
+  const p = x.toPrecision(digits);
+  return p.includes('e') ? String(Number(p)) : p;
 }
 
 /** An α the loop reaches, or that it stays stable up to 2. @param {number | null | undefined} v */
-export const fmt3 = (v) => (v === null || v === undefined ? 'no (up to 2)' : Number(v).toPrecision(3));
+export const fmt3 = (v) => (v === null || v === undefined ? t('format.stable-to-2') : Number(v).toPrecision(3));
 
 /** Seconds or N·m shown in thousandths, or "never". @param {number | null} x */
-export const milli = (x) => (x === null ? 'never' : fmt(1e3 * x, 3));
+export const milli = (x) => (x === null ? t('format.never') : fmt(1e3 * x, 3));
 
 /** A value of a table cell, or a dash. @param {number | null} v */
 export const cellNumber = (v) => (v === null ? '–' : fmt(v, 3));
@@ -64,20 +65,20 @@ export const cellNumber = (v) => (v === null ? '–' : fmt(v, 3));
 export function storageMessage(dropped) {
   const all = [...dropped].map((w) => (w.length > 120 ? `${w.slice(0, 120)}…` : w));
   if (all.length === 0) return '';
-  const named = all.length > 5 ? [...all.slice(0, 5), `and ${all.length - 5} more`] : all;
-  return `Some of what this browser saved could not be used and was left out: ${named.join('; ')}. Everything else is kept. `;
+  const named = all.length > 5 ? [...all.slice(0, 5), t('format.and-more', { n: all.length - 5 })] : all;
+  return `${t('format.storage-dropped', { list: named.join(t('format.semicolon')) })} `;
 }
 
 /** The report's caption for each state of the preset's run. */
 export const REPORT_CAPTION = {
-  /** @param {string} t */
-  running: (t) => `${t}: running the paper's protocol…`,
-  /** @param {string} t */
-  done: (t) => `${t}: complete, the table is frozen. Reset runs it again; any control makes it custom.`,
-  /** @param {string} t */
-  last: (t) => `Last completed run: ${t}. The settings are now custom.`,
-  /** @param {string} t */
-  free: (t) => (t ? `${t}: your own run, the hand force you used.` : 'Your own run: the hand force you used.'),
+  /** @param {string} title */
+  running: (title) => t('report.running', { title }),
+  /** @param {string} title */
+  done: (title) => t('report.done', { title }),
+  /** @param {string} title */
+  last: (title) => t('report.last', { title }),
+  /** @param {string} title */
+  free: (title) => (title ? t('report.free-titled', { title }) : t('report.free')),
 };
 
 /**
@@ -88,9 +89,9 @@ export const REPORT_CAPTION = {
  */
 export function reportCells(r, state) {
   const unit = r.unit === '1' ? '' : ` ${r.unit.replace('^2', '²')}`;
-  const band = r.band && r.band[1] > r.band[0] ? `${fmt(r.band[0], 3)} to ${fmt(r.band[1], 3)}` : '—';
-  const paper = r.paper === null ? '—' : `${fmt(r.paper, 3)}${unit}${r.role === 'input' ? ' (calibration)' : ''}`;
-  const live = r.live === null && state === 'running' ? 'running…' : r.live;
+  const band = r.band && r.band[1] > r.band[0] ? t('report.band', { lo: fmt(r.band[0], 3), hi: fmt(r.band[1], 3) }) : '—';
+  const paper = r.paper === null ? '—' : `${fmt(r.paper, 3)}${unit}${r.role === 'input' ? t('report.calibration') : ''}`;
+  const live = r.live === null && state === 'running' ? t('report.running-cell') : r.live;
   return [r.quantity, paper, live, band, r.theory]
     .map((v) => (typeof v === 'string' ? v : v === null ? '—' : `${fmt(v, 3)}${unit}`));
 }
@@ -157,7 +158,7 @@ export function summaryEntries(lessons, progress) {
  * @param {string} heading
  */
 export function runText(observation, heading) {
-  return /^Your run\b/.test(observation) ? observation : `${heading}: ${observation}`;
+  return observation.startsWith(t('format.your-run')) ? observation : t('format.headed', { heading, text: observation });
 }
 
 /**
@@ -169,16 +170,16 @@ export function runText(observation, heading) {
  */
 export function summaryText(entries, total, about = {}) {
   const done = entries.filter((e) => e.observation !== null).length;
-  const lines = [`Power Assist Lab: my results (${done} of ${total} lessons done)`];
+  const lines = [t('summary.heading', { done, total })];
   // Who, when and which build: a record handed in says whose it is and what produced it.
-  if (about.name) lines.push(`Name: ${about.name}`);
-  if (about.saved) lines.push(`Saved: ${about.saved}`);
-  if (about.build) lines.push(`Build: ${about.build}`);
+  if (about.name) lines.push(t('summary.name', { name: about.name }));
+  if (about.saved) lines.push(t('summary.saved', { saved: about.saved }));
+  if (about.build) lines.push(t('summary.build', { build: about.build }));
   lines.push('');
   for (const e of entries) {
-    lines.push(e.title, `  I predicted: ${e.prediction ?? '(nothing)'}`);
-    if (e.observation === null) lines.push('  not done yet');
-    else lines.push(`  ${runText(e.observation, 'My run')}`, `  The answer: ${e.answer}${e.prediction === e.answer ? ' (as I predicted)' : ''}`);
+    lines.push(e.title, `  ${t('summary.predicted', { prediction: e.prediction ?? t('summary.nothing') })}`);
+    if (e.observation === null) lines.push(`  ${t('summary.not-done')}`);
+    else lines.push(`  ${runText(e.observation, t('summary.my-run'))}`, `  ${t('summary.answer', { answer: e.answer })}${e.prediction === e.answer ? t('summary.as-predicted') : ''}`);
     lines.push('');
   }
   return lines.join('\n');

@@ -7,28 +7,16 @@
 // language.
 import { KEYS, store, stored } from '../state.js';
 import { isLanguage, LANGUAGES } from './languages.js';
+import { currentCatalog, setCatalog, t } from './messages.js';
 
-/** @typedef {Record<string, string>} Catalog */
+export { t };
 
-/** @type {Catalog} */
-let catalog = {};
+/** @typedef {import('./messages.js').Catalog} Catalog */
 /** The language shown. */
 export let language = 'en';
 
-/**
- * A message, its `{name}` placeholders filled from `args`. A key no catalog has shows as
- * itself (the tests look for one on every screen).
- * @param {string} key
- * @param {Record<string, string | number>} [args]
- */
-export function t(key, args) {
-  const message = catalog[key] ?? key;
-  if (!args) return message;
-  return message.replace(/\{(\w+)\}/g, (whole, name) => (Object.hasOwn(args, name) ? String(args[name]) : whole));
-}
-
 /** The catalog in force, as JSON (for the wasm modules, which format their own texts). */
-export function catalogJson() { return JSON.stringify(catalog); }
+export function catalogJson() { return JSON.stringify(currentCatalog()); }
 
 /** What a marked attribute fills: `data-i18n-aria-label` fills `aria-label`. */
 const ATTRIBUTES = ['title', 'aria-label', 'placeholder', 'alt', 'data-match'];
@@ -76,7 +64,7 @@ function askedLanguage() {
 
 /** Shows the page in `lang`: its catalog loaded, the page's texts filled, `<html lang>` set. @param {string} lang */
 export async function useLanguage(lang) {
-  catalog = await fetchCatalog(lang);
+  setCatalog(await fetchCatalog(lang));
   language = lang;
   document.documentElement.lang = lang;
   translatePage(document);

@@ -49,7 +49,8 @@ export function progressFile(lessons, progress, about) {
       title: l.title,
       done: r.done === true,
       prediction: r.prediction ?? null,
-      answer: l.choices[l.answer] ?? '',
+      // The answer of a lesson not done stays out: the file would be the answer key.
+      answer: r.done === true ? l.choices[l.answer] ?? '' : '',
       observation: r.done ? r.observation ?? null : null,
       value: r.done ? r.value ?? null : null,
       baseline: r.done ? r.baseline ?? null : null,

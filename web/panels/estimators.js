@@ -7,6 +7,7 @@ import { decode, settingsOf } from '../boundary.js';
 import { $, button, canvas, cell, input, pixelRatio, select, sizeCanvas, typeset } from '../lib/dom.js';
 import { cellNumber, fmt, milli } from '../lib/format.js';
 import { loadExtra } from '../loader.js';
+import { t } from '../lib/messages.js';
 import { showSettings } from '../settings.js';
 import { app, showMessage, wake } from '../state.js';
 
@@ -28,7 +29,7 @@ const ARENA_COLUMNS = [
 ];
 
 function loadArena() {
-  loadExtra('arena-status', 'the estimators').then((extra) => {
+  loadExtra('arena-status', { loading: t('loader.loading-estimators'), failed: (reason) => t('loader.failed-estimators', { reason }) }).then((extra) => {
     if (!arena) {
       followed = app.lab.settings_revision();
       arena = new extra.Arena(app.lab.settings_json());
@@ -71,23 +72,23 @@ export function renderEstimators(draw) {
   $('estimators-true').textContent = cellNumber(live.true_now_n);
 }
 
-/** @param {import('../boundary.js').ArenaTable} t */
-function showArenaTable(t) {
-  const cols = ARENA_COLUMNS.filter((c) => c[3] === null || t.applies[c[3]]);
+/** @param {import('../boundary.js').ArenaTable} tab */
+function showArenaTable(tab) {
+  const cols = ARENA_COLUMNS.filter((c) => c[3] === null || tab.applies[c[3]]);
   const head = document.createElement('tr');
   head.append(...['estimator', ...cols.map((c) => c[1])].map((h) => cell('th', h, 'col')));
   const table = /** @type {HTMLTableElement} */ ($('arena-table'));
   table.tHead?.replaceChildren(head);
-  table.tBodies[0].replaceChildren(...t.rows.map((r) => {
+  table.tBodies[0].replaceChildren(...tab.rows.map((r) => {
     const tr = document.createElement('tr');
     tr.dataset.id = r.id;
     tr.append(cell('th', r.name, 'row'), ...cols.map(([key, , show]) => cell('td', show(r[key]))));
     return tr;
   }));
-  $('arena-caption').textContent = t.applies.detection
-    ? `${t.title}: detection at ${t.threshold_nm} N·m (a crossing before contact would be a false alarm).`
-    : `${t.title}, with your estimator settings and sensors.`;
-  if (t.observation) app.lab.note_detectors(t.observation);
+  $('arena-caption').textContent = tab.applies.detection
+    ? `${tab.title}: detection at ${tab.threshold_nm} N·m (a crossing before contact would be a false alarm).`
+    : `${tab.title}, with your estimator settings and sensors.`;
+  if (tab.observation) app.lab.note_detectors(tab.observation);
 }
 
 /**

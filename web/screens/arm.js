@@ -5,6 +5,7 @@ import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
 import { $, canvas, input, markPoints, pixelRatio, select, setCue, showOutputs, sizeCanvas } from '../lib/dom.js';
 import { fmt, sliderText } from '../lib/format.js';
+import { t } from '../lib/messages.js';
 import { loadExtra } from '../loader.js';
 import { app, showMessage, wake } from '../state.js';
 
@@ -57,7 +58,7 @@ let armCues = [];
 
 /** The Arm screen's model, created when the screen first opens. */
 export function ensureArm() {
-  return loadExtra('arm-status', 'the arm').then((extra) => {
+  return loadExtra('arm-status', { loading: t('loader.loading-arm'), failed: (reason) => t('loader.failed-arm', { reason }) }).then((extra) => {
     if (app.armLab) return;
     app.armLab = new extra.ArmLab();
     armCues = extra.ArmLab.cue_texts();

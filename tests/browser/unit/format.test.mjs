@@ -1,5 +1,6 @@
 // Unit tests of the page's pure formatting module (web/lib/format.js), in node: no browser.
 import assert from 'node:assert/strict';
+import './english.mjs'; // the page's English messages, as the page sets them
 import test from 'node:test';
 import fc from 'fast-check';
 import { SEED } from './seed.mjs';

@@ -1,5 +1,6 @@
 // Unit and property tests of the record a student hands in (web/lib/progress.js), in node.
 import assert from 'node:assert/strict';
+import './english.mjs'; // the page's English messages, as the page sets them
 import test from 'node:test';
 import fc from 'fast-check';
 import { SEED } from './seed.mjs';
@@ -21,7 +22,8 @@ test('the progress file carries the name, build, date, and per lesson the predic
   assert.deepEqual(f.lessons[0], { id: 'inertia', title: 'Inertia α', done: true, prediction: 'The same', answer: 'Twice as fast',
     observation: 'initial rate 110 rad/s²', value: 109.7, baseline: 61.0, unit: 'rad/s²', task_s: 42.4 });
   // A task not done has no result and no time, whatever was started.
-  assert.deepEqual(f.lessons[1], { id: 'hunting', title: 'Why α near 1 hunts', done: false, prediction: 'Rings', answer: 'Rings',
+  // A lesson not done keeps its answer out of the file (it would be the answer key).
+  assert.deepEqual(f.lessons[1], { id: 'hunting', title: 'Why α near 1 hunts', done: false, prediction: 'Rings', answer: '',
     observation: null, value: null, baseline: null, unit: null, task_s: null });
   // What the page writes, a teacher's page reads back unchanged.
   assert.deepEqual(readProgressFile(JSON.stringify(f, null, 1)), { file: f });

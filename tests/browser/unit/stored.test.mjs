@@ -2,6 +2,7 @@
 // a browser stored or a link carries, however broken, never throws and never yields a field
 // of the wrong type.
 import assert from 'node:assert/strict';
+import './english.mjs'; // the page's English messages, as the page sets them
 import test from 'node:test';
 import fc from 'fast-check';
 import { SEED } from './seed.mjs';

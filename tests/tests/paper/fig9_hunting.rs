@@ -407,11 +407,15 @@ fn at_beta_05_the_dac_level_the_weight_settles_on_decides_the_ringing() {
     }
 }
 
-/// The page's note on the ringing criterion (web/index.html, `#ringing-criterion`) quotes the
-/// model's own onsets for swings of 1, 2 and 3 rad/s: a change of the model shows here.
+/// The page's note on the ringing criterion (`#ringing-criterion`, its text in each language's
+/// catalog, web/i18n/*.json) quotes the model's own onsets for swings of 1, 2 and 3 rad/s: a
+/// change of the model shows here.
 #[test]
 fn the_pages_ringing_criterion_note_quotes_the_model() {
-    let html = include_str!("../../../web/index.html");
+    let catalogs = [
+        ("en", include_str!("../../../web/i18n/en.json")),
+        ("ja", include_str!("../../../web/i18n/ja.json")),
+    ];
     let sens = power_assist::report::ringing_sensitivity(2).unwrap();
     for swing in [1.0, 2.0, 3.0] {
         let alpha = sens
@@ -419,8 +423,14 @@ fn the_pages_ringing_criterion_note_quotes_the_model() {
             .find(|e| e.swing_rad_s == swing && e.reversals == ex::RINGING_MIN_REVERSALS)
             .and_then(|e| e.alpha)
             .unwrap();
-        let quoted = format!("<span data-swing=\"{swing}\">{alpha:.3}</span>");
-        assert!(html.contains(&quoted), "index.html should say {quoted}");
+        // As the JSON file writes it: the attribute's quotes escaped.
+        let quoted = format!("<span data-swing=\\\"{swing}\\\">{alpha:.3}</span>");
+        for (lang, catalog) in catalogs {
+            assert!(
+                catalog.contains(&quoted),
+                "web/i18n/{lang}.json's page.ringing-criterion should say {quoted}"
+            );
+        }
     }
 }
 
