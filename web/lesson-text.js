@@ -3,6 +3,7 @@
 // the student's predictions and results under the list, and the record a student hands in
 // (download it, print it; a teacher opens a student's file here).
 import { $, download, el, input, plainButton } from './lib/dom.js';
+import { t } from './lib/messages.js';
 import { fmt, runText, summaryEntries } from './lib/format.js';
 import { progressFile, readProgressFile, taskTime } from './lib/progress.js';
 
@@ -14,11 +15,11 @@ import { progressFile, readProgressFile, taskTime } from './lib/progress.js';
  */
 export function renderSummary(lessonList, p, done) {
   const entries = summaryEntries(lessonList, p);
-  $('summary-count').textContent = entries.length === 0 ? 'none yet' : `${done} of ${lessonList.length} done`;
+  $('summary-count').textContent = entries.length === 0 ? t('summary.none-yet') : t('summary.count', { done, n: lessonList.length });
   $('summary-list').replaceChildren(...entries.flatMap((e) => [
     el('h3', e.title),
-    el('p', `You predicted: ${e.prediction ?? '(nothing)'}`),
-    ...(e.observation === null ? [el('p', 'Not done yet.')] : [el('p', runText(e.observation, 'Your run')), el('p', `The answer: ${e.answer}`)]),
+    el('p', t('lessons.you-predicted', { prediction: e.prediction ?? t('summary.nothing') })),
+    ...(e.observation === null ? [el('p', t('summary.not-done-yet'))] : [el('p', runText(e.observation, t('format.your-run'))), el('p', t('summary.answer', { answer: e.answer }))]),
   ]));
   /** @type {HTMLButtonElement} */ ($('summary-save')).disabled = entries.length === 0;
   /** @type {HTMLButtonElement} */ ($('print-summary')).disabled = entries.length === 0;
@@ -34,7 +35,7 @@ export function wordsOf(text) {
   const words = el('div', '', 'lesson-words');
   for (const dt of document.querySelectorAll('#glossary dt[data-match]')) {
     const tokens = /** @type {HTMLElement} */ (dt).dataset.match?.split(',') ?? [];
-    if (!tokens.some((t) => text.includes(t))) continue;
+    if (!tokens.some((token) => text.includes(token))) continue;
     const dd = dt.nextElementSibling;
     const d = el('details');
     const s = el('summary');
@@ -45,7 +46,7 @@ export function wordsOf(text) {
     d.append(s, p);
     words.append(d);
   }
-  if (words.childElementCount > 0) words.prepend(el('span', 'Words (tap one):', 'note'));
+  if (words.childElementCount > 0) words.prepend(el('span', t('lessons.words'), 'note'));
   return words;
 }
 
@@ -54,13 +55,13 @@ export function wordsOf(text) {
  * @param {import('./lib/progress.js').ProgressEntry} e
  */
 function entryLines(e) {
-  const lines = [el('h3', `${e.done ? '✓ ' : ''}${e.title}`), el('p', `Predicted: ${e.prediction ?? '(nothing)'}`)];
-  if (!e.done) return [...lines, el('p', 'Not done yet.')];
+  const lines = [el('h3', `${e.done ? '✓ ' : ''}${e.title}`), el('p', t('progress.predicted', { prediction: e.prediction ?? t('summary.nothing') }))];
+  if (!e.done) return [...lines, el('p', t('summary.not-done-yet'))];
   const unit = (e.unit ?? '').replace('^2', '²');
   const numbers = e.value !== null && e.unit !== null
-    ? ` (${fmt(e.value)} ${unit}${e.baseline !== null ? ` against ${fmt(e.baseline)} ${unit} without the effect` : ''})` : '';
-  return [...lines, el('p', `${runText(e.observation ?? '', 'The run')}${numbers}`),
-    el('p', `The answer: ${e.answer}${e.prediction === e.answer ? ' (as predicted)' : ''}${e.task_s !== null ? ` · time on the task: ${taskTime(e.task_s)}` : ''}`)];
+    ? (e.baseline !== null ? t('progress.numbers-against', { value: fmt(e.value), baseline: fmt(e.baseline), unit }) : t('progress.numbers', { value: fmt(e.value), unit })) : '';
+  return [...lines, el('p', `${runText(e.observation ?? '', t('progress.the-run'))}${numbers}`),
+    el('p', `${t('summary.answer', { answer: e.answer })}${e.prediction === e.answer ? t('progress.as-predicted') : ''}${e.task_s !== null ? t('progress.time-on-task', { time: taskTime(e.task_s) }) : ''}`)];
 }
 
 /**
@@ -70,7 +71,7 @@ function entryLines(e) {
 function fileView(f) {
   const saved = new Date(f.saved);
   const when = Number.isNaN(saved.getTime()) ? f.saved : saved.toLocaleString(undefined, { dateStyle: 'medium', timeStyle: 'short' });
-  return [el('h2', `${f.name || '(no name)'}: ${f.done} of ${f.total} lessons done`), el('p', `Saved ${when} · ${f.build}`, 'note'),
+  return [el('h2', t('progress.heading', { name: f.name || t('progress.no-name'), done: f.done, total: f.total })), el('p', t('progress.saved', { when, build: f.build }), 'note'),
     ...f.lessons.flatMap(entryLines)];
 }
 
@@ -92,7 +93,7 @@ export function wireProgress(lessons, progress) {
     download(`power-assist-progress-${who}.json`, 'application/json', JSON.stringify(f, null, 1));
   });
   $('print-summary').addEventListener('click', () => {
-    $('print-sheet').replaceChildren(el('p', 'Power Assist Lab: my progress', 'note'), ...fileView(now()));
+    $('print-sheet').replaceChildren(el('p', t('progress.print-heading'), 'note'), ...fileView(now()));
     document.documentElement.classList.add('print-summary');
     window.addEventListener('afterprint', () => document.documentElement.classList.remove('print-summary'), { once: true });
     window.print();
@@ -104,9 +105,9 @@ export function wireProgress(lessons, progress) {
     const read = readProgressFile(await f.text());
     file.value = '';
     const view = $('progress-view');
-    const close = plainButton('Close this file', 'close-progress');
+    const close = plainButton(t('progress.close'), 'close-progress');
     close.addEventListener('click', () => { view.hidden = true; view.replaceChildren(); });
-    view.replaceChildren(...('error' in read ? [el('p', `This file cannot be shown: ${read.error}.`)] : [...fileView(read.file), close]));
+    view.replaceChildren(...('error' in read ? [el('p', t('progress.cannot-show', { reason: read.error }))] : [...fileView(read.file), close]));
     view.hidden = false;
   });
 }

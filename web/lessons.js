@@ -6,6 +6,7 @@
 import { Lab } from './pkg/power_assist_web_main.js';
 import { decode } from './boundary.js';
 import { $, download, el, plainButton, reveal, select, typeset } from './lib/dom.js';
+import { t } from './lib/messages.js';
 import { summaryEntries, summaryText } from './lib/format.js';
 import { renderSummary, wireProgress, wordsOf } from './lesson-text.js';
 import { readOpenLesson, readProgress } from './lib/stored.js';
@@ -45,8 +46,8 @@ function renderLessonList() {
   const p = progress();
   const done = lessonList.filter((l) => p[l.id]?.done).length;
   $('lesson-progress').textContent = done === 0
-    ? `${lessonList.length} lessons. Start here: "${lessonList[0]?.title ?? ''}".`
-    : `${done} of ${lessonList.length} done.`;
+    ? t('lessons.start-here', { n: lessonList.length, title: lessonList[0]?.title ?? '' })
+    : t('lessons.done-of', { done, n: lessonList.length });
   renderSummary(lessonList, p, done);
   $('lessons').replaceChildren(...lessonList.map((l) => {
     const li = el('li');
@@ -77,7 +78,7 @@ function openLesson(l) {
   if (l.screen !== 'arm' && app.scene === 'arm') showScene('winch');
   placeLessons();
   const form = el('fieldset');
-  form.append(el('legend', 'Your prediction'));
+  form.append(el('legend', t('lessons.your-prediction')));
   const before = progress()[l.id]?.prediction;
   l.choices.forEach((c, i) => {
     const label = el('label', '', 'switch');
@@ -89,7 +90,7 @@ function openLesson(l) {
     label.append(r, ' ', ...typeset(c));
     form.append(label);
   });
-  const start = plainButton('Start the task', 'lesson-start');
+  const start = plainButton(t('lessons.start'), 'lesson-start');
   start.disabled = !l.choices.includes(before ?? '');
   form.addEventListener('change', () => { start.disabled = false; });
   start.addEventListener('click', () => startLesson(l));
@@ -112,7 +113,7 @@ function startLesson(l) {
   p[l.id] = { ...p[l.id], prediction, started_at: Date.now() };
   saveProgress(p);
   try { handle(l)?.start_lesson(l.id); showMessage(''); } catch (e) {
-    showMessage(`Lesson refused: ${e instanceof Error ? e.message : e}`);
+    showMessage(t('lessons.refused', { reason: e instanceof Error ? e.message : String(e) }));
     return;
   }
   if (l.screen === 'arm') writeArmControls(); else showSettings();
@@ -135,18 +136,18 @@ function showStarted(l, prediction) {
   app.playing = true;
   current = { lesson: l, started: true };
   keepOpen();
-  const check = plainButton('Check my result', 'lesson-check');
+  const check = plainButton(t('lessons.check'), 'lesson-check');
   check.addEventListener('click', checkLesson);
   // The task, Check and the progress in one strip: on a phone it stays at the bottom of the
   // screen wherever the task is done.
   const dock = el('div', '', 'lesson-dock');
   dock.setAttribute('role', 'region');
-  dock.setAttribute('aria-label', 'Your task');
+  dock.setAttribute('aria-label', t('lessons.your-task'));
   const row = el('div', '', 'dock-row');
-  row.append(check, el('p', 'Do the task, then press Check.', 'lesson-status'));
+  row.append(check, el('p', t('lessons.do-the-task'), 'lesson-status'));
   dock.append(el('p', l.task, 'task'), row);
   // The strip lives outside the Lessons box: a student who folds the box keeps the task.
-  $('lesson-panel').replaceChildren(el('h2', l.title), el('p', `You predicted: ${prediction}`, 'note'),
+  $('lesson-panel').replaceChildren(el('h2', l.title), el('p', t('lessons.you-predicted', { prediction: prediction ?? '' }), 'note'),
     wordsOf([l.question, l.task].join(' ')));
   $('lesson-dock-host').replaceChildren(dock);
   if (l.panel === 'estimators') reveal(/** @type {Element} */ ($('arena-run').closest('fieldset'))); // its task: run the input
@@ -176,7 +177,10 @@ function checkLesson() {
   const { l, r } = now;
   const status = document.querySelector('.lesson-dock .lesson-status');
   if (!r.done) {
-    if (status) status.replaceChildren(...typeset(`Not yet: ${r.observation}`));
+    if (status instanceof HTMLElement) {
+      status.replaceChildren(...typeset(t('lessons.not-yet', { text: r.observation })));
+      status.dataset.answered = 'true'; // the answer to Check stays
+    }
     return;
   }
   const p = progress();
@@ -188,8 +192,8 @@ function checkLesson() {
   keepOpen();
   const answer = l.choices[l.answer];
   const predicted = p[l.id].prediction;
-  const verdict = predicted === answer ? `You predicted it: ${answer}.`
-    : predicted ? `The answer: ${answer} (you predicted: ${predicted}).` : `The answer: ${answer}.`;
+  const verdict = predicted === answer ? t('lessons.verdict-right', { answer })
+    : predicted ? t('lessons.verdict-other', { answer, predicted }) : t('lessons.verdict', { answer });
   // (The task is in the strip, fixed at the bottom of the screen: a banner above the scene
   // once emptied here under the student's pointer, and the weight jumped up by its height.)
   const observation = el('p', r.observation, 'observation');
@@ -201,7 +205,7 @@ function checkLesson() {
   /** @type {HTMLDetailsElement} */ ($('lessons-box')).open = true; // a student may have folded it
   $('lesson-panel').replaceChildren(el('h2', `✓ ${l.title}`), observation,
     el('p', verdict, 'verdict'), el('p', l.explain), el('p', `${l.equation} · ${l.figure}`, 'note'),
-    el('p', `Now try: ${l.now_try}`, 'note'));
+    el('p', t('lessons.now-try', { text: l.now_try }), 'note'));
   renderLessonList();
   // On a phone the result is below the weight and its plot: brought into view.
   reveal($('lesson-panel'), observation);
@@ -212,10 +216,10 @@ export function updateLesson() {
   const now = lessonNow(false);
   const status = /** @type {HTMLElement | null} */ (document.querySelector('.lesson-dock .lesson-status'));
   if (!now || !status) return;
-  const text = now.r.done ? 'Done? Press Check.' : `So far: ${now.r.observation}`;
+  const text = now.r.done ? t('lessons.done-press-check') : t('lessons.so-far', { text: now.r.observation });
   // Written only when it changes (the typeset text is not the source text), and never over
   // the answer to a Check.
-  if (status.dataset.source !== text && !status.textContent?.startsWith('Not yet')) {
+  if (status.dataset.source !== text && status.dataset.answered !== 'true') {
     status.dataset.source = text;
     status.replaceChildren(...typeset(text));
   }
@@ -231,7 +235,7 @@ export const openLessonId = () => current?.lesson.id ?? null;
 export function openLessonById(id) {
   const l = lessonList.find((x) => x.id === id);
   if (!l) {
-    const text = `Part of the link was refused: lesson must be one of ${lessonList.map((x) => x.id).join(', ')}, got ${JSON.stringify(id.slice(0, 40))}.`;
+    const text = t('lessons.link-refused', { ids: lessonList.map((x) => x.id).join(', '), got: JSON.stringify(id.slice(0, 40)) });
     // After what the link's other parts said (the message may hold buttons: appended to).
     if ($('message').textContent) $('message').append(` ${text}`); else showMessage(text);
     return;
@@ -283,7 +287,7 @@ export function resumeLesson() {
     // The Arm's module arrives after a link's own lesson may have opened (main.js opens it
     // right after this): the stored lesson then stays closed instead of taking its place.
     if (current?.lesson !== l) return;
-    try { handle(l)?.resume_lesson(l.id); } catch (e) { showMessage(`Lesson refused: ${e instanceof Error ? e.message : e}`); return; }
+    try { handle(l)?.resume_lesson(l.id); } catch (e) { showMessage(t('lessons.refused', { reason: e instanceof Error ? e.message : String(e) })); return; }
     showStarted(l, progress()[l.id]?.prediction);
   };
   if (l.screen === 'arm' && !app.armLab) ensureArm().then(resume, () => { /* the status says why */ });

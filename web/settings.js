@@ -7,6 +7,7 @@ import { decode, settingsOf } from './boundary.js';
 import { $, download, input, plainButton, select, showOutputs } from './lib/dom.js';
 import { sliderText } from './lib/format.js';
 import { language } from './lib/i18n.js';
+import { t } from './lib/messages.js';
 import { importedSettings, linkSettings, mergeSaved, settingsQuery, splitLink } from './lib/stored.js';
 import { app, forget, KEYS, noteStorage, settingsChanged, showMessage, store, stored } from './state.js';
 import { buildLine } from './loader.js';
@@ -56,7 +57,7 @@ export function writeControls(s) {
   if (s.law !== undefined) writeIntro(/** @type {Settings} */ (s));
   // The 0.1 kg auxiliary weight pulls on the cord as a hand would (Sec. 4.2's step tests):
   // the force card counts it, and says so.
-  if (s.aux_weight !== undefined) $('hand-who').textContent = s.aux_weight ? 'you + 0.1 kg' : 'your force';
+  if (s.aux_weight !== undefined) $('hand-who').textContent = s.aux_weight ? t('settings.hand-you-weight') : t('settings.hand-you');
   showOutputs(document, sliderText);
   if (typeof s.law === 'string') disableIdleControls(s.law);
 }
@@ -69,9 +70,8 @@ function disableIdleControls(law) {
   for (const id of terms) input(id).disabled = idleTerms;
   for (const id of ['stab-alpha', 'stab-beta']) input(id).disabled = idleTerms; // the mirrors follow
   input('gain').disabled = idleGain;
-  $('law-note').textContent = law === 'off' ? 'The motor is unpowered: α, β, γ, δ and G do nothing (the weight falls).'
-    : idleTerms ? 'A constant gain G scales every term at once: α, β, γ, δ do nothing under this law.'
-      : 'Each term is set on its own: G belongs to the constant-gain laws.';
+  $('law-note').textContent = law === 'off' ? t('settings.law-off')
+    : idleTerms ? t('settings.law-gain') : t('settings.law-variable');
 }
 
 /** The settings in force into the address, the share box and localStorage; then the listeners. */
@@ -98,7 +98,7 @@ export function apply(s, source) {
     app.lab.apply_settings(JSON.stringify(s));
     showMessage('');
   } catch (e) {
-    showMessage(`${source} refused: ${e instanceof Error ? e.message : e}. The last good settings are kept.`);
+    showMessage(t('settings.refused', { source, reason: e instanceof Error ? e.message : String(e) }));
   }
   writeControls(settingsOf(app.lab));
   persist();
@@ -131,11 +131,11 @@ function fillPresetMenu() {
  */
 function offerSavedBack(saved, notes = []) {
   store(KEYS.beforeLink, saved);
-  const mine = plainButton('Use my saved settings instead', 'restore-saved');
-  mine.addEventListener('click', () => { forget(KEYS.beforeLink); apply(decode(saved), 'Your saved settings'); });
-  const keep = plainButton("Keep the link's", 'keep-link');
+  const mine = plainButton(t('settings.use-saved'), 'restore-saved');
+  mine.addEventListener('click', () => { forget(KEYS.beforeLink); apply(decode(saved), t('settings.source-saved')); });
+  const keep = plainButton(t('settings.keep-link'), 'keep-link');
   keep.addEventListener('click', () => { forget(KEYS.beforeLink); showMessage(''); });
-  $('message').replaceChildren(...notes.map((n) => `${n} `), 'This link changed the settings it names; the settings you had saved are kept aside. ', mine, ' ', keep);
+  $('message').replaceChildren(...notes.map((n) => `${n} `), `${t('settings.link-changed')} `, mine, ' ', keep);
 }
 
 /** The model's validation of a settings text: the settings it holds, or its refusal thrown. @param {string} text */
@@ -181,14 +181,14 @@ export function bootSettings() {
   /** @type {Lab | null} */
   let lab = null;
   /** @type {string[]} */
-  const notes = link.errors.length ? [`Part of the link was refused: ${link.errors.join('; ')}.`] : [];
+  const notes = link.errors.length ? [t('settings.link-part-refused', { errors: link.errors.join('; ') })] : [];
   if (fromUrl) {
     try {
       lab = new Lab(JSON.stringify(fromUrl));
       // Compared as JavaScript writes them (the model writes 5.0 where JSON.stringify writes 5).
       const now = JSON.stringify(settingsOf(lab));
       if (named && named !== 'custom' && settingsOf(lab).preset === 'custom') {
-        notes.push(`This link changes settings of the preset "${named}", so it runs as custom settings, without the paper's table.`);
+        notes.push(t('settings.link-custom', { preset: named }));
       }
       // Settings already kept aside are the student's own, from before an earlier link they
       // have not answered: a second link keeps offering those (it once set the first link's
@@ -200,7 +200,7 @@ export function bootSettings() {
       } else if (savedText && now !== savedText) offerSavedBack(savedText, notes);
       else if (notes.length) showMessage(notes.join(' '));
     } catch (e) {
-      showMessage(`${notes.join(' ')} Link settings refused: ${e instanceof Error ? e.message : e}. Your last good settings are used instead.`.trim());
+      showMessage(`${notes.join(' ')} ${t('settings.link-refused', { reason: e instanceof Error ? e.message : String(e) })}`.trim());
     }
   } else if (notes.length) showMessage(notes.join(' '));
   if (!lab && savedText) {
@@ -244,7 +244,7 @@ export function wireSettings() {
       s.preset = 'custom';
       s[`${k}_on`] = c.checked;
       if (c.checked) s[k] = INTRO_VALUES[k];
-      apply(s, 'Intro switch');
+      apply(s, t('settings.source-intro'));
       writeIntro();
     });
   }
@@ -264,11 +264,11 @@ export function wireSettings() {
     // change again.
     file.value = '';
     const read = importedSettings(text);
-    if ('error' in read) { showMessage(`Imported file refused: ${read.error}. The last good settings are kept.`); return; }
+    if ('error' in read) { showMessage(t('settings.import-refused', { reason: read.error })); return; }
     // A file may name only some settings, as a link may: laid over the settings in force.
     const over = read.settings !== null && typeof read.settings === 'object' && !Array.isArray(read.settings)
       ? { ...settingsOf(app.lab), ...read.settings } : read.settings;
-    apply(over, 'Imported file');
+    apply(over, t('settings.source-import'));
   });
 }
 
@@ -282,7 +282,7 @@ export function wirePresetMenu(loaded) {
     const id = menu.value;
     if (id === 'custom') { apply(readControls(), 'Setting'); return; }
     try { app.lab.load_preset(id); showMessage(''); app.playing = true; } catch (e) {
-      showMessage(`Preset refused: ${e instanceof Error ? e.message : e}`);
+      showMessage(t('settings.preset-refused', { reason: e instanceof Error ? e.message : String(e) }));
     }
     showSettings();
     loaded();

@@ -1,6 +1,7 @@
 // @ts-check
 // Small DOM helpers shared by every module.
 import { subscriptParts } from './format.js';
+import { t } from './messages.js';
 
 /**
  * The element of an id the page has (index.html), typed as the caller expects it. A missing
@@ -91,7 +92,7 @@ export function download(name, type, text) {
   // the file without a word, and nothing here can tell: the student is told what to ask for.
   if (window.self !== window.top) {
     const m = document.getElementById('message');
-    if (m) m.textContent = `If ${name} did not arrive: the lab is inside another page, which must allow downloads (its frame's sandbox needs "allow-downloads"). Or open the lab in a tab of its own.`;
+    if (m) m.textContent = t('dom.download-in-frame', { name });
   }
 }
 
@@ -183,8 +184,8 @@ export function setCue(node, text, all = []) {
   if (measure) {
     node.style.minHeight = '';
     node.dataset.roomFor = width;
-    for (const t of all) {
-      node.textContent = t;
+    for (const each of all) {
+      node.textContent = each;
       room = Math.max(room, node.getBoundingClientRect().height);
     }
   }

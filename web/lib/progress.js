@@ -2,6 +2,7 @@
 // The record a student hands in: the lessons' progress as one JSON file (name, build, date,
 // and per lesson the prediction, what the run measured beside its baseline, and the time on
 // the task), and the reader a teacher's page opens such a file with. Pure: no DOM, no storage.
+import { t } from './messages.js';
 import { isRecord } from './stored.js';
 
 /** What a progress file says it is (its `kind`), and the version of its shape. */
@@ -83,19 +84,19 @@ const numberOrNull = (v) => v === null || (typeof v === 'number' && Number.isFin
 export function readProgressFile(text) {
   let f;
   try { f = JSON.parse(text.replace(/^\uFEFF/, '')); } catch (e) {
-    return { error: `not JSON (${e instanceof Error ? e.message : String(e)})` };
+    return { error: t('stored.not-json', { reason: e instanceof Error ? e.message : String(e) }) };
   }
-  if (!isRecord(f) || f.kind !== PROGRESS_KIND) return { error: 'not a Power Assist Lab progress file (it has no "kind": "power-assist-lab progress")' };
-  if (f.version !== PROGRESS_VERSION) return { error: `a progress file of version ${JSON.stringify(f.version)}; this page reads version ${PROGRESS_VERSION}` };
-  if (typeof f.name !== 'string' || typeof f.build !== 'string' || typeof f.saved !== 'string') return { error: 'its name, build or date is missing' };
-  if (!Array.isArray(f.lessons)) return { error: 'it has no list of lessons' };
+  if (!isRecord(f) || f.kind !== PROGRESS_KIND) return { error: t('progress.not-a-file') };
+  if (f.version !== PROGRESS_VERSION) return { error: t('progress.version', { version: JSON.stringify(f.version), reads: PROGRESS_VERSION }) };
+  if (typeof f.name !== 'string' || typeof f.build !== 'string' || typeof f.saved !== 'string') return { error: t('progress.no-name-build-date') };
+  if (!Array.isArray(f.lessons)) return { error: t('progress.no-lessons') };
   /** @type {ProgressEntry[]} */
   const lessons = [];
   for (const [i, e] of f.lessons.entries()) {
     const ok = isRecord(e) && typeof e.id === 'string' && typeof e.title === 'string' && typeof e.done === 'boolean'
       && textOrNull(e.prediction) && typeof e.answer === 'string' && textOrNull(e.observation)
       && numberOrNull(e.value) && numberOrNull(e.baseline) && textOrNull(e.unit) && numberOrNull(e.task_s);
-    if (!ok) return { error: `lesson ${i + 1} of the file is not a lesson's record` };
+    if (!ok) return { error: t('progress.bad-lesson', { n: i + 1 }) };
     lessons.push(/** @type {ProgressEntry} */ (/** @type {unknown} */ (e)));
   }
   const done = lessons.filter((e) => e.done).length;

@@ -3,6 +3,7 @@
 // validation comes in as a function, so that node's tests (and fast-check) can drive them.
 // None of them throws on any input: a corrupted record once stopped the page from starting.
 import { isLanguage, LANGUAGES } from './languages.js';
+import { t } from './messages.js';
 
 /**
  * @typedef {{ done?: boolean, prediction?: string | null, observation?: string, started_at?: number,
@@ -31,36 +32,36 @@ export function readProgress(raw, ids) {
   let stored;
   try { stored = JSON.parse(raw); } catch (_) { stored = undefined; }
   if (!isRecord(stored)) {
-    dropped.push('your lesson progress, which could not be read and starts afresh');
+    dropped.push(t('stored.progress-unreadable'));
     return { progress, dropped };
   }
   for (const [id, v] of Object.entries(stored)) {
     if (!ids.has(id) || !isRecord(v)) {
-      dropped.push(`the progress of lesson "${id}"`);
+      dropped.push(t('stored.lesson-progress', { id }));
       continue;
     }
     /** @type {LessonRecord} */
     const e = {};
     if (typeof v.done === 'boolean') e.done = v.done;
-    else if (v.done !== undefined) dropped.push(`whether lesson "${id}" is done`);
+    else if (v.done !== undefined) dropped.push(t('stored.lesson-done', { id }));
     if (typeof v.prediction === 'string' || v.prediction === null) e.prediction = v.prediction;
-    else if (v.prediction !== undefined) dropped.push(`your prediction for lesson "${id}"`);
+    else if (v.prediction !== undefined) dropped.push(t('stored.lesson-prediction', { id }));
     if (typeof v.observation === 'string') e.observation = v.observation;
-    else if (v.observation !== undefined) dropped.push(`your result for lesson "${id}"`);
+    else if (v.observation !== undefined) dropped.push(t('stored.lesson-result', { id }));
     // The task's timing and the result's numbers (for the progress file), each kept only
     // when it is what it should be; a record saved before they existed has none.
     for (const k of /** @type {const} */ (['started_at', 'task_s'])) {
       const x = v[k];
       if (typeof x === 'number' && Number.isFinite(x) && x >= 0) e[k] = x;
-      else if (x !== undefined) dropped.push(`the time on lesson "${id}"`);
+      else if (x !== undefined) dropped.push(t('stored.lesson-time', { id }));
     }
     for (const k of /** @type {const} */ (['value', 'baseline'])) {
       const x = v[k];
       if (x === null || (typeof x === 'number' && Number.isFinite(x))) e[k] = x;
-      else if (x !== undefined) dropped.push(`your result's numbers for lesson "${id}"`);
+      else if (x !== undefined) dropped.push(t('stored.lesson-numbers', { id }));
     }
     if (typeof v.unit === 'string' || v.unit === null) e.unit = v.unit;
-    else if (v.unit !== undefined) dropped.push(`your result's unit for lesson "${id}"`);
+    else if (v.unit !== undefined) dropped.push(t('stored.lesson-unit', { id }));
     progress[id] = e;
   }
   return { progress, dropped };
@@ -102,13 +103,13 @@ export function mergeSaved(raw, defaults, validate) {
   // The settings are a few dozen fields; a record of thousands is junk, not worth a model
   // built for each of its fields (100,000 fields once took 5 s at the start).
   if (!isRecord(saved) || Object.keys(saved).length > 4 * Object.keys(defaults).length) {
-    dropped.push('your saved settings, which could not be read (every setting starts from its default)');
+    dropped.push(t('stored.settings-unreadable'));
     return { settings: null, dropped };
   }
   let good = { ...defaults };
   for (const [k, v] of Object.entries(saved)) {
     try { good = validate(JSON.stringify({ ...good, [k]: v })); } catch (e) {
-      dropped.push(`the saved setting ${k} (${e instanceof Error ? e.message : String(e)})`);
+      dropped.push(t('stored.setting', { key: k, reason: e instanceof Error ? e.message : String(e) }));
     }
   }
   return { settings: good, dropped };
@@ -158,16 +159,16 @@ export function splitLink(search) {
   for (const [k, v] of q) {
     if (k === 'screen') {
       if (Object.hasOwn(LINK_SCREENS, v)) page.screen = LINK_SCREENS[/** @type {keyof typeof LINK_SCREENS} */ (v)];
-      else errors.push(`screen must be one of intro, lab, arm, got ${shown(v)}`);
+      else errors.push(t('stored.bad-screen', { got: shown(v) }));
     } else if (k === 'present') {
       if (v === '1' || v === 'true') page.present = true;
       else if (v === '0' || v === 'false') page.present = false;
-      else errors.push(`present must be 1 or 0, got ${shown(v)}`);
+      else errors.push(t('stored.bad-present', { got: shown(v) }));
     } else if (k === 'lesson') {
       page.lesson = v;
     } else if (k === 'lang') {
       if (isLanguage(v)) page.lang = v;
-      else errors.push(`lang must be one of ${Object.keys(LANGUAGES).join(', ')}, got ${shown(v)}`);
+      else errors.push(t('stored.bad-lang', { langs: Object.keys(LANGUAGES).join(', '), got: shown(v) }));
     } else rest.append(k, v);
   }
   const settings = rest.toString();
@@ -201,7 +202,7 @@ export function importedSettings(text) {
   let s;
   // A byte-order mark (Windows Notepad writes one) is not part of the JSON.
   try { s = JSON.parse(text.replace(/^\uFEFF/, '')); } catch (e) {
-    return { error: `not JSON (${e instanceof Error ? e.message : String(e)})` };
+    return { error: t('stored.not-json', { reason: e instanceof Error ? e.message : String(e) }) };
   }
   if (isRecord(s)) delete s.build;
   return { settings: s };

@@ -18,14 +18,14 @@ let followed = -1;           // the settings revision the arena last followed
 /** @type {Record<string, number> | null} */
 let identified = null;       // the last identification's hat errors
 
-/** @type {[string, string, (x: number | null) => string, string | null][]} */
-const ARENA_COLUMNS = [
-  ['rms_error_nm', 'RMS error (mN·m)', milli, null],
-  ['lag_63_s', 'lag to 63 % (ms)', milli, 'lag'],
-  ['noise_rms_nm', 'noise at rest (mN·m)', milli, 'noise'],
-  ['bias_nm', 'bias (mN·m)', milli, 'bias'],
-  ['detection_delay_s', 'detected after (ms)', milli, 'detection'],
-  ['peak_before_contact_nm', 'largest before contact (N·m)', (x) => (x === null ? '—' : fmt(x, 3)), 'detection'],
+/** @returns {[string, string, (x: number | null) => string, string | null][]} */
+const arenaColumns = () => [
+  ['rms_error_nm', t('arena.col-rms'), milli, null],
+  ['lag_63_s', t('arena.col-lag'), milli, 'lag'],
+  ['noise_rms_nm', t('arena.col-noise'), milli, 'noise'],
+  ['bias_nm', t('arena.col-bias'), milli, 'bias'],
+  ['detection_delay_s', t('arena.col-detected'), milli, 'detection'],
+  ['peak_before_contact_nm', t('arena.col-peak'), (x) => (x === null ? '—' : fmt(x, 3)), 'detection'],
 ];
 
 function loadArena() {
@@ -52,7 +52,7 @@ export function renderEstimators(draw) {
   const lab = app.lab;
   const revision = lab.settings_revision();
   if (revision !== followed) {
-    try { arena.follow(lab.settings_json()); followed = revision; } catch (e) { showMessage(`Estimators: ${e instanceof Error ? e.message : e}`); }
+    try { arena.follow(lab.settings_json()); followed = revision; } catch (e) { showMessage(t('arena.follow-refused', { reason: e instanceof Error ? e.message : String(e) })); }
   }
   const [from, to] = lab.plot_window();
   arena.feed(lab.take_signals(), from);
@@ -74,9 +74,9 @@ export function renderEstimators(draw) {
 
 /** @param {import('../boundary.js').ArenaTable} tab */
 function showArenaTable(tab) {
-  const cols = ARENA_COLUMNS.filter((c) => c[3] === null || tab.applies[c[3]]);
+  const cols = arenaColumns().filter((c) => c[3] === null || tab.applies[c[3]]);
   const head = document.createElement('tr');
-  head.append(...['estimator', ...cols.map((c) => c[1])].map((h) => cell('th', h, 'col')));
+  head.append(...[t('arena.col-estimator'), ...cols.map((c) => c[1])].map((h) => cell('th', h, 'col')));
   const table = /** @type {HTMLTableElement} */ ($('arena-table'));
   table.tHead?.replaceChildren(head);
   table.tBodies[0].replaceChildren(...tab.rows.map((r) => {
@@ -86,8 +86,8 @@ function showArenaTable(tab) {
     return tr;
   }));
   $('arena-caption').textContent = tab.applies.detection
-    ? `${tab.title}: detection at ${tab.threshold_nm} N·m (a crossing before contact would be a false alarm).`
-    : `${tab.title}, with your estimator settings and sensors.`;
+    ? t('arena.caption-detection', { title: tab.title, threshold: tab.threshold_nm })
+    : t('arena.caption', { title: tab.title });
   if (tab.observation) app.lab.note_detectors(tab.observation);
 }
 
@@ -109,23 +109,22 @@ function showIdentification(r, fromDrag) {
   const usable = Object.values(identified).every((e) => Math.abs(e) <= 0.5);
   button('ident-use').disabled = !usable;
   table.classList.toggle('from-drag', fromDrag); // the law's share: a drag's column only
-  $('ident-caption').textContent = fromDrag ? 'Identified from your run, against the rig as it is'
-    : 'Identified against true (the rig without the extra weight)';
-  const used = `${r.samples} samples of the record used${r.notes.length ? `; ${r.notes.join('; ')}` : ''}.`;
+  $('ident-caption').textContent = fromDrag ? t('ident.caption-drag') : t('page.ident-caption');
+  const used = r.notes.length ? t('ident.used-notes', { n: r.samples, notes: r.notes.join('; ') }) : t('ident.used', { n: r.samples });
   $('ident-note').replaceChildren(...typeset(fromDrag
-    ? `${used} While the assist law runs, the motor's current is the law's own output, αĴθ̈ + βF̂_bθ̇ + γF̂_c + δĝ: your hand supplied the rest. So a drag finds the law's share (last column), not the rig, and the standard error, which assumes the model fits, does not cover your hand. To identify the rig, the motor must drive the weight itself: use the excitation above.${usable ? '' : ' These values are too far from the rig for the detector (it takes hats within ±50 %), so "Use these hats" is off.'}`
-    : `${used} Static friction cannot be identified this way: it acts only when the weight stands still.`));
+    ? `${used} ${t('ident.drag-note')}${usable ? '' : ` ${t('ident.too-far')}`}`
+    : `${used} ${t('page.ident-note')}`));
 }
 
 function useIdentifiedHats() {
   const s = { ...settingsOf(app.lab), ...identified, preset: 'custom' };
   try { app.lab.apply_settings(JSON.stringify(s)); } catch (e) {
-    $('ident-note').textContent = `Refused: ${e instanceof Error ? e.message : e}. These values are too far from the rig for the detector: identify the rig with the excitation above.`;
+    $('ident-note').textContent = t('ident.use-refused', { reason: e instanceof Error ? e.message : String(e) });
     return;
   }
   showSettings();
   const pc = (/** @type {number} */ x) => `${(100 * x).toFixed(2)} %`;
-  $('ident-note').replaceChildren(...typeset(`The detector now uses the identified hats: Ĵ ${pc(s.hat_j)}, F̂_b ${pc(s.hat_fb)}, F̂_c ${pc(s.hat_fc)}, ĝ ${pc(s.hat_g)} off the truth (see Sensors). Drag the weight: the detected force and the feel follow them.`));
+  $('ident-note').replaceChildren(...typeset(t('ident.in-use', { j: pc(s.hat_j), fb: pc(s.hat_fb), fc: pc(s.hat_fc), g: pc(s.hat_g) })));
 }
 
 /**
@@ -163,16 +162,16 @@ export function wireEstimators() {
     try {
       showArenaTable(decode(extra.arena_table_json(select('arena-scenario').value, app.lab.settings_json())));
       showMessage('');
-    } catch (e) { showMessage(`Standard input refused: ${why(e)}`); }
+    } catch (e) { showMessage(t('arena.input-refused', { reason: why(e) })); }
   });
   whileRunning('ident-run', (extra) => {
     try { showIdentification(decode(extra.identify_json(select('ident-waveform').value, app.lab.settings_json())), false); } catch (e) {
-      $('ident-note').textContent = `Identification refused: ${why(e)}`;
+      $('ident-note').textContent = t('ident.refused', { reason: why(e) });
     }
   });
   whileRunning('ident-drag', (extra) => {
     try { showIdentification(decode(extra.identify_drag_json(app.lab.drag_record(), app.lab.settings_json())), true); } catch (e) {
-      $('ident-note').textContent = `Identification from your run refused: ${why(e)}. Drag the weight up and down for a few seconds first.`;
+      $('ident-note').textContent = t('ident.drag-refused', { reason: why(e) });
     }
   });
   $('ident-use').addEventListener('click', useIdentifiedHats);
@@ -185,7 +184,7 @@ function setArmObserver(on) {
   const arm = app.armLab;
   if (!arm) return;
   try { arm.set_observer(on); } catch (e) {
-    $('arm-arena-status').textContent = `The momentum observer cannot run: ${why(e)}`;
+    $('arm-arena-status').textContent = t('arena.observer-refused', { reason: why(e) });
     input('arm-observer').checked = false;
     return;
   }

@@ -5,6 +5,7 @@ import { Lab } from '../pkg/power_assist_web_main.js';
 import { decode } from '../boundary.js';
 import { $, button, canvas, input, markPoints, sizeCanvas } from '../lib/dom.js';
 import { fixed, fmt3 } from '../lib/format.js';
+import { t } from '../lib/messages.js';
 import { apply, readControls } from '../settings.js';
 import { app, onSettings, showMessage } from '../state.js';
 
@@ -23,8 +24,8 @@ function schedule() {
 /** @returns {Stability} */
 const stability = () => decode(app.lab.stability_json());
 
-/** @type {Record<import('../boundary.js').StabilityNumbers['state'], string>} */
-const DOES = { settles: 'settles', rings: 'rings, then settles', hunts: 'hunts: the swing grows', 'runs away': 'runs away' };
+/** @returns {Record<import('../boundary.js').StabilityNumbers['state'], string>} */
+const does = () => ({ settles: t('stability.settles'), rings: t('stability.rings'), hunts: t('stability.hunts'), 'runs away': t('stability.runs-away') });
 
 /** The dominant mode's numbers and what the loop does. @param {import('../boundary.js').StabilityNumbers} st */
 function showAnalysis(st) {
@@ -36,19 +37,19 @@ function showAnalysis(st) {
   panel.dataset.frequency = d ? String(d.frequency_hz) : '';
   // "Settles" by the ringing criterion, but a swing past the final speed is told (Fig. 9(c)'s
   // α = 0.92 overshoots by 45 % beside it; the word alone contradicted the run).
-  const swing = st.overshoot >= 0.05 ? `settles after swinging ${Math.round(100 * st.overshoot)} % past its final speed` : null;
-  $('stab-rings').textContent = st.state === 'settles' && swing ? swing : DOES[st.state];
+  const swing = st.overshoot >= 0.05 ? t('stability.settles-after-swing', { percent: Math.round(100 * st.overshoot) }) : null;
+  $('stab-rings').textContent = st.state === 'settles' && swing ? swing : does()[st.state];
   panel.dataset.state = st.state;
   $('stab-ringing').textContent = fmt3(st.ringing_alpha);
-  $('stab-limit').textContent = st.alpha_limit === null ? 'no (up to 2)'
-    : st.alpha_limit === 0 ? 'any α (β above 1: the motor cancels more drag than there is)'
-      : `${fmt3(st.alpha_limit)} at ${fixed(st.limit_frequency_hz ?? 0, 2)} Hz`;
+  $('stab-limit').textContent = st.alpha_limit === null ? t('format.stable-to-2')
+    : st.alpha_limit === 0 ? t('stability.any-alpha')
+      : t('stability.limit-at', { alpha: fmt3(st.alpha_limit), hz: fixed(st.limit_frequency_hz ?? 0, 2) });
   const a = fixed(st.alpha, 2);
   const hz = d ? fixed(d.frequency_hz, 2) : '–';
   $('stability-note').textContent = {
-    rings: `At α = ${a} the loop rings: a pull or a stop makes it swing at ${hz} Hz a few times before it settles.`,
-    hunts: `At α = ${a} the loop hunts: its swing at ${hz} Hz grows until something limits it.`,
-    'runs away': `At α = ${a}, β = ${fixed(st.beta, 2)} the loop runs away: the weight speeds off without swinging.`,
+    rings: t('stability.note-rings', { a, hz }),
+    hunts: t('stability.note-hunts', { a, hz }),
+    'runs away': t('stability.note-runs-away', { a, b: fixed(st.beta, 2) }),
     settles: '',
   }[st.state];
   const poles = canvas('poles-plot');
@@ -67,11 +68,11 @@ function update() {
     const p = decode(app.lab.map_work(0, () => performance.now()));
     if (p.done > 0) {
       // A simulated map is kept until the student simulates again: it is never thrown away.
-      $('map-progress').textContent = 'The map was simulated for earlier settings: simulate again to see these.';
+      $('map-progress').textContent = t('stability.map-stale');
     } else {
       // A first look, or other hardware: the linear lines for these settings (no simulation).
       app.lab.map_start(23, 13, false);
-      $('map-progress').textContent = 'The lines are the linear model for these settings; simulate to colour the cells.';
+      $('map-progress').textContent = t('stability.map-lines');
     }
   }
   drawMap();
@@ -94,12 +95,12 @@ function mapWork() {
   // A few milliseconds at a time between frames: the page keeps its 60 frames a second.
   /** @type {import('../boundary.js').MapProgress} */
   const p = decode(app.lab.map_work(6, () => performance.now()));
-  $('map-progress').textContent = `Simulated ${p.done} of ${p.total} runs…`;
+  $('map-progress').textContent = t('stability.map-running', { done: p.done, total: p.total });
   if (p.done % 8 === 0 || !p.running) drawMap();
   if (p.running) { setTimeout(mapWork, 0); return; }
   mapButtons(false);
   const s = ((performance.now() - mapJob.started) / 1000).toFixed(1);
-  $('map-progress').textContent = `Simulated all ${p.total} runs in ${s} s. Cells: the full simulation; lines: the linear model.`;
+  $('map-progress').textContent = t('stability.map-done', { total: p.total, s });
   $('stability-panel').dataset.mapDone = 'true';
 }
 
@@ -107,7 +108,7 @@ function mapWork() {
 const alphaLimit = () => { const st = stability(); return st.ok ? st.alpha_limit : null; };
 
 /** @param {number | null | undefined} v */
-const limitText = (v) => (v === null || v === undefined ? 'never' : `from α = ${Number(v).toFixed(3)}`);
+const limitText = (v) => (v === null || v === undefined ? t('format.never') : t('stability.from-alpha', { alpha: Number(v).toFixed(3) }));
 
 /** A toggle: the Ĵ measured with the weight hung, used without it, and back to the exact one. */
 function toggleJhatWithWeight() {
@@ -123,8 +124,8 @@ function toggleJhatWithWeight() {
   toggle.setAttribute('aria-pressed', String(on));
   const after = alphaLimit();
   $('jhat-note').textContent = on
-    ? `The detector now takes the drum for ${Math.round(100 * hatJ)} % heavier than it is: unstable ${limitText(after)} instead of ${limitText(before)}. Press again for the exact Ĵ.`
-    : `Back to the exact Ĵ: unstable ${limitText(after)}.`;
+    ? t('stability.jhat-on', { percent: Math.round(100 * hatJ), after: limitText(after), before: limitText(before) })
+    : t('stability.jhat-off', { after: limitText(after) });
 }
 
 export function wireStability() {
@@ -143,7 +144,7 @@ export function wireStability() {
   }
   $('jhat-with-weight').addEventListener('click', toggleJhatWithWeight);
   $('map-run').addEventListener('click', () => {
-    try { app.lab.map_start(23, 13, true); } catch (e) { showMessage(`Map refused: ${e instanceof Error ? e.message : e}`); return; }
+    try { app.lab.map_start(23, 13, true); } catch (e) { showMessage(t('stability.map-refused', { reason: e instanceof Error ? e.message : String(e) })); return; }
     delete panel.dataset.mapDone;
     mapJob.started = performance.now();
     mapButtons(true);
@@ -151,6 +152,6 @@ export function wireStability() {
   });
   $('map-stop').addEventListener('click', () => {
     mapButtons(false);
-    $('map-progress').textContent = 'Stopped: the coloured cells are the runs done so far.';
+    $('map-progress').textContent = t('stability.map-stopped');
   });
 }

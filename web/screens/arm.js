@@ -11,12 +11,12 @@ import { app, showMessage, wake } from '../state.js';
 
 const armControls = /** @type {HTMLInputElement[]} */ ([...document.querySelectorAll('[data-arm]')]);
 
-/** @type {Record<string, string>} */
+/** @type {Record<string, () => string>} */
 const LAW_NOTE = {
-  off: 'The motors are unpowered: no setting below acts (the arm falls).',
-  gravity: 'The motors hold the real arm\'s weight only: the sliders below do nothing.',
-  gain: 'Each joint multiplies its detected torque by G (eq. 14): the virtual arm\'s sliders do nothing.',
-  virtual: 'The motors make the arm feel like the virtual one set below (eq. 18): G does nothing.',
+  off: () => t('arm.law-off'),
+  gravity: () => t('arm.law-gravity'),
+  gain: () => t('arm.law-gain'),
+  virtual: () => t('arm.law-virtual'),
 };
 
 /** The arm's settings into its controls. */
@@ -33,7 +33,7 @@ export function writeArmControls() {
   const virtual = s.law === 'virtual';
   for (const id of ['arm-alpha1', 'arm-alpha2', 'arm-delta1', 'arm-delta2', 'arm-beta', 'arm-gamma', 'arm-coupling']) input(id).disabled = !virtual;
   input('arm-gain').disabled = s.law !== 'gain';
-  $('arm-law-note').textContent = LAW_NOTE[s.law];
+  $('arm-law-note').textContent = LAW_NOTE[s.law]?.() ?? '';
 }
 
 /** The arm's controls into its model; a refusal keeps the last good settings. */
@@ -48,7 +48,7 @@ function applyArm() {
     app.armLab.apply_settings(JSON.stringify(s));
     showMessage('');
   } catch (e) {
-    showMessage(`Arm setting refused: ${e instanceof Error ? e.message : e}. The last good settings are kept.`);
+    showMessage(t('arm.setting-refused', { reason: e instanceof Error ? e.message : String(e) }));
   }
   writeArmControls();
 }
@@ -106,7 +106,7 @@ export function wireArm() {
   const preset = select('arm-preset');
   preset.addEventListener('change', withArm((arm) => {
     try { arm.load_preset(preset.value); showMessage(''); app.playing = true; } catch (e) {
-      showMessage(`Arm preset refused: ${e instanceof Error ? e.message : e}`);
+      showMessage(t('arm.preset-refused', { reason: e instanceof Error ? e.message : String(e) }));
     }
     writeArmControls();
   }));

@@ -5,6 +5,7 @@ import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
 import { $, canvas, markPoints, pixelRatio, setCue, sizeCanvas, typeset } from '../lib/dom.js';
 import { fixed, fmt, newtons, noteText, REPORT_CAPTION, reportCells } from '../lib/format.js';
+import { t } from '../lib/messages.js';
 import { app } from '../state.js';
 
 /** @typedef {import('../boundary.js').Readouts} Readouts */
@@ -37,15 +38,15 @@ export function updateReport() {
 let lastDescribed = null;
 /** Each plot's text alternative, kept current: the latest value and what it is doing. @param {Readouts} r */
 function describePlots(r) {
-  const trend = lastDescribed === null ? 'starting'
-    : Math.abs(r.velocity_rad_s - lastDescribed) < 0.3 ? 'steady'
-      : r.velocity_rad_s > lastDescribed ? 'rising' : 'falling';
+  const trend = lastDescribed === null ? t('winch.trend-starting')
+    : Math.abs(r.velocity_rad_s - lastDescribed) < 0.3 ? t('winch.trend-steady')
+      : r.velocity_rad_s > lastDescribed ? t('winch.trend-rising') : t('winch.trend-falling');
   lastDescribed = r.velocity_rad_s;
   const n = (/** @type {number} */ x) => fmt(x, 3);
-  $('velocity-plot').setAttribute('aria-label', `Angular velocity plot: ${n(r.velocity_rad_s)} rad/s now, ${trend}.`);
-  $('accel-plot').setAttribute('aria-label', 'Angular acceleration plot, filtered, as the controller uses it.');
-  $('torque-plot').setAttribute('aria-label', `Force at the hand plot: true ${n(r.manual_torque_nm / r.drum_radius_m)} N, detected ${n(r.detected_torque_nm / r.drum_radius_m)} N now.`);
-  $('motor-plot').setAttribute('aria-label', `Motor torque plot: ${n(1e3 * r.motor_torque_nm)} mN·m now.`);
+  $('velocity-plot').setAttribute('aria-label', t('winch.velocity-label', { v: n(r.velocity_rad_s), trend }));
+  $('accel-plot').setAttribute('aria-label', t('winch.accel-label'));
+  $('torque-plot').setAttribute('aria-label', t('winch.torque-label', { truth: n(r.manual_torque_nm / r.drum_radius_m), detected: n(r.detected_torque_nm / r.drum_radius_m) }));
+  $('motor-plot').setAttribute('aria-label', t('winch.motor-label', { torque: n(1e3 * r.motor_torque_nm) }));
 }
 
 // The big force readouts are averaged over about 0.2 s, as a hand feels a force: the spring of
@@ -86,10 +87,10 @@ export function renderWinch(draw) {
     const scene = canvas('scene');
     markPoints(scene, ['weight'], lab.draw_scene(scene, sizeCanvas(scene)));
     // Only the plots on screen are sized and drawn (a hidden one has no size to draw at).
-    const [v, a, t, m] = plotIds.map(canvas).map((c) => (c.offsetParent === null ? undefined : c));
-    for (const c of [v, a, t, m]) if (c) sizeCanvas(c);
+    const [v, a, tq, m] = plotIds.map(canvas).map((c) => (c.offsetParent === null ? undefined : c));
+    for (const c of [v, a, tq, m]) if (c) sizeCanvas(c);
     // Every frame: the charts set the canvas state only where it changes (measured.rs).
-    lab.draw_plots(v, a, t, m, pixelRatio());
+    lab.draw_plots(v, a, tq, m, pixelRatio());
   }
   if (app.frame % 30 === 0) describePlots(r);
   if (app.frame % 6 === 0) showReadouts(r);
