@@ -181,7 +181,7 @@ export function bootSettings() {
   /** @type {Lab | null} */
   let lab = null;
   /** @type {string[]} */
-  const notes = link.errors.length ? [t('settings.link-part-refused', { errors: link.errors.join('; ') })] : [];
+  const notes = link.errors.length ? [t('settings.link-part-refused', { errors: link.errors.join(t('format.semicolon')) })] : [];
   if (fromUrl) {
     try {
       lab = new Lab(JSON.stringify(fromUrl));
@@ -233,7 +233,7 @@ export function writeIntro(s = settingsOf(app.lab)) {
 export function wireSettings() {
   for (const c of controls) {
     if (c.id === 'preset') continue;
-    c.addEventListener('input', () => apply({ ...readControls(), preset: 'custom' }, 'Setting'));
+    c.addEventListener('input', () => apply({ ...readControls(), preset: 'custom' }, t('settings.source-setting')));
   }
   for (const c of introSwitches) {
     c.addEventListener('change', () => {
@@ -280,7 +280,7 @@ export function wirePresetMenu(loaded) {
   const menu = select('preset');
   menu.addEventListener('change', () => {
     const id = menu.value;
-    if (id === 'custom') { apply(readControls(), 'Setting'); return; }
+    if (id === 'custom') { apply(readControls(), t('settings.source-setting')); return; }
     try { app.lab.load_preset(id); showMessage(''); app.playing = true; } catch (e) {
       showMessage(t('settings.preset-refused', { reason: e instanceof Error ? e.message : String(e) }));
     }

@@ -4,7 +4,9 @@
 // (What is still English in the page's scripts and the model's texts is the issue's next part.)
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { startServer, launch, injectAxe } from './harness.mjs';
@@ -63,7 +65,7 @@ for (const [size, viewport, touch] of [['1280×720', PROJECTOR, false], ['390×8
     assert.equal(await page.getAttribute('html', 'lang'), 'ja');
     assert.equal(await page.inputValue('#language'), 'ja');
     assert.deepEqual(await unlike(page, catalog('ja')), []);
-    assert.equal(await page.textContent('#tab-winch'), '実験室');
+    assert.equal(await page.textContent('#tab-winch'), '実験');
     assert.match(await page.getAttribute('#scene', 'aria-label'), /ウインチ/);
     await injectAxe(page);
     for (const screen of ['intro', 'winch', 'arm']) {
@@ -136,8 +138,44 @@ test('the single file carries the Japanese catalog inline: ?lang=ja works from f
   const file = pathToFileURL(path.join(ROOT, 'dist/power-assist-lab.html')).href;
   const { context, page, errors } = await open(`${file}?lang=ja`);
   assert.equal(await page.getAttribute('html', 'lang'), 'ja');
-  assert.equal(await page.textContent('#tab-winch'), '実験室');
+  assert.equal(await page.textContent('#tab-winch'), '実験');
   assert.deepEqual(await unlike(page, catalog('ja')), []);
   assert.deepEqual(errors, []);
   await context.close();
+});
+
+// "Adding a language is one catalog file and one line" (docs/translating.md), done here: a
+// copy of web/ gets web/i18n/xx.json (English with a mark before every message) and one line
+// in lib/languages.js, the build makes a site of it, and the page shows it.
+test('a third language is one catalog file and one line: built, offered, shown', async () => {
+  const tmp = mkdtempSync(path.join(os.tmpdir(), 'power-assist-xx-'));
+  try {
+    const web = path.join(tmp, 'web');
+    cpSync(path.join(ROOT, 'web'), web, { recursive: true });
+    const xx = Object.fromEntries(Object.entries(catalog('en')).map(([k, v]) => [k, `[xx] ${v}`]));
+    writeFileSync(path.join(web, 'i18n/xx.json'), JSON.stringify(xx, null, 1));
+    const languages = path.join(web, 'lib/languages.js');
+    const source = readFileSync(languages, 'utf8');
+    assert.match(source, /ja: '日本語',\n/);
+    writeFileSync(languages, source.replace("ja: '日本語',\n", "ja: '日本語',\n  xx: 'Test language',\n"));
+    const out = path.join(tmp, 'dist');
+    const built = spawnSync('cargo', ['xtask', 'dist', '--no-build', '--web', web, '--out', out], { cwd: ROOT, encoding: 'utf8' });
+    assert.equal(built.status, 0, built.stderr);
+    assert.ok(readdirSync(out).some((f) => /^catalog-xx\.[0-9a-f]{16}\.json$/.test(f)), 'the catalog is a file of the site');
+    const site = await startServer({ dir: out, slot: 1 });
+    try {
+      const { context, page, errors } = await open(`${site.url}?lang=xx&screen=lab`);
+      assert.equal(await page.getAttribute('html', 'lang'), 'xx');
+      assert.equal(await page.textContent('#tab-winch'), '[xx] Lab');
+      assert.deepEqual(await page.$$eval('#language option', (o) => o.map((x) => [x.value, x.textContent])),
+        [['en', 'English'], ['ja', '日本語'], ['xx', 'Test language']]);
+      assert.deepEqual(await unlike(page, xx), []);
+      // The scripts' messages come from it too.
+      assert.match(await page.textContent('#lesson-progress'), /^\[xx\] /);
+      assert.deepEqual(errors, []);
+      await context.close();
+    } finally { site.stop(); }
+  } finally {
+    rmSync(tmp, { recursive: true, force: true }); // the site and its zip
+  }
 });

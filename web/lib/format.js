@@ -158,7 +158,9 @@ export function summaryEntries(lessons, progress) {
  * @param {string} heading
  */
 export function runText(observation, heading) {
-  return observation.startsWith(t('format.your-run')) ? observation : t('format.headed', { heading, text: observation });
+  // (The model's observations are still English in every language: their heading too.)
+  const headed = observation.startsWith(t('format.your-run')) || /^Your run\b/.test(observation);
+  return headed ? observation : t('format.headed', { heading, text: observation });
 }
 
 /**

@@ -109,5 +109,5 @@ export function readProgressFile(text) {
  */
 export function taskTime(s) {
   const whole = Math.max(0, Math.round(s));
-  return whole < 60 ? `${whole} s` : `${Math.floor(whole / 60)} min ${whole % 60} s`;
+  return whole < 60 ? t('progress.seconds', { s: whole }) : t('progress.minutes', { min: Math.floor(whole / 60), s: whole % 60 });
 }

@@ -110,7 +110,7 @@ function showIdentification(r, fromDrag) {
   button('ident-use').disabled = !usable;
   table.classList.toggle('from-drag', fromDrag); // the law's share: a drag's column only
   $('ident-caption').textContent = fromDrag ? t('ident.caption-drag') : t('page.ident-caption');
-  const used = r.notes.length ? t('ident.used-notes', { n: r.samples, notes: r.notes.join('; ') }) : t('ident.used', { n: r.samples });
+  const used = r.notes.length ? t('ident.used-notes', { n: r.samples, notes: r.notes.join(t('format.semicolon')) }) : t('ident.used', { n: r.samples });
   $('ident-note').replaceChildren(...typeset(fromDrag
     ? `${used} ${t('ident.drag-note')}${usable ? '' : ` ${t('ident.too-far')}`}`
     : `${used} ${t('page.ident-note')}`));

@@ -120,7 +120,7 @@ function toggleJhatWithWeight() {
   const hatJ = on ? Math.round(Lab.jhat_error_with_aux_weight() * 100) / 100 : 0; // the slider's 0.01 steps
   s.hat_j = hatJ;
   if (on) s.aux_weight = false;
-  apply(s, 'Setting');
+  apply(s, t('settings.source-setting'));
   toggle.setAttribute('aria-pressed', String(on));
   const after = alphaLimit();
   $('jhat-note').textContent = on

@@ -225,6 +225,8 @@ pub struct Options {
     pub out: Option<PathBuf>,
     /// Appended to the build label (the tests make two builds that differ only by it).
     pub stamp: Option<String>,
+    /// The page's sources (default `web/`; a test builds a copy with a language added).
+    pub web: Option<PathBuf>,
 }
 
 fn parse(args: &[String]) -> Result<Options, String> {
@@ -234,6 +236,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
         match a.as_str() {
             "--no-build" => o.no_build = true,
             "--out" => o.out = Some(PathBuf::from(it.next().ok_or("--out needs a folder")?)),
+            "--web" => o.web = Some(PathBuf::from(it.next().ok_or("--web needs a folder")?)),
             "--stamp" => {
                 let s = it.next().ok_or("--stamp needs a word")?;
                 if s.is_empty()
@@ -246,7 +249,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
             }
             other => {
                 return Err(format!(
-                    "dist: unknown flag '{other}'; valid: --no-build, --out DIR, --stamp WORD"
+                    "dist: unknown flag '{other}'; valid: --no-build, --out DIR, --stamp WORD, --web DIR"
                 ))
             }
         }
@@ -254,7 +257,7 @@ fn parse(args: &[String]) -> Result<Options, String> {
     Ok(o)
 }
 
-/// `cargo xtask dist [--no-build] [--out DIR] [--stamp WORD]`.
+/// `cargo xtask dist [--no-build] [--out DIR] [--stamp WORD] [--web DIR]`.
 pub fn dist(args: &[String]) -> Result<(), String> {
     let o = parse(args)?;
     if !o.no_build {
@@ -262,7 +265,8 @@ pub fn dist(args: &[String]) -> Result<(), String> {
         build_web()?;
     }
     let out = o.out.clone().unwrap_or_else(|| root().join("dist"));
-    let report = build(&out, o.stamp.as_deref())?;
+    let web = o.web.clone().unwrap_or_else(|| root().join("web"));
+    let report = build(&out, o.stamp.as_deref(), &web)?;
     eprintln!("{}", size_table(&report));
     // The folder as one zip beside it (`dist.zip`), for a host a teacher uploads to.
     let zip = out.with_extension("zip");
@@ -378,7 +382,8 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
     let app_full = bundle(&web.join("main.js"), &wasm_name)?;
     let app = minify(&app_full, "the page's script")?;
     let app_name = hashed_name("app", "js", app.as_bytes());
-    let css = without_indentation(&read_text(&web.join("style.css"))?).into_bytes();
+    let css = without_indentation(&without_css_comments(&read_text(&web.join("style.css"))?))
+        .into_bytes();
     let css_name = hashed_name("style", "css", &css);
 
     let catalogs: Vec<(String, String, String)> = catalog::all(web)?
@@ -555,6 +560,28 @@ pub fn without_indentation(text: &str) -> String {
     out
 }
 
+/// A stylesheet without its comments (the reasons for its rules, for a maintainer: 1.4 KB
+/// of the first load's gzip). A `/*` inside a quoted string is kept.
+pub fn without_css_comments(css: &str) -> String {
+    let mut out = String::with_capacity(css.len());
+    let mut rest = css;
+    let mut quote: Option<char> = None;
+    while let Some(c) = rest.chars().next() {
+        if quote.is_none() && rest.starts_with("/*") {
+            rest = rest[2..].find("*/").map_or("", |end| &rest[2 + end + 2..]);
+            continue;
+        }
+        match (quote, c) {
+            (None, '"' | '\'') => quote = Some(c),
+            (Some(q), _) if c == q => quote = None,
+            _ => {}
+        }
+        out.push(c);
+        rest = &rest[c.len_utf8()..];
+    }
+    out
+}
+
 /// The service worker of this build: one cache, named by the page's own hash (which names
 /// every asset and the label), holding the page and every asset it names.
 fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
@@ -665,8 +692,7 @@ fn single_file(a: &Assets) -> Result<String, String> {
     Ok(single)
 }
 
-pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
-    let web = root().join("web");
+pub fn build(out: &Path, stamp: Option<&str>, web: &Path) -> Result<Report, String> {
     for m in [
         "pkg/power_assist_web_main_bg.wasm",
         "pkg-on-demand/power_assist_web_on_demand_bg.wasm",
@@ -681,8 +707,8 @@ pub fn build(out: &Path, stamp: Option<&str>) -> Result<Report, String> {
     empty_folder(out)?;
     let (label, date) = build_label(stamp);
 
-    let a = assets(&web, &label, &date)?;
-    let sw = service_worker(&web, &a)?;
+    let a = assets(web, &label, &date)?;
+    let sw = service_worker(web, &a)?;
     let single = single_file(&a)?;
     // The first load's files in the size table's order, then the on-demand module's, then
     // each language's catalog.
@@ -849,6 +875,15 @@ mod tests {
             without_indentation(html),
             "<main>\n<p>two  words\nand more</p>\n<b>x</b> \n</main>\n"
         );
+    }
+
+    #[test]
+    fn css_comments_go_and_a_quoted_comment_mark_stays() {
+        assert_eq!(
+            without_css_comments("a { b: c; } /* why\n over lines */ d { e: \"/* not */\"; }"),
+            "a { b: c; }  d { e: \"/* not */\"; }"
+        );
+        assert_eq!(without_css_comments("x /* open"), "x ");
     }
 
     #[test]

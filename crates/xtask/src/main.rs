@@ -39,7 +39,7 @@ fn main() -> ExitCode {
         Some("build-web") => build_web_command(&args[1..]),
         Some("bench-anchors") => bench::bench_anchors(&args[1..]),
         Some("bench-wasm") => bench::bench_wasm(&args[1..]),
-        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] | build-web [--test-hooks] | bench-anchors | bench-wasm".into()),
+        _ => Err("usage: cargo xtask test [--no-browser] | serve [--port N] [--no-build] [--dir DIR] | dist [--no-build] [--out DIR] [--stamp WORD] [--web DIR] | build-web [--test-hooks] | bench-anchors | bench-wasm".into()),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
