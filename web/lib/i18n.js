@@ -7,16 +7,13 @@
 // language.
 import { KEYS, store, stored } from '../state.js';
 import { isLanguage, LANGUAGES } from './languages.js';
-import { currentCatalog, setCatalog, t } from './messages.js';
+import { setCatalog, t } from './messages.js';
 
 export { t };
 
 /** @typedef {import('./messages.js').Catalog} Catalog */
 /** The language shown. */
 export let language = 'en';
-
-/** The catalog in force, as JSON (for the wasm modules, which format their own texts). */
-export function catalogJson() { return JSON.stringify(currentCatalog()); }
 
 /** What a marked attribute fills: `data-i18n-aria-label` fills `aria-label`. */
 const ATTRIBUTES = ['title', 'aria-label', 'placeholder', 'alt', 'data-match'];
@@ -78,12 +75,13 @@ const asked = askedLanguage();
 try {
   await useLanguage(asked);
 } catch (e) {
-  // The page's own texts stay in English; the page says why once it is up (main.js shows
-  // `languageProblem`). English's catalog is tried before giving up on the messages.
+  // The page falls back to English and says why once it is up (main.js shows
+  // `languageProblem`).
   const reason = e instanceof Error ? e.message : String(e);
   if (asked !== 'en') await useLanguage('en').catch(() => {});
   languageProblem = t('language.failed', { language: isLanguage(asked) ? LANGUAGES[asked] : asked, reason });
 }
+
 /**
  * The picker: `#language`, one option per language, the choice remembered and in the
  * address. A change reloads the page in the new language (every text, the model's too, is

@@ -11,9 +11,6 @@ let catalog = {};
 /** Sets the catalog in force. @param {Catalog} c */
 export function setCatalog(c) { catalog = c; }
 
-/** The catalog in force. */
-export function currentCatalog() { return catalog; }
-
 /**
  * A message, its `{name}` placeholders filled from `args`. A key the catalog lacks shows as
  * itself (the tests look for one on every screen).

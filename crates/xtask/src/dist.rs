@@ -12,8 +12,11 @@
 //! - the build's label (`<version>+<commit>`, from Cargo.toml and git) in the page, in the
 //!   service worker and in a custom section `power-assist-build` of each wasm, so the page can
 //!   check that a model comes from the same build;
-//! - `power-assist-lab.html`: the same page with the CSS, the JS and the wasm (base64)
-//!   inlined, to open from `file://`;
+//! - each language's message catalog (`web/i18n/<lang>.json`) as `catalog-<lang>.<hash>.json`,
+//!   named in the page's meta (`data-catalogs`), which the page fetches for the language it
+//!   shows (see `catalog.rs`);
+//! - `power-assist-lab.html`: the same page with the CSS, the JS, the wasm (base64) and every
+//!   catalog inlined, to open from `file://`;
 //! - a `.gz` and a `.br` beside each file (Node's zlib), and the sizes per file. A first load
 //!   over [`BUDGET_GZIP_BYTES`] fails the build, and so does an on-demand module over it. The
 //!   on-demand module (the Arm screen and the Estimators panel) is not part of the first load:
@@ -28,7 +31,8 @@ use std::process::Command;
 use crate::{build_web, catalog, install, root, run};
 
 /// The first load's transfer budget: index.html, the stylesheet, both scripts, the page
-/// module's wasm and the service worker, gzip-compressed, at most 250 KB (1 KB = 1000 bytes).
+/// module's wasm, the service worker and the catalog of the language shown (each language in
+/// turn), gzip-compressed, at most 250 KB (1 KB = 1000 bytes).
 /// The on-demand module (its glue and wasm), loaded on demand, has the same budget of its own.
 pub const BUDGET_GZIP_BYTES: u64 = 250_000;
 
