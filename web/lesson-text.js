@@ -109,5 +109,7 @@ export function wireProgress(lessons, progress) {
     close.addEventListener('click', () => { view.hidden = true; view.replaceChildren(); });
     view.replaceChildren(...('error' in read ? [el('p', t('progress.cannot-show', { reason: read.error }))] : [...fileView(read.file), close]));
     view.hidden = false;
+    // Below the teacher's own results: its heading brought into view (it opened under the fold).
+    view.firstElementChild?.scrollIntoView({ block: 'start' });
   });
 }

@@ -202,11 +202,18 @@ test('a student\'s progress downloads with its numbers and time on task, and a t
   assert.equal(file.done, 1);
   // The teacher's page opens the student's file, read-only, beside nothing of the teacher's.
   const teacher = await open('?screen=lab');
+  // The teacher's own results are on the device too (the class's run on the projector).
+  await doneEverything(teacher.page);
+  await teacher.page.reload();
+  await teacher.page.waitForSelector('body[data-ready=true]');
   await teacher.page.evaluate(() => { document.getElementById('lessons-box').open = true; document.getElementById('lesson-summary').open = true; });
   await teacher.page.setInputFiles('#open-progress', await download.path());
   await teacher.page.waitForSelector('#progress-view:not([hidden])');
   const view = await teacher.page.textContent('#progress-view');
   assert.match(view, /Aiko Tanaka: 1 of \d+ lessons done/);
+  // Its heading is on screen (a lecturer's try found it under the fold, below their own results).
+  const top = await teacher.page.evaluate(() => document.querySelector('#progress-view h2').getBoundingClientRect().top);
+  assert.ok(top >= -1 && top < 720, `the file's heading at ${top} px`);
   assert.match(view, /Inertia α[^]*Predicted: Twice as fast[^]*time on the task: \d+ s/);
   await teacher.page.setInputFiles('#open-progress', { name: 'x.json', mimeType: 'application/json', buffer: Buffer.from('{"kind":"other"}') });
   await teacher.page.waitForFunction(() => document.getElementById('progress-view').textContent.includes('cannot be shown'));
