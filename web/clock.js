@@ -2,7 +2,7 @@
 // The animation clock: one requestAnimationFrame loop that advances the shown screen's model
 // by the frame's time (times the speed), draws, and measures its own cost (window.__perf).
 import { $, select } from './lib/dom.js';
-import { t } from './lib/messages.js';
+import { errorText, t } from './lib/messages.js';
 import { app, wake } from './state.js';
 
 const MAX_FRAME_S = 0.05; // a slow or throttled frame only slows the clock
@@ -75,7 +75,7 @@ export function startClock(f) {
     } catch (e) {
       const panic = $('panic');
       panic.hidden = false;
-      if (!panic.textContent) panic.textContent = t('clock.stopped', { reason: e instanceof Error ? e.message : String(e) });
+      if (!panic.textContent) panic.textContent = t('clock.stopped', { reason: errorText(e) });
     }
   };
   requestAnimationFrame(tick);

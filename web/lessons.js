@@ -6,7 +6,7 @@
 import { Lab } from './pkg/power_assist_web_main.js';
 import { decode } from './boundary.js';
 import { $, download, el, plainButton, reveal, select, typeset } from './lib/dom.js';
-import { t } from './lib/messages.js';
+import { errorText, t } from './lib/messages.js';
 import { summaryEntries, summaryText } from './lib/format.js';
 import { renderSummary, wireProgress, wordsOf } from './lesson-text.js';
 import { readOpenLesson, readProgress } from './lib/stored.js';
@@ -113,7 +113,7 @@ function startLesson(l) {
   p[l.id] = { ...p[l.id], prediction, started_at: Date.now() };
   saveProgress(p);
   try { handle(l)?.start_lesson(l.id); showMessage(''); } catch (e) {
-    showMessage(t('lessons.refused', { reason: e instanceof Error ? e.message : String(e) }));
+    showMessage(t('lessons.refused', { reason: errorText(e) }));
     return;
   }
   if (l.screen === 'arm') writeArmControls(); else showSettings();
@@ -287,7 +287,7 @@ export function resumeLesson() {
     // The Arm's module arrives after a link's own lesson may have opened (main.js opens it
     // right after this): the stored lesson then stays closed instead of taking its place.
     if (current?.lesson !== l) return;
-    try { handle(l)?.resume_lesson(l.id); } catch (e) { showMessage(t('lessons.refused', { reason: e instanceof Error ? e.message : String(e) })); return; }
+    try { handle(l)?.resume_lesson(l.id); } catch (e) { showMessage(t('lessons.refused', { reason: errorText(e) })); return; }
     showStarted(l, progress()[l.id]?.prediction);
   };
   if (l.screen === 'arm' && !app.armLab) ensureArm().then(resume, () => { /* the status says why */ });

@@ -4,7 +4,7 @@
 // when one of them first shows. A module of another build than the page is refused.
 import init, { Lab } from './pkg/power_assist_web_main.js';
 import { $ } from './lib/dom.js';
-import { t } from './lib/messages.js';
+import { errorText, t } from './lib/messages.js';
 import { app, wake } from './state.js';
 
 // Which build this page is: `cargo xtask dist` writes the label (version from Cargo.toml and the
@@ -71,7 +71,7 @@ export async function loadModel() {
     if (typeof WebAssembly === 'undefined') throw new Error(noWasm());
     module = await compileWasm('wasm-inline', buildMeta.dataset.wasm ?? '');
   } catch (e) {
-    $('panic').textContent = e instanceof Error && e.message === noWasm() ? noWasm() : t('loader.cannot-run', { reason: e instanceof Error ? e.message : String(e) });
+    $('panic').textContent = e instanceof Error && e.message === noWasm() ? noWasm() : t('loader.cannot-run', { reason: errorText(e) });
     $('panic').hidden = false;
     disableControls();
     throw e;

@@ -4,6 +4,7 @@
 import { language, languageProblem, t, wireLanguagePicker } from './lib/i18n.js'; // first: it fills the page's texts
 import { startClock } from './clock.js';
 import { $, plainButton } from './lib/dom.js';
+import { errorText } from './lib/messages.js';
 import { loadLessons, openLessonById, resumeLesson, updateLesson, wireLessons } from './lessons.js';
 import { applyTextScale, loadModel } from './loader.js';
 import { wireOffline } from './offline.js';
@@ -33,7 +34,7 @@ function bootFailed(e) {
   const b = plainButton(t('main.reset-again'));
   b.addEventListener('click', resetAll);
   // The model's own refusal (a wrong build, no WebAssembly) has already said why.
-  if (p.hidden) p.replaceChildren(`${t('main.could-not-start', { reason: e instanceof Error ? e.message : String(e) })} `, b);
+  if (p.hidden) p.replaceChildren(`${t('main.could-not-start', { reason: errorText(e) })} `, b);
   else p.append(' ', b);
   p.hidden = false;
 }

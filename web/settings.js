@@ -7,7 +7,7 @@ import { decode, settingsOf } from './boundary.js';
 import { $, download, input, plainButton, select, showOutputs } from './lib/dom.js';
 import { sliderText } from './lib/format.js';
 import { language } from './lib/i18n.js';
-import { t } from './lib/messages.js';
+import { errorText, t } from './lib/messages.js';
 import { importedSettings, linkSettings, mergeSaved, settingsQuery, splitLink } from './lib/stored.js';
 import { app, forget, KEYS, noteStorage, settingsChanged, showMessage, store, stored } from './state.js';
 import { buildLine } from './loader.js';
@@ -98,7 +98,7 @@ export function apply(s, source) {
     app.lab.apply_settings(JSON.stringify(s));
     showMessage('');
   } catch (e) {
-    showMessage(t('settings.refused', { source, reason: e instanceof Error ? e.message : String(e) }));
+    showMessage(t('settings.refused', { source, reason: errorText(e) }));
   }
   writeControls(settingsOf(app.lab));
   persist();
@@ -200,7 +200,7 @@ export function bootSettings() {
       } else if (savedText && now !== savedText) offerSavedBack(savedText, notes);
       else if (notes.length) showMessage(notes.join(' '));
     } catch (e) {
-      showMessage(`${notes.join(' ')} ${t('settings.link-refused', { reason: e instanceof Error ? e.message : String(e) })}`.trim());
+      showMessage(`${notes.join(' ')} ${t('settings.link-refused', { reason: errorText(e) })}`.trim());
     }
   } else if (notes.length) showMessage(notes.join(' '));
   if (!lab && savedText) {
@@ -282,7 +282,7 @@ export function wirePresetMenu(loaded) {
     const id = menu.value;
     if (id === 'custom') { apply(readControls(), t('settings.source-setting')); return; }
     try { app.lab.load_preset(id); showMessage(''); app.playing = true; } catch (e) {
-      showMessage(t('settings.preset-refused', { reason: e instanceof Error ? e.message : String(e) }));
+      showMessage(t('settings.preset-refused', { reason: errorText(e) }));
     }
     showSettings();
     loaded();

@@ -7,7 +7,7 @@
 // language.
 import { KEYS, store, stored } from '../state.js';
 import { isLanguage, LANGUAGES } from './languages.js';
-import { setCatalog, t } from './messages.js';
+import { errorText, setCatalog, t } from './messages.js';
 
 export { t };
 
@@ -77,7 +77,7 @@ try {
 } catch (e) {
   // The page falls back to English and says why once it is up (main.js shows
   // `languageProblem`).
-  const reason = e instanceof Error ? e.message : String(e);
+  const reason = errorText(e);
   if (asked !== 'en') await useLanguage('en').catch(() => {});
   languageProblem = t('language.failed', { language: isLanguage(asked) ? LANGUAGES[asked] : asked, reason });
 }

@@ -23,6 +23,9 @@ export function t(key, args) {
   return message.replace(/\{(\w+)\}/g, (whole, name) => (Object.hasOwn(args, name) ? String(args[name]) : whole));
 }
 
+/** What a thrown value says: an error's message, or the value itself. @param {unknown} e */
+export function errorText(e) { return e instanceof Error ? e.message : String(e); }
+
 /**
  * A list in words, from the catalog's joiners: "a", "a and b", "a, b and c".
  * @param {string[]} items

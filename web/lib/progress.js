@@ -2,7 +2,7 @@
 // The record a student hands in: the lessons' progress as one JSON file (name, build, date,
 // and per lesson the prediction, what the run measured beside its baseline, and the time on
 // the task), and the reader a teacher's page opens such a file with. Pure: no DOM, no storage.
-import { t } from './messages.js';
+import { errorText, t } from './messages.js';
 import { isRecord } from './stored.js';
 
 /** What a progress file says it is (its `kind`), and the version of its shape. */
@@ -84,7 +84,7 @@ const numberOrNull = (v) => v === null || (typeof v === 'number' && Number.isFin
 export function readProgressFile(text) {
   let f;
   try { f = JSON.parse(text.replace(/^\uFEFF/, '')); } catch (e) {
-    return { error: t('stored.not-json', { reason: e instanceof Error ? e.message : String(e) }) };
+    return { error: t('stored.not-json', { reason: errorText(e) }) };
   }
   if (!isRecord(f) || f.kind !== PROGRESS_KIND) return { error: t('progress.not-a-file') };
   if (f.version !== PROGRESS_VERSION) return { error: t('progress.version', { version: JSON.stringify(f.version), reads: PROGRESS_VERSION }) };

@@ -3,7 +3,7 @@
 // validation comes in as a function, so that node's tests (and fast-check) can drive them.
 // None of them throws on any input: a corrupted record once stopped the page from starting.
 import { isLanguage, LANGUAGES } from './languages.js';
-import { t } from './messages.js';
+import { errorText, t } from './messages.js';
 
 /**
  * @typedef {{ done?: boolean, prediction?: string | null, observation?: string, started_at?: number,
@@ -109,7 +109,7 @@ export function mergeSaved(raw, defaults, validate) {
   let good = { ...defaults };
   for (const [k, v] of Object.entries(saved)) {
     try { good = validate(JSON.stringify({ ...good, [k]: v })); } catch (e) {
-      dropped.push(t('stored.setting', { key: k, reason: e instanceof Error ? e.message : String(e) }));
+      dropped.push(t('stored.setting', { key: k, reason: errorText(e) }));
     }
   }
   return { settings: good, dropped };
@@ -202,7 +202,7 @@ export function importedSettings(text) {
   let s;
   // A byte-order mark (Windows Notepad writes one) is not part of the JSON.
   try { s = JSON.parse(text.replace(/^\uFEFF/, '')); } catch (e) {
-    return { error: t('stored.not-json', { reason: e instanceof Error ? e.message : String(e) }) };
+    return { error: t('stored.not-json', { reason: errorText(e) }) };
   }
   if (isRecord(s)) delete s.build;
   return { settings: s };

@@ -7,7 +7,7 @@ import { decode, settingsOf } from '../boundary.js';
 import { $, button, canvas, cell, input, pixelRatio, select, sizeCanvas, typeset } from '../lib/dom.js';
 import { cellNumber, fmt, milli } from '../lib/format.js';
 import { loadExtra } from '../loader.js';
-import { t } from '../lib/messages.js';
+import { errorText, t } from '../lib/messages.js';
 import { showSettings } from '../settings.js';
 import { app, showMessage, wake } from '../state.js';
 
@@ -52,7 +52,7 @@ export function renderEstimators(draw) {
   const lab = app.lab;
   const revision = lab.settings_revision();
   if (revision !== followed) {
-    try { arena.follow(lab.settings_json()); followed = revision; } catch (e) { showMessage(t('arena.follow-refused', { reason: e instanceof Error ? e.message : String(e) })); }
+    try { arena.follow(lab.settings_json()); followed = revision; } catch (e) { showMessage(t('arena.follow-refused', { reason: errorText(e) })); }
   }
   const [from, to] = lab.plot_window();
   arena.feed(lab.take_signals(), from);
@@ -119,7 +119,7 @@ function showIdentification(r, fromDrag) {
 function useIdentifiedHats() {
   const s = { ...settingsOf(app.lab), ...identified, preset: 'custom' };
   try { app.lab.apply_settings(JSON.stringify(s)); } catch (e) {
-    $('ident-note').textContent = t('ident.use-refused', { reason: e instanceof Error ? e.message : String(e) });
+    $('ident-note').textContent = t('ident.use-refused', { reason: errorText(e) });
     return;
   }
   showSettings();
@@ -139,15 +139,12 @@ function whileRunning(id, work) {
     if (!extra) return;
     b.disabled = true;
     const label = b.textContent;
-    b.textContent = 'Running…';
+    b.textContent = t('arena.running');
     setTimeout(() => {
       try { work(extra); } finally { b.disabled = false; b.textContent = label; }
     }, 30);
   });
 }
-
-/** @param {unknown} e */
-const why = (e) => (e instanceof Error ? e.message : String(e));
 
 export function wireEstimators() {
   new IntersectionObserver((entries) => {
@@ -162,16 +159,16 @@ export function wireEstimators() {
     try {
       showArenaTable(decode(extra.arena_table_json(select('arena-scenario').value, app.lab.settings_json())));
       showMessage('');
-    } catch (e) { showMessage(t('arena.input-refused', { reason: why(e) })); }
+    } catch (e) { showMessage(t('arena.input-refused', { reason: errorText(e) })); }
   });
   whileRunning('ident-run', (extra) => {
     try { showIdentification(decode(extra.identify_json(select('ident-waveform').value, app.lab.settings_json())), false); } catch (e) {
-      $('ident-note').textContent = t('ident.refused', { reason: why(e) });
+      $('ident-note').textContent = t('ident.refused', { reason: errorText(e) });
     }
   });
   whileRunning('ident-drag', (extra) => {
     try { showIdentification(decode(extra.identify_drag_json(app.lab.drag_record(), app.lab.settings_json())), true); } catch (e) {
-      $('ident-note').textContent = t('ident.drag-refused', { reason: why(e) });
+      $('ident-note').textContent = t('ident.drag-refused', { reason: errorText(e) });
     }
   });
   $('ident-use').addEventListener('click', useIdentifiedHats);
@@ -184,7 +181,7 @@ function setArmObserver(on) {
   const arm = app.armLab;
   if (!arm) return;
   try { arm.set_observer(on); } catch (e) {
-    $('arm-arena-status').textContent = t('arena.observer-refused', { reason: why(e) });
+    $('arm-arena-status').textContent = t('arena.observer-refused', { reason: errorText(e) });
     input('arm-observer').checked = false;
     return;
   }

@@ -5,7 +5,7 @@ import { Lab } from '../pkg/power_assist_web_main.js';
 import { decode } from '../boundary.js';
 import { $, button, canvas, input, markPoints, sizeCanvas } from '../lib/dom.js';
 import { fixed, fmt3 } from '../lib/format.js';
-import { t } from '../lib/messages.js';
+import { errorText, t } from '../lib/messages.js';
 import { apply, readControls } from '../settings.js';
 import { app, onSettings, showMessage } from '../state.js';
 
@@ -144,7 +144,7 @@ export function wireStability() {
   }
   $('jhat-with-weight').addEventListener('click', toggleJhatWithWeight);
   $('map-run').addEventListener('click', () => {
-    try { app.lab.map_start(23, 13, true); } catch (e) { showMessage(t('stability.map-refused', { reason: e instanceof Error ? e.message : String(e) })); return; }
+    try { app.lab.map_start(23, 13, true); } catch (e) { showMessage(t('stability.map-refused', { reason: errorText(e) })); return; }
     delete panel.dataset.mapDone;
     mapJob.started = performance.now();
     mapButtons(true);

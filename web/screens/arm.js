@@ -5,7 +5,7 @@ import { decode } from '../boundary.js';
 import { wireHand } from '../drag.js';
 import { $, canvas, input, markPoints, pixelRatio, select, setCue, showOutputs, sizeCanvas } from '../lib/dom.js';
 import { fmt, sliderText } from '../lib/format.js';
-import { t } from '../lib/messages.js';
+import { errorText, t } from '../lib/messages.js';
 import { loadExtra } from '../loader.js';
 import { app, showMessage, wake } from '../state.js';
 
@@ -48,7 +48,7 @@ function applyArm() {
     app.armLab.apply_settings(JSON.stringify(s));
     showMessage('');
   } catch (e) {
-    showMessage(t('arm.setting-refused', { reason: e instanceof Error ? e.message : String(e) }));
+    showMessage(t('arm.setting-refused', { reason: errorText(e) }));
   }
   writeArmControls();
 }
@@ -106,7 +106,7 @@ export function wireArm() {
   const preset = select('arm-preset');
   preset.addEventListener('change', withArm((arm) => {
     try { arm.load_preset(preset.value); showMessage(''); app.playing = true; } catch (e) {
-      showMessage(t('arm.preset-refused', { reason: e instanceof Error ? e.message : String(e) }));
+      showMessage(t('arm.preset-refused', { reason: errorText(e) }));
     }
     writeArmControls();
   }));
