@@ -7,6 +7,7 @@
 /** @typedef {import('./pkg/power_assist_web_main.js').Lab} Lab */
 /** @typedef {import('./pkg-on-demand/power_assist_web_on_demand.js').ArmLab} ArmLab */
 /** @typedef {import('./pkg-on-demand/power_assist_web_on_demand.js').Arena} Arena */
+/** @typedef {import('./pkg-on-demand/power_assist_web_on_demand.js').StabilityDrawing} StabilityDrawing */
 /** @typedef {typeof import('./pkg-on-demand/power_assist_web_on_demand.js')} Extra */
 
 /**
@@ -147,7 +148,7 @@
  */
 
 /**
- * The α-β map's progress (`Lab.map_work`).
+ * The α-β map's progress (`StabilityDrawing.map_work`).
  * @typedef {object} MapProgress
  * @property {number} done
  * @property {number} total

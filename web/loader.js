@@ -2,9 +2,9 @@
 // Loads the page's two wasm modules: the first (web/pkg: the winch, its plots, the stability
 // lab) before the page starts; the second (web/pkg-on-demand: the Arm screen and the estimators)
 // when one of them first shows. A module of another build than the page is refused.
-import init, { Lab } from './pkg/power_assist_web_main.js';
+import init, { Lab, set_catalog } from './pkg/power_assist_web_main.js';
 import { $ } from './lib/dom.js';
-import { errorText, t } from './lib/messages.js';
+import { catalogJson, errorText, t } from './lib/messages.js';
 import { app, wake } from './state.js';
 
 // Which build this page is: `cargo xtask dist` writes the label (version from Cargo.toml and the
@@ -77,6 +77,7 @@ export async function loadModel() {
     throw e;
   }
   await init({ module_or_path: module });
+  set_catalog(catalogJson());
   $('build-label').textContent = BUILD.label === 'dev' ? t('page.build-label')
     : BUILD.date ? t('loader.build-dated', { label: BUILD.label, date: BUILD.date }) : t('loader.build', { label: BUILD.label });
 }
@@ -99,6 +100,7 @@ export function loadExtra(status, says) {
       : new URL(buildMeta.dataset.extraGlue ?? '', document.baseURI).href;
     const [m, module] = await Promise.all([import(url), compileWasm('extra-wasm-inline', buildMeta.dataset.extraWasm ?? '')]);
     await m.default({ module_or_path: module });
+    m.set_catalog(catalogJson());
     m.set_chart_text_scale(chartTextScale());
     app.extra = m;
   })().catch((e) => { extraLoading = null; throw e; });

@@ -6,7 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
-import { ROOT } from './harness.mjs';
+import { loadWasm, ROOT } from './harness.mjs';
 
 /** The @typedef blocks of boundary.js: name -> { property: type text }. */
 function declaredShapes() {
@@ -58,10 +58,8 @@ function check(v, name, where = name) {
 }
 
 test('every JSON shape the page reads is declared once, as the Rust writes it', async () => {
-  const m = await import(path.join(ROOT, 'web/pkg/power_assist_web_main.js'));
-  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_main_bg.wasm')) });
-  const x = await import(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand.js'));
-  await x.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand_bg.wasm')) });
+  const m = await loadWasm('pkg');
+  const x = await loadWasm('pkg-on-demand');
   const lab = new m.Lab('');
   check(JSON.parse(lab.settings_json()), 'Settings');
   for (const p of JSON.parse(m.Lab.presets_json())) check(p, 'Preset');
@@ -86,8 +84,9 @@ test('every JSON shape the page reads is declared once, as the Rust writes it', 
   assert.equal(refused.ok, false, 'ideal sensors have no linear picture');
   check(refused, 'StabilityRefused');
   lab.apply_settings(settings);
-  lab.map_start(3, 2, true);
-  check(JSON.parse(lab.map_work(5, () => performance.now())), 'MapProgress');
+  const map = new x.StabilityDrawing();
+  map.map_start(settings, 3, 2, true);
+  check(JSON.parse(map.map_work(5, () => performance.now())), 'MapProgress');
 
   const arm = new x.ArmLab();
   arm.advance(0.1);

@@ -8,6 +8,18 @@ import { chromium } from 'playwright-core';
 
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const ARTIFACTS = path.join(ROOT, 'artifacts', 'browser');
+
+/**
+ * A wasm module of web/ (`pkg` or `pkg-on-demand`) as the page starts it: initialised, and
+ * its texts from the English catalog (the page hands each module its language's).
+ */
+export async function loadWasm(dir) {
+  const name = dir === 'pkg' ? 'power_assist_web_main' : 'power_assist_web_on_demand';
+  const m = await import(path.join(ROOT, 'web', dir, `${name}.js`));
+  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web', dir, `${name}_bg.wasm`)) });
+  m.set_catalog(readFileSync(path.join(ROOT, 'web/i18n/en.json'), 'utf8'));
+  return m;
+}
 mkdirSync(ARTIFACTS, { recursive: true });
 
 // The project's server over dist/ (or `dir`); `slot` keeps two servers of one file apart.

@@ -7,9 +7,7 @@
 // that overflow. The figures go to the test's output.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync } from 'node:fs';
-import path from 'node:path';
-import { ROOT } from './harness.mjs';
+import { loadWasm } from './harness.mjs';
 
 const NUMBERS = [0, 0.5, 1, -1, 1.2, 60, 1e308, -1e308, Number.NaN, Infinity, -Infinity, Number.MIN_VALUE];
 const STRINGS = ['', 'x', '{}', '[]', 'null', '{"alpha": 1e308}', 'fig7a', 'inertia', 'two-link', 'a'.repeat(10_000)];
@@ -62,14 +60,13 @@ function fuzzDrawing(name, fn, argLists, counts, skips = () => false) {
 const nullish = (v) => v === null || v === undefined;
 
 test('the winch module\'s API refuses what it cannot take and never traps', async () => {
-  const m = await import(path.join(ROOT, 'web/pkg/power_assist_web_main.js'));
-  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_main_bg.wasm')) });
+  const m = await loadWasm('pkg');
   const counts = { calls: 0, refused: 0 };
   fuzz('new Lab', (s) => new m.Lab(s), one, counts);
   const lab = new m.Lab('');
   const calls = {
     apply_settings: one, load_preset: one, start_lesson: one, resume_lesson: one, advance: one, push_key: one,
-    grab_at: two, map_start: three, set_estimator_feed: one, note_detectors: one,
+    grab_at: two, set_estimator_feed: one, note_detectors: one,
   };
   for (const [name, lists] of Object.entries(calls)) {
     fuzz(`Lab.${name}`, (...a) => lab[name](...a), lists, counts);
@@ -79,8 +76,6 @@ test('the winch module\'s API refuses what it cannot take and never traps', asyn
   fuzz('Lab.set_chart_text_scale', (s) => m.Lab.set_chart_text_scale(s), one, counts);
   fuzzDrawing('Lab.draw_scene', (...a) => lab.draw_scene(...a), drawing(1, 1), counts);
   fuzzDrawing('Lab.draw_plots', (...a) => lab.draw_plots(...a), drawing(4, 1), counts, (a) => a.slice(0, 4).every(nullish) && a[4] === 1);
-  fuzzDrawing('Lab.draw_poles', (...a) => lab.draw_poles(...a), drawing(1, 1), counts);
-  fuzzDrawing('Lab.draw_map', (...a) => lab.draw_map(...a), drawing(1, 1), counts);
   assert.ok(finiteJson(lab.readouts()), 'after drawing');
   // The handle still runs: a preset from the start, to its end.
   lab.apply_settings(new m.Lab('').settings_json());
@@ -91,8 +86,7 @@ test('the winch module\'s API refuses what it cannot take and never traps', asyn
 });
 
 test('the on-demand module\'s API refuses what it cannot take and never traps', async () => {
-  const m = await import(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand.js'));
-  await m.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand_bg.wasm')) });
+  const m = await loadWasm('pkg-on-demand');
   const counts = { calls: 0, refused: 0 };
   const arm = new m.ArmLab();
   const calls = {
@@ -108,11 +102,22 @@ test('the on-demand module\'s API refuses what it cannot take and never traps', 
   fuzzDrawing('ArmLab.draw_plots', (...a) => arm.draw_plots(...a), drawing(2, 1), counts);
   assert.ok(finiteJson(arm.readouts()), 'after drawing');
   fuzz('new Arena', (s) => new m.Arena(s), one, counts);
-  const winch = await import(path.join(ROOT, 'web/pkg/power_assist_web_main.js'));
-  await winch.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_main_bg.wasm')) });
+  const winch = await loadWasm('pkg');
   const arena = new m.Arena(new winch.Lab('').settings_json());
   fuzzDrawing('Arena.draw', (...a) => arena.draw(...a), [...drawing(1, 3), [FAKE_CANVAS, 1, -1e308, 1e308]], counts);
   fuzz('arena_table_json', (a, b) => m.arena_table_json(a, b), two, counts);
   fuzz('identify_json', (a, b) => m.identify_json(a, b), two, counts);
+  // The stability lab's drawings take the page's settings first.
+  const settings = new winch.Lab('').settings_json();
+  const lab = new m.StabilityDrawing();
+  fuzz('StabilityDrawing.map_start', (...a) => lab.map_start(settings, ...a), three, counts);
+  for (const name of ['map_start', 'map_stale', 'draw_poles', 'draw_map']) {
+    fuzz(`StabilityDrawing.${name}'s settings`, (a) => lab[name](a, 3, 2, false), one, counts);
+  }
+  fuzz('StabilityDrawing.map_work', (a) => lab.map_work(a, () => performance.now()), one, counts);
+  fuzzDrawing('StabilityDrawing.draw_poles', (...a) => lab.draw_poles(settings, ...a), drawing(1, 1), counts);
+  fuzzDrawing('StabilityDrawing.draw_map', (...a) => lab.draw_map(settings, ...a), drawing(1, 1), counts);
+  lab.map_start(settings, 3, 2, true);
+  assert.equal(lab.map_stale(settings), false, 'the handle still works after the fuzz');
   console.log(`wasm API (on-demand module): ${counts.calls} calls with wrong types and extremes, ${counts.refused} refused with a message, 0 traps`);
 });

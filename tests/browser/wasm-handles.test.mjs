@@ -8,15 +8,13 @@ import { test, before } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import path from 'node:path';
-import { ROOT } from './harness.mjs';
+import { loadWasm, ROOT } from './harness.mjs';
 
 let winch;
 let extra;
 before(async () => {
-  winch = await import(path.join(ROOT, 'web/pkg/power_assist_web_main.js'));
-  await winch.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg/power_assist_web_main_bg.wasm')) });
-  extra = await import(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand.js'));
-  await extra.default({ module_or_path: readFileSync(path.join(ROOT, 'web/pkg-on-demand/power_assist_web_on_demand_bg.wasm')) });
+  winch = await loadWasm('pkg');
+  extra = await loadWasm('pkg-on-demand');
 });
 
 /** The message of what `f` throws (it must throw an Error with one). */
@@ -79,13 +77,33 @@ test('a number, null or a flag for a text argument is refused by name', () => {
   refusal(() => lab.apply_settings(true));
 });
 
+// Each module's texts come from the catalog the page hands it, which must be one.
+test('a module takes its texts from the catalog it is given, and refuses what is not one', () => {
+  const title = () => JSON.parse(winch.Lab.lessons_json())[0].title;
+  assert.equal(title(), 'How can the motor feel your hand?', 'English, as the harness set it');
+  assert.equal(refusal(() => winch.set_catalog(0)), 'catalog must be a string');
+  assert.match(refusal(() => winch.set_catalog('["not", "a catalog"]')), /^catalog: line 1: expected '\{'/);
+  assert.equal(title(), 'How can the motor feel your hand?', 'a refused catalog keeps the one in use');
+  const english = JSON.parse(readFileSync(path.join(ROOT, 'web/i18n/en.json'), 'utf8'));
+  const japanese = readFileSync(path.join(ROOT, 'web/i18n/ja.json'), 'utf8');
+  winch.set_catalog(japanese);
+  assert.equal(title(), JSON.parse(japanese)['lesson.feel-the-hand.title']);
+  winch.set_catalog(JSON.stringify(english));
+  assert.equal(title(), english['lesson.feel-the-hand.title']);
+});
+
 // The map's grid is refused as the number it was: taken as a u32, NaN arrived as 0 and the
 // message said "got 0".
 test('the map\'s grid is refused as given', () => {
-  const lab = new winch.Lab('');
-  assert.match(refusal(() => lab.map_start(Number.NaN, 13, false)), /^alpha_steps must be a whole number in \[.*got NaN$/);
-  assert.match(refusal(() => lab.map_start(23, 2.5, false)), /got 2\.5$/);
-  lab.map_start(23, 13, false);
+  const settings = new winch.Lab('').settings_json();
+  const map = new extra.StabilityDrawing();
+  assert.match(refusal(() => map.map_start(settings, Number.NaN, 13, false)), /^alpha_steps must be a whole number in \[.*got NaN$/);
+  assert.match(refusal(() => map.map_start(settings, 23, 2.5, false)), /got 2\.5$/);
+  assert.equal(map.map_stale(settings), true, 'no map yet');
+  map.map_start(settings, 23, 13, false);
+  assert.equal(map.map_stale(settings), false);
+  assert.equal(map.map_stale(JSON.stringify({ ...JSON.parse(settings), preset: 'custom', alpha: 0.9 })), false, 'α only moves the point');
+  assert.equal(map.map_stale(JSON.stringify({ ...JSON.parse(settings), preset: 'custom', rolloff_hz: 15 })), true, 'other hardware: stale');
 });
 
 test('a pull on the weight is detected, and the CSV holds the run', () => {

@@ -11,6 +11,9 @@ let catalog = {};
 /** Sets the catalog in force. @param {Catalog} c */
 export function setCatalog(c) { catalog = c; }
 
+/** The catalog in force as JSON: what each wasm module's texts come from (`set_catalog`). */
+export function catalogJson() { return JSON.stringify(catalog); }
+
 /**
  * A message, its `{name}` placeholders filled from `args`. A key the catalog lacks shows as
  * itself (the tests look for one on every screen).

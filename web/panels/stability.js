@@ -1,10 +1,13 @@
 // @ts-check
 // The stability lab: the poles and the map follow the settings, a little after the last
-// change (a slider drag moves them several times a second), and only once on screen.
+// change (a slider drag moves them several times a second), and only once on screen. Its
+// numbers are the main module's; its drawings (the s-plane and the map) the on-demand
+// module's, loaded when the panel first comes on screen.
 import { Lab } from '../pkg/power_assist_web_main.js';
 import { decode } from '../boundary.js';
 import { $, button, canvas, input, markPoints, sizeCanvas } from '../lib/dom.js';
 import { fixed, fmt3 } from '../lib/format.js';
+import { loadExtra } from '../loader.js';
 import { errorText, t } from '../lib/messages.js';
 import { apply, readControls } from '../settings.js';
 import { app, onSettings, showMessage } from '../state.js';
@@ -15,6 +18,18 @@ import { app, onSettings, showMessage } from '../state.js';
 let timer = null;
 let visible = false;
 const mapJob = { running: false, started: 0 };
+/** @type {import('../boundary.js').StabilityDrawing | null} */
+let drawing = null;
+
+function loadDrawing() {
+  loadExtra('stability-status', { loading: t('loader.loading-stability'), failed: (reason) => t('loader.failed-stability', { reason }) }).then((extra) => {
+    if (drawing) return;
+    drawing = new extra.StabilityDrawing();
+    button('map-run').disabled = false;
+    $('stability-panel').dataset.loaded = 'true';
+    update();
+  }).catch(() => { /* the status says why */ });
+}
 
 function schedule() {
   if (!visible || timer !== null) return;
@@ -53,7 +68,7 @@ function showAnalysis(st) {
     settles: '',
   }[st.state];
   const poles = canvas('poles-plot');
-  app.lab.draw_poles(poles, sizeCanvas(poles));
+  drawing?.draw_poles(app.lab.settings_json(), poles, sizeCanvas(poles));
 }
 
 function update() {
@@ -63,15 +78,17 @@ function update() {
     $('stability-note').textContent = st.note;
     for (const id of ['stab-frequency', 'stab-damping', 'stab-rings', 'stab-ringing', 'stab-limit']) $(id).textContent = '–';
   } else showAnalysis(st);
-  if (!mapJob.running && app.lab.map_stale() && st.ok) {
+  if (!drawing) return;
+  const settings = app.lab.settings_json();
+  if (!mapJob.running && drawing.map_stale(settings) && st.ok) {
     /** @type {import('../boundary.js').MapProgress} */
-    const p = decode(app.lab.map_work(0, () => performance.now()));
+    const p = decode(drawing.map_work(0, () => performance.now()));
     if (p.done > 0) {
       // A simulated map is kept until the student simulates again: it is never thrown away.
       $('map-progress').textContent = t('stability.map-stale');
     } else {
       // A first look, or other hardware: the linear lines for these settings (no simulation).
-      app.lab.map_start(23, 13, false);
+      drawing.map_start(settings, 23, 13, false);
       $('map-progress').textContent = t('stability.map-lines');
     }
   }
@@ -79,8 +96,9 @@ function update() {
 }
 
 function drawMap() {
+  if (!drawing) return;
   const map = canvas('map-plot');
-  markPoints(map, ['present'], app.lab.draw_map(map, sizeCanvas(map)));
+  markPoints(map, ['present'], drawing.draw_map(app.lab.settings_json(), map, sizeCanvas(map)));
 }
 
 /** @param {boolean} running */
@@ -91,10 +109,10 @@ function mapButtons(running) {
 }
 
 function mapWork() {
-  if (!mapJob.running) return;
+  if (!mapJob.running || !drawing) return;
   // A few milliseconds at a time between frames: the page keeps its 60 frames a second.
   /** @type {import('../boundary.js').MapProgress} */
-  const p = decode(app.lab.map_work(6, () => performance.now()));
+  const p = decode(drawing.map_work(6, () => performance.now()));
   $('map-progress').textContent = t('stability.map-running', { done: p.done, total: p.total });
   if (p.done % 8 === 0 || !p.running) drawMap();
   if (p.running) { setTimeout(mapWork, 0); return; }
@@ -132,7 +150,7 @@ export function wireStability() {
   const panel = $('stability-panel');
   new IntersectionObserver((entries) => {
     visible = entries.some((e) => e.isIntersecting);
-    if (visible) schedule();
+    if (visible) { loadDrawing(); schedule(); }
   }).observe(panel);
   onSettings(schedule);
   for (const m of /** @type {NodeListOf<HTMLInputElement>} */ (document.querySelectorAll('[data-mirror]'))) {
@@ -144,7 +162,8 @@ export function wireStability() {
   }
   $('jhat-with-weight').addEventListener('click', toggleJhatWithWeight);
   $('map-run').addEventListener('click', () => {
-    try { app.lab.map_start(23, 13, true); } catch (e) { showMessage(t('stability.map-refused', { reason: errorText(e) })); return; }
+    if (!drawing) return;
+    try { drawing.map_start(app.lab.settings_json(), 23, 13, true); } catch (e) { showMessage(t('stability.map-refused', { reason: errorText(e) })); return; }
     delete panel.dataset.mapDone;
     mapJob.started = performance.now();
     mapButtons(true);

@@ -7,6 +7,7 @@
 
 pub mod hit;
 pub mod lessons;
+pub mod linear;
 pub mod measured;
 pub mod pointer;
 pub mod settings;
@@ -22,6 +23,12 @@ pub const PLOT_WINDOW_S: f64 = 5.0;
 /// Plot history keeps every n-th control period (26 × 0.26 ms ≈ 6.8 ms, 740 points in 5 s,
 /// more than one per pixel column of a plot; the CSV keeps every period).
 pub const PLOT_DECIMATION: u64 = 26;
+
+/// Makes `json` (the page's catalog, of the language it shows: web/lib/messages.js's
+/// `catalogJson`) the one this module's texts come from; refused unless it is one.
+pub fn set_catalog(json: &JsValue) -> Result<(), JsError> {
+    power_assist_i18n::set_catalog(&text_arg(json, "catalog")?).map_err(js)
+}
 
 /// The one place errors become JavaScript errors.
 pub fn js(e: impl std::fmt::Display) -> JsError {

@@ -204,7 +204,7 @@ fn measured(m: Measure, sc: &ex::Scenario, rec: &[Sample]) -> Option<(f64, &'sta
 /// number first unless the observation already states it, named when the observation does
 /// not ("This run: 61.0 rad/s²" right after "Your run: initial rate 61.0 rad/s²" read as two
 /// numbers, and "This run: 92.9 rad/s" after an acceleration had no name).
-pub(crate) fn sentence(b: &Baseline, c: &Compared, observation: &str) -> String {
+pub(crate) fn sentence(what: &str, c: &Compared, observation: &str) -> String {
     let unit = lessons::unit_text(c.unit);
     let value = lessons::significant(c.value);
     let this = if observation.contains(&format!("{value}{unit}")) {
@@ -217,11 +217,10 @@ pub(crate) fn sentence(b: &Baseline, c: &Compared, observation: &str) -> String 
     let detail = c.detail.as_deref().unwrap_or("");
     let both = match c.baseline {
         Some(v) => format!(
-            "{this} The same with {}: {}{unit}.",
-            b.what,
+            "{this} The same with {what}: {}{unit}.",
             lessons::significant(v)
         ),
-        None => format!("{this} The same with {}: the weight did not move.", b.what),
+        None => format!("{this} The same with {what}: the weight did not move."),
     };
     both + detail
 }
@@ -236,7 +235,7 @@ mod tests {
     #[test]
     fn the_comparison_states_both_numbers() {
         let l = lessons::lesson("viscous-runaway").unwrap();
-        let b = l.baseline.as_ref().unwrap();
+        let b = &l.baseline_what().unwrap();
         let c = Compared {
             value: 92.9,
             baseline: Some(28.0),

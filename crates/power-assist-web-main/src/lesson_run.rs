@@ -23,11 +23,11 @@ impl Lab {
                     lessons::Goal::DetectorsCompared { scenario } => Some(scenario),
                     _ => None,
                 };
-                serde_json::json!({"id": l.id, "screen": l.screen(), "preset": preset, "title": l.title,
-                    "question": l.question, "choices": l.choices, "answer": l.answer, "task": l.task, "explain": l.explain,
-                    "equation": l.equation, "figure": l.figure, "now_try": l.now_try,
+                serde_json::json!({"id": l.id, "screen": l.screen(), "preset": preset, "title": l.title(),
+                    "question": l.question(), "choices": l.choices(), "answer": l.answer, "task": l.task(), "explain": l.explain(),
+                    "equation": l.equation(), "figure": l.figure(), "now_try": l.now_try(),
                     "standard_input": standard_input, "panel": l.panel(),
-                    "baseline": l.baseline.map(|b| b.what), "arm_preset": arm_preset})
+                    "baseline": l.baseline_what(), "arm_preset": arm_preset})
             })
             .collect();
         serde_json::Value::Array(items).to_string()
@@ -85,8 +85,8 @@ impl Lab {
         } else {
             None
         };
-        if let (Some(c), Some(b)) = (&compared, run.lesson.baseline) {
-            let then = baseline::sentence(&b, c, &observation);
+        if let (Some(c), Some(what)) = (&compared, run.lesson.baseline_what()) {
+            let then = baseline::sentence(&what, c, &observation);
             observation.push_str(&then);
         }
         serde_json::json!({"id": run.lesson.id, "done": done, "observation": observation,

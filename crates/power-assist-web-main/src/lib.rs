@@ -51,6 +51,13 @@ pub fn start() {
     power_assist_web_common::install_panic_hook();
 }
 
+/// Makes `json` the catalog this module's texts come from (the page's, of the language it
+/// shows: the lessons, ...); refused unless it is one.
+#[wasm_bindgen]
+pub fn set_catalog(json: &JsValue) -> Result<(), JsError> {
+    power_assist_web_common::set_catalog(json)
+}
+
 /// How the hand is on the weight.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Grip {
@@ -107,7 +114,6 @@ pub struct Lab {
     target_from: Option<f64>,
     grab_offset_m: f64,
     camera: Camera,
-    map: Option<stability::MapState>,
     /// The Estimators panel's feed (every control period's measured signals, see
     /// [`power_assist_web_common::tap`]), kept only while the panel asks for it.
     tap: Option<Vec<f64>>,
@@ -199,7 +205,6 @@ impl Lab {
         let mut next = Self::build(s)?;
         next.camera = self.camera;
         next.frozen = self.frozen.take();
-        next.map = self.map.take();
         next.keep_panel_state_of(self);
         *self = next;
         Ok(())
@@ -232,7 +237,6 @@ impl Lab {
             target_from: None,
             grab_offset_m: 0.0,
             camera: Camera::new(360.0, 520.0),
-            map: None,
             tap: None,
             detectors_seen: None,
             revision: 0,

@@ -2,6 +2,8 @@
 //! Estimators panel, so that the page's first load does not carry it.
 //!
 //! - [`arm_lab::ArmLab`]: the Arm screen's model.
+//! - [`StabilityDrawing`]: the stability lab's s-plane and α-β map (its numbers are the main
+//!   module's).
 //! - [`Arena`]: the four estimators on the signals the main module's loop measured (handed
 //!   over per frame, see [`power_assist_web_common::tap`]), drawn over the true force, with the live
 //!   errors; [`arena_table_json`] (the standard inputs), [`identify_json`] (the excitation) and
@@ -15,10 +17,12 @@ mod arena;
 mod arm;
 pub mod arm_lab;
 mod identify;
+mod stability;
 mod tables;
 
 pub use arena::Arena;
 pub use identify::{identify_drag_json, identify_json};
+pub use stability::StabilityDrawing;
 pub use tables::arena_table_json;
 
 use std::collections::VecDeque;
@@ -41,6 +45,13 @@ use wasm_bindgen::prelude::*;
 #[wasm_bindgen(start)]
 pub fn start() {
     power_assist_web_common::install_panic_hook();
+}
+
+/// Makes `json` the catalog this module's texts come from (the page's, of the language it
+/// shows); refused unless it is one.
+#[wasm_bindgen]
+pub fn set_catalog(json: &JsValue) -> Result<(), JsError> {
+    power_assist_web_common::set_catalog(json)
 }
 
 /// Sets the charts' text size to `scale` times the usual (the page's present mode). Refused

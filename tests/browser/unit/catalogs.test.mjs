@@ -81,7 +81,10 @@ test('every key the code names is in the catalogs, and the catalogs hold no key 
   const used = usedKeys();
   assert.ok(used.size >= 300, `${used.size} keys found in the code`);
   const unknown = [...used].filter((k) => !Object.hasOwn(english, k));
-  const unused = Object.keys(english).filter((k) => !used.has(k));
+  // The lessons' texts, `lesson.<id>.<text>`, are named from the lessons' ids: the Rust test
+  // `every_lesson_has_its_texts_in_every_catalog_and_no_catalog_has_others` (lessons.rs)
+  // checks that family exactly.
+  const unused = Object.keys(english).filter((k) => !used.has(k) && !k.startsWith('lesson.'));
   assert.deepEqual({ unknown, unused }, { unknown: [], unused: [] });
 });
 

@@ -89,13 +89,13 @@ impl ArmLab {
             (true, Some(b)) => self.replayed_against(&b).ok(),
             _ => None,
         };
-        if let (Some((value, base)), Some(b)) = (compared, l.baseline) {
+        if let (Some((value, base)), Some(_)) = (compared, l.baseline) {
             // Two numbers, both from the whole task's replay (the live one was a 5 s window,
             // and three numbers left the student unsure which two to compare).
             observation = format!(
                 "Your drag loaded joint 1 with {} N·m on the virtual arm (your effort: RMS over the whole task, its ripple above 2 Hz smoothed out). The same with {} (the same drag): {} N·m.{}",
                 lessons::significant(value),
-                b.what,
+                l.baseline_what().unwrap_or_default(),
                 lessons::significant(base),
                 self.why_so(value, base)
             );
