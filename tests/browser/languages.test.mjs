@@ -10,6 +10,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { startServer, launch, injectAxe } from './harness.mjs';
+import { labelsNow, recordLabels } from './labels.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const catalog = (lang) => JSON.parse(readFileSync(path.join(ROOT, `web/i18n/${lang}.json`), 'utf8'));
@@ -178,4 +179,78 @@ test('a third language is one catalog file and one line: built, offered, shown',
   } finally {
     rmSync(tmp, { recursive: true, force: true }); // the site and its zip
   }
+});
+
+// Units, symbols and names a Japanese page keeps in Latin letters: SI units, abbreviations,
+// file formats, names (the page's, the tools', and each language's own name in the picker),
+// and the values a setting takes. Code (a <code> or <kbd>, a path like calibration::calibrate)
+// is not prose and is left out before the words are read.
+const KEPT = new Set([
+  'rad', 'kg', 'Hz', 'mN', 'mm', 'cm', 'rms', 'RMS', 'PWM', 'CSV', 'JSON', 'SVG', 'PNG', 'MathML', 'WebAssembly',
+  'Power', 'Assist', 'Lab', 'GitHub', 'Moodle', 'English', 'dirty', 'dev', 'min', 'max', 'sqrt', 'true', 'false',
+]);
+
+/** The words of three or more Latin letters the page shows that are neither kept nor a symbol. */
+async function englishLeft(page, where) {
+  await page.evaluate(() => { for (const d of document.querySelectorAll('details')) d.open = true; });
+  const labels = await labelsNow(page);
+  const drawn = Object.entries(labels ?? {}).flatMap(([id, c]) => c.boxes.map((b) => [`${id} canvas`, b.text]));
+  assert.ok(drawn.length > 10, `${where}: the canvases' texts were read (${drawn.length})`);
+  const shown = await page.evaluate(() => {
+    let text = document.body.innerText;
+    for (const c of document.querySelectorAll('code, kbd, samp')) if (c.innerText) text = text.replaceAll(c.innerText, ' ');
+    const out = [['text', text]];
+    for (const e of document.querySelectorAll('[aria-label], [title], [placeholder]')) {
+      if (e.closest('[hidden]') || getComputedStyle(e).display === 'none') continue;
+      for (const a of ['aria-label', 'title', 'placeholder']) if (e.hasAttribute(a)) out.push([`${e.id || e.tagName} ${a}`, e.getAttribute(a)]);
+    }
+    return out;
+  });
+  const left = [];
+  for (const [from, text] of [...shown, ...drawn]) {
+    // A word, not part of a symbol (T_o, F̂_c, θ̇) or of a code (fig7a, eq5, dt_s, a::b).
+    for (const m of String(text).replace(/\w+(::\w+)+/g, ' ').matchAll(/(?<![\p{L}\p{M}\d_.-])[A-Za-z]{3,}(?![\p{L}\p{M}\d_(])/gu)) {
+      if (!KEPT.has(m[0])) left.push(`${where}, ${from}: ${m[0]}`);
+    }
+  }
+  return [...new Set(left)];
+}
+
+test('in Japanese no English is left on any screen: the page, its messages and what its canvases draw', async () => {
+  const context = await browser.newContext({ viewport: PROJECTOR });
+  await recordLabels(context);
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(`${server.url}?lang=ja&screen=intro`);
+  await page.waitForSelector('body[data-ready=true]');
+  const left = await englishLeft(page, 'Intro');
+  // The Lab, with a preset run to its end (its table), the stability lab and the estimators.
+  await page.click('#tab-winch');
+  await page.selectOption('#preset', 'fig7a');
+  await page.click('#pause');
+  await page.evaluate(() => { const lab = window.__lab; for (let i = 0; i < 400 && !lab.advance(0.25); i += 1); });
+  await page.waitForFunction(() => document.querySelectorAll('#preset-report tbody tr').length > 0);
+  for (const panel of ['#stability-panel', '#estimators-panel']) {
+    await page.locator(panel).scrollIntoViewIfNeeded();
+    await page.waitForSelector(`${panel}[data-loaded=true]`, { timeout: 20_000 });
+  }
+  await page.click('#play');
+  left.push(...await englishLeft(page, 'Lab'));
+  // A lesson open, and the Arm.
+  await page.goto(`${server.url}?lang=ja&lesson=wrong-hats`);
+  await page.waitForSelector('body[data-ready=true]');
+  left.push(...await englishLeft(page, 'a lesson'));
+  await page.click('#tab-arm');
+  await page.waitForSelector('#arm-panel[data-loaded=true]', { timeout: 20_000 });
+  await page.click('#play');
+  left.push(...await englishLeft(page, 'Arm'));
+  assert.deepEqual(left, []);
+  // Not vacuous: the same reading of the English page finds its words.
+  await page.goto(`${server.url}?lang=en`);
+  await page.waitForSelector('body[data-ready=true]');
+  await page.click('#tab-arm');
+  assert.ok((await englishLeft(page, 'Arm in English')).length > 50, 'the check reads English words');
+  assert.deepEqual(errors, []);
+  await context.close();
 });

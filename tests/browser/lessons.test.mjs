@@ -8,7 +8,9 @@
 // not show), and on a phone the task, Check and the force 1-3 screens away from the weight.
 import { describe, test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startServer, launch, openPage, shot, grabWeight, injectAxe } from './harness.mjs';
+import { readFileSync } from 'node:fs';
+import path from 'node:path';
+import { startServer, launch, openPage, shot, grabWeight, injectAxe, ROOT } from './harness.mjs';
 
 let server;
 let browser;
@@ -19,8 +21,11 @@ const SCREENS = ['intro', 'winch', 'arm'];
 const PROJECTOR = { width: 1280, height: 720 };
 const PHONE = { width: 390, height: 844 };
 
+/** A language's catalog: the page's messages the walker reads back. */
+const catalog = (lang) => JSON.parse(readFileSync(path.join(ROOT, `web/i18n/${lang}.json`), 'utf8'));
+
 /** A phone: touch, a small screen, no mouse or keyboard used. */
-const openPhone = () => openPage(browser, server.url, { viewport: PHONE, touch: true, screen: 'intro' });
+const openPhone = (query = '') => openPage(browser, `${server.url}${query}`, { viewport: PHONE, touch: true, screen: 'intro' });
 
 /** A finger's drag from (x, y) by (dx, dy) viewport px in `steps` moves of 25 ms (touch events). */
 async function touchDrag(page, x, y, dx, dy, steps = 60) {
@@ -104,9 +109,9 @@ async function checkUntilDone(page, id, touch, fast) {
   assert.fail(`${id}: not done after its task: ${await page.textContent('#lesson-panel')} ${await page.textContent('.lesson-dock')}`);
 }
 
-/** The lesson's task, done as its text says, with the mouse and keys or with a finger. */
-async function doTask(page, task, touch) {
-  if (/Pull the weight down|pull the weight down/.test(task)) {
+/** The lesson's task, done as its text says (by its goal, in any language), with the mouse and keys or with a finger. */
+async function doTask(page, l, touch) {
+  if (l.goal === 'pull-down') {
     if (touch) {
       const scene = page.locator('#scene');
       const box = await scene.boundingBox();
@@ -120,7 +125,7 @@ async function doTask(page, task, touch) {
       await page.waitForTimeout(400);
       await page.mouse.up();
     }
-  } else if (/Catch it with your hand/.test(task)) {
+  } else if (l.goal === 'let-go') {
     // Caught and held a second, then let go (Check, pressed until done, waits out the 3 s).
     if (touch) await touchHold(page, '#push-up', 1000);
     else {
@@ -128,7 +133,7 @@ async function doTask(page, task, touch) {
       await page.waitForTimeout(1000);
       await page.mouse.up();
     }
-  } else if (/Grab the arm's tip and drag it/.test(task)) {
+  } else if (l.goal === 'arm-tip-moved') {
     const c = page.locator('#arm-scene');
     await c.scrollIntoViewIfNeeded();
     await page.waitForTimeout(300);
@@ -146,25 +151,25 @@ async function doTask(page, task, touch) {
       await page.waitForTimeout(400);
       await page.mouse.up();
     }
-  } else if (/raise α/.test(task)) {
+  } else if (l.goal === 'alpha-reached') {
     if (touch) await tapSlider(page, '#stab-alpha', 0.97);
     else {
       // The keyboard on the stability lab's α slider, 0.01 a press.
       await page.focus('#stab-alpha');
       for (let i = 0; i < 45; i += 1) await page.keyboard.press('ArrowRight');
     }
-  } else if (/roll-off between 10 and 20 Hz/.test(task)) {
+  } else if (l.goal === 'hunts-in-band') {
     if (touch) await tapSlider(page, '#rolloff', 15);
     else {
       await page.focus('#rolloff');
       for (let i = 0; i < 15; i += 1) await page.keyboard.press('ArrowRight');
     }
-  } else if (/run the standard input "the arm: link 1 falls onto a post"/.test(task)) {
+  } else if (l.goal === 'detectors-compared') {
     // The Estimators panel loads its module when it comes on screen; the lesson chose the input.
     await page.waitForSelector('#estimators-panel[data-loaded=true]', { timeout: 20_000 });
     assert.equal(await page.inputValue('#arena-scenario'), 'arm-collision', 'the lesson chose the input its task names');
     await (touch ? page.tap('#arena-run') : page.click('#arena-run'));
-  } else if (/hold ↓/.test(task)) {
+  } else if (l.goal === 'push-at-rest') {
     if (touch) await touchHold(page, '#push-down', 3000);
     else {
       await page.focus('#scene');
@@ -175,20 +180,22 @@ async function doTask(page, task, touch) {
   }
 }
 
-/** The observation's numbers against the lesson's own check. */
-async function checkObservation(page, l) {
+/** The observation's numbers against the lesson's own check (its words, in English). */
+async function checkObservation(page, l, lang) {
   const obs = await page.textContent('#lesson-panel .observation');
   assert.match(obs, /\d/, `${l.id}: the observation has the student's numbers: ${obs}`);
   assert.ok(!/NaN|undefined|-0\.0+\b/.test(obs), `${l.id}: ${obs}`);
-  if (l.id === 'arm-collision') assert.match(obs, /tip would read 0\.00 N/);
-  if (l.id === 'blind-spot') assert.match(obs, /detector read 0\.00 N/);
+  const english = lang === 'en';
+  if (l.id === 'arm-collision') assert.match(obs, english ? /tip would read 0\.00 N/ : / 0\.00 N /);
+  if (l.id === 'blind-spot') assert.match(obs, english ? /detector read 0\.00 N/ : / 0\.00 N /);
   // The third choice has its numbers too: the Kalman filter's quick step and its scatter.
-  if (l.id === 'which-detector') assert.match(obs, /the Kalman filter met 63 % of the paper's step after [\d.]+ ms .* scattered by [\d.]+ N/);
+  if (l.id === 'which-detector' && english) assert.match(obs, /the Kalman filter met 63 % of the paper's step after [\d.]+ ms .* scattered by [\d.]+ N/);
   // A claim is shown against its baseline: the same set-up without the lesson's term, with
   // the student's own hand replayed or the same protocol.
   if (l.baseline) {
     // (The page typesets F̂_c as F̂ with a subscript c: its text has no underscore.)
-    assert.ok(obs.includes(`The same with ${l.baseline.replaceAll('_', '')}`), `${l.id}: ${obs}`);
+    const what = l.baseline.replaceAll('_', '');
+    assert.ok(obs.includes(english ? `The same with ${what}` : what), `${l.id}: ${obs}`);
     const data = await page.evaluate(() => ({ ...document.querySelector('#lesson-panel .observation').dataset }));
     assert.ok(Number.isFinite(Number(data.value)) && data.unit, `${l.id}: ${JSON.stringify(data)}`);
     // The lessons' own checks: the gain halves the student's force; α speeds the start.
@@ -202,7 +209,8 @@ async function checkObservation(page, l) {
     // arm loads joint 1 less than plain guiding (the lesson's answer says so).
     if (l.id === 'virtual-manipulator') assert.ok(Number(data.value) < Number(data.baseline), `${l.id}: ${JSON.stringify(data)}`);
   }
-  assert.match(await page.textContent('#lesson-panel .verdict'), /answer|predicted it/);
+  // The verdict names the answer the run bears out, in the page's language.
+  assert.ok((await page.textContent('#lesson-panel .verdict')).includes(l.choices[l.answer].replaceAll('_', '')), `${l.id}: the verdict names the answer`);
 }
 
 /**
@@ -221,7 +229,7 @@ async function inViewAfterStart(page, l, screen, size, touch) {
   assert.ok(await inView(page, '#lesson-check'), `${where}: Check in view`);
   // A stability task moves a slider while watching the poles: on a phone too, both in view.
   if (l.panel === 'stability') {
-    const slider = /roll-off/.test(l.task) ? '#rolloff' : '#stab-alpha';
+    const slider = l.goal === 'hunts-in-band' ? '#rolloff' : '#stab-alpha';
     assert.ok(await inView(page, '#poles-plot') && await inView(page, slider), `${where}: the poles and ${slider} in view`);
   }
   if (l.panel) assert.ok(await inView(page, target[l.panel]), `${where}: ${l.panel} in view`);
@@ -244,7 +252,9 @@ async function inViewAfterStart(page, l, screen, size, touch) {
  * @param {number} shift
  * @param {string} size for the screenshots' names
  */
-async function walkEveryLesson(page, touch, shift, size) {
+async function walkEveryLesson(page, touch, shift, size, lang = 'en') {
+  const messages = catalog(lang);
+  const notYet = messages['lessons.not-yet'].split('{text}')[0];
   const lessons = await page.evaluate(() => JSON.parse(window.__lab.constructor.lessons_json()));
   assert.ok(lessons.length >= 13);
   await injectAxe(page);
@@ -262,11 +272,12 @@ async function walkEveryLesson(page, touch, shift, size) {
     if (shift === 0) await axe(`the opened lesson ${l.id}`);
     await press('#lesson-start');
     const task = await page.textContent('.lesson-dock .task');
+    assert.equal(task.trim().length > 0, true, `${l.id}: a task`);
     // An experiment to watch is paused at once, so that its untouched Check below comes
     // before its end however slow the machine is (CI once took 3 s of wall time from here to
     // Check, and the arm's collision had ended). Pause is the page's own control; Play
     // resumes it before the task.
-    const watch = l.preset !== null || /^Watch/.test(task);
+    const watch = l.preset !== null || l.goal === 'arm-runs';
     if (watch) await page.evaluate(() => document.getElementById('pause')?.click());
     if (shift === 0) await axe(`the started lesson ${l.id}`);
     // The task and Check are on screen (on a phone: the strip at the bottom), and so is
@@ -288,28 +299,29 @@ async function walkEveryLesson(page, touch, shift, size) {
     await press('#lesson-check');
     // A tap's click may reach the page after the tap returns (CI once read the status before
     // it): the answer to Check is waited for, a done lesson or a "Not yet".
-    await page.waitForFunction((id) => document.querySelector(`#lessons li[data-lesson="${id}"]`)?.dataset.done === 'true'
-      || /^Not yet/.test(document.querySelector('.lesson-dock .lesson-status')?.textContent ?? ''), l.id, { timeout: 5000 }).catch(() => {});
+    await page.waitForFunction(([id, prefix]) => document.querySelector(`#lessons li[data-lesson="${id}"]`)?.dataset.done === 'true'
+      || (document.querySelector('.lesson-dock .lesson-status')?.textContent ?? '').startsWith(prefix), [l.id, notYet], { timeout: 5000 }).catch(() => {});
     assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${l.id} was done untouched`);
-    assert.match(await page.textContent('.lesson-dock .lesson-status'), /^Not yet/, l.id);
+    assert.ok((await page.textContent('.lesson-dock .lesson-status')).startsWith(notYet), l.id);
     if (watch) await page.evaluate(() => document.getElementById('play')?.click());
-    await doTask(page, task, touch);
+    await doTask(page, l, touch);
     // Folding the Lessons box keeps the task's strip (it lived inside the box and went with
     // it), and the result opens the box again.
     await press('#lessons-box > summary');
     assert.ok(await inView(page, '#lesson-check'), `${l.id} at ${size}: Check in view with the Lessons box folded`);
     await checkUntilDone(page, l.id, touch, shift > 0);
-    await checkObservation(page, l);
+    await checkObservation(page, l, lang);
     await assertInView(page, '#lesson-panel .observation', `${l.id} at ${size}: the result in view`);
     if (l.id === 'feel-the-hand' || l.id === 'virtual-manipulator') await shot(page, `10-lesson-done-${l.id}-${size}`);
     if (shift === 0) await axe(`the finished lesson ${l.id}`);
   }
-  assert.equal(await page.textContent('#lesson-progress'), `${lessons.length} of ${lessons.length} done.`);
+  const n = String(lessons.length);
+  assert.equal(await page.textContent('#lesson-progress'), messages['lessons.done-of'].replace('{done}', n).replace('{n}', n));
   // The summary at the end, under the list: every prediction and result, open once all are done.
   await press('#all-lessons');
   assert.ok(await page.isVisible('#summary-list'), 'the summary is open');
   assert.equal(await page.locator('#summary-list h3').count(), lessons.length);
-  assert.match(await page.textContent('#summary-count'), new RegExp(`${lessons.length} of ${lessons.length} done`));
+  if (lang === 'en') assert.match(await page.textContent('#summary-count'), new RegExp(`${lessons.length} of ${lessons.length} done`));
   return lessons;
 }
 
@@ -353,4 +365,21 @@ for (const shift of [0, 1, 2]) {
     await context.close();
   });
 }
+});
+
+// The same walk in Japanese (issue 25), once at each size: the tasks are done by their goals,
+// and the page's answers are read back from the Japanese catalog.
+describe('every lesson in Japanese, walked at both sizes side by side', { concurrency: 2 }, () => {
+  test('every lesson in Japanese at 1280×720 with the mouse and keys, started from intro, winch, arm', async () => {
+    const { page, errors, context } = await openPage(browser, `${server.url}?lang=ja`, { viewport: PROJECTOR });
+    await walkEveryLesson(page, false, 0, '1280x720-ja', 'ja');
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
+  test('every lesson in Japanese on a 390×844 touch phone with a finger, started from winch, arm, intro', async () => {
+    const { page, errors, context } = await openPhone('?lang=ja');
+    await walkEveryLesson(page, true, 1, '390x844-ja', 'ja');
+    assert.deepEqual(errors, []);
+    await context.close();
+  });
 });

@@ -29,7 +29,7 @@ export function updateReport() {
   // What each number is and why the model and the paper differ, as the report says it.
   $('report-notes').replaceChildren(...report.rows.filter((r) => r.note).map((r) => {
     const li = document.createElement('li');
-    li.append(...typeset(`${r.quantity}: ${noteText(r.note ?? '')}`));
+    li.append(...typeset(t('format.headed', { heading: r.quantity, text: noteText(r.note ?? '') })));
     return li;
   }));
 }

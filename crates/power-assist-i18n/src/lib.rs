@@ -215,6 +215,21 @@ pub fn tr(key: &str) -> String {
         .unwrap_or_else(|| key.to_string())
 }
 
+/// A catalog key named where its text is not looked up at once (a cue chosen now, shown
+/// later): the catalogs' test finds the keys the code names by `tr(`, `trf!(` and `text_key(`.
+pub const fn text_key(k: &'static str) -> &'static str {
+    k
+}
+
+/// [`trf`] with its values of any displayable types:
+/// `trf!("obs.pulled", [("went", &went), ("mean", &mean_text)])`.
+#[macro_export]
+macro_rules! trf {
+    ($key:expr, [$(($name:expr, $value:expr $(,)?)),* $(,)?] $(,)?) => {
+        $crate::trf($key, &[$(($name, $value as &dyn ::std::fmt::Display)),*])
+    };
+}
+
 /// The message of `key` with each `{name}` of `args` filled in.
 pub fn trf(key: &str, args: &[(&str, &dyn Display)]) -> String {
     let mut out = tr(key);
@@ -246,7 +261,7 @@ mod tests {
         assert_eq!(tr("no.such.key"), "no.such.key");
         set_catalog("{\"page.h11\": \"パワーアシスト\", \"x\": \"{a} と {b}、{a}\"}").unwrap();
         assert_eq!(tr("page.h11"), "パワーアシスト");
-        assert_eq!(trf("x", &[("a", &1.5), ("b", &"β")]), "1.5 と β、1.5");
+        assert_eq!(trf!("x", [("a", &1.5), ("b", &"β")]), "1.5 と β、1.5");
         assert!(set_catalog("[1]").is_err());
         assert_eq!(
             tr("page.h11"),

@@ -4,6 +4,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+use power_assist_i18n::{tr, trf};
 
 use power_assist::experiments::PRESETS;
 use power_assist::stability::{
@@ -103,15 +104,15 @@ pub fn draw_poles<DB: DrawingBackend>(
     // The fast modes off the chart are named under the axis: inside the plane a note met the
     // crosses in its corners.
     let x_desc = match p.poles.iter().filter(|(x, y)| !inside(*x, *y)).count() {
-        0 => "real part (1/s): left decays faster".to_string(),
+        0 => tr("plot.real-axis"),
         // Short enough for a phone's 356 px (the longer words were cut at "off the cha").
-        1 => "real part (1/s), left decays faster (+1 mode far left)".to_string(),
-        off => format!("real part (1/s), left decays faster (+{off} modes far left)"),
+        1 => tr("plot.real-axis-one"),
+        off => trf!("plot.real-axis-more", [("off", &off)]),
     };
     let mut ctx = axes(
         &titled,
         (p.x_range, p.y_range),
-        (&x_desc, "frequency (Hz)"),
+        (&x_desc, &tr("plot.frequency-axis")),
         font_px,
         true,
     )?;
@@ -167,7 +168,10 @@ fn draw_regions<DB: DrawingBackend>(
             (lo, VPos::Top)
         };
         ctx.draw_series(std::iter::once(Text::new(
-            format!("the paper's hunting, {}-{} Hz", sig3(lo), sig3(hi)),
+            trf!(
+                "plot.paper-hunting-hz",
+                [("lo", &sig3(lo)), ("hi", &sig3(hi))]
+            ),
             (x0 + 0.02 * (x1 - x0), y),
             TextStyle::from(font.clone()).pos(Pos::new(HPos::Left, v)),
         )))?;
@@ -181,13 +185,14 @@ fn draw_regions<DB: DrawingBackend>(
     // narrow plane (a phone's) where the unstable half is narrower than the words, ending at
     // its right edge instead (it ran off the canvas there).
     let room = x1 - 0.01 * (x1 - x0);
-    let (x, h) = if 0.01 * (x1 - x0) + text_width(ctx, "unstable →", font, x1 - x0) <= room {
+    let unstable = tr("plot.unstable");
+    let (x, h) = if 0.01 * (x1 - x0) + text_width(ctx, &unstable, font, x1 - x0) <= room {
         (0.01 * (x1 - x0), HPos::Left)
     } else {
         (room, HPos::Right)
     };
     ctx.draw_series(std::iter::once(Text::new(
-        "unstable →",
+        unstable,
         (x, y0 + 0.03 * (y1 - y0)),
         font.clone()
             .color(&RGBColor(150, 50, 0))
@@ -231,9 +236,9 @@ fn draw_pole_labels<DB: DrawingBackend>(
                 ShapeStyle::from(&color).stroke_width(2),
             )))?;
             let text = match p.state {
-                "rings" => format!("rings: {label}"),
-                "hunts" => format!("hunts, the swing grows: {label}"),
-                "runs away" => format!("runs away: {label}"),
+                "rings" => trf!("plot.rings", [("label", label)]),
+                "hunts" => trf!("plot.hunts", [("label", label)]),
+                "runs away" => trf!("plot.runs-away", [("label", label)]),
                 _ => label.clone(),
             };
             // Label left of the pole near the axis, where the plane is empty, and ending inside
@@ -252,7 +257,7 @@ fn draw_pole_labels<DB: DrawingBackend>(
             ctx.draw_series(std::iter::once(Circle::new((0.0, *f), 4, RED.filled())))?;
             // Top left, where the plane is empty: the red dot on the axis is the crossing.
             ctx.draw_series(std::iter::once(Text::new(
-                format!("red dot: {label}"),
+                trf!("plot.red-dot", [("label", label)]),
                 (x0 + 0.02 * (x1 - x0), y1 - 0.03 * (y1 - y0)),
                 font.clone().color(&RGBColor(150, 50, 0)),
             )))?;
@@ -278,10 +283,23 @@ fn text_width<DB: DrawingBackend>(
 /// One category of the map's cells: a name and a colour.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Category {
-    /// Legend text.
+    /// Its name (`stable`, `rings`, `hunts`, `runs away`: the model's states); the legend
+    /// shows [`Category::text`].
     pub name: &'static str,
     /// Fill.
     pub color: RGBColor,
+}
+
+impl Category {
+    /// Its legend text in the page's language.
+    pub fn text(&self) -> String {
+        match self.name {
+            "stable" => tr("plot.stable"),
+            "rings" => tr("plot.category-rings"),
+            "hunts" => tr("plot.category-hunts"),
+            _ => tr("plot.category-runs-away"),
+        }
+    }
 }
 
 /// The map's categories in legend order: stable, rings, hunts, runs away (colour-blind safe,
@@ -350,7 +368,7 @@ pub fn draw_map<DB: DrawingBackend>(
     let mut ctx = axes(
         &plot,
         (m.x_range, m.y_range),
-        ("inertia compensation α", "viscous compensation β"),
+        (&tr("plot.alpha-axis"), &tr("plot.beta-axis")),
         font_px,
         false,
     )?;
@@ -382,11 +400,14 @@ pub fn draw_map<DB: DrawingBackend>(
 }
 
 /// The map's two linear lines: the limit, thick black; the ringing boundary, blue.
-fn map_line_styles() -> [(&'static str, ShapeStyle); 2] {
+fn map_line_styles() -> [(String, ShapeStyle); 2] {
     [
-        ("linear limit", ShapeStyle::from(&BLACK).stroke_width(3)),
         (
-            "linear ringing",
+            tr("plot.linear-limit"),
+            ShapeStyle::from(&BLACK).stroke_width(3),
+        ),
+        (
+            tr("plot.linear-ringing"),
             ShapeStyle::from(&RGBColor(0, 114, 178)).stroke_width(2),
         ),
     ]
@@ -403,15 +424,11 @@ fn draw_map_legend<DB: DrawingBackend>(
     // The legend's entries flow and wrap to the chart's width (a phone's is narrow).
     let f = font_px as i32;
     let width = i32::try_from(titled.dim_in_pixel().0).unwrap_or(i32::MAX / 4);
-    let entries: Vec<(&str, Option<RGBColor>, Option<ShapeStyle>)> = MAP_CATEGORIES
+    let entries: Vec<(String, Option<RGBColor>, Option<ShapeStyle>)> = MAP_CATEGORIES
         .iter()
-        .map(|c| (c.name, Some(c.color), None))
-        .chain(lines.iter().map(|(n, s)| (*n, None, Some(*s))))
-        .chain(std::iter::once((
-            "▲ the paper's runs (Fig. 7a-b, 8b, 9a-d)",
-            None,
-            None,
-        )))
+        .map(|c| (c.text(), Some(c.color), None))
+        .chain(lines.iter().map(|(n, s)| (n.clone(), None, Some(*s))))
+        .chain(std::iter::once((tr("plot.paper-runs"), None, None)))
         .collect();
     let text_w = |name: &str| {
         titled
@@ -422,7 +439,7 @@ fn draw_map_legend<DB: DrawingBackend>(
     let (mut x, mut row) = (f * 3, 0);
     for (name, fill, stroke) in entries {
         let sample = if fill.is_some() { f } else { 2 * f };
-        let w = sample + 4 + text_w(name) + f;
+        let w = sample + 4 + text_w(&name) + f;
         if x > f * 3 && x + w > width {
             (x, row) = (f * 3, row + 1);
         }
@@ -453,6 +470,33 @@ fn draw_map_legend<DB: DrawingBackend>(
     Ok(plot)
 }
 
+/// The paper's α band of hunting, shaded, with its label left of it.
+fn draw_alpha_band<DB: DrawingBackend>(
+    ctx: &mut Plane<'_, DB>,
+    m: &MapPlot,
+    font: &FontDesc,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
+    if let Some((lo, hi)) = m.alpha_band {
+        ctx.draw_series(std::iter::once(Rectangle::new(
+            [(lo, y0), (hi, y1)],
+            RGBColor(0, 114, 178).mix(0.18).filled(),
+        )))?;
+        // Ending just left of the band, whatever the text's size.
+        ctx.draw_series(std::iter::once(Text::new(
+            trf!(
+                "plot.paper-hunting-alpha",
+                [("lo", &sig3(lo)), ("hi", &sig3(hi))]
+            ),
+            (lo - 0.01 * (x1 - x0), y0 + 0.72 * (y1 - y0)),
+            font.clone()
+                .color(&RGBColor(0, 80, 140))
+                .pos(Pos::new(HPos::Right, VPos::Center)),
+        )))?;
+    }
+    Ok(())
+}
+
 /// The paper's α band, the linear lines, the paper's runs and the present point; returns
 /// where the present point is, in the backend's pixels.
 fn draw_map_marks<DB: DrawingBackend>(
@@ -463,22 +507,9 @@ fn draw_map_marks<DB: DrawingBackend>(
 ) -> Result<Option<(i32, i32)>, DrawingAreaErrorKind<DB::ErrorType>> {
     let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
     let lines = map_line_styles();
-    if let Some((lo, hi)) = m.alpha_band {
-        ctx.draw_series(std::iter::once(Rectangle::new(
-            [(lo, y0), (hi, y1)],
-            RGBColor(0, 114, 178).mix(0.18).filled(),
-        )))?;
-        // Ending just left of the band, whatever the text's size.
-        ctx.draw_series(std::iter::once(Text::new(
-            format!("the paper's hunting, α = {}-{} →", sig3(lo), sig3(hi)),
-            (lo - 0.01 * (x1 - x0), y0 + 0.72 * (y1 - y0)),
-            font.clone()
-                .color(&RGBColor(0, 80, 140))
-                .pos(Pos::new(HPos::Right, VPos::Center)),
-        )))?;
-    }
-    for (runs, (_, style)) in [(&m.limit, lines[0]), (&m.ringing, lines[1])] {
-        ctx.draw_series(runs.iter().map(|r| PathElement::new(r.clone(), style)))?;
+    draw_alpha_band(ctx, m, font)?;
+    for (runs, (_, style)) in [(&m.limit, &lines[0]), (&m.ringing, &lines[1])] {
+        ctx.draw_series(runs.iter().map(|r| PathElement::new(r.clone(), *style)))?;
     }
     for (a, b, label) in &m.points {
         ctx.draw_series(std::iter::once(TriangleMarker::new(
@@ -515,7 +546,7 @@ fn draw_map_marks<DB: DrawingBackend>(
         )))?;
         // Above and right of its circle, clear of it at any text size.
         ctx.draw_series(std::iter::once(Text::new(
-            "you",
+            tr("plot.you"),
             (
                 (a + 0.015 * (x1 - x0)).min(x1 - 0.06 * (x1 - x0)),
                 b + 0.06 * (y1 - y0),
@@ -544,25 +575,26 @@ pub fn pole_plot(l: &LinearLoop) -> Result<PolePlot, StabilityError> {
         if m.frequency_hz > 0.0 {
             format!("{} Hz, ζ = {}", sig3(m.frequency_hz), sig3(m.damping_ratio))
         } else {
-            "slowest: no swing (ζ = 1)".to_string()
+            tr("plot.no-swing")
         },
     ));
     let crossing = alpha_limit(l)?.map(|c| {
         (
             c.frequency_hz,
-            format!(
-                "unstable from α = {} at {} Hz",
-                sig3(c.alpha),
-                sig3(c.frequency_hz)
+            trf!(
+                "plot.unstable-from",
+                [("alpha", &sig3(c.alpha)), ("hz", &sig3(c.frequency_hz))],
             ),
         )
     });
     Ok(PolePlot {
-        title: format!(
-            "Modes of the loop (poles) at α = {}, β = {}; grey: α from 0 to {}",
-            sig3(l.alpha),
-            sig3(l.beta),
-            sig3(MAP_ALPHA_MAX)
+        title: trf!(
+            "plot.poles-title",
+            [
+                ("alpha", &sig3(l.alpha)),
+                ("beta", &sig3(l.beta)),
+                ("max", &sig3(MAP_ALPHA_MAX)),
+            ],
         ),
         poles,
         locus,
@@ -620,9 +652,9 @@ pub fn map_plot(m: &StabilityMap, present: Option<(f64, f64)>, stale: bool) -> M
     }
     MapPlot {
         title: if stale {
-            "α-β map for earlier settings: simulate again".into()
+            tr("plot.map-stale")
         } else {
-            "Where the loop rings, hunts or runs away (released at 60 rad/s)".into()
+            tr("plot.map-title")
         },
         stale,
         alphas: m.alphas.clone(),

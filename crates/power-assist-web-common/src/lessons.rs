@@ -401,6 +401,22 @@ impl Lesson {
         self.baseline.map(|_| self.text("baseline"))
     }
 
+    /// What ends its task, by name (`pull-down`, `let-go`, ...): the page's tests do a task by
+    /// it, in any language.
+    pub fn goal_name(&self) -> &'static str {
+        match self.goal {
+            Goal::PullDown { .. } => "pull-down",
+            Goal::LetGo { .. } => "let-go",
+            Goal::PushAtRest { .. } => "push-at-rest",
+            Goal::Protocol => "protocol",
+            Goal::ArmRuns { .. } => "arm-runs",
+            Goal::ArmTipMoved { .. } => "arm-tip-moved",
+            Goal::AlphaReached { .. } => "alpha-reached",
+            Goal::DetectorsCompared { .. } => "detectors-compared",
+            Goal::HuntsInBand { .. } => "hunts-in-band",
+        }
+    }
+
     /// `arm` for a lesson on the arm scene, else `winch`.
     pub fn screen(&self) -> &'static str {
         match self.setup {
@@ -520,14 +536,8 @@ mod tests {
         }
     }
 
-    /// A catalog's `lesson.` keys, with their messages.
     fn lesson_keys(lang: &str) -> Vec<(String, String)> {
-        let path = format!("{}/../../web/i18n/{lang}.json", env!("CARGO_MANIFEST_DIR"));
-        let text = std::fs::read_to_string(&path).unwrap();
-        let c = power_assist_i18n::parse(&text, &path).unwrap();
-        c.into_iter()
-            .filter(|(k, _)| k.starts_with("lesson."))
-            .collect()
+        crate::catalog_family(lang, "lesson.")
     }
 
     #[test]

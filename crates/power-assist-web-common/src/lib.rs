@@ -9,9 +9,11 @@ pub mod hit;
 pub mod lessons;
 pub mod linear;
 pub mod measured;
+pub mod model_text;
 pub mod pointer;
 pub mod settings;
 pub mod tap;
+pub mod wrap;
 
 use plotters::prelude::*;
 use power_assist_plot::Chart;
@@ -28,6 +30,18 @@ pub const PLOT_DECIMATION: u64 = 26;
 /// `catalogJson`) the one this module's texts come from; refused unless it is one.
 pub fn set_catalog(json: &JsValue) -> Result<(), JsError> {
     power_assist_i18n::set_catalog(&text_arg(json, "catalog")?).map_err(js)
+}
+
+/// A catalog's keys under `prefix`, with their messages, as `web/i18n/<lang>.json` holds them
+/// (the tests of the key families named from ids: the lessons', the model's).
+#[cfg(test)]
+pub(crate) fn catalog_family(lang: &str, prefix: &str) -> Vec<(String, String)> {
+    let path = format!("{}/../../web/i18n/{lang}.json", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let c = power_assist_i18n::parse(&text, &path).unwrap();
+    c.into_iter()
+        .filter(|(k, _)| k.starts_with(prefix))
+        .collect()
 }
 
 /// The one place errors become JavaScript errors.

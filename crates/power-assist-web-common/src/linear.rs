@@ -4,6 +4,7 @@
 
 use power_assist::plant::WinchParams;
 use power_assist::stability::LinearLoop;
+use power_assist_i18n::tr;
 
 use crate::settings::Settings;
 
@@ -16,12 +17,10 @@ pub fn linear_of(s: &Settings) -> Result<LinearLoop, String> {
         }
         "gain-voltage" => (1.0 - 1.0 / s.gain, 1.0 - 1.0 / s.gain),
         "off" => (0.0, 0.0),
-        _ => {
-            return Err("The poles are drawn for eq. (16) and eq. (13) (voltage gain, α = β = 1 − 1/G). Eq. (7) feeds the measured current back through its monitor, which the linear model leaves out.".into())
-        }
+        _ => return Err(tr("stability.note-eq7")),
     };
     if s.ideal_sensors {
-        return Err("Ideal sensors have no filter and no lag: no slow pair to lose its damping. Switch them off to see the poles.".into());
+        return Err(tr("stability.note-ideal"));
     }
     Ok(LinearLoop {
         hand: s.hand(),

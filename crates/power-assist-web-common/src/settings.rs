@@ -14,6 +14,7 @@ use power_assist::experiments::{self as ex, Protocol, START_THETA_RAD};
 use power_assist::params::{self, Spec};
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
+use power_assist_i18n::{tr, trf};
 use serde::Serialize;
 use serde_json::{Map, Value};
 
@@ -293,7 +294,10 @@ pub fn arm_preset(id: &str) -> Option<&'static ArmPreset> {
 pub const ARM_LAWS: [&str; 4] = ["off", "gravity", "gain", "virtual"];
 
 fn range_text(s: &Spec) -> String {
-    format!("a number in [{}, {}]", number(s.min), number(s.max))
+    trf!(
+        "refusal.range",
+        [("min", &number(s.min)), ("max", &number(s.max))]
+    )
 }
 
 fn number_of(key: &str, v: &Value, s: &Spec) -> Result<f64, String> {
@@ -304,10 +308,13 @@ fn number_of(key: &str, v: &Value, s: &Spec) -> Result<f64, String> {
     };
     match x {
         Some(x) if s.contains(x) => Ok(x),
-        _ => Err(format!(
-            "{key} must be {}, got {}",
-            range_text(s),
-            echo(&v.to_string())
+        _ => Err(trf!(
+            "refusal.number",
+            [
+                ("key", &key),
+                ("what", &range_text(s)),
+                ("got", &echo(&v.to_string())),
+            ],
         )),
     }
 }
@@ -319,9 +326,9 @@ fn flag_of(key: &str, v: &Value) -> Result<bool, String> {
         Value::String(t) if t == "false" || t == "0" => Ok(false),
         Value::Number(n) if n.as_f64() == Some(1.0) => Ok(true),
         Value::Number(n) if n.as_f64() == Some(0.0) => Ok(false),
-        _ => Err(format!(
-            "{key} must be true or false, got {}",
-            echo(&v.to_string())
+        _ => Err(trf!(
+            "refusal.flag",
+            [("key", &key), ("got", &echo(&v.to_string()))]
         )),
     }
 }
@@ -329,10 +336,13 @@ fn flag_of(key: &str, v: &Value) -> Result<bool, String> {
 fn choice_of(key: &str, v: &Value, choices: &[&str]) -> Result<String, String> {
     match v {
         Value::String(t) if choices.contains(&t.as_str()) => Ok(t.clone()),
-        _ => Err(format!(
-            "{key} must be one of {}, got {}",
-            choices.join(", "),
-            echo(&v.to_string())
+        _ => Err(trf!(
+            "refusal.choice",
+            [
+                ("key", &key),
+                ("choices", &choices.join(", ")),
+                ("got", &echo(&v.to_string())),
+            ],
         )),
     }
 }
@@ -345,12 +355,12 @@ struct Reader<'a> {
 impl<'a> Reader<'a> {
     fn parse(text: &str, known: &[&str]) -> Result<Map<String, Value>, String> {
         let v: Value = serde_json::from_str(text)
-            .map_err(|e| format!("settings are not valid JSON: {}", echo(&e.to_string())))?;
+            .map_err(|e| trf!("refusal.not-json", [("error", &echo(&e.to_string()))]))?;
         let Value::Object(obj) = v else {
-            return Err("settings must be a JSON object".into());
+            return Err(tr("refusal.not-object"));
         };
         if let Some(key) = obj.keys().find(|k| !known.contains(&k.as_str())) {
-            return Err(format!("unknown setting '{}'", echo(key)));
+            return Err(trf!("refusal.unknown-setting", [("key", &echo(key))]));
         }
         Ok(obj)
     }
@@ -358,7 +368,7 @@ impl<'a> Reader<'a> {
     fn get(&self, key: &str, what: &str) -> Result<&'a Value, String> {
         self.obj
             .get(key)
-            .ok_or_else(|| format!("missing setting '{key}' ({what})"))
+            .ok_or_else(|| trf!("refusal.missing-setting", [("key", &key), ("what", &what)]))
     }
 
     fn number(&self, n: &NumberSetting) -> Result<f64, String> {
@@ -367,23 +377,25 @@ impl<'a> Reader<'a> {
         }
         let x = number_of(n.key, self.get(n.key, &range_text(n.spec))?, n.spec)?;
         if n.whole && x.fract() != 0.0 {
-            return Err(format!(
-                "{} must be a whole number in [{}, {}], got {}",
-                n.key,
-                number(n.spec.min),
-                number(n.spec.max),
-                number(x)
+            return Err(trf!(
+                "refusal.whole",
+                [
+                    ("key", &n.key),
+                    ("min", &number(n.spec.min)),
+                    ("max", &number(n.spec.max)),
+                    ("got", &number(x)),
+                ],
             ));
         }
         Ok(x)
     }
 
     fn flag(&self, key: &str) -> Result<bool, String> {
-        flag_of(key, self.get(key, "true or false")?)
+        flag_of(key, self.get(key, &tr("refusal.true-false"))?)
     }
 
     fn choice(&self, key: &str, choices: &[&str]) -> Result<String, String> {
-        let what = format!("one of {}", choices.join(", "));
+        let what = trf!("refusal.one-of", [("choices", &choices.join(", "))]);
         choice_of(key, self.get(key, &what)?, choices)
     }
 }
@@ -399,7 +411,8 @@ impl Settings {
         let obj = Reader::parse(text, &Self::keys())?;
         let s = Self::read(&Reader { obj: &obj })?;
         // The whole run must be buildable too (cross-parameter rules).
-        power_assist::closed_loop::ClosedLoop::new(s.loop_params()).map_err(|e| e.to_string())?;
+        power_assist::closed_loop::ClosedLoop::new(s.loop_params())
+            .map_err(|e| crate::model_text::param_error(&e))?;
         let mut s = s;
         // A preset with changed settings is no longer the paper's experiment: it is custom,
         // so that the paper's table is never shown beside a run it does not describe.
@@ -499,10 +512,9 @@ impl Settings {
     /// hats, every term on.
     pub fn preset(id: &str) -> Result<Self, String> {
         let p = ex::PRESETS.iter().find(|p| p.id == id).ok_or_else(|| {
-            format!(
-                "unknown preset '{}'; valid: {}",
-                echo(id),
-                preset_ids().join(", ")
+            trf!(
+                "refusal.unknown-preset",
+                [("id", &echo(id)), ("valid", &preset_ids().join(", "))],
             )
         })?;
         let (alpha, beta, gamma, delta) = p.gains;

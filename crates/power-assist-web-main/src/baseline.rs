@@ -5,6 +5,7 @@
 
 use power_assist::closed_loop::{ClosedLoop, Hand, LoopParams, Sample};
 use power_assist::experiments as ex;
+use power_assist_i18n::{tr, trf};
 use power_assist_web_common::lessons::{self, Baseline, BaselineSetup, Lesson, Measure};
 use power_assist_web_common::settings::Settings;
 
@@ -26,7 +27,7 @@ pub(crate) struct Compared {
     /// A sentence after the two numbers, or none.
     pub detail: Option<String>,
     /// What the value is, where the observation before it does not say ("top speed").
-    pub label: &'static str,
+    pub label: String,
 }
 
 impl Lab {
@@ -108,8 +109,8 @@ impl Lab {
                     unit,
                     detail: None,
                     label: match b.measure {
-                        Measure::TopSpeed => "top speed",
-                        _ => "",
+                        Measure::TopSpeed => tr("obs.top-speed"),
+                        _ => String::new(),
                     },
                 })
             }
@@ -125,7 +126,7 @@ impl Lab {
                     baseline: self.replayed_baseline(l, &b).ok()?,
                     unit: "N",
                     detail: None,
-                    label: "mean force at your hand while the weight moved",
+                    label: tr("obs.mean-hand"),
                 })
             }
             (_, lessons::Goal::LetGo { .. }) => {
@@ -138,13 +139,13 @@ impl Lab {
                     value: u.detected_n,
                     baseline: Some(base.detected_n),
                     unit: "N",
-                    label: "detected force with no hand, 1 s to 2 s after the release",
+                    label: tr("obs.untouched-detected"),
                     detail: Some(if base.velocity_m_s.abs() < 0.001 {
-                        " With the true F̂_c the weight stayed where your hand left it.".into()
+                        tr("obs.true-hat-stayed")
                     } else {
-                        format!(
-                            " With the true F̂_c your hand left the weight moving at {} m/s.",
-                            lessons::significant(base.velocity_m_s.abs())
+                        trf!(
+                            "obs.true-hat-moving",
+                            [("speed", &lessons::significant(base.velocity_m_s.abs()))],
                         )
                     }),
                 })
@@ -210,17 +211,20 @@ pub(crate) fn sentence(what: &str, c: &Compared, observation: &str) -> String {
     let this = if observation.contains(&format!("{value}{unit}")) {
         String::new()
     } else if c.label.is_empty() {
-        format!(" This run: {value}{unit}.")
+        trf!("obs.this-run", [("value", &format!("{value}{unit}"))])
     } else {
-        format!(" This run's {}: {value}{unit}.", c.label)
+        trf!(
+            "obs.this-run-of",
+            [("label", &c.label), ("value", &format!("{value}{unit}"))],
+        )
     };
     let detail = c.detail.as_deref().unwrap_or("");
     let both = match c.baseline {
-        Some(v) => format!(
-            "{this} The same with {what}: {}{unit}.",
-            lessons::significant(v)
-        ),
-        None => format!("{this} The same with {what}: the weight did not move."),
+        Some(v) => {
+            let value = format!("{}{unit}", lessons::significant(v));
+            this + &trf!("obs.same-with", [("what", &what), ("value", &value)])
+        }
+        None => this + &trf!("obs.same-with-still", [("what", &what)]),
     };
     both + detail
 }
@@ -241,7 +245,7 @@ mod tests {
             baseline: Some(28.0),
             unit: "rad/s",
             detail: None,
-            label: "top speed",
+            label: "top speed".into(),
         };
         let s = sentence(b, &c, "Your run: it accelerated at 20.1 rad/s².");
         assert!(

@@ -2,6 +2,7 @@
 //! explain (a wobbling force, a reading nobody makes, hunting), measured from the recent history.
 
 use super::*;
+use power_assist_i18n::{text_key, tr};
 
 /// A hand force beyond this, either way, counts as a side of a wobble (noise and rounding
 /// stay far below it: ±0.1 N with nobody touching).
@@ -14,8 +15,7 @@ const GHOST_N: f64 = 0.3;
 
 /// The wobble's cue: a 1 mm jump of the pointer's target gives at once 20 N·s/m × 1 mm over
 /// the anchor's 50 ms smoothing, 0.4 N, falling to the spring's 300 N/m × 1 mm = 0.3 N.
-const WOBBLE_CUE: &str =
-    "your force wobbles: the page pulls the weight through a springy link from your pointer, and each millimetre the pointer jumps is about 0.4 N";
+const WOBBLE_CUE: &str = text_key("cue.wobble");
 
 /// Ringing is called hunting only with this much inertia compensation and no hand on the
 /// weight (a jerky drag rings too, for other reasons); Fig. 9's is at 0.85 and above.
@@ -24,7 +24,12 @@ const HUNTING_CUE_ALPHA: f64 = 0.8;
 impl Lab {
     /// The cue for what the physics is doing that a student would not expect, or empty: the
     /// page shows it beside the weight and announces it.
-    pub(crate) fn cue(&self) -> &'static str {
+    pub(crate) fn cue(&self) -> String {
+        tr(self.cue_key())
+    }
+
+    /// The key of [`Lab::cue`]'s text in the catalogs, or `""` for none.
+    pub(crate) fn cue_key(&self) -> &'static str {
         let s = self.lp.sample();
         let p = self.lp.params();
         let hand_n = self.hand_n(s);
@@ -34,27 +39,27 @@ impl Lab {
             _ => (0.0, 0.0),
         };
         if s.velocity_saturated {
-            "A/D saturated at 66 rad/s: the computer cannot see the weight go any faster"
+            text_key("cue.velocity-saturated")
         } else if s.current_saturated {
-            "current limit reached: the motor gives all it has (9.8 A)"
+            text_key("cue.current-saturated")
         } else if self.lp.contact() == power_assist::plant::Contact::AtFloor {
             // The floor holds the weight, and the detector's model has no floor: it reads the
             // floor's push as a hand (-8.6 N with nobody touching, motor off).
-            "on the floor: the cord has run out, and the detector takes the floor's push for a hand; press Reset"
+            text_key("cue.floor")
         } else if alpha >= HUNTING_CUE_ALPHA && self.grip == Grip::Free && self.hunting_now() {
-            "hunting: the filter's lag against the inertia compensation (α near 1)"
+            text_key("cue.hunting")
         } else if beta >= 1.0 && moving {
-            "runaway: β ≥ 1 removes all damping, nothing slows the weight"
+            text_key("cue.runaway")
         } else if s.at_rest && hand_n.abs() > 0.05 && s.detected_manual_torque_nm == 0.0 {
-            "below static friction: the detector cannot see this force"
+            text_key("cue.blind-spot")
         } else if matches!(self.grip, Grip::Pointer { .. }) && self.wobbling(hand_n) {
             WOBBLE_CUE
         } else if self.grip == Grip::Free && self.ghost_reading() {
-            "nobody is touching it: the detector takes its model's error (a wrong hat, say) for a hand"
+            text_key("cue.ghost")
         } else if self.run == Run::Free
             && (self.recording.is_empty() || (self.grip == Grip::Free && !self.ever_held))
         {
-            "drag the weight down, or hold ↓ push down"
+            text_key("cue.invite")
         } else {
             ""
         }
@@ -126,7 +131,7 @@ mod tests {
         // The wobble's number: the weight held by static friction, the pointer's target
         // jumps 1 mm; the hand's force rises by about 0.4 N (the damper through the
         // anchor's smoothing), then settles at the spring's 0.3 N.
-        assert!(WOBBLE_CUE.contains("about 0.4 N"));
+        assert!(tr(WOBBLE_CUE).contains("about 0.4 N"));
         // (γ = 0: the Coulomb compensation would help the weight break away.)
         let held = Settings {
             gamma: 0.0,
@@ -175,7 +180,7 @@ mod tests {
                 anchor_depth_m: start + 0.2 * f64::from(k) / 60.0 + uneven,
             };
             lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
-            wobbled += usize::from(lab.cue() == WOBBLE_CUE);
+            wobbled += usize::from(lab.cue_key() == WOBBLE_CUE);
         }
         assert!(wobbled > 30, "{wobbled} of 120 frames");
         // The same pull, smooth: no wobble (the force rises and settles, never flips).
@@ -187,7 +192,7 @@ mod tests {
                 anchor_depth_m: start + 0.2 * f64::from(k) / 60.0,
             };
             lab.advance(1.0 / 60.0).map_err(|_| ()).unwrap();
-            cues.push(lab.cue());
+            cues.push(lab.cue_key());
         }
         assert!(!cues.contains(&WOBBLE_CUE), "{cues:?}");
     }

@@ -4,73 +4,9 @@
 use power_assist::assist::AssistLaw;
 use power_assist::closed_loop::Sample;
 use power_assist::detector::Identified;
+use power_assist_i18n::{tr, trf};
 
-fn mi(s: &str) -> String {
-    format!("<mi>{s}</mi>")
-}
-fn mo(s: &str) -> String {
-    format!("<mo>{s}</mo>")
-}
-fn sub(base: &str, s: &str) -> String {
-    format!("<msub><mi>{base}</mi><mi>{s}</mi></msub>")
-}
-/// A hatted symbol: the combining circumflex on the base letter renders in every browser.
-fn hat(inner: &str) -> String {
-    // Put U+0302 after the first letter of the first <mi>.
-    inner.replacen("</mi>", "\u{302}</mi>", 1)
-}
-fn dot(n: usize) -> String {
-    if n == 2 {
-        "<mi>θ\u{308}</mi>".into()
-    } else {
-        "<mi>θ\u{307}</mi>".into()
-    }
-}
-
-/// A number as MathML: 3 significant digits, powers of ten as superscripts.
-pub fn num(x: f64) -> String {
-    if !x.is_finite() {
-        return "<mi>—</mi>".into();
-    }
-    // Below a nano-unit the quantity is rounding noise: show zero.
-    if x.abs() < 1e-9 || (0.01..1000.0).contains(&x.abs()) {
-        if x.abs() < 1e-9 {
-            return "<mn>0</mn>".into();
-        }
-        return format!("<mn>{}</mn>", trim(&format!("{x:.3}")));
-    }
-    let e = x.abs().log10().floor() as i32;
-    let m = x / 10f64.powi(e);
-    format!(
-        "<mrow><mn>{}</mn><mo>×</mo><msup><mn>10</mn><mn>{e}</mn></msup></mrow>",
-        trim(&format!("{m:.2}"))
-    )
-}
-
-/// A factor: a negative number in parentheses, as it follows a "·" or a "−".
-fn factor(x: f64) -> String {
-    if x < 0.0 && x.abs() >= 1e-9 {
-        format!("<mo>(</mo>{}<mo>)</mo>", num(x))
-    } else {
-        num(x)
-    }
-}
-
-fn trim(s: &str) -> String {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s.to_string()
-    }
-}
-
-fn math(rows: &[String]) -> String {
-    let body: String = rows
-        .iter()
-        .map(|r| format!("<mtr><mtd columnalign=\"left\"><mrow>{r}</mrow></mtd></mtr>"))
-        .collect();
-    format!("<math display=\"block\"><mtable>{body}</mtable></math>")
-}
+use crate::mathml::{dot, factor, hat, math, mi, mo, num, sub};
 
 /// One term of an equation with the live numbers: the factors the controller multiplied, in
 /// the order the symbolic row shows them.
@@ -166,11 +102,13 @@ fn law_symbols(law: &AssistLaw) -> String {
     match law {
         AssistLaw::Off => format!("{tm}{eq}<mn>0</mn>"),
         AssistLaw::GainCurrent { .. } => format!(
-            "{tm}{eq}<mo>(</mo><mi>G</mi><mo>−</mo><mn>1</mn><mo>)</mo>{}{plus}{g}<mspace width=\"1em\"/><mtext>eq. (7)</mtext>",
-            hat(&sub("T", "o"))
+            "{tm}{eq}<mo>(</mo><mi>G</mi><mo>−</mo><mn>1</mn><mo>)</mo>{}{plus}{g}<mspace width=\"1em\"/><mtext>{}</mtext>",
+            hat(&sub("T", "o")),
+            trf!("equations.eq", [("n", &7)])
         ),
         AssistLaw::GainVoltage { .. } => format!(
-            "{tm}{eq}<mo>(</mo><mn>1</mn><mo>−</mo><mfrac><mn>1</mn><mi>G</mi></mfrac><mo>)</mo><mo>(</mo>{j}{a}{plus}{fb}{v}{plus}{fc}<mo>)</mo>{plus}{g}<mspace width=\"1em\"/><mtext>eq. (13)</mtext>"
+            "{tm}{eq}<mo>(</mo><mn>1</mn><mo>−</mo><mfrac><mn>1</mn><mi>G</mi></mfrac><mo>)</mo><mo>(</mo>{j}{a}{plus}{fb}{v}{plus}{fc}<mo>)</mo>{plus}{g}<mspace width=\"1em\"/><mtext>{}</mtext>",
+            trf!("equations.eq", [("n", &13)])
         ),
         AssistLaw::Variable(c) => {
             let home = if c.home_stiffness_nm_per_rad > 0.0 {
@@ -179,7 +117,8 @@ fn law_symbols(law: &AssistLaw) -> String {
                 String::new()
             };
             format!(
-                "{tm}{eq}<mi>α</mi>{j}{a}{plus}<mi>β</mi>{fb}{v}{plus}<mi>γ</mi>{fc}{plus}<mi>δ</mi>{g}{home}<mspace width=\"1em\"/><mtext>eq. (16)</mtext>"
+                "{tm}{eq}<mi>α</mi>{j}{a}{plus}<mi>β</mi>{fb}{v}{plus}<mi>γ</mi>{fc}{plus}<mi>δ</mi>{g}{home}<mspace width=\"1em\"/><mtext>{}</mtext>",
+                trf!("equations.eq", [("n", &16)])
             )
         }
     }
@@ -190,7 +129,7 @@ fn law_symbols(law: &AssistLaw) -> String {
 pub fn law_mathml(law: &AssistLaw, h: &Identified, s: &Sample) -> String {
     let mut rows = vec![law_symbols(law)];
     match law_terms(law, h, s) {
-        None => rows.push("<mtext>motor unpowered: the weight falls to the floor</mtext>".into()),
+        None => rows.push(format!("<mtext>{}</mtext>", tr("equations.unpowered"))),
         Some(terms) => {
             rows.push(format!(
                 "{}{}{}{}<mi>N·m</mi>",
@@ -200,7 +139,8 @@ pub fn law_mathml(law: &AssistLaw, h: &Identified, s: &Sample) -> String {
                 num(s.command_nm)
             ));
             rows.push(format!(
-                "<mtext>delivered</mtext>{}{}{}<mi>N·m</mi>",
+                "<mtext>{}</mtext>{}{}{}<mi>N·m</mi>",
+                tr("equations.delivered"),
                 sub("K", "t"),
                 "<mi>I</mi><mo>=</mo>",
                 num(s.motor_torque_nm)
@@ -209,8 +149,8 @@ pub fn law_mathml(law: &AssistLaw, h: &Identified, s: &Sample) -> String {
     }
     if matches!(law, AssistLaw::Variable(_)) {
         rows.push(format!(
-            "{}{}<mo>(</mo><mn>1</mn><mo>−</mo><mi>α</mi><mo>)</mo><mi>J</mi>{}{}<mo>(</mo><mn>1</mn><mo>−</mo><mi>β</mi><mo>)</mo>{}{}{}<mo>(</mo><mn>1</mn><mo>−</mo><mi>γ</mi><mo>)</mo>{}{}<mo>(</mo><mn>1</mn><mo>−</mo><mi>δ</mi><mo>)</mo><mi>g</mi><mo>(</mo><mi>θ</mi><mo>)</mo><mspace width=\"1em\"/><mtext>felt by the hand, eq. (21)</mtext>",
-            sub("T", "o"), mo("="), dot(2), mo("+"), sub("F", "b"), dot(1), mo("+"), sub("F", "c"), mo("+")
+            "{}{}<mo>(</mo><mn>1</mn><mo>−</mo><mi>α</mi><mo>)</mo><mi>J</mi>{}{}<mo>(</mo><mn>1</mn><mo>−</mo><mi>β</mi><mo>)</mo>{}{}{}<mo>(</mo><mn>1</mn><mo>−</mo><mi>γ</mi><mo>)</mo>{}{}<mo>(</mo><mn>1</mn><mo>−</mo><mi>δ</mi><mo>)</mo><mi>g</mi><mo>(</mo><mi>θ</mi><mo>)</mo><mspace width=\"1em\"/><mtext>{}</mtext>",
+            sub("T", "o"), mo("="), dot(2), mo("+"), sub("F", "b"), dot(1), mo("+"), sub("F", "c"), mo("+"), tr("equations.felt")
         ));
     }
     math(&rows)
@@ -221,14 +161,17 @@ pub fn detector_mathml(h: &Identified, s: &Sample) -> String {
     let to_hat = hat(&sub("T", "o"));
     let Some(terms) = detector_terms(h, s) else {
         return math(&[
-            format!("{to_hat}<mo>=</mo>{}<mi>N·m</mi>", num(s.detected_manual_torque_nm)),
-            "<mtext>at rest F_c is static and unknown within ±F̂_s (the exception after eq. 4): the smallest consistent T̂_o is shown</mtext>".into(),
+            format!(
+                "{to_hat}<mo>=</mo>{}<mi>N·m</mi>",
+                num(s.detected_manual_torque_nm)
+            ),
+            format!("<mtext>{}</mtext>", tr("equations.at-rest")),
         ]);
     };
     math(&[
         format!(
-            "{to_hat}<mo>=</mo>{}{}<mo>+</mo>{}{}<mo>+</mo>{}<mo>+</mo>{}<mo>(</mo><mi>θ</mi><mo>)</mo><mo>−</mo>{}<mo>(</mo><mi>I</mi><mo>)</mo><mspace width=\"1em\"/><mtext>eq. (5)</mtext>",
-            hat(&mi("J")), dot(2), hat(&sub("F", "b")), dot(1), hat(&sub("F", "c")), hat(&mi("g")), hat(&sub("T", "m"))
+            "{to_hat}<mo>=</mo>{}{}<mo>+</mo>{}{}<mo>+</mo>{}<mo>+</mo>{}<mo>(</mo><mi>θ</mi><mo>)</mo><mo>−</mo>{}<mo>(</mo><mi>I</mi><mo>)</mo><mspace width=\"1em\"/><mtext>{}</mtext>",
+            hat(&mi("J")), dot(2), hat(&sub("F", "b")), dot(1), hat(&sub("F", "c")), hat(&mi("g")), hat(&sub("T", "m")), trf!("equations.eq", [("n", &5)])
         ),
         format!("<mo>=</mo>{}<mo>=</mo>{}<mi>N·m</mi>", sum_row(&terms), num(s.detected_manual_torque_nm)),
     ])
@@ -237,14 +180,6 @@ pub fn detector_mathml(h: &Identified, s: &Sample) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn numbers_are_compact() {
-        assert_eq!(num(0.5), "<mn>0.5</mn>");
-        assert_eq!(num(1e-12), "<mn>0</mn>");
-        assert_eq!(factor(-0.5), "<mo>(</mo><mn>-0.5</mn><mo>)</mo>");
-        assert!(factor(1.61e-4).contains("<mn>-4</mn>"));
-    }
 
     /// The defect this guards against: the panel recomputed the Coulomb direction (+1 inside
     /// the rest band) and substituted K_t I for the filtered T̂_m, so its numbers did not add

@@ -10,6 +10,8 @@ mod feed;
 #[cfg(feature = "test-hooks")]
 mod hooks;
 mod lesson_run;
+mod mathml;
+mod observe;
 mod pointer;
 mod protocol;
 mod recorder;
@@ -88,7 +90,6 @@ enum Run {
 #[derive(Debug, Clone)]
 struct Frozen {
     preset: &'static str,
-    title: &'static str,
     rows: Vec<ReportRow>,
 }
 
@@ -165,7 +166,9 @@ impl Lab {
         let s = Settings::from_json(settings_json).map_err(js)?;
         let mut params = s.loop_params();
         params.initial_omega_rad_s = self.lp.params().initial_omega_rad_s;
-        self.lp.reconfigure(params).map_err(js)?;
+        self.lp
+            .reconfigure(params)
+            .map_err(|e| js(power_assist_web_common::model_text::param_error(&e)))?;
         if s.preset != self.settings.preset {
             // Touching a control makes the preset custom: free play, the last table kept.
             self.scenario = scenario_for(&s.preset);
@@ -216,7 +219,8 @@ impl Lab {
         if let Some(sc) = &scenario {
             params.initial_omega_rad_s = sc.params.initial_omega_rad_s;
         }
-        let lp = ClosedLoop::new(params).map_err(|e| e.to_string())?;
+        let lp = ClosedLoop::new(params)
+            .map_err(|e| power_assist_web_common::model_text::param_error(&e))?;
         let bands = scenario.as_ref().map(preset_bands).unwrap_or_default();
         let mut lab = Self {
             lp,

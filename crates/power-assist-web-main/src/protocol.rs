@@ -2,13 +2,15 @@
 //! the paper-versus-live table with its quantisation bands.
 
 use super::*;
+use power_assist_i18n::tr;
+use power_assist_web_common::model_text::{self, preset_title};
 
 /// One row of the page's paper-versus-live table.
 #[derive(Debug, Clone)]
 pub(crate) struct ReportRow {
     /// The row's id in `reproduce --json` (`fig7a.initial_rate`), empty for the student's own.
     pub(crate) id: String,
-    pub(crate) quantity: &'static str,
+    pub(crate) quantity: String,
     pub(crate) unit: &'static str,
     pub(crate) paper: Option<f64>,
     pub(crate) live: Option<f64>,
@@ -18,7 +20,7 @@ pub(crate) struct ReportRow {
     /// The paper's number is a calibration input of the model.
     pub(crate) input: bool,
     /// Why model and paper differ, or what the row is (the report's note), empty if nothing.
-    pub(crate) note: &'static str,
+    pub(crate) note: String,
 }
 
 /// Each metric's quantisation band for a preset, as `reproduce` reports it.
@@ -68,7 +70,7 @@ impl Lab {
     pub fn presets_json() -> String {
         let items: Vec<serde_json::Value> = ex::PRESETS
             .iter()
-            .map(|p| serde_json::json!({"id": p.id, "menu": p.menu, "title": p.title}))
+            .map(|p| serde_json::json!({"id": p.id, "menu": model_text::preset_menu(p.id), "title": model_text::preset_title(p.id)}))
             .collect();
         serde_json::Value::Array(items).to_string()
     }
@@ -112,20 +114,23 @@ impl Lab {
     /// [min, max], "role"}`, `role` `input` for a calibration number.
     pub fn preset_report(&self) -> String {
         let (state, preset, title, rows) = match (&self.scenario, self.run, &self.frozen) {
-            (Some(sc), Run::Protocol { .. }, _) => {
-                ("running", sc.id, sc.title, self.metric_rows(sc, false))
-            }
-            (_, Run::Done, Some(f)) => ("done", f.preset, f.title, f.rows.clone()),
+            (Some(sc), Run::Protocol { .. }, _) => (
+                "running",
+                sc.id,
+                preset_title(sc.id),
+                self.metric_rows(sc, false),
+            ),
+            (_, Run::Done, Some(f)) => ("done", f.preset, preset_title(f.preset), f.rows.clone()),
             // A preset with no protocol (Sec. 4.5's free handling) is the student's own run
             // under its gains: their effort, not the last completed table "now custom".
             (Some(sc), Run::Free, _) if sc.readout == ex::Readout::None => {
                 let rec = self.record();
-                ("free", sc.id, sc.title, self.effort_rows(&rec))
+                ("free", sc.id, preset_title(sc.id), self.effort_rows(&rec))
             }
-            (_, _, Some(f)) => ("last", f.preset, f.title, f.rows.clone()),
+            (_, _, Some(f)) => ("last", f.preset, preset_title(f.preset), f.rows.clone()),
             _ => {
                 let rec = self.record();
-                ("free", "custom", "", self.effort_rows(&rec))
+                ("free", "custom", String::new(), self.effort_rows(&rec))
             }
         };
         let items: Vec<serde_json::Value> = rows
@@ -179,7 +184,6 @@ impl Lab {
         if let Some(sc) = self.scenario {
             self.frozen = Some(Frozen {
                 preset: sc.id,
-                title: sc.title,
                 rows: self.metric_rows(&sc, true),
             });
         }
@@ -239,14 +243,14 @@ impl Lab {
             .enumerate()
             .map(|(i, m)| ReportRow {
                 id: power_assist::report::metric_row_id(sc.id, m.key),
-                quantity: m.label,
+                quantity: model_text::metric_label(&m),
                 unit: m.unit,
                 paper: m.paper,
                 live: m.model.filter(|x| done && x.is_finite()),
                 theory: m.theory,
                 band: self.bands.get(i).copied().flatten(),
                 input: m.role == ex::Role::Input,
-                note: m.note,
+                note: model_text::metric_note(sc.readout, &m),
             })
             .collect()
     }
@@ -269,11 +273,11 @@ impl Lab {
             theory: None,
             band: None,
             input: false,
-            note: "",
+            note: String::new(),
         };
         vec![
-            row("your peak hand force", peak),
-            row("your RMS hand force", rms),
+            row(tr("report.peak-hand"), peak),
+            row(tr("report.rms-hand"), rms),
         ]
     }
 }

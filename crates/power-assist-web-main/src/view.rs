@@ -2,6 +2,7 @@
 //! equations with the values the controller used.
 
 use super::*;
+use power_assist_i18n::tr;
 
 #[wasm_bindgen]
 impl Lab {
@@ -103,7 +104,7 @@ impl Lab {
             (
                 acceleration,
                 self.simple_chart(
-                    ("Angular acceleration (filtered)", "θ̈ (rad/s²)"),
+                    (&tr("chart.acceleration"), "θ̈ (rad/s²)"),
                     |s| s.accel_filtered_rad_s2,
                     2,
                     10.0,
@@ -113,7 +114,7 @@ impl Lab {
             (
                 motor,
                 self.simple_chart(
-                    ("Motor torque K_t I", "T_m (mN·m)"),
+                    (&tr("chart.motor"), "T_m (mN·m)"),
                     |s| 1e3 * s.motor_torque_nm,
                     3,
                     1.0,
@@ -159,8 +160,12 @@ impl Lab {
 
     pub(crate) fn velocity_chart(&self) -> Chart {
         let mut series = vec![
-            self.series("recorded (A/D)", |s| s.omega_meas_rad_s, Style::Recorded(0)),
-            self.series("true", |s| s.omega_rad_s, Style::Truth(1)),
+            self.series(
+                &tr("chart.recorded"),
+                |s| s.omega_meas_rad_s,
+                Style::Recorded(0),
+            ),
+            self.series(&tr("chart.true"), |s| s.omega_rad_s, Style::Truth(1)),
         ];
         if let Some(sc) = &self.scenario {
             let (t0, t1) = self.window();
@@ -172,13 +177,13 @@ impl Lab {
                 .filter_map(|t| sc.theory_velocity(t).map(|v| (t, v)))
                 .collect();
             series.push(Series {
-                label: "theory (eq. 23/26)".into(),
+                label: tr("chart.theory"),
                 points: pts,
                 style: Style::Theory,
             });
         }
         Chart {
-            title: "Angular velocity".into(),
+            title: tr("chart.velocity"),
             x_label: "t (s)".into(),
             y_label: "θ̇ (rad/s)".into(),
             x_range: Some(self.window()),
@@ -192,20 +197,20 @@ impl Lab {
     pub(crate) fn manual_chart(&self) -> Chart {
         let r = self.lp.params().winch.drum_radius_m;
         Chart {
-            title: "Force at the hand: true and detected".into(),
+            title: tr("chart.force"),
             x_label: "t (s)".into(),
-            y_label: "force (N)".into(),
+            y_label: tr("chart.force-axis"),
             x_range: Some(self.window()),
             y_range: None,
             min_span: 0.2,
             series: vec![
                 self.series(
-                    "true Tₒ / r",
+                    &tr("chart.true-force"),
                     |s| s.manual_torque_nm / r,
                     Style::Recorded(0),
                 ),
                 self.series(
-                    "detected T̂ₒ / r",
+                    &tr("chart.detected-force"),
                     |s| s.detected_manual_torque_nm / r,
                     Style::Recorded(2),
                 ),

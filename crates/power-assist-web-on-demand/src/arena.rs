@@ -3,6 +3,7 @@
 //! the true force, with their live errors.
 
 use super::*;
+use power_assist_i18n::tr;
 
 /// The palette slot of each estimator's curve: eq. (5) keeps the "detected" colour of the
 /// force plot.
@@ -166,20 +167,20 @@ impl Arena {
             .rev()
             .filter(|(k, _)| self.shown[*k])
             .map(|(k, kind)| Series {
-                label: kind.name().into(),
+                label: power_assist_web_common::model_text::estimator_name(kind.id()),
                 points: h.iter().map(|(t, _, e)| (*t, e[k] / r)).collect(),
                 style: Style::Truth(COLOURS[k]),
             })
             .collect();
         series.push(Series {
-            label: "true force (hand and weight)".into(),
+            label: tr("chart.true-force-weight"),
             points: h.iter().map(|(t, truth, _)| (*t, truth / r)).collect(),
             style: Style::Theory,
         });
         Chart {
-            title: "Force at the hand: true and four estimates".into(),
+            title: tr("chart.four-estimates"),
             x_label: "t (s)".into(),
-            y_label: "force (N)".into(),
+            y_label: tr("chart.force-axis"),
             x_range: Some((from_s, to_s)),
             y_range: None,
             min_span: 0.2,

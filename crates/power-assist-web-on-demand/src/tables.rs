@@ -2,6 +2,8 @@
 //! sentence a lesson reads from them.
 
 use super::*;
+use power_assist_i18n::{tr, trf};
+use power_assist_web_common::model_text;
 
 /// The arena's table for a standard input (`fig7a`, `drag`, `below-static`,
 /// `arm-collision`) with the page's estimator settings and sensors, as JSON `{"scenario",
@@ -68,13 +70,13 @@ pub(crate) fn table_json(t: &est::ArenaTable, observation: Option<String>) -> St
         .iter()
         .map(|r| {
             let m = &r.metrics;
-            serde_json::json!({"id": r.id, "name": r.name, "rms_error_nm": m.rms_error_nm,
+            serde_json::json!({"id": r.id, "name": model_text::estimator_name(&r.id), "rms_error_nm": m.rms_error_nm,
                 "lag_63_s": opt(m.lag_63_s), "noise_rms_nm": opt(m.noise_rms_nm),
                 "bias_nm": opt(m.bias_nm), "detection_delay_s": opt(m.detection_delay_s),
                 "peak_before_contact_nm": opt(m.peak_before_contact_nm)})
         })
         .collect();
-    serde_json::json!({"scenario": t.scenario.id(), "title": t.scenario.title(),
+    serde_json::json!({"scenario": t.scenario.id(), "title": model_text::standard_input_title(t.scenario.id()),
         "applies": {"lag": t.applies[0], "noise": t.applies[1], "bias": t.applies[2], "detection": t.applies[3]},
         "threshold_nm": est::COLLISION_THRESHOLD_NM, "rows": rows,
         "observation": observation})
@@ -89,18 +91,20 @@ pub(crate) fn detection_sentence(t: &est::ArenaTable) -> String {
             .iter()
             .find(|r| r.id == id)
             .map_or("?".to_string(), |r| {
-                r.metrics
-                    .detection_delay_s
-                    .map_or("never".into(), |d| format!("{:.1} ms", 1e3 * d))
+                r.metrics.detection_delay_s.map_or(tr("arena.never"), |d| {
+                    trf!("arena.ms", [("ms", &format!("{:.1}", 1e3 * d))])
+                })
             })
     };
-    format!(
-        "Your settings: at joint 1, eq. (6) crossed {} N·m after {}, the momentum observer after {}; at joint 2 (the post does not load it) eq. (6): {}, momentum observer: {}.",
-        est::COLLISION_THRESHOLD_NM,
-        ms("eq6-joint1"),
-        ms("momentum-joint1"),
-        ms("eq6-joint2"),
-        ms("momentum-joint2")
+    trf!(
+        "arena.collision-sentence",
+        [
+            ("threshold", &est::COLLISION_THRESHOLD_NM),
+            ("eq6_1", &ms("eq6-joint1")),
+            ("mo_1", &ms("momentum-joint1")),
+            ("eq6_2", &ms("eq6-joint2")),
+            ("mo_2", &ms("momentum-joint2")),
+        ],
     )
 }
 
@@ -123,13 +127,15 @@ pub(crate) fn kalman_sentence(step: &est::ArenaTable, rest: &est::ArenaTable, r:
     };
     let lag = |id| find(step, id, |m| m.lag_63_s, 1e3, "ms");
     let noise = |id| find(rest, id, |m| m.noise_rms_nm, 1.0 / r, "N");
-    format!(
-        "On the winch, the Kalman filter met 63 % of the paper's step after {} (eq. (5): {}, the momentum observer: {}), but at rest its reading scattered by {} (eq. (5): {}, the momentum observer: {}).",
-        lag("kalman"),
-        lag("eq5"),
-        lag("momentum"),
-        noise("kalman"),
-        noise("eq5"),
-        noise("momentum")
+    trf!(
+        "arena.kalman-sentence",
+        [
+            ("kalman_lag", &lag("kalman")),
+            ("eq5_lag", &lag("eq5")),
+            ("mo_lag", &lag("momentum")),
+            ("kalman_noise", &noise("kalman")),
+            ("eq5_noise", &noise("eq5")),
+            ("mo_noise", &noise("momentum")),
+        ],
     )
 }

@@ -25,7 +25,7 @@ const catalogs = Object.fromEntries(readdirSync(I18N).filter((n) => n.endsWith('
   .map((n) => [n.replace(/\.json$/, ''), JSON.parse(readFileSync(path.join(I18N, n), 'utf8'))]));
 const english = catalogs.en;
 
-/** The keys the page's code names: index.html's marks, `t('…')` in its scripts, `tr("…")` and `trf("…"` in the Rust of its modules. */
+/** The keys the page's code names: index.html's marks, `t('…')` in its scripts, `tr("…")`, `trf!("…"` and `text_key("…")` in the Rust of its modules. */
 function usedKeys() {
   const used = new Set();
   const html = readFileSync(path.join(ROOT, 'web/index.html'), 'utf8');
@@ -35,7 +35,7 @@ function usedKeys() {
   }
   for (const krate of ['power-assist-web-common', 'power-assist-web-main', 'power-assist-web-on-demand', 'power-assist-plot']) {
     for (const p of files(path.join(ROOT, 'crates', krate, 'src'), '.rs')) {
-      for (const m of readFileSync(p, 'utf8').matchAll(/\btrf?\(\s*"([^"]+)"/g)) used.add(m[1]);
+      for (const m of readFileSync(p, 'utf8').matchAll(/\b(?:trf?!?|text_key)\(\s*"([^"]+)"/g)) used.add(m[1]);
     }
   }
   return used;
@@ -81,10 +81,10 @@ test('every key the code names is in the catalogs, and the catalogs hold no key 
   const used = usedKeys();
   assert.ok(used.size >= 300, `${used.size} keys found in the code`);
   const unknown = [...used].filter((k) => !Object.hasOwn(english, k));
-  // The lessons' texts, `lesson.<id>.<text>`, are named from the lessons' ids: the Rust test
-  // `every_lesson_has_its_texts_in_every_catalog_and_no_catalog_has_others` (lessons.rs)
-  // checks that family exactly.
-  const unused = Object.keys(english).filter((k) => !used.has(k) && !k.startsWith('lesson.'));
+  // Two families are named from ids, not in the code, and each has its exact Rust test: the
+  // lessons' texts, `lesson.<id>.<text>` (lessons.rs), and the model's registries' texts,
+  // `model.…` (model_text.rs, which also checks that their English is the model's own).
+  const unused = Object.keys(english).filter((k) => !used.has(k) && !k.startsWith('lesson.') && !k.startsWith('model.'));
   assert.deepEqual({ unknown, unused }, { unknown: [], unused: [] });
 });
 

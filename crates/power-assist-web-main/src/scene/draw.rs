@@ -1,6 +1,7 @@
 //! The scene's drawing: the rig, the weights, the ruler, the hand's spring, the force arrows,
 //! the cue and the magnified drum, in the camera's pixels.
 
+use power_assist_i18n::tr;
 use std::f64::consts::TAU;
 
 use power_assist_web_common::cleared;
@@ -97,7 +98,7 @@ fn draw_rig(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState) {
         ctx.set_fill_style_str("#c9c2b5");
         ctx.fill_rect(0.0, floor_y, cam.width_px, cam.height_px - floor_y);
         ctx.set_fill_style_str("#444");
-        let _ = ctx.fill_text("floor (6 m of cord)", 60.0, floor_y + 20.0);
+        let _ = ctx.fill_text(&tr("scene.floor"), 60.0, floor_y + 20.0);
     }
 }
 
@@ -174,18 +175,28 @@ fn draw_force_arrows(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneStat
         }
     }
     // On a light backing, so that the legend reads where the top stop's bar or the ruler
-    // passes under it.
-    ctx.set_fill_style_str("rgba(251, 250, 247, 0.9)");
+    // passes under it; as wide as its longest line (a translation's are not English's).
     let t = power_assist_web_common::text_scale();
-    ctx.fill_rect(cam.width_px - 170.0 * t, 4.0, 168.0 * t, 68.0 * t);
-    ctx.set_font(&scene_font(16.0, true));
-    ctx.set_fill_style_str(TRUE_COLOUR);
-    let _ = ctx.fill_text("your force (true)", cam.width_px - 165.0 * t, 22.0 * t);
-    ctx.set_fill_style_str(DETECTED_COLOUR);
-    let _ = ctx.fill_text("detected force", cam.width_px - 165.0 * t, 44.0 * t);
-    ctx.set_fill_style_str("#444");
-    ctx.set_font(&scene_font(16.0, false));
-    let _ = ctx.fill_text("weights not to scale", cam.width_px - 165.0 * t, 66.0 * t);
+    let rows = [
+        (tr("scene.your-force"), true, TRUE_COLOUR),
+        (tr("scene.detected-force"), true, DETECTED_COLOUR),
+        (tr("scene.not-to-scale"), false, "#444"),
+    ];
+    let widest = rows
+        .iter()
+        .map(|(text, bold, _)| {
+            ctx.set_font(&scene_font(16.0, *bold));
+            ctx.measure_text(text).map_or(150.0 * t, |m| m.width())
+        })
+        .fold(150.0 * t, f64::max);
+    let left = cam.width_px - widest - 10.0;
+    ctx.set_fill_style_str("rgba(251, 250, 247, 0.9)");
+    ctx.fill_rect(left - 5.0, 4.0, widest + 13.0, 68.0 * t);
+    for (i, (text, bold, colour)) in rows.iter().enumerate() {
+        ctx.set_font(&scene_font(16.0, *bold));
+        ctx.set_fill_style_str(colour);
+        let _ = ctx.fill_text(text, left, (22.0 + 22.0 * i as f64) * t);
+    }
 }
 
 /// The cue beside the weight, wrapped into lines that fit right of the cord, on a light
@@ -199,21 +210,10 @@ fn draw_cue(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState, b: Wei
     let t = power_assist_web_common::text_scale();
     let line_px = 20.0 * t;
     ctx.set_font(&scene_font(16.0, true));
-    let mut lines: Vec<String> = Vec::new();
-    for word in s.cue.split(' ') {
-        match lines.last_mut() {
-            Some(l)
-                if ctx
-                    .measure_text(&format!("{l} {word}"))
-                    .map_or(0.0, |m| m.width())
-                    <= width =>
-            {
-                l.push(' ');
-                l.push_str(word);
-            }
-            _ => lines.push(word.to_string()),
-        }
-    }
+    // At spaces, and between the characters of a language written without them.
+    let lines = power_assist_web_common::wrap::wrap(&s.cue, |line| {
+        ctx.measure_text(line).map_or(0.0, |m| m.width()) <= width
+    });
     // Beside the weight, but below the drum's inset and its label (on a short scene, a
     // phone's or a lesson's, the weight's middle is level with them and the cue covered them).
     let (_, cy, rr) = drum_inset(cam);
@@ -265,7 +265,7 @@ fn draw_drum_inset(ctx: &CanvasRenderingContext2d, cam: &Camera, s: &SceneState)
     ctx.set_font(&scene_font(16.0, false));
     ctx.set_text_align("center");
     let _ = ctx.fill_text(
-        "drum ×8",
+        &tr("scene.drum"),
         cx,
         cy + rr + 18.0 * power_assist_web_common::text_scale(),
     );

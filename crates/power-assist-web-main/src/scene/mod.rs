@@ -33,7 +33,7 @@ fn scene_font(px: f64, bold: bool) -> String {
 }
 
 /// What the scene needs from the model each frame.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct SceneState {
     /// Weight depth below the top stop.
     pub depth_m: f64,
@@ -50,7 +50,7 @@ pub struct SceneState {
     /// Where the hand's spring is anchored, if grabbed.
     pub anchor_depth_m: Option<f64>,
     /// A cue to show beside the weight, or empty.
-    pub cue: &'static str,
+    pub cue: String,
 }
 
 /// The view: which depth is at the top of the canvas and the scale.

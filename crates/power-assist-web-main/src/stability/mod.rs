@@ -5,6 +5,7 @@
 
 use power_assist::experiments::Protocol;
 use power_assist::stability::{alpha_limit, ringing_alpha_on, MAP_SCAN};
+use power_assist_i18n::{tr, trf};
 use power_assist_web_common::lessons::fixed;
 use power_assist_web_common::linear::linear_of;
 use wasm_bindgen::prelude::*;
@@ -55,29 +56,38 @@ impl Lab {
     /// The root-locus lesson: done once α has reached `alpha` under eq. (16).
     pub(crate) fn observe_locus(&self, alpha: f64) -> (bool, String) {
         let Ok(l) = linear_of(&self.settings) else {
-            return (
-                false,
-                "Use the independent law (eq. 16) with real sensors.".into(),
-            );
+            return (false, tr("obs.use-eq16"));
         };
         let zeta = |a: f64| l.at_alpha(a).dominant().map_or(1.0, |m| m.damping_ratio);
         let text = match l.dominant() {
-            Ok(m) if m.frequency_hz > 0.0 => format!(
-                "At α = {:.2} the slowest mode swings at {:.2} Hz with damping ratio ζ = {} (at α = 0.5 it was {}: {}).",
-                l.alpha,
-                m.frequency_hz,
-                fixed(m.damping_ratio, 2),
-                fixed(zeta(0.5), 2),
-                if zeta(0.5) >= 1.0 { "no swing at all" } else { "a swing" }
+            Ok(m) if m.frequency_hz > 0.0 => trf!(
+                "obs.locus-swings",
+                [
+                    ("alpha", &format!("{:.2}", l.alpha)),
+                    ("hz", &format!("{:.2}", m.frequency_hz)),
+                    ("zeta", &fixed(m.damping_ratio, 2)),
+                    ("zeta_half", &fixed(zeta(0.5), 2)),
+                    (
+                        "swing",
+                        &if zeta(0.5) >= 1.0 {
+                            tr("obs.no-swing")
+                        } else {
+                            tr("obs.a-swing")
+                        },
+                    ),
+                ],
             ),
-            _ => format!("At α = {:.2} the slowest mode does not swing yet (ζ = 1).", l.alpha),
+            _ => trf!("obs.locus-still", [("alpha", &format!("{:.2}", l.alpha))]),
         };
         let done = l.alpha >= alpha - 1e-9;
         // Not yet: what is missing ("Not yet" alone left a student at 0.91 guessing).
         let text = if done {
             text
         } else {
-            format!("{text} Raise α to {alpha:.2}.")
+            trf!(
+                "obs.raise-alpha",
+                [("text", &text), ("alpha", &format!("{alpha:.2}"))],
+            )
         };
         (done, text)
     }
@@ -86,26 +96,39 @@ impl Lab {
     /// response) at a frequency inside [lo, hi].
     pub(crate) fn observe_band(&self, lo_hz: f64, hi_hz: f64) -> (bool, String) {
         let Ok(l) = linear_of(&self.settings) else {
-            return (
-                false,
-                "Use the independent law (eq. 16) with real sensors.".into(),
-            );
+            return (false, tr("obs.use-eq16"));
         };
         let rings = l.rings(Protocol::Step).unwrap_or(false);
         match l.dominant_oscillation().ok().flatten() {
             Some(m) => {
                 let inside = (lo_hz..=hi_hz).contains(&m.frequency_hz);
-                let text = format!(
-                    "At α = {:.2}, roll-off {} the loop {} at {:.2} Hz (ζ = {}); the paper saw {lo_hz}-{hi_hz} Hz.",
-                    l.alpha,
-                    if self.settings.rolloff_hz > 0.0 { format!("{:.0} Hz", self.settings.rolloff_hz) } else { "none".into() },
-                    if rings { "rings" } else { "settles" },
-                    m.frequency_hz,
-                    fixed(m.damping_ratio, 2)
+                let rolloff = if self.settings.rolloff_hz > 0.0 {
+                    format!("{:.0} Hz", self.settings.rolloff_hz)
+                } else {
+                    tr("obs.rolloff-none")
+                };
+                let text = trf!(
+                    "obs.band",
+                    [
+                        ("alpha", &format!("{:.2}", l.alpha)),
+                        ("rolloff", &rolloff),
+                        (
+                            "does",
+                            &if rings {
+                                tr("obs.rings")
+                            } else {
+                                tr("obs.settles")
+                            }
+                        ),
+                        ("hz", &format!("{:.2}", m.frequency_hz)),
+                        ("zeta", &fixed(m.damping_ratio, 2)),
+                        ("lo", &lo_hz),
+                        ("hi", &hi_hz),
+                    ],
                 );
                 (rings && inside, text)
             }
-            None => (false, "No oscillating pair.".into()),
+            None => (false, tr("obs.no-pair")),
         }
     }
 }

@@ -2,6 +2,7 @@
 //! long enough to read ([`CUE_HOLD_S`]).
 
 use super::*;
+use power_assist_i18n::{text_key, tr};
 
 /// A detected torque this far from the true one (N·m, at either joint) is worth a cue: the
 /// detector's noise at rest is a few hundredths.
@@ -16,14 +17,14 @@ pub(crate) const ARM_SPIKE_NM: f64 = 0.5;
 pub(crate) const CUE_HOLD_S: f64 = 3.0;
 
 /// The cue of a bump on the post (see [`ArmLab::cue_cause`]).
-pub(crate) const BUMP_CUE: &str = "a bump: the post's push lasts about 50 ms, and the detector sees it through its 10 Hz filter, late and lower, so it still reads the push after the link bounced off";
+pub(crate) const BUMP_CUE: &str = text_key("cue.arm-bump");
 
 /// The cue of the arm swinging on after a release (see [`ArmLab::cue_cause`]).
-pub(crate) const SWING_CUE: &str = "the arm swings on after your hand let go: the detector needs the acceleration, which its 10 Hz filter delays, so it reads a torque no one applies";
+pub(crate) const SWING_CUE: &str = text_key("cue.arm-swing");
 
 /// The cue of the arm pulled out straight under the virtual manipulator, its elbow swaying
 /// (see [`ArmLab::straight_sway`]).
-pub(crate) const STRAIGHT_CUE: &str = "pulled out straight, the elbow sways sideways: nothing damps that sway, and the inertia compensation, late through its 10 Hz filter, feeds it (eq. 18 at the edge of the reach)";
+pub(crate) const STRAIGHT_CUE: &str = text_key("cue.arm-straight");
 
 /// The arm counts as pulled out straight while its elbow stays within this of straight (rad):
 /// |sin q₂| < 0.34, where the sway's stiffness is the hand's tension alone.
@@ -34,16 +35,19 @@ impl ArmLab {
     /// Every cue the arm can show: the page keeps room for the longest from the start, so that
     /// a cue's first appearance moves nothing below it (a lesson's result on a phone).
     pub fn cue_texts() -> Vec<String> {
-        [BUMP_CUE, SWING_CUE, STRAIGHT_CUE]
-            .map(String::from)
-            .to_vec()
+        [BUMP_CUE, SWING_CUE, STRAIGHT_CUE].map(tr).to_vec()
     }
 }
 
 impl ArmLab {
-    /// The cue shown: its cause now, or the last one seen less than [`CUE_HOLD_S`] ago with
-    /// the hand off the arm since.
-    pub(crate) fn cue(&self) -> &'static str {
+    /// The cue shown, in the page's language (empty for none).
+    pub(crate) fn cue(&self) -> String {
+        tr(self.cue_key())
+    }
+
+    /// The catalog key of the cue shown: its cause now, or the last one seen less than
+    /// [`CUE_HOLD_S`] ago with the hand off the arm since; `""` for none.
+    pub(crate) fn cue_key(&self) -> &'static str {
         let cause = self.cue_cause();
         if !cause.is_empty() || !matches!(self.grip, Grip::Free) {
             return cause;

@@ -2,6 +2,7 @@
 //! student's drag, and the replayed baseline its claim is compared with.
 
 use super::*;
+use power_assist_i18n::{tr, trf};
 
 /// The virtual-manipulator lesson compares the hand's effort: joint 1's hand torque through
 /// a 2nd-order low-pass (two first-order stages) at this frequency, then its RMS. The pointer
@@ -92,12 +93,14 @@ impl ArmLab {
         if let (Some((value, base)), Some(_)) = (compared, l.baseline) {
             // Two numbers, both from the whole task's replay (the live one was a 5 s window,
             // and three numbers left the student unsure which two to compare).
-            observation = format!(
-                "Your drag loaded joint 1 with {} N·m on the virtual arm (your effort: RMS over the whole task, its ripple above 2 Hz smoothed out). The same with {} (the same drag): {} N·m.{}",
-                lessons::significant(value),
-                l.baseline_what().unwrap_or_default(),
-                lessons::significant(base),
-                self.why_so(value, base)
+            observation = trf!(
+                "obs.arm-compared",
+                [
+                    ("value", &lessons::significant(value)),
+                    ("what", &l.baseline_what().unwrap_or_default()),
+                    ("base", &lessons::significant(base)),
+                    ("why", &self.why_so(value, base)),
+                ],
             );
         }
         serde_json::json!({"id": l.id, "done": done, "observation": observation,
@@ -115,13 +118,23 @@ impl ArmLab {
         let far = self.farthest_m > 0.95 * reach;
         let pct = fixed(100.0 * value / base, 0);
         if value >= base && far {
-            format!(" Your hand pulled the arm out nearly straight (its tip {} cm from the base, of the {:.0} cm it reaches): there the light arm's elbow swings with nothing to damp it, and it took more effort ({pct} % of plain guiding's).", fixed(100.0 * self.farthest_m, 0), 100.0 * reach)
+            trf!(
+                "obs.arm-straight-more",
+                [
+                    ("tip", &fixed(100.0 * self.farthest_m, 0)),
+                    ("reach", &format!("{:.0}", 100.0 * reach)),
+                    ("pct", &pct)
+                ]
+            )
         } else if value >= base {
-            format!(" Within its reach, but this drag gained nothing ({pct} % of plain guiding's effort): the inertia compensation comes about 23 ms late, through the 10 Hz filter.")
+            trf!("obs.arm-no-gain", [("pct", &pct)])
         } else if far {
-            format!(" The lighter arm needed {pct} % of plain guiding's effort, though your hand took it nearly straight (its tip {} cm from the base): the swing that grows there had not yet set in.", fixed(100.0 * self.farthest_m, 0))
+            trf!(
+                "obs.arm-lighter-far",
+                [("pct", &pct), ("tip", &fixed(100.0 * self.farthest_m, 0))]
+            )
         } else {
-            format!(" Within its reach the lighter arm needed {pct} % of plain guiding's effort.")
+            trf!("obs.arm-lighter", [("pct", &pct)])
         }
     }
 
@@ -213,23 +226,52 @@ impl ArmLab {
         match l.goal {
             lessons::Goal::ArmRuns { seconds } => (
                 t >= seconds,
-                format!("Resting on the post, joint 1 felt {} N·m and its detector saw {} N·m; joint 2 felt {} N·m and saw {} N·m; a force sensor at the tip would read {} N.", fixed(e1, 2), fixed(d1, 2), fixed(e2, 2), fixed(d2, 2), fixed(tip_n, 2)),
+                trf!(
+                    "obs.arm-post",
+                    [
+                        ("e1", &fixed(e1, 2)),
+                        ("d1", &fixed(d1, 2)),
+                        ("e2", &fixed(e2, 2)),
+                        ("d2", &fixed(d2, 2)),
+                        ("tip", &fixed(tip_n, 2))
+                    ]
+                ),
             ),
             lessons::Goal::ArmTipMoved { metres } => {
                 // Within 5 mm, as the winch's pull: the hand's spring holds the tip a little
                 // short of the pointer.
                 let moved = (self.tip() - tip0).norm();
                 if moved < metres - 0.005 {
-                    return (false, format!("The tip is {} cm from where the task started, of the {:.0} cm.", fixed(100.0 * moved, 1), 100.0 * metres));
+                    return (
+                        false,
+                        trf!(
+                            "obs.arm-tip-so-far",
+                            [
+                                ("moved", &fixed(100.0 * moved, 1)),
+                                ("metres", &format!("{:.0}", 100.0 * metres))
+                            ]
+                        ),
+                    );
                 }
                 let all = self.history.len().max(1) as f64;
-                let rms = |i: usize| (self.history.iter().map(|s| s.external[i].powi(2)).sum::<f64>() / all).sqrt();
+                let rms = |i: usize| {
+                    (self
+                        .history
+                        .iter()
+                        .map(|s| s.external[i].powi(2))
+                        .sum::<f64>()
+                        / all)
+                        .sqrt()
+                };
                 (
                     true,
-                    format!("Guiding the lighter virtual arm, your hand loaded joint 1 with {} N·m and joint 2 with {} N·m (RMS).", fixed(rms(0), 2), fixed(rms(1), 2)),
+                    trf!(
+                        "obs.arm-guided",
+                        [("j1", &fixed(rms(0), 2)), ("j2", &fixed(rms(1), 2))]
+                    ),
                 )
             }
-            _ => (false, "This lesson is on the winch.".into()),
+            _ => (false, tr("obs.on-winch")),
         }
     }
 }

@@ -270,7 +270,7 @@ fn a_far_drag_sways_the_straight_virtual_arm_by_little_and_says_why() {
             if k >= 120 {
                 let q2 = lab.lp.sample().q[1];
                 (lo, hi) = (lo.min(q2), hi.max(q2));
-                cued += usize::from(lab.cue() == STRAIGHT_CUE);
+                cued += usize::from(lab.cue_key() == STRAIGHT_CUE);
             }
         }
         if sways {

@@ -2,6 +2,7 @@
 //! hand spring, and the joint plots.
 
 use super::*;
+use power_assist_i18n::{tr, trf};
 
 /// The arm canvas's scale and where the base is drawn, `(px per m, x, y)` for a `w` × `h`
 /// CSS px canvas: the base at the centre, so that the arm is on the canvas in every pose (at
@@ -80,13 +81,17 @@ impl ArmLab {
         self.draw_hand_spring(&ctx, &q);
         ctx.set_fill_style_str("#333");
         ctx.set_font("14px sans-serif");
-        let _ = ctx.fill_text(
-            "tip's apparent mass: grey real, green assisted",
-            8.0,
-            h - 10.0,
-        );
+        // Wrapped to the canvas's width (a phone's, a translation's longer words), the last
+        // line at the bottom.
+        let legend = power_assist_web_common::wrap::wrap(&tr("arm.mass-legend"), |line| {
+            ctx.measure_text(line).map_or(0.0, |m| m.width()) <= w - 16.0
+        });
+        let above = 17.0 * legend.len().saturating_sub(1) as f64;
+        for (i, line) in legend.iter().enumerate() {
+            let _ = ctx.fill_text(line, 8.0, h - 10.0 - above + 17.0 * i as f64);
+        }
         // A scale: the lessons ask for drags in centimetres (a student could not tell 15 cm).
-        let (x0, y0, bar) = (8.0, h - 34.0, 0.1 * k);
+        let (x0, y0, bar) = (8.0, h - 34.0 - above, 0.1 * k);
         ctx.set_stroke_style_str("#333");
         ctx.set_line_width(2.0);
         ctx.begin_path();
@@ -95,7 +100,7 @@ impl ArmLab {
         ctx.line_to(x0 + bar, y0);
         ctx.line_to(x0 + bar, y0 - 6.0);
         ctx.stroke();
-        let _ = ctx.fill_text("10 cm", x0 + bar + 6.0, y0 + 4.0);
+        let _ = ctx.fill_text(&tr("arm.scale"), x0 + bar + 6.0, y0 + 4.0);
         let mid = self.px(self
             .arm()
             .point(&q, 0, 0.5 * self.arm().params().links[0].length_m));
@@ -111,7 +116,7 @@ impl ArmLab {
         let curve = self.observer_curve();
         for (i, canvas) in [joint1, joint2].into_iter().enumerate() {
             let observer = Series {
-                label: "momentum observer".into(),
+                label: tr("chart.observer"),
                 points: curve.chunks_exact(3).map(|p| (p[0], p[1 + i])).collect(),
                 style: Style::Truth(1),
             };
@@ -125,15 +130,15 @@ impl ArmLab {
                 style: Style::Recorded(colour),
             };
             let chart = Chart {
-                title: format!("Joint {}: true and detected torque", i + 1),
+                title: trf!("chart.joint", [("joint", &(i + 1))]),
                 x_label: "t (s)".into(),
-                y_label: "torque (N·m)".into(),
+                y_label: tr("chart.torque-axis"),
                 x_range: Some(window),
                 y_range: None,
                 min_span: 0.01,
                 series: [
-                    series("true (Jᵀ F)", false, 0),
-                    series("detected T̂ₒ", true, 2),
+                    series(&tr("chart.true-jt"), false, 0),
+                    series(&tr("chart.detected-to"), true, 2),
                 ]
                 .into_iter()
                 .chain((!observer.points.is_empty()).then_some(observer))
@@ -167,21 +172,21 @@ impl ArmLab {
             } => {
                 let kg = |m: f64| {
                     if m > 100.0 {
-                        "over 100 kg".to_string()
+                        tr("arm.over-100")
                     } else {
-                        format!("{} kg", power_assist_plot::sig3(m))
+                        trf!("arm.kg", [("kg", &power_assist_plot::sig3(m))])
                     }
                 };
-                format!("{} to {}", kg(major_kg), kg(minor_kg))
+                trf!(
+                    "arm.mass-range",
+                    [("major", &kg(major_kg)), ("minor", &kg(minor_kg))]
+                )
             }
-            ApparentMass::Singular => {
-                "singular (the arm cannot move its tip in some direction)".into()
-            }
+            ApparentMass::Singular => tr("arm.singular"),
         };
-        format!(
-            "the tip feels as heavy as (hardest to easiest direction): real {}; assisted {}",
-            f(real),
-            f(virt)
+        trf!(
+            "arm.apparent-mass",
+            [("real", &f(real)), ("assisted", &f(virt))]
         )
     }
 
