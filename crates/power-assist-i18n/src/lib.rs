@@ -3,14 +3,14 @@
 //!
 //! - [`parse`] and [`to_json`]: the std-only reader the build (`cargo xtask dist`) checks and
 //!   writes each catalog with;
-//! - [`tr`] and [`trf`]: the texts the wasm modules and the charts show, from the catalog the
-//!   page handed over with [`set_catalog`] (the one of the language it shows). Natively (the
-//!   command-line tool, the tests) the catalog is English, read from `web/i18n/en.json` at
-//!   build time; in wasm nothing is built in, so that a page in Japanese does not also carry
-//!   the English.
+//! - [`tr`], [`trf()`] and [`trf!`]: the texts the wasm modules and the charts show, from the
+//!   catalog the page handed over with [`set_catalog`] (the one of the language it shows).
+//!   Natively (the command-line tool, the tests) the catalog is English, read from
+//!   `web/i18n/en.json` at build time; in wasm nothing is built in, so that a page in Japanese
+//!   does not also carry the English.
 //!
-//! A message's `{name}` placeholders are filled by [`trf`]; numbers are formatted by the
-//! caller, with the decimal point the paper uses in every language.
+//! A message's `{name}` placeholders are filled by [`trf()`] and [`trf!`]; numbers are
+//! formatted by the caller, with the decimal point the paper uses in every language.
 
 use std::cell::RefCell;
 use std::collections::HashMap;
@@ -221,7 +221,7 @@ pub const fn text_key(k: &'static str) -> &'static str {
     k
 }
 
-/// [`trf`] with its values of any displayable types:
+/// [`trf()`] with its values of any displayable types:
 /// `trf!("obs.pulled", [("went", &went), ("mean", &mean_text)])`.
 #[macro_export]
 macro_rules! trf {

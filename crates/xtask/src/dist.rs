@@ -19,10 +19,9 @@
 //!   catalog inlined, to open from `file://`;
 //! - a `.gz` and a `.br` beside each file (Node's zlib), and the sizes per file. A first load
 //!   over [`BUDGET_GZIP_BYTES`] fails the build, and so does an on-demand module over it. The
-//!   on-demand module (the Arm screen and the Estimators panel) is not part of the first load:
-//!   the page imports it when the student first opens either, and the service worker fetches
-//!   it for offline use
-//!   after the page has started.
+//!   on-demand module (the Arm screen, the stability lab's drawings and the Estimators panel) is
+//!   not part of the first load: the page imports it when the first of them shows, and the
+//!   service worker fetches it for offline use after the page has started.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -291,7 +290,8 @@ pub struct Report {
     pub label: String,
     /// The first load's files.
     pub served: Vec<Sized>,
-    /// The on-demand module's files, loaded when the Arm screen or the Estimators panel opens.
+    /// The on-demand module's files, loaded when the Arm screen, the stability lab or the
+    /// Estimators panel first shows.
     pub extra: Vec<Sized>,
     /// Each language's catalog, loaded with the page in that language only.
     pub catalogs: Vec<Sized>,
@@ -311,7 +311,10 @@ pub fn size_table(r: &Report) -> String {
     };
     for (files, total_name) in [
         (&r.served, "first load (the page)"),
-        (&r.extra, "on opening the Arm or the Estimators"),
+        (
+            &r.extra,
+            "on opening the Arm, the stability lab or the Estimators",
+        ),
     ] {
         for f in files {
             row(&f.name, f.raw, f.gzip, f.brotli, "");
