@@ -108,7 +108,7 @@ test('the standard inputs fill the table, and the arm table answers the lesson',
     return JSON.parse(window.__lab.lesson_progress());
   });
   assert.equal(observed.done, true, JSON.stringify(observed));
-  assert.match(observed.observation, /at joint 1, eq\. \(6\) crossed 0\.5 N·m after [\d.]+ ms, the momentum observer after [\d.]+ ms/);
+  assert.match(observed.observation, /the time to cross 0\.5 N·m at joint 1 was [\d.]+ ms for eq\. \(6\) and [\d.]+ ms for the momentum observer/);
   await shot(page, 'estimators-table');
   assert.deepEqual(errors, []);
   await context.close();
