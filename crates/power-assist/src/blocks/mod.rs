@@ -4,4 +4,5 @@
 pub mod assist;
 pub mod detector;
 pub mod hand;
+pub mod noise;
 pub mod sensors;

@@ -5,6 +5,7 @@
 //! The analogue parts (tacho, differentiator) run at the plant's fine step; the converters
 //! and the digital filter run once per control period.
 
+pub use super::noise::Noise;
 use crate::error::{check_positive, check_range, ParamError};
 use crate::paper;
 use crate::params;
@@ -299,6 +300,16 @@ impl Differentiator {
         }
         self.last_input = input;
         self.output(input)
+    }
+
+    /// A whole control period of sub-steps at once (`crate::winch::period`): the input moved
+    /// from the last one to `input_end` along the plant's exponential, Δ₀ (the plant's
+    /// `delta0`) from where it ends, and `lag_decay`, `lag_gain` are the period map's. Without
+    /// a roll-off only ([`SensorChain::follows_by_period`]).
+    pub fn advance_period(&mut self, input_end: f64, delta0: f64, lag_decay: f64, lag_gain: f64) {
+        let e0 = self.last_input - self.lagged;
+        self.lagged = input_end - (lag_decay * e0 + lag_gain * delta0);
+        self.last_input = input_end;
     }
 
     fn unrolled(&self, input: f64) -> f64 {
@@ -625,6 +636,7 @@ impl SensorChain {
     /// Samples the internal sensors at time `t_s` (Sec. 4.1): each channel with its noise
     /// through its converter. Ideal sensors read the plant exactly (`exact_accel_rad_s2`, the
     /// current as commanded).
+    #[inline(always)]
     pub fn sample(
         &mut self,
         theta_rad: f64,
@@ -663,6 +675,7 @@ impl SensorChain {
 
     /// The 10 Hz low-pass on the velocity, the acceleration and the motor torque
     /// (`motor_torque_nm`: K̂_t times the monitored current, or K̂_t K̂_a V_in).
+    #[inline(always)]
     pub fn filter(&mut self, r: &Readings, motor_torque_nm: f64) -> Filtered {
         Filtered {
             omega_rad_s: self.velocity_filter.step(r.omega_ad),
@@ -673,6 +686,7 @@ impl SensorChain {
 
     /// The amplifier input for a digital command of `digital_v` through the D/A plus an
     /// analogue offset of `offset_v` (Sec. 4.1's gravity), and the current it drives. No state.
+    #[inline(always)]
     pub fn output(&self, digital_v: f64, offset_v: f64) -> (f64, f64) {
         let v_in = self.dac.convert(digital_v) + self.dac_offset_v + offset_v;
         (v_in, self.amplifier.current_a(v_in))
@@ -682,6 +696,20 @@ impl SensorChain {
     pub fn follow(&mut self, theta_rad: f64, omega_rad_s: f64, dt_s: f64) {
         let v = self.tacho.output(theta_rad, omega_rad_s);
         self.differentiator.step(v, dt_s);
+    }
+
+    /// Whether the differentiator may follow a whole period at once
+    /// ([`Differentiator::advance_period`]): its input is the velocity itself (no tacho
+    /// ripple) and it has no roll-off.
+    pub fn follows_by_period(&self) -> bool {
+        self.tacho.ripple_fraction == 0.0 && self.differentiator.rolloff_s == 0.0
+    }
+
+    /// The differentiator over a whole period of sliding (see
+    /// [`SensorChain::follows_by_period`]): the velocity ended at `omega_end`, Δ₀ `delta0`.
+    pub fn follow_period(&mut self, omega_end: f64, delta0: f64, lag_decay: f64, lag_gain: f64) {
+        self.differentiator
+            .advance_period(omega_end, delta0, lag_decay, lag_gain);
     }
 
     /// The velocity A/D converts `x` without saturating it.
@@ -704,6 +732,53 @@ pub struct CurrentMonitor {
     pwm_frequency_hz: f64,
     noise_a: f64,
     noise: Noise,
+    ripple: RippleRotor,
+}
+
+/// The ripple's phase from one sample to the next by a rotation: (cos, sin) of the phase
+/// times (cos δ, sin δ) of its advance over a control period, δ = 2π fract(f_PWM T), instead
+/// of a sine per sample. A sample that is not one period after the last (the first, one after
+/// a reset or a reconfiguration) and every [`RIPPLE_REANCHOR`]-th sample take the sine and
+/// cosine directly, which bounds the rotation's rounding drift to about 1e-14.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct RippleRotor {
+    period_s: f64,
+    advance: (f64, f64),
+    phase: (f64, f64),
+    last_t_s: f64,
+    since_anchor: u32,
+}
+
+/// Samples between two direct evaluations of the ripple's phase.
+const RIPPLE_REANCHOR: u32 = 64;
+
+impl RippleRotor {
+    fn new(pwm_frequency_hz: f64, period_s: f64) -> Self {
+        let d = std::f64::consts::TAU * fract(pwm_frequency_hz * period_s);
+        Self {
+            period_s,
+            advance: (d.cos(), d.sin()),
+            phase: (1.0, 0.0),
+            last_t_s: f64::NAN,
+            since_anchor: 0,
+        }
+    }
+
+    /// sin(2π fract(f t)) at the sample time `t_s`.
+    fn sine(&mut self, pwm_frequency_hz: f64, t_s: f64) -> f64 {
+        let next = (t_s - self.last_t_s - self.period_s).abs() < 1e-6 * self.period_s;
+        if next && self.since_anchor < RIPPLE_REANCHOR {
+            let ((c, s), (ca, sa)) = (self.phase, self.advance);
+            self.phase = (c * ca - s * sa, s * ca + c * sa);
+            self.since_anchor += 1;
+        } else {
+            let a = std::f64::consts::TAU * fract(pwm_frequency_hz * t_s);
+            self.phase = (a.cos(), a.sin());
+            self.since_anchor = 0;
+        }
+        self.last_t_s = t_s;
+        self.phase.1
+    }
 }
 
 /// Seed offset of the current monitor's noise stream, so that switching the monitor's noise on
@@ -723,21 +798,23 @@ impl CurrentMonitor {
             pwm_frequency_hz: p.pwm_frequency_hz,
             noise_a,
             noise: Noise::new(p.noise_seed ^ CURRENT_NOISE_STREAM),
+            ripple: RippleRotor::new(p.pwm_frequency_hz, p.control_period_s),
         }
     }
 
-    /// Restarts the noise sequence.
+    /// Restarts the noise sequence (and the ripple's phase at the next sample's time).
     pub fn reset(&mut self) {
         self.noise.reset();
+        self.ripple.last_t_s = f64::NAN;
     }
 
     /// The monitor's reading of `current_a` at time `t_s`.
+    #[inline(always)]
     pub fn read(&mut self, current_a: f64, t_s: f64) -> f64 {
         let mut i = current_a;
         if self.ripple_a > 0.0 {
             // The PWM triangle's phase at the sample; a sine of the same peak stands for it.
-            let cycles = fract(self.pwm_frequency_hz * t_s);
-            i += self.ripple_a * (std::f64::consts::TAU * cycles).sin();
+            i += self.ripple_a * self.ripple.sine(self.pwm_frequency_hz, t_s);
         }
         if self.noise_a > 0.0 {
             i += self.noise_a * self.noise.gaussian();
@@ -759,53 +836,6 @@ pub(crate) fn fract(x: f64) -> f64 {
         x - if r > x { r - 1.0 } else { r }
     } else {
         x.fract()
-    }
-}
-
-/// A small seeded Gaussian generator (SplitMix64 + Box-Muller): the same on every platform.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Noise {
-    seed: u64,
-    state: u64,
-    spare: Option<f64>,
-}
-
-impl Noise {
-    /// A generator with this seed.
-    pub fn new(seed: u64) -> Self {
-        Self {
-            seed,
-            state: seed,
-            spare: None,
-        }
-    }
-
-    /// Restarts the sequence.
-    pub fn reset(&mut self) {
-        *self = Self::new(self.seed);
-    }
-
-    fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn uniform(&mut self) -> f64 {
-        ((self.next_u64() >> 11) as f64 + 0.5) / (1u64 << 53) as f64
-    }
-
-    /// A standard normal sample.
-    pub fn gaussian(&mut self) -> f64 {
-        if let Some(s) = self.spare.take() {
-            return s;
-        }
-        let r = (-2.0 * self.uniform().ln()).sqrt();
-        let phi = std::f64::consts::TAU * self.uniform();
-        self.spare = Some(r * phi.sin());
-        r * phi.cos()
     }
 }
 
@@ -865,6 +895,22 @@ mod tests {
     }
 
     #[test]
+    fn the_ripple_by_rotation_is_its_sine() {
+        let p = SensorParams::default();
+        let mut r = RippleRotor::new(p.pwm_frequency_hz, p.control_period_s);
+        let direct = |t: f64| (std::f64::consts::TAU * fract(p.pwm_frequency_hz * t)).sin();
+        // 20 s of samples, then a jump (a reconfiguration) and another run. The direct form
+        // rounds f t (4e5 cycles at 20 s) to an ulp of its own, 2π ε f t in the phase; the
+        // rotation adds about 1e-14 at most.
+        for k in (0..77_000).chain(90_000..91_000) {
+            let t = k as f64 * p.control_period_s;
+            let rounding = std::f64::consts::TAU * f64::EPSILON * p.pwm_frequency_hz * t;
+            let e = (r.sine(p.pwm_frequency_hz, t) - direct(t)).abs();
+            assert!(e <= 2.0 * rounding + 1e-13, "{t}: {e}");
+        }
+    }
+
+    #[test]
     fn fract_is_f64_fract_bit_for_bit() {
         let mut noise = Noise::new(7);
         let edges = [
@@ -886,16 +932,5 @@ mod tests {
                 assert_eq!(fract(x).to_bits(), x.fract().to_bits(), "{x}");
             }
         }
-    }
-
-    #[test]
-    fn noise_is_seeded_and_standard() {
-        let mut n = Noise::new(7);
-        let xs: Vec<f64> = (0..20_000).map(|_| n.gaussian()).collect();
-        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
-        let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64;
-        assert!(mean.abs() < 0.03 && (var - 1.0).abs() < 0.05);
-        n.reset();
-        assert_eq!(n.gaussian(), xs[0]);
     }
 }

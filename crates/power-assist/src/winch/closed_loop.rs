@@ -11,6 +11,7 @@ use crate::detector::{Detector, HatErrors, Identified, Measurement, TorqueSource
 use crate::error::{check_range, ParamError};
 use crate::plant::{Contact, PlantInput, Winch, WinchParams};
 use crate::sensors::{Actuator, Readings, SensorChain, SensorParams};
+use crate::winch::period::PeriodMap;
 
 /// Largest hand force the spring coupling passes on (a strong pull, N).
 pub const HAND_FORCE_LIMIT_N: f64 = 50.0;
@@ -294,6 +295,8 @@ pub struct ClosedLoop {
     /// The computation delay's line of (V_in, current) commands, oldest first (empty without
     /// a delay).
     delayed: std::collections::VecDeque<(f64, f64)>,
+    /// The period's sub-steps as one map, where the chain allows it (`crate::winch::period`).
+    period_map: Option<PeriodMap>,
 }
 
 impl ClosedLoop {
@@ -322,9 +325,16 @@ impl ClosedLoop {
         plant.set_initial(params.initial_theta_rad, params.initial_omega_rad_s)?;
         plant.reset();
         let hats = Identified::from_truth(&params.winch, s, &params.hat_errors);
+        let chain = SensorChain::new(s, Actuator::of(s), 0);
+        let period_map = chain.follows_by_period().then(|| {
+            let h = s.control_period_s / f64::from(s.substeps);
+            let tau_d = s.differentiator_time_constant_s;
+            PeriodMap::new(plant.time_constant_s(), tau_d, h, s.substeps)
+        });
         let mut lp = Self {
             plant,
-            chain: SensorChain::new(s, Actuator::of(s), 0),
+            chain,
+            period_map,
             detector: Detector::new(hats),
             direction: params.rest_direction,
             current_a: 0.0,
@@ -467,6 +477,7 @@ impl ClosedLoop {
     /// Detector, eq. (5), then the assist law, then eq. (11): V_in = T_cmd / (K̂_t K̂_a),
     /// the digital part through the D/A and the gravity term as an analogue offset (Sec. 4.1),
     /// then the servo amplifier (eqs. 2, 10). No state changes.
+    #[inline(always)]
     fn command(&self, m: &Measurement) -> Command {
         let hats = self.detector.hats();
         let detected_nm = self.detector.detect(m);
@@ -655,6 +666,19 @@ impl ClosedLoop {
     /// differentiator following the tacho; the hand is re-evaluated at each sub-step (the
     /// first uses the sample's).
     fn integrate(&mut self, hand: Hand, manual_nm: f64, motor_nm: f64) {
+        let input = PlantInput {
+            motor_torque_nm: motor_nm,
+            manual_torque_nm: manual_nm,
+        };
+        // A hand that is not a spring gives the same torque at every sub-step.
+        if let (Some(map), false) = (&self.period_map, matches!(hand, Hand::Spring { .. })) {
+            if let Some(delta0) = self.plant.advance_period(input, map) {
+                let omega = self.plant.state().omega_rad_s;
+                self.chain
+                    .follow_period(omega, delta0, map.lag_decay, map.lag_gain);
+                return;
+            }
+        }
         let substeps = self.params.sensors.substeps;
         let h = self.params.sensors.control_period_s / f64::from(substeps);
         let mut manual = manual_nm;

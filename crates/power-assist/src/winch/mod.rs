@@ -3,5 +3,6 @@
 
 pub mod calibration;
 pub mod closed_loop;
+pub mod period;
 pub mod plant;
 pub mod theory;

@@ -195,19 +195,19 @@ pub struct PlantInput {
 /// The winch plant: eq. (1) with eq. (3)'s friction, integrated exactly between events.
 #[derive(Debug, Clone)]
 pub struct Winch {
-    params: WinchParams,
+    pub(super) params: WinchParams,
     inertia: f64,
     tau_s: f64,
-    inv_viscous: f64,
+    pub(super) inv_viscous: f64,
     inv_inertia: f64,
     /// g(θ) and the floor's angle, computed once (the same operations as their methods).
-    gravity_nm: f64,
-    floor_rad: f64,
+    pub(super) gravity_nm: f64,
+    pub(super) floor_rad: f64,
     /// (h, e^(−h/τ)) of the last full step: the fine step is constant, so this is cached.
     decay_cache: (f64, f64),
     initial: WinchState,
-    state: WinchState,
-    last_accel: f64,
+    pub(super) state: WinchState,
+    pub(super) last_accel: f64,
 }
 
 /// How many friction or limit events one step may contain before the rest of it is spent at rest.
@@ -280,6 +280,11 @@ impl Winch {
     /// The current state.
     pub fn state(&self) -> WinchState {
         self.state
+    }
+
+    /// τ = J / F_b, the plant's time constant.
+    pub fn time_constant_s(&self) -> f64 {
+        self.tau_s
     }
 
     /// θ̈ at the end of the last step (the derivative the analogue differentiator approximates).
