@@ -125,31 +125,59 @@ pub fn metric_row_id(preset_id: &str, key: &str) -> String {
 /// ```
 pub fn reproduce() -> Result<Reproduction, ParamError> {
     let threads = crate::parallel::available();
-    let (mut rows, records) = preset_rows()?;
-    let (sweeps, alpha_bands) = sweep_rows(threads)?;
+    // The five parts are independent: they run at once, each on every core, so that no core
+    // idles while one part's last runs (or a bisection's few) finish. Their results do not
+    // depend on the thread count, so neither does the report.
+    let (presets, sweeps, gains, handling, ringing) = std::thread::scope(|s| {
+        let presets = s.spawn(|| preset_rows(threads));
+        let sweeps = s.spawn(|| sweep_rows(threads));
+        let gains = s.spawn(|| gain_rows(threads));
+        let handling = s.spawn(|| handling_rows(threads));
+        let ringing = ringing_sensitivity(threads);
+        (
+            joined(presets),
+            joined(sweeps),
+            joined(gains),
+            joined(handling),
+            ringing,
+        )
+    });
+    let (mut rows, records) = presets?;
+    let (sweeps, alpha_bands) = sweeps?;
     rows.extend(sweeps);
-    rows.extend(gain_rows(threads)?);
-    rows.extend(handling_rows(threads)?);
+    rows.extend(gains?);
+    rows.extend(handling?);
     Ok(Reproduction {
         rows,
         records,
         alpha_bands,
-        ringing_sensitivity: ringing_sensitivity(threads)?,
+        ringing_sensitivity: ringing?,
     })
 }
 
+/// A part's result. The model's runs do not panic; were one to, the panic is the bug to see.
+fn joined<T>(h: std::thread::ScopedJoinHandle<'_, T>) -> T {
+    h.join().unwrap_or_else(|e| std::panic::resume_unwind(e))
+}
+
 /// The presets' metrics, each with its quantisation band, and Fig. 9's linear damping ratios.
-fn preset_rows() -> Result<(Vec<Row>, Vec<Record>), ParamError> {
+fn preset_rows(threads: usize) -> Result<(Vec<Row>, Vec<Record>), ParamError> {
     let mut rows = Vec::new();
     let mut records = Vec::new();
     // Every preset runs on the default sensors: each offset's calibration is solved once.
     let calibrations = crate::calibration::band_calibrations(&SensorParams::default())?;
-    for sc in ex::presets() {
+    // Each preset's run and its band's runs are independent of every other's: on every core.
+    let presets = ex::presets();
+    let runs = crate::parallel::map(&presets, threads, |sc| {
         let samples = sc.run()?;
-        let mut band: Vec<Vec<ex::Metric>> = Vec::new();
-        for shifted in &sc.band_scenarios_with(&calibrations)[1..] {
-            band.push(ex::metrics(shifted, &shifted.run()?));
-        }
+        let band = sc.band_scenarios_with(&calibrations)[1..]
+            .iter()
+            .map(|shifted| Ok(ex::metrics(shifted, &shifted.run()?)))
+            .collect::<Result<Vec<Vec<ex::Metric>>, ParamError>>()?;
+        Ok::<_, ParamError>((samples, band))
+    });
+    for (sc, run) in presets.into_iter().zip(runs) {
+        let (samples, band) = run?;
         for (i, m) in ex::metrics(&sc, &samples).into_iter().enumerate() {
             let values = band.iter().filter_map(|b| b.get(i).and_then(|x| x.model));
             let all: Vec<f64> = values.chain(m.model).collect();
@@ -430,17 +458,18 @@ pub fn ringing_sensitivity(threads: usize) -> Result<Vec<Sensitivity>, ParamErro
         .iter()
         .flat_map(|&s| [3, 4, 5].map(|n| (s, n)))
         .collect();
-    crate::parallel::map(&cases, threads, |&(swing, n)| {
-        ex::ringing_onset_by(Protocol::Step, 0.0, &LoopParams::default(), swing, n).map(|alpha| {
-            Sensitivity {
-                swing_rad_s: swing,
-                reversals: n,
-                alpha,
-            }
+    // The nine criteria judge the same records: each α runs once for all of them.
+    let onsets =
+        ex::ringing_onsets_by(Protocol::Step, 0.0, &LoopParams::default(), &cases, threads)?;
+    Ok(cases
+        .iter()
+        .zip(onsets)
+        .map(|(&(swing, n), alpha)| Sensitivity {
+            swing_rad_s: swing,
+            reversals: n,
+            alpha,
         })
-    })
-    .into_iter()
-    .collect()
+        .collect())
 }
 
 /// Noise seeds of the eq. (7) gain scan: the nominal seed 1 and nine more.

@@ -384,6 +384,21 @@ fn the_ringing_criterion_decides_the_digit() {
     }
 }
 
+/// The nine criteria share their runs (`ringing_onsets_by`, issue 26): each onset is the one
+/// its own scan and bisection find, criterion by criterion (three of them here, at both ends
+/// and in the middle of the ranges).
+#[test]
+fn criteria_that_share_their_runs_find_each_onset_as_alone() {
+    let base = LoopParams::default();
+    let criteria = [(1.0, 3), (2.0, 4), (3.0, 5)];
+    let together = ex::ringing_onsets_by(Protocol::Step, 0.0, &base, &criteria, 2).unwrap();
+    for (&(swing, n), shared) in criteria.iter().zip(together) {
+        let alone = ex::ringing_onset_by(Protocol::Step, 0.0, &base, swing, n).unwrap();
+        assert_eq!(shared, alone, "{n} reversals over {swing} rad/s");
+        assert!(alone.is_some());
+    }
+}
+
 /// At β = 0.5 the ringing onset is not sharp: 0.943-0.947 ring, 0.948 does not, 0.949 rings
 /// again. What decides the count is the D/A level the weight settles on: the ringing records
 /// end on the upper of Fig. 7(b)'s two equilibria, 1.6 rad/s above the others.

@@ -56,12 +56,12 @@ fn phase_reversals(hand: &HandModel, samples: &[Sample], after_move: bool) -> us
     (0..2 * hand.cycles as usize)
         .map(|i| {
             let t0 = i as f64 * (hand.move_s + hand.hold_s) + offset;
-            let part: Vec<Sample> = samples
-                .iter()
-                .filter(|s| s.t_s >= t0 && s.t_s < t0 + length)
-                .copied()
-                .collect();
-            reversals(&part, RINGING_MIN_SWING_RAD_S).len()
+            // The record is in time order: the phase is one slice of it (found by bisection;
+            // a copy of it for each phase, scanning the whole record, was a tenth of
+            // `reproduce`).
+            let from = samples.partition_point(|s| s.t_s < t0);
+            let to = samples.partition_point(|s| s.t_s < t0 + length).max(from);
+            reversals(&samples[from..to], RINGING_MIN_SWING_RAD_S).len()
         })
         .max()
         .unwrap_or(0)

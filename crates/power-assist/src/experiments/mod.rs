@@ -24,10 +24,10 @@ pub use presets::{
 };
 pub use sweep::{
     alpha_sweep, gain_scan, hunting, max_stable_gain, regime, reversal_frequency, reversals,
-    reversals_of, ringing, ringing_onset_by, sticks, Band, GainForm, GainScan, Onset, Onsets,
-    Regime, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S,
-    STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH, SWEEP_DENSE_STEP, SWEEP_GRID, SWEEP_RESOLUTION,
-    SWEEP_RUN_S,
+    reversals_of, ringing, ringing_onset_by, ringing_onsets_by, sticks, Band, GainForm, GainScan,
+    Onset, Onsets, Regime, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS,
+    RINGING_MIN_SWING_RAD_S, STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH, SWEEP_DENSE_STEP, SWEEP_GRID,
+    SWEEP_RESOLUTION, SWEEP_RUN_S,
 };
 
 use crate::assist::{AssistLaw, Compensation};

@@ -426,34 +426,111 @@ pub fn ringing_onset_by(
     swing_rad_s: f64,
     reversals_needed: usize,
 ) -> Result<Option<f64>, ParamError> {
+    let found = ringing_onsets_by(protocol, beta, base, &[(swing_rad_s, reversals_needed)], 1)?;
+    Ok(found[0])
+}
+
+/// [`ringing_onset_by`] for several criteria (swing, reversals) at once, on up to `threads`
+/// threads: each α is run once and its reversals counted for every swing, and the criteria
+/// scan and bisect together, each through exactly the α it would alone (so each onset is the
+/// one [`ringing_onset_by`] finds; a test compares them).
+pub fn ringing_onsets_by(
+    protocol: Protocol,
+    beta: f64,
+    base: &LoopParams,
+    criteria: &[(f64, usize)],
+    threads: usize,
+) -> Result<Vec<Option<f64>>, ParamError> {
     let sweep = Sweep {
         protocol,
         beta,
         base,
-        threads: 1,
+        threads,
     };
-    let meets = |alpha: f64| -> Result<bool, ParamError> {
-        Ok(reversals(&sweep.run_at(alpha)?, swing_rad_s).len() >= reversals_needed)
-    };
+    let mut memo = ReversalMemo::default();
+    let meets = |counts: &[usize], c: usize| counts[c] >= criteria[c].1;
+    // The grid upward, `threads` points a round, until every criterion has met it (or the end).
     let grid = grid_points(SWEEP_GRID);
-    let Some(k) = (0..grid.len()).try_fold(None, |found, k| match found {
-        Some(_) => Ok(found),
-        None => meets(grid[k]).map(|m| m.then_some(k)),
-    })?
-    else {
-        return Ok(None);
-    };
-    let mut top = grid[k];
-    if k > 0 {
-        let mut bottom = grid[k - 1];
-        while top - bottom > SWEEP_RESOLUTION + 1e-9 {
-            let mid = snap(0.5 * (bottom + top));
-            if meets(mid)? {
-                top = mid;
-            } else {
-                bottom = mid;
+    let mut first: Vec<Option<usize>> = vec![None; criteria.len()];
+    let mut k = 0;
+    while k < grid.len() && first.iter().any(Option::is_none) {
+        let round = &grid[k..(k + threads.max(1)).min(grid.len())];
+        memo.fill(&sweep, criteria, round)?;
+        for (j, &alpha) in round.iter().enumerate() {
+            for (c, f) in first.iter_mut().enumerate() {
+                if f.is_none() && meets(memo.counts(alpha), c) {
+                    *f = Some(k + j);
+                }
+            }
+        }
+        k += round.len();
+    }
+    // Each criterion's bracket, bisected in rounds: the midpoints of one round run together.
+    let mut brackets: Vec<Option<(f64, f64)>> = first
+        .iter()
+        .map(|f| f.map(|k| (if k > 0 { grid[k - 1] } else { grid[k] }, grid[k])))
+        .collect();
+    loop {
+        let open = |b: &(f64, f64)| b.1 - b.0 > SWEEP_RESOLUTION + 1e-9;
+        let mids: Vec<f64> = brackets
+            .iter()
+            .flatten()
+            .filter(|b| open(b))
+            .map(|b| snap(0.5 * (b.0 + b.1)))
+            .collect();
+        if mids.is_empty() {
+            break;
+        }
+        memo.fill(&sweep, criteria, &mids)?;
+        for (c, b) in brackets.iter_mut().enumerate() {
+            if let Some((bottom, top)) = b.as_mut().filter(|b| open(b)) {
+                let mid = snap(0.5 * (*bottom + *top));
+                if meets(memo.counts(mid), c) {
+                    *top = mid;
+                } else {
+                    *bottom = mid;
+                }
             }
         }
     }
-    Ok(Some(top))
+    Ok(brackets.iter().map(|b| b.map(|(_, top)| top)).collect())
+}
+
+/// The reversal counts of each α run so far, one per criterion's swing.
+#[derive(Default)]
+struct ReversalMemo {
+    counts: std::collections::HashMap<u64, Vec<usize>>,
+}
+
+impl ReversalMemo {
+    /// Runs every α of `alphas` not yet run (in parallel) and counts its reversals.
+    fn fill(
+        &mut self,
+        sweep: &Sweep<'_>,
+        criteria: &[(f64, usize)],
+        alphas: &[f64],
+    ) -> Result<(), ParamError> {
+        let mut todo: Vec<f64> = alphas
+            .iter()
+            .copied()
+            .filter(|a| !self.counts.contains_key(&a.to_bits()))
+            .collect();
+        todo.sort_by(f64::total_cmp);
+        todo.dedup();
+        let counted = crate::parallel::map(&todo, sweep.threads, |&a| {
+            let record = sweep.run_at(a)?;
+            Ok(criteria
+                .iter()
+                .map(|&(swing, _)| reversals(&record, swing).len())
+                .collect::<Vec<usize>>())
+        });
+        for (a, c) in todo.into_iter().zip(counted) {
+            self.counts.insert(a.to_bits(), c?);
+        }
+        Ok(())
+    }
+
+    fn counts(&self, alpha: f64) -> &[usize] {
+        &self.counts[&alpha.to_bits()]
+    }
 }

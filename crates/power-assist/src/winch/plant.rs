@@ -336,12 +336,16 @@ impl Winch {
 
     /// Advances the plant by `dt_s` with the torques held. Never fails: non-finite torques are
     /// treated as zero, and the travel limits stop the weight.
+    #[inline]
     pub fn step(&mut self, input: PlantInput, dt_s: f64) {
         let mut drive = input.motor_torque_nm + input.manual_torque_nm - self.gravity_nm;
         if !drive.is_finite() {
             drive = 0.0;
         }
         let mut left = if dt_s.is_finite() { dt_s.max(0.0) } else { 0.0 };
+        if self.slide_smoothly(drive, left) {
+            return;
+        }
         self.last_accel = 0.0;
         for _ in 0..MAX_EVENTS_PER_STEP {
             if left <= 0.0 {
@@ -357,6 +361,34 @@ impl Winch {
             self.state.omega_rad_s = 0.0;
             self.state.contact = Contact::Stuck;
         }
+    }
+
+    /// The common step, without the event machinery: sliding on through the whole step, with
+    /// no reversal and no travel limit in it. The same operations in the same order as
+    /// [`Winch::slide`] (so the same numbers); returns false, with nothing changed, where an
+    /// event may fall within the step or the step is empty.
+    #[inline(always)]
+    fn slide_smoothly(&mut self, drive: f64, t: f64) -> bool {
+        let Contact::Sliding { direction } = self.state.contact else {
+            return false;
+        };
+        if t <= 0.0 || self.decay_cache.0 != t {
+            return false;
+        }
+        let direction = f64::from(direction);
+        let tau = self.tau_s;
+        let w0 = self.state.omega_rad_s;
+        let w_inf = (drive - direction * self.params.coulomb_dynamic_nm) * self.inv_viscous;
+        let decay = self.decay_cache.1;
+        let w_end = w_inf + (w0 - w_inf) * decay;
+        let theta_end = self.state.theta_rad + w_inf * t + (w0 - w_inf) * tau * (1.0 - decay);
+        if w_end * direction <= 0.0 || theta_end > self.floor_rad || theta_end < 0.0 {
+            return false;
+        }
+        self.state.theta_rad = theta_end;
+        self.state.omega_rad_s = w_end;
+        self.last_accel = self.derivatives(w_end, drive, direction);
+        true
     }
 
     /// The direction the weight slides in under `drive`, or `None` while friction or a travel
