@@ -102,6 +102,8 @@ export function loadExtra(status, says) {
     await m.default({ module_or_path: module });
     m.set_catalog(catalogJson());
     m.set_chart_text_scale(chartTextScale());
+    app.extraModule = module;
+    app.extraGlueUrl = url;
     app.extra = m;
   })().catch((e) => { extraLoading = null; throw e; });
   return extraLoading.then(() => {

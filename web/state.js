@@ -32,6 +32,10 @@ export const app = {
   armLab: null,
   /** @type {import('./boundary.js').Extra | null} */
   extra: null,
+  /** The on-demand module compiled, and its glue's address: what the map's workers load. */
+  /** @type {WebAssembly.Module | null} */
+  extraModule: null,
+  extraGlueUrl: '',
   /** @type {'intro' | 'winch' | 'arm'} */
   screen: 'winch',
   /** @type {'winch' | 'arm'} */

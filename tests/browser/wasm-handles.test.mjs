@@ -106,6 +106,34 @@ test('the map\'s grid is refused as given', () => {
   assert.equal(map.map_stale(JSON.stringify({ ...JSON.parse(settings), preset: 'custom', rolloff_hz: 15 })), true, 'other hardware: stale');
 });
 
+// The page's Web Workers run the map's cells with `map_cell_behaviour` and hand them to the
+// drawing with `map_put`: the same map as the slices between frames, cell for cell.
+test("cells a worker runs make the map the page's slices make", () => {
+  const settings = new winch.Lab('').settings_json();
+  const small = new extra.StabilityDrawing();
+  small.map_start(settings, 3, 2, true);
+  for (let i = 0; i < 10_000 && JSON.parse(small.map_work(1000, () => performance.now())).running; i += 1);
+  const byWorker = new extra.StabilityDrawing();
+  byWorker.map_start(settings, 3, 2, true);
+  assert.equal(byWorker.map_cell_count(), 6);
+  assert.equal(byWorker.map_done(), 0);
+  const names = [];
+  for (let k = 0; k < byWorker.map_cell_count(); k += 1) {
+    const [a, b] = byWorker.map_point(k);
+    const name = extra.map_cell_behaviour(settings, a, b);
+    byWorker.map_put(k, name);
+    names.push(name);
+  }
+  assert.equal(byWorker.map_done(), 6);
+  assert.deepEqual(Array.from(byWorker.map_point(6)), [], 'past the last cell: none');
+  assert.ok(names.every((n) => ['stable', 'rings', 'hunts', 'runs away'].includes(n)), names.join());
+  const cells = (d) => Array.from({ length: 6 }, (_, k) => d.map_cell_name(k));
+  assert.deepEqual(cells(byWorker), cells(small), 'the same map, cell for cell');
+  assert.match(refusal(() => byWorker.map_put(6, 'stable')), /^cell must be below 6, got 6$/);
+  assert.match(refusal(() => byWorker.map_put(0, 'wobbles')), /^behaviour must be one of/);
+  assert.match(refusal(() => extra.map_cell_behaviour(settings, 9, 0)), /^alpha must be in/);
+});
+
 test('a pull on the weight is detected, and the CSV holds the run', () => {
   const lab = new winch.Lab('');
   // Grab the weight at its centre, then keep the pointer 1 cm below it (300 N/m: about 3 N,

@@ -11,13 +11,15 @@ import { loadExtra } from '../loader.js';
 import { errorText, t } from '../lib/messages.js';
 import { apply, readControls } from '../settings.js';
 import { app, onSettings, showMessage } from '../state.js';
+import { mapOnWorkers } from './map-workers.js';
 
 /** @typedef {import('../boundary.js').Stability} Stability */
 
 /** @type {ReturnType<typeof setTimeout> | null} */
 let timer = null;
 let visible = false;
-const mapJob = { running: false, started: 0 };
+/** The map in progress: on workers (`stop` ends them), or in slices between frames. */
+const mapJob = { running: false, started: 0, stop: () => {}, drawPending: false };
 /** @type {import('../boundary.js').StabilityDrawing | null} */
 let drawing = null;
 
@@ -108,6 +110,42 @@ function mapButtons(running) {
   button('map-stop').disabled = !running;
 }
 
+/** The map, done: how long it took, and the marker a test waits for. */
+function mapFinished() {
+  mapButtons(false);
+  const s = ((performance.now() - mapJob.started) / 1000).toFixed(1);
+  $('map-progress').textContent = t('stability.map-done', { total: drawing?.map_cell_count() ?? 0, s });
+  drawMap();
+  $('stability-panel').dataset.mapDone = 'true';
+}
+
+/** Cells came back from the workers: the count now, the map at the next frame. */
+function workersProgress(/** @type {number} */ done, /** @type {number} */ total) {
+  $('map-progress').textContent = t('stability.map-running', { done, total });
+  if (mapJob.drawPending) return;
+  mapJob.drawPending = true;
+  requestAnimationFrame(() => { mapJob.drawPending = false; if (mapJob.running) drawMap(); });
+}
+
+/** Every cell on workers; where they cannot run (no Worker, a failed start), between frames. */
+function runMap() {
+  if (!drawing) return;
+  const job = typeof Worker === 'undefined' ? null : mapOnWorkers(drawing, app.lab.settings_json(), workersProgress);
+  if (!job) { mapWork(); return; }
+  const panel = $('stability-panel');
+  panel.dataset.mapWorkers = 'running';
+  mapJob.stop = job.stop;
+  job.finished.then((complete) => {
+    panel.dataset.mapWorkers = complete ? 'done' : 'stopped';
+    if (complete) mapFinished();
+  }, () => {
+    // The cells the workers sent are kept; the rest run between frames.
+    panel.dataset.mapWorkers = 'failed';
+    mapJob.stop = () => {};
+    if (mapJob.running) mapWork();
+  });
+}
+
 function mapWork() {
   if (!mapJob.running || !drawing) return;
   // A few milliseconds at a time between frames: the page keeps its 60 frames a second.
@@ -116,10 +154,7 @@ function mapWork() {
   $('map-progress').textContent = t('stability.map-running', { done: p.done, total: p.total });
   if (p.done % 8 === 0 || !p.running) drawMap();
   if (p.running) { setTimeout(mapWork, 0); return; }
-  mapButtons(false);
-  const s = ((performance.now() - mapJob.started) / 1000).toFixed(1);
-  $('map-progress').textContent = t('stability.map-done', { total: p.total, s });
-  $('stability-panel').dataset.mapDone = 'true';
+  mapFinished();
 }
 
 /** The α where the loop turns unstable, null when never (or no linear picture). */
@@ -167,9 +202,11 @@ export function wireStability() {
     delete panel.dataset.mapDone;
     mapJob.started = performance.now();
     mapButtons(true);
-    mapWork();
+    runMap();
   });
   $('map-stop').addEventListener('click', () => {
+    mapJob.stop();
+    mapJob.stop = () => {};
     mapButtons(false);
     $('map-progress').textContent = t('stability.map-stopped');
   });

@@ -3,7 +3,7 @@
 //!
 //! - [`arm_lab::ArmLab`]: the Arm screen's model.
 //! - [`StabilityDrawing`]: the stability lab's s-plane and α-β map (its numbers are the main
-//!   module's).
+//!   module's); [`map_cell_behaviour`], one map cell's run, for the page's Web Workers.
 //! - [`Arena`]: the four estimators on the signals the main module's loop measured (handed
 //!   over per frame, see [`power_assist_web_common::tap`]), drawn over the true force, with the live
 //!   errors; [`arena_table_json`] (the standard inputs), [`identify_json`] (the excitation) and
@@ -17,11 +17,13 @@ mod arena;
 mod arm;
 pub mod arm_lab;
 mod identify;
+mod map_workers;
 mod stability;
 mod tables;
 
 pub use arena::Arena;
 pub use identify::{identify_drag_json, identify_json};
+pub use map_workers::map_cell_behaviour;
 pub use stability::StabilityDrawing;
 pub use tables::arena_table_json;
 

@@ -16,8 +16,8 @@ use wasm_bindgen::prelude::*;
 
 /// The map being shown: its grid, the settings it was computed for, and the cell in progress.
 #[derive(Debug, Clone)]
-struct MapState {
-    map: StabilityMap,
+pub(crate) struct MapState {
+    pub(crate) map: StabilityMap,
     base: LoopParams,
     /// The loop the map describes (its α and β aside): a change makes the map stale.
     linear: LinearLoop,
@@ -27,7 +27,7 @@ struct MapState {
 }
 
 /// The page's settings (its `Lab.settings_json()`), refused by name.
-fn settings_of(settings_json: &JsValue) -> Result<Settings, JsError> {
+pub(crate) fn settings_of(settings_json: &JsValue) -> Result<Settings, JsError> {
     Settings::from_json(&text_arg(settings_json, "settings_json")?).map_err(js)
 }
 
@@ -37,7 +37,7 @@ fn settings_of(settings_json: &JsValue) -> Result<Settings, JsError> {
 #[wasm_bindgen]
 #[derive(Debug, Default)]
 pub struct StabilityDrawing {
-    map: Option<MapState>,
+    pub(crate) map: Option<MapState>,
 }
 
 #[wasm_bindgen]
@@ -141,6 +141,11 @@ impl StabilityDrawing {
         };
         let total = st.map.cells.len();
         while st.nonlinear && st.next < total && clock() - start < budget_ms {
+            // A cell the page's workers already ran is kept (the slices take over the rest).
+            if st.run.is_none() && st.map.cells[st.next].is_some() {
+                st.next += 1;
+                continue;
+            }
             let run = match st.run.as_mut() {
                 Some(r) => r,
                 None => {

@@ -5,8 +5,9 @@
 //!
 //! - `index.html` and `sw.js` under fixed names (a host serves them with `no-cache`), and
 //!   each wasm, the page's script (`app.<hash>.js`: web/main.js and every module it imports,
-//!   the main module's glue included, bundled by esbuild), the on-demand module's glue and
-//!   `style.css` under content-hashed names
+//!   the main module's glue included, bundled by esbuild), the on-demand module's glue, the
+//!   α-β map's Web Worker (`map-worker.<hash>.js`, named in the page's meta) and `style.css`
+//!   under content-hashed names
 //!   (`name.<16 hex>.ext`, cacheable for ever). Every reference is relative, so the folder
 //!   works under any sub-path of a host.
 //! - the build's label (`<version>+<commit>`, from Cargo.toml and git) in the page, in the
@@ -15,8 +16,8 @@
 //! - each language's message catalog (`web/i18n/<lang>.json`) as `catalog-<lang>.<hash>.json`,
 //!   named in the page's meta (`data-catalogs`), which the page fetches for the language it
 //!   shows (see `catalog.rs`);
-//! - `power-assist-lab.html`: the same page with the CSS, the JS, the wasm (base64) and every
-//!   catalog inlined, to open from `file://`;
+//! - `power-assist-lab.html`: the same page with the CSS, the JS, the wasm (base64), the map's
+//!   worker (run from a `blob:`) and every catalog inlined, to open from `file://`;
 //! - a `.gz` and a `.br` beside each file (Node's zlib), and the sizes per file. A first load
 //!   over [`BUDGET_GZIP_BYTES`] fails the build, and so does an on-demand module over it. The
 //!   on-demand module (the Arm screen, the stability lab's drawings and the Estimators panel) is
@@ -361,6 +362,9 @@ struct Assets {
     extra_wasm_name: String,
     extra_glue: String,
     extra_glue_name: String,
+    /// The α-β map's Web Worker (web/map-worker.js), minified.
+    map_worker: String,
+    map_worker_name: String,
     wasm: Vec<u8>,
     wasm_name: String,
     /// The page's script as served (minified), and as esbuild bundled it (for the single file).
@@ -386,6 +390,8 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
         "power_assist_web_on_demand",
         label,
     )?;
+    let map_worker = minify(&read_text(&web.join("map-worker.js"))?, "the map's worker")?;
+    let map_worker_name = hashed_name("map-worker", "js", map_worker.as_bytes());
     let app_full = bundle(&web.join("main.js"), &wasm_name)?;
     let app = minify(&app_full, "the page's script")?;
     let app_name = hashed_name("app", "js", app.as_bytes());
@@ -415,6 +421,7 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
             &app_name,
             &extra_glue_name,
             &extra_wasm_name,
+            &map_worker_name,
             &catalog_names.join(" "),
         ],
     )?;
@@ -424,6 +431,8 @@ fn assets(web: &Path, label: &str, date: &str) -> Result<Assets, String> {
         extra_wasm_name,
         extra_glue,
         extra_glue_name,
+        map_worker,
+        map_worker_name,
         wasm,
         wasm_name,
         app,
@@ -529,14 +538,14 @@ fn pages(
     html_src: &str,
     label: &str,
     date: &str,
-    [wasm_name, css_name, app_name, extra_glue, extra_wasm, catalogs]: [&str; 6],
+    [wasm_name, css_name, app_name, extra_glue, extra_wasm, map_worker, catalogs]: [&str; 7],
 ) -> Result<(String, String), String> {
     let build_meta = format!(
-        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\" data-extra-glue=\"{extra_glue}\" data-extra-wasm=\"{extra_wasm}\" data-catalogs=\"{catalogs}\">"
+        "<meta name=\"power-assist-build\" content=\"{label}\" data-date=\"{date}\" data-wasm=\"{wasm_name}\" data-extra-glue=\"{extra_glue}\" data-extra-wasm=\"{extra_wasm}\" data-map-worker=\"{map_worker}\" data-catalogs=\"{catalogs}\">"
     );
     let html = replace_once(
         html_src,
-        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_main_bg.wasm\" data-extra-glue=\"pkg-on-demand/power_assist_web_on_demand.js\" data-extra-wasm=\"pkg-on-demand/power_assist_web_on_demand_bg.wasm\" data-catalogs=\"\">",
+        "<meta name=\"power-assist-build\" content=\"dev\" data-date=\"\" data-wasm=\"pkg/power_assist_web_main_bg.wasm\" data-extra-glue=\"pkg-on-demand/power_assist_web_on_demand.js\" data-extra-wasm=\"pkg-on-demand/power_assist_web_on_demand_bg.wasm\" data-map-worker=\"map-worker.js\" data-catalogs=\"\">",
         &build_meta,
         "web/index.html",
     )?;
@@ -601,6 +610,7 @@ fn service_worker(web: &Path, a: &Assets) -> Result<String, String> {
         &a.wasm_name,
         &a.extra_glue_name,
         &a.extra_wasm_name,
+        &a.map_worker_name,
     ];
     let list = assets
         .iter()
@@ -633,7 +643,8 @@ fn page_policy() -> String {
 
 /// The single file's policy: its one inline module and one inline stylesheet by their SHA-256
 /// (nothing else inline runs: the wasm and the extra glue are data blocks), the wasm compiled
-/// from those bytes, the on-demand module imported from a `blob:` of its glue, style attributes
+/// from those bytes, the on-demand module imported from a `blob:` of its glue (in the page and
+/// in the map's workers, which `script-src` admits from a `blob:` too), style attributes
 /// (plotters' label measurement, as on the hosted page); no network at all.
 fn single_file_policy(module: &str, style: &str) -> String {
     let hash = |text: &str| {
@@ -658,6 +669,7 @@ fn single_file(a: &Assets) -> Result<String, String> {
     for (what, text) in [
         ("the script", script.as_str()),
         ("the on-demand module's glue", a.extra_glue.as_str()),
+        ("the map's worker", a.map_worker.as_str()),
         ("the stylesheet", &css_text),
     ] {
         if text.contains("</script") || text.contains("</style") {
@@ -682,10 +694,11 @@ fn single_file(a: &Assets) -> Result<String, String> {
         )?,
         "<script type=\"module\" src=\"main.js\"></script>",
         &format!(
-            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"extra-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"extra-glue-inline\">{}</script>\n{}<script type=\"module\">{module}</script>",
+            "<script type=\"application/octet-stream\" id=\"wasm-inline\">{}</script>\n<script type=\"application/octet-stream\" id=\"extra-wasm-inline\">{}</script>\n<script type=\"text/plain\" id=\"extra-glue-inline\">{}</script>\n<script type=\"text/plain\" id=\"map-worker-inline\">{}</script>\n{}<script type=\"module\">{module}</script>",
             base64(wasm),
             base64(&a.extra_wasm),
             a.extra_glue,
+            a.map_worker,
             a.catalogs
                 .iter()
                 .map(|(lang, json, _)| format!(
@@ -729,6 +742,7 @@ pub fn build(out: &Path, stamp: Option<&str>, web: &Path) -> Result<Report, Stri
     let extra: Vec<(&str, &[u8])> = vec![
         (&a.extra_glue_name, a.extra_glue.as_bytes()),
         (&a.extra_wasm_name, &a.extra_wasm),
+        (&a.map_worker_name, a.map_worker.as_bytes()),
     ];
     let catalogs: Vec<(&str, &[u8])> = a
         .catalogs

@@ -735,11 +735,17 @@ impl Behaviour {
 
 /// Classifies a record: runs away, else hunts, else rings, else stable.
 pub fn classify(samples: &[Sample]) -> Behaviour {
-    if samples.iter().any(|s| s.velocity_saturated) {
+    classify_of(samples.iter().any(|s| s.velocity_saturated), samples)
+}
+
+/// [`classify`] of a record that `saturated` the velocity A/D or not, with its (t, recorded
+/// θ̇) points (what a map cell keeps).
+pub fn classify_of<R: ex::VelocityRecord + ?Sized>(saturated: bool, record: &R) -> Behaviour {
+    if saturated {
         Behaviour::RunsAway
-    } else if ex::hunting(samples).is_some() {
+    } else if ex::hunting_of(record).is_some() {
         Behaviour::Hunts
-    } else if ex::ringing(samples).is_some() {
+    } else if ex::ringing_of(record).is_some() {
         Behaviour::Rings
     } else {
         Behaviour::Stable
@@ -789,7 +795,9 @@ pub const CELL_SLICE_S: f64 = 0.25;
 #[derive(Debug, Clone)]
 pub struct CellRun {
     lp: ClosedLoop,
-    samples: Vec<Sample>,
+    /// The (t, recorded θ̇) of each period: all that [`classify`] reads but the saturation.
+    record: Vec<(f64, f64)>,
+    saturated: bool,
     left_s: f64,
 }
 
@@ -815,7 +823,8 @@ impl CellRun {
         let n = (ex::SWEEP_RUN_S / params.sensors.control_period_s).ceil() as usize;
         Ok(Self {
             lp: ClosedLoop::new(params)?,
-            samples: Vec::with_capacity(n + 1),
+            record: Vec::with_capacity(n + 1),
+            saturated: false,
             left_s: ex::SWEEP_RUN_S,
         })
     }
@@ -826,15 +835,17 @@ impl CellRun {
     pub fn advance(&mut self) -> Option<Behaviour> {
         if self.left_s > 0.0 {
             let dt = self.left_s.min(CELL_SLICE_S);
-            let from = self.samples.len();
-            let samples = &mut self.samples;
-            self.lp.step_recording(Hand::Free, dt, |s| samples.push(*s));
+            let (record, saturated) = (&mut self.record, &mut self.saturated);
+            self.lp.step_recording(Hand::Free, dt, |s| {
+                record.push((s.t_s, s.omega_meas_rad_s));
+                *saturated |= s.velocity_saturated;
+            });
             self.left_s -= dt;
-            if self.samples[from..].iter().any(|s| s.velocity_saturated) {
+            if self.saturated {
                 self.left_s = 0.0;
             }
         }
-        (self.left_s <= 0.0).then(|| classify(&self.samples))
+        (self.left_s <= 0.0).then(|| classify_of(self.saturated, self.record.as_slice()))
     }
 }
 
@@ -882,7 +893,8 @@ mod tests {
                 8.0,
             );
             let record = ex::run(sc.params, Hand::Free, ex::SWEEP_RUN_S).unwrap();
-            (classify(&record), record.len())
+            let first_saturated = record.iter().position(|s| s.velocity_saturated);
+            (classify(&record), record.len(), first_saturated)
         };
         let full = whole(0.5, 0.0).1;
         // β = 1.2 leaves negative damping: the 60 rad/s release speeds up past 66 rad/s.
@@ -896,11 +908,7 @@ mod tests {
         };
         assert_eq!(got, Behaviour::RunsAway);
         assert_eq!(got, whole(0.2, 1.2).0);
-        let first = run
-            .samples
-            .iter()
-            .position(|s| s.velocity_saturated)
-            .unwrap();
+        let first = whole(0.2, 1.2).2.unwrap();
         let slice = (CELL_SLICE_S / base.sensors.control_period_s).round() as usize;
         assert_eq!(
             slices,
@@ -908,9 +916,9 @@ mod tests {
             "stopped at the slice that saturated"
         );
         assert!(
-            run.samples.len() < full / 4,
+            run.record.len() < full / 4,
             "{} of {full} samples",
-            run.samples.len()
+            run.record.len()
         );
         // A stable cell keeps the whole record.
         let mut calm = CellRun::new(&base, 0.5, 0.0).unwrap();
@@ -921,6 +929,6 @@ mod tests {
         };
         assert_eq!(b, Behaviour::Stable);
         assert_eq!(b, whole(0.5, 0.0).0);
-        assert_eq!(calm.samples.len(), full);
+        assert_eq!(calm.record.len(), full);
     }
 }

@@ -40,7 +40,7 @@ impl Noise {
     /// A standard normal sample (Box-Muller: a pair from two uniforms, the second kept for
     /// the next call). Inlined into the sensor chain's sample: as a call it cost the loop
     /// a tenth of its time (issue 26).
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn gaussian(&mut self) -> f64 {
         if let Some(s) = self.spare.take() {
             return s;

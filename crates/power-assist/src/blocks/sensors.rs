@@ -636,7 +636,7 @@ impl SensorChain {
     /// Samples the internal sensors at time `t_s` (Sec. 4.1): each channel with its noise
     /// through its converter. Ideal sensors read the plant exactly (`exact_accel_rad_s2`, the
     /// current as commanded).
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn sample(
         &mut self,
         theta_rad: f64,
@@ -675,7 +675,7 @@ impl SensorChain {
 
     /// The 10 Hz low-pass on the velocity, the acceleration and the motor torque
     /// (`motor_torque_nm`: K̂_t times the monitored current, or K̂_t K̂_a V_in).
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn filter(&mut self, r: &Readings, motor_torque_nm: f64) -> Filtered {
         Filtered {
             omega_rad_s: self.velocity_filter.step(r.omega_ad),
@@ -686,7 +686,7 @@ impl SensorChain {
 
     /// The amplifier input for a digital command of `digital_v` through the D/A plus an
     /// analogue offset of `offset_v` (Sec. 4.1's gravity), and the current it drives. No state.
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn output(&self, digital_v: f64, offset_v: f64) -> (f64, f64) {
         let v_in = self.dac.convert(digital_v) + self.dac_offset_v + offset_v;
         (v_in, self.amplifier.current_a(v_in))
@@ -809,7 +809,7 @@ impl CurrentMonitor {
     }
 
     /// The monitor's reading of `current_a` at time `t_s`.
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     pub fn read(&mut self, current_a: f64, t_s: f64) -> f64 {
         let mut i = current_a;
         if self.ripple_a > 0.0 {

@@ -5,8 +5,36 @@ use super::{Readout, Scenario};
 use crate::closed_loop::Sample;
 use crate::paper;
 
-pub(crate) fn velocities(samples: &[Sample]) -> impl Iterator<Item = (f64, f64)> + '_ {
+pub(crate) fn velocities(samples: &[Sample]) -> impl Iterator<Item = (f64, f64)> + Clone + '_ {
     samples.iter().map(|s| (s.t_s, s.omega_meas_rad_s))
+}
+
+/// What the stability criteria read of a record: its (time, recorded velocity) points, in
+/// order. A record of whole [`Sample`]s has them, and so has the compact record of those
+/// two alone that the sweeps and the map keep (16 bytes a period instead of 160: issue 26).
+pub trait VelocityRecord {
+    /// The (t, recorded θ̇) points in time order.
+    fn points(&self) -> impl Iterator<Item = (f64, f64)> + Clone + '_;
+    /// The time of the last point.
+    fn end_s(&self) -> Option<f64>;
+}
+
+impl VelocityRecord for [Sample] {
+    fn points(&self) -> impl Iterator<Item = (f64, f64)> + Clone + '_ {
+        velocities(self)
+    }
+    fn end_s(&self) -> Option<f64> {
+        self.last().map(|s| s.t_s)
+    }
+}
+
+impl VelocityRecord for [(f64, f64)] {
+    fn points(&self) -> impl Iterator<Item = (f64, f64)> + Clone + '_ {
+        self.iter().copied()
+    }
+    fn end_s(&self) -> Option<f64> {
+        self.last().map(|p| p.0)
+    }
 }
 
 /// Mean recorded velocity over the last `window_s` of the record.
@@ -112,7 +140,13 @@ pub fn undershoot(samples: &[Sample]) -> f64 {
 
 /// Half the peak-to-peak recorded velocity within `[t0, t1)`.
 pub fn oscillation_amplitude(samples: &[Sample], t0: f64, t1: f64) -> f64 {
-    let (lo, hi) = velocities(samples)
+    oscillation_amplitude_of(samples, t0, t1)
+}
+
+/// [`oscillation_amplitude`] of any [`VelocityRecord`].
+pub fn oscillation_amplitude_of<R: VelocityRecord + ?Sized>(record: &R, t0: f64, t1: f64) -> f64 {
+    let (lo, hi) = record
+        .points()
         .filter(|(t, _)| *t >= t0 && *t < t1)
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, v)| {
             (lo.min(v), hi.max(v))
@@ -128,7 +162,13 @@ pub fn oscillation_amplitude(samples: &[Sample], t0: f64, t1: f64) -> f64 {
 /// the first and the last of n upward mean crossings, each interpolated linearly. 0 if fewer
 /// than two crossings.
 pub fn oscillation_frequency(samples: &[Sample], t0: f64, t1: f64) -> f64 {
-    let pts: Vec<(f64, f64)> = velocities(samples)
+    oscillation_frequency_of(samples, t0, t1)
+}
+
+/// [`oscillation_frequency`] of any [`VelocityRecord`].
+pub fn oscillation_frequency_of<R: VelocityRecord + ?Sized>(record: &R, t0: f64, t1: f64) -> f64 {
+    let pts: Vec<(f64, f64)> = record
+        .points()
         .filter(|(t, _)| *t >= t0 && *t < t1)
         .collect();
     let m = mean(pts.iter().map(|p| p.1));

@@ -15,19 +15,21 @@ pub use handling::{
 };
 pub use metrics::{
     decay_time_constant, final_velocity, first_order_initial_rate, first_time_at_or_above,
-    first_time_at_or_below, hand_pull, metrics, oscillation_amplitude, oscillation_frequency,
-    overshoot, peak_velocity, ramp_rate, rest_push, slope, undershoot, untouched, velocity_change,
-    HandPull, Metric, RestPush, Role, Untouched,
+    first_time_at_or_below, hand_pull, metrics, oscillation_amplitude, oscillation_amplitude_of,
+    oscillation_frequency, oscillation_frequency_of, overshoot, peak_velocity, ramp_rate,
+    rest_push, slope, undershoot, untouched, velocity_change, HandPull, Metric, RestPush, Role,
+    Untouched, VelocityRecord,
 };
 pub use presets::{
     fig7, fig8, fig8_beta1, fig9, gravity_only, preset, presets, Figure, Preset, Readout, PRESETS,
 };
 pub use sweep::{
-    alpha_sweep, gain_scan, hunting, max_stable_gain, regime, reversal_frequency, reversals,
-    reversals_of, ringing, ringing_onset_by, ringing_onsets_by, sticks, Band, GainForm, GainScan,
-    Onset, Onsets, Regime, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS,
-    RINGING_MIN_SWING_RAD_S, STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH, SWEEP_DENSE_STEP, SWEEP_GRID,
-    SWEEP_RESOLUTION, SWEEP_RUN_S,
+    alpha_sweep, gain_scan, hunting, hunting_of, max_stable_gain, regime, regime_of,
+    reversal_frequency, reversals, reversals_of, ringing, ringing_of, ringing_onset_by,
+    ringing_onsets_by, sticks, sticks_of, Band, GainForm, GainScan, Onset, Onsets, Regime,
+    GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S,
+    STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH, SWEEP_DENSE_STEP, SWEEP_GRID, SWEEP_RESOLUTION,
+    SWEEP_RUN_S,
 };
 
 use crate::assist::{AssistLaw, Compensation};
@@ -207,6 +209,26 @@ pub const MAX_RUN_S: f64 = 600.0;
 /// Runs a loop for `duration_s` (in [0, [`MAX_RUN_S`]]), recording every control period: one
 /// sample per period, the first at t = 0.
 pub fn run(params: LoopParams, hand: Hand, duration_s: f64) -> Result<Vec<Sample>, ParamError> {
+    run_recording(params, hand, duration_s, |s| *s)
+}
+
+/// [`run`], keeping only each sample's (t, recorded θ̇): what the stability criteria read
+/// ([`VelocityRecord`]), a tenth of the memory.
+pub fn run_velocities(
+    params: LoopParams,
+    hand: Hand,
+    duration_s: f64,
+) -> Result<Vec<(f64, f64)>, ParamError> {
+    run_recording(params, hand, duration_s, |s| (s.t_s, s.omega_meas_rad_s))
+}
+
+/// The run, keeping `keep` of each sample.
+fn run_recording<T>(
+    params: LoopParams,
+    hand: Hand,
+    duration_s: f64,
+    keep: impl Fn(&Sample) -> T,
+) -> Result<Vec<T>, ParamError> {
     crate::error::check_range("duration_s", duration_s, 0.0, MAX_RUN_S)?;
     let mut lp = ClosedLoop::new(params)?;
     let n = (duration_s / params.sensors.control_period_s).ceil() as usize;
@@ -215,7 +237,7 @@ pub fn run(params: LoopParams, hand: Hand, duration_s: f64) -> Result<Vec<Sample
     let mut left = duration_s;
     while left > 0.0 {
         let dt = left.min(crate::closed_loop::MAX_STEP_S);
-        lp.step_recording(hand, dt, |s| out.push(*s));
+        lp.step_recording(hand, dt, |s| out.push(keep(s)));
         left -= dt;
     }
     Ok(out)

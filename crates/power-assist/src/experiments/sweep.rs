@@ -1,8 +1,8 @@
 //! Sec. 4.4's stability sweeps: velocity reversals, the visible-ringing and the
 //! sustained-instability criteria, the α sweep (scan, then refine) and eq. (7)'s gain scan.
 
-use super::metrics::{oscillation_amplitude, oscillation_frequency, velocities};
-use super::{run, Protocol, Scenario, START_THETA_RAD};
+use super::metrics::{oscillation_amplitude_of, oscillation_frequency_of, VelocityRecord};
+use super::{run_velocities, Protocol, Scenario, START_THETA_RAD};
 use crate::assist::{AssistLaw, Compensation};
 use crate::closed_loop::{Hand, LoopParams, Sample};
 use crate::error::ParamError;
@@ -14,7 +14,7 @@ use crate::plant::WinchParams;
 /// first move away from the start only sets the direction). So a reversal is a turning point
 /// followed by a swing back of at least the hysteresis.
 pub fn reversals(samples: &[Sample], hysteresis_rad_s: f64) -> Vec<f64> {
-    reversals_of(velocities(samples), hysteresis_rad_s)
+    reversals_of(samples.points(), hysteresis_rad_s)
 }
 
 /// [`reversals`] of any (time, velocity) record: the linear model's step response counts its
@@ -64,7 +64,12 @@ pub fn reversal_frequency(times: &[f64]) -> f64 {
 /// [`RINGING_MIN_REVERSALS`] velocity reversals (see [`reversals`]) with swings back of more
 /// than [`RINGING_MIN_SWING_RAD_S`] within the record. Returns the ringing frequency.
 pub fn ringing(samples: &[Sample]) -> Option<f64> {
-    let r = reversals(samples, RINGING_MIN_SWING_RAD_S);
+    ringing_of(samples)
+}
+
+/// [`ringing`] of any [`VelocityRecord`].
+pub fn ringing_of<R: VelocityRecord + ?Sized>(record: &R) -> Option<f64> {
+    let r = reversals_of(record.points(), RINGING_MIN_SWING_RAD_S);
     (r.len() >= RINGING_MIN_REVERSALS).then(|| reversal_frequency(&r))
 }
 
@@ -79,10 +84,15 @@ pub const RINGING_MIN_SWING_RAD_S: f64 = 2.0;
 /// [`HUNTING_MIN_AMPLITUDE_RAD_S`] that does not decay by more than 20 % from one 2 s window
 /// to the next. Returns its frequency.
 pub fn hunting(samples: &[Sample]) -> Option<f64> {
-    let a1 = oscillation_amplitude(samples, 4.0, 6.0);
-    let a2 = oscillation_amplitude(samples, 6.0, 8.0);
+    hunting_of(samples)
+}
+
+/// [`hunting`] of any [`VelocityRecord`].
+pub fn hunting_of<R: VelocityRecord + ?Sized>(record: &R) -> Option<f64> {
+    let a1 = oscillation_amplitude_of(record, 4.0, 6.0);
+    let a2 = oscillation_amplitude_of(record, 6.0, 8.0);
     (a2 > HUNTING_MIN_AMPLITUDE_RAD_S && a2 >= 0.8 * a1)
-        .then(|| oscillation_frequency(samples, 4.0, 8.0))
+        .then(|| oscillation_frequency_of(record, 4.0, 8.0))
 }
 
 /// Hunting must exceed 1 rad/s amplitude (3.5 % of Fig. 7(a)'s 28 rad/s, 30 A/D steps).
@@ -138,25 +148,40 @@ impl Regime {
 /// swings up first), and at rest −F̂_c cancels the auxiliary weight's pull, so nothing is left
 /// to overcome static friction.
 pub fn sticks(samples: &[Sample]) -> bool {
-    let Some(end) = samples.last().map(|s| s.t_s) else {
+    sticks_of(samples)
+}
+
+/// [`sticks`] of any [`VelocityRecord`].
+pub fn sticks_of<R: VelocityRecord + ?Sized>(record: &R) -> bool {
+    let Some(end) = record.end_s() else {
         return false;
     };
-    let still = samples
-        .iter()
-        .filter(|s| s.t_s >= end - STICK_MIN_S)
-        .all(|s| s.omega_meas_rad_s.abs() < 2.0 * paper::AD_VELOCITY_LIMIT_RAD_S / 4096.0);
-    end >= STICK_MIN_S && still && !reversals(samples, RINGING_MIN_SWING_RAD_S).is_empty()
+    let still = record
+        .points()
+        .filter(|(t, _)| *t >= end - STICK_MIN_S)
+        .all(|(_, v)| v.abs() < 2.0 * paper::AD_VELOCITY_LIMIT_RAD_S / 4096.0);
+    end >= STICK_MIN_S
+        && still
+        && !reversals_of(record.points(), RINGING_MIN_SWING_RAD_S).is_empty()
 }
 
 /// Classifies a record of this protocol: hunts, else rings, else sticks (the step protocol
 /// only: in the damping protocol nothing drives the weight, and at rest is where it settles),
 /// else settles; with the frequency of the oscillation for the two that have one.
 pub fn regime(samples: &[Sample], protocol: Protocol) -> (Regime, Option<f64>) {
-    if let Some(f) = hunting(samples) {
+    regime_of(samples, protocol)
+}
+
+/// [`regime`] of any [`VelocityRecord`].
+pub fn regime_of<R: VelocityRecord + ?Sized>(
+    record: &R,
+    protocol: Protocol,
+) -> (Regime, Option<f64>) {
+    if let Some(f) = hunting_of(record) {
         (Regime::Hunts, Some(f))
-    } else if let Some(f) = ringing(samples) {
+    } else if let Some(f) = ringing_of(record) {
         (Regime::Rings, Some(f))
-    } else if protocol == Protocol::Step && sticks(samples) {
+    } else if protocol == Protocol::Step && sticks_of(record) {
         (Regime::Sticks, None)
     } else {
         (Regime::Settles, None)
@@ -293,8 +318,8 @@ struct Sweep<'a> {
 type Point = (f64, Regime, Option<f64>);
 
 impl Sweep<'_> {
-    /// The record at this α (γ = δ = 1).
-    fn run_at(&self, alpha: f64) -> Result<Vec<Sample>, ParamError> {
+    /// The (t, recorded θ̇) record at this α (γ = δ = 1).
+    fn run_at(&self, alpha: f64) -> Result<Vec<(f64, f64)>, ParamError> {
         let sc = Scenario::variable(
             "sweep",
             "α sweep",
@@ -308,14 +333,14 @@ impl Sweep<'_> {
             torque_source: self.base.torque_source,
             ..sc.params
         };
-        run(params, Hand::Free, SWEEP_RUN_S)
+        run_velocities(params, Hand::Free, SWEEP_RUN_S)
     }
 
     /// Each α classified, in order, on up to `threads` threads.
     fn classify(&self, alphas: &[f64]) -> Result<Vec<Point>, ParamError> {
         let one = |a: f64| {
             self.run_at(a)
-                .map(|s| regime(&s, self.protocol))
+                .map(|s| regime_of(s.as_slice(), self.protocol))
                 .map(|(r, f)| (a, r, f))
         };
         crate::parallel::map(alphas, self.threads, |&a| one(a))
@@ -395,7 +420,7 @@ pub fn gain_scan(base: &LoopParams, form: GainForm) -> Result<GainScan, ParamErr
             initial_omega_rad_s: paper::FIG8_INITIAL_VELOCITY_RAD_S,
             ..*base
         };
-        if let Some(f) = ringing(&run(params, Hand::Free, 3.0)?) {
+        if let Some(f) = ringing_of(run_velocities(params, Hand::Free, 3.0)?.as_slice()) {
             return Ok(GainScan {
                 max_quiet_gain: last_quiet,
                 ringing_frequency_hz: Some(f),
@@ -521,7 +546,7 @@ impl ReversalMemo {
             let record = sweep.run_at(a)?;
             Ok(criteria
                 .iter()
-                .map(|&(swing, _)| reversals(&record, swing).len())
+                .map(|&(swing, _)| reversals_of(record.iter().copied(), swing).len())
                 .collect::<Vec<usize>>())
         });
         for (a, c) in todo.into_iter().zip(counted) {

@@ -477,7 +477,7 @@ impl ClosedLoop {
     /// Detector, eq. (5), then the assist law, then eq. (11): V_in = T_cmd / (K̂_t K̂_a),
     /// the digital part through the D/A and the gravity term as an analogue offset (Sec. 4.1),
     /// then the servo amplifier (eqs. 2, 10). No state changes.
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn command(&self, m: &Measurement) -> Command {
         let hats = self.detector.hats();
         let detected_nm = self.detector.detect(m);

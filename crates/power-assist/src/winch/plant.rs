@@ -367,7 +367,7 @@ impl Winch {
     /// no reversal and no travel limit in it. The same operations in the same order as
     /// [`Winch::slide`] (so the same numbers); returns false, with nothing changed, where an
     /// event may fall within the step or the step is empty.
-    #[inline(always)]
+    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
     fn slide_smoothly(&mut self, drive: f64, t: f64) -> bool {
         let Contact::Sliding { direction } = self.state.contact else {
             return false;
