@@ -62,6 +62,16 @@ function assertFig7a(rows) {
   assert.ok(Math.abs(vel.live - 28) < 0.05 * 28, `final velocity ${vel.live}`);
 }
 
+// The α-β map runs on the page's Web Workers (issue 26): all of its cells, none between frames.
+async function mapOnWorkers(page) {
+  await page.locator('#stability-panel').scrollIntoViewIfNeeded();
+  await page.waitForSelector('#stability-panel[data-loaded=true]', { timeout: 20_000 });
+  await page.click('#map-run');
+  await page.waitForFunction(() => document.getElementById('stability-panel').dataset.mapDone === 'true', null, { timeout: 60_000 });
+  assert.equal(await page.getAttribute('#stability-panel', 'data-map-workers'), 'done');
+  assert.match(await page.textContent('#map-progress'), /Simulated all 299 runs/);
+}
+
 // The first visit's worker has cached the build, activated and taken control of the page.
 const controlled = (page) => page.waitForFunction(async () => {
   const reg = await navigator.serviceWorker.getRegistration();
@@ -102,6 +112,8 @@ test('dist/ served from a sub-path runs, shows its version and goes on offline',
   // The estimator module was not part of the first load, but the worker keeps it for offline use.
   await page.locator('#estimators-panel').scrollIntoViewIfNeeded();
   await page.waitForSelector('#estimators-panel[data-loaded=true]', { timeout: 20_000 });
+  // The map's workers start offline too: their script is in the cache.
+  await mapOnWorkers(page);
   await shot(page, '20-dist-offline');
   assert.deepEqual(errors, []);
   await context.close();
@@ -182,6 +194,8 @@ test('the single HTML file runs from file:// with no network request', async () 
   // The estimator module comes from the file too (its glue as a blob, its wasm as base64).
   await page.locator('#estimators-panel').scrollIntoViewIfNeeded();
   await page.waitForSelector('#estimators-panel[data-loaded=true]', { timeout: 20_000 });
+  // The map's workers from the file: their script and the glue from blobs, under the policy.
+  await mapOnWorkers(page);
   await shot(page, '21-single-file');
   assert.deepEqual(await page.evaluate(() => window.__cspViolations), []);
   assert.deepEqual(network, []);

@@ -89,6 +89,8 @@ test('the map marks the present point and computes its cells while the page keep
   await page.waitForFunction(() => document.getElementById('stability-panel').dataset.mapDone === 'true', null, { timeout: 120_000 });
   const progress = await page.textContent('#map-progress');
   assert.match(progress, /Simulated all 299 runs in \d+\.\d s/);
+  // On the page's Web Workers, one per core (at least 2), not between frames.
+  assert.equal(await page.getAttribute('#stability-panel', 'data-map-workers'), 'done');
   const gaps = frames.gaps.slice(1).sort((a, b) => a - b);
   const report = {
     frames: gaps.length,
@@ -97,6 +99,8 @@ test('the map marks the present point and computes its cells while the page keep
     max_frame_ms: gaps[gaps.length - 1],
     simulated_s_per_wall_s: frames.sim_s / frames.wall_s,
     map: progress,
+    map_s: Number(progress.match(/in (\d+\.\d) s/)[1]),
+    workers: await page.evaluate(() => Math.max(2, navigator.hardwareConcurrency || 2)),
   };
   writeFileSync(path.join(ARTIFACTS, 'perf-stability-map.json'), JSON.stringify(report, null, 2));
   // Reported, not asserted as timings: the page kept animating and the winch kept running.
@@ -107,6 +111,27 @@ test('the map marks the present point and computes its cells while the page keep
   await page.focus('#rolloff');
   for (let i = 0; i < 5; i += 1) await page.keyboard.press('ArrowRight');
   await page.waitForFunction(() => /earlier settings/.test(document.getElementById('map-progress').textContent));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// Stop ends every worker: no cell arrives after it, and Simulate starts the map again.
+test('Stop stops the map\'s workers, and the map can run again', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await page.locator('#map-plot').scrollIntoViewIfNeeded();
+  await page.waitForSelector('#stability-panel[data-loaded=true]');
+  await page.click('#map-run');
+  await page.waitForFunction(() => /Simulated \d+ of 299/.test(document.getElementById('map-progress').textContent), null, { timeout: 20_000 });
+  await page.click('#map-stop');
+  assert.equal(await page.getAttribute('#stability-panel', 'data-map-workers'), 'stopped');
+  const stopped = await page.textContent('#map-progress');
+  await page.waitForTimeout(800);
+  assert.equal(await page.textContent('#map-progress'), stopped, 'nothing arrives after Stop');
+  assert.equal(await page.getAttribute('#stability-panel', 'data-map-done'), null);
+  assert.equal(await page.isDisabled('#map-run'), false);
+  await page.click('#map-run');
+  await page.waitForFunction(() => document.getElementById('stability-panel').dataset.mapDone === 'true', null, { timeout: 60_000 });
+  assert.equal(await page.getAttribute('#stability-panel', 'data-map-workers'), 'done');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -119,13 +119,17 @@ function mapFinished() {
   $('stability-panel').dataset.mapDone = 'true';
 }
 
-/** Cells came back from the workers: the count now, the map at the next frame. */
+/** Cells came back from the workers: the count now, the map a few times a second (a draw of
+ * the whole map is several milliseconds of the main thread's frame). */
 function workersProgress(/** @type {number} */ done, /** @type {number} */ total) {
   $('map-progress').textContent = t('stability.map-running', { done, total });
   if (mapJob.drawPending) return;
   mapJob.drawPending = true;
-  requestAnimationFrame(() => { mapJob.drawPending = false; if (mapJob.running) drawMap(); });
+  setTimeout(() => requestAnimationFrame(() => { mapJob.drawPending = false; if (mapJob.running) drawMap(); }), MAP_REDRAW_MS);
 }
+
+/** How often the map is redrawn while its cells arrive. */
+const MAP_REDRAW_MS = 250;
 
 /** Every cell on workers; where they cannot run (no Worker, a failed start), between frames. */
 function runMap() {

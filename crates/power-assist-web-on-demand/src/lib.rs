@@ -124,8 +124,9 @@ mod tests {
         let mut s: serde_json::Value = serde_json::from_str(&SETTINGS()).unwrap();
         for (k, v) in id["hat_errors"].as_object().unwrap() {
             let e = v.as_f64().unwrap();
-            // A fraction of a percent off the truth, and not zero.
-            assert!(e != 0.0 && e.abs() < 0.02, "{k} {e}");
+            // Within the identification's accuracy over noise seeds (at worst 6 % for F_b,
+            // tests/tests/paper/estimator_arena.rs), and not zero.
+            assert!(e != 0.0 && e.abs() < 0.09, "{k} {e}");
             s[k] = v.clone();
         }
         let s = Settings::from_json(&s.to_string()).unwrap();

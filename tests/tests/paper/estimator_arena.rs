@@ -298,40 +298,60 @@ fn identification_with_ideal_sensors_recovers_the_rig_within_half_a_percent() {
     }
 }
 
+/// Over noise seeds the identified values are accurate, but their standard errors understate
+/// the spread: a named deviation, found in issue 26 (a trial of another noise generator moved
+/// this test's nominal J to 3.1 standard errors). The least-squares errors assume independent
+/// residuals; the likely reason (not yet confirmed by an independent model) is that the current
+/// monitor's aliased PWM ripple and the A/D's quantisation are not independent from one period
+/// to the next. Measured over seeds 1-20 and both waveforms: the worst errors J 0.88 %, F_b
+/// 4.5 %, F_c 2.1 %, g 0.15 %, K_t 0.10 %; the errors over the standard errors have an RMS of
+/// 2.4 (J), 2.2 (F_b), 2.1 (F_c), 2.8 (g), 35 of 160 beyond 3 (the trial generator: 0.63, 6.0,
+/// 3.1, 0.21, 0.19 % and RMS 1.8-3.0). This test once asserted 3 standard errors for seed 1,
+/// which holds for that seed only.
 #[test]
-fn identification_with_the_rigs_sensors_is_within_its_standard_errors() {
-    // The current monitor's noise (0.074 A RMS with the PWM ripple) and the tacho's
-    // quantisation are random: each value within 3 standard errors of the truth, and the
-    // standard errors themselves under 1.5 % of each value (a 20 s record).
-    for waveform in [Waveform::Multisine, Waveform::Chirp] {
-        let x = Experiment {
-            excitation: Excitation {
-                waveform,
-                ..Excitation::default()
-            },
-            known_mass_kg: Some(0.1),
-            ..Experiment::default()
-        };
-        let r = identify(&x).unwrap();
-        let (v, s) = (r.value, r.std);
-        let got = [
-            (v.inertia_kg_m2, s.inertia_kg_m2),
-            (v.viscous_nm_s_per_rad, s.viscous_nm_s_per_rad),
-            (v.coulomb_nm, s.coulomb_nm),
-            (v.gravity_nm, s.gravity_nm),
-        ];
-        for ((name, (g, sd)), t) in ["J", "F_b", "F_c", "g"].iter().zip(got).zip(truth()) {
-            assert_abs(name, g, t, 3.0 * sd);
-            assert_within(
-                &format!("{name}'s standard error"),
-                sd / t.abs(),
-                0.0,
-                0.015,
-            );
+fn identification_with_the_rigs_sensors_is_accurate_and_its_standard_errors_understate_the_spread()
+{
+    // Each tolerance: the worst error over the 20 seeds (of either generator), rounded up.
+    let within = [0.01, 0.09, 0.05, 0.003];
+    let mut z_sq = Vec::new();
+    for seed in 1..=4 {
+        for waveform in [Waveform::Multisine, Waveform::Chirp] {
+            let mut x = Experiment {
+                excitation: Excitation {
+                    waveform,
+                    ..Excitation::default()
+                },
+                known_mass_kg: Some(0.1),
+                ..Experiment::default()
+            };
+            x.sensors.noise_seed = seed;
+            let r = identify(&x).unwrap();
+            let (v, s) = (r.value, r.std);
+            let got = [
+                (v.inertia_kg_m2, s.inertia_kg_m2),
+                (v.viscous_nm_s_per_rad, s.viscous_nm_s_per_rad),
+                (v.coulomb_nm, s.coulomb_nm),
+                (v.gravity_nm, s.gravity_nm),
+            ];
+            let names = ["J", "F_b", "F_c", "g"];
+            for (k, ((name, (g, sd)), t)) in names.iter().zip(got).zip(truth()).enumerate() {
+                assert_rel(&format!("{name}, seed {seed}"), g, t, within[k]);
+                // The standard errors themselves under 1.5 % of each value (a 20 s record).
+                assert_within(
+                    &format!("{name}'s standard error"),
+                    sd / t.abs(),
+                    0.0,
+                    0.015,
+                );
+                z_sq.push(((g - t) / sd).powi(2));
+            }
+            assert_rel("K_t", v.torque_constant_nm_per_a, 0.113, 0.003);
         }
-        let kt = (v.torque_constant_nm_per_a, s.torque_constant_nm_per_a);
-        assert_abs("K_t", kt.0, 0.113, 3.0 * kt.1);
     }
+    // The deviation: the spread is about twice the standard errors (an RMS of 1, were they
+    // right). Between 1.3 and 4 for these 32 values (2.3 measured).
+    let rms = (z_sq.iter().sum::<f64>() / z_sq.len() as f64).sqrt();
+    assert_within("RMS of the errors in standard errors", rms, 1.3, 4.0);
 }
 
 #[test]
@@ -460,9 +480,15 @@ fn a_record_with_no_hand_identifies_as_the_experiment_does() {
 #[test]
 fn a_drag_under_the_assist_law_identifies_the_laws_share_not_the_rig() {
     let sensors = SensorParams::default();
+    // The tolerances in shares of the rig's value. γ = 0.5's F_c reads low: 0.425 ± 0.024 of
+    // F_c over noise seeds 1-20 (0.374-0.481; 0.444 for the nominal seed; found in issue 26,
+    // where another noise generator's nominal seed read 0.385), so its tolerance is 0.15, not
+    // 0.10. Why is not yet confirmed; the suspect is the
+    // law's Coulomb term, which switches with the filtered velocity's sign, lagging each
+    // reversal.
     let cases = [
         ([0.0, 0.5, 1.0, 1.0], [0.05, 0.05, 0.05, 0.01]),
-        ([0.5, 0.8, 0.5, 1.0], [0.10, 0.20, 0.10, 0.01]),
+        ([0.5, 0.8, 0.5, 1.0], [0.10, 0.20, 0.15, 0.01]),
     ];
     for (gains, tolerances) in cases {
         let [a, b, c, d] = gains;
