@@ -548,7 +548,7 @@ fn default_hand_rows() -> Result<Vec<Row>, ParamError> {
     let mut rows = Vec::new();
     let hand = ex::HandModel::default();
     for (id, name, gains) in ex::handling_cases() {
-        let (e, _) = ex::manual_handling(gains, &hand)?;
+        let e = ex::handling_effort(gains, &hand)?;
         for (key, what, value, unit) in [
             ("peak_force", "peak hand force while moving", e.peak_n, "N"),
             ("rms_force", "RMS hand force while moving", e.rms_n, "N"),
@@ -578,7 +578,7 @@ fn hand_range_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
     let hands = ex::hand_range();
     let found = crate::parallel::map(&hands, threads, |h| {
         let at_090 = Compensation::new(0.9, paper::HANDLING_BETA, 1.0, 1.0);
-        Ok::<_, ParamError>((ex::hand_onsets(h)?, ex::manual_handling(at_090, h)?.0))
+        Ok::<_, ParamError>((ex::hand_onsets(h)?, ex::handling_effort(at_090, h)?))
     });
     let mut rows = Vec::new();
     let mut sec45 = 0.0;

@@ -1,7 +1,7 @@
 //! Sec. 4.5's manual handling: a hand model moving the weight, the effort it takes, and how
 //! the outcome depends on the hand over a stated range of human hands.
 
-use super::sweep::{reversals, RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S};
+use super::sweep::{reversals_of, RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S};
 use super::START_THETA_RAD;
 use crate::assist::{AssistLaw, Compensation};
 use crate::closed_loop::{ClosedLoop, Hand, LoopParams, Sample};
@@ -46,8 +46,8 @@ impl Effort {
 }
 
 /// The most velocity reversals in any one hold (after each move, `after_move`) or in any one
-/// move, by Fig. 9's criterion.
-fn phase_reversals(hand: &HandModel, samples: &[Sample], after_move: bool) -> usize {
+/// move, by Fig. 9's criterion, in a (t, recorded θ̇) record.
+fn phase_reversals(hand: &HandModel, record: &[(f64, f64)], after_move: bool) -> usize {
     let (offset, length) = if after_move {
         (hand.move_s, hand.hold_s)
     } else {
@@ -59,9 +59,9 @@ fn phase_reversals(hand: &HandModel, samples: &[Sample], after_move: bool) -> us
             // The record is in time order: the phase is one slice of it (found by bisection;
             // a copy of it for each phase, scanning the whole record, was a tenth of
             // `reproduce`).
-            let from = samples.partition_point(|s| s.t_s < t0);
-            let to = samples.partition_point(|s| s.t_s < t0 + length).max(from);
-            reversals(&samples[from..to], RINGING_MIN_SWING_RAD_S).len()
+            let from = record.partition_point(|p| p.0 < t0);
+            let to = record.partition_point(|p| p.0 < t0 + length).max(from);
+            reversals_of(record[from..to].iter().copied(), RINGING_MIN_SWING_RAD_S).len()
         })
         .max()
         .unwrap_or(0)
@@ -72,6 +72,27 @@ pub fn manual_handling(
     gains: Compensation,
     hand: &HandModel,
 ) -> Result<(Effort, Vec<Sample>), ParamError> {
+    let mut samples = Vec::with_capacity(handling_steps(hand));
+    let effort = handling_run(gains, hand, |s| samples.push(*s))?;
+    Ok((effort, samples))
+}
+
+/// [`manual_handling`]'s effort alone, without keeping the record (what the scans need).
+pub fn handling_effort(gains: Compensation, hand: &HandModel) -> Result<Effort, ParamError> {
+    handling_run(gains, hand, |_| {})
+}
+
+/// The control periods of the handling task.
+fn handling_steps(hand: &HandModel) -> usize {
+    (hand.duration_s() / crate::paper::CONTROL_PERIOD_S).round() as usize
+}
+
+/// The handling run, handing each sample to `keep`.
+fn handling_run(
+    gains: Compensation,
+    hand: &HandModel,
+    mut keep: impl FnMut(&Sample),
+) -> Result<Effort, ParamError> {
     let params = LoopParams {
         winch: WinchParams {
             hand_mass_kg: hand.mass_kg,
@@ -86,7 +107,8 @@ pub fn manual_handling(
     let mut lp = ClosedLoop::new(params)?;
     let period = params.sensors.control_period_s;
     let steps = (hand.duration_s() / period).round() as usize;
-    let mut samples = Vec::with_capacity(steps);
+    // Only (t, recorded θ̇) for the reversals: 16 bytes a period, not the sample's 160.
+    let mut record = Vec::with_capacity(steps);
     let (mut peak, mut sum_sq, mut n_move, mut err) = (0.0f64, 0.0, 0usize, 0.0f64);
     let (mut hold_sq, mut n_hold) = (0.0, 0usize);
     for k in 0..steps {
@@ -99,7 +121,7 @@ pub fn manual_handling(
             damping_n_s_per_m: hand.damping_n_s_per_m,
         };
         lp.step(h, period);
-        let s = *lp.sample();
+        let s = lp.sample();
         let force = s.manual_torque_nm / r;
         let e = s.theta_rad * r - start_depth - p;
         if hand.moving(t) {
@@ -111,21 +133,17 @@ pub fn manual_handling(
             n_hold += 1;
         }
         err = err.max(e.abs());
-        samples.push(s);
+        record.push((s.t_s, s.omega_meas_rad_s));
+        keep(s);
     }
-    let stop_reversals = phase_reversals(hand, &samples, true);
-    let move_reversals = phase_reversals(hand, &samples, false);
-    Ok((
-        Effort {
-            peak_n: peak,
-            rms_n: (sum_sq / n_move.max(1) as f64).sqrt(),
-            max_tracking_error_m: err,
-            hold_error_rms_m: (hold_sq / n_hold.max(1) as f64).sqrt(),
-            stop_reversals,
-            move_reversals,
-        },
-        samples,
-    ))
+    Ok(Effort {
+        peak_n: peak,
+        rms_n: (sum_sq / n_move.max(1) as f64).sqrt(),
+        max_tracking_error_m: err,
+        hold_error_rms_m: (hold_sq / n_hold.max(1) as f64).sqrt(),
+        stop_reversals: phase_reversals(hand, &record, true),
+        move_reversals: phase_reversals(hand, &record, false),
+    })
 }
 
 /// The handling cases of Sec. 4.5, from gravity only to every term compensated.
@@ -186,7 +204,7 @@ pub fn hand_onsets(hand: &HandModel) -> Result<HandOnsets, ParamError> {
         // On the grid to 1e-9, so that 0.9 is 0.9.
         let alpha = ((lo + step * k as f64).min(hi) * 1e9).round() / 1e9;
         let gains = Compensation::new(alpha, paper::HANDLING_BETA, 1.0, 1.0);
-        let (e, _) = manual_handling(gains, hand)?;
+        let e = handling_effort(gains, hand)?;
         if found.stop_ringing_alpha.is_none() && e.rings_on_stopping() {
             found.stop_ringing_alpha = Some(alpha);
         }
