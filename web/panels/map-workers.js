@@ -2,11 +2,13 @@
 // The α-β map's cells on every core (issue 26): one Web Worker per core the browser reports
 // (at least 2), each with its own instance of the on-demand module; the cells are handed out
 // a few at a time, two handfuls in flight per worker, and drawn as they come back. The main
-// thread only draws: its frames stay as they were. Stop ends every worker at once.
+// thread only draws; on a 2-core machine the workers and the page share the cores, and the
+// frames slow while the map runs (docs/performance.md). Stop ends every worker at once.
 import { catalogJson } from '../lib/messages.js';
 import { app } from '../state.js';
 
-/** Cells per message: about 10 ms of work in a worker, so the map fills in smoothly. */
+/** Cells per message: about 20 ms of work in a worker (5 ms a cell), so the map fills in
+ * smoothly. */
 const CHUNK = 4;
 
 /** The worker's script: the single file's text block (run from a blob), else its file. */
@@ -38,7 +40,13 @@ export function mapOnWorkers(drawing, settings, progress) {
   let over = false;
   /** @type {(v: boolean) => void} */
   let settle = () => {};
-  const end = () => { over = true; for (const w of workers) w.terminate(); };
+  /** @type {string[]} */
+  const blobs = [];
+  const end = () => {
+    over = true;
+    for (const w of workers) w.terminate();
+    for (const b of blobs) URL.revokeObjectURL(b);
+  };
   const finished = new Promise((resolve, reject) => {
     settle = (v) => { if (!over) { end(); resolve(v); } };
     const fail = (/** @type {string} */ why) => { if (!over) { end(); reject(new Error(why)); } };
@@ -53,6 +61,7 @@ export function mapOnWorkers(drawing, settings, progress) {
     };
     if (total === 0) { settle(true); return; }
     const url = workerUrl();
+    if (url.startsWith('blob:')) blobs.push(url);
     // The single file hands over the glue's text: a worker there imports only a blob: of its own.
     const inlineGlue = document.getElementById('extra-glue-inline');
     const glue = inlineGlue ? { glueText: inlineGlue.textContent } : { glue: app.extraGlueUrl };

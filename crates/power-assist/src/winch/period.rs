@@ -130,8 +130,15 @@ mod tests {
                 assert!(close(sa.theta_rad, sb.theta_rad), "{omega0}: θ");
                 assert!(close(sa.omega_rad_s, sb.omega_rad_s), "{omega0}: θ̇");
                 assert!(close(a.acceleration_rad_s2(), b.acceleration_rad_s2()));
+                // The differentiator's output differs by the rounding of θ̇ itself, amplified:
+                // the sub-steps take differences of rounded θ̇ (times τ_D / h) over τ_D.
                 let (xa, xb) = (da.output(sa.omega_rad_s), db.output(w));
-                assert!(close(xa, xb), "{omega0}: differentiator {xa} {xb}");
+                let tau_d = s.differentiator_time_constant_s;
+                let rounding = 64.0 * f64::EPSILON * w.abs() / tau_d;
+                assert!(
+                    (xa - xb).abs() <= 1e-12 * xa.abs().max(1.0) + rounding,
+                    "{omega0}: differentiator {xa} {xb}"
+                );
             }
         }
     }
