@@ -103,7 +103,9 @@ export function loadExtra(status, says) {
     m.set_catalog(catalogJson());
     m.set_chart_text_scale(chartTextScale());
     app.extraModule = module;
-    app.extraGlueUrl = url;
+    // The map's workers load the glue too: by its address, or from the single file its text
+    // (a worker there imports only a blob: of its own).
+    app.extraGlue = glue ? { glueText: glue.textContent ?? '' } : { glue: url };
     app.extra = m;
   })().catch((e) => { extraLoading = null; throw e; });
   return extraLoading.then(() => {

@@ -32,10 +32,11 @@ export const app = {
   armLab: null,
   /** @type {import('./boundary.js').Extra | null} */
   extra: null,
-  /** The on-demand module compiled, and its glue's address: what the map's workers load. */
+  /** The on-demand module compiled, and its glue: what the map's workers load. */
   /** @type {WebAssembly.Module | null} */
   extraModule: null,
-  extraGlueUrl: '',
+  /** @type {{ glue: string } | { glueText: string }} */
+  extraGlue: { glue: '' },
   /** @type {'intro' | 'winch' | 'arm'} */
   screen: 'winch',
   /** @type {'winch' | 'arm'} */

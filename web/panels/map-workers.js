@@ -20,7 +20,7 @@ function workerUrl() {
 }
 
 /** How many workers: the cores the browser reports, at least 2. */
-export const workerCount = () => Math.max(2, navigator.hardwareConcurrency || 2);
+const workerCount = () => Math.max(2, navigator.hardwareConcurrency || 2);
 
 /**
  * Runs every cell of the map `drawing` has started (`map_start`) on workers, calling
@@ -62,9 +62,6 @@ export function mapOnWorkers(drawing, settings, progress) {
     if (total === 0) { settle(true); return; }
     const url = workerUrl();
     if (url.startsWith('blob:')) blobs.push(url);
-    // The single file hands over the glue's text: a worker there imports only a blob: of its own.
-    const inlineGlue = document.getElementById('extra-glue-inline');
-    const glue = inlineGlue ? { glueText: inlineGlue.textContent } : { glue: app.extraGlueUrl };
     for (let i = 0; i < Math.min(workerCount(), Math.ceil(total / CHUNK)); i += 1) {
       const w = new Worker(url);
       workers.push(w);
@@ -80,7 +77,7 @@ export function mapOnWorkers(drawing, settings, progress) {
         if (done === total) settle(true);
         else give(w);
       };
-      w.postMessage({ ...glue, module: app.extraModule, catalog: catalogJson() });
+      w.postMessage({ ...app.extraGlue, module: app.extraModule, catalog: catalogJson() });
     }
   });
   return { stop: () => settle(false), finished };

@@ -70,8 +70,6 @@ impl StabilityDrawing {
 
     /// How many of the map's cells have their behaviour.
     pub fn map_done(&self) -> usize {
-        self.map
-            .as_ref()
-            .map_or(0, |m| m.map.cells.iter().filter(|c| c.is_some()).count())
+        self.map.as_ref().map_or(0, |m| m.done())
     }
 }

@@ -162,7 +162,7 @@ impl StabilityDrawing {
                 st.run = None;
             }
         }
-        let done = st.map.cells.iter().filter(|c| c.is_some()).count();
+        let done = st.done();
         Ok(serde_json::json!({"total": total, "done": done, "running": st.nonlinear && st.next < total}).to_string())
     }
 
@@ -200,6 +200,13 @@ impl StabilityDrawing {
         Ok(at.map_or_else(Vec::new, |(x, y)| {
             vec![f64::from(x) / dpr, f64::from(y) / dpr]
         }))
+    }
+}
+
+impl MapState {
+    /// How many of the map's cells have their behaviour.
+    pub(crate) fn done(&self) -> usize {
+        self.map.cells.iter().filter(|c| c.is_some()).count()
     }
 }
 

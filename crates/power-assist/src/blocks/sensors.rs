@@ -729,7 +729,6 @@ impl SensorChain {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CurrentMonitor {
     ripple_a: f64,
-    pwm_frequency_hz: f64,
     noise_a: f64,
     noise: Noise,
     ripple: RippleRotor,
@@ -742,6 +741,7 @@ pub struct CurrentMonitor {
 /// cosine directly, which bounds the rotation's rounding drift to about 1e-14.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct RippleRotor {
+    pwm_frequency_hz: f64,
     period_s: f64,
     advance: (f64, f64),
     phase: (f64, f64),
@@ -756,6 +756,7 @@ impl RippleRotor {
     fn new(pwm_frequency_hz: f64, period_s: f64) -> Self {
         let d = std::f64::consts::TAU * fract(pwm_frequency_hz * period_s);
         Self {
+            pwm_frequency_hz,
             period_s,
             advance: (d.cos(), d.sin()),
             phase: (1.0, 0.0),
@@ -765,14 +766,14 @@ impl RippleRotor {
     }
 
     /// sin(2π fract(f t)) at the sample time `t_s`.
-    fn sine(&mut self, pwm_frequency_hz: f64, t_s: f64) -> f64 {
+    fn sine(&mut self, t_s: f64) -> f64 {
         let next = (t_s - self.last_t_s - self.period_s).abs() < 1e-6 * self.period_s;
         if next && self.since_anchor < RIPPLE_REANCHOR {
             let ((c, s), (ca, sa)) = (self.phase, self.advance);
             self.phase = (c * ca - s * sa, s * ca + c * sa);
             self.since_anchor += 1;
         } else {
-            let a = std::f64::consts::TAU * fract(pwm_frequency_hz * t_s);
+            let a = std::f64::consts::TAU * fract(self.pwm_frequency_hz * t_s);
             self.phase = (a.cos(), a.sin());
             self.since_anchor = 0;
         }
@@ -795,7 +796,6 @@ impl CurrentMonitor {
         };
         Self {
             ripple_a,
-            pwm_frequency_hz: p.pwm_frequency_hz,
             noise_a,
             noise: Noise::new(p.noise_seed ^ CURRENT_NOISE_STREAM),
             ripple: RippleRotor::new(p.pwm_frequency_hz, p.control_period_s),
@@ -814,7 +814,7 @@ impl CurrentMonitor {
         let mut i = current_a;
         if self.ripple_a > 0.0 {
             // The PWM triangle's phase at the sample; a sine of the same peak stands for it.
-            i += self.ripple_a * self.ripple.sine(self.pwm_frequency_hz, t_s);
+            i += self.ripple_a * self.ripple.sine(t_s);
         }
         if self.noise_a > 0.0 {
             i += self.noise_a * self.noise.gaussian();
@@ -905,7 +905,7 @@ mod tests {
         for k in (0..77_000).chain(90_000..91_000) {
             let t = k as f64 * p.control_period_s;
             let rounding = std::f64::consts::TAU * f64::EPSILON * p.pwm_frequency_hz * t;
-            let e = (r.sine(p.pwm_frequency_hz, t) - direct(t)).abs();
+            let e = (r.sine(t) - direct(t)).abs();
             assert!(e <= 2.0 * rounding + 1e-13, "{t}: {e}");
         }
     }

@@ -72,7 +72,7 @@ pub fn manual_handling(
     gains: Compensation,
     hand: &HandModel,
 ) -> Result<(Effort, Vec<Sample>), ParamError> {
-    let mut samples = Vec::with_capacity(handling_steps(hand));
+    let mut samples = Vec::new();
     let effort = handling_run(gains, hand, |s| samples.push(*s))?;
     Ok((effort, samples))
 }
@@ -80,11 +80,6 @@ pub fn manual_handling(
 /// [`manual_handling`]'s effort alone, without keeping the record (what the scans need).
 pub fn handling_effort(gains: Compensation, hand: &HandModel) -> Result<Effort, ParamError> {
     handling_run(gains, hand, |_| {})
-}
-
-/// The control periods of the handling task.
-fn handling_steps(hand: &HandModel) -> usize {
-    (hand.duration_s() / crate::paper::CONTROL_PERIOD_S).round() as usize
 }
 
 /// The handling run, handing each sample to `keep`.

@@ -66,7 +66,7 @@ impl Winch {
         let dir = f64::from(direction);
         let drive = input.motor_torque_nm + input.manual_torque_nm - self.gravity_nm;
         let w0 = self.state.omega_rad_s;
-        let w_inf = (drive - dir * self.params.coulomb_dynamic_nm) * self.inv_viscous;
+        let w_inf = self.terminal_velocity(drive, dir);
         let delta = w0 - w_inf;
         let w_end = w_inf + delta * map.omega_decay;
         let theta_end = self.state.theta_rad + w_inf * map.duration_s + delta * map.theta_gain_s;

@@ -195,10 +195,10 @@ pub struct PlantInput {
 /// The winch plant: eq. (1) with eq. (3)'s friction, integrated exactly between events.
 #[derive(Debug, Clone)]
 pub struct Winch {
-    pub(super) params: WinchParams,
+    params: WinchParams,
     inertia: f64,
     tau_s: f64,
-    pub(super) inv_viscous: f64,
+    inv_viscous: f64,
     inv_inertia: f64,
     /// g(θ) and the floor's angle, computed once (the same operations as their methods).
     pub(super) gravity_nm: f64,
@@ -282,6 +282,12 @@ impl Winch {
         self.state
     }
 
+    /// θ̇∞ of eq. (1) under a constant `drive` while sliding in `direction`: where the exact
+    /// solution between events tends.
+    pub(super) fn terminal_velocity(&self, drive: f64, direction: f64) -> f64 {
+        (drive - direction * self.params.coulomb_dynamic_nm) * self.inv_viscous
+    }
+
     /// τ = J / F_b, the plant's time constant.
     pub fn time_constant_s(&self) -> f64 {
         self.tau_s
@@ -336,16 +342,12 @@ impl Winch {
 
     /// Advances the plant by `dt_s` with the torques held. Never fails: non-finite torques are
     /// treated as zero, and the travel limits stop the weight.
-    #[inline]
     pub fn step(&mut self, input: PlantInput, dt_s: f64) {
         let mut drive = input.motor_torque_nm + input.manual_torque_nm - self.gravity_nm;
         if !drive.is_finite() {
             drive = 0.0;
         }
         let mut left = if dt_s.is_finite() { dt_s.max(0.0) } else { 0.0 };
-        if self.slide_smoothly(drive, left) {
-            return;
-        }
         self.last_accel = 0.0;
         for _ in 0..MAX_EVENTS_PER_STEP {
             if left <= 0.0 {
@@ -361,34 +363,6 @@ impl Winch {
             self.state.omega_rad_s = 0.0;
             self.state.contact = Contact::Stuck;
         }
-    }
-
-    /// The common step, without the event machinery: sliding on through the whole step, with
-    /// no reversal and no travel limit in it. The same operations in the same order as
-    /// [`Winch::slide`] (so the same numbers); returns false, with nothing changed, where an
-    /// event may fall within the step or the step is empty.
-    #[cfg_attr(not(target_arch = "wasm32"), inline(always))]
-    fn slide_smoothly(&mut self, drive: f64, t: f64) -> bool {
-        let Contact::Sliding { direction } = self.state.contact else {
-            return false;
-        };
-        if t <= 0.0 || self.decay_cache.0 != t {
-            return false;
-        }
-        let direction = f64::from(direction);
-        let tau = self.tau_s;
-        let w0 = self.state.omega_rad_s;
-        let w_inf = (drive - direction * self.params.coulomb_dynamic_nm) * self.inv_viscous;
-        let decay = self.decay_cache.1;
-        let w_end = w_inf + (w0 - w_inf) * decay;
-        let theta_end = self.state.theta_rad + w_inf * t + (w0 - w_inf) * tau * (1.0 - decay);
-        if w_end * direction <= 0.0 || theta_end > self.floor_rad || theta_end < 0.0 {
-            return false;
-        }
-        self.state.theta_rad = theta_end;
-        self.state.omega_rad_s = w_end;
-        self.last_accel = self.derivatives(w_end, drive, direction);
-        true
     }
 
     /// The direction the weight slides in under `drive`, or `None` while friction or a travel
@@ -407,13 +381,12 @@ impl Winch {
     /// `left` seconds: up to the step's end, a velocity reversal, or a travel limit, whichever
     /// comes first. Returns the time it took.
     fn slide(&mut self, drive: f64, direction: f64, left: f64) -> f64 {
-        let p = &self.params;
         let tau = self.tau_s;
         self.state.contact = Contact::Sliding {
             direction: direction as i8,
         };
         let w0 = self.state.omega_rad_s;
-        let w_inf = (drive - direction * p.coulomb_dynamic_nm) * self.inv_viscous;
+        let w_inf = self.terminal_velocity(drive, direction);
         // Exact solution of eq. (1) with constant torque: ω(t) = ω∞ + (ω0 − ω∞) e^(−t/τ).
         let mut t = left;
         let mut reversal = false;
