@@ -296,13 +296,27 @@ async function walkEveryLesson(page, touch, shift, size, lang = 'en') {
     // The strip keeps its height as its progress line changes: one that grew covered what
     // the lesson had brought into view.
     assert.equal(await dockHeight(), startHeight, `${l.id} at ${size}: the strip's height`);
-    await press('#lesson-check');
     // A tap's click may reach the page after the tap returns (CI once read the status before
-    // it): the answer to Check is waited for, a done lesson or a "Not yet".
-    await page.waitForFunction(([id, prefix]) => document.querySelector(`#lessons li[data-lesson="${id}"]`)?.dataset.done === 'true'
-      || (document.querySelector('.lesson-dock .lesson-status')?.textContent ?? '').startsWith(prefix), [l.id, notYet], { timeout: 5000 }).catch(() => {});
+    // it): the answer to Check is waited for, a done lesson or a "Not yet". CI once saw no
+    // answer in 5 s to a tap on the arm's Check (four walks under load since answered every
+    // time): a student whose press did nothing presses again, and so does the walker, once;
+    // a second press unanswered fails with what the page showed.
+    const answered = () => page.waitForFunction(([id, prefix]) => document.querySelector(`#lessons li[data-lesson="${id}"]`)?.dataset.done === 'true'
+      || (document.querySelector('.lesson-dock .lesson-status')?.textContent ?? '').startsWith(prefix), [l.id, notYet], { timeout: 5000 }).then(() => true, () => false);
+    await press('#lesson-check');
+    if (!(await answered())) {
+      const why = await page.evaluate(() => ({ status: document.querySelector('.lesson-dock .lesson-status')?.textContent, progress: window.__shown()?.lesson_progress() }));
+      console.log(`# ${l.id} at ${size}: Check unanswered in 5 s, pressed again: ${JSON.stringify(why)}`);
+      await press('#lesson-check');
+      await answered();
+    }
     assert.equal(await page.getAttribute(`#lessons li[data-lesson="${l.id}"]`, 'data-done'), 'false', `${l.id} was done untouched`);
-    assert.ok((await page.textContent('.lesson-dock .lesson-status')).startsWith(notYet), l.id);
+    const status = await page.textContent('.lesson-dock .lesson-status');
+    if (!status.startsWith(notYet)) {
+      const why = await page.evaluate(() => ({ shown: document.body.dataset.screen, progress: window.__shown()?.lesson_progress(),
+        check: document.getElementById('lesson-check')?.getBoundingClientRect().toJSON() }));
+      assert.fail(`${l.id} at ${size}: Check answered ${JSON.stringify(status)}: ${JSON.stringify(why)}`);
+    }
     if (watch) await page.evaluate(() => document.getElementById('play')?.click());
     await doTask(page, l, touch);
     // Folding the Lessons box keeps the task's strip (it lived inside the box and went with

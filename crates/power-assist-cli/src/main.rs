@@ -4,7 +4,8 @@
 //!   and SVG figures in the manner of Figs. 7, 8 and 9.
 //! - `power-assist simulate [flags]`: one configuration, CSV on standard output.
 //! - `power-assist stability [flags] [--json]`: the linearised loop's modes, α limit and
-//!   ringing α; `power-assist stability-map [--nonlinear] [--json|--svg FILE]`: the α-β map.
+//!   ringing α; `power-assist stability-map [--nonlinear] [--json|--svg FILE]`: the α-β map;
+//!   `power-assist bode [flags] [--json|--svg FILE]`: its frequency responses and margins.
 //! - `power-assist estimators --scenario NAME [--json]`: the estimator arena's table;
 //!   `power-assist identify [--excitation multisine|chirp] [--json]`: identification.
 //! - `power-assist inverse-dynamics --arm ARM.json --q … --qd … --qdd …`: the n-link arm's
@@ -13,6 +14,7 @@
 //! Bad flags print one line naming the flag and its valid range, exit with code 2, and write
 //! nothing else.
 
+mod bode;
 mod estimators;
 mod figures;
 mod inverse_dynamics;
@@ -24,7 +26,7 @@ use std::process::ExitCode;
 use power_assist::error::echo;
 use power_assist::report::{self, Row};
 
-const USAGE: &str = "usage: power-assist reproduce [--json | --markdown] [--svg DIR] | simulate [--help] | stability [--help] | stability-map [--help] | estimators [--help] | identify [--help] | inverse-dynamics";
+const USAGE: &str = "usage: power-assist reproduce [--json | --markdown] [--svg DIR] | simulate [--help] | stability [--help] | stability-map [--help] | bode [--help] | estimators [--help] | identify [--help] | inverse-dynamics";
 
 fn main() -> ExitCode {
     let args = match arguments() {
@@ -37,6 +39,7 @@ fn main() -> ExitCode {
         Some("inverse-dynamics") => inverse_dynamics::main(&args[1..]),
         Some("stability") => stability::stability(&args[1..]),
         Some("stability-map") => stability::stability_map(&args[1..]),
+        Some("bode") => bode::main(&args[1..]),
         Some("estimators") => estimators::estimators(&args[1..]),
         Some("identify") => estimators::identify(&args[1..]),
         Some("--help" | "-h" | "help") => Ok(format!("{USAGE}\n")),

@@ -106,6 +106,8 @@ fn help(command: &str) -> String {
         out.push_str(
             "  --json                         the modes, the α limit and the ringing α as JSON\n",
         );
+    } else if command == "bode" {
+        out.push_str("  --json | --svg FILE            the frequency responses and margins as JSON, or drawn\n  The felt admittance θ̇/T_o (dB re 1 rad/(s·N·m)), the rig's own and eq. (16)'s ideal one, and the loop\n  gain L cut at the motor's torque with its margins (positive feedback: the critical point is L = +1).\n");
     } else {
         let _ = writeln!(
             out,
@@ -196,6 +198,22 @@ fn parse(args: &[String], map: bool) -> Result<Option<Request>, String> {
     Ok(Some(r))
 }
 
+/// What a command on the linear loop (`bode`) was asked for.
+pub(crate) enum LinearRequest {
+    /// The help text of the command.
+    Help(String),
+    /// The loop the flags set, `--json`, and `--svg FILE`.
+    Loop(Box<LinearLoop>, bool, Option<String>),
+}
+
+/// The loop the flags of `command` set, or its help text.
+pub(crate) fn linear_request(args: &[String], command: &str) -> Result<LinearRequest, String> {
+    Ok(match parse(args, false)? {
+        None => LinearRequest::Help(help(command)),
+        Some(r) => LinearRequest::Loop(Box::new(r.linear()), r.json, r.svg.clone()),
+    })
+}
+
 /// `power-assist stability`.
 pub fn stability(args: &[String]) -> Result<String, String> {
     let Some(r) = parse(args, false)? else {
@@ -222,7 +240,7 @@ pub fn stability(args: &[String]) -> Result<String, String> {
 }
 
 /// `null` or the number, as JSON.
-fn opt(v: Option<f64>) -> String {
+pub(crate) fn opt(v: Option<f64>) -> String {
     v.map_or("null".to_string(), |x| format!("{x}"))
 }
 

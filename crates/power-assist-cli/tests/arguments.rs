@@ -11,7 +11,7 @@ const SEED: u64 = 20_261_220;
 
 /// A subcommand's flags (the slow ones left out: `reproduce`, `--nonlinear`), and what each
 /// may be followed by.
-const COMMANDS: [(&str, &[&str]); 6] = [
+const COMMANDS: [(&str, &[&str]); 7] = [
     (
         "simulate",
         &[
@@ -47,6 +47,21 @@ const COMMANDS: [(&str, &[&str]); 6] = [
             "--hand-mass-kg",
             "--hand-stiffness-n-per-m",
             "--hand-damping-n-s-per-m",
+            "--json",
+        ],
+    ),
+    (
+        "bode",
+        &[
+            "--alpha",
+            "--beta",
+            "--law",
+            "--gain",
+            "--hat-error",
+            "--filter-order",
+            "--delay-samples",
+            "--hand-mass-kg",
+            "--hand-stiffness-n-per-m",
             "--json",
         ],
     ),

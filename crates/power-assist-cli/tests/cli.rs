@@ -395,12 +395,59 @@ fn stability_json_reports_modes_of_its_matrix_and_the_limits() {
     assert!((v["ringing_alpha"].as_f64().unwrap() - 0.948).abs() < 2e-3);
 }
 
+/// `bode --json`: the fields, finite; at β = 0 its gain margin takes α = 0.85 to the
+/// α limit of `stability` (1.026, docs/frequency-response.md).
+#[test]
+fn bode_json_has_the_responses_and_the_margins() {
+    let out = cli(&["bode", "--alpha", "0.85", "--beta", "0", "--json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for curve in ["admittance", "rig", "ideal", "loop"] {
+        let n = v[curve]["frequency_hz"].as_array().unwrap().len();
+        assert_eq!(n, 161, "{curve}");
+        for k in ["frequency_hz", "magnitude_db", "phase_deg"] {
+            let values = v[curve][k].as_array().unwrap();
+            assert_eq!(values.len(), n);
+            assert!(
+                values.iter().all(|x| x.as_f64().unwrap().is_finite()),
+                "{curve}.{k}"
+            );
+        }
+    }
+    let gm = v["gain_margin_db"].as_f64().unwrap();
+    let limit = v["alpha_limit"].as_f64().unwrap();
+    assert!(
+        (0.85 * 10f64.powf(gm / 20.0) / limit - 1.0).abs() < 1e-4,
+        "{gm} dB, {limit}"
+    );
+    assert!((v["phase_crossover_hz"].as_f64().unwrap() - 1.514).abs() < 0.01);
+    // At β = 0, L(0) = 0: the margin to hunting is the gain margin.
+    assert_eq!(v["hunting_margin_db"], v["gain_margin_db"]);
+    // Below α ≈ 1 the loop gain stays under 1: no phase margin.
+    assert!(v["phase_margin_deg"].is_null() && v["gain_crossover_hz"].is_null());
+    // With the law off there is no loop gain, and the SVG is one document.
+    let off: serde_json::Value =
+        serde_json::from_slice(&cli(&["bode", "--alpha", "0", "--beta", "0", "--json"]).stdout)
+            .unwrap();
+    assert!(off["loop"].is_null() && off["gain_margin_db"].is_null());
+    let file = std::env::temp_dir().join(format!("bode-{}.svg", std::process::id()));
+    let out = cli(&["bode", "--svg", file.to_str().unwrap()]);
+    assert!(out.status.success());
+    let svg = std::fs::read_to_string(&file).unwrap();
+    assert_eq!(svg.matches("</svg>").count(), 1, "one SVG document");
+    let _ = std::fs::remove_file(file);
+}
+
 #[test]
 fn stability_flags_are_refused_by_name_with_their_range() {
     for (args, msg) in [
         (
             &["stability", "--beta", "1.5"][..],
             "--beta must be a number in [0, 1.2]",
+        ),
+        (
+            &["bode", "--alpha", "2.5"][..],
+            "--alpha must be a number in [0, 1.2]",
         ),
         (
             &["stability", "--filter-order", "3"][..],

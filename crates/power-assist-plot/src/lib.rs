@@ -5,6 +5,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+pub mod bode;
 pub mod stability;
 
 /// How a series is drawn.
@@ -243,7 +244,44 @@ pub fn draw<DB: DrawingBackend>(
     chart: &Chart,
     font_px: u32,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    draw_with(area, chart, font_px, false)?;
+    area.present()
+}
+
+/// [`draw`] for a chart whose x values are log₁₀ of the quantity (a frequency axis): the ticks
+/// read the quantity itself (0.01, 0.1, 1, …).
+pub fn draw_log_x<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    font_px: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    log_x_part(area, chart, font_px)?;
+    area.present()
+}
+
+/// [`draw_log_x`] without presenting: one part of a figure drawn in several.
+pub(crate) fn log_x_part<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    font_px: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    draw_with(area, chart, font_px, true)
+}
+
+fn draw_with<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    chart: &Chart,
+    font_px: u32,
+    log_x: bool,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     area.fill(&WHITE)?;
+    let x_label = |v: &f64| {
+        if log_x {
+            sig3(10f64.powf(*v))
+        } else {
+            sig3(*v)
+        }
+    };
     let ((x0, x1), (y0, y1)) = chart.ranges();
     let font = ("sans-serif", font_px).into_font();
     let titled = titled(area, &chart.title, font_px)?;
@@ -251,15 +289,18 @@ pub fn draw<DB: DrawingBackend>(
     let strip = u32::try_from(lines).unwrap_or(0) * font_px * 3 / 2;
     let (legend, plot) = titled.split_vertically(strip);
     draw_legend(&legend, chart, font_px, &layout)?;
+    // A logarithmic axis ends on a labelled decade: room for its label's right half.
+    let right = if log_x { font_px * 2 } else { font_px / 2 };
     let mut ctx = ChartBuilder::on(&plot)
         .margin(font_px / 2)
+        .margin_right(right)
         .x_label_area_size(font_px * 3)
         .y_label_area_size(font_px * 5)
         .build_cartesian_2d(x0..x1, y0..y1)?;
     ctx.configure_mesh()
         .x_desc(&chart.x_label)
         .y_desc(&chart.y_label)
-        .x_label_formatter(&|v| sig3(*v))
+        .x_label_formatter(&x_label)
         .y_label_formatter(&|v| sig3(*v))
         .x_labels(6)
         .y_labels(5)
@@ -276,7 +317,6 @@ pub fn draw<DB: DrawingBackend>(
         let runs = pts.split(|p| !inside(p)).filter(|r| !r.is_empty());
         ctx.draw_series(runs.map(|r| PathElement::new(r.to_vec(), style)))?;
     }
-    area.present()?;
     Ok(())
 }
 

@@ -53,7 +53,7 @@ pub mod winch;
 
 // The flat paths the CLI, the page, the tests and the docs use: each module is one block of
 // the paper's diagrams or one analysis, wherever its role puts its source.
-pub use analysis::{estimators, identification, stability};
+pub use analysis::{estimators, frequency, identification, stability};
 pub use arm::closed_loop as arm_loop;
 pub use blocks::{assist, detector, sensors};
 pub use winch::{calibration, closed_loop, plant, theory};

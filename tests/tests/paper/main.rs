@@ -12,6 +12,7 @@ mod estimator_arena;
 mod fig7_step_response;
 mod fig8_damping;
 mod fig9_hunting;
+mod frequency_response;
 mod gain_laws;
 mod gravity_only;
 mod home_potential;

@@ -62,6 +62,17 @@ pub struct LinearLoop {
     pub hand: Option<HandImpedance>,
 }
 
+/// The linear loop cut at the motor's torque ([`LinearLoop::open_loop`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct OpenLoop {
+    /// A_o: the plant and the sensor chain, not coupled back.
+    pub state_matrix: DMatrix<f64>,
+    /// b: a torque on the drum accelerates ω by 1/J.
+    pub input: DVector<f64>,
+    /// c: the motor's torque from the states.
+    pub output: DVector<f64>,
+}
+
 /// Why there are no modes to report.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StabilityError {
@@ -228,22 +239,11 @@ impl LinearLoop {
     pub fn state_matrix(&self) -> DMatrix<f64> {
         let l = self.layout();
         let mut a = DMatrix::<f64>::zeros(l.n, l.n);
-        let (j, j_rig) = self.inertias();
+        let (j, _) = self.inertias();
         let fb = self.winch.viscous_nm_s_per_rad;
         let r = self.winch.drum_radius_m;
-        let kappa = 1.0 + self.mismatch.actuator_gain;
-        let j_hat = j_rig * (1.0 + self.mismatch.inertia);
-        let fb_hat = fb * (1.0 + self.mismatch.viscous);
         let s = &self.sensors;
-        // The motor's torque u = κ(α Ĵ a + β F̂_b v), a and v the filters' outputs.
-        // The filters' outputs are their last sections' first states.
-        let (v_out, a_out) = (
-            l.velocity + 2 * (l.sections - 1),
-            l.accel + 2 * (l.sections - 1),
-        );
-        let mut u = DVector::<f64>::zeros(l.n);
-        u[v_out] = kappa * self.beta * fb_hat;
-        u[a_out] = kappa * self.alpha * j_hat;
+        let (u, v_out, a_out) = self.law_row(&l);
         // Eq. (1) with the hand: J ω' = u − F_b ω − c r² ω − k r² θ.
         let (c_hand, k_hand) = self.hand.map_or((0.0, 0.0), |h| {
             (h.damping_n_s_per_m * r * r, h.stiffness_n_per_m * r * r)
@@ -275,6 +275,56 @@ impl LinearLoop {
         }
         self.sensing_rows(&mut a, &l);
         a
+    }
+
+    /// The law's torque u = κ(α Ĵ a + β F̂_b v) as a row over the states (a and v the
+    /// filters' outputs, their last sections' first states), and where v and a sit.
+    fn law_row(&self, l: &Layout) -> (DVector<f64>, usize, usize) {
+        let (_, j_rig) = self.inertias();
+        let kappa = 1.0 + self.mismatch.actuator_gain;
+        let j_hat = j_rig * (1.0 + self.mismatch.inertia);
+        let fb_hat = self.winch.viscous_nm_s_per_rad * (1.0 + self.mismatch.viscous);
+        let (v_out, a_out) = (
+            l.velocity + 2 * (l.sections - 1),
+            l.accel + 2 * (l.sections - 1),
+        );
+        let mut u = DVector::<f64>::zeros(l.n);
+        u[v_out] = kappa * self.beta * fb_hat;
+        u[a_out] = kappa * self.alpha * j_hat;
+        (u, v_out, a_out)
+    }
+
+    /// The loop cut where the motor's torque enters the drum: ẋ = A_o x + b τ with τ a torque
+    /// on the drum (the hand's, or the motor's fed back), and the motor's torque the law
+    /// applies, y = c x (after the delay, if there is one). The closed loop is
+    /// A = A_o + b c: positive feedback, the assist adds to the hand. A_o is the plant
+    /// (with the hand, if one holds the weight) beside the sensor chain and the law, which
+    /// do not act on it.
+    pub fn open_loop(&self) -> OpenLoop {
+        let l = self.layout();
+        let mut a = self.state_matrix();
+        // Row 0 keeps the plant's own terms (its drag, the hand's spring); the rest of it is
+        // the motor's torque, which the cut removes.
+        for k in 1..l.n {
+            if Some(k) != l.theta {
+                a[(0, k)] = 0.0;
+            }
+        }
+        let (u, _, _) = self.law_row(&l);
+        let output = match l.delay {
+            None => u,
+            Some(d) => {
+                // The Padé delay's output 2q − u.
+                let mut c = -u;
+                c[d] = 2.0;
+                c
+            }
+        };
+        OpenLoop {
+            state_matrix: a,
+            input: self.input_vector(),
+            output,
+        }
     }
 
     /// The sensing rows of the state matrix: the differentiator, its optional roll-off and the

@@ -1,0 +1,210 @@
+//! The frequency response's Bode plots, drawn once for the page's canvas and the CLI's SVG:
+//! the felt admittance beside the rig's own and eq. (16)'s aim, and the loop gain with its
+//! margins, each as magnitude over phase on a logarithmic frequency axis.
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use power_assist_i18n::{tr, trf};
+
+use power_assist::frequency::{Bode, Margin, Response};
+use power_assist::stability::LinearLoop;
+
+use crate::{log_x_part, sig3, Chart, Series, Style};
+
+/// The four charts: admittance magnitude and phase, loop gain magnitude and phase.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodePlot {
+    /// The admittance's magnitude (felt, rig, ideal).
+    pub admittance_magnitude: Chart,
+    /// The admittance's phase.
+    pub admittance_phase: Chart,
+    /// The loop gain's magnitude, with the 0 dB line.
+    pub loop_magnitude: Chart,
+    /// The loop gain's phase, with the 0° line.
+    pub loop_phase: Chart,
+    /// One line for a reader (the margins, the α limit).
+    pub summary: String,
+}
+
+/// (log₁₀ f, value) points of one response.
+fn points(r: &Response, value: impl Fn(usize) -> f64) -> Vec<(f64, f64)> {
+    r.frequency_hz
+        .iter()
+        .enumerate()
+        .map(|(k, f)| (f.log10(), value(k)))
+        .collect()
+}
+
+/// A horizontal line across a response's frequencies.
+fn level(r: &Response, y: f64) -> Vec<(f64, f64)> {
+    let ends = [r.frequency_hz.first(), r.frequency_hz.last()];
+    ends.into_iter().flatten().map(|f| (f.log10(), y)).collect()
+}
+
+fn chart(title: String, y_label: String, series: Vec<Series>) -> Chart {
+    Chart {
+        title,
+        x_label: tr("plot.bode-frequency-axis"),
+        y_label,
+        x_range: None,
+        y_range: None,
+        min_span: 10.0,
+        series,
+    }
+}
+
+/// The margin's text: "6.2 dB at 1.31 Hz", or "none".
+fn margin_text(m: Option<Margin>, key: &str) -> String {
+    m.map_or_else(
+        || tr("plot.bode-none"),
+        |m| {
+            trf!(
+                key,
+                [
+                    ("value", &format!("{:.1}", m.value)),
+                    ("hz", &sig3(m.frequency_hz))
+                ]
+            )
+        },
+    )
+}
+
+/// A response's magnitude and phase as two series of one label and style.
+fn both(r: &Response, label: &str, style: Style) -> (Series, Series) {
+    (
+        Series {
+            label: tr(label),
+            points: points(r, |k| r.magnitude_db[k]),
+            style,
+        },
+        Series {
+            label: tr(label),
+            points: points(r, |k| r.phase_deg[k]),
+            style,
+        },
+    )
+}
+
+/// A reference line across the frequencies of `r`, and the curves before it.
+fn with_line(mut series: Vec<Series>, r: &Response, label: &str) -> Vec<Series> {
+    series.push(Series {
+        label: tr(label),
+        points: level(r, 0.0),
+        style: Style::Theory,
+    });
+    series
+}
+
+/// The margins as text: gain, hunting, phase and modulus margin.
+fn margin_texts(b: &Bode) -> [String; 4] {
+    let mm = b.modulus_margin.map_or_else(
+        || tr("plot.bode-none"),
+        |m| {
+            trf!(
+                "plot.bode-mm",
+                [
+                    ("value", &format!("{:.3}", m.value)),
+                    ("hz", &sig3(m.frequency_hz))
+                ]
+            )
+        },
+    );
+    [
+        margin_text(b.gain_margin, "plot.bode-gm"),
+        margin_text(b.hunting_margin, "plot.bode-gm"),
+        margin_text(b.phase_margin, "plot.bode-pm"),
+        mm,
+    ]
+}
+
+/// The Bode plots of `b`, the responses of `l`; `alpha_limit` is the stability lab's.
+pub fn bode_plot(l: &LinearLoop, b: &Bode, alpha_limit: Option<f64>) -> BodePlot {
+    let a = &b.admittance;
+    let curves = [
+        Some((a, "plot.bode-felt", Style::Recorded(0))),
+        Some((&b.rig, "plot.bode-rig", Style::Theory)),
+        b.ideal
+            .as_ref()
+            .map(|r| (r, "plot.bode-ideal", Style::Truth(2))),
+    ];
+    let (magnitude, phase): (Vec<Series>, Vec<Series>) = curves
+        .into_iter()
+        .flatten()
+        .map(|(r, label, style)| both(r, label, style))
+        .unzip();
+    let (loop_m, loop_p): (Vec<Series>, Vec<Series>) = b
+        .loop_gain
+        .iter()
+        .map(|r| both(r, "plot.bode-loop", Style::Recorded(1)))
+        .unzip();
+    let [gm, hm, pm, mm] = margin_texts(b);
+    let (alpha, beta) = (format!("{:.2}", l.alpha), format!("{:.2}", l.beta));
+    let limit = alpha_limit.map_or_else(
+        || tr("plot.bode-no-limit"),
+        |x| trf!("plot.bode-limit", [("alpha", &format!("{x:.3}"))]),
+    );
+    BodePlot {
+        admittance_magnitude: chart(
+            trf!(
+                "plot.bode-admittance-title",
+                [("alpha", &alpha), ("beta", &beta)]
+            ),
+            tr("plot.bode-admittance-axis"),
+            magnitude,
+        ),
+        admittance_phase: chart(
+            tr("plot.bode-admittance-phase-title"),
+            tr("plot.bode-phase-axis"),
+            phase,
+        ),
+        loop_magnitude: chart(
+            trf!("plot.bode-loop-title", [("gm", &gm)]),
+            tr("plot.bode-gain-axis"),
+            with_line(loop_m, a, "plot.bode-unity"),
+        ),
+        loop_phase: chart(
+            trf!("plot.bode-loop-phase-title", [("pm", &pm)]),
+            tr("plot.bode-phase-axis"),
+            with_line(loop_p, a, "plot.bode-zero-phase"),
+        ),
+        summary: trf!(
+            "plot.bode-summary",
+            [
+                ("gm", &gm),
+                ("hm", &hm),
+                ("pm", &pm),
+                ("mm", &mm),
+                ("limit", &limit)
+            ]
+        ),
+    }
+}
+
+/// Draws the four charts: the admittance on the left, the loop gain on the right, magnitude
+/// over phase.
+pub fn draw_bode<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    p: &BodePlot,
+    font_px: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&WHITE)?;
+    let cells = area.split_evenly((2, 2));
+    log_x_part(&cells[0], &p.admittance_magnitude, font_px)?;
+    log_x_part(&cells[1], &p.loop_magnitude, font_px)?;
+    log_x_part(&cells[2], &p.admittance_phase, font_px)?;
+    log_x_part(&cells[3], &p.loop_phase, font_px)?;
+    area.present()
+}
+
+/// Draws one pair, magnitude over phase (the page's two canvases each take a pair).
+pub fn draw_pair<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (magnitude, phase): (&Chart, &Chart),
+    font_px: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&WHITE)?;
+    let (top, bottom) = area.split_vertically(area.dim_in_pixel().1 / 2);
+    log_x_part(&top, magnitude, font_px)?;
+    log_x_part(&bottom, phase, font_px)?;
+    area.present()
+}
