@@ -149,6 +149,19 @@
  */
 
 /**
+ * The loop gain's margins (`StabilityDrawing.draw_bode`), each null when there is none.
+ * @typedef {object} BodeMargins
+ * @property {number | null} gain_margin_db
+ * @property {number | null} gain_margin_hz
+ * @property {number | null} hunting_margin_db
+ * @property {number | null} phase_margin_deg
+ * @property {number | null} phase_margin_hz
+ * @property {number | null} modulus_margin
+ * @property {number | null} modulus_margin_hz
+ * @property {string} summary
+ */
+
+/**
  * The α-β map's progress (`StabilityDrawing.map_work`).
  * @typedef {object} MapProgress
  * @property {number} done

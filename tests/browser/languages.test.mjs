@@ -198,6 +198,10 @@ async function englishLeft(page, where) {
   assert.ok(drawn.length > 10, `${where}: the canvases' texts were read (${drawn.length})`);
   const shown = await page.evaluate(() => {
     let text = document.body.innerText;
+    // The build's stamp (its version, commit and date) first: a commit such as eae234ac5beb
+    // lost its 2 to a <code>2</code> below and read as the word "eae".
+    const stamp = document.getElementById('build-label')?.innerText;
+    if (stamp) text = text.replaceAll(stamp, ' ');
     for (const c of document.querySelectorAll('code, kbd, samp')) if (c.innerText) text = text.replaceAll(c.innerText, ' ');
     const out = [['text', text]];
     for (const e of document.querySelectorAll('[aria-label], [title], [placeholder]')) {

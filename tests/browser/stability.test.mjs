@@ -3,9 +3,10 @@
 // the explorer's bad values are refused by name. Screenshots: artifacts/browser/.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
 import { writeFileSync } from 'node:fs';
 import path from 'node:path';
-import { startServer, launch, openPage, shot, ARTIFACTS } from './harness.mjs';
+import { startServer, launch, openPage, shot, ARTIFACTS, ROOT } from './harness.mjs';
 
 let server;
 let browser;
@@ -52,6 +53,65 @@ test('raising α moves the slow pair towards the stability boundary', async () =
   assert.match(await page.textContent('#stability-note'), /hunts: its swing at 1\.\d\d Hz grows/);
   await alphaTo(page, 0.95);
   await shot(page, '30-stability-poles');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// Issue 27's frequency response beside the poles: the Bode plots are drawn, and the margins
+// read what the stability lab says: at β = 0 the gain margin takes α to its limit
+// (α · 10^(GM/20), docs/frequency-response.md), the phase margin is none below α ≈ 1.01 and
+// changes sign at the limit.
+test('the Bode plots follow α, and their margins meet the stability lab at its α limit', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
+  await page.locator('#bode-loop-plot').scrollIntoViewIfNeeded();
+  await page.focus('#stab-beta');
+  for (let i = 0; i < 130 && Number(await page.inputValue('#stab-beta')) > 0; i += 1) await page.keyboard.press('ArrowLeft');
+  const margins = [];
+  for (const a of [0.5, 0.85, 0.95]) {
+    await alphaTo(page, a);
+    const d = await panelData(page);
+    const limit = await page.evaluate(() => JSON.parse(window.__lab.stability_json()).alpha_limit);
+    const reached = a * 10 ** (Number(d.gainMargin) / 20);
+    assert.ok(Math.abs(reached / limit - 1) < 1e-4, `α = ${a}: GM ${d.gainMargin} dB reaches ${reached}, limit ${limit}`);
+    assert.equal(d.phaseMargin, '', `α = ${a}: no phase margin below α ≈ 1.01`);
+    assert.match(await page.textContent('#bode-pm'), /^none: \|L\| stays below 1/);
+    margins.push(Number(d.gainMargin));
+  }
+  assert.ok(margins[0] > margins[1] && margins[1] > margins[2], `the gain margin shrinks: ${margins}`);
+  // The same crate in wasm as natively: the page's margin is `power-assist bode`'s, to the bit
+  // (the page's rig carries no auxiliary weight).
+  const cli = process.env.POWER_ASSIST_CLI;
+  const args = ['bode', '--alpha', '0.95', '--beta', '0', '--aux-mass-kg', '0', '--json'];
+  const native = JSON.parse(cli
+    ? execFileSync(cli, args, { cwd: ROOT, encoding: 'utf8' })
+    : execFileSync('cargo', ['run', '--release', '-q', '-p', 'power-assist-cli', '--', ...args], { cwd: ROOT, encoding: 'utf8' }));
+  const now = await panelData(page);
+  assert.equal(Number(now.gainMargin), native.gain_margin_db);
+  assert.equal(Number(now.modulusMargin), native.modulus_margin);
+  // The page's rig carries no auxiliary weight: 0.69 dB at 1.56 Hz at α = 0.95 (the CLI's
+  // default, with the 0.1 kg weight, reads 0.67 dB at 1.51 Hz).
+  assert.match(await page.textContent('#bode-gm'), /^0\.69 dB at 1\.56 Hz$/);
+  // Each chart is drawn (not blank) and named for a screen reader.
+  for (const id of ['bode-admittance-plot', 'bode-loop-plot']) {
+    const inked = await page.evaluate((c) => {
+      const el = /** @type {HTMLCanvasElement} */ (document.getElementById(c));
+      const px = el.getContext('2d').getImageData(0, 0, el.width, el.height).data;
+      let n = 0;
+      for (let k = 0; k < px.length; k += 4) if (px[k] < 200 && px[k + 2] > 120) n += 1; // the blue or orange curves' pixels
+      return n;
+    }, id);
+    assert.ok(inked > 500, `${id}: ${inked} coloured pixels`);
+    assert.ok((await page.getAttribute(`#${id}`, 'aria-label')).startsWith('Bode plot'));
+  }
+  // Just below and above the limit the phase margin is a number, and changes sign.
+  await alphaTo(page, 1.02);
+  assert.ok(Number((await panelData(page)).phaseMargin) > 0, 'α = 1.02: phase margin above 0');
+  await alphaTo(page, 1.05);
+  assert.ok(Number((await panelData(page)).phaseMargin) < 0, 'α = 1.05: phase margin below 0');
+  assert.ok(Number((await panelData(page)).gainMargin) < 0, 'α = 1.05: gain margin below 0');
+  await alphaTo(page, 0.95);
+  await page.locator('#bode-title').scrollIntoViewIfNeeded();
+  await page.screenshot({ path: path.join(ARTIFACTS, '33-bode-1280x720.png') });
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -71,6 +71,40 @@ function showAnalysis(st) {
   }[st.state];
   const poles = canvas('poles-plot');
   drawing?.draw_poles(app.lab.settings_json(), poles, sizeCanvas(poles));
+  drawBode();
+}
+
+/** A margin's value and where it is read, or its "none". @param {number | null} value @param {number | null} hz @param {string} unit @param {string} none */
+const margin = (value, hz, unit, none) => (value === null ? none
+  : t('stability.bode-margin', { value: fixed(value, unit === '' ? 3 : 2), unit, hz: fixed(hz ?? 0, 2) }).replace(/\s+/g, ' ').trim());
+
+/** The frequency response beside the poles: what the hand feels, and the loop gain's margins. */
+function drawBode() {
+  if (!drawing) return;
+  const [a, g] = [canvas('bode-admittance-plot'), canvas('bode-loop-plot')];
+  const dpr = sizeCanvas(a);
+  sizeCanvas(g);
+  /** @type {import('../boundary.js').BodeMargins | null} */
+  const m = decode(drawing.draw_bode(app.lab.settings_json(), a, g, dpr));
+  const panel = $('stability-panel');
+  if (!m) {
+    for (const id of ['bode-gm', 'bode-pm', 'bode-mm']) $(id).textContent = '–';
+    $('bode-summary').textContent = '';
+    delete panel.dataset.gainMargin;
+    return;
+  }
+  const off = m.modulus_margin === null;
+  const gm = margin(m.gain_margin_db, m.gain_margin_hz, 'dB', off ? t('stability.bode-no-loop') : t('stability.bode-no-gm'));
+  // At β = 1 the margin at 0 Hz is 0 dB whatever α is (the weight coasts): the margin to
+  // hunting, above 0 Hz, is told beside it.
+  const hunting = m.hunting_margin_db !== null && m.hunting_margin_db !== m.gain_margin_db;
+  $('bode-gm').textContent = hunting ? t('stability.bode-hunting', { gm, hunt: `${fixed(m.hunting_margin_db ?? 0, 2)} dB` }) : gm;
+  $('bode-pm').textContent = margin(m.phase_margin_deg, m.phase_margin_hz, '°', off ? t('stability.bode-no-loop') : t('stability.bode-no-pm'));
+  $('bode-mm').textContent = margin(m.modulus_margin, m.modulus_margin_hz, '', t('stability.bode-no-loop'));
+  $('bode-summary').textContent = m.summary;
+  panel.dataset.gainMargin = m.gain_margin_db === null ? '' : String(m.gain_margin_db);
+  panel.dataset.phaseMargin = m.phase_margin_deg === null ? '' : String(m.phase_margin_deg);
+  panel.dataset.modulusMargin = m.modulus_margin === null ? '' : String(m.modulus_margin);
 }
 
 function update() {
@@ -79,6 +113,7 @@ function update() {
   if (!st.ok) {
     $('stability-note').textContent = st.note;
     for (const id of ['stab-frequency', 'stab-damping', 'stab-rings', 'stab-ringing', 'stab-limit']) $(id).textContent = '–';
+    drawBode();
   } else showAnalysis(st);
   if (!drawing) return;
   const settings = app.lab.settings_json();

@@ -53,32 +53,24 @@ fn chart(title: String, y_label: String, series: Vec<Series>) -> Chart {
     }
 }
 
-/// The margin's text: "6.2 dB at 1.31 Hz", or "none".
-fn margin_text(m: Option<Margin>, key: &str) -> String {
+/// A margin's text by `text(value, frequency)` ("6.2 dB at 1.31 Hz"), or "none".
+fn margin_text(m: Option<Margin>, digits: usize, text: impl Fn(&str, &str) -> String) -> String {
     m.map_or_else(
         || tr("plot.bode-none"),
-        |m| {
-            trf!(
-                key,
-                [
-                    ("value", &format!("{:.1}", m.value)),
-                    ("hz", &sig3(m.frequency_hz))
-                ]
-            )
-        },
+        |m| text(&format!("{:.digits$}", m.value), &sig3(m.frequency_hz)),
     )
 }
 
 /// A response's magnitude and phase as two series of one label and style.
-fn both(r: &Response, label: &str, style: Style) -> (Series, Series) {
+fn both(r: &Response, label: String, style: Style) -> (Series, Series) {
     (
         Series {
-            label: tr(label),
+            label: label.clone(),
             points: points(r, |k| r.magnitude_db[k]),
             style,
         },
         Series {
-            label: tr(label),
+            label,
             points: points(r, |k| r.phase_deg[k]),
             style,
         },
@@ -86,9 +78,9 @@ fn both(r: &Response, label: &str, style: Style) -> (Series, Series) {
 }
 
 /// A reference line across the frequencies of `r`, and the curves before it.
-fn with_line(mut series: Vec<Series>, r: &Response, label: &str) -> Vec<Series> {
+fn with_line(mut series: Vec<Series>, r: &Response, label: String) -> Vec<Series> {
     series.push(Series {
-        label: tr(label),
+        label,
         points: level(r, 0.0),
         style: Style::Theory,
     });
@@ -97,23 +89,16 @@ fn with_line(mut series: Vec<Series>, r: &Response, label: &str) -> Vec<Series> 
 
 /// The margins as text: gain, hunting, phase and modulus margin.
 fn margin_texts(b: &Bode) -> [String; 4] {
-    let mm = b.modulus_margin.map_or_else(
-        || tr("plot.bode-none"),
-        |m| {
-            trf!(
-                "plot.bode-mm",
-                [
-                    ("value", &format!("{:.3}", m.value)),
-                    ("hz", &sig3(m.frequency_hz))
-                ]
-            )
-        },
-    );
+    let db = |value: &str, hz: &str| trf!("plot.bode-gm", [("value", &value), ("hz", &hz)]);
     [
-        margin_text(b.gain_margin, "plot.bode-gm"),
-        margin_text(b.hunting_margin, "plot.bode-gm"),
-        margin_text(b.phase_margin, "plot.bode-pm"),
-        mm,
+        margin_text(b.gain_margin, 1, db),
+        margin_text(b.hunting_margin, 1, db),
+        margin_text(b.phase_margin, 1, |value, hz| {
+            trf!("plot.bode-pm", [("value", &value), ("hz", &hz)])
+        }),
+        margin_text(b.modulus_margin, 3, |value, hz| {
+            trf!("plot.bode-mm", [("value", &value), ("hz", &hz)])
+        }),
     ]
 }
 
@@ -121,11 +106,11 @@ fn margin_texts(b: &Bode) -> [String; 4] {
 pub fn bode_plot(l: &LinearLoop, b: &Bode, alpha_limit: Option<f64>) -> BodePlot {
     let a = &b.admittance;
     let curves = [
-        Some((a, "plot.bode-felt", Style::Recorded(0))),
-        Some((&b.rig, "plot.bode-rig", Style::Theory)),
+        Some((a, tr("plot.bode-felt"), Style::Recorded(0))),
+        Some((&b.rig, tr("plot.bode-rig"), Style::Theory)),
         b.ideal
             .as_ref()
-            .map(|r| (r, "plot.bode-ideal", Style::Truth(2))),
+            .map(|r| (r, tr("plot.bode-ideal"), Style::Truth(2))),
     ];
     let (magnitude, phase): (Vec<Series>, Vec<Series>) = curves
         .into_iter()
@@ -135,7 +120,7 @@ pub fn bode_plot(l: &LinearLoop, b: &Bode, alpha_limit: Option<f64>) -> BodePlot
     let (loop_m, loop_p): (Vec<Series>, Vec<Series>) = b
         .loop_gain
         .iter()
-        .map(|r| both(r, "plot.bode-loop", Style::Recorded(1)))
+        .map(|r| both(r, tr("plot.bode-loop"), Style::Recorded(1)))
         .unzip();
     let [gm, hm, pm, mm] = margin_texts(b);
     let (alpha, beta) = (format!("{:.2}", l.alpha), format!("{:.2}", l.beta));
@@ -160,12 +145,12 @@ pub fn bode_plot(l: &LinearLoop, b: &Bode, alpha_limit: Option<f64>) -> BodePlot
         loop_magnitude: chart(
             trf!("plot.bode-loop-title", [("gm", &gm)]),
             tr("plot.bode-gain-axis"),
-            with_line(loop_m, a, "plot.bode-unity"),
+            with_line(loop_m, a, tr("plot.bode-unity")),
         ),
         loop_phase: chart(
             trf!("plot.bode-loop-phase-title", [("pm", &pm)]),
             tr("plot.bode-phase-axis"),
-            with_line(loop_p, a, "plot.bode-zero-phase"),
+            with_line(loop_p, a, tr("plot.bode-zero-phase")),
         ),
         summary: trf!(
             "plot.bode-summary",

@@ -50,6 +50,13 @@ pub struct Chart {
     pub series: Vec<Series>,
 }
 
+/// The charts' sans-serif type at `px` pixels. Made from the family itself: plotters' own
+/// `("sans-serif", px)` lowercases the name first, and that brought Unicode's case tables
+/// (about 15 KB) into each page module.
+pub(crate) fn sans(px: u32) -> FontDesc<'static> {
+    FontDesc::new(FontFamily::SansSerif, f64::from(px), FontStyle::Normal)
+}
+
 /// Colour-blind-safe palette (Okabe-Ito), readable on a projector.
 pub const PALETTE: [RGBColor; 6] = [
     RGBColor(0, 114, 178),
@@ -199,7 +206,7 @@ fn draw_legend<DB: DrawingBackend>(
     font_px: u32,
     layout: &[(i32, i32)],
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let font = ("sans-serif", font_px).into_font();
+    let font = sans(font_px);
     let px = |k: u32| i32::try_from(k).unwrap_or(i32::MAX / 4);
     let (line_h, sample) = (px(font_px * 3 / 2), px(font_px * 2));
     let labelled = chart.series.iter().filter(|s| !s.label.is_empty());
@@ -229,13 +236,13 @@ pub(crate) fn titled<DB: DrawingBackend>(
     let width = area.dim_in_pixel().0;
     let mut px = font_px;
     while px > 8 {
-        let font = ("sans-serif", px).into_font();
+        let font = sans(px);
         match area.estimate_text_size(title, &TextStyle::from(font)) {
             Ok((w, _)) if w > width => px -= 1,
             _ => break,
         }
     }
-    area.titled(title, ("sans-serif", px).into_font())
+    area.titled(title, sans(px))
 }
 
 /// Draws `chart` on `area` with text of `font_px` pixels.
@@ -283,7 +290,7 @@ fn draw_with<DB: DrawingBackend>(
         }
     };
     let ((x0, x1), (y0, y1)) = chart.ranges();
-    let font = ("sans-serif", font_px).into_font();
+    let font = sans(font_px);
     let titled = titled(area, &chart.title, font_px)?;
     let (layout, lines) = legend_layout(&titled, chart, &font, font_px);
     let strip = u32::try_from(lines).unwrap_or(0) * font_px * 3 / 2;

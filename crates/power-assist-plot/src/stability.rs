@@ -11,7 +11,7 @@ use power_assist::stability::{
     alpha_limit, root_locus, Behaviour, LinearLoop, StabilityError, StabilityMap, MAP_ALPHA_MAX,
 };
 
-use crate::{sig3, titled, PALETTE};
+use crate::{sans, sig3, titled, PALETTE};
 
 /// Sec. 4.4's reported hunting frequencies, drawn as the target band.
 pub const PAPER_HUNTING_HZ: (f64, f64) = (0.7, 1.3);
@@ -65,7 +65,7 @@ fn axes<'a, DB: DrawingBackend + 'a>(
     font_px: u32,
     grid: bool,
 ) -> Result<Plane<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let font = ("sans-serif", font_px).into_font();
+    let font = sans(font_px);
     let mut ctx = ChartBuilder::on(area)
         .margin(font_px / 2)
         .x_label_area_size(font_px * 3)
@@ -97,7 +97,7 @@ pub fn draw_poles<DB: DrawingBackend>(
     font_px: u32,
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     area.fill(&WHITE)?;
-    let font = ("sans-serif", font_px).into_font();
+    let font = sans(font_px);
     let titled = titled(area, &p.title, font_px)?;
     let ((x0, x1), (y0, y1)) = (p.x_range, p.y_range);
     let inside = |x: f64, y: f64| x >= x0 && x <= x1 && y >= y0 && y <= y1;
@@ -361,7 +361,7 @@ pub fn draw_map<DB: DrawingBackend>(
     font_px: u32,
 ) -> Result<Option<(i32, i32)>, DrawingAreaErrorKind<DB::ErrorType>> {
     area.fill(&WHITE)?;
-    let font = ("sans-serif", font_px).into_font();
+    let font = sans(font_px);
     let titled = titled(area, &m.title, font_px)?;
     let plot = draw_map_legend(&titled, font_px)?;
     let ((x0, x1), (y0, y1)) = (m.x_range, m.y_range);
@@ -419,7 +419,7 @@ fn draw_map_legend<DB: DrawingBackend>(
     titled: &DrawingArea<DB, Shift>,
     font_px: u32,
 ) -> Result<DrawingArea<DB, Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
-    let font = ("sans-serif", font_px).into_font();
+    let font = sans(font_px);
     let lines = map_line_styles();
     // The legend's entries flow and wrap to the chart's width (a phone's is narrow).
     let f = font_px as i32;
@@ -531,8 +531,7 @@ fn draw_map_marks<DB: DrawingBackend>(
         ctx.draw_series(std::iter::once(Text::new(
             label.clone(),
             (*a + dx * (x1 - x0), *b),
-            TextStyle::from(("sans-serif", font_px * 4 / 5).into_font())
-                .pos(Pos::new(side, VPos::Center)),
+            TextStyle::from(sans(font_px * 4 / 5)).pos(Pos::new(side, VPos::Center)),
         )))?;
     }
     let mut at = None;

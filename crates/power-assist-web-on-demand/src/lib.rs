@@ -16,6 +16,7 @@
 mod arena;
 mod arm;
 pub mod arm_lab;
+mod bode;
 mod identify;
 mod map_workers;
 mod stability;

@@ -114,6 +114,8 @@ pub struct Bode {
 }
 
 /// c (sI − A)⁻¹ b at s = j 2π f (f = 0: −c A⁻¹ b); `None` if sI − A is singular there.
+/// Gaussian elimination with partial pivoting, written out: a loop of at most 16 states, and
+/// no complex-matrix code in the page's module.
 pub fn transfer(
     a: &DMatrix<f64>,
     b: &DVector<f64>,
@@ -122,12 +124,47 @@ pub fn transfer(
 ) -> Option<Complex<f64>> {
     let n = a.nrows();
     let w = std::f64::consts::TAU * frequency_hz;
-    let m = DMatrix::<Complex<f64>>::from_fn(n, n, |i, k| {
-        Complex::new(-a[(i, k)], if i == k { w } else { 0.0 })
-    });
-    let rhs = b.map(|x| Complex::new(x, 0.0));
-    let x = m.lu().solve(&rhs)?;
-    let y: Complex<f64> = c.iter().zip(x.iter()).map(|(ck, xk)| xk * *ck).sum();
+    // Row-major [sI − A | b].
+    let mut m: Vec<Complex<f64>> = Vec::with_capacity(n * (n + 1));
+    for i in 0..n {
+        for k in 0..n {
+            m.push(Complex::new(-a[(i, k)], if i == k { w } else { 0.0 }));
+        }
+        m.push(Complex::new(b[i], 0.0));
+    }
+    let at = |i: usize, k: usize| i * (n + 1) + k;
+    for col in 0..n {
+        let pivot =
+            (col..n).max_by(|&p, &q| m[at(p, col)].norm().total_cmp(&m[at(q, col)].norm()))?;
+        if m[at(pivot, col)].norm() == 0.0 {
+            return None;
+        }
+        if pivot != col {
+            for k in 0..=n {
+                m.swap(at(pivot, k), at(col, k));
+            }
+        }
+        let inv = m[at(col, col)].inv();
+        for i in col + 1..n {
+            let f = m[at(i, col)] * inv;
+            if f.norm() == 0.0 {
+                continue;
+            }
+            for k in col..=n {
+                let v = m[at(col, k)];
+                m[at(i, k)] -= f * v;
+            }
+        }
+    }
+    let mut x = vec![Complex::new(0.0, 0.0); n];
+    for i in (0..n).rev() {
+        let mut v = m[at(i, n)];
+        for k in i + 1..n {
+            v -= m[at(i, k)] * x[k];
+        }
+        x[i] = v / m[at(i, i)];
+    }
+    let y: Complex<f64> = c.iter().zip(&x).map(|(ck, xk)| xk * *ck).sum();
     (y.re.is_finite() && y.im.is_finite()).then_some(y)
 }
 
