@@ -151,7 +151,7 @@ async function doTask(page, l, touch) {
       await page.waitForTimeout(400);
       await page.mouse.up();
     }
-  } else if (l.goal === 'alpha-reached') {
+  } else if (l.goal === 'alpha-reached' || l.goal === 'margin-read') {
     if (touch) await tapSlider(page, '#stab-alpha', 0.97);
     else {
       // The keyboard on the stability lab's α slider, 0.01 a press.
@@ -219,7 +219,7 @@ async function checkObservation(page, l, lang) {
  * the push buttons; on a phone also the small force plot).
  */
 async function inViewAfterStart(page, l, screen, size, touch) {
-  const target = { stability: '#stability-panel h2', estimators: '#arena-run', plots: '#velocity-plot' };
+  const target = { stability: '#stability-panel h2', bode: '#bode-loop-plot', estimators: '#arena-run', plots: '#velocity-plot' };
   await page.waitForTimeout(150);
   const shown = await page.evaluate(() => document.body.dataset.screen);
   const where = `${l.id} from ${screen} at ${size}`;
@@ -232,6 +232,8 @@ async function inViewAfterStart(page, l, screen, size, touch) {
     const slider = l.goal === 'hunts-in-band' ? '#rolloff' : '#stab-alpha';
     assert.ok(await inView(page, '#poles-plot') && await inView(page, slider), `${where}: the poles and ${slider} in view`);
   }
+  // A loop-gain task moves α while reading the loop gain's chart: both in view.
+  if (l.panel === 'bode') assert.ok(await inView(page, '#bode-loop-plot') && await inView(page, '#stab-alpha'), `${where}: the loop gain and α in view`);
   if (l.panel) assert.ok(await inView(page, target[l.panel]), `${where}: ${l.panel} in view`);
   else if (l.screen === 'arm') assert.ok(await inView(page, '#arm-scene'), `${where}: the arm in view`);
   else {

@@ -116,6 +116,21 @@ test('the Bode plots follow α, and their margins meet the stability lab at its 
   await context.close();
 });
 
+// The margins' readouts are sentences: on a phone they wrap, and the page stays 390 px wide
+// (one that did not widened the page to 853 px, and a finger's tap on Check met the sliders).
+test('on a phone the Bode plots and their margins fit the screen\'s width', async () => {
+  const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 390, height: 844 }, touch: true });
+  await page.locator('#bode-margins').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.getElementById('stability-panel').dataset.loaded === 'true', null, { timeout: 20_000 });
+  await page.waitForFunction(() => document.getElementById('bode-pm').textContent !== '–');
+  const widths = await page.evaluate(() => ({ page: document.documentElement.scrollWidth, screen: innerWidth, pm: document.getElementById('bode-pm').getBoundingClientRect().right }));
+  assert.ok(widths.page <= 390 && widths.screen === 390 && widths.pm <= 390, JSON.stringify(widths));
+  await page.locator('#bode-title').scrollIntoViewIfNeeded();
+  await page.screenshot({ path: path.join(ARTIFACTS, '33-bode-390x844.png') });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('the map marks the present point and computes its cells while the page keeps running', async () => {
   const { page, errors, context } = await openPage(browser, server.url, { viewport: { width: 1280, height: 720 } });
   const map = page.locator('#map-plot');

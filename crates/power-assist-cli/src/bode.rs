@@ -120,7 +120,7 @@ fn bode_text(alpha: f64, beta: f64, b: &Bode, limit: Option<f64>) -> String {
         "phase margin",
         b.phase_margin,
         "°",
-        "|L| stays below 1",
+        "|L| ≥ 1 nowhere above 0 Hz, apart from a stretch from 0 Hz, which is the gain margin's",
     ));
     match b.modulus_margin {
         Some(m) => {

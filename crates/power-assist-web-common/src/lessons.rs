@@ -59,6 +59,12 @@ pub enum Goal {
         /// The standard input's id.
         scenario: &'static str,
     },
+    /// α (eq. 16) has been raised to at least this, with the Bode plots on screen: the task
+    /// reads the loop gain's margins.
+    MarginRead {
+        /// The α.
+        alpha: f64,
+    },
     /// The linear loop rings at a frequency within this band.
     HuntsInBand {
         /// Lowest frequency, Hz.
@@ -220,7 +226,7 @@ fn paper_hunting(s: &mut Settings) {
 }
 
 /// The lessons, in teaching order.
-pub static LESSONS: [Lesson; 13] = [
+pub static LESSONS: [Lesson; 14] = [
     Lesson {
         id: "feel-the-hand",
         answer: 2,
@@ -302,6 +308,18 @@ pub static LESSONS: [Lesson; 13] = [
         answer: 1,
         setup: Setup::Custom(locus_start),
         goal: Goal::AlphaReached { alpha: 0.95 },
+        baseline: None,
+    },
+    Lesson {
+        id: "loop-gain",
+        answer: 1,
+        setup: Setup::Custom(locus_start),
+        // The numbers (the linear loop with the auxiliary weight, β = 0, the model's own
+        // `power-assist bode`): the gain margin 6.2 dB at α = 0.5, 1.64 at 0.85, 0.95 at 0.92,
+        // 0.67 at 0.95, always at 1.51 Hz; min |1 − L| 0.17 at 0.85, 0.10 at 0.92, 0.07 at
+        // 0.95 (the felt admittance 15-23 dB over the rig's there); no phase margin below
+        // α ≈ 1.01 (|L| peaks at about 0.99 α). An independent model found them.
+        goal: Goal::MarginRead { alpha: 0.95 },
         baseline: None,
     },
     Lesson {
@@ -412,6 +430,7 @@ impl Lesson {
             Goal::ArmRuns { .. } => "arm-runs",
             Goal::ArmTipMoved { .. } => "arm-tip-moved",
             Goal::AlphaReached { .. } => "alpha-reached",
+            Goal::MarginRead { .. } => "margin-read",
             Goal::DetectorsCompared { .. } => "detectors-compared",
             Goal::HuntsInBand { .. } => "hunts-in-band",
         }
@@ -441,11 +460,13 @@ impl Lesson {
 
     /// Where on the Lab screen the task is done, which the page opens and brings into view
     /// from whichever screen the lesson was started: the experiment's plots, the stability
-    /// lab or the estimators; none for a task on the scene itself (any winch screen will do).
+    /// lab, its Bode plots or the estimators; none for a task on the scene itself (any winch
+    /// screen will do).
     pub fn panel(&self) -> Option<&'static str> {
         match (self.setup, self.goal) {
             (Setup::ArmPreset(_), _) => None,
             (_, Goal::AlphaReached { .. } | Goal::HuntsInBand { .. }) => Some("stability"),
+            (_, Goal::MarginRead { .. }) => Some("bode"),
             (_, Goal::DetectorsCompared { .. }) => Some("estimators"),
             (Setup::Preset(_), _) => Some("plots"),
             _ => None,
@@ -510,6 +531,7 @@ mod tests {
         let panel = |id: &str| lesson(id).and_then(Lesson::panel);
         assert_eq!(panel("root-locus"), Some("stability"));
         assert_eq!(panel("mismatch-hunting"), Some("stability"));
+        assert_eq!(panel("loop-gain"), Some("bode"));
         assert_eq!(panel("which-detector"), Some("estimators"));
         assert_eq!(panel("gravity-coulomb"), Some("plots"));
         assert_eq!(panel("feel-the-hand"), None);

@@ -35,6 +35,7 @@ impl Lab {
                 (false, tr("obs.on-arm"))
             }
             lessons::Goal::AlphaReached { alpha } => self.observe_locus(alpha),
+            lessons::Goal::MarginRead { alpha } => self.observe_margin(alpha),
             lessons::Goal::HuntsInBand { lo_hz, hi_hz } => self.observe_band(lo_hz, hi_hz),
             lessons::Goal::DetectorsCompared { .. } => self.observe_detectors(),
             lessons::Goal::Protocol => self.observe_protocol(),

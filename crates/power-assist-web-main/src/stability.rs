@@ -4,6 +4,7 @@
 //! read the loop through [`power_assist_web_common::linear`].
 
 use power_assist::experiments::Protocol;
+use power_assist::frequency;
 use power_assist::stability::{alpha_limit, ringing_alpha_on, MAP_SCAN};
 use power_assist_i18n::{tr, trf};
 use power_assist_web_common::lessons::fixed;
@@ -87,6 +88,66 @@ impl Lab {
             trf!(
                 "obs.raise-alpha",
                 [("text", &text), ("alpha", &format!("{alpha:.2}"))],
+            )
+        };
+        (done, text)
+    }
+
+    /// The loop-gain lesson: done once α has reached `alpha` under eq. (16); what the Bode
+    /// plots read now beside α = 0.5 of the same settings (the margin to hunting, how close L
+    /// comes to +1, and what the hand feels there over the motor-off rig).
+    pub(crate) fn observe_margin(&self, alpha: f64) -> (bool, String) {
+        let Ok(l) = linear_of(&self.settings) else {
+            return (false, tr("obs.use-eq16"));
+        };
+        let read = |a: f64| frequency::bode(&l.at_alpha(a)).ok();
+        let (Some(now), Some(half)) = (read(l.alpha), read(0.5)) else {
+            return (false, tr("obs.use-eq16"));
+        };
+        let text = match (now.hunting_margin, now.modulus_margin, half.hunting_margin) {
+            (Some(gm), Some(mm), Some(gm_half)) => {
+                let peak = -20.0 * mm.value.max(1e-12).log10();
+                trf!(
+                    "obs.margin-read",
+                    [
+                        ("alpha", &format!("{:.2}", l.alpha)),
+                        ("gm", &fixed(gm.value, 2)),
+                        ("hz", &format!("{:.2}", gm.frequency_hz)),
+                        ("mm", &fixed(mm.value, 3)),
+                        ("peak", &format!("{peak:.0}")),
+                        ("gm_half", &fixed(gm_half.value, 1)),
+                        (
+                            "pm",
+                            &now.phase_margin.map_or_else(
+                                || tr("obs.margin-no-pm"),
+                                |m| trf!("obs.margin-pm", [("deg", &fixed(m.value, 1))]),
+                            )
+                        ),
+                    ]
+                )
+            }
+            _ => trf!("obs.margin-none", [("alpha", &format!("{:.2}", l.alpha))]),
+        };
+        let done = l.alpha >= alpha - 1e-9;
+        // Not yet: the two numbers to watch, short (the whole sentence in the strip pushed a
+        // phone's Check below the screen), and what is missing.
+        let text = if done {
+            text
+        } else {
+            let short = match (now.hunting_margin, now.modulus_margin) {
+                (Some(gm), Some(mm)) => trf!(
+                    "obs.margin-so-far",
+                    [
+                        ("alpha", &format!("{:.2}", l.alpha)),
+                        ("gm", &fixed(gm.value, 2)),
+                        ("mm", &fixed(mm.value, 3))
+                    ]
+                ),
+                _ => text,
+            };
+            trf!(
+                "obs.raise-alpha",
+                [("text", &short), ("alpha", &format!("{alpha:.2}"))],
             )
         };
         (done, text)

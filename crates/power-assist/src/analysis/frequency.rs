@@ -201,7 +201,8 @@ pub fn bode(l: &LinearLoop) -> Result<Bode, StabilityError> {
     let admittance = at(&a, &omega)?;
     let rig = at(&o.state_matrix, &omega)?;
     let gains = at(&o.state_matrix, &o.output)?;
-    let (gain_margin, hunting_margin) = gain_margins(&o);
+    let sweep = sweep(&o);
+    let (gain_margin, hunting_margin) = gain_margins(&o, &sweep);
     Ok(Bode {
         admittance: Response::of(&f, &admittance),
         rig: Response::of(&f, &rig),
@@ -212,8 +213,8 @@ pub fn bode(l: &LinearLoop) -> Result<Bode, StabilityError> {
             .then(|| Response::of(&f, &gains)),
         gain_margin,
         hunting_margin,
-        phase_margin: phase_margin(&o),
-        modulus_margin: modulus_margin(&o),
+        phase_margin: phase_margin(&o, &sweep),
+        modulus_margin: modulus_margin(&o, &sweep),
     })
 }
 
@@ -256,28 +257,28 @@ fn bisect(mut lo: f64, mut hi: f64, g: impl Fn(f64) -> Option<f64>) -> Option<f6
     Some((lo * hi).sqrt())
 }
 
-/// The frequencies of [`MARGIN_RANGE_HZ`] where `g` changes sign, refined.
-fn crossings(g: impl Fn(f64) -> Option<f64> + Copy) -> Vec<f64> {
-    let grid = log_frequencies(MARGIN_RANGE_HZ, MARGIN_POINTS_PER_DECADE);
-    let values: Vec<Option<f64>> = grid.iter().map(|&x| g(x)).collect();
-    let mut out = Vec::new();
-    for k in 1..grid.len() {
-        if let (Some(a), Some(b)) = (values[k - 1], values[k]) {
-            if (a < 0.0) != (b < 0.0) {
-                if let Some(x) = bisect(grid[k - 1], grid[k], g) {
-                    out.push(x);
-                }
-            }
-        }
-    }
-    out
+/// L on [`MARGIN_RANGE_HZ`]'s grid, evaluated once for every margin: (frequency, L).
+fn sweep(o: &OpenLoop) -> Vec<(f64, Complex<f64>)> {
+    log_frequencies(MARGIN_RANGE_HZ, MARGIN_POINTS_PER_DECADE)
+        .into_iter()
+        .filter_map(|x| loop_gain(o, x).map(|v| (x, v)))
+        .collect()
+}
+
+/// The frequencies of the sweep where `g(L)` changes sign, refined.
+fn crossings(o: &OpenLoop, sweep: &[(f64, Complex<f64>)], g: fn(Complex<f64>) -> f64) -> Vec<f64> {
+    sweep
+        .windows(2)
+        .filter(|w| (g(w[0].1) < 0.0) != (g(w[1].1) < 0.0))
+        .filter_map(|w| bisect(w[0].0, w[1].0, |x| loop_gain(o, x).map(g)))
+        .collect()
 }
 
 /// The gain margins: −20 log₁₀ of the largest real, positive L, 0 Hz included (the first), and
 /// above 0 Hz only (the second: the margin to hunting, where L turns real through the
 /// sensors' lag).
-fn gain_margins(o: &OpenLoop) -> (Option<Margin>, Option<Margin>) {
-    let swings: Vec<(f64, f64)> = crossings(|x| loop_gain(o, x).map(|v| v.im))
+fn gain_margins(o: &OpenLoop, sweep: &[(f64, Complex<f64>)]) -> (Option<Margin>, Option<Margin>) {
+    let swings: Vec<(f64, f64)> = crossings(o, sweep, |v| v.im)
         .into_iter()
         .filter_map(|x| loop_gain(o, x).map(|v| (v.re, x)))
         .collect();
@@ -300,16 +301,14 @@ fn gain_margins(o: &OpenLoop) -> (Option<Margin>, Option<Margin>) {
 /// lag or lead, that would bring L onto +1 there; negative, minus the smallest shift that
 /// would clear it, where a stretch already holds +1 (the loop hunts). The smallest counts;
 /// `None` where |L| stays below 1 (no shift of phase makes such a loop hunt).
-fn phase_margin(o: &OpenLoop) -> Option<Margin> {
-    let grid = log_frequencies(MARGIN_RANGE_HZ, MARGIN_POINTS_PER_DECADE);
+fn phase_margin(o: &OpenLoop, sweep: &[(f64, Complex<f64>)]) -> Option<Margin> {
     let mut best: Option<Margin> = None;
     // (frequency, |L|, unwrapped phase) along the grid. A stretch that reaches 0 Hz is left
     // out: L(0) is real, no phase shift moves it, and whether it passes +1 is the gain
     // margin's to say (β > 1 runs away; at β = 1 the weight coasts).
-    let mut points: Vec<(f64, f64, f64)> = Vec::with_capacity(grid.len());
+    let mut points: Vec<(f64, f64, f64)> = Vec::with_capacity(sweep.len());
     let mut last: Option<f64> = None;
-    for x in grid.iter().copied() {
-        let Some(v) = loop_gain(o, x) else { continue };
+    for &(x, v) in sweep {
         let mut p = v.arg().to_degrees();
         if let Some(q) = last {
             p += 360.0 * ((q - p) / 360.0).round();
@@ -406,17 +405,17 @@ fn stretch_margin(span: &[(f64, f64)]) -> Margin {
 
 /// The modulus margin: the least |1 − L| over [`MARGIN_RANGE_HZ`] and 0 Hz, refined around the
 /// grid's least by golden-section search.
-fn modulus_margin(o: &OpenLoop) -> Option<Margin> {
+fn modulus_margin(o: &OpenLoop, sweep: &[(f64, Complex<f64>)]) -> Option<Margin> {
     let distance = |x: f64| loop_gain(o, x).map(|v| (Complex::new(1.0, 0.0) - v).norm());
     if loop_gain(o, 1.0).is_none_or(|v| v.norm() == 0.0) {
         return None;
     }
-    let grid = log_frequencies(MARGIN_RANGE_HZ, MARGIN_POINTS_PER_DECADE);
-    let (k, d) = grid
+    let (k, d) = sweep
         .iter()
         .enumerate()
-        .filter_map(|(k, &x)| distance(x).map(|d| (k, d)))
+        .map(|(k, (_, v))| (k, (Complex::new(1.0, 0.0) - v).norm()))
         .min_by(|a, b| a.1.total_cmp(&b.1))?;
+    let grid: Vec<f64> = sweep.iter().map(|p| p.0).collect();
     let mut best = Margin {
         value: d,
         frequency_hz: grid[k],
