@@ -187,7 +187,7 @@ test('a third language is one catalog file and one line: built, offered, shown',
 // is not prose and is left out before the words are read.
 const KEPT = new Set([
   'rad', 'kg', 'Hz', 'mN', 'mm', 'cm', 'rms', 'RMS', 'PWM', 'CSV', 'JSON', 'SVG', 'PNG', 'MathML', 'WebAssembly',
-  'Power', 'Assist', 'Lab', 'GitHub', 'Moodle', 'English', 'dirty', 'dev', 'min', 'max', 'sqrt', 'true', 'false',
+  'Power', 'Assist', 'Lab', 'GitHub', 'Moodle', 'English', 'dirty', 'dev', 'min', 'max', 'sqrt', 'log', 'true', 'false',
 ]);
 
 /** The words of three or more Latin letters the page shows that are neither kept nor a symbol. */

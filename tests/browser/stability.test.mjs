@@ -74,7 +74,7 @@ test('the Bode plots follow α, and their margins meet the stability lab at its 
     const reached = a * 10 ** (Number(d.gainMargin) / 20);
     assert.ok(Math.abs(reached / limit - 1) < 1e-4, `α = ${a}: GM ${d.gainMargin} dB reaches ${reached}, limit ${limit}`);
     assert.equal(d.phaseMargin, '', `α = ${a}: no phase margin below α ≈ 1.01`);
-    assert.match(await page.textContent('#bode-pm'), /^none: \|L\| stays below 1/);
+    assert.match(await page.textContent('#bode-pm'), /^∞ \(none to read\): \|L\| stays below 1/);
     margins.push(Number(d.gainMargin));
   }
   assert.ok(margins[0] > margins[1] && margins[1] > margins[2], `the gain margin shrinks: ${margins}`);

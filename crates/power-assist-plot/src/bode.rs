@@ -53,12 +53,17 @@ fn chart(title: String, y_label: String, series: Vec<Series>) -> Chart {
     }
 }
 
-/// A margin's text by `text(value, frequency)` ("6.2 dB at 1.31 Hz"), or "none".
-fn margin_text(m: Option<Margin>, digits: usize, text: impl Fn(&str, &str) -> String) -> String {
-    m.map_or_else(
-        || tr("plot.bode-none"),
-        |m| text(&format!("{:.digits$}", m.value), &sig3(m.frequency_hz)),
-    )
+/// A margin's text by `text(value, frequency)` ("6.2 dB at 1.31 Hz"), or `none` (an
+/// unbounded margin reads ∞: "none" read as "no margin left").
+fn margin_text(
+    m: Option<Margin>,
+    digits: usize,
+    none: String,
+    text: impl Fn(&str, &str) -> String,
+) -> String {
+    m.map_or(none, |m| {
+        text(&format!("{:.digits$}", m.value), &sig3(m.frequency_hz))
+    })
 }
 
 /// A response's magnitude and phase as two series of one label and style.
@@ -91,15 +96,46 @@ fn with_line(mut series: Vec<Series>, r: &Response, label: String) -> Vec<Series
 fn margin_texts(b: &Bode) -> [String; 4] {
     let db = |value: &str, hz: &str| trf!("plot.bode-gm", [("value", &value), ("hz", &hz)]);
     [
-        margin_text(b.gain_margin, 1, db),
-        margin_text(b.hunting_margin, 1, db),
-        margin_text(b.phase_margin, 1, |value, hz| {
+        margin_text(b.gain_margin, 1, tr("plot.bode-none"), db),
+        margin_text(b.hunting_margin, 1, tr("plot.bode-none"), db),
+        margin_text(b.phase_margin, 1, tr("plot.bode-pm-none"), |value, hz| {
             trf!("plot.bode-pm", [("value", &value), ("hz", &hz)])
         }),
-        margin_text(b.modulus_margin, 3, |value, hz| {
+        margin_text(b.modulus_margin, 3, tr("plot.bode-none"), |value, hz| {
             trf!("plot.bode-mm", [("value", &value), ("hz", &hz)])
         }),
     ]
+}
+
+/// The loop gain's magnitude range: 10 dB over 0 dB or the curve, whichever is higher. The
+/// margin is the gap between the curve's peak and the 0 dB line, which a fitted range put on
+/// the chart's top edge.
+fn headroom(r: &Response) -> (f64, f64) {
+    let lo = r.magnitude_db.iter().copied().fold(0.0_f64, f64::min);
+    let hi = r.magnitude_db.iter().copied().fold(0.0_f64, f64::max);
+    (lo.max(-80.0) - 5.0, hi + 10.0)
+}
+
+/// The one line for a reader: the margins (the hunting margin only where it is not the gain
+/// margin) and the α limit.
+fn summary(b: &Bode, [gm, hm, pm, mm]: [&str; 4], limit: &str) -> String {
+    if b.hunting_margin == b.gain_margin {
+        trf!(
+            "plot.bode-summary-one",
+            [("gm", &gm), ("pm", &pm), ("mm", &mm), ("limit", &limit)]
+        )
+    } else {
+        trf!(
+            "plot.bode-summary",
+            [
+                ("gm", &gm),
+                ("hm", &hm),
+                ("pm", &pm),
+                ("mm", &mm),
+                ("limit", &limit)
+            ]
+        )
+    }
 }
 
 /// The Bode plots of `b`, the responses of `l`; `alpha_limit` is the stability lab's.
@@ -142,26 +178,20 @@ pub fn bode_plot(l: &LinearLoop, b: &Bode, alpha_limit: Option<f64>) -> BodePlot
             tr("plot.bode-phase-axis"),
             phase,
         ),
-        loop_magnitude: chart(
-            trf!("plot.bode-loop-title", [("gm", &gm)]),
-            tr("plot.bode-gain-axis"),
-            with_line(loop_m, a, tr("plot.bode-unity")),
-        ),
+        loop_magnitude: Chart {
+            y_range: b.loop_gain.as_ref().map(headroom),
+            ..chart(
+                trf!("plot.bode-loop-title", [("gm", &gm)]),
+                tr("plot.bode-gain-axis"),
+                with_line(loop_m, a, tr("plot.bode-unity")),
+            )
+        },
         loop_phase: chart(
             trf!("plot.bode-loop-phase-title", [("pm", &pm)]),
             tr("plot.bode-phase-axis"),
             with_line(loop_p, a, tr("plot.bode-zero-phase")),
         ),
-        summary: trf!(
-            "plot.bode-summary",
-            [
-                ("gm", &gm),
-                ("hm", &hm),
-                ("pm", &pm),
-                ("mm", &mm),
-                ("limit", &limit)
-            ]
-        ),
+        summary: summary(b, [&gm, &hm, &pm, &mm], &limit),
     }
 }
 
