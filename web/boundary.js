@@ -88,7 +88,7 @@
  * @property {string | null} preset
  * @property {string | null} standard_input the Estimators panel's input its task names
  * @property {'plots' | 'stability' | 'bode' | 'estimators' | null} panel where on the Lab its task is done
- * @property {'pull-down' | 'let-go' | 'push-at-rest' | 'protocol' | 'arm-runs' | 'arm-tip-moved' | 'alpha-reached' | 'detectors-compared' | 'hunts-in-band'} goal what ends its task
+ * @property {'pull-down' | 'let-go' | 'push-at-rest' | 'protocol' | 'arm-runs' | 'arm-tip-moved' | 'alpha-reached' | 'detectors-compared' | 'hunts-in-band' | 'margin-read'} goal what ends its task
  * @property {string | null} baseline what its claim is shown against, in words ("α = 0, …")
  * @property {string | null} arm_preset the Arm screen's scenario it sets up
  * @property {string} title

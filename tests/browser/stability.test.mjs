@@ -112,6 +112,19 @@ test('the Bode plots follow α, and their margins meet the stability lab at its 
   await alphaTo(page, 0.95);
   await page.locator('#bode-title').scrollIntoViewIfNeeded();
   await page.screenshot({ path: path.join(ARTIFACTS, '33-bode-1280x720.png') });
+  // Ideal sensors leave no linear picture: no chart from the settings before stays drawn.
+  await page.evaluate(() => { const d = document.getElementById('ideal-sensors').closest('details'); if (d) d.open = true; });
+  await page.check('#ideal-sensors');
+  // (The lab redraws when it is on screen: the box is far above it.)
+  await page.locator('#bode-title').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.getElementById('bode-gm').textContent === '–');
+  const left = await page.evaluate(() => {
+    const el = /** @type {HTMLCanvasElement} */ (document.getElementById('bode-loop-plot'));
+    return el.getContext('2d').getImageData(0, 0, el.width, el.height).data.some((v, k) => k % 4 === 3 && v > 0);
+  });
+  assert.equal(left, false, 'the loop gain chart is cleared');
+  assert.equal((await panelData(page)).gainMargin, undefined);
+  await page.uncheck('#ideal-sensors');
   assert.deepEqual(errors, []);
   await context.close();
 });

@@ -85,12 +85,17 @@ function drawBode() {
   const dpr = sizeCanvas(a);
   sizeCanvas(g);
   /** @type {import('../boundary.js').BodeMargins | null} */
-  const m = decode(drawing.draw_bode(app.lab.settings_json(), a, g, dpr));
+  let m = null;
+  let why = '';
+  try { m = decode(drawing.draw_bode(app.lab.settings_json(), a, g, dpr)); } catch (e) { why = errorText(e); }
   const panel = $('stability-panel');
   if (!m) {
+    // Where the linear picture does not apply (or the loop is singular), no chart is left
+    // from the settings before: the readouts say '–' and the note why.
+    for (const c of [a, g]) c.getContext('2d')?.clearRect(0, 0, c.width, c.height);
     for (const id of ['bode-gm', 'bode-pm', 'bode-mm']) $(id).textContent = '–';
-    $('bode-summary').textContent = '';
-    delete panel.dataset.gainMargin;
+    $('bode-summary').textContent = why;
+    for (const k of ['gainMargin', 'phaseMargin', 'modulusMargin']) delete panel.dataset[k];
     return;
   }
   const off = m.modulus_margin === null;

@@ -32,7 +32,7 @@ use nalgebra::{Complex, DMatrix, DVector};
 
 use crate::stability::{LinearLoop, OpenLoop, StabilityError};
 
-/// The Bode plots' frequencies, 0.01 to 100 Hz: the plant's corner (F_b / 2πJ = 0.07 Hz)
+/// The Bode plots' frequencies, 0.01 to 100 Hz: the plant's corner (F_b / 2πJ = 0.35 Hz)
 /// to well past the 10 Hz filters.
 pub const BODE_RANGE_HZ: (f64, f64) = (0.01, 100.0);
 /// Points per decade of the Bode plots.
