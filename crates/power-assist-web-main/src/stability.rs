@@ -100,11 +100,36 @@ impl Lab {
         let Ok(l) = linear_of(&self.settings) else {
             return (false, tr("obs.use-eq16"));
         };
-        let read = |a: f64| frequency::bode(&l.at_alpha(a)).ok();
-        let (Some(now), Some(half)) = (read(l.alpha), read(0.5)) else {
+        let read = |a: f64| frequency::margins(&l.at_alpha(a)).ok();
+        let Some(now) = read(l.alpha) else {
             return (false, tr("obs.use-eq16"));
         };
-        let text = match (now.hunting_margin, now.modulus_margin, half.hunting_margin) {
+        let done = l.alpha >= alpha - 1e-9;
+        if !done {
+            // Not yet: the two numbers to watch, short (the whole sentence in the strip pushed
+            // a phone's Check below the screen), and what is missing.
+            let short = match (now.hunting_margin, now.modulus_margin) {
+                (Some(gm), Some(mm)) => trf!(
+                    "obs.margin-so-far",
+                    [
+                        ("alpha", &format!("{:.2}", l.alpha)),
+                        ("gm", &fixed(gm.value, 2)),
+                        ("mm", &fixed(mm.value, 3))
+                    ]
+                ),
+                _ => trf!("obs.margin-none", [("alpha", &format!("{:.2}", l.alpha))]),
+            };
+            return (
+                false,
+                trf!(
+                    "obs.raise-alpha",
+                    [("text", &short), ("alpha", &format!("{alpha:.2}"))],
+                ),
+            );
+        }
+        // Done: the whole sentence, beside α = 0.5 of the same settings.
+        let half = read(0.5).and_then(|m| m.hunting_margin);
+        let text = match (now.hunting_margin, now.modulus_margin, half) {
             (Some(gm), Some(mm), Some(gm_half)) => {
                 let peak = -20.0 * mm.value.max(1e-12).log10();
                 trf!(
@@ -128,29 +153,7 @@ impl Lab {
             }
             _ => trf!("obs.margin-none", [("alpha", &format!("{:.2}", l.alpha))]),
         };
-        let done = l.alpha >= alpha - 1e-9;
-        // Not yet: the two numbers to watch, short (the whole sentence in the strip pushed a
-        // phone's Check below the screen), and what is missing.
-        let text = if done {
-            text
-        } else {
-            let short = match (now.hunting_margin, now.modulus_margin) {
-                (Some(gm), Some(mm)) => trf!(
-                    "obs.margin-so-far",
-                    [
-                        ("alpha", &format!("{:.2}", l.alpha)),
-                        ("gm", &fixed(gm.value, 2)),
-                        ("mm", &fixed(mm.value, 3))
-                    ]
-                ),
-                _ => text,
-            };
-            trf!(
-                "obs.raise-alpha",
-                [("text", &short), ("alpha", &format!("{alpha:.2}"))],
-            )
-        };
-        (done, text)
+        (true, text)
     }
 
     /// The mismatch lesson: done once the loop rings (the report's rule on the linear step

@@ -4,7 +4,7 @@
 //! against the stability lab's α limit.
 
 use power_assist::closed_loop::LoopParams;
-use power_assist::frequency::{bode, Bode, Response};
+use power_assist::frequency::{bode, margins, Bode, Response};
 use power_assist::plant::WinchParams;
 use power_assist::sensors::SensorParams;
 use power_assist::stability::{alpha_limit, Complex, HandImpedance, LinearLoop};
@@ -191,6 +191,23 @@ fn the_bode_plots_agree_with_the_block_equations() {
             b.admittance.frequency_hz.len(),
             161,
             "{name}: 0.01-100 Hz, 40 a decade"
+        );
+        // The margins alone (the lesson's observation) are the Bode plots' own.
+        let m = margins(&blocks.l).unwrap();
+        assert_eq!(
+            (
+                m.gain_margin,
+                m.hunting_margin,
+                m.phase_margin,
+                m.modulus_margin
+            ),
+            (
+                b.gain_margin,
+                b.hunting_margin,
+                b.phase_margin,
+                b.modulus_margin
+            ),
+            "{name}"
         );
     }
 }

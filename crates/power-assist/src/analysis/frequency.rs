@@ -201,8 +201,7 @@ pub fn bode(l: &LinearLoop) -> Result<Bode, StabilityError> {
     let admittance = at(&a, &omega)?;
     let rig = at(&o.state_matrix, &omega)?;
     let gains = at(&o.state_matrix, &o.output)?;
-    let sweep = sweep(&o);
-    let (gain_margin, hunting_margin) = gain_margins(&o, &sweep);
+    let m = margins_of(&o);
     Ok(Bode {
         admittance: Response::of(&f, &admittance),
         rig: Response::of(&f, &rig),
@@ -211,11 +210,42 @@ pub fn bode(l: &LinearLoop) -> Result<Bode, StabilityError> {
             .iter()
             .all(|v| v.norm() > 0.0)
             .then(|| Response::of(&f, &gains)),
+        gain_margin: m.gain_margin,
+        hunting_margin: m.hunting_margin,
+        phase_margin: m.phase_margin,
+        modulus_margin: m.modulus_margin,
+    })
+}
+
+/// The loop gain's four margins, as [`Bode`] has them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Margins {
+    /// [`Bode::gain_margin`].
+    pub gain_margin: Option<Margin>,
+    /// [`Bode::hunting_margin`].
+    pub hunting_margin: Option<Margin>,
+    /// [`Bode::phase_margin`].
+    pub phase_margin: Option<Margin>,
+    /// [`Bode::modulus_margin`].
+    pub modulus_margin: Option<Margin>,
+}
+
+/// The margins of `l` alone, without the plotted responses: for a reader of the numbers (the
+/// loop-gain lesson's observation, asked every 30 frames). Refuses bad parameters by name.
+pub fn margins(l: &LinearLoop) -> Result<Margins, StabilityError> {
+    l.validate()?;
+    Ok(margins_of(&l.open_loop()))
+}
+
+fn margins_of(o: &OpenLoop) -> Margins {
+    let sweep = sweep(o);
+    let (gain_margin, hunting_margin) = gain_margins(o, &sweep);
+    Margins {
         gain_margin,
         hunting_margin,
-        phase_margin: phase_margin(&o, &sweep),
-        modulus_margin: modulus_margin(&o, &sweep),
-    })
+        phase_margin: phase_margin(o, &sweep),
+        modulus_margin: modulus_margin(o, &sweep),
+    }
 }
 
 /// The admittance eq. (16) aims at with perfect sensors (the hand's impedance, if any, added),
