@@ -56,4 +56,4 @@ pub mod winch;
 pub use analysis::{estimators, frequency, identification, stability};
 pub use arm::closed_loop as arm_loop;
 pub use blocks::{assist, detector, sensors};
-pub use winch::{calibration, closed_loop, plant, theory};
+pub use winch::{calibration, closed_loop, plant, probe, theory};

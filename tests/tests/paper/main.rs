@@ -18,6 +18,7 @@ mod gravity_only;
 mod home_potential;
 mod ideal_sensors;
 mod manual_handling;
+mod probes;
 mod properties;
 mod stability_lab;
 

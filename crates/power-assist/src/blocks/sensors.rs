@@ -114,6 +114,21 @@ impl Default for SensorParams {
 }
 
 impl SensorParams {
+    /// The low-pass's delay at low frequency, the sum of its sections' d / ω_c (a section
+    /// ω_c² / (s² + d ω_c s + ω_c²) delays a slow signal by d / ω_c): 22.5 ms for Sec. 4.1's
+    /// 10 Hz 2nd-order Butterworth, 41.6 ms for the 4th-order one; 0 with ideal sensors.
+    pub fn filter_delay_s(&self) -> f64 {
+        if self.ideal {
+            return 0.0;
+        }
+        let d: f64 = if self.filter_order == 4 {
+            BUTTERWORTH4_DAMPING.iter().sum()
+        } else {
+            std::f64::consts::SQRT_2
+        };
+        d / (std::f64::consts::TAU * self.cutoff_hz)
+    }
+
     /// Ideal sensors, everything else as `Default`.
     pub fn ideal() -> Self {
         Self {

@@ -399,3 +399,79 @@ pub fn untouched(samples: &[Sample], drum_radius_m: f64, from_s: f64, to_s: f64)
             / n,
     }
 }
+
+/// How the detected manual torque followed the true one over a record (the lesson "Follow
+/// your hand through the detector").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Follow {
+    /// The delay that brings the detected force closest to the true one (RMS), s.
+    pub lag_s: f64,
+    /// The RMS of detected minus true force at the cord, as they are, N.
+    pub rms_n: f64,
+    /// The same with the detected force moved back by `lag_s`, N.
+    pub rms_at_lag_n: f64,
+    /// The RMS of the true force's changes about its mean: how much the hand varied it, N.
+    pub swing_n: f64,
+    /// The largest share of the detector's model, |Ĵ θ̈ + F̂_b θ̇ + F̂_c + ĝ|, N at the cord.
+    pub model_peak_n: f64,
+    /// The largest measured motor torque |T̂_m|, N at the cord.
+    pub motor_peak_n: f64,
+    /// Seconds of the record compared (samples moving, outside the rest band).
+    pub seconds: f64,
+}
+
+/// The longest delay [`follow`] looks for, s (four times the 10 Hz filter's 22.5 ms).
+pub const FOLLOW_MAX_LAG_S: f64 = 0.1;
+
+/// Every this many control periods one pair is compared: 1 ms steps of the delay at 3.84 kHz.
+const FOLLOW_STRIDE: usize = 4;
+
+/// The [`Follow`] of a record with the hats `h`: over its samples where the weight moves (a
+/// sample at rest reads the static band, not a lag), the delay in steps of
+/// [`FOLLOW_STRIDE`] periods up to [`FOLLOW_MAX_LAG_S`] that makes detected(t) closest to
+/// true(t − delay); `None` with under 0.2 s of motion.
+pub fn follow(
+    samples: &[Sample],
+    h: &crate::detector::Identified,
+    drum_radius_m: f64,
+    period_s: f64,
+) -> Option<Follow> {
+    let r = drum_radius_m;
+    let max_k = (FOLLOW_MAX_LAG_S / period_s).round() as usize;
+    let pairs = |k: usize| {
+        samples
+            .iter()
+            .enumerate()
+            .skip(max_k)
+            .step_by(FOLLOW_STRIDE)
+            .filter(|(_, s)| !s.at_rest)
+            .map(move |(i, s)| {
+                (
+                    s.detected_manual_torque_nm / r,
+                    samples[i - k].manual_torque_nm / r,
+                )
+            })
+    };
+    let n = pairs(0).count();
+    if (n * FOLLOW_STRIDE) as f64 * period_s < 0.2 {
+        return None;
+    }
+    let rms = |k: usize| (pairs(k).map(|(d, t)| (d - t).powi(2)).sum::<f64>() / n as f64).sqrt();
+    let best = (0..=max_k)
+        .step_by(FOLLOW_STRIDE)
+        .map(|k| (k, rms(k)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))?;
+    let mean = pairs(0).map(|(_, t)| t).sum::<f64>() / n as f64;
+    let swing = (pairs(0).map(|(_, t)| (t - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
+    let moving = || samples.iter().filter(|s| !s.at_rest);
+    let peak = |f: &dyn Fn(&Sample) -> f64| moving().map(|s| f(s).abs()).fold(0.0, f64::max) / r;
+    Some(Follow {
+        lag_s: best.0 as f64 * period_s,
+        rms_n: rms(0),
+        rms_at_lag_n: best.1,
+        swing_n: swing,
+        model_peak_n: peak(&|s| crate::probe::model_share(&s.measurement(), h)),
+        motor_peak_n: peak(&|s| s.measured_motor_torque_nm),
+        seconds: (n * FOLLOW_STRIDE) as f64 * period_s,
+    })
+}

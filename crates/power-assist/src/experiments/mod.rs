@@ -15,10 +15,10 @@ pub use handling::{
 };
 pub use metrics::{
     decay_time_constant, final_velocity, first_order_initial_rate, first_time_at_or_above,
-    first_time_at_or_below, hand_pull, metrics, oscillation_amplitude, oscillation_amplitude_of,
-    oscillation_frequency, oscillation_frequency_of, overshoot, peak_velocity, ramp_rate,
-    rest_push, slope, undershoot, untouched, velocity_change, HandPull, Metric, RestPush, Role,
-    Untouched, VelocityRecord,
+    first_time_at_or_below, follow, hand_pull, metrics, oscillation_amplitude,
+    oscillation_amplitude_of, oscillation_frequency, oscillation_frequency_of, overshoot,
+    peak_velocity, ramp_rate, rest_push, slope, undershoot, untouched, velocity_change, Follow,
+    HandPull, Metric, RestPush, Role, Untouched, VelocityRecord, FOLLOW_MAX_LAG_S,
 };
 pub use presets::{
     fig7, fig8, fig8_beta1, fig9, gravity_only, preset, presets, Figure, Preset, Readout, PRESETS,

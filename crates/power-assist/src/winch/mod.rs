@@ -5,4 +5,5 @@ pub mod calibration;
 pub mod closed_loop;
 pub mod period;
 pub mod plant;
+pub mod probe;
 pub mod theory;
