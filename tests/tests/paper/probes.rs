@@ -120,6 +120,10 @@ fn every_probe_is_its_samples_number_and_the_detector_and_law_add_up() {
             s.t_s
         );
     }
+}
+
+#[test]
+fn probes_have_unique_names_and_an_unknown_one_is_refused_by_name() {
     let names: Vec<&str> = PROBES.iter().map(|p| p.name()).collect();
     let mut unique = names.clone();
     unique.sort_unstable();
