@@ -81,14 +81,31 @@
  */
 
 /**
+ * A wire of the block diagram (`Lab.diagram_json`'s `probes`).
+ * @typedef {object} DiagramProbe
+ * @property {string} name its `data-probe`
+ * @property {string} unit the unit `Lab.probe_values` gives it in
+ * @property {boolean} applies the law in force has this wire
+ */
+
+/**
+ * The block diagram for the law in force (`Lab.diagram_json`).
+ * @typedef {object} Diagram
+ * @property {'off' | 'gain-current' | 'gain-voltage' | 'variable'} law
+ * @property {DiagramProbe[]} probes in the order of `Lab.probe_values`
+ * @property {Record<string, string>} params each block's parameters, as text
+ * @property {string[]} shown the scope's probes
+ */
+
+/**
  * A guided lesson (`Lab.lessons_json`).
  * @typedef {object} Lesson
  * @property {string} id
  * @property {'winch' | 'arm'} screen
  * @property {string | null} preset
  * @property {string | null} standard_input the Estimators panel's input its task names
- * @property {'plots' | 'stability' | 'bode' | 'estimators' | null} panel where on the Lab its task is done
- * @property {'pull-down' | 'let-go' | 'push-at-rest' | 'protocol' | 'arm-runs' | 'arm-tip-moved' | 'alpha-reached' | 'detectors-compared' | 'hunts-in-band' | 'margin-read'} goal what ends its task
+ * @property {'plots' | 'stability' | 'bode' | 'diagram' | 'estimators' | null} panel where on the Lab its task is done
+ * @property {'pull-down' | 'let-go' | 'push-at-rest' | 'protocol' | 'arm-runs' | 'arm-tip-moved' | 'alpha-reached' | 'detectors-compared' | 'hunts-in-band' | 'margin-read' | 'probes-followed'} goal what ends its task
  * @property {string | null} baseline what its claim is shown against, in words ("α = 0, …")
  * @property {string | null} arm_preset the Arm screen's scenario it sets up
  * @property {string} title

@@ -102,7 +102,7 @@ function openLesson(l) {
 }
 
 /** Where a lesson's task is done, brought into view. @type {Record<string, string>} */
-const PANEL_TARGET = { stability: 'stability-panel', bode: 'stability-panel', estimators: 'estimators-panel', plots: 'velocity-plot' };
+const PANEL_TARGET = { stability: 'stability-panel', bode: 'stability-panel', diagram: 'block-diagram', estimators: 'estimators-panel', plots: 'velocity-plot' };
 
 /** @param {Lesson} l */
 function startLesson(l) {

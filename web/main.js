@@ -9,6 +9,7 @@ import { loadLessons, openLessonById, resumeLesson, updateLesson, wireLessons } 
 import { applyTextScale, loadModel } from './loader.js';
 import { wireOffline } from './offline.js';
 import { wireEstimators, wireArmObserver } from './panels/estimators.js';
+import { wireDiagram } from './panels/diagram.js';
 import { wireStability } from './panels/stability.js';
 import { advanceShown, renderShown, showScene, wireScenes } from './scenes.js';
 import { wireArm } from './screens/arm.js';
@@ -83,6 +84,7 @@ try {
   const winchHand = wireWinch();
   const armHand = wireArm();
   wireStability();
+  wireDiagram();
   wireEstimators();
   wireArmObserver();
   wireLessons();

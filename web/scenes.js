@@ -6,6 +6,7 @@ import { decode } from './boundary.js';
 import { restartClock } from './clock.js';
 import { $ } from './lib/dom.js';
 import { inLesson } from './lessons.js';
+import { renderDiagram } from './panels/diagram.js';
 import { renderArmEstimators, renderEstimators } from './panels/estimators.js';
 import { ensureArm, renderArm } from './screens/arm.js';
 import { renderWinch, updateReport } from './screens/winch.js';
@@ -59,6 +60,7 @@ export function renderShown(draw) {
   // saved like any other change (the menu, the address and the saved copy kept the preset).
   if (app.lab.settings_revision() !== app.shownRevision) showSettings();
   renderWinch(draw);
+  renderDiagram(draw);
   renderEstimators(draw);
 }
 

@@ -15,6 +15,7 @@ export const KEYS = {
   name: 'power-assist-lab.name',
   present: 'power-assist-lab.present',
   language: 'power-assist-lab.language',
+  probes: 'power-assist-lab.probes',
 };
 
 // prefers-reduced-motion: nothing moves until the student presses Play (or drags).
@@ -83,7 +84,7 @@ const unstored = new Map();
 /** What each key holds, in the student's words (null: nothing worth a message). */
 const HOLDS = () => ({
   [KEYS.settings]: t('state.holds-settings'), [KEYS.beforeLink]: t('state.holds-kept-aside'), [KEYS.lessons]: t('state.holds-lessons'),
-  [KEYS.openLesson]: t('state.holds-open-lesson'), [KEYS.visited]: null, [KEYS.name]: t('state.holds-name'),
+  [KEYS.openLesson]: t('state.holds-open-lesson'), [KEYS.visited]: null, [KEYS.name]: t('state.holds-name'), [KEYS.probes]: t('state.holds-probes'),
 });
 /** @type {Set<string>} */
 const told = new Set();

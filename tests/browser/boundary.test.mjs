@@ -70,6 +70,15 @@ test('every JSON shape the page reads is declared once, as the Rust writes it', 
   lab.load_preset('fig7a');
   for (let k = 0; k < 60; k += 1) lab.advance(1 / 60);
   check(JSON.parse(lab.readouts()), 'Readouts');
+  lab.set_probes('hand detected');
+  check(JSON.parse(lab.diagram_json()), 'Diagram');
+  assert.equal(lab.probe_values().length, JSON.parse(lab.diagram_json()).probes.length, 'a value for every probe');
+  for (const law of ['gain-current', 'gain-voltage']) {
+    lab.apply_settings(JSON.stringify({ ...JSON.parse(lab.settings_json()), preset: 'custom', law }));
+    check(JSON.parse(lab.diagram_json()), 'Diagram', `diagram under ${law}`);
+  }
+  lab.load_preset('fig7a');
+  for (let k = 0; k < 60; k += 1) lab.advance(1 / 60);
   check(JSON.parse(lab.preset_report()), 'Report');
   const settings = lab.settings_json();
   for (const alpha of [0, 0.95, 1.2]) {

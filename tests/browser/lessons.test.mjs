@@ -158,6 +158,34 @@ async function doTask(page, l, touch) {
       await page.focus('#stab-alpha');
       for (let i = 0; i < 45; i += 1) await page.keyboard.press('ArrowRight');
     }
+  } else if (l.goal === 'probes-followed') {
+    // The three wires at the detector's Σ: a finger's tap on each, or Enter on each focused.
+    for (const name of ['measured-torque', 'model', 'detected']) {
+      const wire = page.locator(`#block-diagram [data-probe="${name}"] .wire-label`);
+      await wire.scrollIntoViewIfNeeded();
+      if (touch) await wire.tap();
+      else {
+        await page.focus(`#block-diagram [data-probe="${name}"]`);
+        await page.keyboard.press('Enter');
+      }
+    }
+    assert.equal(await page.getAttribute('#probe-plot', 'data-probes'), 'measured-torque model detected', `${l.id}: the scope shows the three`);
+    // Then the weight dragged down and up, about 1.5 s each way.
+    await page.locator('#scene').scrollIntoViewIfNeeded();
+    const scene = page.locator('#scene');
+    const box = await scene.boundingBox();
+    const x = box.x + Number(await scene.getAttribute('data-weight-x'));
+    const y = box.y + Number(await scene.getAttribute('data-weight-y'));
+    const pxPerM = await page.evaluate(() => JSON.parse(window.__lab.readouts()).px_per_m);
+    if (touch) await touchDrag(page, x, y, 0, 0.25 * pxPerM);
+    else {
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(x, y + 0.004 * pxPerM * i); await page.waitForTimeout(25); }
+      for (let i = 1; i <= 60; i += 1) { await page.mouse.move(x, y + 0.004 * pxPerM * (60 - i)); await page.waitForTimeout(25); }
+      await page.waitForTimeout(300);
+      await page.mouse.up();
+    }
   } else if (l.goal === 'hunts-in-band') {
     if (touch) await tapSlider(page, '#rolloff', 15);
     else {
@@ -219,7 +247,7 @@ async function checkObservation(page, l, lang) {
  * the push buttons; on a phone also the small force plot).
  */
 async function inViewAfterStart(page, l, screen, size, touch) {
-  const target = { stability: '#stability-panel h2', bode: '#bode-loop-plot', estimators: '#arena-run', plots: '#velocity-plot' };
+  const target = { stability: '#stability-panel h2', bode: '#bode-loop-plot', diagram: '#block-diagram', estimators: '#arena-run', plots: '#velocity-plot' };
   await page.waitForTimeout(150);
   const shown = await page.evaluate(() => document.body.dataset.screen);
   const where = `${l.id} from ${screen} at ${size}`;

@@ -87,7 +87,11 @@ function drawBode() {
   /** @type {import('../boundary.js').BodeMargins | null} */
   let m = null;
   let why = '';
-  try { m = decode(drawing.draw_bode(app.lab.settings_json(), a, g, dpr)); } catch (e) { why = errorText(e); }
+  const settings = app.lab.settings_json();
+  try { m = decode(drawing.draw_bode(settings, a, g, dpr)); } catch (e) { why = errorText(e); }
+  // The loop-gain lesson's observation is read here, with the plots it is about: the
+  // frequency response is this module's, not the first load's.
+  try { app.lab.note_margins(app.lab.settings_revision(), drawing.margin_observation(settings)); } catch (e) { why ||= errorText(e); }
   const panel = $('stability-panel');
   if (!m) {
     // Where the linear picture does not apply (or the loop is singular), no chart is left

@@ -255,6 +255,24 @@ pub fn draw<DB: DrawingBackend>(
     area.present()
 }
 
+/// Draws `charts` one under another on `area`, each in an equal strip (a scope's channels of
+/// different units); nothing but white for none.
+pub fn draw_stack<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    charts: &[Chart],
+    font_px: u32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    area.fill(&WHITE)?;
+    for (cell, chart) in area
+        .split_evenly((charts.len().max(1), 1))
+        .iter()
+        .zip(charts)
+    {
+        draw_with(cell, chart, font_px, false)?;
+    }
+    area.present()
+}
+
 /// [`draw`] for a chart whose x values are log₁₀ of the quantity (a frequency axis): the ticks
 /// read the quantity itself (0.01, 0.1, 1, …).
 pub fn draw_log_x<DB: DrawingBackend>(

@@ -65,6 +65,14 @@ pub enum Goal {
         /// The α.
         alpha: f64,
     },
+    /// These probes have been on the block diagram's scope while the hand moved the weight
+    /// for this long.
+    ProbesFollowed {
+        /// The probes' names ([`power_assist::probe::Probe::name`]).
+        probes: &'static [&'static str],
+        /// Seconds of motion with them all on.
+        seconds: f64,
+    },
     /// The linear loop rings at a frequency within this band.
     HuntsInBand {
         /// Lowest frequency, Hz.
@@ -130,6 +138,9 @@ pub enum Measure {
     /// The detected force in the last second with nobody's hand on the weight (a
     /// [`Goal::LetGo`] lesson, the student's hand replayed).
     Untouched,
+    /// The delay by which the detected force follows the hand's (a [`Goal::ProbesFollowed`]
+    /// lesson, the student's hand replayed).
+    DetectionLag,
 }
 
 /// A [`Goal::LetGo`] task needs the hand on the weight this long (s) before it lets go: a
@@ -215,6 +226,12 @@ fn arena_start(s: &mut Settings) {
     s.beta = 0.5;
 }
 
+/// The detector's lesson: Coulomb and gravity compensated (the defaults), the filters at
+/// 40 Hz for its baseline.
+fn quick_filters(s: &mut Settings) {
+    s.cutoff_hz = 40.0;
+}
+
 fn locus_start(s: &mut Settings) {
     s.alpha = 0.5;
     s.aux_weight = true;
@@ -226,13 +243,30 @@ fn paper_hunting(s: &mut Settings) {
 }
 
 /// The lessons, in teaching order.
-pub static LESSONS: [Lesson; 14] = [
+pub static LESSONS: [Lesson; 15] = [
     Lesson {
         id: "feel-the-hand",
         answer: 2,
         setup: Setup::Custom(free),
         goal: Goal::PullDown { metres: 0.2 },
         baseline: None,
+    },
+    Lesson {
+        id: "follow-the-detector",
+        answer: 1,
+        setup: Setup::Custom(free),
+        // The numbers (the model, tests/tests/paper/probes.rs: a smooth 25 cm drag and back):
+        // the detected force trails the true one by 21.8 ms (the 10 Hz Butterworth's 22.5 ms);
+        // the model's share and the measured motor torque each reach about 11-12 N at the
+        // cord (they carry the weight), the hand's force is their difference, about 1 N.
+        goal: Goal::ProbesFollowed {
+            probes: &["measured-torque", "model", "detected"],
+            seconds: 1.5,
+        },
+        baseline: Some(Baseline {
+            setup: BaselineSetup::Winch(quick_filters),
+            measure: Measure::DetectionLag,
+        }),
     },
     Lesson {
         id: "blind-spot",
@@ -433,6 +467,7 @@ impl Lesson {
             Goal::MarginRead { .. } => "margin-read",
             Goal::DetectorsCompared { .. } => "detectors-compared",
             Goal::HuntsInBand { .. } => "hunts-in-band",
+            Goal::ProbesFollowed { .. } => "probes-followed",
         }
     }
 
@@ -467,6 +502,7 @@ impl Lesson {
             (Setup::ArmPreset(_), _) => None,
             (_, Goal::AlphaReached { .. } | Goal::HuntsInBand { .. }) => Some("stability"),
             (_, Goal::MarginRead { .. }) => Some("bode"),
+            (_, Goal::ProbesFollowed { .. }) => Some("diagram"),
             (_, Goal::DetectorsCompared { .. }) => Some("estimators"),
             (Setup::Preset(_), _) => Some("plots"),
             _ => None,
@@ -532,6 +568,7 @@ mod tests {
         assert_eq!(panel("root-locus"), Some("stability"));
         assert_eq!(panel("mismatch-hunting"), Some("stability"));
         assert_eq!(panel("loop-gain"), Some("bode"));
+        assert_eq!(panel("follow-the-detector"), Some("diagram"));
         assert_eq!(panel("which-detector"), Some("estimators"));
         assert_eq!(panel("gravity-coulomb"), Some("plots"));
         assert_eq!(panel("feel-the-hand"), None);
@@ -554,6 +591,15 @@ mod tests {
             }
             if let Setup::ArmPreset(p) = l.setup {
                 assert!(crate::settings::arm_preset(p).is_some(), "{}: {p}", l.id);
+            }
+            if let Goal::ProbesFollowed { probes, .. } = l.goal {
+                for p in probes {
+                    assert!(
+                        power_assist::probe::Probe::parse(p).is_ok(),
+                        "{}: {p}",
+                        l.id
+                    );
+                }
             }
         }
     }

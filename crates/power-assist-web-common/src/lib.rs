@@ -139,6 +139,23 @@ pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result
     .map_err(js)
 }
 
+/// Draws `charts` one under another on `canvas` (see [`power_assist_plot::draw_stack`]).
+pub fn draw_chart_stack(
+    canvas: &HtmlCanvasElement,
+    charts: &[Chart],
+    dpr: f64,
+) -> Result<(), JsError> {
+    css_size(canvas, dpr, "plot canvas")?;
+    let backend = measured::MeasuredCanvas::new(canvas.clone())
+        .ok_or_else(|| js("plot canvas is not usable"))?;
+    power_assist_plot::draw_stack(
+        &backend.into_drawing_area(),
+        charts,
+        chart_font_px(14.0, dpr),
+    )
+    .map_err(js)
+}
+
 #[wasm_bindgen]
 extern "C" {
     /// The page's `globalThis.powerAssistPanic(message)` (web/main.js), which shows the

@@ -61,7 +61,11 @@ impl Lab {
 
     /// The student's hand, replayed slice by slice through the baseline: the replay's
     /// parameters and record.
-    fn replayed(&self, l: &Lesson, b: &Baseline) -> Result<(LoopParams, Vec<Sample>), String> {
+    pub(crate) fn replayed(
+        &self,
+        l: &Lesson,
+        b: &Baseline,
+    ) -> Result<(LoopParams, Vec<Sample>), String> {
         let p = Self::baseline_settings(l, b)?.loop_params();
         let mut lp = ClosedLoop::new(p).map_err(|e| e.to_string())?;
         let mut rec = Vec::new();
@@ -150,6 +154,9 @@ impl Lab {
                     }),
                 })
             }
+            (_, lessons::Goal::ProbesFollowed { probes, .. }) => {
+                self.compared_follow(l, &b, probes)
+            }
             _ => None,
         }
     }
@@ -197,7 +204,7 @@ fn measured(m: Measure, sc: &ex::Scenario, rec: &[Sample]) -> Option<(f64, &'sta
             Some((top, "rad/s"))
         }
         // A hand's lesson, not a protocol's.
-        Measure::Untouched => None,
+        Measure::Untouched | Measure::DetectionLag => None,
     }
 }
 

@@ -73,6 +73,8 @@ impl Lab {
     pub(crate) fn keep_panel_state_of(&mut self, old: &mut Lab) {
         self.tap = old.tap.take();
         self.detectors_seen = old.detectors_seen.take();
+        // The scope keeps its probes; they are on from the new run's start.
+        self.probes = old.probes.iter().map(|(p, _)| (*p, 0.0)).collect();
         // A new run with new settings: the page must see them as a change.
         self.revision = old.revision.wrapping_add(1);
     }

@@ -5,8 +5,10 @@
 
 mod baseline;
 mod cues;
+mod diagram;
 mod equations;
 mod feed;
+mod follow;
 #[cfg(feature = "test-hooks")]
 mod hooks;
 mod lesson_run;
@@ -125,6 +127,11 @@ pub struct Lab {
     /// The hand's input of every free-play slice since the lesson started, for its baseline's
     /// replay ([`baseline`]).
     hand_log: Vec<(Hand, f64)>,
+    /// The block diagram's scope: its probes, each with the sample time it came on.
+    probes: Vec<(power_assist::probe::Probe, f64)>,
+    /// The loop-gain lesson's observation from the on-demand module, with the settings
+    /// revision it was read at.
+    margins_seen: Option<(u32, String)>,
 }
 
 fn scenario_for(id: &str) -> Option<Scenario> {
@@ -245,6 +252,8 @@ impl Lab {
             detectors_seen: None,
             revision: 0,
             hand_log: Vec::new(),
+            probes: Vec::new(),
+            margins_seen: None,
         };
         lab.clear_records();
         lab.run = lab.protocol_of(lab.scenario.as_ref());

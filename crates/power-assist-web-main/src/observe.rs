@@ -37,6 +37,9 @@ impl Lab {
             lessons::Goal::AlphaReached { alpha } => self.observe_locus(alpha),
             lessons::Goal::MarginRead { alpha } => self.observe_margin(alpha),
             lessons::Goal::HuntsInBand { lo_hz, hi_hz } => self.observe_band(lo_hz, hi_hz),
+            lessons::Goal::ProbesFollowed { probes, seconds } => {
+                self.observe_follow(probes, seconds)
+            }
             lessons::Goal::DetectorsCompared { .. } => self.observe_detectors(),
             lessons::Goal::Protocol => self.observe_protocol(),
         }

@@ -4,7 +4,6 @@
 //! read the loop through [`power_assist_web_common::linear`].
 
 use power_assist::experiments::Protocol;
-use power_assist::frequency;
 use power_assist::stability::{alpha_limit, ringing_alpha_on, MAP_SCAN};
 use power_assist_i18n::{tr, trf};
 use power_assist_web_common::lessons::fixed;
@@ -42,6 +41,18 @@ impl Lab {
             "states": l.state_names().len(),
         })
         .to_string())
+    }
+
+    /// Records, for the loop-gain lesson, what the on-demand module read of the margins of the
+    /// settings of `revision` (a [`Lab::settings_revision`]; a sentence of at most 600
+    /// characters). Refused otherwise.
+    pub fn note_margins(&mut self, revision: u32, observation: &JsValue) -> Result<(), JsError> {
+        let observation = power_assist_web_common::text_arg(observation, "observation")?;
+        if observation.is_empty() || observation.chars().count() > 600 {
+            return Err(js("observation must be 1 to 600 characters"));
+        }
+        self.margins_seen = Some((revision, observation));
+        Ok(())
     }
 
     /// The Ĵ error of an inertia identified with the 0.1 kg auxiliary weight hung, applied to
@@ -93,67 +104,20 @@ impl Lab {
         (done, text)
     }
 
-    /// The loop-gain lesson: done once α has reached `alpha` under eq. (16); what the Bode
-    /// plots read now beside α = 0.5 of the same settings (the margin to hunting, how close L
-    /// comes to +1, and what the hand feels there over the motor-off rig).
+    /// The loop-gain lesson: done once α has reached `alpha` under eq. (16) and the on-demand
+    /// module has read the margins of these very settings (its `margin_observation`, which
+    /// the page notes with [`Lab::note_margins`]: the frequency response is the on-demand
+    /// module's, 8 KB the first load does not carry).
     pub(crate) fn observe_margin(&self, alpha: f64) -> (bool, String) {
         let Ok(l) = linear_of(&self.settings) else {
             return (false, tr("obs.use-eq16"));
         };
-        let read = |a: f64| frequency::margins(&l.at_alpha(a)).ok();
-        let Some(now) = read(l.alpha) else {
-            return (false, tr("obs.use-eq16"));
-        };
-        let done = l.alpha >= alpha - 1e-9;
-        if !done {
-            // Not yet: the two numbers to watch, short (the whole sentence in the strip pushed
-            // a phone's Check below the screen), and what is missing.
-            let short = match (now.hunting_margin, now.modulus_margin) {
-                (Some(gm), Some(mm)) => trf!(
-                    "obs.margin-so-far",
-                    [
-                        ("alpha", &format!("{:.2}", l.alpha)),
-                        ("gm", &fixed(gm.value, 2)),
-                        ("mm", &fixed(mm.value, 3))
-                    ]
-                ),
-                _ => trf!("obs.margin-none", [("alpha", &format!("{:.2}", l.alpha))]),
-            };
-            return (
-                false,
-                trf!(
-                    "obs.raise-alpha",
-                    [("text", &short), ("alpha", &format!("{alpha:.2}"))],
-                ),
-            );
-        }
-        // Done: the whole sentence, beside α = 0.5 of the same settings.
-        let half = read(0.5).and_then(|m| m.hunting_margin);
-        let text = match (now.hunting_margin, now.modulus_margin, half) {
-            (Some(gm), Some(mm), Some(gm_half)) => {
-                let peak = -20.0 * mm.value.max(1e-12).log10();
-                trf!(
-                    "obs.margin-read",
-                    [
-                        ("alpha", &format!("{:.2}", l.alpha)),
-                        ("gm", &fixed(gm.value, 2)),
-                        ("hz", &format!("{:.2}", gm.frequency_hz)),
-                        ("mm", &fixed(mm.value, 3)),
-                        ("peak", &format!("{peak:.0}")),
-                        ("gm_half", &fixed(gm_half.value, 1)),
-                        (
-                            "pm",
-                            &now.phase_margin.map_or_else(
-                                || tr("obs.margin-no-pm"),
-                                |m| trf!("obs.margin-pm", [("deg", &fixed(m.value, 1))]),
-                            )
-                        ),
-                    ]
-                )
+        match &self.margins_seen {
+            Some((revision, text)) if *revision == self.revision => {
+                (l.alpha >= alpha - 1e-9, text.clone())
             }
-            _ => trf!("obs.margin-none", [("alpha", &format!("{:.2}", l.alpha))]),
-        };
-        (true, text)
+            _ => (false, tr("obs.margin-wait")),
+        }
     }
 
     /// The mismatch lesson: done once the loop rings (the report's rule on the linear step
