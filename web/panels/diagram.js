@@ -55,7 +55,12 @@ function refresh() {
     if (node) svgText(node, text);
   }
   const shown = d.shown;
-  $('probe-plot').dataset.probes = shown.join(' ');
+  const plot = $('probe-plot');
+  plot.dataset.probes = shown.join(' ');
+  // A chart for each quantity on the scope, each tall enough to read (a phone's legend takes
+  // lines of its own).
+  const charts = new Set(shown.map((n) => d.probes.find((p) => p.name === n)?.unit)).size;
+  plot.style.height = `${Math.max(1, charts) * (window.innerWidth < 720 ? 240 : 180)}px`;
   for (const g of svg().querySelectorAll('[data-probe]')) {
     const k = shown.indexOf(/** @type {string} */ (/** @type {SVGElement} */ (g).dataset.probe));
     g.setAttribute('aria-pressed', String(k >= 0));

@@ -129,9 +129,9 @@ impl Lab {
             (
                 "plant",
                 format!(
-                    "J {:.4} kg·m², F_b {:.4} N·m·s",
-                    w.inertia_kg_m2(),
-                    w.viscous_nm_s_per_rad
+                    "J {} g·m², F_b {} mN·m·s",
+                    power_assist_web_common::lessons::significant(1e3 * w.inertia_kg_m2()),
+                    power_assist_web_common::lessons::significant(1e3 * w.viscous_nm_s_per_rad)
                 ),
             ),
             (
