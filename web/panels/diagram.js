@@ -66,6 +66,7 @@ function refresh() {
     g.setAttribute('aria-pressed', String(k >= 0));
     if (k >= 0) g.setAttribute('data-trace', String(k)); else g.removeAttribute('data-trace');
   }
+  nameButtons();
   $('probe-status').textContent = shown.length === 0 ? t('diagram.none-shown')
     : t('diagram.shown', { probes: shown.map((n) => t(`probe.${n}`)).join(t('diagram.joiner')), left: MAX_PROBES - shown.length });
 }
@@ -93,6 +94,17 @@ function toggle(name) {
   setProbes([...shown, name]);
 }
 
+/**
+ * Each button's name: what it is, then what it shows (its symbol and value), so that the name
+ * holds the visible text (a screen reader's user and a voice user say the same thing).
+ */
+function nameButtons() {
+  for (const g of svg().querySelectorAll('[data-i18n-aria-label]')) {
+    const seen = (g.textContent ?? '').replace(/✎/g, '').replace(/\s+/g, ' ').trim();
+    g.setAttribute('aria-label', `${t(/** @type {string} */ (g.getAttribute('data-i18n-aria-label')))}: ${seen}`);
+  }
+}
+
 /** The live values: each probe's on its wire, each block's output in the block. */
 function showValues() {
   if (!diagram) return;
@@ -101,6 +113,7 @@ function showValues() {
     const text = `${fmt(values[i], 3)} ${p.unit}`;
     for (const node of svg().querySelectorAll(`[data-value-of="${p.name}"]`)) node.textContent = node.classList.contains('probe-value') ? fmt(values[i], 3) : text;
   });
+  nameButtons();
 }
 
 /** The block's editor, in place over it: the Lab's own controls for its parameters. @param {SVGGElement} block */
