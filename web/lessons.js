@@ -151,8 +151,12 @@ function showStarted(l, prediction) {
     wordsOf([l.question, l.task].join(' ')));
   $('lesson-dock-host').replaceChildren(dock);
   if (l.panel === 'estimators') reveal(/** @type {Element} */ ($('arena-run').closest('fieldset'))); // its task: run the input
-  else if (l.panel) reveal($(PANEL_TARGET[l.panel]));
-  else if (l.screen === 'arm') reveal($('arm-scene'));
+  else if (l.panel) {
+    reveal($(PANEL_TARGET[l.panel]));
+    // The detector's Σ is at the diagram's right end, which a phone shows by scrolling sideways.
+    const wide = $('block-diagram').parentElement;
+    if (l.panel === 'diagram' && wide) wide.scrollLeft = wide.scrollWidth - wide.clientWidth;
+  } else if (l.screen === 'arm') reveal($('arm-scene'));
   else reveal($('scene-panel'), $('scene')); // the force cards (sticky on a phone) at its top
 }
 
