@@ -95,6 +95,7 @@
  * @property {DiagramProbe[]} probes in the order of `Lab.probe_values`
  * @property {Record<string, string>} params each block's parameters, as text
  * @property {string[]} shown the scope's probes
+ * @property {number} max at most this many probes on the scope
  */
 
 /**

@@ -8,11 +8,10 @@ import { decode } from '../boundary.js';
 import { $, canvas, sizeCanvas } from '../lib/dom.js';
 import { fmt } from '../lib/format.js';
 import { errorText, t } from '../lib/messages.js';
-import { app, KEYS, onSettings, store, stored } from '../state.js';
+import { app, KEYS, store, stored } from '../state.js';
 
 /** @typedef {import('../boundary.js').Diagram} Diagram */
 
-const MAX_PROBES = 4;
 let visible = false;
 /** @type {Diagram | null} */
 let diagram = null;
@@ -68,7 +67,7 @@ function refresh() {
   }
   nameButtons();
   $('probe-status').textContent = shown.length === 0 ? t('diagram.none-shown')
-    : t('diagram.shown', { probes: shown.map((n) => t(`probe.${n}`)).join(t('diagram.joiner')), left: MAX_PROBES - shown.length });
+    : t('diagram.shown', { probes: shown.map((n) => t(`probe.${n}`)).join(t('diagram.joiner')), left: d.max - shown.length });
 }
 
 /** Puts `names` on the scope: the model refuses a wrong list by name, then nothing changes. @param {string[]} names */
@@ -87,8 +86,9 @@ function setProbes(names) {
 function toggle(name) {
   const shown = shownProbes();
   if (shown.includes(name)) { setProbes(shown.filter((n) => n !== name)); return; }
-  if (shown.length >= MAX_PROBES) {
-    $('probe-status').textContent = t('diagram.full', { max: MAX_PROBES });
+  const max = diagram?.max ?? 0;
+  if (shown.length >= max) {
+    $('probe-status').textContent = t('diagram.full', { max });
     return;
   }
   setProbes([...shown, name]);
@@ -101,7 +101,8 @@ function toggle(name) {
 function nameButtons() {
   for (const g of svg().querySelectorAll('[data-i18n-aria-label]')) {
     const seen = (g.textContent ?? '').replace(/✎/g, '').replace(/\s+/g, ' ').trim();
-    g.setAttribute('aria-label', `${t(/** @type {string} */ (g.getAttribute('data-i18n-aria-label')))}: ${seen}`);
+    const name = `${t(/** @type {string} */ (g.getAttribute('data-i18n-aria-label')))}: ${seen}`;
+    if (g.getAttribute('aria-label') !== name) g.setAttribute('aria-label', name);
   }
 }
 
@@ -121,8 +122,7 @@ function openEditor(block) {
   if (!diagram) return;
   const name = /** @type {string} */ (block.dataset.edit);
   // The Lab's controls the block edits: its `data-controls`, the law's for the law in force.
-  const law = diagram.law === 'variable' ? 'variable' : diagram.law.startsWith('gain') ? 'gain' : 'off';
-  const keys = (block.dataset[name === 'law' ? `controls${law[0].toUpperCase()}${law.slice(1)}` : 'controls'] ?? '').split(' ').filter(Boolean);
+  const keys = (block.getAttribute(name === 'law' ? `data-controls-${diagram.law}` : 'data-controls') ?? '').split(' ').filter(Boolean);
   const editor = $('block-editor');
   $('block-editor-title').textContent = t(`page.diagram.block-${name}`);
   const fields = keys.map((key) => {
@@ -182,7 +182,6 @@ export function wireDiagram() {
   const saved = stored(KEYS.probes);
   if (saved) { try { app.lab.set_probes(saved); } catch (_) { /* a list from an older page: the scope starts empty */ } }
   new IntersectionObserver((entries) => { visible = entries.some((e) => e.isIntersecting); }).observe($('diagram-panel'));
-  onSettings(() => { revision = -1; });
   refresh();
 }
 

@@ -44,22 +44,12 @@ fn law_text(law: &AssistLaw) -> String {
     }
 }
 
-/// The law's name for the diagram's law block.
-fn law_name(law: &AssistLaw) -> &'static str {
-    match law {
-        AssistLaw::Off => "off",
-        AssistLaw::GainCurrent { .. } => "gain-current",
-        AssistLaw::GainVoltage { .. } => "gain-voltage",
-        AssistLaw::Variable(_) => "variable",
-    }
-}
-
 #[wasm_bindgen]
 impl Lab {
-    /// The diagram for the law in force, as JSON: `{"law"` (`off`, `gain-current`,
-    /// `gain-voltage`, `variable`), `"probes": [{"name", "unit", "applies"}]` in the diagram's
-    /// order, `"params": {block: text}` (each block's parameters with their values),
-    /// `"shown"` (the scope's probes)`}`. Written out by hand: `serde_json::json!` of it was
+    /// The diagram for the law in force, as JSON: `{"law"` (the settings' `law`: `off`,
+    /// `gain-current`, `gain-voltage`, `variable`), `"probes": [{"name", "unit", "applies"}]`
+    /// in the diagram's order, `"params": {block: text}` (each block's parameters with their
+    /// values), `"shown"` (the scope's probes), `"max"` (at most this many on it)`}`. Written out by hand: `serde_json::json!` of it was
     /// 5.5 KB of the first load's code.
     pub fn diagram_json(&self) -> String {
         let p = self.lp.params();
@@ -85,8 +75,8 @@ impl Lab {
             .map(|(q, _)| format!("\"{}\"", q.name()))
             .collect();
         format!(
-            r#"{{"law":"{}","probes":[{}],"params":{{{}}},"shown":[{}]}}"#,
-            law_name(&p.law),
+            r#"{{"law":{},"probes":[{}],"params":{{{}}},"shown":[{}],"max":{MAX_PROBES}}}"#,
+            quoted(&self.settings.law),
             probes.join(","),
             params.join(","),
             shown_names.join(",")

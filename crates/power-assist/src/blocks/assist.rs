@@ -37,6 +37,17 @@ impl Compensation {
         }
     }
 
+    /// Eq. (16)'s three computed terms, α Ĵ θ̈, β F̂_b θ̇ and γ F̂_c, of measurement `m` with
+    /// hats `h` (the law sends their sum, less the home potential, through the D/A; the block
+    /// diagram probes each).
+    pub fn terms(&self, m: &Measurement, h: &Identified) -> [f64; 3] {
+        [
+            self.alpha * h.inertia_kg_m2 * m.accel_rad_s2,
+            self.beta * h.viscous_nm_s_per_rad * m.omega_rad_s,
+            self.gamma * h.coulomb_dynamic_nm * m.direction,
+        ]
+    }
+
     /// Validates each gain against its range.
     pub fn validate(&self) -> Result<(), ParamError> {
         params::ALPHA.check(self.alpha)?;
@@ -129,13 +140,14 @@ impl AssistLaw {
                 h.gravity_torque_nm,
             ),
             // Eq. (16): T_m = α Ĵ θ̈ + β F̂_b θ̇ + γ F̂_c + δ ĝ(θ), plus the home potential.
-            Self::Variable(c) => (
-                c.alpha * h.inertia_kg_m2 * m.accel_rad_s2
-                    + c.beta * h.viscous_nm_s_per_rad * m.omega_rad_s
-                    + c.gamma * h.coulomb_dynamic_nm * m.direction
-                    - c.home_stiffness_nm_per_rad * (m.theta_rad - c.home_theta_rad),
-                c.delta * h.gravity_torque_nm,
-            ),
+            Self::Variable(c) => {
+                let [inertia, viscous, coulomb] = c.terms(m, h);
+                (
+                    inertia + viscous + coulomb
+                        - c.home_stiffness_nm_per_rad * (m.theta_rad - c.home_theta_rad),
+                    c.delta * h.gravity_torque_nm,
+                )
+            }
         };
         TorqueCommand {
             digital_nm,

@@ -82,6 +82,13 @@ pub struct Identified {
 }
 
 impl Identified {
+    /// Eq. (5)'s model without its Coulomb term, Ĵ θ̈ + F̂_b θ̇ + ĝ(θ), of measurement `m`.
+    pub fn rigid_model_nm(&self, m: &Measurement) -> f64 {
+        self.inertia_kg_m2 * m.accel_rad_s2
+            + self.viscous_nm_s_per_rad * m.omega_rad_s
+            + self.gravity_torque_nm
+    }
+
     /// Hats from the true plant and chain, with relative `errors`. Ĵ is the rig's identified
     /// inertia: an operator's hand on the weight is not part of it.
     pub fn from_truth(w: &WinchParams, s: &SensorParams, errors: &HatErrors) -> Self {
@@ -155,10 +162,7 @@ impl Detector {
     pub fn detect(&self, m: &Measurement) -> f64 {
         let h = &self.hats;
         // Eq. (5): T̂_o = Ĵ θ̈ + F̂_b θ̇ + F̂_c + ĝ(θ) − T̂_m(I)
-        let without_coulomb = h.inertia_kg_m2 * m.accel_rad_s2
-            + h.viscous_nm_s_per_rad * m.omega_rad_s
-            + h.gravity_torque_nm
-            - m.motor_torque_nm;
+        let without_coulomb = h.rigid_model_nm(m) - m.motor_torque_nm;
         if m.at_rest {
             let excess = without_coulomb.abs() - h.coulomb_static_nm;
             if excess > 0.0 {

@@ -426,6 +426,24 @@ pub const FOLLOW_MAX_LAG_S: f64 = 0.1;
 /// Every this many control periods one pair is compared: 1 ms steps of the delay at 3.84 kHz.
 const FOLLOW_STRIDE: usize = 4;
 
+/// How many samples [`follow`] compares in a record: those outside the rest band, after the
+/// first [`FOLLOW_MAX_LAG_S`], every [`FOLLOW_STRIDE`]-th.
+fn follow_compared(samples: &[Sample], period_s: f64) -> usize {
+    let max_k = (FOLLOW_MAX_LAG_S / period_s).round() as usize;
+    samples
+        .iter()
+        .skip(max_k)
+        .step_by(FOLLOW_STRIDE)
+        .filter(|s| !s.at_rest)
+        .count()
+}
+
+/// The seconds of motion [`follow`] compares in a record (its [`Follow::seconds`]), without
+/// the search for the delay.
+pub fn follow_seconds(samples: &[Sample], period_s: f64) -> f64 {
+    (follow_compared(samples, period_s) * FOLLOW_STRIDE) as f64 * period_s
+}
+
 /// The [`Follow`] of a record with the hats `h`: over its samples where the weight moves (a
 /// sample at rest reads the static band, not a lag), the delay in steps of
 /// [`FOLLOW_STRIDE`] periods up to [`FOLLOW_MAX_LAG_S`] that makes detected(t) closest to
@@ -452,8 +470,9 @@ pub fn follow(
                 )
             })
     };
-    let n = pairs(0).count();
-    if (n * FOLLOW_STRIDE) as f64 * period_s < 0.2 {
+    let n = follow_compared(samples, period_s);
+    let seconds = follow_seconds(samples, period_s);
+    if seconds < 0.2 {
         return None;
     }
     let rms = |k: usize| (pairs(k).map(|(d, t)| (d - t).powi(2)).sum::<f64>() / n as f64).sqrt();
@@ -472,6 +491,6 @@ pub fn follow(
         swing_n: swing,
         model_peak_n: peak(&|s| crate::probe::model_share(&s.measurement(), h)),
         motor_peak_n: peak(&|s| s.measured_motor_torque_nm),
-        seconds: (n * FOLLOW_STRIDE) as f64 * period_s,
+        seconds,
     })
 }

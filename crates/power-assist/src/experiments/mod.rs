@@ -15,7 +15,7 @@ pub use handling::{
 };
 pub use metrics::{
     decay_time_constant, final_velocity, first_order_initial_rate, first_time_at_or_above,
-    first_time_at_or_below, follow, hand_pull, metrics, oscillation_amplitude,
+    first_time_at_or_below, follow, follow_seconds, hand_pull, metrics, oscillation_amplitude,
     oscillation_amplitude_of, oscillation_frequency, oscillation_frequency_of, overshoot,
     peak_velocity, ramp_rate, rest_push, slope, undershoot, untouched, velocity_change, Follow,
     HandPull, Metric, RestPush, Role, Untouched, VelocityRecord, FOLLOW_MAX_LAG_S,

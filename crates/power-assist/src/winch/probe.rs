@@ -165,9 +165,9 @@ impl Probe {
         let c = |f: fn(&TorqueCommand) -> f64| {
             f(&law.torque_command(&m, h, s.detected_manual_torque_nm))
         };
-        let gains = match law {
-            AssistLaw::Variable(c) => Some(c),
-            _ => None,
+        let terms = match law {
+            AssistLaw::Variable(g) => g.terms(&m, h),
+            _ => [0.0; 3],
         };
         match self {
             Self::Hand => s.manual_torque_nm,
@@ -182,13 +182,9 @@ impl Probe {
             Self::MeasuredTorque => s.measured_motor_torque_nm,
             Self::Model => model_share(&m, h),
             Self::Detected => s.detected_manual_torque_nm,
-            Self::InertiaTerm => gains.map_or(0.0, |g| g.alpha * h.inertia_kg_m2 * m.accel_rad_s2),
-            Self::ViscousTerm => {
-                gains.map_or(0.0, |g| g.beta * h.viscous_nm_s_per_rad * m.omega_rad_s)
-            }
-            Self::CoulombTerm => {
-                gains.map_or(0.0, |g| g.gamma * h.coulomb_dynamic_nm * m.direction)
-            }
+            Self::InertiaTerm => terms[0],
+            Self::ViscousTerm => terms[1],
+            Self::CoulombTerm => terms[2],
             Self::Digital => c(|t| t.digital_nm),
             Self::GravityOffset => c(|t| t.gravity_offset_nm),
             Self::Command => s.command_nm,
@@ -205,10 +201,7 @@ pub fn model_share(m: &Measurement, h: &Identified) -> f64 {
     } else {
         m.direction * h.coulomb_dynamic_nm
     };
-    h.inertia_kg_m2 * m.accel_rad_s2
-        + h.viscous_nm_s_per_rad * m.omega_rad_s
-        + h.gravity_torque_nm
-        + coulomb
+    h.rigid_model_nm(m) + coulomb
 }
 
 impl Sample {
