@@ -258,7 +258,8 @@ pub static LESSONS: [Lesson; 15] = [
         // The numbers (the model, tests/tests/paper/probes.rs: a smooth 25 cm drag and back):
         // the detected force trails the true one by 21.8 ms (the 10 Hz Butterworth's 22.5 ms);
         // the model's share and the measured motor torque each reach about 11-12 N at the
-        // cord (they carry the weight), the hand's force is their difference, about 1 N.
+        // cord (they carry the weight), the hand's force is their difference (1.2 N RMS of
+        // change). An independent model found the same (docs/block-diagram.md).
         goal: Goal::ProbesFollowed {
             probes: &["measured-torque", "model", "detected"],
             seconds: 1.5,

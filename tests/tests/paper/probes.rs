@@ -186,18 +186,24 @@ fn the_detected_force_follows_the_hand_a_filters_delay_behind() {
         let (lp, rec) = drag(params);
         let (r, period) = (params.winch.drum_radius_m, params.sensors.control_period_s);
         let f = ex::follow(&rec, lp.hats(), r, period).expect("a drag that moves");
-        // The lag is the filter's (the detector's every input passes the same low-pass)
-        // plus the analogue differentiator's and the A/D's fraction of a period: within
-        // 3 ms (the search's 1 ms steps and those small lags).
+        // The lag is the filter's (the detector's every input passes the same low-pass), within
+        // 3 ms: the search steps 1.04 ms (4 periods), the differentiator's 1 ms time constant
+        // adds about 1 ms, and the errors around the stops pull a whole-record fit about 1 ms
+        // short (an independent model: 21.8 ms here, 20.8 with an exact θ̈, 22.4 away from the
+        // stops; the D/A and a computation delay add nothing, the detector reads the current
+        // that flows).
         assert!(
             (f.lag_s - FILTER_DELAY_S).abs() < 0.003,
             "{what}: lag {:.4} s, filter {FILTER_DELAY_S:.4} s",
             f.lag_s
         );
         // Moved back by that lag the detected force is closer than as it is, by at least a
-        // tenth (the model: 0.18 -> 0.11 N, and 0.16 -> 0.13 N with α = β = 0.5): the delay is a real part of the error; the rest
-        // is the A/D's steps and the Coulomb term's switch at the reversal, which the filtered
-        // velocity's sign makes late.
+        // tenth (the model: 0.18 -> 0.11 N, and 0.16 -> 0.13 N with α = β = 0.5): the delay is
+        // a real part of the error. What is left, by an independent model's exact split:
+        // F̂_c applied for about 30 ms after each true stop (the filtered velocity is still
+        // outside the rest band) and the filter's memory of the stuck phase after a breakaway,
+        // the current monitor's noise, and this drag's anchor held per 1/240 s frame (steps no
+        // 10 Hz filter follows); the A/D's steps add nothing measurable.
         assert!(f.rms_at_lag_n < 0.9 * f.rms_n, "{what}: {f:?}");
         assert!(
             f.swing_n > 3.0 * f.rms_at_lag_n,
