@@ -85,6 +85,7 @@
  * @typedef {object} DiagramProbe
  * @property {string} name its `data-probe`
  * @property {string} unit the unit `Lab.probe_values` gives it in
+ * @property {string} chart the scope's chart it is drawn on
  * @property {boolean} applies the law in force has this wire
  */
 

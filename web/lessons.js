@@ -151,12 +151,8 @@ function showStarted(l, prediction) {
     wordsOf([l.question, l.task].join(' ')));
   $('lesson-dock-host').replaceChildren(dock);
   if (l.panel === 'estimators') reveal(/** @type {Element} */ ($('arena-run').closest('fieldset'))); // its task: run the input
-  else if (l.panel) {
-    reveal($(PANEL_TARGET[l.panel]));
-    // The detector's Σ is at the diagram's right end, which a phone shows by scrolling sideways.
-    const wide = $('block-diagram').parentElement;
-    if (l.panel === 'diagram' && wide) wide.scrollLeft = wide.scrollWidth - wide.clientWidth;
-  } else if (l.screen === 'arm') reveal($('arm-scene'));
+  else if (l.panel) reveal($(PANEL_TARGET[l.panel]));
+  else if (l.screen === 'arm') reveal($('arm-scene'));
   else reveal($('scene-panel'), $('scene')); // the force cards (sticky on a phone) at its top
 }
 
@@ -182,8 +178,10 @@ function checkLesson() {
   const status = document.querySelector('.lesson-dock .lesson-status');
   if (!r.done) {
     if (status instanceof HTMLElement) {
-      status.replaceChildren(...typeset(t('lessons.not-yet', { text: r.observation })));
-      status.dataset.answered = 'true'; // the answer to Check stays
+      const text = t('lessons.not-yet', { text: r.observation });
+      status.replaceChildren(...typeset(text));
+      status.dataset.source = text;
+      status.dataset.answered = 'true'; // the answer stays; its reason follows the run
     }
     return;
   }
@@ -220,13 +218,15 @@ export function updateLesson() {
   const now = lessonNow(false);
   const status = /** @type {HTMLElement | null} */ (document.querySelector('.lesson-dock .lesson-status'));
   if (!now || !status) return;
-  const text = now.r.done ? t('lessons.done-press-check') : t('lessons.so-far', { text: now.r.observation });
-  // Written only when it changes (the typeset text is not the source text), and never over
-  // the answer to a Check.
-  if (status.dataset.source !== text && status.dataset.answered !== 'true') {
+  // A Check's "Not yet" stays, but its reason follows the run (frozen, it told a student who had since put the probes on to put them on).
+  const text = now.r.done ? t('lessons.done-press-check') : status.dataset.answered === 'true'
+    ? t('lessons.not-yet', { text: now.r.observation }) : t('lessons.so-far', { text: now.r.observation });
+  // Written only when it changes (the typeset text is not the source text).
+  if (status.dataset.source !== text) {
     status.dataset.source = text;
     status.replaceChildren(...typeset(text));
   }
+  if (now.r.done) delete status.dataset.answered;
 }
 
 /** The id of the lesson open now, or null (for a class link). */

@@ -89,3 +89,25 @@ for (const [size, viewport, touch] of JUDGED_SIZES) {
     assert.deepEqual(errors, []);
   });
 }
+
+// The defect: after an early Check, the strip's "Not yet" froze with its reason, and a student
+// who then put the probes on still read "put these on the scope first".
+test("after an early Check, the lesson's not-yet follows the run", async () => {
+  const { page, errors } = await openPage(browser, `${server.url}?lesson=follow-the-detector`, { viewport: { width: 1280, height: 720 } });
+  await page.check('input[name=prediction] >> nth=0');
+  await page.click('#lesson-start');
+  const status = () => page.textContent('.lesson-dock .lesson-status');
+  const notYet = /^Not yet/;
+  await page.click('#lesson-check');
+  await page.waitForFunction(() => /^Not yet/.test(document.querySelector('.lesson-dock .lesson-status')?.textContent ?? ''));
+  assert.match(await status(), /Put these on the scope first/);
+  for (const name of ['hand', 'measured-torque', 'model', 'detected']) {
+    await page.focus(`#block-diagram [data-probe="${name}"]`);
+    await page.keyboard.press('Enter');
+  }
+  await page.waitForFunction(() => !/Put these on the scope first/.test(document.querySelector('.lesson-dock .lesson-status')?.textContent ?? ''), null, { timeout: 5000 });
+  const now = await status();
+  assert.match(now, notYet, 'the answer to Check stays');
+  assert.match(now, /drag the weight down and up/, 'and says what is left to do');
+  assert.deepEqual(errors, []);
+});

@@ -159,8 +159,9 @@ async function doTask(page, l, touch) {
       for (let i = 0; i < 45; i += 1) await page.keyboard.press('ArrowRight');
     }
   } else if (l.goal === 'probes-followed') {
-    // The three wires at the detector's Σ: a finger's tap on each, or Enter on each focused.
-    for (const name of ['measured-torque', 'model', 'detected']) {
+    // The hand's wire and the three at the detector's Σ: a finger's tap on each, or Enter on
+    // each focused.
+    for (const name of ['hand', 'measured-torque', 'model', 'detected']) {
       const wire = page.locator(`#block-diagram [data-probe="${name}"] .wire-label`);
       await wire.scrollIntoViewIfNeeded();
       if (touch) await wire.tap();
@@ -169,7 +170,7 @@ async function doTask(page, l, touch) {
         await page.keyboard.press('Enter');
       }
     }
-    assert.equal(await page.getAttribute('#probe-plot', 'data-probes'), 'measured-torque model detected', `${l.id}: the scope shows the three`);
+    assert.equal(await page.getAttribute('#probe-plot', 'data-probes'), 'hand measured-torque model detected', `${l.id}: the scope shows the four`);
     // Then the weight dragged down and up, about 1.5 s each way.
     await page.locator('#scene').scrollIntoViewIfNeeded();
     const scene = page.locator('#scene');

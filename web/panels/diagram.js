@@ -28,7 +28,7 @@ const wireOf = (name) => /** @type {SVGGElement | null} */ (svg().querySelector(
  * @param {string} text
  */
 function svgText(node, text) {
-  const parts = text.split(/_([\p{L}\p{N}/]+)/u);
+  const parts = text.split(/_([A-Za-z0-9/,]+)/);
   node.replaceChildren(...parts.map((p, i) => {
     if (i % 2 === 0) return document.createTextNode(p);
     const sub = document.createElementNS('http://www.w3.org/2000/svg', 'tspan');
@@ -58,8 +58,8 @@ function refresh() {
   plot.dataset.probes = shown.join(' ');
   // A chart for each quantity on the scope, each tall enough to read (a phone's legend takes
   // lines of its own).
-  const charts = new Set(shown.map((n) => d.probes.find((p) => p.name === n)?.unit)).size;
-  plot.style.height = `${Math.max(1, charts) * (window.innerWidth < 720 ? 240 : 180)}px`;
+  // The scope's height is the stylesheet's, a chart's for each kind of probe on it.
+  plot.style.setProperty('--charts', String(Math.max(1, new Set(shown.map((n) => d.probes.find((p) => p.name === n)?.chart)).size)));
   for (const g of svg().querySelectorAll('[data-probe]')) {
     const k = shown.indexOf(/** @type {string} */ (/** @type {SVGElement} */ (g).dataset.probe));
     g.setAttribute('aria-pressed', String(k >= 0));
@@ -150,9 +150,10 @@ function openEditor(block) {
   $('block-editor-fields').replaceChildren(...(fields.length ? fields : [document.createTextNode(t('diagram.nothing-to-edit'))]));
   const at = block.getBoundingClientRect();
   const host = $('diagram-panel').getBoundingClientRect();
-  editor.style.left = `${Math.max(0, Math.min(at.left - host.left, host.width - 300))}px`;
-  editor.style.top = `${at.bottom - host.top + 4}px`;
   editor.hidden = false;
+  // Over the block, inside the panel (its width is known once it shows).
+  editor.style.left = `${Math.max(0, Math.min(at.left - host.left, host.width - editor.offsetWidth))}px`;
+  editor.style.top = `${at.bottom - host.top + 4}px`;
   editor.dataset.block = name;
   /** @type {HTMLElement | null} */ (editor.querySelector('input'))?.focus();
 }
@@ -199,3 +200,4 @@ export function renderDiagram(draw) {
     }
   }
 }
+

@@ -261,7 +261,7 @@ pub static LESSONS: [Lesson; 15] = [
         // cord (they carry the weight), the hand's force is their difference (1.2 N RMS of
         // change). An independent model found the same (docs/block-diagram.md).
         goal: Goal::ProbesFollowed {
-            probes: &["measured-torque", "model", "detected"],
+            probes: &["hand", "measured-torque", "model", "detected"],
             seconds: 1.5,
         },
         baseline: Some(Baseline {

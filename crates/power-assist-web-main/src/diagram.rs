@@ -47,7 +47,7 @@ fn law_text(law: &AssistLaw) -> String {
 #[wasm_bindgen]
 impl Lab {
     /// The diagram for the law in force, as JSON: `{"law"` (the settings' `law`: `off`,
-    /// `gain-current`, `gain-voltage`, `variable`), `"probes": [{"name", "unit", "applies"}]`
+    /// `gain-current`, `gain-voltage`, `variable`), `"probes": [{"name", "unit", "chart", "applies"}]`
     /// in the diagram's order, `"params": {block: text}` (each block's parameters with their
     /// values), `"shown"` (the scope's probes), `"max"` (at most this many on it)`}`. Written out by hand: `serde_json::json!` of it was
     /// 5.5 KB of the first load's code.
@@ -57,9 +57,10 @@ impl Lab {
             .iter()
             .map(|q| {
                 format!(
-                    r#"{{"name":"{}","unit":"{}","applies":{}}}"#,
+                    r#"{{"name":"{}","unit":"{}","chart":"{}","applies":{}}}"#,
                     q.name(),
                     shown(q.quantity()).1,
+                    ScopeChart::of(*q).name(),
                     q.applies(&p.law)
                 )
             })
@@ -110,18 +111,25 @@ impl Lab {
 
 impl Lab {
     /// Each block's parameters with their values, for [`Lab::diagram_json`].
-    fn block_params(&self) -> [(&'static str, String); 11] {
+    fn block_params(&self) -> [(&'static str, String); 12] {
         let p = self.lp.params();
         let (w, s, h) = (&p.winch, &p.sensors, self.lp.hats());
         let law = law_text(&p.law);
         let ideal = |text: String| if s.ideal { tr("diagram.ideal") } else { text };
         [
             (
+                "hand",
+                if w.aux_mass_kg > 0.0 {
+                    tr("diagram.hand-aux")
+                } else {
+                    String::new()
+                },
+            ),
+            (
                 "plant",
                 format!(
-                    "J {} g·m², F_b {} mN·m·s",
-                    power_assist_web_common::lessons::significant(1e3 * w.inertia_kg_m2()),
-                    power_assist_web_common::lessons::significant(1e3 * w.viscous_nm_s_per_rad)
+                    "J {} g·m²",
+                    power_assist_web_common::lessons::significant(1e3 * w.inertia_kg_m2())
                 ),
             ),
             (
@@ -135,13 +143,7 @@ impl Lab {
                     fixed(1e3 * s.differentiator_time_constant_s, 1)
                 )),
             ),
-            (
-                "ad",
-                ideal(format!(
-                    "{} bit, ±{:.0} rad/s",
-                    s.converter_bits, s.velocity_limit_rad_s
-                )),
-            ),
+            ("ad", ideal(format!("{} bit", s.converter_bits))),
             (
                 "filter",
                 ideal(format!("{} Hz, {}", fixed(s.cutoff_hz, 1), s.filter_order)),
@@ -197,24 +199,25 @@ impl Lab {
         Ok(())
     }
 
-    /// The scope's charts: a chart for each quantity on it, in the order the probes came on.
+    /// The scope's charts: a chart for each [`ScopeChart`] on it, in the order the probes came
+    /// on.
     pub(crate) fn scope_charts(&self) -> Vec<Chart> {
         let (h, law) = (*self.lp.hats(), self.lp.params().law);
-        let mut charts: Vec<(Quantity, Chart)> = Vec::new();
+        let mut charts: Vec<(ScopeChart, Chart)> = Vec::new();
         for (i, (p, _)) in self.probes.iter().enumerate() {
-            let q = p.quantity();
+            let (q, on) = (p.quantity(), ScopeChart::of(*p));
             let (k, unit) = shown(q);
             let series = self.series(
                 &tr(&format!("probe.{}", p.name())),
                 |s| k * p.value(s, &h, &law),
                 Style::Recorded(i),
             );
-            match charts.iter_mut().find(|(c, _)| *c == q) {
+            match charts.iter_mut().find(|(c, _)| *c == on) {
                 Some((_, chart)) => chart.series.push(series),
                 None => charts.push((
-                    q,
+                    on,
                     Chart {
-                        title: quantity_title(q),
+                        title: on.title(),
                         x_label: "t (s)".into(),
                         y_label: unit.into(),
                         x_range: Some(self.window()),
@@ -239,12 +242,48 @@ impl Lab {
     }
 }
 
-/// A scope chart's title: what its probes measure.
-fn quantity_title(q: Quantity) -> String {
-    match q {
-        Quantity::Torque => tr("diagram.quantity-torque"),
-        Quantity::Velocity => tr("diagram.quantity-velocity"),
-        Quantity::Acceleration => tr("diagram.quantity-acceleration"),
-        Quantity::Current => tr("diagram.quantity-current"),
+/// The scope's chart a probe is drawn on: one for each quantity, and the hand's torque, true
+/// and detected, apart from the torques the motor and the model carry (about the weight's
+/// 100 mN·m, ten times the hand's: on one axis the hand's was a flat line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ScopeChart {
+    Hand,
+    Torque,
+    Velocity,
+    Acceleration,
+    Current,
+}
+
+impl ScopeChart {
+    fn of(p: Probe) -> Self {
+        match (p, p.quantity()) {
+            (Probe::Hand | Probe::Detected, _) => Self::Hand,
+            (_, Quantity::Torque) => Self::Torque,
+            (_, Quantity::Velocity) => Self::Velocity,
+            (_, Quantity::Acceleration) => Self::Acceleration,
+            (_, Quantity::Current) => Self::Current,
+        }
+    }
+
+    /// Its name in `Lab.diagram_json`.
+    fn name(self) -> &'static str {
+        match self {
+            Self::Hand => "hand",
+            Self::Torque => "torque",
+            Self::Velocity => "velocity",
+            Self::Acceleration => "acceleration",
+            Self::Current => "current",
+        }
+    }
+
+    /// Its title: what its probes measure.
+    fn title(self) -> String {
+        match self {
+            Self::Hand => tr("diagram.quantity-hand"),
+            Self::Torque => tr("diagram.quantity-torque"),
+            Self::Velocity => tr("diagram.quantity-velocity"),
+            Self::Acceleration => tr("diagram.quantity-acceleration"),
+            Self::Current => tr("diagram.quantity-current"),
+        }
     }
 }

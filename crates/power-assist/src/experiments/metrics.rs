@@ -424,7 +424,7 @@ pub struct Follow {
 pub const FOLLOW_MAX_LAG_S: f64 = 0.1;
 
 /// Every this many control periods one pair is compared: 1 ms steps of the delay at 3.84 kHz.
-const FOLLOW_STRIDE: usize = 4;
+pub const FOLLOW_STRIDE: usize = 4;
 
 /// How many samples [`follow`] compares in a record: those outside the rest band, after the
 /// first [`FOLLOW_MAX_LAG_S`], every [`FOLLOW_STRIDE`]-th.

@@ -18,7 +18,7 @@ pub use metrics::{
     first_time_at_or_below, follow, follow_seconds, hand_pull, metrics, oscillation_amplitude,
     oscillation_amplitude_of, oscillation_frequency, oscillation_frequency_of, overshoot,
     peak_velocity, ramp_rate, rest_push, slope, undershoot, untouched, velocity_change, Follow,
-    HandPull, Metric, RestPush, Role, Untouched, VelocityRecord, FOLLOW_MAX_LAG_S,
+    HandPull, Metric, RestPush, Role, Untouched, VelocityRecord, FOLLOW_MAX_LAG_S, FOLLOW_STRIDE,
 };
 pub use presets::{
     fig7, fig8, fig8_beta1, fig9, gravity_only, preset, presets, Figure, Preset, Readout, PRESETS,
