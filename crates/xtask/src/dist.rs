@@ -36,7 +36,7 @@ use crate::{build_web, catalog, install, root, run};
 /// The on-demand module (its glue and wasm), loaded on demand, has the same budget of its own.
 ///
 /// It was 250 KB until session 18: the block diagram (its SVG, script, texts and the probes'
-/// code) brought the Japanese first load to 251.4 KB after the loop-gain lesson's margins had
+/// code) brought the Japanese first load to 251.9 KB after the loop-gain lesson's margins had
 /// moved out to the on-demand module (7.5 KB less); docs/performance.md says what would win
 /// the 250 KB back (the stability lab's numbers in the on-demand module).
 pub const BUDGET_GZIP_BYTES: u64 = 255_000;
