@@ -95,13 +95,14 @@ function toggle(name) {
 }
 
 /**
- * Each button's name: what it is, then what it shows (its symbol and value), so that the name
- * holds the visible text (a screen reader's user and a voice user say the same thing).
+ * Each button's name: what it is (its `data-i18n-name`, a catalog key), then what it shows
+ * (its symbol and value), so that the name holds the visible text (a screen reader's user and
+ * a voice user say the same thing).
  */
 function nameButtons() {
-  for (const g of svg().querySelectorAll('[data-i18n-aria-label]')) {
+  for (const g of svg().querySelectorAll('[data-i18n-name]')) {
     const seen = (g.textContent ?? '').replace(/✎/g, '').replace(/\s+/g, ' ').trim();
-    const name = `${t(/** @type {string} */ (g.getAttribute('data-i18n-aria-label')))}: ${seen}`;
+    const name = `${t(/** @type {string} */ (g.getAttribute('data-i18n-name')))}: ${seen}`;
     if (g.getAttribute('aria-label') !== name) g.setAttribute('aria-label', name);
   }
 }

@@ -4,7 +4,7 @@
 
 use power_assist::assist::AssistLaw;
 use power_assist::probe::{Probe, Quantity, PROBES};
-use power_assist_i18n::tr;
+use power_assist_i18n::{tr, trf};
 use power_assist_plot::{Chart, Style};
 use wasm_bindgen::prelude::*;
 
@@ -116,6 +116,7 @@ impl Lab {
         let (w, s, h) = (&p.winch, &p.sensors, self.lp.hats());
         let law = law_text(&p.law);
         let ideal = |text: String| if s.ideal { tr("diagram.ideal") } else { text };
+        let bits = trf!("diagram.bits", [("bits", &s.converter_bits)]);
         [
             (
                 "hand",
@@ -143,17 +144,14 @@ impl Lab {
                     fixed(1e3 * s.differentiator_time_constant_s, 1)
                 )),
             ),
-            ("ad", ideal(format!("{} bit", s.converter_bits))),
+            ("ad", ideal(bits.clone())),
             (
                 "filter",
                 ideal(format!("{} Hz, {}", fixed(s.cutoff_hz, 1), s.filter_order)),
             ),
             ("detector", "M̂ = Ĵθ̈ + F̂_bθ̇ + F̂_c + ĝ".to_string()),
             ("law", law),
-            (
-                "da",
-                ideal(format!("{} bit, ±{:.0} V", s.converter_bits, s.dac_limit_v)),
-            ),
+            ("da", ideal(format!("{bits}, ±{:.0} V", s.dac_limit_v))),
             (
                 "gravity-offset",
                 format!("ĝ {:.1} mN·m", 1e3 * h.gravity_torque_nm),
@@ -287,3 +285,6 @@ impl ScopeChart {
         }
     }
 }
+
+#[cfg(test)]
+mod tests;
