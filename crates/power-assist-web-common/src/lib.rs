@@ -125,18 +125,27 @@ pub fn chart_font_px(css_px: f64, dpr: f64) -> u32 {
     (css_px * TEXT_SCALE.with(std::cell::Cell::get) * dpr).round() as u32
 }
 
-/// Draws a chart on a canvas with the shared chart code, text at 14 CSS px (times the text
-/// scale).
-pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
+/// Draws on a canvas with the shared chart code, its text at 14 CSS px (times the text scale).
+fn draw_on<E: std::fmt::Display>(
+    canvas: &HtmlCanvasElement,
+    dpr: f64,
+    draw: impl FnOnce(
+        &DrawingArea<measured::MeasuredCanvas, plotters::coord::Shift>,
+        u32,
+    ) -> Result<(), E>,
+) -> Result<(), JsError> {
     css_size(canvas, dpr, "plot canvas")?;
     let backend = measured::MeasuredCanvas::new(canvas.clone())
         .ok_or_else(|| js("plot canvas is not usable"))?;
-    power_assist_plot::draw(
-        &backend.into_drawing_area(),
-        chart,
-        chart_font_px(14.0, dpr),
-    )
-    .map_err(js)
+    draw(&backend.into_drawing_area(), chart_font_px(14.0, dpr)).map_err(js)
+}
+
+/// Draws a chart on a canvas with the shared chart code, text at 14 CSS px (times the text
+/// scale).
+pub fn draw_chart(canvas: &HtmlCanvasElement, chart: &Chart, dpr: f64) -> Result<(), JsError> {
+    draw_on(canvas, dpr, |area, font| {
+        power_assist_plot::draw(area, chart, font)
+    })
 }
 
 /// Draws `charts` one under another on `canvas` (see [`power_assist_plot::draw_stack`]).
@@ -145,15 +154,9 @@ pub fn draw_chart_stack(
     charts: &[Chart],
     dpr: f64,
 ) -> Result<(), JsError> {
-    css_size(canvas, dpr, "plot canvas")?;
-    let backend = measured::MeasuredCanvas::new(canvas.clone())
-        .ok_or_else(|| js("plot canvas is not usable"))?;
-    power_assist_plot::draw_stack(
-        &backend.into_drawing_area(),
-        charts,
-        chart_font_px(14.0, dpr),
-    )
-    .map_err(js)
+    draw_on(canvas, dpr, |area, font| {
+        power_assist_plot::draw_stack(area, charts, font)
+    })
 }
 
 #[wasm_bindgen]
