@@ -50,6 +50,14 @@ impl Default for HandModel {
 impl HandModel {
     /// Target depth offset and velocity at `t_s`: minimum-jerk moves down, hold, up, hold.
     pub fn target(&self, t_s: f64) -> (f64, f64) {
+        let (p, v, _) = self.target_moving(t_s);
+        (p, v)
+    }
+
+    /// [`HandModel::target`] and [`HandModel::moving`] from one remainder of the time: the
+    /// same values to the bit (t mod (2 T) less T is t mod T there, exactly), a division less
+    /// per control period of the handling runs.
+    pub fn target_moving(&self, t_s: f64) -> (f64, f64, bool) {
         let cycle = 2.0 * (self.move_s + self.hold_s);
         let tc = t_s.rem_euclid(cycle);
         let mj = |u: f64| {
@@ -60,13 +68,14 @@ impl HandModel {
             )
         };
         let half = self.move_s + self.hold_s;
-        let (p, v) = if tc < half {
-            mj(tc / self.move_s)
+        let (p, v, moving) = if tc < half {
+            let (p, v) = mj(tc / self.move_s);
+            (p, v, tc < self.move_s)
         } else {
             let (p, v) = mj((tc - half) / self.move_s);
-            (1.0 - p, -v)
+            (1.0 - p, -v, tc - half < self.move_s)
         };
-        (p * self.stroke_m, v * self.stroke_m)
+        (p * self.stroke_m, v * self.stroke_m, moving)
     }
 
     /// Whether the target is moving at `t_s` (inside a move, not a hold).
@@ -77,5 +86,30 @@ impl HandModel {
     /// Total duration of the handling task.
     pub fn duration_s(&self) -> f64 {
         f64::from(self.cycles) * 2.0 * (self.move_s + self.hold_s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_remainder_gives_the_target_and_whether_it_moves() {
+        // Every control period of three tasks, one with durations that are not round numbers.
+        let odd = HandModel {
+            move_s: 0.7,
+            hold_s: 1.3,
+            ..HandModel::default()
+        };
+        for hand in [HandModel::default(), odd] {
+            let period = 2.6e-4;
+            let steps = (hand.duration_s() / period).round() as usize;
+            for k in 0..steps {
+                let t = k as f64 * period;
+                let (p, v, moving) = hand.target_moving(t);
+                assert_eq!(moving, hand.moving(t), "{t}");
+                assert_eq!((p, v), hand.target(t));
+            }
+        }
     }
 }

@@ -295,7 +295,10 @@ impl Differentiator {
     pub fn step(&mut self, input: f64, dt_s: f64) -> f64 {
         if dt_s > 0.0 {
             let tau = self.time_constant_s;
-            let slope_tau = (input - self.last_input) / dt_s * tau;
+            // A held input (the weight at rest) skips the division: 0 / h × τ is that zero,
+            // its sign included, so the result is the same to the bit.
+            let du = input - self.last_input;
+            let slope_tau = if du == 0.0 { du } else { du / dt_s * tau };
             if self.decay_cache.0 != dt_s {
                 self.decay_cache = (dt_s, (-dt_s / tau).exp());
                 if self.rolloff_s > 0.0 {
@@ -896,6 +899,34 @@ mod tests {
         assert_eq!(c.convert(100.0), 66.0);
         assert!((c.convert(1.0) - 1.0).abs() <= 66.0 / 4096.0);
         assert_eq!(c.convert(f64::NAN), 0.0);
+    }
+
+    #[test]
+    fn a_held_input_steps_as_the_ramp_formula_to_the_bit() {
+        // The step skips the slope's division for an input that did not move; the ramp
+        // formula with that zero slope gives the same bits, the zeros' signs included.
+        let p = SensorParams::default();
+        let (h, tau) = (6.5e-5, p.differentiator_time_constant_s);
+        let decay = (-h / tau).exp();
+        for (start, held) in [
+            (3.0, 3.0),
+            (0.0, 0.0),
+            (-0.0, -0.0),
+            (0.0, -0.0),
+            (-2.5, -2.5),
+        ] {
+            let mut d = Differentiator::new(&p);
+            d.reset_to(start);
+            d.step(held + 1.0, h);
+            let (mut lagged, mut last) = (d.lagged, d.last_input);
+            for _ in 0..5 {
+                d.step(held, h);
+                let slope_tau = (held - last) / h * tau;
+                lagged = held - (slope_tau + (last - lagged - slope_tau) * decay);
+                last = held;
+                assert_eq!(d.lagged.to_bits(), lagged.to_bits(), "{start} {held}");
+            }
+        }
     }
 
     #[test]

@@ -108,7 +108,7 @@ fn handling_run(
     let (mut hold_sq, mut n_hold) = (0.0, 0usize);
     for k in 0..steps {
         let t = k as f64 * period;
-        let (p, v) = hand.target(t);
+        let (p, v, moving) = hand.target_moving(t);
         let h = Hand::Spring {
             anchor_depth_m: start_depth + p,
             anchor_velocity_m_s: v,
@@ -119,7 +119,7 @@ fn handling_run(
         let s = lp.sample();
         let force = s.manual_torque_nm / r;
         let e = s.theta_rad * r - start_depth - p;
-        if hand.moving(t) {
+        if moving {
             peak = peak.max(force.abs());
             sum_sq += force * force;
             n_move += 1;

@@ -11,7 +11,7 @@ use crate::detector::{Detector, HatErrors, Identified, Measurement, TorqueSource
 use crate::error::{check_range, ParamError};
 use crate::plant::{Contact, PlantInput, Winch, WinchParams};
 use crate::sensors::{Actuator, Readings, SensorChain, SensorParams};
-use crate::winch::period::PeriodMap;
+use crate::winch::period::{Anchor, PeriodMap, SpringPeriodMap};
 
 /// Largest hand force the spring coupling passes on (a strong pull, N).
 pub const HAND_FORCE_LIMIT_N: f64 = 50.0;
@@ -297,6 +297,8 @@ pub struct ClosedLoop {
     delayed: std::collections::VecDeque<(f64, f64)>,
     /// The period's sub-steps as one map, where the chain allows it (`crate::winch::period`).
     period_map: Option<PeriodMap>,
+    /// The same under the last spring hand's stiffness and damping, made when first needed.
+    spring_map: Option<SpringPeriodMap>,
 }
 
 impl ClosedLoop {
@@ -335,6 +337,7 @@ impl ClosedLoop {
             plant,
             chain,
             period_map,
+            spring_map: None,
             detector: Detector::new(hats),
             direction: params.rest_direction,
             current_a: 0.0,
@@ -662,6 +665,64 @@ impl ClosedLoop {
         self.periods += 1;
     }
 
+    /// The whole period at once by the period's map, where it may (`crate::winch::period`):
+    /// whether it did.
+    fn advance_period(&mut self, hand: Hand, input: PlantInput) -> bool {
+        let Some(map) = &self.period_map else {
+            return false;
+        };
+        let Hand::Spring {
+            anchor_depth_m,
+            anchor_velocity_m_s,
+            stiffness_n_per_m,
+            damping_n_s_per_m,
+        } = hand
+        else {
+            // A hand that is not a spring gives the same torque at every sub-step.
+            let Some(delta0) = self.plant.advance_period(input, map) else {
+                return false;
+            };
+            let omega = self.plant.state().omega_rad_s;
+            self.chain
+                .follow_period(omega, delta0, map.lag_decay, map.lag_gain);
+            return true;
+        };
+        if !self
+            .spring_map
+            .as_ref()
+            .is_some_and(|m| m.is_for(stiffness_n_per_m, damping_n_s_per_m))
+        {
+            let s = &self.params.sensors;
+            self.spring_map = Some(SpringPeriodMap::new(
+                &self.plant,
+                s.differentiator_time_constant_s,
+                s.control_period_s / f64::from(s.substeps),
+                s.substeps,
+                stiffness_n_per_m,
+                damping_n_s_per_m,
+            ));
+        }
+        let Some(spring) = &self.spring_map else {
+            return false;
+        };
+        let anchor = Anchor {
+            depth_m: anchor_depth_m,
+            velocity_m_s: anchor_velocity_m_s,
+            force_limit_n: HAND_FORCE_LIMIT_N,
+        };
+        let aux = self.params.winch.aux_weight_torque_nm();
+        let Some(lag) =
+            self.plant
+                .advance_spring_period(input.motor_torque_nm, aux, anchor, spring)
+        else {
+            return false;
+        };
+        let omega = self.plant.state().omega_rad_s;
+        self.chain
+            .follow_period(omega, lag, spring.lag_decay(), 1.0);
+        true
+    }
+
     /// The plant under the held motor torque, in finer steps (eq. 1), with the analogue
     /// differentiator following the tacho; the hand is re-evaluated at each sub-step (the
     /// first uses the sample's).
@@ -670,17 +731,23 @@ impl ClosedLoop {
             motor_torque_nm: motor_nm,
             manual_torque_nm: manual_nm,
         };
-        // A hand that is not a spring gives the same torque at every sub-step.
-        if let (Some(map), false) = (&self.period_map, matches!(hand, Hand::Spring { .. })) {
-            if let Some(delta0) = self.plant.advance_period(input, map) {
-                let omega = self.plant.state().omega_rad_s;
-                self.chain
-                    .follow_period(omega, delta0, map.lag_decay, map.lag_gain);
-                return;
-            }
+        if self.period_map.is_some() && self.advance_period(hand, input) {
+            return;
         }
         let substeps = self.params.sensors.substeps;
         let h = self.params.sensors.control_period_s / f64::from(substeps);
+        // At rest under a drive that does not break it free, the weight stays put for the whole
+        // period, so every sub-step sees the same hand torque (a spring's too: the state and
+        // the anchor are held) and nothing but the differentiator moves: the same steps as
+        // below, without re-evaluating what cannot change.
+        if self.plant.holds(input) {
+            self.plant.step(input, h);
+            let st = self.plant.state();
+            for _ in 0..substeps {
+                self.chain.follow(st.theta_rad, st.omega_rad_s, h);
+            }
+            return;
+        }
         let mut manual = manual_nm;
         for k in 0..substeps {
             if k > 0 {

@@ -195,10 +195,10 @@ pub struct PlantInput {
 /// The winch plant: eq. (1) with eq. (3)'s friction, integrated exactly between events.
 #[derive(Debug, Clone)]
 pub struct Winch {
-    params: WinchParams,
+    pub(super) params: WinchParams,
     inertia: f64,
-    tau_s: f64,
-    inv_viscous: f64,
+    pub(super) tau_s: f64,
+    pub(super) inv_viscous: f64,
     inv_inertia: f64,
     /// g(θ) and the floor's angle, computed once (the same operations as their methods).
     pub(super) gravity_nm: f64,
@@ -365,6 +365,14 @@ impl Winch {
         }
     }
 
+    /// Whether friction or a travel limit holds the weight through a step under `input`: then
+    /// [`Winch::step`] changes nothing but the acceleration, which it sets to 0.
+    pub fn holds(&self, input: PlantInput) -> bool {
+        let drive = input.motor_torque_nm + input.manual_torque_nm - self.gravity_nm;
+        let drive = if drive.is_finite() { drive } else { 0.0 };
+        !matches!(self.state.contact, Contact::Sliding { .. }) && self.breakaway(drive).is_none()
+    }
+
     /// The direction the weight slides in under `drive`, or `None` while friction or a travel
     /// limit holds it (eq. 3's static friction, the stops at the top and the floor).
     fn breakaway(&self, drive: f64) -> Option<f64> {
@@ -499,6 +507,30 @@ mod tests {
         }
         assert_eq!(w.state().omega_rad_s, 0.0);
         assert_eq!(w.state().theta_rad, 1.0);
+    }
+
+    #[test]
+    fn a_held_weight_is_one_the_step_leaves_as_it_was() {
+        // The loop skips the sub-steps' re-evaluation where `holds` says so: stuck, at the top
+        // and at the floor, under drives below and beyond static friction.
+        let g = winch(false).params().gravity_torque_nm();
+        let fs = winch(false).params().coulomb_static_nm;
+        for (theta, omega) in [(1.0, 0.0), (1.0, 3.0), (0.0, 0.0), (f64::INFINITY, 0.0)] {
+            for extra in [0.0, 0.5 * fs, -0.9 * fs, 1.5 * fs, -1.5 * fs, f64::NAN] {
+                let mut w = winch(false);
+                let theta = theta.min(w.params().floor_angle_rad());
+                w.set_initial(theta, omega).unwrap();
+                w.reset();
+                let input = PlantInput {
+                    motor_torque_nm: g + extra,
+                    manual_torque_nm: 0.0,
+                };
+                let (before, holds) = (w.state(), w.holds(input));
+                w.step(input, 6.5e-5);
+                let unchanged = w.state() == before && w.acceleration_rad_s2() == 0.0;
+                assert_eq!(holds, unchanged, "θ {theta} θ̇ {omega} {extra}");
+            }
+        }
     }
 
     #[test]
