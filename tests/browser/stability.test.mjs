@@ -187,7 +187,7 @@ test('the map marks the present point and computes its cells while the page keep
     max_frame_ms: gaps[gaps.length - 1],
     simulated_s_per_wall_s: frames.sim_s / frames.wall_s,
     map: progress,
-    map_s: Number(progress.match(/in (\d+\.\d) s/)[1]),
+    map_s: Number(await page.getAttribute('#stability-panel', 'data-map-ms')) / 1000,
     workers: await page.evaluate(() => Math.max(2, navigator.hardwareConcurrency || 2)),
   };
   writeFileSync(path.join(ARTIFACTS, 'perf-stability-map.json'), JSON.stringify(report, null, 2));

@@ -11,7 +11,7 @@ import { loadExtra } from '../loader.js';
 import { errorText, t } from '../lib/messages.js';
 import { apply, readControls } from '../settings.js';
 import { app, onSettings, showMessage } from '../state.js';
-import { mapOnWorkers } from './map-workers.js';
+import { mapOnWorkers, warmMapWorkers } from './map-workers.js';
 
 /** @typedef {import('../boundary.js').Stability} Stability */
 
@@ -27,6 +27,8 @@ function loadDrawing() {
   loadExtra('stability-status', { loading: t('loader.loading-stability'), failed: (reason) => t('loader.failed-stability', { reason }) }).then((extra) => {
     if (drawing) return;
     drawing = new extra.StabilityDrawing();
+    // The map's workers load the module now, not when the student asks for the map.
+    warmMapWorkers();
     button('map-run').disabled = false;
     $('stability-panel').dataset.loaded = 'true';
     update();
@@ -157,10 +159,13 @@ function mapButtons(running) {
 /** The map, done: how long it took, and the marker a test waits for. */
 function mapFinished() {
   mapButtons(false);
-  const s = ((performance.now() - mapJob.started) / 1000).toFixed(1);
-  $('map-progress').textContent = t('stability.map-done', { total: drawing?.map_cell_count() ?? 0, s });
+  const ms = performance.now() - mapJob.started;
+  $('map-progress').textContent = t('stability.map-done', { total: drawing?.map_cell_count() ?? 0, s: (ms / 1000).toFixed(1) });
   drawMap();
-  $('stability-panel').dataset.mapDone = 'true';
+  const panel = $('stability-panel');
+  // The time to the millisecond, for the browser test's report (docs/performance.md).
+  panel.dataset.mapMs = ms.toFixed(0);
+  panel.dataset.mapDone = 'true';
 }
 
 /** Cells came back from the workers: the count now, the map a few times a second (a draw of

@@ -293,6 +293,33 @@ impl Differentiator {
     /// Advances by `dt_s` with the input moving linearly from the last one to `input` (exact
     /// for a ramp, so a constant slope comes out at exactly k × slope); returns k (u − x) / τ.
     pub fn step(&mut self, input: f64, dt_s: f64) -> f64 {
+        self.advance(input, dt_s);
+        self.output(input)
+    }
+
+    /// `steps` steps of `dt_s` with the input held at `input` (the weight at rest): as many
+    /// [`Differentiator::step`]s, without the output each computes.
+    pub fn hold(&mut self, input: f64, dt_s: f64, steps: u32) {
+        for _ in 0..steps {
+            self.advance(input, dt_s);
+        }
+    }
+
+    /// The decays over a new fine step. Out of line and cold: inlined, the wasm build
+    /// computed the exponential on every step and kept it only on a change (the intrinsic may
+    /// be speculated), a tenth of a map cell's time in the stability lab's workers.
+    #[cold]
+    #[inline(never)]
+    fn cache_decay(&mut self, dt_s: f64) {
+        self.decay_cache = (dt_s, (-dt_s / self.time_constant_s).exp());
+        if self.rolloff_s > 0.0 {
+            self.rolloff_decay = (-dt_s / self.rolloff_s).exp();
+        }
+    }
+
+    /// [`Differentiator::step`]'s advance of the state.
+    #[inline]
+    fn advance(&mut self, input: f64, dt_s: f64) {
         if dt_s > 0.0 {
             let tau = self.time_constant_s;
             // A held input (the weight at rest) skips the division: 0 / h × τ is that zero,
@@ -300,10 +327,7 @@ impl Differentiator {
             let du = input - self.last_input;
             let slope_tau = if du == 0.0 { du } else { du / dt_s * tau };
             if self.decay_cache.0 != dt_s {
-                self.decay_cache = (dt_s, (-dt_s / tau).exp());
-                if self.rolloff_s > 0.0 {
-                    self.rolloff_decay = (-dt_s / self.rolloff_s).exp();
-                }
+                self.cache_decay(dt_s);
             }
             let decay = self.decay_cache.1;
             // e = u − x obeys e' = du/dt − e/τ: e(h) = s τ + (e(0) − s τ) e^(−h/τ).
@@ -317,7 +341,6 @@ impl Differentiator {
             }
         }
         self.last_input = input;
-        self.output(input)
     }
 
     /// A whole control period of sub-steps at once (`crate::winch::period`): the input moved
@@ -714,6 +737,13 @@ impl SensorChain {
     pub fn follow(&mut self, theta_rad: f64, omega_rad_s: f64, dt_s: f64) {
         let v = self.tacho.output(theta_rad, omega_rad_s);
         self.differentiator.step(v, dt_s);
+    }
+
+    /// The analogue differentiator over `steps` sub-steps of `dt_s` with the weight held at
+    /// (θ, θ̇): the same steps as [`SensorChain::follow`] each time, in one loop.
+    pub fn hold(&mut self, theta_rad: f64, omega_rad_s: f64, dt_s: f64, steps: u32) {
+        let v = self.tacho.output(theta_rad, omega_rad_s);
+        self.differentiator.hold(v, dt_s, steps);
     }
 
     /// Whether the differentiator may follow a whole period at once

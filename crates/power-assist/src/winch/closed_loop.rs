@@ -743,9 +743,7 @@ impl ClosedLoop {
         if self.plant.holds(input) {
             self.plant.step(input, h);
             let st = self.plant.state();
-            for _ in 0..substeps {
-                self.chain.follow(st.theta_rad, st.omega_rad_s, h);
-            }
+            self.chain.hold(st.theta_rad, st.omega_rad_s, h, substeps);
             return;
         }
         let mut manual = manual_nm;

@@ -399,7 +399,7 @@ impl Winch {
         let mut t = left;
         let mut reversal = false;
         if self.decay_cache.0 != t {
-            self.decay_cache = (t, (-t / tau).exp());
+            self.cache_decay(t);
         }
         let mut decay = self.decay_cache.1;
         let w_end = w_inf + (w0 - w_inf) * decay;
@@ -444,6 +444,14 @@ impl Winch {
             };
         }
         t
+    }
+
+    /// e^(−t/τ) for a new step length. Out of line and cold, so that no build computes the
+    /// exponential on every step to keep it only on a change (`Differentiator`'s the same).
+    #[cold]
+    #[inline(never)]
+    fn cache_decay(&mut self, t: f64) {
+        self.decay_cache = (t, (-t / self.tau_s).exp());
     }
 
     /// Time within `[0, t_max]` when θ(t) first reaches `limit`, by bisection on the exact θ(t).
