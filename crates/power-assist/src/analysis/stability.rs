@@ -512,7 +512,7 @@ impl LinearLoop {
         }
         let e = expm(&(aug * STEP_RESPONSE_DT_S));
         let ad = e.view((0, 0), (n, n)).into_owned();
-        let bd = e.view((0, n), (n, 1)).into_owned();
+        let bd: DVector<f64> = e.view((0, n), (n, 1)).column(0).into_owned();
         if ad.iter().chain(bd.iter()).any(|x| !x.is_finite()) {
             return Err(StabilityError::Singular);
         }
@@ -520,8 +520,14 @@ impl LinearLoop {
         let mut x = x0;
         let mut out = Vec::with_capacity(steps + 1);
         out.push((0.0, x[0]));
+        // x ← A_d x + b_d into a second vector, then swapped: the same products and sums as
+        // `&ad * &x + &bd` (nalgebra's product is this `mul_to`), without two allocations a
+        // step (an eighth of the α-β map's time).
+        let mut next = DVector::zeros(x.len());
         for k in 1..=steps {
-            x = &ad * &x + &bd;
+            ad.mul_to(&x, &mut next);
+            next += &bd;
+            std::mem::swap(&mut x, &mut next);
             out.push((k as f64 * STEP_RESPONSE_DT_S, x[0]));
         }
         Ok(out)
