@@ -469,17 +469,32 @@ impl LinearLoop {
         protocol: Protocol,
         duration_s: f64,
     ) -> Result<Vec<(f64, f64)>, StabilityError> {
-        match protocol {
-            Protocol::Damping => self.simulate(
+        let mut out = Vec::new();
+        self.respond_while(protocol, duration_s, |p| {
+            out.push(p);
+            true
+        })?;
+        Ok(out)
+    }
+
+    /// [`LinearLoop::response`], handing each point to `go` until it returns false.
+    fn respond_while(
+        &self,
+        protocol: Protocol,
+        duration_s: f64,
+        go: impl FnMut((f64, f64)) -> bool,
+    ) -> Result<(), StabilityError> {
+        let (x0, torque) = match protocol {
+            Protocol::Damping => (
                 self.settled_at(crate::paper::FIG8_INITIAL_VELOCITY_RAD_S),
                 0.0,
-                duration_s,
             ),
-            _ => self.step_response(
+            _ => (
+                DVector::zeros(self.layout().n),
                 WinchParams::with_aux_weight().aux_weight_torque_nm(),
-                duration_s,
             ),
-        }
+        };
+        self.simulate_while(x0, torque, duration_s, go)
     }
 
     /// The velocity's response to a step of manual torque `torque_nm` from rest, every
@@ -498,6 +513,22 @@ impl LinearLoop {
         torque_nm: f64,
         duration_s: f64,
     ) -> Result<Vec<(f64, f64)>, StabilityError> {
+        let mut out = Vec::new();
+        self.simulate_while(x0, torque_nm, duration_s, |p| {
+            out.push(p);
+            true
+        })?;
+        Ok(out)
+    }
+
+    /// [`LinearLoop::simulate`], handing each (t, θ̇) to `go` until it returns false.
+    fn simulate_while(
+        &self,
+        x0: DVector<f64>,
+        torque_nm: f64,
+        duration_s: f64,
+        mut go: impl FnMut((f64, f64)) -> bool,
+    ) -> Result<(), StabilityError> {
         self.validate()?;
         check_range("duration_s", duration_s, 0.0, 60.0)?;
         check_range("torque_nm", torque_nm, -1.0, 1.0)?;
@@ -518,8 +549,9 @@ impl LinearLoop {
         }
         let steps = (duration_s / STEP_RESPONSE_DT_S).round() as usize;
         let mut x = x0;
-        let mut out = Vec::with_capacity(steps + 1);
-        out.push((0.0, x[0]));
+        if !go((0.0, x[0])) {
+            return Ok(());
+        }
         // x ← A_d x + b_d into a second vector, then swapped: the same products and sums as
         // `&ad * &x + &bd` (nalgebra's product is this `mul_to`), without two allocations a
         // step (an eighth of the α-β map's time).
@@ -528,9 +560,11 @@ impl LinearLoop {
             ad.mul_to(&x, &mut next);
             next += &bd;
             std::mem::swap(&mut x, &mut next);
-            out.push((k as f64 * STEP_RESPONSE_DT_S, x[0]));
+            if !go((k as f64 * STEP_RESPONSE_DT_S, x[0])) {
+                break;
+            }
         }
-        Ok(out)
+        Ok(())
     }
 
     /// How far the linear step response's peak passes its final value, as a fraction of it
@@ -552,8 +586,18 @@ impl LinearLoop {
     /// criterion: at least [`ex::RINGING_MIN_REVERSALS`] reversals larger than
     /// [`ex::RINGING_MIN_SWING_RAD_S`] within [`ex::SWEEP_RUN_S`].
     pub fn rings(&self, protocol: Protocol) -> Result<bool, StabilityError> {
-        let r = self.response(protocol, ex::SWEEP_RUN_S)?;
-        Ok(ex::reversals_of(r, ex::RINGING_MIN_SWING_RAD_S).len() >= ex::RINGING_MIN_REVERSALS)
+        // The response stops at the reversal that decides it: a reversal found stays found
+        // ([`ex::Reversals`]), so the count over the whole record is at least as many.
+        let mut found: Option<ex::Reversals> = None;
+        let mut count = 0;
+        self.respond_while(protocol, ex::SWEEP_RUN_S, |p| {
+            match &mut found {
+                None => found = Some(ex::Reversals::new(p, ex::RINGING_MIN_SWING_RAD_S)),
+                Some(r) => count += usize::from(r.next(p).is_some()),
+            }
+            count < ex::RINGING_MIN_REVERSALS
+        })?;
+        Ok(count >= ex::RINGING_MIN_REVERSALS)
     }
 }
 
@@ -908,6 +952,32 @@ impl CellRun {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `rings` stops the response at its deciding reversal; the whole record's count says
+    /// the same, across the map's α scan, β and both protocols.
+    #[test]
+    fn ringing_decided_early_is_ringing_over_the_whole_record() {
+        let l = LinearLoop::of(&LoopParams::default(), 0.0, 0.0);
+        let (mut rang, mut quiet) = (0, 0);
+        for beta in [0.0, 0.5, 1.0] {
+            for k in 0..=55 {
+                let at = LinearLoop { beta, ..l }.at_alpha(0.02 * f64::from(k));
+                for protocol in [Protocol::Step, Protocol::Damping] {
+                    let whole = at.response(protocol, ex::SWEEP_RUN_S).unwrap();
+                    let count = ex::reversals_of(whole, ex::RINGING_MIN_SWING_RAD_S).len();
+                    let rings = at.rings(protocol).unwrap();
+                    assert_eq!(rings, count >= ex::RINGING_MIN_REVERSALS, "β {beta} k {k}");
+                    if rings {
+                        rang += 1
+                    } else {
+                        quiet += 1
+                    }
+                }
+            }
+        }
+        // Both answers are among them.
+        assert!(rang >= 20 && quiet >= 20, "{rang} ring, {quiet} quiet");
+    }
 
     /// The cells come back in the order asked, the same on any number of threads, and a
     /// point off the map is refused by name.

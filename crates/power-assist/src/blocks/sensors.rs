@@ -300,6 +300,22 @@ impl Differentiator {
     /// `steps` steps of `dt_s` with the input held at `input` (the weight at rest): as many
     /// [`Differentiator::step`]s, without the output each computes.
     pub fn hold(&mut self, input: f64, dt_s: f64, steps: u32) {
+        let zero = |x: f64| x.to_bits() == 0;
+        if zero(input) && zero(self.last_input) && self.rolloff_s == 0.0 && dt_s > 0.0 {
+            // At rest with no ripple the input is +0 and so was the last: then each step's
+            // x ← u − (0 + (u − x − 0) d) is x ← x d exactly (the signs of −x and of its
+            // product with d are each other's), and +0 where that product is a zero. One
+            // multiplication a step instead of four operations in a chain.
+            if self.decay_cache.0 != dt_s {
+                self.cache_decay(dt_s);
+            }
+            let decay = self.decay_cache.1;
+            for _ in 0..steps {
+                let x = self.lagged * decay;
+                self.lagged = if x == 0.0 { 0.0 } else { x };
+            }
+            return;
+        }
         for _ in 0..steps {
             self.advance(input, dt_s);
         }
@@ -955,6 +971,38 @@ mod tests {
                 lagged = held - (slope_tau + (last - lagged - slope_tau) * decay);
                 last = held;
                 assert_eq!(d.lagged.to_bits(), lagged.to_bits(), "{start} {held}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_hold_at_rest_is_its_steps_to_the_bit() {
+        // The weight at rest: the input +0 after a motion, so the lag decays; from lags of
+        // both signs, zeros of both signs, and lags so small their products underflow.
+        let p = SensorParams::default();
+        let h = 6.5e-5;
+        for lag in [3.0, -2.0, 1e-300, -1e-310, 5e-324, 0.0, -0.0] {
+            let mut held = Differentiator::new(&p);
+            held.reset_to(0.0);
+            held.lagged = lag;
+            let mut stepped = held;
+            // Warm the decay cache in one of the two only: the hold must fill its own.
+            stepped.step(0.0, h);
+            stepped = Differentiator {
+                lagged: lag,
+                ..stepped
+            };
+            for n in [1, 4, 400] {
+                held.hold(0.0, h, n);
+                for _ in 0..n {
+                    stepped.step(0.0, h);
+                }
+                assert_eq!(
+                    held.lagged.to_bits(),
+                    stepped.lagged.to_bits(),
+                    "{lag} after {n}"
+                );
+                assert_eq!(held, stepped);
             }
         }
     }

@@ -27,9 +27,9 @@ pub use sweep::{
     alpha_sweep, gain_scan, hunting, hunting_of, max_stable_gain, regime, regime_of,
     reversal_frequency, reversals, reversals_of, ringing, ringing_of, ringing_onset_by,
     ringing_onsets_by, sticks, sticks_of, Band, GainForm, GainScan, Onset, Onsets, Regime,
-    GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S,
-    STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH, SWEEP_DENSE_STEP, SWEEP_GRID, SWEEP_RESOLUTION,
-    SWEEP_RUN_S,
+    Reversals, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS,
+    RINGING_MIN_SWING_RAD_S, STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH, SWEEP_DENSE_STEP, SWEEP_GRID,
+    SWEEP_RESOLUTION, SWEEP_RUN_S,
 };
 
 use crate::assist::{AssistLaw, Compensation};

@@ -23,31 +23,62 @@ pub fn reversals_of(
     record: impl IntoIterator<Item = (f64, f64)>,
     hysteresis_rad_s: f64,
 ) -> Vec<f64> {
-    let mut out = Vec::new();
-    let mut points = record.into_iter().peekable();
-    let Some(&(t0, v0)) = points.peek() else {
-        return out;
+    let mut points = record.into_iter();
+    let Some(first) = points.next() else {
+        return Vec::new();
     };
-    // dir: +1 rising (tracking a maximum), −1 falling (tracking a minimum), 0 not yet known.
-    let (mut dir, mut ext, mut t_ext) = (0.0, v0, t0);
-    let (mut lo, mut hi) = (ext, ext);
-    for (t, v) in points {
-        if dir == 0.0 {
-            lo = lo.min(v);
-            hi = hi.max(v);
-            if v - lo > hysteresis_rad_s {
-                (dir, ext, t_ext) = (1.0, v, t);
-            } else if hi - v > hysteresis_rad_s {
-                (dir, ext, t_ext) = (-1.0, v, t);
-            }
-        } else if (v - ext) * dir > 0.0 {
-            (ext, t_ext) = (v, t);
-        } else if (ext - v) * dir > hysteresis_rad_s {
-            out.push(t_ext);
-            (dir, ext, t_ext) = (-dir, v, t);
+    let mut found = Reversals::new(first, hysteresis_rad_s);
+    points.filter_map(|p| found.next(p)).collect()
+}
+
+/// [`reversals_of`] one point at a time: a reversal, once found, stays found, so a record's
+/// first reversals are those of any longer record that begins with it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Reversals {
+    hysteresis_rad_s: f64,
+    /// +1 rising (tracking a maximum), −1 falling (tracking a minimum), 0 not yet known.
+    dir: f64,
+    /// The extremum tracked, and when.
+    ext: f64,
+    t_ext: f64,
+    /// The range seen before the direction is known.
+    lo: f64,
+    hi: f64,
+}
+
+impl Reversals {
+    /// The count from the record's first point (t, θ̇).
+    pub fn new((t0, v0): (f64, f64), hysteresis_rad_s: f64) -> Self {
+        Self {
+            hysteresis_rad_s,
+            dir: 0.0,
+            ext: v0,
+            t_ext: t0,
+            lo: v0,
+            hi: v0,
         }
     }
-    out
+
+    /// The next point; the time of the turning point it completes as a reversal, if it does.
+    pub fn next(&mut self, (t, v): (f64, f64)) -> Option<f64> {
+        let h = self.hysteresis_rad_s;
+        if self.dir == 0.0 {
+            self.lo = self.lo.min(v);
+            self.hi = self.hi.max(v);
+            if v - self.lo > h {
+                (self.dir, self.ext, self.t_ext) = (1.0, v, t);
+            } else if self.hi - v > h {
+                (self.dir, self.ext, self.t_ext) = (-1.0, v, t);
+            }
+        } else if (v - self.ext) * self.dir > 0.0 {
+            (self.ext, self.t_ext) = (v, t);
+        } else if (self.ext - v) * self.dir > h {
+            let at = self.t_ext;
+            (self.dir, self.ext, self.t_ext) = (-self.dir, v, t);
+            return Some(at);
+        }
+        None
+    }
 }
 
 /// Frequency of a train of reversals: two reversals a period.
