@@ -55,11 +55,11 @@ impl HandModel {
     }
 
     /// [`HandModel::target`] and [`HandModel::moving`] from one remainder of the time: the
-    /// same values to the bit (t mod (2 T) less T is t mod T there, exactly), a division less
+    /// same values to the bit (t mod (2 T) less T is t mod T there, exactly), a remainder less
     /// per control period of the handling runs.
     pub fn target_moving(&self, t_s: f64) -> (f64, f64, bool) {
         let cycle = 2.0 * (self.move_s + self.hold_s);
-        let tc = t_s.rem_euclid(cycle);
+        let tc = remainder(t_s, cycle);
         let mj = |u: f64| {
             let u = u.clamp(0.0, 1.0);
             (
@@ -89,9 +89,52 @@ impl HandModel {
     }
 }
 
+/// `t.rem_euclid(cycle)` to the bit, without the remainder's call (a loop over the bits,
+/// a twentieth of a handling run) in the first two cycles: there it is t or t − cycle, which
+/// is exact (Sterbenz: cycle ≤ t < 2 cycle).
+fn remainder(t: f64, cycle: f64) -> f64 {
+    if (0.0..cycle).contains(&t) {
+        t
+    } else if (cycle..2.0 * cycle).contains(&t) {
+        t - cycle
+    } else {
+        t.rem_euclid(cycle)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_remainder_is_rem_euclid_to_the_bit() {
+        let p = 2.6e-4;
+        for cycle in [6.0, 4.0, 2.0 * (0.7 + 1.3), 2.0 * (0.35 + 1.05), 0.1] {
+            for k in 0..100_000 {
+                let t = f64::from(k) * p;
+                assert_eq!(
+                    remainder(t, cycle).to_bits(),
+                    t.rem_euclid(cycle).to_bits(),
+                    "{t} {cycle}"
+                );
+            }
+            for t in [
+                0.0,
+                -0.0,
+                cycle,
+                2.0 * cycle,
+                cycle.next_down(),
+                (2.0 * cycle).next_down(),
+                -1.0,
+            ] {
+                assert_eq!(
+                    remainder(t, cycle).to_bits(),
+                    t.rem_euclid(cycle).to_bits(),
+                    "{t} {cycle}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn one_remainder_gives_the_target_and_whether_it_moves() {
