@@ -538,56 +538,58 @@ pub const GAIN_NOTE: &str = "the stop's kick, amplified: when the weight sticks,
 /// Sec. 4.5's manual handling with the default hand, then the stop-ringing onset over the
 /// stated range of hands.
 fn handling_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
-    let mut rows = default_hand_rows()?;
-    rows.extend(hand_range_rows(threads)?);
-    Ok(rows)
-}
-
-/// Sec. 4.5's manual handling with the default hand: force and holding error per case.
-fn default_hand_rows() -> Result<Vec<Row>, ParamError> {
-    let mut rows = Vec::new();
-    let hand = ex::HandModel::default();
-    for (id, name, gains) in ex::handling_cases() {
-        let e = ex::handling_effort(gains, &hand)?;
-        for (key, what, value, unit) in [
-            ("peak_force", "peak hand force while moving", e.peak_n, "N"),
-            ("rms_force", "RMS hand force while moving", e.rms_n, "N"),
-            (
-                "hold_error",
-                "RMS position error while holding",
-                e.hold_error_rms_m,
-                "m",
-            ),
-        ] {
-            rows.push(Row {
-                model: Some(value),
-                ..Row::new(
-                    &format!("handling.{id}.{key}"),
-                    &format!("{what}, {name}"),
-                    unit,
-                )
-            });
-        }
-    }
-    Ok(rows)
-}
-
-/// The ringing onsets over the stated range of hands, and how many of them reproduce Sec.
-/// 4.5's report at α = 0.9.
-fn hand_range_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
+    // One list of runs on every core: each hand's α scan, and the default hand's cases that
+    // no scan runs. A case the default hand's scan ran (α = 0.85 and 0.9: the same gains and
+    // hand, so the same run) is read from it, as is each hand's α = 0.9 where its scan
+    // reached it.
     let hands = ex::hand_range();
-    let found = crate::parallel::map(&hands, threads, |h| {
-        let at_090 = Compensation::new(0.9, paper::HANDLING_BETA, 1.0, 1.0);
-        Ok::<_, ParamError>((ex::hand_onsets(h)?, ex::handling_effort(at_090, h)?))
-    });
+    let default = ex::HandModel::default();
+    let cases = ex::handling_cases();
+    let on_grid = |g: &Compensation| ex::hand_scan_gains().any(|s| s == *g);
+    let jobs: Vec<HandlingJob> = hands
+        .iter()
+        .map(|h| HandlingJob::Scan(*h))
+        .chain(
+            cases
+                .iter()
+                .filter(|c| !on_grid(&c.2))
+                .map(|c| HandlingJob::Case(c.2)),
+        )
+        .collect();
+    let done = crate::parallel::map(&jobs, threads, |job| match job {
+        HandlingJob::Scan(h) => ex::hand_scan(h),
+        HandlingJob::Case(g) => Ok((
+            ex::HandOnsets::default(),
+            vec![(*g, ex::handling_effort(*g, &default)?)],
+        )),
+    })
+    .into_iter()
+    .collect::<Result<Vec<_>, ParamError>>()?;
+    // The effort of a run made, by its hand and gains; a run not made is made here.
+    let effort = |hand: &ex::HandModel, gains: Compensation| {
+        let made = jobs
+            .iter()
+            .zip(&done)
+            .filter(|(j, _)| j.hand(&default) == hand);
+        match made
+            .flat_map(|(_, (_, runs))| runs)
+            .find(|(g, _)| *g == gains)
+        {
+            Some((_, e)) => Ok(*e),
+            None => ex::handling_effort(gains, hand),
+        }
+    };
     let mut rows = Vec::new();
+    for (id, name, gains) in cases {
+        rows.extend(effort_rows(id, name, &effort(&default, gains)?));
+    }
     let mut sec45 = 0.0;
-    for (h, result) in hands.iter().zip(found) {
-        let (onsets, at_090) = result?;
-        if at_090.rings_on_stopping() && !at_090.rings_while_moving() {
+    for (h, (onsets, _)) in hands.iter().zip(&done) {
+        let e = effort(h, Compensation::new(0.9, paper::HANDLING_BETA, 1.0, 1.0))?;
+        if e.rings_on_stopping() && !e.rings_while_moving() {
             sec45 += 1.0;
         }
-        rows.extend(hand_rows(h, &onsets, &at_090));
+        rows.extend(hand_rows(h, onsets, &e));
     }
     rows.push(Row {
         model: Some(sec45),
@@ -599,6 +601,46 @@ fn hand_range_rows(threads: usize) -> Result<Vec<Row>, ParamError> {
         )
     });
     Ok(rows)
+}
+
+/// A run of [`handling_rows`]: a hand's α scan, or one of the default hand's cases.
+enum HandlingJob {
+    Scan(ex::HandModel),
+    Case(Compensation),
+}
+
+impl HandlingJob {
+    /// The hand it runs (`default` for a case).
+    fn hand<'a>(&'a self, default: &'a ex::HandModel) -> &'a ex::HandModel {
+        match self {
+            Self::Scan(h) => h,
+            Self::Case(_) => default,
+        }
+    }
+}
+
+/// Sec. 4.5's manual handling with the default hand: force and holding error of one case.
+fn effort_rows(id: &str, name: &str, e: &ex::Effort) -> Vec<Row> {
+    [
+        ("peak_force", "peak hand force while moving", e.peak_n, "N"),
+        ("rms_force", "RMS hand force while moving", e.rms_n, "N"),
+        (
+            "hold_error",
+            "RMS position error while holding",
+            e.hold_error_rms_m,
+            "m",
+        ),
+    ]
+    .into_iter()
+    .map(|(key, what, value, unit)| Row {
+        model: Some(value),
+        ..Row::new(
+            &format!("handling.{id}.{key}"),
+            &format!("{what}, {name}"),
+            unit,
+        )
+    })
+    .collect()
 }
 
 /// One hand's rows: where it rings on stopping and while moving, and its peak force at α = 0.9.

@@ -179,7 +179,7 @@ pub const HANDLING_ALPHA_GRID: (f64, f64, f64) = (0.30, 1.20, 0.05);
 
 /// Where one hand's handling starts to oscillate, on [`HANDLING_ALPHA_GRID`] (β = 0.8,
 /// γ = δ = 1); `None` where no α of the grid does.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HandOnsets {
     /// The smallest α at which the weight rings on stopping ([`Effort::rings_on_stopping`]).
     pub stop_ringing_alpha: Option<f64>,
@@ -187,19 +187,36 @@ pub struct HandOnsets {
     pub move_ringing_alpha: Option<f64>,
 }
 
-/// Both onsets of one hand, scanning up the grid until both are found.
-pub fn hand_onsets(hand: &HandModel) -> Result<HandOnsets, ParamError> {
+/// The gains [`hand_onsets`] scans, in order: each α of [`HANDLING_ALPHA_GRID`] (to 1e-9, so
+/// that 0.9 is 0.9) with β = 0.8, γ = δ = 1.
+pub fn hand_scan_gains() -> impl Iterator<Item = Compensation> {
     let (lo, hi, step) = HANDLING_ALPHA_GRID;
     let n = ((hi - lo) / step).round() as usize;
+    (0..=n).map(move |k| {
+        let alpha = ((lo + step * k as f64).min(hi) * 1e9).round() / 1e9;
+        Compensation::new(alpha, paper::HANDLING_BETA, 1.0, 1.0)
+    })
+}
+
+/// Both onsets of one hand, scanning up the grid until both are found.
+pub fn hand_onsets(hand: &HandModel) -> Result<HandOnsets, ParamError> {
+    Ok(hand_scan(hand)?.0)
+}
+
+/// [`hand_onsets`], with the effort of every α the scan ran, in its order (the report reads
+/// its α = 0.85 and 0.9 there instead of running them again).
+pub fn hand_scan(
+    hand: &HandModel,
+) -> Result<(HandOnsets, Vec<(Compensation, Effort)>), ParamError> {
     let mut found = HandOnsets {
         stop_ringing_alpha: None,
         move_ringing_alpha: None,
     };
-    for k in 0..=n {
-        // On the grid to 1e-9, so that 0.9 is 0.9.
-        let alpha = ((lo + step * k as f64).min(hi) * 1e9).round() / 1e9;
-        let gains = Compensation::new(alpha, paper::HANDLING_BETA, 1.0, 1.0);
+    let mut ran = Vec::new();
+    for gains in hand_scan_gains() {
+        let alpha = gains.alpha;
         let e = handling_effort(gains, hand)?;
+        ran.push((gains, e));
         if found.stop_ringing_alpha.is_none() && e.rings_on_stopping() {
             found.stop_ringing_alpha = Some(alpha);
         }
@@ -210,7 +227,7 @@ pub fn hand_onsets(hand: &HandModel) -> Result<HandOnsets, ParamError> {
             break;
         }
     }
-    Ok(found)
+    Ok((found, ran))
 }
 
 /// The smallest α of [`HANDLING_ALPHA_GRID`] at which this hand makes the weight ring on

@@ -9,9 +9,10 @@ mod sweep;
 
 // The experiments' API in one place; each item lives in the module of its job.
 pub use handling::{
-    hand_linear_limit, hand_onsets, hand_range, handling_cases, handling_effort, manual_handling,
-    stop_ringing_alpha, Effort, HandModel, HandOnsets, HANDLING_ALPHA_GRID,
-    HAND_DAMPING_RANGE_N_S_PER_M, HAND_MASS_RANGE_KG, HAND_STIFFNESS_RANGE_N_PER_M,
+    hand_linear_limit, hand_onsets, hand_range, hand_scan, hand_scan_gains, handling_cases,
+    handling_effort, manual_handling, stop_ringing_alpha, Effort, HandModel, HandOnsets,
+    HANDLING_ALPHA_GRID, HAND_DAMPING_RANGE_N_S_PER_M, HAND_MASS_RANGE_KG,
+    HAND_STIFFNESS_RANGE_N_PER_M,
 };
 pub use metrics::{
     decay_time_constant, final_velocity, first_order_initial_rate, first_time_at_or_above,
