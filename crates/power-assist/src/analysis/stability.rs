@@ -470,7 +470,7 @@ impl LinearLoop {
         duration_s: f64,
     ) -> Result<Vec<(f64, f64)>, StabilityError> {
         let mut out = Vec::new();
-        self.respond_while(protocol, duration_s, |p| {
+        self.respond_while(protocol, duration_s, &mut |p| {
             out.push(p);
             true
         })?;
@@ -482,7 +482,7 @@ impl LinearLoop {
         &self,
         protocol: Protocol,
         duration_s: f64,
-        go: impl FnMut((f64, f64)) -> bool,
+        go: &mut dyn FnMut((f64, f64)) -> bool,
     ) -> Result<(), StabilityError> {
         let (x0, torque) = match protocol {
             Protocol::Damping => (
@@ -514,20 +514,21 @@ impl LinearLoop {
         duration_s: f64,
     ) -> Result<Vec<(f64, f64)>, StabilityError> {
         let mut out = Vec::new();
-        self.simulate_while(x0, torque_nm, duration_s, |p| {
+        self.simulate_while(x0, torque_nm, duration_s, &mut |p| {
             out.push(p);
             true
         })?;
         Ok(out)
     }
 
-    /// [`LinearLoop::simulate`], handing each (t, θ̇) to `go` until it returns false.
+    /// [`LinearLoop::simulate`], handing each (t, θ̇) to `go` until it returns false. `go` is
+    /// dynamic: one copy of the simulation in the page's wasm, whoever reads it.
     fn simulate_while(
         &self,
         x0: DVector<f64>,
         torque_nm: f64,
         duration_s: f64,
-        mut go: impl FnMut((f64, f64)) -> bool,
+        go: &mut dyn FnMut((f64, f64)) -> bool,
     ) -> Result<(), StabilityError> {
         self.validate()?;
         check_range("duration_s", duration_s, 0.0, 60.0)?;
@@ -590,7 +591,7 @@ impl LinearLoop {
         // ([`ex::Reversals`]), so the count over the whole record is at least as many.
         let mut found: Option<ex::Reversals> = None;
         let mut count = 0;
-        self.respond_while(protocol, ex::SWEEP_RUN_S, |p| {
+        self.respond_while(protocol, ex::SWEEP_RUN_S, &mut |p| {
             match &mut found {
                 None => found = Some(ex::Reversals::new(p, ex::RINGING_MIN_SWING_RAD_S)),
                 Some(r) => count += usize::from(r.next(p).is_some()),
