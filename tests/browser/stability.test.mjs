@@ -220,6 +220,11 @@ test('Stop stops the map\'s workers, and the map can run again', async () => {
   await page.click('#map-run');
   await page.waitForFunction(() => document.getElementById('stability-panel').dataset.mapDone === 'true', null, { timeout: 60_000 });
   assert.equal(await page.getAttribute('#stability-panel', 'data-map-workers'), 'done');
+  // The workers stay after a finished map: the next one runs on them.
+  await page.click('#map-run');
+  await page.waitForFunction(() => document.getElementById('stability-panel').dataset.mapDone === 'true', null, { timeout: 60_000 });
+  assert.equal(await page.getAttribute('#stability-panel', 'data-map-workers'), 'done');
+  assert.match(await page.textContent('#map-progress'), /Simulated all 299 runs/);
   assert.deepEqual(errors, []);
   await context.close();
 });
