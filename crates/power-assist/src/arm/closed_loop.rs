@@ -617,7 +617,7 @@ impl ArmLoop {
                 .qd_ad
                 .map(|v| crate::estimators::coulomb_direction(v, self.params.rest_band_rad_s)),
         };
-        self.integrate(loads, motor, per_accel, external);
+        self.integrate(loads, motor, &per_accel, external);
         self.periods += 1;
     }
 
@@ -686,25 +686,27 @@ impl ArmLoop {
         &mut self,
         loads: &[Load],
         motor: JointVector,
-        per_accel: JointMatrix,
+        per_accel: &JointMatrix,
         external: JointVector,
     ) {
-        let s = self.params.sensors;
-        let h = s.control_period_s / f64::from(s.substeps);
-        let mut ext = external;
-        for k in 0..s.substeps {
+        // One input for the period, its loads updated in place: building it each sub-step
+        // copied the 6 × 6 matrix, as copying the sensors' settings and the state did.
+        let (substeps, period) = (
+            self.params.sensors.substeps,
+            self.params.sensors.control_period_s,
+        );
+        let h = period / f64::from(substeps);
+        let mut input = ArmInput {
+            motor,
+            motor_per_accel: *per_accel,
+            external,
+        };
+        for k in 0..substeps {
             if k > 0 {
-                let st = *self.plant.state();
-                ext = self.load_torques(loads, &st.q, &st.qd).0;
+                let st = self.plant.state();
+                input.external = self.load_torques(loads, &st.q, &st.qd).0;
             }
-            self.plant.step(
-                &ArmInput {
-                    motor,
-                    motor_per_accel: per_accel,
-                    external: ext,
-                },
-                h,
-            );
+            self.plant.step(&input, h);
             let st = self.plant.state();
             for i in 0..self.plant.arm().joints() {
                 self.channels[i].chain.follow(st.q[i], st.qd[i], h);

@@ -3,6 +3,8 @@
 // Index loops mirror the equations' subscripts i, j, k, l; iterators would hide them.
 #![allow(clippy::needless_range_loop)]
 
+use std::borrow::Cow;
+
 use super::{Arm, Factor, JointMatrix, JointVector, Link, MAX_LINKS};
 
 /// Joint-space state of the arm plant.
@@ -117,15 +119,19 @@ impl ArmPlant {
         }
         let clean = |v: &JointVector| v.map(|x| if x.is_finite() { x } else { 0.0 });
         let (motor, external) = (clean(&input.motor), clean(&input.external));
-        let a_motor = if input.motor_per_accel.iter().all(|x| x.is_finite()) {
-            input.motor_per_accel
+        // The checks fold over every element without stopping early, which the compiler
+        // vectorises: stopping at the first failure made them a sixth of the arm loop.
+        let zeros;
+        let a_motor = if input.motor_per_accel.fold(true, |ok, x| ok & x.is_finite()) {
+            &input.motor_per_accel
         } else {
-            JointMatrix::zeros()
+            zeros = JointMatrix::zeros();
+            &zeros
         };
         let st = &self.state;
         // The composite-rigid-body inertia and the Newton-Euler bias D θ̇θ̇ + g.
         let (mass, bias) = self.arm.mass_matrix_and_bias(&st.q, &st.qd);
-        let Some((m_eff, chol)) = self.effective_mass(&mass, &a_motor) else {
+        let Some((m_eff, chol)) = self.effective_mass(&mass, a_motor) else {
             return;
         };
         // Torques other than Coulomb friction: motor, external, viscous, rigid-body bias.
@@ -141,24 +147,24 @@ impl ArmPlant {
     /// The inertia the step solves with, M − ∂T_motor/∂θ̈, and its factor; the rigid body's
     /// own M where α ≥ 1 leaves the instantaneous loop without a solution (the motor then acts
     /// as held). `None` if even M is singular.
-    fn effective_mass(
+    fn effective_mass<'m>(
         &self,
-        m: &JointMatrix,
+        m: &'m JointMatrix,
         a_motor: &JointMatrix,
-    ) -> Option<(JointMatrix, Factor)> {
+    ) -> Option<(Cow<'m, JointMatrix>, Factor)> {
         let n = self.arm.joints();
-        if a_motor.iter().all(|&x| x == 0.0) {
+        if a_motor.fold(true, |zero, x| zero & (x == 0.0)) {
             // Real sensors: no torque follows θ̈ within the step, and M − 0 is M bit for bit
-            // (already padded with an identity), so the subtraction is skipped.
-            return Factor::new(m, n).map(|c| (*m, c));
+            // (already padded with an identity), so the subtraction (and a copy) is skipped.
+            return Factor::new(m, n).map(|c| (Cow::Borrowed(m), c));
         }
         let mut m_eff = m - a_motor;
         for i in n..MAX_LINKS {
             m_eff[(i, i)] = 1.0;
         }
         match Factor::new(&m_eff, n) {
-            Some(c) => Some((m_eff, c)),
-            None => Factor::new(m, n).map(|c| (*m, c)),
+            Some(c) => Some((Cow::Owned(m_eff), c)),
+            None => Factor::new(m, n).map(|c| (Cow::Borrowed(m), c)),
         }
     }
 
@@ -184,6 +190,16 @@ impl ArmPlant {
         } else {
             qdd = JointVector::zeros();
             for _ in 0..=n {
+                if st.stuck[..n].iter().all(|&s| s) {
+                    // Every joint held: the system below is the identity with a zero
+                    // right-hand side, whose factor and solve give +0 exactly; skipped (with
+                    // the matrix's copy), as the arm at rest makes it most sub-steps.
+                    qdd = JointVector::zeros();
+                    if !release_worst_stuck(st, links, n, &(m_eff * qdd - b)) {
+                        break;
+                    }
+                    continue;
+                }
                 let mut a = *m_eff;
                 let mut rhs = *b;
                 for i in 0..n {
@@ -258,4 +274,31 @@ fn release_worst_stuck(st: &mut ArmState, links: &[Link], n: usize, need: &Joint
     st.stuck[i] = false;
     st.direction[i] = -need[i].signum();
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What the all-held shortcut of `accelerations` stands for: every joint's row and column
+    /// of the effective mass replaced by the identity's, the right-hand side zero; its factor
+    /// and solve give +0 in every joint, the bits of `JointVector::zeros()`.
+    #[test]
+    fn a_fully_held_arm_solves_to_positive_zeros() {
+        for n in 1..=MAX_LINKS {
+            let mut a = JointMatrix::from_fn(|i, k| 0.3 + 0.1 * (i + k) as f64);
+            for i in 0..n {
+                for k in 0..MAX_LINKS {
+                    a[(i, k)] = 0.0;
+                    a[(k, i)] = 0.0;
+                }
+                a[(i, i)] = 1.0;
+            }
+            let x = Factor::new(&a, n)
+                .expect("the identity factors")
+                .solve(&JointVector::zeros());
+            let bits: Vec<u64> = x.iter().map(|v| v.to_bits()).collect();
+            assert_eq!(bits, vec![0; MAX_LINKS], "{n} joints");
+        }
+    }
 }
