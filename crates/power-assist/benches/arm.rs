@@ -2,8 +2,9 @@
 //! simulated seconds per wall second.
 
 use criterion::{black_box, criterion_main, BenchmarkId, Criterion, Throughput};
+use nalgebra::Vector2;
 use power_assist::arm::{Arm, ArmParams, JointVector, Link};
-use power_assist::arm_loop::{ArmLaw, ArmLoop, ArmLoopParams, VirtualArm};
+use power_assist::arm_loop::{ArmLaw, ArmLoop, ArmLoopParams, Load, VirtualArm};
 
 fn arm(n: usize) -> Arm {
     let link = ArmParams::two_link().links[1];
@@ -64,6 +65,28 @@ fn closed_loop(c: &mut Criterion) {
         b.iter(|| {
             lp.reset();
             lp.step(&[], 1.0);
+            lp.sample().q[0]
+        })
+    });
+    // The same arm moved by a hand: a spring from an anchor that circles at 0.5 Hz pulls the
+    // tip (the page's drag), so that the joints slide and no step sees the last one's state.
+    g.bench_function("two_link_moved_by_a_hand_one_simulated_second", |b| {
+        let mut lp = ArmLoop::new(p.clone()).expect("valid");
+        b.iter(|| {
+            lp.reset();
+            for k in 0..1000 {
+                let phase = std::f64::consts::TAU * 0.5 * f64::from(k) * 1e-3;
+                let hand = Load::Spring {
+                    link: 1,
+                    s_m: 0.25,
+                    anchor: Vector2::new(0.35 + 0.1 * phase.cos(), 0.1 * phase.sin()),
+                    anchor_velocity: Vector2::new(-0.1 * phase.sin(), 0.1 * phase.cos())
+                        * std::f64::consts::PI,
+                    stiffness_n_per_m: 300.0,
+                    damping_n_s_per_m: 10.0,
+                };
+                lp.step(&[hand], 1e-3);
+            }
             lp.sample().q[0]
         })
     });

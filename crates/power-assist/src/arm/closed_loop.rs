@@ -8,6 +8,7 @@
 
 use nalgebra::Vector2;
 
+use crate::arm::recursive::Directions;
 use crate::arm::{
     Arm, ArmInput, ArmParams, ArmPlant, ArmState, JointMatrix, JointVector, MassScales, MAX_LINKS,
 };
@@ -486,7 +487,7 @@ impl ArmLoop {
     /// detector; eq. (14) or (18) for the command.
     fn command(
         &self,
-        q: &JointVector,
+        u: &Directions,
         qd: &JointVector,
         qdd: &JointVector,
         tm: &JointVector,
@@ -497,10 +498,10 @@ impl ArmLoop {
         // Newton-Euler on the identified arm: Ĵ θ̈ + D̂ θ̇θ̇ + ĝ for eq. (6); gravity alone for
         // the gravity terms of eq. (14).
         let arm = &self.hat;
-        let rigid = arm.rnea(q, qd, qdd, &MassScales::ONE);
+        let rigid = arm.rnea_along(u, qd, qdd, &MassScales::ONE);
         let detected = self.detect(&rigid, qd, tm, at_rest);
         let zero = JointVector::zeros();
-        let gravity = || arm.rnea(q, &zero, &zero, &MassScales::GRAVITY);
+        let gravity = || arm.rnea_along(u, &zero, &zero, &MassScales::GRAVITY);
         let mut cmd = JointVector::zeros();
         match &self.params.law {
             ArmLaw::Off => {}
@@ -520,7 +521,7 @@ impl ArmLoop {
                     inertial: v.alpha,
                     gravity: v.delta,
                 };
-                cmd = arm.rnea(q, if v.coupling { qd } else { &zero }, qdd, &scales);
+                cmd = arm.rnea_along(u, if v.coupling { qd } else { &zero }, qdd, &scales);
                 for i in 0..n {
                     let l = &hat.links[i];
                     cmd[i] += v.beta[i] * l.viscous_nm_s_per_rad * qd[i]
@@ -595,9 +596,12 @@ impl ArmLoop {
     fn control_period(&mut self, loads: &[Load]) {
         let st = *self.plant.state();
         let m = self.measure(&st);
-        let (detected, cmd) = self.command(&st.q, &m.qd, &m.qdd, &m.tm, &m.at_rest);
+        // The identified arm's Newton-Euler at the plant's own angles: their directions are
+        // the plant's (they depend on the angles only).
+        let u = self.plant.directions();
+        let (detected, cmd) = self.command(&u, &m.qd, &m.qdd, &m.tm, &m.at_rest);
         let (bias, per_accel) = if self.params.sensors.ideal {
-            self.ideal_affine(&st.q, &m)
+            self.ideal_affine(&u, &m)
         } else {
             (cmd, JointMatrix::zeros())
         };
@@ -655,14 +659,14 @@ impl ArmLoop {
 
     /// Ideal sensors: the command's θ̈ part acts instantly, T = A θ̈ + b; returns (b, A), for
     /// the plant to solve the algebraic loop exactly.
-    fn ideal_affine(&self, q: &JointVector, m: &Measured) -> (JointVector, JointMatrix) {
+    fn ideal_affine(&self, u: &Directions, m: &Measured) -> (JointVector, JointMatrix) {
         let zero = JointVector::zeros();
-        let (_, c0) = self.command(q, &m.qd, &zero, &m.tm, &m.at_rest);
+        let (_, c0) = self.command(u, &m.qd, &zero, &m.tm, &m.at_rest);
         let mut per_accel = JointMatrix::zeros();
         for j in 0..self.plant.arm().joints() {
             let mut e = JointVector::zeros();
             e[j] = 1.0;
-            let (_, cj) = self.command(q, &m.qd, &e, &m.tm, &m.at_rest);
+            let (_, cj) = self.command(u, &m.qd, &e, &m.tm, &m.at_rest);
             per_accel.set_column(j, &(cj - c0));
         }
         (c0, per_accel)

@@ -5,6 +5,7 @@
 
 use std::borrow::Cow;
 
+use super::recursive::Directions;
 use super::{Arm, Factor, JointMatrix, JointVector, Link, MAX_LINKS};
 
 /// Joint-space state of the arm plant.
@@ -28,6 +29,28 @@ pub struct ArmPlant {
     initial: ArmState,
     state: ArmState,
     last_qdd: JointVector,
+    /// The links' directions at the configuration whose angles' bits are kept beside them:
+    /// a held arm's sub-steps, and the loop's Newton-Euler at the period's start, reuse them.
+    directions: ([u64; MAX_LINKS], Directions),
+    /// The inertia matrix and the bias torques at the state whose angles' and velocities'
+    /// bits are kept beside them: a held arm's sub-steps reuse them.
+    dynamics: ([u64; 2 * MAX_LINKS], JointMatrix, JointVector),
+}
+
+/// Whether two keys of bits differ, by a fold (`!=` on arrays calls memcmp).
+fn differ(a: &[u64], b: &[u64]) -> bool {
+    a.iter().zip(b).fold(false, |d, (x, y)| d | (x != y))
+}
+
+/// The bits of a state's angles and velocities.
+fn state_key(st: &ArmState) -> [u64; 2 * MAX_LINKS] {
+    std::array::from_fn(|k| {
+        if k < MAX_LINKS {
+            st.q[k].to_bits()
+        } else {
+            st.qd[k - MAX_LINKS].to_bits()
+        }
+    })
 }
 
 /// Torques on the joints over one step.
@@ -55,11 +78,16 @@ impl ArmPlant {
             stuck: [true; MAX_LINKS],
             direction: [1.0; MAX_LINKS],
         };
+        let directions = (q.map(f64::to_bits).into(), arm.directions(&q));
+        let (mass, bias) = arm.mass_matrix_and_bias_along(&directions.1, &initial.qd);
+        let dynamics = (state_key(&initial), mass, bias);
         Self {
             arm,
             initial,
             state: initial,
             last_qdd: JointVector::zeros(),
+            directions,
+            dynamics,
         }
     }
 
@@ -82,6 +110,29 @@ impl ArmPlant {
             self.initial.direction[i] = if v < 0.0 { -1.0 } else { 1.0 };
         }
         self.reset();
+    }
+
+    /// The links' directions u(φ_l) at the present configuration, computed when it changed.
+    /// The same bits as `Arm::directions` (the key is the angles' bits: −0 and +0 differ in
+    /// their sines).
+    pub(crate) fn directions(&mut self) -> Directions {
+        let key: [u64; MAX_LINKS] = self.state.q.map(f64::to_bits).into();
+        if differ(&key, &self.directions.0) {
+            self.directions = (key, self.arm.directions(&self.state.q));
+        }
+        self.directions.1
+    }
+
+    /// The composite-rigid-body inertia and the Newton-Euler bias D θ̇θ̇ + g at the present
+    /// state, computed when it changed (the same bits: the same computation on the same bits).
+    fn mass_and_bias(&mut self) -> (JointMatrix, JointVector) {
+        let key = state_key(&self.state);
+        if differ(&key, &self.dynamics.0) {
+            let u = self.directions();
+            let (mass, bias) = self.arm.mass_matrix_and_bias_along(&u, &self.state.qd);
+            self.dynamics = (key, mass, bias);
+        }
+        (self.dynamics.1, self.dynamics.2)
     }
 
     /// The arm.
@@ -128,9 +179,8 @@ impl ArmPlant {
             zeros = JointMatrix::zeros();
             &zeros
         };
+        let (mass, bias) = self.mass_and_bias();
         let st = &self.state;
-        // The composite-rigid-body inertia and the Newton-Euler bias D θ̇θ̇ + g.
-        let (mass, bias) = self.arm.mass_matrix_and_bias(&st.q, &st.qd);
         let Some((m_eff, chol)) = self.effective_mass(&mass, a_motor) else {
             return;
         };

@@ -49,9 +49,12 @@ impl MassScales {
     };
 }
 
+/// The unit vectors u(φ_l) of every link at one configuration.
+pub(crate) type Directions = [Vector2<f64>; MAX_LINKS];
+
 impl Arm {
     /// Unit vectors u(φ_l) of every link (one sine and cosine per link).
-    fn directions(&self, q: &JointVector) -> [Vector2<f64>; MAX_LINKS] {
+    pub(crate) fn directions(&self, q: &JointVector) -> Directions {
         let mut out = [Vector2::zeros(); MAX_LINKS];
         let mut phi = 0.0;
         for l in 0..self.n {
@@ -77,7 +80,7 @@ impl Arm {
     }
 
     /// [`Arm::rnea`] with the links' directions u(φ_l) given.
-    fn rnea_along(
+    pub(crate) fn rnea_along(
         &self,
         u: &[Vector2<f64>; MAX_LINKS],
         qd: &JointVector,
@@ -151,11 +154,20 @@ impl Arm {
         q: &JointVector,
         qd: &JointVector,
     ) -> (JointMatrix, JointVector) {
-        let u = self.directions(q);
+        self.mass_matrix_and_bias_along(&self.directions(q), qd)
+    }
+
+    /// [`Arm::mass_matrix_and_bias`] with the links' directions given (the plant keeps them
+    /// while the arm is at rest).
+    pub(crate) fn mass_matrix_and_bias_along(
+        &self,
+        u: &Directions,
+        qd: &JointVector,
+    ) -> (JointMatrix, JointVector) {
         let zero = JointVector::zeros();
         (
-            self.mass_matrix_along(&u),
-            self.rnea_along(&u, qd, &zero, &MassScales::ONE),
+            self.mass_matrix_along(u),
+            self.rnea_along(u, qd, &zero, &MassScales::ONE),
         )
     }
 
