@@ -323,7 +323,7 @@ impl Differentiator {
 
     /// The decays over a new fine step. Out of line and cold: inlined, the wasm build
     /// computed the exponential on every step and kept it only on a change (the intrinsic may
-    /// be speculated), a tenth of a map cell's time in the stability lab's workers.
+    /// be speculated), about 8 % of a map cell's time in the stability lab's workers.
     #[cold]
     #[inline(never)]
     fn cache_decay(&mut self, dt_s: f64) {
