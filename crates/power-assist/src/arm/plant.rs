@@ -240,32 +240,14 @@ impl ArmPlant {
         } else {
             qdd = JointVector::zeros();
             for _ in 0..=n {
-                if st.stuck[..n].iter().all(|&s| s) {
+                qdd = if st.stuck[..n].iter().all(|&s| s) {
                     // Every joint held: the system below is the identity with a zero
                     // right-hand side, whose factor and solve give +0 exactly; skipped (with
                     // the matrix's copy), as the arm at rest makes it most sub-steps.
-                    qdd = JointVector::zeros();
-                    if !release_worst_stuck(st, links, n, &(m_eff * qdd - b)) {
-                        break;
-                    }
-                    continue;
-                }
-                let mut a = *m_eff;
-                let mut rhs = *b;
-                for i in 0..n {
-                    if st.stuck[i] {
-                        for k in 0..MAX_LINKS {
-                            a[(i, k)] = 0.0;
-                            a[(k, i)] = 0.0;
-                        }
-                        a[(i, i)] = 1.0;
-                        rhs[i] = 0.0;
-                    } else {
-                        rhs[i] -= st.direction[i] * links[i].coulomb_nm;
-                    }
-                }
-                // Free rows see the stuck joints' q̈ = 0, so the coupling columns drop out.
-                qdd = Factor::new(&a, n).map_or(JointVector::zeros(), |f| f.solve(&rhs));
+                    JointVector::zeros()
+                } else {
+                    held_solve(m_eff, b, st, links, n)
+                };
                 if !release_worst_stuck(st, links, n, &(m_eff * qdd - b)) {
                     break;
                 }
@@ -276,7 +258,36 @@ impl ArmPlant {
         }
         qdd
     }
+}
 
+/// q̈ with the stuck joints held (q̈ = 0 there) and the free ones sliding against Coulomb
+/// friction in their directions.
+fn held_solve(
+    m_eff: &JointMatrix,
+    b: &JointVector,
+    st: &ArmState,
+    links: &[Link],
+    n: usize,
+) -> JointVector {
+    let mut a = *m_eff;
+    let mut rhs = *b;
+    for i in 0..n {
+        if st.stuck[i] {
+            for k in 0..MAX_LINKS {
+                a[(i, k)] = 0.0;
+                a[(k, i)] = 0.0;
+            }
+            a[(i, i)] = 1.0;
+            rhs[i] = 0.0;
+        } else {
+            rhs[i] -= st.direction[i] * links[i].coulomb_nm;
+        }
+    }
+    // Free rows see the stuck joints' q̈ = 0, so the coupling columns drop out.
+    Factor::new(&a, n).map_or(JointVector::zeros(), |f| f.solve(&rhs))
+}
+
+impl ArmPlant {
     /// Semi-implicit Euler: velocities first (a reversal stops and sticks the joint), then
     /// angles with the new velocities.
     fn integrate(&mut self, qdd: &JointVector, h: f64) {

@@ -80,7 +80,7 @@ impl HandModel {
 
     /// Whether the target is moving at `t_s` (inside a move, not a hold).
     pub fn moving(&self, t_s: f64) -> bool {
-        t_s.rem_euclid(self.move_s + self.hold_s) < self.move_s
+        self.target_moving(t_s).2
     }
 
     /// Total duration of the handling task.
@@ -150,7 +150,12 @@ mod tests {
             for k in 0..steps {
                 let t = k as f64 * period;
                 let (p, v, moving) = hand.target_moving(t);
-                assert_eq!(moving, hand.moving(t), "{t}");
+                // Its definition: within a move of the half cycle.
+                assert_eq!(
+                    moving,
+                    t.rem_euclid(hand.move_s + hand.hold_s) < hand.move_s,
+                    "{t}"
+                );
                 assert_eq!((p, v), hand.target(t));
             }
         }

@@ -306,10 +306,7 @@ impl Differentiator {
             // x ← u − (0 + (u − x − 0) d) is x ← x d exactly (the signs of −x and of its
             // product with d are each other's), and +0 where that product is a zero. One
             // multiplication a step instead of four operations in a chain.
-            if self.decay_cache.0 != dt_s {
-                self.cache_decay(dt_s);
-            }
-            let decay = self.decay_cache.1;
+            let decay = self.decay(dt_s);
             for _ in 0..steps {
                 let x = self.lagged * decay;
                 self.lagged = if x == 0.0 { 0.0 } else { x };
@@ -319,6 +316,14 @@ impl Differentiator {
         for _ in 0..steps {
             self.advance(input, dt_s);
         }
+    }
+
+    /// e^(−h/τ) over a fine step of `dt_s`, from the cache.
+    fn decay(&mut self, dt_s: f64) -> f64 {
+        if self.decay_cache.0 != dt_s {
+            self.cache_decay(dt_s);
+        }
+        self.decay_cache.1
     }
 
     /// The decays over a new fine step. Out of line and cold: inlined, the wasm build
@@ -342,10 +347,7 @@ impl Differentiator {
             // its sign included, so the result is the same to the bit.
             let du = input - self.last_input;
             let slope_tau = if du == 0.0 { du } else { du / dt_s * tau };
-            if self.decay_cache.0 != dt_s {
-                self.cache_decay(dt_s);
-            }
-            let decay = self.decay_cache.1;
+            let decay = self.decay(dt_s);
             // e = u − x obeys e' = du/dt − e/τ: e(h) = s τ + (e(0) − s τ) e^(−h/τ).
             let e0 = self.last_input - self.lagged;
             self.lagged = input - (slope_tau + (e0 - slope_tau) * decay);

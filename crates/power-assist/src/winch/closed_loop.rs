@@ -731,7 +731,7 @@ impl ClosedLoop {
             motor_torque_nm: motor_nm,
             manual_torque_nm: manual_nm,
         };
-        if self.period_map.is_some() && self.advance_period(hand, input) {
+        if self.advance_period(hand, input) {
             return;
         }
         let substeps = self.params.sensors.substeps;

@@ -187,20 +187,20 @@ impl Winch {
         // any sub-step's end: θ̇ is monotonic within a sub-step, θ within the period.
         let n = map.rows.len() - 1;
         let mut force = 0.0;
+        let (mut theta_end, mut omega_end) = (x[0], x[1]);
         for (i, [theta_row, omega_row]) in map.rows.iter().enumerate() {
-            let (theta, omega) = (dot(theta_row, &x), dot(omega_row, &x));
-            if i > 0 && omega * dir <= 0.0 {
+            (theta_end, omega_end) = (dot(theta_row, &x), dot(omega_row, &x));
+            if i > 0 && omega_end * dir <= 0.0 {
                 return None;
             }
             if i < n {
-                force = pull - r * (k * theta + b * omega);
+                force = pull - r * (k * theta_end + b * omega_end);
                 if force.abs() > anchor.force_limit_n || force.is_nan() {
                     return None;
                 }
             }
         }
-        let [theta_row, omega_row] = &map.rows[n];
-        let (theta_end, omega_end) = (dot(theta_row, &x), dot(omega_row, &x));
+        // The loop ended at the last row: (θₙ, θ̇ₙ).
         if !(0.0..=self.floor_rad).contains(&theta_end) {
             return None;
         }
