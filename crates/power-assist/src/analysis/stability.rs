@@ -842,14 +842,63 @@ pub fn classify(samples: &[Sample]) -> Behaviour {
 /// [`classify`] of a record that `saturated` the velocity A/D or not, with its (t, recorded
 /// θ̇) points (what a map cell keeps).
 pub fn classify_of<R: ex::VelocityRecord + ?Sized>(saturated: bool, record: &R) -> Behaviour {
-    if saturated {
-        Behaviour::RunsAway
-    } else if ex::hunting_of(record).is_some() {
-        Behaviour::Hunts
-    } else if ex::ringing_of(record).is_some() {
-        Behaviour::Rings
-    } else {
-        Behaviour::Stable
+    let mut verdict = Verdict {
+        saturated,
+        ..Verdict::new()
+    };
+    for p in record.points() {
+        verdict.next(p, false);
+    }
+    verdict.behaviour()
+}
+
+/// [`classify_of`] one point at a time, keeping none of the record: whether the velocity A/D
+/// saturated, [`ex::hunting`]'s two windows (its test, [`ex::sustained`]) and the reversals of
+/// visible ringing ([`ex::ringing`]: at least [`ex::RINGING_MIN_REVERSALS`]). The map's cells
+/// classify so, without their half-megabyte records (issue 26).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Verdict {
+    saturated: bool,
+    windows: [ex::Swing; 2],
+    /// The reversal count's state from the record's first point on, and the reversals found.
+    reversals: Option<ex::Reversals>,
+    found: usize,
+}
+
+impl Verdict {
+    fn new() -> Self {
+        Self {
+            saturated: false,
+            windows: ex::HUNTING_WINDOWS_S.map(|(t0, t1)| ex::Swing::new(t0, t1)),
+            reversals: None,
+            found: 0,
+        }
+    }
+
+    /// The record's next (t, recorded θ̇), and whether the velocity A/D saturated there.
+    fn next(&mut self, point: (f64, f64), saturated: bool) {
+        self.saturated |= saturated;
+        for w in &mut self.windows {
+            w.next(point);
+        }
+        match &mut self.reversals {
+            Some(r) => self.found += usize::from(r.next(point).is_some()),
+            None => self.reversals = Some(ex::Reversals::new(point, ex::RINGING_MIN_SWING_RAD_S)),
+        }
+    }
+
+    /// Runs away, else hunts, else rings, else stable, by the points so far.
+    fn behaviour(&self) -> Behaviour {
+        let [earlier, later] = self.windows.map(|w| w.amplitude());
+        if self.saturated {
+            Behaviour::RunsAway
+        } else if ex::sustained(earlier, later) {
+            Behaviour::Hunts
+        } else if self.found >= ex::RINGING_MIN_REVERSALS {
+            Behaviour::Rings
+        } else {
+            Behaviour::Stable
+        }
     }
 }
 
@@ -896,9 +945,10 @@ pub const CELL_SLICE_S: f64 = 0.25;
 #[derive(Debug, Clone)]
 pub struct CellRun {
     lp: ClosedLoop,
-    /// The (t, recorded θ̇) of each period: all that [`classify`] reads but the saturation.
-    record: Vec<(f64, f64)>,
-    saturated: bool,
+    /// What [`classify`] would say of the (t, recorded θ̇) of the periods so far.
+    verdict: Verdict,
+    /// The periods run.
+    periods: usize,
     left_s: f64,
 }
 
@@ -921,11 +971,10 @@ impl CellRun {
             torque_source: base.torque_source,
             ..sc.params
         };
-        let n = (ex::SWEEP_RUN_S / params.sensors.control_period_s).ceil() as usize;
         Ok(Self {
             lp: ClosedLoop::new(params)?,
-            record: Vec::with_capacity(n + 1),
-            saturated: false,
+            verdict: Verdict::new(),
+            periods: 0,
             left_s: ex::SWEEP_RUN_S,
         })
     }
@@ -936,17 +985,17 @@ impl CellRun {
     pub fn advance(&mut self) -> Option<Behaviour> {
         if self.left_s > 0.0 {
             let dt = self.left_s.min(CELL_SLICE_S);
-            let (record, saturated) = (&mut self.record, &mut self.saturated);
+            let (verdict, periods) = (&mut self.verdict, &mut self.periods);
             self.lp.step_recording(Hand::Free, dt, |s| {
-                record.push((s.t_s, s.omega_meas_rad_s));
-                *saturated |= s.velocity_saturated;
+                verdict.next((s.t_s, s.omega_meas_rad_s), s.velocity_saturated);
+                *periods += 1;
             });
             self.left_s -= dt;
-            if self.saturated {
+            if self.verdict.saturated {
                 self.left_s = 0.0;
             }
         }
-        (self.left_s <= 0.0).then(|| classify_of(self.saturated, self.record.as_slice()))
+        (self.left_s <= 0.0).then(|| self.verdict.behaviour())
     }
 }
 
@@ -1006,6 +1055,103 @@ mod tests {
         );
     }
 
+    /// What the record's own criteria say, in [`classify`]'s order.
+    fn by_the_criteria<R: ex::VelocityRecord + ?Sized>(saturated: bool, record: &R) -> Behaviour {
+        if saturated {
+            Behaviour::RunsAway
+        } else if ex::hunting_of(record).is_some() {
+            Behaviour::Hunts
+        } else if ex::ringing_of(record).is_some() {
+            Behaviour::Rings
+        } else {
+            Behaviour::Stable
+        }
+    }
+
+    /// The verdict point by point tells a decaying oscillation from a growing one as
+    /// [`ex::hunting`] does (its later window against its earlier), and counts ringing's
+    /// reversals as [`ex::ringing`] does, on 1.5 Hz oscillations made to order.
+    #[test]
+    fn the_verdict_is_the_criteria_on_oscillations_made_to_order() {
+        let wave = |amplitude: &dyn Fn(f64) -> f64| -> Vec<(f64, f64)> {
+            (0..=(ex::SWEEP_RUN_S / 2.6e-4) as usize)
+                .map(|k| {
+                    let t = k as f64 * 2.6e-4;
+                    (t, amplitude(t) * (std::f64::consts::TAU * 1.5 * t).sin())
+                })
+                .collect()
+        };
+        let cases = [
+            // 20 % decay in 2 s is the limit: 5 e^(−t/8) loses 22 % from one window to the next.
+            (
+                "decays",
+                wave(&|t| 5.0 * (-t / 8.0).exp()),
+                Behaviour::Rings,
+            ),
+            ("grows", wave(&|t| (t / 8.0).exp()), Behaviour::Hunts),
+            ("below 1 rad/s", wave(&|_| 0.9), Behaviour::Stable),
+            // 2.2 rad/s swings (the first sets the direction, each later one is a reversal)
+            // for 1.5 s: three reversals, one short of visible ringing; for 2 s, four.
+            (
+                "three reversals",
+                wave(&|t| if t < 1.5 { 1.1 } else { 0.0 }),
+                Behaviour::Stable,
+            ),
+            (
+                "four reversals",
+                wave(&|t| if t < 2.0 { 1.1 } else { 0.0 }),
+                Behaviour::Rings,
+            ),
+        ];
+        for (what, record, expected) in cases {
+            assert_eq!(
+                by_the_criteria(false, record.as_slice()),
+                expected,
+                "{what}"
+            );
+            assert_eq!(classify_of(false, record.as_slice()), expected, "{what}");
+            assert_eq!(
+                classify_of(true, record.as_slice()),
+                Behaviour::RunsAway,
+                "{what}"
+            );
+        }
+    }
+
+    /// A map cell keeps no record: its verdict, point by point, is what the record's own
+    /// criteria say of the whole 8 s record (saturation, [`ex::hunting`], [`ex::ringing`], in
+    /// that order), for cells of all four behaviours.
+    #[test]
+    fn a_cell_without_its_record_classifies_as_the_record_does() {
+        let base = LoopParams::default();
+        let mut seen = Vec::new();
+        let grid = [0.3, 0.95, 1.05, 1.1].map(|a| [0.0, 0.6, 1.2].map(|b| (a, b)));
+        // The 40 × 40 map's one hunting cell: α at 3 and β at 31 of its 39 steps.
+        let hunting = (MAP_ALPHA_MAX * 3.0 / 39.0, MAP_BETA_MAX * 31.0 / 39.0);
+        for (alpha, beta) in grid.into_iter().flatten().chain([hunting]) {
+            let sc = Scenario::variable(
+                "t",
+                "t",
+                MAP_PROTOCOL,
+                Compensation::new(alpha, beta, 1.0, 1.0),
+                ex::SWEEP_RUN_S,
+            );
+            let record = ex::run(sc.params, Hand::Free, ex::SWEEP_RUN_S).unwrap();
+            let saturated = record.iter().any(|s| s.velocity_saturated);
+            let expected = by_the_criteria(saturated, record.as_slice());
+            assert_eq!(classify(&record), expected, "α {alpha} β {beta}");
+            assert_eq!(
+                map_cell(&base, alpha, beta).unwrap(),
+                expected,
+                "α {alpha} β {beta}"
+            );
+            seen.push(expected);
+        }
+        for b in Behaviour::ALL {
+            assert!(seen.contains(&b), "{} among the cells: {seen:?}", b.name());
+        }
+    }
+
     /// A cell that runs away stops at the slice where the velocity A/D first saturates, with
     /// the behaviour the whole 8 s record gives; one that does not runs the whole record.
     #[test]
@@ -1042,11 +1188,7 @@ mod tests {
             first / slice + 1,
             "stopped at the slice that saturated"
         );
-        assert!(
-            run.record.len() < full / 4,
-            "{} of {full} samples",
-            run.record.len()
-        );
+        assert!(run.periods < full / 4, "{} of {full} samples", run.periods);
         // A stable cell keeps the whole record.
         let mut calm = CellRun::new(&base, 0.5, 0.0).unwrap();
         let b = loop {
@@ -1056,6 +1198,6 @@ mod tests {
         };
         assert_eq!(b, Behaviour::Stable);
         assert_eq!(b, whole(0.5, 0.0).0);
-        assert_eq!(calm.record.len(), full);
+        assert_eq!(calm.periods, full);
     }
 }

@@ -145,16 +145,46 @@ pub fn oscillation_amplitude(samples: &[Sample], t0: f64, t1: f64) -> f64 {
 
 /// [`oscillation_amplitude`] of any [`VelocityRecord`].
 pub fn oscillation_amplitude_of<R: VelocityRecord + ?Sized>(record: &R, t0: f64, t1: f64) -> f64 {
-    let (lo, hi) = record
-        .points()
-        .filter(|(t, _)| *t >= t0 && *t < t1)
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), (_, v)| {
-            (lo.min(v), hi.max(v))
-        });
-    if hi >= lo {
-        0.5 * (hi - lo)
-    } else {
-        0.0
+    let mut swing = Swing::new(t0, t1);
+    record.points().for_each(|p| swing.next(p));
+    swing.amplitude()
+}
+
+/// [`oscillation_amplitude_of`] one point at a time, for a record that is not kept: the
+/// lowest and highest recorded velocity within `[t0, t1)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Swing {
+    t0: f64,
+    t1: f64,
+    lo: f64,
+    hi: f64,
+}
+
+impl Swing {
+    /// No point yet within `[t0, t1)`.
+    pub fn new(t0: f64, t1: f64) -> Self {
+        Self {
+            t0,
+            t1,
+            lo: f64::INFINITY,
+            hi: f64::NEG_INFINITY,
+        }
+    }
+
+    /// The next (t, θ̇) of the record.
+    pub fn next(&mut self, (t, v): (f64, f64)) {
+        if t >= self.t0 && t < self.t1 {
+            (self.lo, self.hi) = (self.lo.min(v), self.hi.max(v));
+        }
+    }
+
+    /// Half the peak-to-peak velocity of the points so far within the window; 0 for none.
+    pub fn amplitude(&self) -> f64 {
+        if self.hi >= self.lo {
+            0.5 * (self.hi - self.lo)
+        } else {
+            0.0
+        }
     }
 }
 

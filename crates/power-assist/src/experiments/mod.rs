@@ -19,7 +19,8 @@ pub use metrics::{
     first_time_at_or_below, follow, follow_seconds, hand_pull, metrics, oscillation_amplitude,
     oscillation_amplitude_of, oscillation_frequency, oscillation_frequency_of, overshoot,
     peak_velocity, ramp_rate, rest_push, slope, undershoot, untouched, velocity_change, Follow,
-    HandPull, Metric, RestPush, Role, Untouched, VelocityRecord, FOLLOW_MAX_LAG_S, FOLLOW_STRIDE,
+    HandPull, Metric, RestPush, Role, Swing, Untouched, VelocityRecord, FOLLOW_MAX_LAG_S,
+    FOLLOW_STRIDE,
 };
 pub use presets::{
     fig7, fig8, fig8_beta1, fig9, gravity_only, preset, presets, Figure, Preset, Readout, PRESETS,
@@ -27,10 +28,10 @@ pub use presets::{
 pub use sweep::{
     alpha_sweep, gain_scan, hunting, hunting_of, max_stable_gain, regime, regime_of,
     reversal_frequency, reversals, reversals_of, ringing, ringing_of, ringing_onset_by,
-    ringing_onsets_by, sticks, sticks_of, Band, GainForm, GainScan, Onset, Onsets, Regime,
-    Reversals, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, RINGING_MIN_REVERSALS,
-    RINGING_MIN_SWING_RAD_S, STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH, SWEEP_DENSE_STEP, SWEEP_GRID,
-    SWEEP_RESOLUTION, SWEEP_RUN_S,
+    ringing_onsets_by, sticks, sticks_of, sustained, Band, GainForm, GainScan, Onset, Onsets,
+    Regime, Reversals, GAIN_GRID, HUNTING_MIN_AMPLITUDE_RAD_S, HUNTING_WINDOWS_S,
+    RINGING_MIN_REVERSALS, RINGING_MIN_SWING_RAD_S, STICK_MIN_S, SWEEP_DENSE_HALF_WIDTH,
+    SWEEP_DENSE_STEP, SWEEP_GRID, SWEEP_RESOLUTION, SWEEP_RUN_S,
 };
 
 use crate::assist::{AssistLaw, Compensation};

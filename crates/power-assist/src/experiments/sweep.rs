@@ -120,10 +120,18 @@ pub fn hunting(samples: &[Sample]) -> Option<f64> {
 
 /// [`hunting`] of any [`VelocityRecord`].
 pub fn hunting_of<R: VelocityRecord + ?Sized>(record: &R) -> Option<f64> {
-    let a1 = oscillation_amplitude_of(record, 4.0, 6.0);
-    let a2 = oscillation_amplitude_of(record, 6.0, 8.0);
-    (a2 > HUNTING_MIN_AMPLITUDE_RAD_S && a2 >= 0.8 * a1)
-        .then(|| oscillation_frequency_of(record, 4.0, 8.0))
+    let [a1, a2] = HUNTING_WINDOWS_S.map(|(t0, t1)| oscillation_amplitude_of(record, t0, t1));
+    sustained(a1, a2)
+        .then(|| oscillation_frequency_of(record, HUNTING_WINDOWS_S[0].0, HUNTING_WINDOWS_S[1].1))
+}
+
+/// The two 2 s windows [`hunting`] compares: the last 4 s of an 8 s record, in halves.
+pub const HUNTING_WINDOWS_S: [(f64, f64); 2] = [(4.0, 6.0), (6.0, 8.0)];
+
+/// [`hunting`]'s test of the oscillation's amplitudes in its two windows, the earlier and
+/// the later: more than [`HUNTING_MIN_AMPLITUDE_RAD_S`], decayed by no more than 20 %.
+pub fn sustained(earlier_rad_s: f64, later_rad_s: f64) -> bool {
+    later_rad_s > HUNTING_MIN_AMPLITUDE_RAD_S && later_rad_s >= 0.8 * earlier_rad_s
 }
 
 /// Hunting must exceed 1 rad/s amplitude (3.5 % of Fig. 7(a)'s 28 rad/s, 30 A/D steps).
