@@ -194,7 +194,7 @@ pub const LOAD_FORCE_LIMIT_N: f64 = 200.0;
 /// One load's force and where it acts: (link, s, force).
 fn load_forces(
     arm: &Arm,
-    q: &JointVector,
+    u: &Directions,
     qd: &JointVector,
     load: &Load,
     out: &mut Vec<(usize, f64, Vector2<f64>)>,
@@ -213,8 +213,8 @@ fn load_forces(
                 return;
             }
             let s = s_m.clamp(0.0, arm.params().links[link].length_m);
-            let p = arm.point(q, link, s);
-            let v = arm.point_jacobian(q, link, s) * qd;
+            let p = arm.point_along(u, link, s);
+            let v = arm.point_jacobian_along(u, link, s) * qd;
             // The limit is the hand's pull, its muscles' (the spring); its viscosity is not
             // cut by it (a cap on the sum took the damping away from a hand pulling at the
             // limit, and the arm pulled out straight swayed twice as far).
@@ -238,7 +238,7 @@ fn load_forces(
             damping_n_s_per_m,
         } => obstacle_forces(
             arm,
-            q,
+            u,
             qd,
             (centre, radius_m),
             (stiffness_n_per_m, damping_n_s_per_m),
@@ -251,13 +251,13 @@ fn load_forces(
 /// at the link's closest point to the centre, pushing only.
 fn obstacle_forces(
     arm: &Arm,
-    q: &JointVector,
+    u: &Directions,
     qd: &JointVector,
     (centre, radius_m): (Vector2<f64>, f64),
     (stiffness_n_per_m, damping_n_s_per_m): (f64, f64),
     out: &mut Vec<(usize, f64, Vector2<f64>)>,
 ) {
-    let pts = arm.joint_positions(q);
+    let pts = arm.joint_positions_along(u);
     for l in 0..arm.joints() {
         let (a, b) = (pts[l], pts[l + 1]);
         let ab = b - a;
@@ -273,7 +273,7 @@ fn obstacle_forces(
         if dist < radius_m && dist > 1e-12 {
             let normal = d / dist;
             let s = t * ab.norm();
-            let v = (arm.point_jacobian(q, l, s) * qd).dot(&normal);
+            let v = (arm.point_jacobian_along(u, l, s) * qd).dot(&normal);
             let push = (stiffness_n_per_m * (radius_m - dist) - damping_n_s_per_m * v).max(0.0);
             out.push((l, s, clamp_force(push * normal)));
         }
@@ -565,25 +565,23 @@ impl ArmLoop {
         detected
     }
 
-    /// The joint torques Jᵀ F of every load at a state, and what a tip force sensor reads
-    /// (the loads applied at the tip only).
-    fn load_torques(
-        &self,
-        loads: &[Load],
-        q: &JointVector,
-        qd: &JointVector,
-    ) -> (JointVector, Vector2<f64>) {
+    /// The joint torques Jᵀ F of every load at the plant's present state, and what a tip force
+    /// sensor reads (the loads applied at the tip only). The links' directions are the
+    /// plant's: it keeps those of its state, which its own step then reads again.
+    fn load_torques(&mut self, loads: &[Load]) -> (JointVector, Vector2<f64>) {
+        let u = self.plant.directions();
+        let qd = self.plant.state().qd;
         let arm = self.plant.arm();
         let mut forces = Vec::new();
         for load in loads {
-            load_forces(arm, q, qd, load, &mut forces);
+            load_forces(arm, &u, &qd, load, &mut forces);
         }
         let last = arm.joints() - 1;
         let tip_s = arm.params().links[last].length_m;
         let mut external = JointVector::zeros();
         let mut tip = Vector2::zeros();
         for (l, sp, f) in &forces {
-            external += arm.external_torques(q, *l, *sp, *f);
+            external += arm.external_torques_along(&u, *l, *sp, *f);
             if *l == last && (*sp - tip_s).abs() < 1e-9 {
                 tip += f;
             }
@@ -606,7 +604,7 @@ impl ArmLoop {
             (cmd, JointMatrix::zeros())
         };
         let motor = self.actuate(&bias);
-        let (external, tip) = self.load_torques(loads, &st.q, &st.qd);
+        let (external, tip) = self.load_torques(loads);
         self.sample = ArmSample {
             t_s: self.time_s(),
             q: st.q,
@@ -707,8 +705,7 @@ impl ArmLoop {
         };
         for k in 0..substeps {
             if k > 0 {
-                let st = self.plant.state();
-                input.external = self.load_torques(loads, &st.q, &st.qd).0;
+                input.external = self.load_torques(loads).0;
             }
             self.plant.step(&input, h);
             let st = self.plant.state();

@@ -5,7 +5,8 @@
 
 use nalgebra::{SMatrix, Vector2};
 
-use super::{u, u_perp, Arm, JointVector, MAX_LINKS};
+use super::recursive::Directions;
+use super::{u_perp, Arm, JointVector, MAX_LINKS};
 
 impl Arm {
     /// Absolute link angles φ_j = Σ_{i≤j} θ_i.
@@ -21,21 +22,29 @@ impl Arm {
 
     /// Position of the point `s` metres along link `l` (0-based) from its joint.
     pub fn point(&self, q: &JointVector, l: usize, s: f64) -> Vector2<f64> {
-        let phi = self.absolute(q);
+        self.point_along(&self.directions(q), l, s)
+    }
+
+    /// [`Arm::point`] with the links' directions u(φ_j) given (the plant keeps its state's).
+    pub(crate) fn point_along(&self, u: &Directions, l: usize, s: f64) -> Vector2<f64> {
         let mut p = Vector2::zeros();
         for j in 0..l {
-            p += self.params.links[j].length_m * u(phi[j]);
+            p += self.params.links[j].length_m * u[j];
         }
-        p + s * u(phi[l])
+        p + s * u[l]
     }
 
     /// Joint positions from the base to the tip (n + 1 points).
     pub fn joint_positions(&self, q: &JointVector) -> Vec<Vector2<f64>> {
-        let phi = self.absolute(q);
+        self.joint_positions_along(&self.directions(q))
+    }
+
+    /// [`Arm::joint_positions`] with the links' directions given.
+    pub(crate) fn joint_positions_along(&self, u: &Directions) -> Vec<Vector2<f64>> {
         let mut out = vec![Vector2::zeros()];
         let mut p = Vector2::zeros();
         for j in 0..self.n {
-            p += self.params.links[j].length_m * u(phi[j]);
+            p += self.params.links[j].length_m * u[j];
             out.push(p);
         }
         out
@@ -55,16 +64,8 @@ impl Arm {
         out
     }
 
-    /// Jacobian column i of the point `s` along link l: ∂p/∂θ_i (zero for i > l).
-    pub(super) fn point_jacobian_cols(
-        &self,
-        phi: &[f64; MAX_LINKS],
-        l: usize,
-        s: f64,
-    ) -> [Vector2<f64>; MAX_LINKS] {
-        self.jacobian_cols_from(&self.perps(phi), l, s)
-    }
-
+    /// Jacobian column i of the point `s` along link l, ∂p/∂θ_i (zero for i > l), from the
+    /// links' perpendiculars u⊥(φ_j).
     pub(super) fn jacobian_cols_from(
         &self,
         perp: &[Vector2<f64>; MAX_LINKS],
@@ -84,7 +85,19 @@ impl Arm {
 
     /// The 2 × n Jacobian of the point `s` along link `l` (padded to 6 columns).
     pub fn point_jacobian(&self, q: &JointVector, l: usize, s: f64) -> SMatrix<f64, 2, MAX_LINKS> {
-        let cols = self.point_jacobian_cols(&self.absolute(q), l, s);
+        self.point_jacobian_along(&self.directions(q), l, s)
+    }
+
+    /// [`Arm::point_jacobian`] with the links' directions given: u⊥(φ) = (−sin φ, cos φ)
+    /// is u(φ) turned by 90°, exactly.
+    pub(crate) fn point_jacobian_along(
+        &self,
+        u: &Directions,
+        l: usize,
+        s: f64,
+    ) -> SMatrix<f64, 2, MAX_LINKS> {
+        let perp = u.map(|d| Vector2::new(-d.y, d.x));
+        let cols = self.jacobian_cols_from(&perp, l, s);
         let mut j = SMatrix::<f64, 2, MAX_LINKS>::zeros();
         for (i, c) in cols.iter().enumerate().take(self.n) {
             j.set_column(i, c);
@@ -105,6 +118,17 @@ impl Arm {
         s: f64,
         force_n: Vector2<f64>,
     ) -> JointVector {
-        self.point_jacobian(q, l, s).transpose() * force_n
+        self.external_torques_along(&self.directions(q), l, s, force_n)
+    }
+
+    /// [`Arm::external_torques`] with the links' directions given.
+    pub(crate) fn external_torques_along(
+        &self,
+        u: &Directions,
+        l: usize,
+        s: f64,
+        force_n: Vector2<f64>,
+    ) -> JointVector {
+        self.point_jacobian_along(u, l, s).transpose() * force_n
     }
 }

@@ -184,10 +184,7 @@ pub struct Arm {
     n: usize,
 }
 
-/// Unit vector at angle φ and its perpendicular.
-pub(crate) fn u(phi: f64) -> Vector2<f64> {
-    Vector2::new(phi.cos(), phi.sin())
-}
+/// The unit vector perpendicular to a link at angle φ.
 pub(crate) fn u_perp(phi: f64) -> Vector2<f64> {
     Vector2::new(-phi.sin(), phi.cos())
 }
@@ -234,6 +231,54 @@ mod tests {
         let m = arm.dynamics(&q, &JointVector::zeros()).mass_matrix;
         assert!((m - m.transpose()).abs().max() < 1e-15);
         assert!(m.cholesky().is_some());
+    }
+
+    /// The points, Jacobians and load torques the loop takes from the plant's kept directions
+    /// are, to the bit, those of the angles' own sines and cosines: p = Σ L_j u(φ_j) + s u(φ_l)
+    /// and ∂p/∂θ_i = Σ_{j ≥ i} r_j u⊥(φ_j), with u⊥(φ) = (−sin φ, cos φ).
+    #[test]
+    fn kinematics_from_the_kept_directions_are_the_angles_own() {
+        let mut p = ArmParams::two_link();
+        p.links.push(p.links[1].clone());
+        let arm = Arm::new(p).unwrap();
+        for k in 0..50 {
+            let x = f64::from(k);
+            let q = JointVector::from_row_slice(&[
+                0.7 * x,
+                -1.3 + 0.11 * x,
+                2.9 - 0.4 * x,
+                0.0,
+                0.0,
+                0.0,
+            ]);
+            let phi = arm.absolute(&q);
+            let u = arm.directions(&q);
+            for l in 0..3 {
+                let s = 0.1 + 0.01 * x;
+                let mut direct = Vector2::zeros();
+                for j in 0..l {
+                    direct +=
+                        arm.params.links[j].length_m * Vector2::new(phi[j].cos(), phi[j].sin());
+                }
+                direct += s * Vector2::new(phi[l].cos(), phi[l].sin());
+                assert_eq!(arm.point_along(&u, l, s), direct, "q {q:?} link {l}");
+                let cols = arm.jacobian_cols_from(&arm.perps(&phi), l, s);
+                let j = arm.point_jacobian_along(&u, l, s);
+                for i in 0..3 {
+                    assert_eq!(
+                        j.column(i).into_owned(),
+                        cols[i],
+                        "q {q:?} link {l} column {i}"
+                    );
+                }
+                let f = Vector2::new(3.0 - x, 0.5 * x);
+                assert_eq!(
+                    arm.external_torques_along(&u, l, s, f),
+                    arm.external_torques(&q, l, s, f)
+                );
+            }
+            assert_eq!(arm.joint_positions_along(&u), arm.joint_positions(&q));
+        }
     }
 
     #[test]

@@ -124,15 +124,16 @@ impl ArmPlant {
     }
 
     /// The composite-rigid-body inertia and the Newton-Euler bias D θ̇θ̇ + g at the present
-    /// state, computed when it changed (the same bits: the same computation on the same bits).
-    fn mass_and_bias(&mut self) -> (JointMatrix, JointVector) {
+    /// state into `self.dynamics`, computed when it changed (the same bits: the same
+    /// computation on the same bits). The step reads them there: returning the padded 6 × 6
+    /// matrix copied it every sub-step.
+    fn refresh_mass_and_bias(&mut self) {
         let key = state_key(&self.state);
         if differ(&key, &self.dynamics.0) {
             let u = self.directions();
             let (mass, bias) = self.arm.mass_matrix_and_bias_along(&u, &self.state.qd);
             self.dynamics = (key, mass, bias);
         }
-        (self.dynamics.1, self.dynamics.2)
     }
 
     /// The arm.
@@ -179,85 +180,85 @@ impl ArmPlant {
             zeros = JointMatrix::zeros();
             &zeros
         };
-        let (mass, bias) = self.mass_and_bias();
-        let st = &self.state;
-        let Some((m_eff, chol)) = self.effective_mass(&mass, a_motor) else {
+        self.refresh_mass_and_bias();
+        let (_, mass, bias) = &self.dynamics;
+        let Some((m_eff, chol)) = effective_mass(self.arm.joints(), mass, a_motor) else {
             return;
         };
+        let st = &self.state;
         // Torques other than Coulomb friction: motor, external, viscous, rigid-body bias.
         let links = &self.arm.params.links;
         let mut b = motor + external - bias;
         for i in 0..self.arm.joints() {
             b[i] -= links[i].viscous_nm_s_per_rad * st.qd[i];
         }
-        let qdd = self.accelerations(&m_eff, &chol, &b);
+        let qdd = accelerations(&self.arm, &mut self.state, &m_eff, &chol, &b);
         self.integrate(&qdd, h);
     }
+}
 
-    /// The inertia the step solves with, M − ∂T_motor/∂θ̈, and its factor; the rigid body's
-    /// own M where α ≥ 1 leaves the instantaneous loop without a solution (the motor then acts
-    /// as held). `None` if even M is singular.
-    fn effective_mass<'m>(
-        &self,
-        m: &'m JointMatrix,
-        a_motor: &JointMatrix,
-    ) -> Option<(Cow<'m, JointMatrix>, Factor)> {
-        let n = self.arm.joints();
-        if a_motor.fold(true, |zero, x| zero & (x == 0.0)) {
-            // Real sensors: no torque follows θ̈ within the step, and M − 0 is M bit for bit
-            // (already padded with an identity), so the subtraction (and a copy) is skipped.
-            return Factor::new(m, n).map(|c| (Cow::Borrowed(m), c));
+/// The inertia the step solves with, M − ∂T_motor/∂θ̈, and its factor; the rigid body's
+/// own M where α ≥ 1 leaves the instantaneous loop without a solution (the motor then acts
+/// as held). `None` if even M is singular.
+fn effective_mass<'m>(
+    n: usize,
+    m: &'m JointMatrix,
+    a_motor: &JointMatrix,
+) -> Option<(Cow<'m, JointMatrix>, Factor)> {
+    if a_motor.fold(true, |zero, x| zero & (x == 0.0)) {
+        // Real sensors: no torque follows θ̈ within the step, and M − 0 is M bit for bit
+        // (already padded with an identity), so the subtraction (and a copy) is skipped.
+        return Factor::new(m, n).map(|c| (Cow::Borrowed(m), c));
+    }
+    let mut m_eff = m - a_motor;
+    for i in n..MAX_LINKS {
+        m_eff[(i, i)] = 1.0;
+    }
+    match Factor::new(&m_eff, n) {
+        Some(c) => Some((Cow::Owned(m_eff), c)),
+        None => Factor::new(m, n).map(|c| (Cow::Borrowed(m), c)),
+    }
+}
+
+/// θ̈ with eq. (3) at every joint: one solve if all slide; otherwise the stuck set
+/// consistent with static friction, releasing the worst-loaded stuck joint at a time.
+fn accelerations(
+    arm: &Arm,
+    st: &mut ArmState,
+    m_eff: &JointMatrix,
+    chol: &Factor,
+    b: &JointVector,
+) -> JointVector {
+    let n = arm.joints();
+    let links = &arm.params.links;
+    let mut qdd;
+    if st.stuck[..n].iter().all(|s| !s) {
+        // Every joint sliding: one solve with the factor already at hand.
+        let mut rhs = *b;
+        for i in 0..n {
+            rhs[i] -= st.direction[i] * links[i].coulomb_nm;
         }
-        let mut m_eff = m - a_motor;
-        for i in n..MAX_LINKS {
-            m_eff[(i, i)] = 1.0;
-        }
-        match Factor::new(&m_eff, n) {
-            Some(c) => Some((Cow::Owned(m_eff), c)),
-            None => Factor::new(m, n).map(|c| (Cow::Borrowed(m), c)),
+        qdd = chol.solve(&rhs);
+    } else {
+        qdd = JointVector::zeros();
+        for _ in 0..=n {
+            qdd = if st.stuck[..n].iter().all(|&s| s) {
+                // Every joint held: the system below is the identity with a zero
+                // right-hand side, whose factor and solve give +0 exactly; skipped (with
+                // the matrix's copy), as the arm at rest makes it most sub-steps.
+                JointVector::zeros()
+            } else {
+                held_solve(m_eff, b, st, links, n)
+            };
+            if !release_worst_stuck(st, links, n, &(m_eff * qdd - b)) {
+                break;
+            }
         }
     }
-
-    /// θ̈ with eq. (3) at every joint: one solve if all slide; otherwise the stuck set
-    /// consistent with static friction, releasing the worst-loaded stuck joint at a time.
-    fn accelerations(
-        &mut self,
-        m_eff: &JointMatrix,
-        chol: &Factor,
-        b: &JointVector,
-    ) -> JointVector {
-        let n = self.arm.joints();
-        let links = &self.arm.params.links;
-        let st = &mut self.state;
-        let mut qdd;
-        if st.stuck[..n].iter().all(|s| !s) {
-            // Every joint sliding: one solve with the factor already at hand.
-            let mut rhs = *b;
-            for i in 0..n {
-                rhs[i] -= st.direction[i] * links[i].coulomb_nm;
-            }
-            qdd = chol.solve(&rhs);
-        } else {
-            qdd = JointVector::zeros();
-            for _ in 0..=n {
-                qdd = if st.stuck[..n].iter().all(|&s| s) {
-                    // Every joint held: the system below is the identity with a zero
-                    // right-hand side, whose factor and solve give +0 exactly; skipped (with
-                    // the matrix's copy), as the arm at rest makes it most sub-steps.
-                    JointVector::zeros()
-                } else {
-                    held_solve(m_eff, b, st, links, n)
-                };
-                if !release_worst_stuck(st, links, n, &(m_eff * qdd - b)) {
-                    break;
-                }
-            }
-        }
-        for i in n..MAX_LINKS {
-            qdd[i] = 0.0;
-        }
-        qdd
+    for i in n..MAX_LINKS {
+        qdd[i] = 0.0;
     }
+    qdd
 }
 
 /// q̈ with the stuck joints held (q̈ = 0 there) and the free ones sliding against Coulomb
