@@ -239,7 +239,7 @@ mod tests {
     #[test]
     fn kinematics_from_the_kept_directions_are_the_angles_own() {
         let mut p = ArmParams::two_link();
-        p.links.push(p.links[1].clone());
+        p.links.push(p.links[1]);
         let arm = Arm::new(p).unwrap();
         for k in 0..50 {
             let x = f64::from(k);
