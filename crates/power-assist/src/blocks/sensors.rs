@@ -257,6 +257,9 @@ pub struct Differentiator {
     last_input: f64,
     /// (dt, e^(−dt/τ)) of the last step: the fine step is constant, so the exponential is cached.
     decay_cache: (f64, f64),
+    /// The bits of a lag that the cached decay maps onto itself at rest (x d rounds back to
+    /// x), or `u64::MAX` for none known yet (see [`Differentiator::hold`]).
+    rest_fixed_bits: u64,
     /// The optional second roll-off: its time constant (0 = none), its output and its
     /// cached decay over the fine step.
     rolloff_s: f64,
@@ -273,6 +276,7 @@ impl Differentiator {
             lagged: 0.0,
             last_input: 0.0,
             decay_cache: (0.0, 1.0),
+            rest_fixed_bits: u64::MAX,
             rolloff_s: if p.differentiator_rolloff_hz > 0.0 {
                 1.0 / (std::f64::consts::TAU * p.differentiator_rolloff_hz)
             } else {
@@ -307,9 +311,22 @@ impl Differentiator {
             // product with d are each other's), and +0 where that product is a zero. One
             // multiplication a step instead of four operations in a chain.
             let decay = self.decay(dt_s);
+            // The lag does not decay to +0: about 0.7 s into a rest it is a few units of the
+            // smallest subnormal, k 2^−1074 with k ≤ 7, which x d (d = 0.94 for the 1 ms
+            // differentiator's 65 µs sub-step) rounds back to itself. From there every step
+            // gives the same bits, so a lag once seen to map onto itself skips its steps: 9 in
+            // 10 of a map cell's periods at rest, and each subnormal product is slow.
+            if self.lagged.to_bits() == self.rest_fixed_bits {
+                return;
+            }
             for _ in 0..steps {
                 let x = self.lagged * decay;
-                self.lagged = if x == 0.0 { 0.0 } else { x };
+                let x = if x == 0.0 { 0.0 } else { x };
+                if x.to_bits() == self.lagged.to_bits() {
+                    self.rest_fixed_bits = x.to_bits();
+                    return;
+                }
+                self.lagged = x;
             }
             return;
         }
@@ -333,6 +350,8 @@ impl Differentiator {
     #[inline(never)]
     fn cache_decay(&mut self, dt_s: f64) {
         self.decay_cache = (dt_s, (-dt_s / self.time_constant_s).exp());
+        // A fixed point of the old decay need not be one of the new.
+        self.rest_fixed_bits = u64::MAX;
         if self.rolloff_s > 0.0 {
             self.rolloff_decay = (-dt_s / self.rolloff_s).exp();
         }
@@ -983,7 +1002,20 @@ mod tests {
         // both signs, zeros of both signs, and lags so small their products underflow.
         let p = SensorParams::default();
         let h = 6.5e-5;
-        for lag in [3.0, -2.0, 1e-300, -1e-310, 5e-324, 0.0, -0.0] {
+        // The smallest subnormal and the lags x d rounds back to itself (k 2^−1074, k ≤ 7 for
+        // d = 0.94) or not (k = 8).
+        let tiny = f64::from_bits(1);
+        for lag in [
+            3.0,
+            -2.0,
+            1e-300,
+            -1e-310,
+            tiny,
+            7.0 * tiny,
+            -8.0 * tiny,
+            0.0,
+            -0.0,
+        ] {
             let mut held = Differentiator::new(&p);
             held.reset_to(0.0);
             held.lagged = lag;
@@ -994,17 +1026,35 @@ mod tests {
                 lagged: lag,
                 ..stepped
             };
-            for n in [1, 4, 400] {
-                held.hold(0.0, h, n);
+            // 12,000 steps take a lag of 3 to where it maps onto itself; then another step
+            // length, whose decay that lag need not survive.
+            for (n, dt) in [
+                (1, h),
+                (4, h),
+                (400, h),
+                (12_000, h),
+                (4, h),
+                (400, 2e-4),
+                (4, h),
+            ] {
+                held.hold(0.0, dt, n);
                 for _ in 0..n {
-                    stepped.step(0.0, h);
+                    stepped.step(0.0, dt);
                 }
                 assert_eq!(
                     held.lagged.to_bits(),
                     stepped.lagged.to_bits(),
-                    "{lag} after {n}"
+                    "{lag} after {n} of {dt}"
                 );
-                assert_eq!(held, stepped);
+                // Alike but for the fixed point the hold has found (a cache of the decay).
+                let known = Differentiator {
+                    rest_fixed_bits: held.rest_fixed_bits,
+                    ..stepped
+                };
+                assert_eq!(held, known);
+            }
+            if lag.abs() > tiny {
+                assert!(held.lagged.abs() <= 7.0 * tiny, "{lag}: {}", held.lagged);
             }
         }
     }
