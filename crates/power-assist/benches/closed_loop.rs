@@ -17,6 +17,20 @@ fn closed_loop(c: &mut Criterion) {
             lp.sample().omega_rad_s
         })
     });
+    // Each iteration a seed not drawn before (and past the kept seeds' room, noise.rs), so
+    // that no sample is read from an earlier run: what a new loop costs the first time
+    // (its construction included). The bench above reruns seed 1, whose samples are kept.
+    g.bench_function("fig7d_first_run_of_its_seed", |b| {
+        let mut seed = 1_000_000_u64;
+        b.iter(|| {
+            seed += 1;
+            let mut params = sc.params;
+            params.sensors.noise_seed = seed;
+            let mut lp = ClosedLoop::new(params).expect("valid preset");
+            lp.step(Hand::Free, 1.0);
+            lp.sample().omega_rad_s
+        })
+    });
     // The same run without the current monitor's PWM ripple and switching noise: what the
     // sine, logarithm and square root those need per period cost (README, Performance).
     let mut quiet = sc.params;

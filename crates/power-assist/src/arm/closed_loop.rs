@@ -569,6 +569,9 @@ impl ArmLoop {
     /// sensor reads (the loads applied at the tip only). The links' directions are the
     /// plant's: it keeps those of its state, which its own step then reads again.
     fn load_torques(&mut self, loads: &[Load]) -> (JointVector, Vector2<f64>) {
+        if loads.is_empty() {
+            return (JointVector::zeros(), Vector2::zeros());
+        }
         let u = self.plant.directions();
         let qd = self.plant.state().qd;
         let arm = self.plant.arm();
