@@ -1055,6 +1055,18 @@ mod tests {
         );
     }
 
+    /// A map cell's whole 8 s record, every sample kept (the map's protocol and laws at α, β).
+    fn whole_record(alpha: f64, beta: f64) -> Vec<Sample> {
+        let sc = Scenario::variable(
+            "t",
+            "t",
+            MAP_PROTOCOL,
+            Compensation::new(alpha, beta, 1.0, 1.0),
+            ex::SWEEP_RUN_S,
+        );
+        ex::run(sc.params, Hand::Free, ex::SWEEP_RUN_S).unwrap()
+    }
+
     /// What the record's own criteria say, in [`classify`]'s order.
     fn by_the_criteria<R: ex::VelocityRecord + ?Sized>(saturated: bool, record: &R) -> Behaviour {
         if saturated {
@@ -1129,14 +1141,7 @@ mod tests {
         // The 40 × 40 map's one hunting cell: α at 3 and β at 31 of its 39 steps.
         let hunting = (MAP_ALPHA_MAX * 3.0 / 39.0, MAP_BETA_MAX * 31.0 / 39.0);
         for (alpha, beta) in grid.into_iter().flatten().chain([hunting]) {
-            let sc = Scenario::variable(
-                "t",
-                "t",
-                MAP_PROTOCOL,
-                Compensation::new(alpha, beta, 1.0, 1.0),
-                ex::SWEEP_RUN_S,
-            );
-            let record = ex::run(sc.params, Hand::Free, ex::SWEEP_RUN_S).unwrap();
+            let record = whole_record(alpha, beta);
             let saturated = record.iter().any(|s| s.velocity_saturated);
             let expected = by_the_criteria(saturated, record.as_slice());
             assert_eq!(classify(&record), expected, "α {alpha} β {beta}");
@@ -1158,14 +1163,7 @@ mod tests {
     fn a_runaway_cell_stops_at_its_first_saturated_slice() {
         let base = LoopParams::default();
         let whole = |a: f64, b: f64| {
-            let sc = Scenario::variable(
-                "t",
-                "t",
-                MAP_PROTOCOL,
-                Compensation::new(a, b, 1.0, 1.0),
-                8.0,
-            );
-            let record = ex::run(sc.params, Hand::Free, ex::SWEEP_RUN_S).unwrap();
+            let record = whole_record(a, b);
             let first_saturated = record.iter().position(|s| s.velocity_saturated);
             (classify(&record), record.len(), first_saturated)
         };
