@@ -13,7 +13,7 @@ use std::sync::Mutex;
 const BLOCK: usize = 32;
 /// Blocks kept per seed: the first 32 s of a monitor drawing one sample each 0.26 ms period.
 pub const MEMO_BLOCKS: usize = 3_846;
-/// Seeds whose blocks are kept: the report's eleven streams, the page's, and room for the
+/// Seeds whose blocks are kept: the report's ten gain-scan seeds, the page's, and room for the
 /// tests' and a student's others.
 pub const MEMO_SEEDS: usize = 32;
 /// SplitMix64's increment: its state after n draws is the seed plus n of these.
