@@ -947,8 +947,6 @@ pub struct CellRun {
     lp: ClosedLoop,
     /// What [`classify`] would say of the (t, recorded θ̇) of the periods so far.
     verdict: Verdict,
-    /// The periods run.
-    periods: usize,
     left_s: f64,
 }
 
@@ -974,7 +972,6 @@ impl CellRun {
         Ok(Self {
             lp: ClosedLoop::new(params)?,
             verdict: Verdict::new(),
-            periods: 0,
             left_s: ex::SWEEP_RUN_S,
         })
     }
@@ -985,10 +982,9 @@ impl CellRun {
     pub fn advance(&mut self) -> Option<Behaviour> {
         if self.left_s > 0.0 {
             let dt = self.left_s.min(CELL_SLICE_S);
-            let (verdict, periods) = (&mut self.verdict, &mut self.periods);
+            let verdict = &mut self.verdict;
             self.lp.step_recording(Hand::Free, dt, |s| {
                 verdict.next((s.t_s, s.omega_meas_rad_s), s.velocity_saturated);
-                *periods += 1;
             });
             self.left_s -= dt;
             if self.verdict.saturated {
@@ -1186,7 +1182,14 @@ mod tests {
             first / slice + 1,
             "stopped at the slice that saturated"
         );
-        assert!(run.periods < full / 4, "{} of {full} samples", run.periods);
+        // The periods a run made, from its loop's clock.
+        let periods =
+            |r: &CellRun| (r.lp.time_s() / base.sensors.control_period_s).round() as usize;
+        assert!(
+            periods(&run) < full / 4,
+            "{} of {full} samples",
+            periods(&run)
+        );
         // A stable cell keeps the whole record.
         let mut calm = CellRun::new(&base, 0.5, 0.0).unwrap();
         let b = loop {
@@ -1196,6 +1199,6 @@ mod tests {
         };
         assert_eq!(b, Behaviour::Stable);
         assert_eq!(b, whole(0.5, 0.0).0);
-        assert_eq!(calm.periods, full);
+        assert_eq!(periods(&calm), full);
     }
 }

@@ -81,7 +81,9 @@ impl Noise {
     fn refill(&mut self) {
         let k = self.blocks;
         (self.blocks, self.next) = (k + 1, 0);
-        if k < MEMO_BLOCKS {
+        // Past the kept blocks the memo is not asked (nor locked) at all: a live run draws on.
+        let memo = k < MEMO_BLOCKS;
+        if memo {
             if let Some(kept) = kept_block(self.seed, k) {
                 self.block = kept;
                 // Each sample took one uniform: the state those draws would have left.
@@ -90,7 +92,9 @@ impl Noise {
             }
         }
         self.draw();
-        keep_block(self.seed, k, &self.block);
+        if memo {
+            keep_block(self.seed, k, &self.block);
+        }
     }
 
     /// [`BLOCK`] samples, pair by pair as one call each would draw them. Drawn together, the
